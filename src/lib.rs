@@ -1,1 +1,37 @@
-//! s2l2
+//! # s2l2 — frame-free polarized spherical harmonics
+//!
+//! Verified kernels for the degree-2 spin-2 spherical harmonics ₂Y₂ₘ and the
+//! Wigner matrix D², the building blocks of the S2L2 representation of Stokes
+//! vectors (Yi et al., "Frame-Free Directional Mueller Calculus using Polarized
+//! Spherical Harmonics", TOG 2025, supplement Appendix B–C).
+//!
+//! Every kernel is emitted at compile time by [`s2l2_macros::kernels!`] from an
+//! exact symbolic derivation, and the emitted program is proved equal to it; the
+//! test tree compares it with an independent 50-digit oracle.
+//!
+//! ## Conventions (see `docs/conventions.md`)
+//! - A frame `F` is a rotation whose columns are `(x̂, ŷ, ω̂)`; ZYZ Euler angles
+//!   `(φ, θ, ψ)` mean `F = R_z(φ) R_y(θ) R_z(ψ)`; a quaternion is scalar first
+//!   (`q0 + q1 i + q2 j + q3 k`) and acts actively, `F = R(q)`.
+//! - `₂Y₂ₘ(F) := ₂Y₂ₘ(θ, φ) e^{−2iψ}` with Goldberg's ₂Y₂ₘ(θ, φ).
+//! - `D²_{m′m}(R)` is the Wikipedia/Sakurai matrix, for which
+//!   `₂Y₂ₘ(R F) = Σ_{m′} conj(D²_{mm′}(R)) ₂Y₂ₘ′(F)` (Eq. 26).
+//!
+//! ```
+//! use glam::DQuat;
+//! let y = s2l2::sh2::quaternion(DQuat::IDENTITY);
+//! // At the identity frame only m = −2 is non-zero: √(5/(4π)).
+//! assert!((y[0].re - (5.0 / (4.0 * std::f64::consts::PI)).sqrt()).abs() < 1e-15);
+//! ```
+
+#![cfg_attr(not(feature = "std"), no_std)]
+#![deny(missing_docs)]
+
+pub mod math;
+pub mod raw;
+mod real;
+pub mod sh2;
+pub mod wigner;
+
+pub use num_complex::Complex;
+pub use real::{Frame, Quaternion, Real};

@@ -121,24 +121,36 @@ pub fn rb() -> Poly {
     &var("q2") + &var("q1").scale(&Num::i())
 }
 
-/// The quaternion form of Wigner's sum: with `R_a = cos(θ/2) e^{i(φ+ψ)/2}` and
-/// `R_b = sin(θ/2) e^{i(ψ−φ)/2}`, matching the phases `e^{−im'φ − imψ}` term by
-/// term gives `D^ℓ_{m'm} = Σ_k c_k R_a^{ℓ−m'−k} R̄_a^{ℓ+m−k} R_b^{k−m+m'} R̄_b^k`
-/// with the coefficients `c_k` of [`wigner_small_d`]. Homogeneous of degree 2ℓ.
-pub fn wigner_d_quaternion(l: i32, mp: i32, m: i32) -> Poly {
-    let (a, b) = (ra(), rb());
-    let (ac, bc) = (a.conj(), b.conj());
+/// The terms of the quaternion form of Wigner's sum: with
+/// `R_a = cos(θ/2) e^{i(φ+ψ)/2}` and `R_b = sin(θ/2) e^{i(ψ−φ)/2}`, matching the
+/// phases `e^{−im'φ − imψ}` term by term gives
+/// `D^ℓ_{m'm} = √N Σ_k c_k R_a^{ℓ−m'−k} R̄_a^{ℓ+m−k} R_b^{k−m+m'} R̄_b^k`
+/// with the coefficients `c_k` of [`wigner_small_d`]. Returns `√N` and the
+/// `(c_k, [exponents of R_a, R̄_a, R_b, R̄_b])`.
+pub fn wigner_quaternion_terms(l: i32, mp: i32, m: i32) -> (Num, Vec<(Rational, [u32; 4])>) {
     let root = Num::sqrt_rat(Rational::int(fact(l + mp) * fact(l - mp) * fact(l + m) * fact(l - m)));
-    let mut out = Poly::zero();
+    let mut terms = Vec::new();
     for k in 0..=(2 * l) {
         let dens = [l + m - k, k, l - k - mp, k - m + mp];
         if dens.iter().any(|&d| d < 0) {
             continue;
         }
         let den: i128 = dens.iter().map(|&d| fact(d)).product();
-        let c = Rational::new(sign(k - m + mp), den);
-        let t = &(&a.pow((l - mp - k) as u32) * &ac.pow((l + m - k) as u32))
-            * &(&b.pow((k - m + mp) as u32) * &bc.pow(k as u32));
+        let e = [(l - mp - k) as u32, (l + m - k) as u32, (k - m + mp) as u32, k as u32];
+        terms.push((Rational::new(sign(k - m + mp), den), e));
+    }
+    (root, terms)
+}
+
+/// The quaternion form of D² as a polynomial in q0..q3 (homogeneous of degree
+/// 2ℓ), from [`wigner_quaternion_terms`].
+pub fn wigner_d_quaternion(l: i32, mp: i32, m: i32) -> Poly {
+    let (a, b) = (ra(), rb());
+    let base = [a.clone(), a.conj(), b.clone(), b.conj()];
+    let (root, terms) = wigner_quaternion_terms(l, mp, m);
+    let mut out = Poly::zero();
+    for (c, e) in terms {
+        let t = (0..4).fold(Poly::int(1), |acc, i| &acc * &base[i].pow(e[i]));
         out = out + t.scale_rat(c);
     }
     out.scale(&root)

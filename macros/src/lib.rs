@@ -1,1 +1,110 @@
-//! macros
+//! # s2l2-macros
+//!
+//! A thin proc-macro front end of [`s2l2_codegen`]: `kernels!` parses its options,
+//! asks the generator (which derives and exactly proves every formula the first
+//! time it runs in a compiler process) and returns only the kernels asked for.
+//! A failed proof becomes a `compile_error!`.
+//!
+//! ```ignore
+//! s2l2_macros::kernels!(precision = f32, sh2(quaternion));
+//! let y = sh2_quaternion([1.0, 0.0, 0.0, 0.0]); // [[f32; 2]; 5]
+//! ```
+//!
+//! Options: `precision = f32 | f64` (required); one `KERNEL(FORM, …)` per kernel,
+//! with kernels `sh2` (forms `theta_phi`, `euler`, `quaternion`, `matrix`) and
+//! `wigner_d2` (forms `euler`, `quaternion`, `matrix`); `math = path` naming a
+//! module with `fn sin_cos(x) -> (sin, cos)` for `no_std` builds.
+
+mod options;
+
+use proc_macro::TokenStream;
+
+/// Emits the requested proved kernels as `pub fn` items (see the crate docs).
+#[proc_macro]
+pub fn kernels(input: TokenStream) -> TokenStream {
+    expand(input.into()).into()
+}
+
+fn expand(input: proc_macro2::TokenStream) -> proc_macro2::TokenStream {
+    match options::parse(input) {
+        Ok(req) => match s2l2_codegen::emit_rust(&req) {
+            Ok(ts) => ts,
+            Err(msg) => syn::Error::new(proc_macro2::Span::call_site(), msg).to_compile_error(),
+        },
+        Err(e) => e.to_compile_error(),
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use quote::quote;
+    use std::path::PathBuf;
+
+    fn rustfmt(src: &str) -> String {
+        use std::io::Write;
+        let mut child = std::process::Command::new("rustfmt")
+            .args(["--edition", "2021", "--emit", "stdout"])
+            .stdin(std::process::Stdio::piped())
+            .stdout(std::process::Stdio::piped())
+            .spawn()
+            .expect("rustfmt (part of the toolchain) runs");
+        child.stdin.take().unwrap().write_all(src.as_bytes()).unwrap();
+        let out = child.wait_with_output().unwrap();
+        assert!(out.status.success(), "rustfmt failed");
+        String::from_utf8(out.stdout).unwrap()
+    }
+
+    /// Compares an expansion with `tests/snapshots/NAME.rs`; `UPDATE_SNAPSHOTS=1` rewrites it.
+    fn snapshot(name: &str, input: proc_macro2::TokenStream) {
+        let got = rustfmt(&expand(input).to_string());
+        let path = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("tests/snapshots").join(format!("{name}.rs"));
+        if std::env::var_os("UPDATE_SNAPSHOTS").is_some() {
+            std::fs::write(&path, &got).unwrap();
+        }
+        let want = std::fs::read_to_string(&path).unwrap_or_default();
+        assert!(got == want, "expansion of {name} differs from {}; rerun with UPDATE_SNAPSHOTS=1 after review", path.display());
+    }
+
+    #[test]
+    fn snapshot_sh2_quaternion_f32() {
+        snapshot("sh2_quaternion_f32", quote!(precision = f32, sh2(quaternion)));
+    }
+
+    #[test]
+    fn snapshot_sh2_theta_phi_f64_with_math_path() {
+        snapshot("sh2_theta_phi_f64", quote!(precision = f64, sh2(theta_phi), math = crate::math));
+    }
+
+    #[test]
+    fn snapshot_wigner_d2_matrix_f64() {
+        snapshot("wigner_d2_matrix_f64", quote!(precision = f64, wigner_d2(matrix)));
+    }
+
+    #[test]
+    fn only_requested_kernels_are_emitted() {
+        let s = expand(quote!(precision = f64, wigner_d2(euler, quaternion))).to_string();
+        assert!(s.contains("wigner_d2_euler") && s.contains("wigner_d2_quaternion"));
+        assert!(!s.contains("sh2_") && !s.contains("wigner_d2_matrix"));
+        assert!(!s.contains("f32"));
+    }
+
+    #[test]
+    fn errors_name_the_problem() {
+        for (input, msg) in [
+            (quote!(sh2(quaternion)), "missing `precision"),
+            (quote!(precision = f16, sh2(quaternion)), "unknown precision `f16`"),
+            (quote!(precision = f32), "no kernel requested"),
+            (quote!(precision = f32, sh3(quaternion)), "unknown kernel `sh3`"),
+            (quote!(precision = f32, wigner_d2(theta_phi)), "has no form `theta_phi`"),
+            (quote!(precision = f32, sh2()), "list at least one form"),
+            (quote!(precision = f32, sh2(euler, euler)), "form `euler` given twice"),
+            (quote!(precision = f32, sh2(euler), sh2(matrix)), "kernel `sh2` given twice"),
+            (quote!(precision = f32, precision = f64, sh2(euler)), "`precision` given twice"),
+            (quote!(colour = red, sh2(euler)), "unknown option `colour`"),
+        ] {
+            let err = options::parse(input).err().expect("an error");
+            assert!(err.to_string().contains(msg), "{err} does not contain {msg}");
+        }
+    }
+}

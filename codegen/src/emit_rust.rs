@@ -1,0 +1,203 @@
+//! The Rust printer: a [`KernelProgram`] becomes one `#[inline]` function over
+//! plain arrays (no dependency in the emitted code), as `quote` tokens.
+
+use crate::derive::Form;
+use crate::exact::decimal;
+use crate::ir::{Const, Node};
+use crate::kernels::{Kernel, KernelProgram};
+use proc_macro2::{Literal, TokenStream};
+use quote::{format_ident, quote};
+
+/// Floating-point precision of emitted code.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, PartialOrd, Ord, Hash)]
+pub enum Precision {
+    /// `f32`.
+    F32,
+    /// `f64`.
+    F64,
+}
+
+impl Precision {
+    /// `f32` or `f64`.
+    pub fn name(self) -> &'static str {
+        match self {
+            Precision::F32 => "f32",
+            Precision::F64 => "f64",
+        }
+    }
+}
+
+/// Significant digits of emitted literals (parsed with correct rounding by rustc).
+pub const LITERAL_DIGITS: usize = 40;
+
+/// The literal text of a constant, e.g. `6.3078313050504001206…e-1`.
+pub fn const_text(c: &Const) -> String {
+    decimal::literal(c.c, c.b, c.inv_sqrt_pi as u32, LITERAL_DIGITS)
+}
+
+fn literal(c: &Const, p: Precision) -> TokenStream {
+    let text = format!("{}_{}", const_text(c), p.name());
+    let neg = text.starts_with('-');
+    let lit: Literal = text.trim_start_matches('-').parse().expect("valid float literal");
+    if neg {
+        quote!((-#lit))
+    } else {
+        quote!(#lit)
+    }
+}
+
+fn doc(kp: &KernelProgram) -> String {
+    let what = match kp.kernel {
+        Kernel::Sh2 => "Spin-2 spherical harmonics ₂Y₂ₘ(F), m = −2…2, as `[re, im]` pairs.",
+        Kernel::WignerD2 => "Wigner D²_{m′m}(R) (Wikipedia/Sakurai convention), rows m′ = −2…2, columns m = −2…2, as `[re, im]` pairs.",
+    };
+    let input = match kp.form {
+        Form::ThetaPhi => "Input: θ, φ (the θφ frame field F = R_z(φ) R_y(θ), i.e. ψ = 0).",
+        Form::Euler => "Input: ZYZ Euler angles φ, θ, ψ with F = R_z(φ) R_y(θ) R_z(ψ).",
+        Form::Quaternion => {
+            "Input: a quaternion `[q0, q1, q2, q3]` (scalar first), F = R(q/|q|): any non-zero \
+             finite q is accepted and the result is that of q/|q| (q and −q agree); q = 0 gives NaN."
+        }
+        Form::Matrix => {
+            "Input: the columns `[x̂, ŷ, ω̂]` of F. The result is a quadratic form in the entries, exact \
+             for a rotation matrix; a non-orthonormal input is not projected."
+        }
+    };
+    let ops = kp.program.op_counts();
+    format!(
+        " {what}\n\n {input}\n\n Emitted by s2l2-codegen from the derivation in docs/derivations.md; the program \
+         was proved equal to it exactly. Live operations: {} add/sub, {} mul, {} neg, {} div, {} sin_cos.",
+        ops.add, ops.mul, ops.neg, ops.div, ops.sincos
+    )
+}
+
+/// The function tokens of one kernel.
+pub fn function(kp: &KernelProgram, p: Precision, math: Option<&TokenStream>) -> TokenStream {
+    let t = format_ident!("{}", p.name());
+    let name = format_ident!("{}", kp.fn_name());
+    let prog = &kp.program;
+    let live = prog.live();
+    let used_input = |i: usize| {
+        prog.nodes.iter().zip(&live).any(|(n, l)| {
+            *l && matches!(n, Node::Input(k) | Node::SinCos { input: k, .. } if *k == i)
+        })
+    };
+    let id = |i: usize| format_ident!("t{}", i);
+    let inp = |i: usize| {
+        if used_input(i) {
+            let n = format_ident!("{}", prog.inputs[i]);
+            quote!(#n)
+        } else {
+            let n = format_ident!("_{}", prog.inputs[i]);
+            quote!(#n)
+        }
+    };
+    let (params, destructure) = match kp.form {
+        Form::ThetaPhi => {
+            let (a, b) = (inp(0), inp(1));
+            (quote!(#a: #t, #b: #t), quote!())
+        }
+        Form::Euler => {
+            let (a, b, c) = (inp(0), inp(1), inp(2));
+            (quote!(#a: #t, #b: #t, #c: #t), quote!())
+        }
+        Form::Quaternion => {
+            let qs: Vec<_> = (0..4).map(inp).collect();
+            (quote!(q: [#t; 4]), quote!(let [#(#qs),*] = q;))
+        }
+        Form::Matrix => {
+            // cols[c][r] = F_rc.
+            let cols: Vec<TokenStream> = (0..3)
+                .map(|c| {
+                    let rows: Vec<_> = (0..3).map(|r| inp(3 * r + c)).collect();
+                    quote!([#(#rows),*])
+                })
+                .collect();
+            (quote!(cols: [[#t; 3]; 3]), quote!(let [#(#cols),*] = cols;))
+        }
+    };
+    let mut body = Vec::new();
+    for (i, (n, l)) in prog.nodes.iter().zip(&live).enumerate() {
+        if !*l {
+            continue;
+        }
+        let v = id(i);
+        let e = match n {
+            Node::Input(k) => {
+                let x = format_ident!("{}", prog.inputs[*k]);
+                quote!(#x)
+            }
+            Node::Const(c) => literal(c, p),
+            Node::Add(a, b) => {
+                let (a, b) = (id(*a), id(*b));
+                quote!(#a + #b)
+            }
+            Node::Sub(a, b) => {
+                let (a, b) = (id(*a), id(*b));
+                quote!(#a - #b)
+            }
+            Node::Mul(a, b) => {
+                let (a, b) = (id(*a), id(*b));
+                quote!(#a * #b)
+            }
+            Node::Neg(a) => {
+                let a = id(*a);
+                quote!(-#a)
+            }
+            Node::Recip(a) => {
+                let a = id(*a);
+                let one = Literal::f64_unsuffixed(1.0);
+                quote!(#one / #a)
+            }
+            Node::SinCos { input, half } => {
+                let x = format_ident!("{}", prog.inputs[*input]);
+                let arg = if *half {
+                    let h = Literal::f64_unsuffixed(0.5);
+                    quote!(#x * #h)
+                } else {
+                    quote!(#x)
+                };
+                match math {
+                    Some(m) => quote!(#m::sin_cos(#arg)),
+                    None => quote!(#t::sin_cos(#arg)),
+                }
+            }
+            Node::Sin(a) => {
+                let a = id(*a);
+                quote!(#a.0)
+            }
+            Node::Cos(a) => {
+                let a = id(*a);
+                quote!(#a.1)
+            }
+        };
+        body.push(quote!(let #v = #e;));
+    }
+    let outs: Vec<TokenStream> = prog.outputs.iter().map(|&o| {
+        let v = id(o);
+        quote!(#v)
+    }).collect();
+    let pairs: Vec<TokenStream> = outs.chunks(2).map(|c| {
+        let (a, b) = (&c[0], &c[1]);
+        quote!([#a, #b])
+    }).collect();
+    let (ret, value) = match kp.kernel {
+        Kernel::Sh2 => (quote!([[#t; 2]; 5]), quote!([#(#pairs),*])),
+        Kernel::WignerD2 => {
+            let rows: Vec<TokenStream> = pairs.chunks(5).map(|r| quote!([#(#r),*])).collect();
+            (quote!([[[#t; 2]; 5]; 5]), quote!([#(#rows),*]))
+        }
+    };
+    let doc = doc(kp);
+    quote! {
+        #[doc = #doc]
+        #[inline]
+        #[must_use]
+        #[allow(clippy::excessive_precision, clippy::unreadable_literal, clippy::neg_multiply, clippy::let_and_return)]
+        pub fn #name(#params) -> #ret {
+            #destructure
+            #(#body)*
+            #value
+        }
+    }
+}

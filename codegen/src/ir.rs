@@ -1,0 +1,484 @@
+//! A language-neutral straight-line program over real scalars: the form in which
+//! every kernel is built, proved (by symbolic evaluation back to an exact
+//! polynomial) and then printed by one printer per target language.
+
+use crate::exact::{Num, Poly, Rational, Var};
+use std::collections::{BTreeMap, HashMap};
+
+/// Index of a node.
+pub type Id = usize;
+
+/// A real constant `c · √b / √π^k` (`k ∈ {0, 1}`).
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub struct Const {
+    /// Rational factor.
+    pub c: Rational,
+    /// Square-free radicand.
+    pub b: u64,
+    /// Whether the constant carries a factor `1/√π`.
+    pub inv_sqrt_pi: bool,
+}
+
+/// A node of the program.
+#[derive(Clone, Debug, PartialEq, Eq, Hash)]
+pub enum Node {
+    /// The i-th scalar input.
+    Input(usize),
+    /// A constant.
+    Const(Const),
+    /// `a + b`.
+    Add(Id, Id),
+    /// `a − b`.
+    Sub(Id, Id),
+    /// `a · b`.
+    Mul(Id, Id),
+    /// `−a`.
+    Neg(Id),
+    /// `1 / a`.
+    Recip(Id),
+    /// `(sin x, cos x)` of the i-th input `x` (or of `x / 2` when `half`).
+    SinCos {
+        /// Input index.
+        input: usize,
+        /// Whether the argument is halved.
+        half: bool,
+    },
+    /// The sine of a [`Node::SinCos`].
+    Sin(Id),
+    /// The cosine of a [`Node::SinCos`].
+    Cos(Id),
+}
+
+/// A complex value as two optional real nodes (`None` is an exact zero).
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub struct Cx {
+    /// Real part.
+    pub re: Option<Id>,
+    /// Imaginary part.
+    pub im: Option<Id>,
+}
+
+impl Cx {
+    /// A real value.
+    pub fn real(id: Id) -> Cx {
+        Cx { re: Some(id), im: None }
+    }
+}
+
+/// A straight-line program with named inputs and real outputs.
+#[derive(Clone, Debug, Default)]
+pub struct Program {
+    /// Input names, in order.
+    pub inputs: Vec<String>,
+    /// Nodes in topological order.
+    pub nodes: Vec<Node>,
+    /// Output nodes.
+    pub outputs: Vec<Id>,
+    index: HashMap<Node, Id>,
+}
+
+impl Program {
+    /// A program with the given inputs.
+    pub fn new(inputs: &[&str]) -> Program {
+        Program { inputs: inputs.iter().map(|s| s.to_string()).collect(), ..Default::default() }
+    }
+
+    /// Adds (or finds) a node.
+    pub fn node(&mut self, n: Node) -> Id {
+        // Commutative operations are stored with sorted operands so that
+        // `a·b` and `b·a` share one node.
+        let n = match n {
+            Node::Add(a, b) if a > b => Node::Add(b, a),
+            Node::Mul(a, b) if a > b => Node::Mul(b, a),
+            n => n,
+        };
+        if let Some(&id) = self.index.get(&n) {
+            return id;
+        }
+        let id = self.nodes.len();
+        self.nodes.push(n.clone());
+        self.index.insert(n, id);
+        id
+    }
+
+    /// The i-th input.
+    pub fn input(&mut self, i: usize) -> Id {
+        self.node(Node::Input(i))
+    }
+
+    fn as_const(&self, id: Id) -> Option<Const> {
+        match self.nodes[id] {
+            Node::Const(c) => Some(c),
+            _ => None,
+        }
+    }
+
+    fn is_rational(&self, id: Id, r: Rational) -> bool {
+        matches!(self.as_const(id), Some(c) if c.b == 1 && !c.inv_sqrt_pi && c.c == r)
+    }
+
+    /// A constant node.
+    pub fn constant(&mut self, c: Const) -> Id {
+        self.node(Node::Const(c))
+    }
+
+    /// `a + b`.
+    pub fn add(&mut self, a: Id, b: Id) -> Id {
+        if let Node::Neg(x) = self.nodes[b] {
+            return self.sub(a, x);
+        }
+        if let Node::Neg(x) = self.nodes[a] {
+            return self.sub(b, x);
+        }
+        self.node(Node::Add(a, b))
+    }
+
+    /// `a − b`.
+    pub fn sub(&mut self, a: Id, b: Id) -> Id {
+        if let Node::Neg(x) = self.nodes[b] {
+            return self.add(a, x);
+        }
+        self.node(Node::Sub(a, b))
+    }
+
+    /// `a · b`.
+    pub fn mul(&mut self, a: Id, b: Id) -> Id {
+        if self.is_rational(a, Rational::ONE) {
+            return b;
+        }
+        if self.is_rational(b, Rational::ONE) {
+            return a;
+        }
+        if self.is_rational(a, -Rational::ONE) {
+            return self.neg(b);
+        }
+        if self.is_rational(b, -Rational::ONE) {
+            return self.neg(a);
+        }
+        // Move negations out of products, where sums absorb them.
+        match (self.nodes[a].clone(), self.nodes[b].clone()) {
+            (Node::Neg(x), Node::Neg(y)) => self.mul(x, y),
+            (Node::Neg(x), _) => {
+                let m = self.mul(x, b);
+                self.neg(m)
+            }
+            (_, Node::Neg(y)) => {
+                let m = self.mul(a, y);
+                self.neg(m)
+            }
+            _ => self.node(Node::Mul(a, b)),
+        }
+    }
+
+    /// `−a`.
+    pub fn neg(&mut self, a: Id) -> Id {
+        if let Node::Neg(x) = self.nodes[a] {
+            return x;
+        }
+        self.node(Node::Neg(a))
+    }
+
+    /// Optional-aware sum.
+    pub fn add_opt(&mut self, a: Option<Id>, b: Option<Id>) -> Option<Id> {
+        match (a, b) {
+            (None, x) | (x, None) => x,
+            (Some(x), Some(y)) => Some(self.add(x, y)),
+        }
+    }
+
+    /// Optional-aware difference.
+    pub fn sub_opt(&mut self, a: Option<Id>, b: Option<Id>) -> Option<Id> {
+        match (a, b) {
+            (x, None) => x,
+            (None, Some(y)) => Some(self.neg(y)),
+            (Some(x), Some(y)) => Some(self.sub(x, y)),
+        }
+    }
+
+    /// Optional-aware product.
+    pub fn mul_opt(&mut self, a: Option<Id>, b: Option<Id>) -> Option<Id> {
+        match (a, b) {
+            (Some(x), Some(y)) => Some(self.mul(x, y)),
+            _ => None,
+        }
+    }
+
+    /// Complex product.
+    pub fn cmul(&mut self, a: Cx, b: Cx) -> Cx {
+        let rr = self.mul_opt(a.re, b.re);
+        let ii = self.mul_opt(a.im, b.im);
+        let ri = self.mul_opt(a.re, b.im);
+        let ir = self.mul_opt(a.im, b.re);
+        Cx { re: self.sub_opt(rr, ii), im: self.add_opt(ri, ir) }
+    }
+
+    /// Complex conjugate.
+    pub fn cconj(&mut self, a: Cx) -> Cx {
+        Cx { re: a.re, im: a.im.map(|x| self.neg(x)) }
+    }
+
+    /// Multiplies a real node by an exact real constant; `None` if the constant is 0.
+    pub fn scale(&mut self, x: Id, k: &Num, inv_sqrt_pi: bool) -> Option<Id> {
+        let (c, b) = k.as_single_real().expect("s2l2-codegen: constant with several radicands");
+        if c.is_zero() {
+            return None;
+        }
+        let cn = self.constant(Const { c, b, inv_sqrt_pi });
+        Some(self.mul(cn, x))
+    }
+
+    /// Builds the program that evaluates a polynomial `p` (times `1/√π` when
+    /// `inv_sqrt_pi`) in the formal variables bound by `atoms`: real atoms (`im`
+    /// is `None`) or complex atoms (unit atoms may carry negative exponents,
+    /// meaning conjugate powers). Terms are grouped by their complex-atom part,
+    /// so that each group is a real polynomial times one complex product.
+    pub fn eval_poly(&mut self, p: &Poly, atoms: &[(Var, Cx)], inv_sqrt_pi: bool) -> Cx {
+        let is_complex = |v: usize| atoms.iter().any(|(a, c)| a.0 as usize == v && c.im.is_some());
+        let mut groups: BTreeMap<Vec<(usize, i8)>, Vec<(Vec<(usize, i8)>, Num)>> = BTreeMap::new();
+        for (m, k) in p.terms() {
+            let (mut cpart, mut rpart) = (Vec::new(), Vec::new());
+            for (v, &e) in m.iter().enumerate() {
+                if e != 0 {
+                    assert!(
+                        atoms.iter().any(|(a, _)| a.0 as usize == v),
+                        "s2l2-codegen: variable {} has no atom",
+                        crate::exact::poly::VARS[v].0
+                    );
+                    if is_complex(v) {
+                        cpart.push((v, e));
+                    } else {
+                        rpart.push((v, e));
+                    }
+                }
+            }
+            groups.entry(cpart).or_default().push((rpart, k.clone()));
+        }
+        let atom = |v: usize| atoms.iter().find(|(a, _)| a.0 as usize == v).expect("atom").1;
+        let mut rmemo: HashMap<Vec<(usize, i8)>, Id> = HashMap::new();
+        let mut cmemo: HashMap<Vec<(usize, i8)>, Cx> = HashMap::new();
+        let mut total = Cx { re: None, im: None };
+        for (cpart, terms) in groups {
+            let (mut re, mut im) = (None, None);
+            for (rpart, k) in terms {
+                let mono = self.real_monomial(&rpart, &atom, &mut rmemo);
+                for (part, acc) in [(k.re(), &mut re), (k.im(), &mut im)] {
+                    if part.is_zero() {
+                        continue;
+                    }
+                    let t = match mono {
+                        Some(x) => self.scale(x, &part, inv_sqrt_pi),
+                        None => {
+                            let (c, b) = part.as_single_real().expect("single radicand");
+                            Some(self.constant(Const { c, b, inv_sqrt_pi }))
+                        }
+                    };
+                    *acc = self.add_opt(*acc, t);
+                }
+            }
+            let sum = Cx { re, im };
+            let prod = if cpart.is_empty() { sum } else {
+                let c = self.complex_monomial(&cpart, &atom, &mut cmemo);
+                self.cmul(sum, c)
+            };
+            total = Cx { re: self.add_opt(total.re, prod.re), im: self.add_opt(total.im, prod.im) };
+        }
+        total
+    }
+
+    fn real_monomial(
+        &mut self,
+        m: &[(usize, i8)],
+        atom: &dyn Fn(usize) -> Cx,
+        memo: &mut HashMap<Vec<(usize, i8)>, Id>,
+    ) -> Option<Id> {
+        if m.is_empty() {
+            return None;
+        }
+        if let Some(&id) = memo.get(m) {
+            return Some(id);
+        }
+        // Split off one factor: x^e = x^(e−1) · x, or x^e·rest = rest · x^e.
+        let mut rest = m.to_vec();
+        let last = rest.len() - 1;
+        let (v, e) = rest[last];
+        assert!(e > 0, "s2l2-codegen: negative power of a real atom");
+        let x = atom(v).re.expect("real atom");
+        let id = if e == 1 {
+            rest.pop();
+            match self.real_monomial(&rest, atom, memo) {
+                Some(r) => self.mul(r, x),
+                None => x,
+            }
+        } else if rest.len() == 1 && e % 2 == 0 {
+            rest[last].1 = e / 2;
+            let h = self.real_monomial(&rest, atom, memo).expect("non-empty");
+            self.mul(h, h)
+        } else {
+            rest[last].1 = e - 1;
+            let r = self.real_monomial(&rest, atom, memo).expect("non-empty");
+            self.mul(r, x)
+        };
+        memo.insert(m.to_vec(), id);
+        Some(id)
+    }
+
+    fn complex_monomial(
+        &mut self,
+        m: &[(usize, i8)],
+        atom: &dyn Fn(usize) -> Cx,
+        memo: &mut HashMap<Vec<(usize, i8)>, Cx>,
+    ) -> Cx {
+        if let Some(&c) = memo.get(m) {
+            return c;
+        }
+        let mut rest = m.to_vec();
+        let last = rest.len() - 1;
+        let (v, e) = rest[last];
+        let base = if e > 0 { atom(v) } else { self.cconj(atom(v)) };
+        let c = if e.abs() == 1 {
+            rest.pop();
+            if rest.is_empty() {
+                base
+            } else {
+                let r = self.complex_monomial(&rest, atom, memo);
+                self.cmul(r, base)
+            }
+        } else if rest.len() == 1 && e % 2 == 0 {
+            rest[last].1 = e / 2;
+            let h = self.complex_monomial(&rest, atom, memo);
+            self.cmul(h, h)
+        } else {
+            rest[last].1 = e - e.signum();
+            let r = self.complex_monomial(&rest, atom, memo);
+            self.cmul(r, base)
+        };
+        memo.insert(m.to_vec(), c);
+        c
+    }
+
+    /// Output node of an optional value (exact zero becomes the constant 0).
+    pub fn output(&mut self, x: Option<Id>) {
+        let id = x.unwrap_or_else(|| self.constant(Const { c: Rational::ZERO, b: 1, inv_sqrt_pi: false }));
+        self.outputs.push(id);
+    }
+
+    /// Nodes reachable from the outputs, in order.
+    pub fn live(&self) -> Vec<bool> {
+        let mut live = vec![false; self.nodes.len()];
+        let mut stack: Vec<Id> = self.outputs.clone();
+        while let Some(id) = stack.pop() {
+            if live[id] {
+                continue;
+            }
+            live[id] = true;
+            match self.nodes[id] {
+                Node::Add(a, b) | Node::Sub(a, b) | Node::Mul(a, b) => stack.extend([a, b]),
+                Node::Neg(a) | Node::Recip(a) | Node::Sin(a) | Node::Cos(a) => stack.push(a),
+                _ => {}
+            }
+        }
+        live
+    }
+
+    /// Counts of live operations: (adds/subs, muls, negs, divisions, sincos calls).
+    pub fn op_counts(&self) -> OpCounts {
+        let live = self.live();
+        let mut c = OpCounts::default();
+        for (n, _) in self.nodes.iter().zip(&live).filter(|(_, l)| **l) {
+            match n {
+                Node::Add(..) | Node::Sub(..) => c.add += 1,
+                Node::Mul(..) => c.mul += 1,
+                Node::Neg(_) => c.neg += 1,
+                Node::Recip(_) => c.div += 1,
+                Node::SinCos { .. } => c.sincos += 1,
+                _ => {}
+            }
+        }
+        c
+    }
+
+    /// Symbolic evaluation back to exact polynomials: inputs map to `inputs`,
+    /// `SinCos` nodes to the polynomials returned by `trig(input, half)` as
+    /// `(sin, cos)`, `Recip(x)` to the variable `rho` (its argument is returned
+    /// so that callers can prove what `rho` is the inverse of). Each value carries
+    /// its power of `1/√π`; adding values with different powers is an error.
+    pub fn eval_symbolic(
+        &self,
+        inputs: &[Poly],
+        trig: &dyn Fn(usize, bool) -> (Poly, Poly),
+    ) -> Result<(Vec<(Poly, u32)>, Vec<Poly>), String> {
+        let mut vals: Vec<(Poly, Option<u32>)> = Vec::with_capacity(self.nodes.len());
+        let mut recips = Vec::new();
+        let live = self.live();
+        for (i, n) in self.nodes.iter().enumerate() {
+            if !live[i] {
+                vals.push((Poly::zero(), None));
+                continue;
+            }
+            let v = match n {
+                Node::Input(k) => (inputs[*k].clone(), Some(0)),
+                Node::Const(c) => {
+                    let p = Poly::constant(Num::sqrt_rat(Rational::int(c.b as i128)).scale(c.c));
+                    let pw = if c.c.is_zero() { None } else { Some(c.inv_sqrt_pi as u32) };
+                    (p, pw)
+                }
+                Node::Add(a, b) | Node::Sub(a, b) => {
+                    let (pa, wa) = &vals[*a];
+                    let (pb, wb) = &vals[*b];
+                    let w = match (wa, wb) {
+                        (Some(x), Some(y)) if x != y => {
+                            return Err(format!("node {i}: sum of terms with different powers of 1/√π"))
+                        }
+                        (Some(x), _) | (None, Some(x)) => Some(*x),
+                        (None, None) => None,
+                    };
+                    let p = if matches!(n, Node::Add(..)) { pa + pb } else { pa - pb };
+                    (p, w)
+                }
+                Node::Mul(a, b) => {
+                    let (pa, wa) = &vals[*a];
+                    let (pb, wb) = &vals[*b];
+                    let w = match (wa, wb) {
+                        (Some(x), Some(y)) => Some(x + y),
+                        _ => None,
+                    };
+                    (pa * pb, w)
+                }
+                Node::Neg(a) => (-vals[*a].0.clone(), vals[*a].1),
+                Node::Recip(a) => {
+                    if vals[*a].1.unwrap_or(0) != 0 {
+                        return Err("reciprocal of a π-scaled value".into());
+                    }
+                    recips.push(vals[*a].0.clone());
+                    (Poly::var("rho"), Some(0))
+                }
+                Node::SinCos { .. } => (Poly::zero(), Some(0)),
+                Node::Sin(a) | Node::Cos(a) => {
+                    let Node::SinCos { input, half } = self.nodes[*a] else {
+                        return Err("Sin/Cos of a non-SinCos node".into());
+                    };
+                    let (s, c) = trig(input, half);
+                    (if matches!(n, Node::Sin(_)) { s } else { c }, Some(0))
+                }
+            };
+            vals.push(v);
+        }
+        let outs = self.outputs.iter().map(|&o| (vals[o].0.clone(), vals[o].1.unwrap_or(0))).collect();
+        Ok((outs, recips))
+    }
+}
+
+/// Operation counts of a program.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub struct OpCounts {
+    /// Additions and subtractions.
+    pub add: usize,
+    /// Multiplications.
+    pub mul: usize,
+    /// Negations.
+    pub neg: usize,
+    /// Divisions (reciprocals).
+    pub div: usize,
+    /// `sin_cos` calls.
+    pub sincos: usize,
+}

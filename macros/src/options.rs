@@ -1,0 +1,126 @@
+//! Parsing of the `kernels!` options into an [`s2l2_codegen::Request`].
+//!
+//! Grammar (comma separated, any order):
+//! `precision = f32 | f64` (required), `KERNEL(FORM, …)` once per kernel
+//! (at least one), `math = path::to::module` (optional).
+
+use proc_macro2::{Span, TokenStream};
+use s2l2_codegen::{Form, Kernel, Precision, Request};
+use syn::parse::{Parse, ParseStream};
+use syn::punctuated::Punctuated;
+use syn::{parenthesized, Ident, Path, Token};
+
+enum Item {
+    Precision(Ident),
+    Math(Path),
+    Kernel(Ident, Vec<Ident>, Span),
+}
+
+impl Parse for Item {
+    fn parse(input: ParseStream<'_>) -> syn::Result<Item> {
+        let key: Ident = input.parse()?;
+        if input.peek(Token![=]) {
+            input.parse::<Token![=]>()?;
+            return match key.to_string().as_str() {
+                "precision" => Ok(Item::Precision(input.parse()?)),
+                "math" => Ok(Item::Math(input.parse()?)),
+                other => Err(syn::Error::new(
+                    key.span(),
+                    format!("unknown option `{other}`; expected `precision = f32|f64` or `math = path`"),
+                )),
+            };
+        }
+        if input.peek(syn::token::Paren) {
+            let content;
+            let paren = parenthesized!(content in input);
+            let forms: Punctuated<Ident, Token![,]> = content.parse_terminated(Ident::parse, Token![,])?;
+            return Ok(Item::Kernel(key, forms.into_iter().collect(), paren.span.join()));
+        }
+        Err(syn::Error::new(
+            key.span(),
+            format!("expected `{key} = …` or `{key}(form, …)`"),
+        ))
+    }
+}
+
+fn names<T: Copy>(all: &[T], f: fn(T) -> &'static str) -> String {
+    all.iter().map(|&x| f(x)).collect::<Vec<_>>().join(", ")
+}
+
+/// Parses the macro input.
+pub fn parse(tokens: TokenStream) -> syn::Result<Request> {
+    let items = syn::parse::Parser::parse2(Punctuated::<Item, Token![,]>::parse_terminated, tokens)?;
+    let mut precision = None;
+    let mut math = None;
+    let mut kernels: Vec<(Kernel, Vec<Form>)> = Vec::new();
+    for item in items {
+        match item {
+            Item::Precision(id) => {
+                if precision.is_some() {
+                    return Err(syn::Error::new(id.span(), "`precision` given twice"));
+                }
+                precision = Some(match id.to_string().as_str() {
+                    "f32" => Precision::F32,
+                    "f64" => Precision::F64,
+                    other => {
+                        return Err(syn::Error::new(
+                            id.span(),
+                            format!("unknown precision `{other}`; expected `f32` or `f64`"),
+                        ))
+                    }
+                });
+            }
+            Item::Math(p) => {
+                if math.is_some() {
+                    return Err(syn::Error::new_spanned(p, "`math` given twice"));
+                }
+                math = Some(quote::ToTokens::to_token_stream(&p));
+            }
+            Item::Kernel(id, forms, span) => {
+                let name = id.to_string();
+                let kernel = Kernel::parse(&name).ok_or_else(|| {
+                    syn::Error::new(
+                        id.span(),
+                        format!("unknown kernel `{name}`; expected one of: {}", names(&Kernel::ALL, Kernel::name)),
+                    )
+                })?;
+                if kernels.iter().any(|(k, _)| *k == kernel) {
+                    return Err(syn::Error::new(id.span(), format!("kernel `{name}` given twice")));
+                }
+                if forms.is_empty() {
+                    return Err(syn::Error::new(
+                        span,
+                        format!("list at least one form of `{name}`: {}", names(kernel.forms(), Form::name)),
+                    ));
+                }
+                let mut fs = Vec::new();
+                for f in forms {
+                    let fname = f.to_string();
+                    let form = Form::parse(&fname).filter(|x| kernel.forms().contains(x)).ok_or_else(|| {
+                        syn::Error::new(
+                            f.span(),
+                            format!(
+                                "kernel `{name}` has no form `{fname}`; available: {}",
+                                names(kernel.forms(), Form::name)
+                            ),
+                        )
+                    })?;
+                    if fs.contains(&form) {
+                        return Err(syn::Error::new(f.span(), format!("form `{fname}` given twice")));
+                    }
+                    fs.push(form);
+                }
+                kernels.push((kernel, fs));
+            }
+        }
+    }
+    let precision = precision
+        .ok_or_else(|| syn::Error::new(Span::call_site(), "missing `precision = f32` or `precision = f64`"))?;
+    if kernels.is_empty() {
+        return Err(syn::Error::new(
+            Span::call_site(),
+            format!("no kernel requested; add e.g. `sh2(quaternion)` (kernels: {})", names(&Kernel::ALL, Kernel::name)),
+        ));
+    }
+    Ok(Request { precision, kernels, math })
+}

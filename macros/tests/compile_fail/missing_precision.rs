@@ -1,0 +1,2 @@
+s2l2_macros::kernels!(sh2(quaternion));
+fn main() {}

@@ -1,0 +1,26 @@
+//! The emitted kernels over plain arrays, one module per precision.
+//!
+//! Outputs are `[re, im]` pairs: ₂Y₂ₘ for m = −2…2, and D²_{m′m} with rows
+//! m′ = −2…2 and columns m = −2…2. These are exactly what
+//! [`s2l2_macros::kernels!`] emits into any crate; the typed API
+//! ([`crate::sh2`], [`crate::wigner`]) wraps them.
+
+/// `f64` kernels.
+pub mod f64 {
+    s2l2_macros::kernels!(
+        precision = f64,
+        sh2(theta_phi, euler, quaternion, matrix),
+        wigner_d2(euler, quaternion, matrix),
+        math = crate::math
+    );
+}
+
+/// `f32` kernels.
+pub mod f32 {
+    s2l2_macros::kernels!(
+        precision = f32,
+        sh2(theta_phi, euler, quaternion, matrix),
+        wigner_d2(euler, quaternion, matrix),
+        math = crate::math
+    );
+}

@@ -1,0 +1,54 @@
+//! Spin-2 spherical harmonics of degree 2, ₂Y₂ₘ(F), m = −2…2.
+//!
+//! `₂Y₂ₘ(F) = ₂Y₂ₘ(θ, φ) e^{−2iψ}` for `F = R_z(φ) R_y(θ) R_z(ψ)` (Eqs. 3–5), with
+//! Goldberg's ₂Y₂ₘ(θ, φ) (Condon–Shortley phase). The value is the complex Stokes
+//! component `s1 + i s2`, in the frame `F`, of the spin-2 field ₂Y₂ₘ. Index `i`
+//! of the returned array is `m = i − 2`.
+//!
+//! Singularities: none. Every form is a polynomial in (half-angle) sines and
+//! cosines, quaternion components or matrix entries; at the poles (θ = 0, π) and
+//! in gimbal lock the value is the limit, since it depends on the frame only.
+
+use crate::real::{Frame, Quaternion, Real};
+use num_complex::Complex;
+
+#[inline]
+fn cx<T: Real>(a: [[T; 2]; 5]) -> [Complex<T>; 5] {
+    a.map(|[re, im]| Complex::new(re, im))
+}
+
+/// ₂Y₂ₘ of the θφ frame `F_θφ(θ, φ) = R_z(φ) R_y(θ)` (Eq. 3).
+///
+/// ```
+/// let y = s2l2::sh2::theta_phi(0.0_f64, 0.0);
+/// assert!((y[0].re - 0.630_783_130_505_040_012).abs() < 1e-15); // √(5/(4π))
+/// ```
+#[inline]
+#[must_use]
+pub fn theta_phi<T: Real>(theta: T, phi: T) -> [Complex<T>; 5] {
+    cx(T::sh2_theta_phi(theta, phi))
+}
+
+/// ₂Y₂ₘ of `F = R_z(φ) R_y(θ) R_z(ψ)` (Eq. 4).
+#[inline]
+#[must_use]
+pub fn euler<T: Real>(phi: T, theta: T, psi: T) -> [Complex<T>; 5] {
+    cx(T::sh2_euler(phi, theta, psi))
+}
+
+/// ₂Y₂ₘ of `F = R(q)` (Eq. 7, corrected: see `docs/errata.md`). Any non-zero
+/// finite `q` is the rotation `q/|q|`; `q = 0` gives NaN.
+#[inline]
+#[must_use]
+pub fn quaternion<Q: Quaternion>(q: Q) -> [Complex<Q::Real>; 5] {
+    cx(Q::Real::sh2_quaternion(q.scalar_first()))
+}
+
+/// ₂Y₂ₘ of a frame matrix (columns `x̂, ŷ, ω̂`), read directly from the columns:
+/// `√π ₂Y₂ₘ = Σ_jk A⁽ᵐ⁾_jk w_j w_k` with `w = x̂ + iŷ` (ω̂ is not read). Exact for
+/// rotation matrices; a non-orthonormal input is not projected.
+#[inline]
+#[must_use]
+pub fn matrix<M: Frame>(f: M) -> [Complex<M::Real>; 5] {
+    cx(M::Real::sh2_matrix(f.columns()))
+}

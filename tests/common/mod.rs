@@ -1,0 +1,101 @@
+//! Shared helpers of the integration tests: the oracle vectors of `tests/data/`
+//! (written by `tests/reference/oracle.py`) and flat evaluation of the raw kernels.
+#![allow(dead_code)]
+
+use s2l2::raw;
+use std::path::PathBuf;
+
+/// One oracle row.
+pub struct Row {
+    /// Case class (`random`, `pole`, …).
+    pub class: String,
+    /// Inputs, as f64 (exactly the values the oracle evaluated).
+    pub input: Vec<f64>,
+    /// 50-digit oracle outputs rounded to f64.
+    pub output: Vec<f64>,
+}
+
+/// Loads `tests/data/{name}.csv`.
+pub fn load(name: &str) -> Vec<Row> {
+    let path = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("tests/data").join(format!("{name}.csv"));
+    let text = std::fs::read_to_string(&path).unwrap_or_else(|e| panic!("{}: {e}", path.display()));
+    let n_in = n_inputs(name);
+    text.lines()
+        .filter(|l| !l.starts_with('#') && !l.trim().is_empty())
+        .map(|l| {
+            let mut f = l.split(',');
+            let class = f.next().unwrap().to_string();
+            let nums: Vec<f64> = f.map(|x| x.trim().parse().unwrap_or_else(|_| panic!("bad number {x}"))).collect();
+            Row { class, input: nums[..n_in].to_vec(), output: nums[n_in..].to_vec() }
+        })
+        .collect()
+}
+
+/// Number of input columns of a data file.
+pub fn n_inputs(name: &str) -> usize {
+    match name.rsplit('_').next().unwrap() {
+        "phi" => 2,
+        "euler" => 3,
+        "quaternion" => 4,
+        "matrix" => 9,
+        other => panic!("unknown form {other}"),
+    }
+}
+
+/// The data files: (name, kernel, form).
+pub const FILES: [(&str, &str, &str); 7] = [
+    ("sh2_theta_phi", "sh2", "theta_phi"),
+    ("sh2_euler", "sh2", "euler"),
+    ("sh2_quaternion", "sh2", "quaternion"),
+    ("sh2_matrix", "sh2", "matrix"),
+    ("wigner_d2_euler", "wigner_d2", "euler"),
+    ("wigner_d2_quaternion", "wigner_d2", "quaternion"),
+    ("wigner_d2_matrix", "wigner_d2", "matrix"),
+];
+
+/// Columns of a row-major 3×3 matrix.
+pub fn cols<T: Copy>(m: &[T]) -> [[T; 3]; 3] {
+    std::array::from_fn(|c| std::array::from_fn(|r| m[3 * r + c]))
+}
+
+macro_rules! flat_eval {
+    ($name:ident, $t:ident) => {
+        /// Evaluates a raw kernel on flat inputs, returning the flat `[re, im, …]` outputs.
+        pub fn $name(kernel: &str, form: &str, x: &[$t]) -> Vec<$t> {
+            match (kernel, form) {
+                ("sh2", "theta_phi") => raw::$t::sh2_theta_phi(x[0], x[1]).as_flattened().to_vec(),
+                ("sh2", "euler") => raw::$t::sh2_euler(x[0], x[1], x[2]).as_flattened().to_vec(),
+                ("sh2", "quaternion") => raw::$t::sh2_quaternion([x[0], x[1], x[2], x[3]]).as_flattened().to_vec(),
+                ("sh2", "matrix") => raw::$t::sh2_matrix(cols(x)).as_flattened().to_vec(),
+                ("wigner_d2", "euler") => {
+                    raw::$t::wigner_d2_euler(x[0], x[1], x[2]).as_flattened().as_flattened().to_vec()
+                }
+                ("wigner_d2", "quaternion") => raw::$t::wigner_d2_quaternion([x[0], x[1], x[2], x[3]])
+                    .as_flattened()
+                    .as_flattened()
+                    .to_vec(),
+                ("wigner_d2", "matrix") => {
+                    raw::$t::wigner_d2_matrix(cols(x)).as_flattened().as_flattened().to_vec()
+                }
+                _ => panic!("unknown kernel/form {kernel}/{form}"),
+            }
+        }
+    };
+}
+flat_eval!(eval_f64, f64);
+flat_eval!(eval_f32, f32);
+
+/// Output scale of a kernel: max |₂Y₂ₘ| = √(5/(4π)); max |D_{m′m}| = 1.
+pub fn scale(kernel: &str) -> f64 {
+    if kernel == "sh2" {
+        (5.0 / (4.0 * std::f64::consts::PI)).sqrt()
+    } else {
+        1.0
+    }
+}
+
+/// Max absolute difference.
+pub fn max_abs_diff(a: &[f64], b: &[f64]) -> f64 {
+    assert_eq!(a.len(), b.len());
+    a.iter().zip(b).map(|(x, y)| (x - y).abs()).fold(0.0, f64::max)
+}
