@@ -13,7 +13,16 @@ mod sealed {
 }
 
 /// `f32` or `f64`, with the raw kernels of that precision.
-pub trait Real: sealed::Sealed + Copy + Default + core::fmt::Debug + PartialOrd + core::ops::Add<Output = Self> + core::ops::Sub<Output = Self> + core::ops::Mul<Output = Self> {
+pub trait Real:
+    sealed::Sealed
+    + Copy
+    + Default
+    + core::fmt::Debug
+    + PartialOrd
+    + core::ops::Add<Output = Self>
+    + core::ops::Sub<Output = Self>
+    + core::ops::Mul<Output = Self>
+{
     #[doc(hidden)]
     fn sh2_theta_phi(theta: Self, phi: Self) -> [[Self; 2]; 5];
     #[doc(hidden)]

@@ -33,8 +33,15 @@ fn measure() -> BTreeMap<(String, String, String), Measured> {
             let got = eval_f64(kernel, form, &row.input);
             let e64 = max_abs_diff(&got, &row.output) / (f64::EPSILON * s);
             let x32: Vec<f32> = row.input.iter().map(|&x| x as f32).collect();
-            let got32: Vec<f64> = eval_f32(kernel, form, &x32).into_iter().map(f64::from).collect();
-            let ref64 = eval_f64(kernel, form, &x32.iter().map(|&x| f64::from(x)).collect::<Vec<_>>());
+            let got32: Vec<f64> = eval_f32(kernel, form, &x32)
+                .into_iter()
+                .map(f64::from)
+                .collect();
+            let ref64 = eval_f64(
+                kernel,
+                form,
+                &x32.iter().map(|&x| f64::from(x)).collect::<Vec<_>>(),
+            );
             let e32 = if ref64.iter().all(|x| x.is_finite()) {
                 max_abs_diff(&got32, &ref64) / (f32::EPSILON as f64 * s)
             } else {
@@ -42,9 +49,18 @@ fn measure() -> BTreeMap<(String, String, String), Measured> {
             };
             let m = out
                 .entry((kernel.to_string(), form.to_string(), row.class.clone()))
-                .or_insert(Measured { rows: 0, f64_ulps: 0.0, f32_ulps: 0.0 });
+                .or_insert(Measured {
+                    rows: 0,
+                    f64_ulps: 0.0,
+                    f32_ulps: 0.0,
+                });
             m.rows += 1;
-            assert!(e64.is_finite(), "{file} {}: non-finite f64 error for {:?}", row.class, row.input);
+            assert!(
+                e64.is_finite(),
+                "{file} {}: non-finite f64 error for {:?}",
+                row.class,
+                row.input
+            );
             m.f64_ulps = m.f64_ulps.max(e64);
             m.f32_ulps = m.f32_ulps.max(e32);
         }
@@ -58,7 +74,10 @@ fn kernels_match_the_oracle_within_budget() {
     let mut failures = Vec::new();
     for ((k, f, c), v) in &m {
         if v.f64_ulps > BUDGET_F64 || v.f32_ulps > BUDGET_F32 {
-            failures.push(format!("{k}/{f}/{c}: f64 {:.2} ulps, f32 {:.2} ulps", v.f64_ulps, v.f32_ulps));
+            failures.push(format!(
+                "{k}/{f}/{c}: f64 {:.2} ulps, f32 {:.2} ulps",
+                v.f64_ulps, v.f32_ulps
+            ));
         }
     }
     if std::env::var_os("S2L2_WRITE_ACCURACY").is_some() {
@@ -81,7 +100,10 @@ fn write_accuracy(m: &BTreeMap<(String, String, String), Measured>) {
     s.push_str("| kernel | form | class | rows | f64 (ulps) | f32 (ulps) |\n|---|---|---|---:|---:|---:|\n");
     let mut worst: BTreeMap<(String, String), (f64, f64)> = BTreeMap::new();
     for ((k, f, c), v) in m {
-        s.push_str(&format!("| {k} | {f} | {c} | {} | {:.2} | {:.2} |\n", v.rows, v.f64_ulps, v.f32_ulps));
+        s.push_str(&format!(
+            "| {k} | {f} | {c} | {} | {:.2} | {:.2} |\n",
+            v.rows, v.f64_ulps, v.f32_ulps
+        ));
         let w = worst.entry((k.clone(), f.clone())).or_insert((0.0, 0.0));
         w.0 = w.0.max(v.f64_ulps);
         w.1 = w.1.max(v.f32_ulps);

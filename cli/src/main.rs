@@ -1,1 +1,14 @@
-fn main(){}
+//! `s2l2`: see [`s2l2_cli`].
+
+use std::io;
+use std::process::ExitCode;
+
+fn main() -> ExitCode {
+    let status = s2l2_cli::run(
+        std::env::args_os().skip(1),
+        io::stdin().lock(),
+        io::stdout().lock(),
+        io::stderr().lock(),
+    );
+    ExitCode::from(status)
+}

@@ -78,7 +78,10 @@ fn upow(name: &str, e: i32) -> Poly {
 }
 
 fn cs(c_pow: i32, s_pow: i32) -> Poly {
-    assert!(c_pow >= 0 && s_pow >= 0, "s2l2-codegen: negative half-angle power");
+    assert!(
+        c_pow >= 0 && s_pow >= 0,
+        "s2l2-codegen: negative half-angle power"
+    );
     &var("C").pow(c_pow as u32) * &var("S").pow(s_pow as u32)
 }
 
@@ -92,7 +95,9 @@ pub fn idx(m: i32) -> usize {
 /// `d^ℓ_{m'm}(β) = Σ_k (−1)^{k−m+m'} √((ℓ+m')!(ℓ−m')!(ℓ+m)!(ℓ−m)!) /
 /// ((ℓ+m−k)! k! (ℓ−k−m')! (k−m+m')!) · C^{2ℓ+m−m'−2k} S^{2k−m+m'}`.
 pub fn wigner_small_d(l: i32, mp: i32, m: i32) -> Poly {
-    let root = Num::sqrt_rat(Rational::int(fact(l + mp) * fact(l - mp) * fact(l + m) * fact(l - m)));
+    let root = Num::sqrt_rat(Rational::int(
+        fact(l + mp) * fact(l - mp) * fact(l + m) * fact(l - m),
+    ));
     let mut out = Poly::zero();
     for k in 0..=(2 * l) {
         let dens = [l + m - k, k, l - k - mp, k - m + mp];
@@ -128,7 +133,9 @@ pub fn rb() -> Poly {
 /// with the coefficients `c_k` of [`wigner_small_d`]. Returns `√N` and the
 /// `(c_k, [exponents of R_a, R̄_a, R_b, R̄_b])`.
 pub fn wigner_quaternion_terms(l: i32, mp: i32, m: i32) -> (Num, Vec<(Rational, [u32; 4])>) {
-    let root = Num::sqrt_rat(Rational::int(fact(l + mp) * fact(l - mp) * fact(l + m) * fact(l - m)));
+    let root = Num::sqrt_rat(Rational::int(
+        fact(l + mp) * fact(l - mp) * fact(l + m) * fact(l - m),
+    ));
     let mut terms = Vec::new();
     for k in 0..=(2 * l) {
         let dens = [l + m - k, k, l - k - mp, k - m + mp];
@@ -136,7 +143,12 @@ pub fn wigner_quaternion_terms(l: i32, mp: i32, m: i32) -> (Num, Vec<(Rational, 
             continue;
         }
         let den: i128 = dens.iter().map(|&d| fact(d)).product();
-        let e = [(l - mp - k) as u32, (l + m - k) as u32, (k - m + mp) as u32, k as u32];
+        let e = [
+            (l - mp - k) as u32,
+            (l + m - k) as u32,
+            (k - m + mp) as u32,
+            k as u32,
+        ];
         terms.push((Rational::new(sign(k - m + mp), den), e));
     }
     (root, terms)
@@ -187,16 +199,31 @@ pub fn quaternion_of_euler() -> [(Var, Poly); 4] {
     let half = Rational::new(1, 2);
     let half_i = Num::i().scale(Rational::new(-1, 2)); // 1/(2i)
     [
-        (Var::named("q0"), (&var("C") * &(&ab + &ab_inv)).scale_rat(half)),
-        (Var::named("q1"), (&var("S") * &(&b_a - &a_b)).scale(&half_i)),
-        (Var::named("q2"), (&var("S") * &(&b_a + &a_b)).scale_rat(half)),
-        (Var::named("q3"), (&var("C") * &(&ab - &ab_inv)).scale(&half_i)),
+        (
+            Var::named("q0"),
+            (&var("C") * &(&ab + &ab_inv)).scale_rat(half),
+        ),
+        (
+            Var::named("q1"),
+            (&var("S") * &(&b_a - &a_b)).scale(&half_i),
+        ),
+        (
+            Var::named("q2"),
+            (&var("S") * &(&b_a + &a_b)).scale_rat(half),
+        ),
+        (
+            Var::named("q3"),
+            (&var("C") * &(&ab - &ab_inv)).scale(&half_i),
+        ),
     ]
 }
 
 /// `u → a²`, `v → b²`: Euler-form exponentials in half-angle variables.
 pub fn full_to_half_angles() -> [(Var, Poly); 2] {
-    [(Var::named("u"), var("a").pow(2)), (Var::named("v"), var("b").pow(2))]
+    [
+        (Var::named("u"), var("a").pow(2)),
+        (Var::named("v"), var("b").pow(2)),
+    ]
 }
 
 /// Frame-matrix variable `F{row}{col}`.
@@ -246,8 +273,18 @@ pub fn matrix_of_euler() -> Vec<(Var, Poly)> {
     let st = (&var("C") * &var("S")).scale_rat(Rational::int(2));
     let z = Poly::zero;
     let one = || Poly::int(1);
-    let rz = |n: &str| [[cosv(n), -sinv(n), z()], [sinv(n), cosv(n), z()], [z(), z(), one()]];
-    let ry = [[ct.clone(), z(), st.clone()], [z(), one(), z()], [-st.clone(), z(), ct.clone()]];
+    let rz = |n: &str| {
+        [
+            [cosv(n), -sinv(n), z()],
+            [sinv(n), cosv(n), z()],
+            [z(), z(), one()],
+        ]
+    };
+    let ry = [
+        [ct.clone(), z(), st.clone()],
+        [z(), one(), z()],
+        [-st.clone(), z(), ct.clone()],
+    ];
     let mul = |x: &[[Poly; 3]; 3], y: &[[Poly; 3]; 3]| -> [[Poly; 3]; 3] {
         std::array::from_fn(|i| {
             std::array::from_fn(|j| (0..3).fold(Poly::zero(), |acc, k| acc + &x[i][k] * &y[k][j]))
@@ -269,10 +306,22 @@ pub fn quaternion_product() -> [(Var, Poly); 4] {
     let p: Vec<Poly> = (0..4).map(|i| var(&format!("p{i}"))).collect();
     let t = |i: usize, j: usize| &q[i] * &p[j];
     [
-        (Var::named("q0"), &(&t(0, 0) - &t(1, 1)) - &(&t(2, 2) + &t(3, 3))),
-        (Var::named("q1"), &(&t(0, 1) + &t(1, 0)) + &(&t(2, 3) - &t(3, 2))),
-        (Var::named("q2"), &(&t(0, 2) - &t(1, 3)) + &(&t(2, 0) + &t(3, 1))),
-        (Var::named("q3"), &(&t(0, 3) + &t(1, 2)) - &(&t(2, 1) - &t(3, 0))),
+        (
+            Var::named("q0"),
+            &(&t(0, 0) - &t(1, 1)) - &(&t(2, 2) + &t(3, 3)),
+        ),
+        (
+            Var::named("q1"),
+            &(&t(0, 1) + &t(1, 0)) + &(&t(2, 3) - &t(3, 2)),
+        ),
+        (
+            Var::named("q2"),
+            &(&t(0, 2) - &t(1, 3)) + &(&t(2, 0) + &t(3, 1)),
+        ),
+        (
+            Var::named("q3"),
+            &(&t(0, 3) + &t(1, 2)) - &(&t(2, 1) - &t(3, 0)),
+        ),
     ]
 }
 
@@ -299,13 +348,23 @@ pub fn frame_w(j: usize) -> Poly {
 pub fn solve_traceless_quadratic(target: &Poly) -> Option<[[Num; 3]; 3]> {
     let pairs: Vec<(usize, usize)> = (0..3).flat_map(|j| (j..3).map(move |k| (j, k))).collect();
     let rq = matrix_of_quaternion();
-    let basis: Vec<Poly> = pairs.iter().map(|&(j, k)| (&frame_w(j) * &frame_w(k)).subst(&rq)).collect();
+    let basis: Vec<Poly> = pairs
+        .iter()
+        .map(|&(j, k)| (&frame_w(j) * &frame_w(k)).subst(&rq))
+        .collect();
     // Factor the radicand out of the target.
-    let radicand = target.terms().next().map(|(_, c)| radical_of(c)).unwrap_or(Num::int(1));
+    let radicand = target
+        .terms()
+        .next()
+        .map(|(_, c)| radical_of(c))
+        .unwrap_or(Num::int(1));
     let rinv = radicand.inv()?;
     let t = target.scale(&rinv);
     // Rows: one per monomial of basis ∪ target, plus the trace row.
-    let mut monos: Vec<_> = basis.iter().flat_map(|b| b.terms().map(|(m, _)| *m)).collect();
+    let mut monos: Vec<_> = basis
+        .iter()
+        .flat_map(|b| b.terms().map(|(m, _)| *m))
+        .collect();
     monos.extend(t.terms().map(|(m, _)| *m));
     monos.sort();
     monos.dedup();
@@ -338,12 +397,20 @@ pub fn solve_traceless_quadratic(target: &Poly) -> Option<[[Num; 3]; 3]> {
 }
 
 fn coeff_of(p: &Poly, m: &crate::exact::poly::Mono) -> Num {
-    p.terms().find(|(k, _)| *k == m).map(|(_, c)| c.clone()).unwrap_or_default()
+    p.terms()
+        .find(|(k, _)| *k == m)
+        .map(|(_, c)| c.clone())
+        .unwrap_or_default()
 }
 
 /// `√b` of an element's (single) radicand.
 fn radical_of(c: &Num) -> Num {
-    let b = c.re().as_single_real().or_else(|| c.im().as_single_real()).map(|(_, b)| b).unwrap_or(1);
+    let b = c
+        .re()
+        .as_single_real()
+        .or_else(|| c.im().as_single_real())
+        .map(|(_, b)| b)
+        .unwrap_or(1);
     Num::sqrt_rat(Rational::int(b as i128))
 }
 
@@ -391,12 +458,22 @@ pub struct Forms {
 impl Forms {
     /// ₂Y₂ₘ · √π in a form.
     pub fn sh2(&self, f: Form) -> &[Poly] {
-        &self.sh2.iter().find(|(g, _)| *g == f).expect("form derived").1
+        &self
+            .sh2
+            .iter()
+            .find(|(g, _)| *g == f)
+            .expect("form derived")
+            .1
     }
 
     /// D² in a form.
     pub fn wigner(&self, f: Form) -> &[Vec<Poly>] {
-        &self.wigner.iter().find(|(g, _)| *g == f).expect("form derived").1
+        &self
+            .wigner
+            .iter()
+            .find(|(g, _)| *g == f)
+            .expect("form derived")
+            .1
     }
 }
 
@@ -406,19 +483,29 @@ pub fn derive() -> Result<Forms, String> {
     let ms: Vec<i32> = (-L..=L).collect();
     let y_tp: Vec<Poly> = ms.iter().map(|&m| goldberg(SPIN, L, m)).collect();
     let y_euler: Vec<Poly> = y_tp.iter().map(|y| y * &upow("v", -SPIN)).collect();
-    let d_euler: Vec<Vec<Poly>> =
-        ms.iter().map(|&mp| ms.iter().map(|&m| wigner_d_euler(L, mp, m)).collect()).collect();
-    let d_quat: Vec<Vec<Poly>> =
-        ms.iter().map(|&mp| ms.iter().map(|&m| wigner_d_quaternion(L, mp, m)).collect()).collect();
+    let d_euler: Vec<Vec<Poly>> = ms
+        .iter()
+        .map(|&mp| ms.iter().map(|&m| wigner_d_euler(L, mp, m)).collect())
+        .collect();
+    let d_quat: Vec<Vec<Poly>> = ms
+        .iter()
+        .map(|&mp| ms.iter().map(|&m| wigner_d_quaternion(L, mp, m)).collect())
+        .collect();
     // ₂Y₂ₘ(q) = √(5/(4π)) · conj(D²_{m,−2}(q))  (Y(F) ∝ conj D_{m,−s}(F)).
     let k = Num::sqrt_rat(Rational::new(5, 4));
-    let y_quat: Vec<Poly> = ms.iter().map(|&m| d_quat[idx(m)][idx(-SPIN)].conj().scale(&k)).collect();
+    let y_quat: Vec<Poly> = ms
+        .iter()
+        .map(|&m| d_quat[idx(m)][idx(-SPIN)].conj().scale(&k))
+        .collect();
     // Matrix form of ₂Y₂ₘ: a traceless quadratic form in w = x̂ + iŷ.
     let mut tensors = Vec::new();
     let mut y_mat = Vec::new();
     for (i, y) in y_quat.iter().enumerate() {
         let a = solve_traceless_quadratic(y).ok_or_else(|| {
-            format!("no quadratic form in x̂ + iŷ reproduces the quaternion form of ₂Y₂,{}", ms[i])
+            format!(
+                "no quadratic form in x̂ + iŷ reproduces the quaternion form of ₂Y₂,{}",
+                ms[i]
+            )
         })?;
         let mut p = Poly::zero();
         for (j, row) in a.iter().enumerate() {
@@ -470,7 +557,11 @@ pub fn derive() -> Result<Forms, String> {
             (Form::Quaternion, y_quat),
             (Form::Matrix, y_mat),
         ],
-        wigner: vec![(Form::Euler, d_euler), (Form::Quaternion, d_quat), (Form::Matrix, d_mat)],
+        wigner: vec![
+            (Form::Euler, d_euler),
+            (Form::Quaternion, d_quat),
+            (Form::Matrix, d_mat),
+        ],
         sh2_tensors: tensors,
     })
 }

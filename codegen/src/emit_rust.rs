@@ -38,7 +38,10 @@ pub fn const_text(c: &Const) -> String {
 fn literal(c: &Const, p: Precision) -> TokenStream {
     let text = format!("{}_{}", const_text(c), p.name());
     let neg = text.starts_with('-');
-    let lit: Literal = text.trim_start_matches('-').parse().expect("valid float literal");
+    let lit: Literal = text
+        .trim_start_matches('-')
+        .parse()
+        .expect("valid float literal");
     if neg {
         quote!((-#lit))
     } else {
@@ -173,14 +176,21 @@ pub fn function(kp: &KernelProgram, p: Precision, math: Option<&TokenStream>) ->
         };
         body.push(quote!(let #v = #e;));
     }
-    let outs: Vec<TokenStream> = prog.outputs.iter().map(|&o| {
-        let v = id(o);
-        quote!(#v)
-    }).collect();
-    let pairs: Vec<TokenStream> = outs.chunks(2).map(|c| {
-        let (a, b) = (&c[0], &c[1]);
-        quote!([#a, #b])
-    }).collect();
+    let outs: Vec<TokenStream> = prog
+        .outputs
+        .iter()
+        .map(|&o| {
+            let v = id(o);
+            quote!(#v)
+        })
+        .collect();
+    let pairs: Vec<TokenStream> = outs
+        .chunks(2)
+        .map(|c| {
+            let (a, b) = (&c[0], &c[1]);
+            quote!([#a, #b])
+        })
+        .collect();
     let (ret, value) = match kp.kernel {
         Kernel::Sh2 => (quote!([[#t; 2]; 5]), quote!([#(#pairs),*])),
         Kernel::WignerD2 => {

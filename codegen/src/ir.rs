@@ -61,7 +61,10 @@ pub struct Cx {
 impl Cx {
     /// A real value.
     pub fn real(id: Id) -> Cx {
-        Cx { re: Some(id), im: None }
+        Cx {
+            re: Some(id),
+            im: None,
+        }
     }
 }
 
@@ -80,7 +83,10 @@ pub struct Program {
 impl Program {
     /// A program with the given inputs.
     pub fn new(inputs: &[&str]) -> Program {
-        Program { inputs: inputs.iter().map(|s| s.to_string()).collect(), ..Default::default() }
+        Program {
+            inputs: inputs.iter().map(|s| s.to_string()).collect(),
+            ..Default::default()
+        }
     }
 
     /// Adds (or finds) a node.
@@ -209,17 +215,25 @@ impl Program {
         let ii = self.mul_opt(a.im, b.im);
         let ri = self.mul_opt(a.re, b.im);
         let ir = self.mul_opt(a.im, b.re);
-        Cx { re: self.sub_opt(rr, ii), im: self.add_opt(ri, ir) }
+        Cx {
+            re: self.sub_opt(rr, ii),
+            im: self.add_opt(ri, ir),
+        }
     }
 
     /// Complex conjugate.
     pub fn cconj(&mut self, a: Cx) -> Cx {
-        Cx { re: a.re, im: a.im.map(|x| self.neg(x)) }
+        Cx {
+            re: a.re,
+            im: a.im.map(|x| self.neg(x)),
+        }
     }
 
     /// Multiplies a real node by an exact real constant; `None` if the constant is 0.
     pub fn scale(&mut self, x: Id, k: &Num, inv_sqrt_pi: bool) -> Option<Id> {
-        let (c, b) = k.as_single_real().expect("s2l2-codegen: constant with several radicands");
+        let (c, b) = k
+            .as_single_real()
+            .expect("s2l2-codegen: constant with several radicands");
         if c.is_zero() {
             return None;
         }
@@ -233,7 +247,11 @@ impl Program {
     /// meaning conjugate powers). Terms are grouped by their complex-atom part,
     /// so that each group is a real polynomial times one complex product.
     pub fn eval_poly(&mut self, p: &Poly, atoms: &[(Var, Cx)], inv_sqrt_pi: bool) -> Cx {
-        let is_complex = |v: usize| atoms.iter().any(|(a, c)| a.0 as usize == v && c.im.is_some());
+        let is_complex = |v: usize| {
+            atoms
+                .iter()
+                .any(|(a, c)| a.0 as usize == v && c.im.is_some())
+        };
         let mut groups: BTreeMap<Vec<(usize, i8)>, Vec<(Vec<(usize, i8)>, Num)>> = BTreeMap::new();
         for (m, k) in p.terms() {
             let (mut cpart, mut rpart) = (Vec::new(), Vec::new());
@@ -253,7 +271,13 @@ impl Program {
             }
             groups.entry(cpart).or_default().push((rpart, k.clone()));
         }
-        let atom = |v: usize| atoms.iter().find(|(a, _)| a.0 as usize == v).expect("atom").1;
+        let atom = |v: usize| {
+            atoms
+                .iter()
+                .find(|(a, _)| a.0 as usize == v)
+                .expect("atom")
+                .1
+        };
         let mut rmemo: HashMap<Vec<(usize, i8)>, Id> = HashMap::new();
         let mut cmemo: HashMap<Vec<(usize, i8)>, Cx> = HashMap::new();
         let mut total = Cx { re: None, im: None };
@@ -276,11 +300,16 @@ impl Program {
                 }
             }
             let sum = Cx { re, im };
-            let prod = if cpart.is_empty() { sum } else {
+            let prod = if cpart.is_empty() {
+                sum
+            } else {
                 let c = self.complex_monomial(&cpart, &atom, &mut cmemo);
                 self.cmul(sum, c)
             };
-            total = Cx { re: self.add_opt(total.re, prod.re), im: self.add_opt(total.im, prod.im) };
+            total = Cx {
+                re: self.add_opt(total.re, prod.re),
+                im: self.add_opt(total.im, prod.im),
+            };
         }
         total
     }
@@ -358,7 +387,13 @@ impl Program {
 
     /// Output node of an optional value (exact zero becomes the constant 0).
     pub fn output(&mut self, x: Option<Id>) {
-        let id = x.unwrap_or_else(|| self.constant(Const { c: Rational::ZERO, b: 1, inv_sqrt_pi: false }));
+        let id = x.unwrap_or_else(|| {
+            self.constant(Const {
+                c: Rational::ZERO,
+                b: 1,
+                inv_sqrt_pi: false,
+            })
+        });
         self.outputs.push(id);
     }
 
@@ -419,7 +454,11 @@ impl Program {
                 Node::Input(k) => (inputs[*k].clone(), Some(0)),
                 Node::Const(c) => {
                     let p = Poly::constant(Num::sqrt_rat(Rational::int(c.b as i128)).scale(c.c));
-                    let pw = if c.c.is_zero() { None } else { Some(c.inv_sqrt_pi as u32) };
+                    let pw = if c.c.is_zero() {
+                        None
+                    } else {
+                        Some(c.inv_sqrt_pi as u32)
+                    };
                     (p, pw)
                 }
                 Node::Add(a, b) | Node::Sub(a, b) => {
@@ -427,12 +466,18 @@ impl Program {
                     let (pb, wb) = &vals[*b];
                     let w = match (wa, wb) {
                         (Some(x), Some(y)) if x != y => {
-                            return Err(format!("node {i}: sum of terms with different powers of 1/√π"))
+                            return Err(format!(
+                                "node {i}: sum of terms with different powers of 1/√π"
+                            ))
                         }
                         (Some(x), _) | (None, Some(x)) => Some(*x),
                         (None, None) => None,
                     };
-                    let p = if matches!(n, Node::Add(..)) { pa + pb } else { pa - pb };
+                    let p = if matches!(n, Node::Add(..)) {
+                        pa + pb
+                    } else {
+                        pa - pb
+                    };
                     (p, w)
                 }
                 Node::Mul(a, b) => {
@@ -463,7 +508,11 @@ impl Program {
             };
             vals.push(v);
         }
-        let outs = self.outputs.iter().map(|&o| (vals[o].0.clone(), vals[o].1.unwrap_or(0))).collect();
+        let outs = self
+            .outputs
+            .iter()
+            .map(|&o| (vals[o].0.clone(), vals[o].1.unwrap_or(0)))
+            .collect();
         Ok((outs, recips))
     }
 }

@@ -69,7 +69,9 @@ pub fn input_names(form: Form) -> Vec<String> {
         Form::ThetaPhi => vec!["theta".into(), "phi".into()],
         Form::Euler => vec!["phi".into(), "theta".into(), "psi".into()],
         Form::Quaternion => (0..4).map(|i| format!("q{i}")).collect(),
-        Form::Matrix => (0..3).flat_map(|r| (0..3).map(move |c| format!("f{r}{c}"))).collect(),
+        Form::Matrix => (0..3)
+            .flat_map(|r| (0..3).map(move |c| format!("f{r}{c}")))
+            .collect(),
     }
 }
 
@@ -81,7 +83,10 @@ fn atom(name: &str, c: Cx) -> (Var, Cx) {
 fn unit(p: &mut Program, input: usize) -> Cx {
     let sc = p.node(Node::SinCos { input, half: false });
     let (s, c) = (p.node(Node::Sin(sc)), p.node(Node::Cos(sc)));
-    Cx { re: Some(c), im: Some(s) }
+    Cx {
+        re: Some(c),
+        im: Some(s),
+    }
 }
 
 fn half_angle(p: &mut Program, input: usize) -> (Cx, Cx) {
@@ -94,8 +99,14 @@ fn half_angle(p: &mut Program, input: usize) -> (Cx, Cx) {
 /// t3 = R̄_b (complex), t4 = |R_a|², t5 = |R_b|² (real).
 fn quaternion_atoms(p: &mut Program) -> Vec<(Var, Cx)> {
     let q: Vec<_> = (0..4).map(|i| p.input(i)).collect();
-    let ra = Cx { re: Some(q[0]), im: Some(q[3]) };
-    let rb = Cx { re: Some(q[2]), im: Some(q[1]) };
+    let ra = Cx {
+        re: Some(q[0]),
+        im: Some(q[3]),
+    };
+    let rb = Cx {
+        re: Some(q[2]),
+        im: Some(q[1]),
+    };
     let (ra_c, rb_c) = (p.cconj(ra), p.cconj(rb));
     let (a0, a3) = (p.mul(q[0], q[0]), p.mul(q[3], q[3]));
     let (b2, b1) = (p.mul(q[2], q[2]), p.mul(q[1], q[1]));
@@ -214,13 +225,21 @@ pub fn build(kernel: Kernel, form: Form, f: &Forms) -> KernelProgram {
             let mut atoms = Vec::new();
             for j in 0..3 {
                 let (x, y) = (p.input(3 * j), p.input(3 * j + 1));
-                atoms.push(atom(&format!("t{j}"), Cx { re: Some(x), im: Some(y) }));
+                atoms.push(atom(
+                    &format!("t{j}"),
+                    Cx {
+                        re: Some(x),
+                        im: Some(y),
+                    },
+                ));
             }
             for a in &f.sh2_tensors {
                 let mut y = Poly::zero();
                 for (j, row) in a.iter().enumerate() {
                     for (k, c) in row.iter().enumerate() {
-                        y = y + (&Poly::var(&format!("t{j}")) * &Poly::var(&format!("t{k}"))).scale(c);
+                        y = y
+                            + (&Poly::var(&format!("t{j}")) * &Poly::var(&format!("t{k}")))
+                                .scale(c);
                     }
                 }
                 vals.push(p.eval_poly(&y, &atoms, true));
@@ -244,7 +263,12 @@ pub fn build(kernel: Kernel, form: Form, f: &Forms) -> KernelProgram {
         normalize(&mut p, &mut vals);
     }
     emit_outputs(&mut p, &vals);
-    KernelProgram { kernel, form, program: p, normalizes }
+    KernelProgram {
+        kernel,
+        form,
+        program: p,
+        normalizes,
+    }
 }
 
 /// Proves that a kernel's program evaluates exactly to the derived form.
@@ -273,7 +297,9 @@ fn prove_inner(kp: &KernelProgram, f: &Forms) -> Result<usize, String> {
         let inputs = match kp.form {
             Form::ThetaPhi | Form::Euler => names.iter().map(|_| Poly::zero()).collect(),
             Form::Quaternion => names.iter().map(|n| Poly::var(n)).collect(),
-            Form::Matrix => (0..9).map(|i| Poly::var_pow(derive::fvar(i / 3, i % 3), 1)).collect(),
+            Form::Matrix => (0..9)
+                .map(|i| Poly::var_pow(derive::fvar(i / 3, i % 3), 1))
+                .collect(),
         };
         let target = match kp.kernel {
             Kernel::Sh2 => f.sh2(kp.form).to_vec(),
@@ -285,7 +311,10 @@ fn prove_inner(kp: &KernelProgram, f: &Forms) -> Result<usize, String> {
     let half_i = Num::i().scale(Rational::new(-1, 2));
     let unit = |n: &str| {
         let x = Poly::var(n);
-        ((&x - &x.conj()).scale(&half_i), (&x + &x.conj()).scale_rat(half))
+        (
+            (&x - &x.conj()).scale(&half_i),
+            (&x + &x.conj()).scale_rat(half),
+        )
     };
     let form = kp.form;
     let trig = move |input: usize, halved: bool| -> (Poly, Poly) {
@@ -309,7 +338,10 @@ fn prove_inner(kp: &KernelProgram, f: &Forms) -> Result<usize, String> {
     }
     let mut terms = 0;
     for (i, t) in target.iter().enumerate() {
-        for (part, (got, pw)) in [t.re(), t.im()].into_iter().zip([&outs[2 * i], &outs[2 * i + 1]]) {
+        for (part, (got, pw)) in [t.re(), t.im()]
+            .into_iter()
+            .zip([&outs[2 * i], &outs[2 * i + 1]])
+        {
             if !part.is_zero() && *pw != want_pi {
                 return Err(format!("output {i}: wrong power of 1/√π"));
             }

@@ -37,7 +37,9 @@ pub struct Verified {
 impl Verified {
     /// The program of a kernel in a form.
     pub fn kernel(&self, k: Kernel, f: Form) -> Option<&kernels::KernelProgram> {
-        self.kernels.iter().find(|kp| kp.kernel == k && kp.form == f)
+        self.kernels
+            .iter()
+            .find(|kp| kp.kernel == k && kp.form == f)
     }
 }
 
@@ -59,7 +61,11 @@ fn run() -> Result<Verified, String> {
             format!(
                 "{} (Eq. {}): {} — expected to {}, but it {}",
                 p.id,
-                if p.equation.is_empty() { "-" } else { &p.equation },
+                if p.equation.is_empty() {
+                    "-"
+                } else {
+                    &p.equation
+                },
                 p.statement,
                 if p.expected { "hold" } else { "fail" },
                 if p.holds { "holds" } else { "fails" }
@@ -67,9 +73,16 @@ fn run() -> Result<Verified, String> {
         })
         .collect();
     if !failed.is_empty() {
-        return Err(format!("s2l2-codegen: exact proof failed:\n  {}", failed.join("\n  ")));
+        return Err(format!(
+            "s2l2-codegen: exact proof failed:\n  {}",
+            failed.join("\n  ")
+        ));
     }
-    Ok(Verified { forms, proofs, kernels: programs })
+    Ok(Verified {
+        forms,
+        proofs,
+        kernels: programs,
+    })
 }
 
 /// Derives, builds and proves everything, once per process.

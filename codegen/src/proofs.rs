@@ -44,7 +44,15 @@ struct Ctx {
 
 impl Ctx {
     #[allow(clippy::too_many_arguments)]
-    fn check_all(&mut self, id: &str, eq: &str, statement: &str, method: &str, pairs: Vec<(Poly, Poly)>, expected: bool) {
+    fn check_all(
+        &mut self,
+        id: &str,
+        eq: &str,
+        statement: &str,
+        method: &str,
+        pairs: Vec<(Poly, Poly)>,
+        expected: bool,
+    ) {
         let mut holds = true;
         let mut terms = 0;
         for (l, r) in pairs {
@@ -111,7 +119,10 @@ pub fn prove_all(f: &Forms) -> Vec<Proof> {
         "4",
         "₂Y₂ₘ(R_z(φ)R_y(θ)R_z(0)) = ₂Y₂ₘ(θ, φ): the Euler form at ψ = 0 is the θφ form",
         "substitute v = e^{iψ} = 1",
-        y_eu.iter().zip(y_tp).map(|(e, t)| (e.subst(&[(Var::named("v"), Poly::int(1))]), t.clone())).collect(),
+        y_eu.iter()
+            .zip(y_tp)
+            .map(|(e, t)| (e.subst(&[(Var::named("v"), Poly::int(1))]), t.clone()))
+            .collect(),
         true,
     );
     cx.check_all(
@@ -135,7 +146,10 @@ pub fn prove_all(f: &Forms) -> Vec<Proof> {
         "",
         "₂Y₂ₘ(R_z(φ)R_y(θ)R_z(ψ)) via the matrix form = Euler form",
         "substitute R_z(φ)R_y(θ)R_z(ψ) in C, S, u, v; reduce C² + S² = 1",
-        y_m.iter().zip(y_eu).map(|(m, e)| (red(&m.subst(&re)), red(e))).collect(),
+        y_m.iter()
+            .zip(y_eu)
+            .map(|(m, e)| (red(&m.subst(&re)), red(e)))
+            .collect(),
         true,
     );
     cx.check_all(
@@ -145,7 +159,12 @@ pub fn prove_all(f: &Forms) -> Vec<Proof> {
         "substitute R_z(φ)R_y(θ) (v = 1); reduce C² + S² = 1",
         y_m.iter()
             .zip(y_tp)
-            .map(|(m, t)| (red(&m.subst(&re).subst(&[(Var::named("v"), Poly::int(1))])), red(t)))
+            .map(|(m, t)| {
+                (
+                    red(&m.subst(&re).subst(&[(Var::named("v"), Poly::int(1))])),
+                    red(t),
+                )
+            })
             .collect(),
         true,
     );
@@ -174,7 +193,13 @@ pub fn prove_all(f: &Forms) -> Vec<Proof> {
         "",
         "₂Y₂ₘ(F) = √(5/(4π)) · conj(D²_{m,−2}(F)) (Goldberg's sum vs Wigner's sum, Euler form)",
         "compare polynomials in C, S, u, v after reduction",
-        ms().map(|m| (red(&y_eu[idx(m)]), red(&d_eu[idx(m)][idx(-2)].conj().scale(&k)))).collect(),
+        ms().map(|m| {
+            (
+                red(&y_eu[idx(m)]),
+                red(&d_eu[idx(m)][idx(-2)].conj().scale(&k)),
+            )
+        })
+        .collect(),
         true,
     );
     // Spin law.
@@ -202,7 +227,12 @@ pub fn prove_all(f: &Forms) -> Vec<Proof> {
         "D²_{m′m}(q(φ, θ, ψ)) = e^{−im′φ} d²_{m′m}(θ) e^{−imψ} (quaternion form = Euler form)",
         "substitute q of R_z(φ)R_y(θ)R_z(ψ); u → a², v → b²; reduce",
         ms().flat_map(|a| ms().map(move |b| (a, b)))
-            .map(|(a, b)| (red(&d_q[idx(a)][idx(b)].subst(&q2e)), red(&d_eu[idx(a)][idx(b)].subst(&h))))
+            .map(|(a, b)| {
+                (
+                    red(&d_q[idx(a)][idx(b)].subst(&q2e)),
+                    red(&d_eu[idx(a)][idx(b)].subst(&h)),
+                )
+            })
             .collect(),
         true,
     );
@@ -222,12 +252,23 @@ pub fn prove_all(f: &Forms) -> Vec<Proof> {
         "D²(R_z(φ)R_y(θ)R_z(ψ)) via the matrix form = Euler form",
         "substitute R_z(φ)R_y(θ)R_z(ψ) in C, S, u, v; reduce",
         ms().flat_map(|a| ms().map(move |b| (a, b)))
-            .map(|(a, b)| (red(&d_m[idx(a)][idx(b)].subst(&re)), red(&d_eu[idx(a)][idx(b)])))
+            .map(|(a, b)| {
+                (
+                    red(&d_m[idx(a)][idx(b)].subst(&re)),
+                    red(&d_eu[idx(a)][idx(b)]),
+                )
+            })
             .collect(),
         true,
     );
-    let dq_p: Vec<Vec<Poly>> = d_q.iter().map(|r| r.iter().map(|x| x.subst(&second)).collect()).collect();
-    let dq_prod: Vec<Vec<Poly>> = d_q.iter().map(|r| r.iter().map(|x| x.subst(&prod)).collect()).collect();
+    let dq_p: Vec<Vec<Poly>> = d_q
+        .iter()
+        .map(|r| r.iter().map(|x| x.subst(&second)).collect())
+        .collect();
+    let dq_prod: Vec<Vec<Poly>> = d_q
+        .iter()
+        .map(|r| r.iter().map(|x| x.subst(&prod)).collect())
+        .collect();
     cx.check_all(
         "wigner.representation",
         "",
@@ -235,13 +276,17 @@ pub fn prove_all(f: &Forms) -> Vec<Proof> {
         "exact identity of polynomials in q0..q3, p0..p3 (degree 4 + 4)",
         ms().flat_map(|a| ms().map(move |b| (a, b)))
             .map(|(a, b)| {
-                let rhs = ms().fold(Poly::zero(), |acc, c| acc + &d_q[idx(a)][idx(c)] * &dq_p[idx(c)][idx(b)]);
+                let rhs = ms().fold(Poly::zero(), |acc, c| {
+                    acc + &d_q[idx(a)][idx(c)] * &dq_p[idx(c)][idx(b)]
+                });
                 (dq_prod[idx(a)][idx(b)].clone(), rhs)
             })
             .collect(),
         true,
     );
-    let neg: Vec<(Var, Poly)> = (0..4).map(|i| (Var::named(&format!("q{i}")), -var(&format!("q{i}")))).collect();
+    let neg: Vec<(Var, Poly)> = (0..4)
+        .map(|i| (Var::named(&format!("q{i}")), -var(&format!("q{i}"))))
+        .collect();
     cx.check_all(
         "wigner.double_cover",
         "",
@@ -261,7 +306,9 @@ pub fn prove_all(f: &Forms) -> Vec<Proof> {
         "exact identity in q0..q3",
         ms().flat_map(|a| ms().map(move |b| (a, b)))
             .map(|(i, j)| {
-                let lhs = ms().fold(Poly::zero(), |acc, m| acc + &d_q[idx(i)][idx(m)] * &d_q[idx(j)][idx(m)].conj());
+                let lhs = ms().fold(Poly::zero(), |acc, m| {
+                    acc + &d_q[idx(i)][idx(m)] * &d_q[idx(j)][idx(m)].conj()
+                });
                 (lhs, if i == j { n8.clone() } else { Poly::zero() })
             })
             .collect(),
@@ -274,7 +321,9 @@ pub fn prove_all(f: &Forms) -> Vec<Proof> {
         "exact identity in q0..q3",
         ms().flat_map(|a| ms().map(move |b| (a, b)))
             .map(|(i, j)| {
-                let lhs = ms().fold(Poly::zero(), |acc, m| acc + &d_q[idx(m)][idx(i)].conj() * &d_q[idx(m)][idx(j)]);
+                let lhs = ms().fold(Poly::zero(), |acc, m| {
+                    acc + &d_q[idx(m)][idx(i)].conj() * &d_q[idx(m)][idx(j)]
+                });
                 (lhs, if i == j { n8.clone() } else { Poly::zero() })
             })
             .collect(),
@@ -287,7 +336,9 @@ pub fn prove_all(f: &Forms) -> Vec<Proof> {
         "exact identity in q0..q3 (fails: the printed index order is that of D·conj(D), not D·D†)",
         ms().flat_map(|a| ms().map(move |b| (a, b)))
             .map(|(i, j)| {
-                let lhs = ms().fold(Poly::zero(), |acc, m| acc + &d_q[idx(i)][idx(m)] * &d_q[idx(m)][idx(j)].conj());
+                let lhs = ms().fold(Poly::zero(), |acc, m| {
+                    acc + &d_q[idx(i)][idx(m)] * &d_q[idx(m)][idx(j)].conj()
+                });
                 (lhs, if i == j { n8.clone() } else { Poly::zero() })
             })
             .collect(),
@@ -301,7 +352,10 @@ pub fn prove_all(f: &Forms) -> Vec<Proof> {
         ms().flat_map(|a| ms().map(move |b| (a, b)))
             .map(|(a, b)| {
                 let s = if (a + b).rem_euclid(2) == 0 { 1 } else { -1 };
-                (d_q[idx(a)][idx(b)].conj(), d_q[idx(-a)][idx(-b)].scale_rat(Rational::int(s)))
+                (
+                    d_q[idx(a)][idx(b)].conj(),
+                    d_q[idx(-a)][idx(-b)].scale_rat(Rational::int(s)),
+                )
             })
             .collect(),
         true,
@@ -314,7 +368,10 @@ pub fn prove_all(f: &Forms) -> Vec<Proof> {
         "17",
         "Σ_m |₂Y₂ₘ(θ, φ)|² = 5/(4π)",
         "θφ form; reduce C² + S² = 1",
-        vec![(red(&y_tp.iter().fold(Poly::zero(), |acc, y| acc + y * &y.conj())), quarter_pi5.clone())],
+        vec![(
+            red(&y_tp.iter().fold(Poly::zero(), |acc, y| acc + y * &y.conj())),
+            quarter_pi5.clone(),
+        )],
         true,
     );
     cx.check_all(
@@ -322,7 +379,10 @@ pub fn prove_all(f: &Forms) -> Vec<Proof> {
         "17",
         "Σ_m |₂Y₂ₘ(q)|² = 5/(4π) (homogenized: (5/(4π)) (q·q)^4)",
         "quaternion form; exact identity in q0..q3",
-        vec![(y_q.iter().fold(Poly::zero(), |acc, y| acc + y * &y.conj()), &quarter_pi5 * &n8)],
+        vec![(
+            y_q.iter().fold(Poly::zero(), |acc, y| acc + y * &y.conj()),
+            &quarter_pi5 * &n8,
+        )],
         true,
     );
     let dec = |ys: &[Poly]| -> Poly {
@@ -338,7 +398,10 @@ pub fn prove_all(f: &Forms) -> Vec<Proof> {
         vec![(dec(y_q), &sigma() * &n8), (red(&dec(y_tp)), sigma())],
         true,
     );
-    let norm = |ys: &[Poly]| ys.iter().fold(Poly::zero(), |acc, y| acc + &encode(y) * &encode(y).conj());
+    let norm = |ys: &[Poly]| {
+        ys.iter()
+            .fold(Poly::zero(), |acc, y| acc + &encode(y) * &encode(y).conj())
+    };
     let s12 = &var("s1").pow(2) + &var("s2").pow(2);
     cx.check_all(
         "s2l2.norm_preservation",
@@ -349,13 +412,18 @@ pub fn prove_all(f: &Forms) -> Vec<Proof> {
         true,
     );
     let z = &var("z1") + &var("z2").scale(&Num::i());
-    let zmap = [(Var::named("s1"), (&z * &sigma()).re()), (Var::named("s2"), (&z * &sigma()).im())];
+    let zmap = [
+        (Var::named("s1"), (&z * &sigma()).re()),
+        (Var::named("s2"), (&z * &sigma()).im()),
+    ];
     cx.check_all(
         "s2l2.complex_linearity",
         "23",
         "r′_{2k−1} + i r′_{2k} = z (r_{2k−1} + i r_{2k}), k = 1…5, where r′ = S2L2(z·s)",
         "substitute s1 + i s2 → z (s1 + i s2) with z = z1 + i z2; exact identity",
-        y_q.iter().map(|y| (encode(y).subst(&zmap), &z * &encode(y))).collect(),
+        y_q.iter()
+            .map(|y| (encode(y).subst(&zmap), &z * &encode(y)))
+            .collect(),
         true,
     );
     // Printed (23): z (r_{2k} + r_{2k+1}).
@@ -365,11 +433,18 @@ pub fn prove_all(f: &Forms) -> Vec<Proof> {
         "as printed: r′_{2k−1} + i r′_{2k} = z (r_{2k} + r_{2k+1})",
         "with r_j the real components; exact identity (fails)",
         {
-            let rs: Vec<Poly> = y_q.iter().flat_map(|y| [encode(y).re(), encode(y).im()]).collect();
+            let rs: Vec<Poly> = y_q
+                .iter()
+                .flat_map(|y| [encode(y).re(), encode(y).im()])
+                .collect();
             (0..5)
                 .map(|k| {
                     let lhs = &encode(&y_q[k]).subst(&zmap);
-                    let next = if 2 * k + 2 < rs.len() { rs[2 * k + 2].clone() } else { Poly::zero() };
+                    let next = if 2 * k + 2 < rs.len() {
+                        rs[2 * k + 2].clone()
+                    } else {
+                        Poly::zero()
+                    };
                     (lhs.clone(), &z * &(&rs[2 * k + 1] + &next))
                 })
                 .collect()
@@ -385,7 +460,9 @@ pub fn prove_all(f: &Forms) -> Vec<Proof> {
         "₂Y₂ₘ(R F) = Σ_{m′} conj(D_{mm′}(R)) ₂Y₂ₘ′(F)",
         "R = R(q), F = R(p): exact identity in q0..q3, p0..p3",
         ms().map(|m| {
-            let rhs = ms().fold(Poly::zero(), |acc, mp| acc + &d_q[idx(m)][idx(mp)].conj() * &yq_p[idx(mp)]);
+            let rhs = ms().fold(Poly::zero(), |acc, mp| {
+                acc + &d_q[idx(m)][idx(mp)].conj() * &yq_p[idx(mp)]
+            });
             (yq_prod[idx(m)].clone(), rhs)
         })
         .collect(),
@@ -409,7 +486,9 @@ pub fn prove_all(f: &Forms) -> Vec<Proof> {
         "S2L2(R_S s): r′_{2m+5} + i r′_{2m+6} = Σ_{m′} D_{mm′}(R) (r_{2m′+5} + i r_{2m′+6})",
         "R = R(q), F = R(p); exact identity",
         ms().map(|m| {
-            let rhs = ms().fold(Poly::zero(), |acc, mp| acc + &d_q[idx(m)][idx(mp)] * &encode(&yq_p[idx(mp)]));
+            let rhs = ms().fold(Poly::zero(), |acc, mp| {
+                acc + &d_q[idx(m)][idx(mp)] * &encode(&yq_p[idx(mp)])
+            });
             (encode(&yq_prod[idx(m)]), rhs)
         })
         .collect(),
@@ -421,7 +500,9 @@ pub fn prove_all(f: &Forms) -> Vec<Proof> {
         "as printed (last line): Σ_{m′} D_{mm′}(R) (r_{2m+5} + i r_{2m+6})",
         "exact identity (fails: the index of r must be m′)",
         ms().map(|m| {
-            let rhs = ms().fold(Poly::zero(), |acc, mp| acc + &d_q[idx(m)][idx(mp)] * &encode(&yq_p[idx(m)]));
+            let rhs = ms().fold(Poly::zero(), |acc, mp| {
+                acc + &d_q[idx(m)][idx(mp)] * &encode(&yq_p[idx(m)])
+            });
             (encode(&yq_prod[idx(m)]), rhs)
         })
         .collect(),
@@ -445,7 +526,11 @@ pub fn prove_all(f: &Forms) -> Vec<Proof> {
                         sp = sp + &bi[a][c] * &bmj[b][c];
                     }
                 }
-                let id = if i == j && a == b { n8.clone() } else { Poly::zero() };
+                let id = if i == j && a == b {
+                    n8.clone()
+                } else {
+                    Poly::zero()
+                };
                 rrt.push((s, id.clone()));
                 rrt_printed.push((sp, id));
             }
@@ -493,7 +578,10 @@ fn printed_checks(cx: &mut Ctx, f: &Forms) {
         "3",
         "Eq. (3a–e) as printed = Goldberg's sum for s = 2, ℓ = 2",
         "cos θ = C² − S², sin θ = 2CS; reduce",
-        eq3.iter().zip(y_tp).map(|(p, y)| (red(p), red(y))).collect(),
+        eq3.iter()
+            .zip(y_tp)
+            .map(|(p, y)| (red(p), red(y)))
+            .collect(),
         true,
     );
     // Eq. (7) as printed, times √π.
@@ -510,7 +598,10 @@ fn printed_checks(cx: &mut Ctx, f: &Forms) {
         "7",
         "Eq. (7a–e) as printed (R_a = q0 + i q3, R_b = q2 + i q1) = ₂Y₂ₘ(q) of Eq. (4)",
         "exact identity in q0..q3 (fails)",
-        eq7.iter().zip(y_q).map(|(p, y)| (p.clone(), y.clone())).collect(),
+        eq7.iter()
+            .zip(y_q)
+            .map(|(p, y)| (p.clone(), y.clone()))
+            .collect(),
         false,
     );
     cx.check_all(
@@ -518,7 +609,10 @@ fn printed_checks(cx: &mut Ctx, f: &Forms) {
         "7",
         "the complex conjugate of Eq. (7) = ₂Y₂ₘ(q) of Eq. (4), i.e. Eq. (7) holds with R̄_a, R̄_b",
         "exact identity in q0..q3",
-        eq7.iter().zip(y_q).map(|(p, y)| (p.conj(), y.clone())).collect(),
+        eq7.iter()
+            .zip(y_q)
+            .map(|(p, y)| (p.conj(), y.clone()))
+            .collect(),
         true,
     );
     // Eqs. (13)–(15), times π.
@@ -532,7 +626,8 @@ fn printed_checks(cx: &mut Ctx, f: &Forms) {
         "reduce",
         vec![(
             red(&(abs2(-2) + abs2(2))),
-            red(&(&(&one + &c2).pow(2) + &c2.scale_rat(Rational::int(4))).scale_rat(Rational::new(5, 32))),
+            red(&(&(&one + &c2).pow(2) + &c2.scale_rat(Rational::int(4)))
+                .scale_rat(Rational::new(5, 32))),
         )],
         true,
     );
@@ -541,7 +636,10 @@ fn printed_checks(cx: &mut Ctx, f: &Forms) {
         "14",
         "|₂Y₂,₋₁|² + |₂Y₂₁|² = (5/(8π)) sin²θ (1 + cos²θ) (printed without the θ of sin²θ)",
         "reduce",
-        vec![(red(&(abs2(-1) + abs2(1))), red(&(&s2 * &(&one + &c2)).scale_rat(Rational::new(5, 8))))],
+        vec![(
+            red(&(abs2(-1) + abs2(1))),
+            red(&(&s2 * &(&one + &c2)).scale_rat(Rational::new(5, 8))),
+        )],
         true,
     );
     cx.check_all(
@@ -549,7 +647,10 @@ fn printed_checks(cx: &mut Ctx, f: &Forms) {
         "15",
         "|₂Y₂₀|² = (15/(32π)) sin⁴θ",
         "reduce",
-        vec![(red(&abs2(0)), red(&s2.pow(2).scale_rat(Rational::new(15, 32))))],
+        vec![(
+            red(&abs2(0)),
+            red(&s2.pow(2).scale_rat(Rational::new(15, 32))),
+        )],
         true,
     );
     cx.check_all(
@@ -559,10 +660,10 @@ fn printed_checks(cx: &mut Ctx, f: &Forms) {
         "reduce",
         vec![(
             red(&(&(&(&one + &c2).pow(2) + &c2.scale_rat(Rational::int(4)))
-                + &(&(&s2 * &(&one + &c2)).scale_rat(Rational::int(4)) + &s2.pow(2).scale_rat(Rational::int(3))))),
+                + &(&(&s2 * &(&one + &c2)).scale_rat(Rational::int(4))
+                    + &s2.pow(2).scale_rat(Rational::int(3))))),
             Poly::int(8),
         )],
         true,
     );
 }
-

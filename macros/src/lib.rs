@@ -49,7 +49,12 @@ mod tests {
             .stdout(std::process::Stdio::piped())
             .spawn()
             .expect("rustfmt (part of the toolchain) runs");
-        child.stdin.take().unwrap().write_all(src.as_bytes()).unwrap();
+        child
+            .stdin
+            .take()
+            .unwrap()
+            .write_all(src.as_bytes())
+            .unwrap();
         let out = child.wait_with_output().unwrap();
         assert!(out.status.success(), "rustfmt failed");
         String::from_utf8(out.stdout).unwrap()
@@ -58,27 +63,42 @@ mod tests {
     /// Compares an expansion with `tests/snapshots/NAME.rs`; `UPDATE_SNAPSHOTS=1` rewrites it.
     fn snapshot(name: &str, input: proc_macro2::TokenStream) {
         let got = rustfmt(&expand(input).to_string());
-        let path = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("tests/snapshots").join(format!("{name}.rs"));
+        let path = PathBuf::from(env!("CARGO_MANIFEST_DIR"))
+            .join("tests/snapshots")
+            .join(format!("{name}.rs"));
         if std::env::var_os("UPDATE_SNAPSHOTS").is_some() {
             std::fs::write(&path, &got).unwrap();
         }
         let want = std::fs::read_to_string(&path).unwrap_or_default();
-        assert!(got == want, "expansion of {name} differs from {}; rerun with UPDATE_SNAPSHOTS=1 after review", path.display());
+        assert!(
+            got == want,
+            "expansion of {name} differs from {}; rerun with UPDATE_SNAPSHOTS=1 after review",
+            path.display()
+        );
     }
 
     #[test]
     fn snapshot_sh2_quaternion_f32() {
-        snapshot("sh2_quaternion_f32", quote!(precision = f32, sh2(quaternion)));
+        snapshot(
+            "sh2_quaternion_f32",
+            quote!(precision = f32, sh2(quaternion)),
+        );
     }
 
     #[test]
     fn snapshot_sh2_theta_phi_f64_with_math_path() {
-        snapshot("sh2_theta_phi_f64", quote!(precision = f64, sh2(theta_phi), math = crate::math));
+        snapshot(
+            "sh2_theta_phi_f64",
+            quote!(precision = f64, sh2(theta_phi), math = crate::math),
+        );
     }
 
     #[test]
     fn snapshot_wigner_d2_matrix_f64() {
-        snapshot("wigner_d2_matrix_f64", quote!(precision = f64, wigner_d2(matrix)));
+        snapshot(
+            "wigner_d2_matrix_f64",
+            quote!(precision = f64, wigner_d2(matrix)),
+        );
     }
 
     #[test]
@@ -93,18 +113,39 @@ mod tests {
     fn errors_name_the_problem() {
         for (input, msg) in [
             (quote!(sh2(quaternion)), "missing `precision"),
-            (quote!(precision = f16, sh2(quaternion)), "unknown precision `f16`"),
+            (
+                quote!(precision = f16, sh2(quaternion)),
+                "unknown precision `f16`",
+            ),
             (quote!(precision = f32), "no kernel requested"),
-            (quote!(precision = f32, sh3(quaternion)), "unknown kernel `sh3`"),
-            (quote!(precision = f32, wigner_d2(theta_phi)), "has no form `theta_phi`"),
+            (
+                quote!(precision = f32, sh3(quaternion)),
+                "unknown kernel `sh3`",
+            ),
+            (
+                quote!(precision = f32, wigner_d2(theta_phi)),
+                "has no form `theta_phi`",
+            ),
             (quote!(precision = f32, sh2()), "list at least one form"),
-            (quote!(precision = f32, sh2(euler, euler)), "form `euler` given twice"),
-            (quote!(precision = f32, sh2(euler), sh2(matrix)), "kernel `sh2` given twice"),
-            (quote!(precision = f32, precision = f64, sh2(euler)), "`precision` given twice"),
+            (
+                quote!(precision = f32, sh2(euler, euler)),
+                "form `euler` given twice",
+            ),
+            (
+                quote!(precision = f32, sh2(euler), sh2(matrix)),
+                "kernel `sh2` given twice",
+            ),
+            (
+                quote!(precision = f32, precision = f64, sh2(euler)),
+                "`precision` given twice",
+            ),
             (quote!(colour = red, sh2(euler)), "unknown option `colour`"),
         ] {
             let err = options::parse(input).err().expect("an error");
-            assert!(err.to_string().contains(msg), "{err} does not contain {msg}");
+            assert!(
+                err.to_string().contains(msg),
+                "{err} does not contain {msg}"
+            );
         }
     }
 }

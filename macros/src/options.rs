@@ -26,15 +26,22 @@ impl Parse for Item {
                 "math" => Ok(Item::Math(input.parse()?)),
                 other => Err(syn::Error::new(
                     key.span(),
-                    format!("unknown option `{other}`; expected `precision = f32|f64` or `math = path`"),
+                    format!(
+                        "unknown option `{other}`; expected `precision = f32|f64` or `math = path`"
+                    ),
                 )),
             };
         }
         if input.peek(syn::token::Paren) {
             let content;
             let paren = parenthesized!(content in input);
-            let forms: Punctuated<Ident, Token![,]> = content.parse_terminated(Ident::parse, Token![,])?;
-            return Ok(Item::Kernel(key, forms.into_iter().collect(), paren.span.join()));
+            let forms: Punctuated<Ident, Token![,]> =
+                content.parse_terminated(Ident::parse, Token![,])?;
+            return Ok(Item::Kernel(
+                key,
+                forms.into_iter().collect(),
+                paren.span.join(),
+            ));
         }
         Err(syn::Error::new(
             key.span(),
@@ -49,7 +56,8 @@ fn names<T: Copy>(all: &[T], f: fn(T) -> &'static str) -> String {
 
 /// Parses the macro input.
 pub fn parse(tokens: TokenStream) -> syn::Result<Request> {
-    let items = syn::parse::Parser::parse2(Punctuated::<Item, Token![,]>::parse_terminated, tokens)?;
+    let items =
+        syn::parse::Parser::parse2(Punctuated::<Item, Token![,]>::parse_terminated, tokens)?;
     let mut precision = None;
     let mut math = None;
     let mut kernels: Vec<(Kernel, Vec<Form>)> = Vec::new();
@@ -81,32 +89,46 @@ pub fn parse(tokens: TokenStream) -> syn::Result<Request> {
                 let kernel = Kernel::parse(&name).ok_or_else(|| {
                     syn::Error::new(
                         id.span(),
-                        format!("unknown kernel `{name}`; expected one of: {}", names(&Kernel::ALL, Kernel::name)),
+                        format!(
+                            "unknown kernel `{name}`; expected one of: {}",
+                            names(&Kernel::ALL, Kernel::name)
+                        ),
                     )
                 })?;
                 if kernels.iter().any(|(k, _)| *k == kernel) {
-                    return Err(syn::Error::new(id.span(), format!("kernel `{name}` given twice")));
+                    return Err(syn::Error::new(
+                        id.span(),
+                        format!("kernel `{name}` given twice"),
+                    ));
                 }
                 if forms.is_empty() {
                     return Err(syn::Error::new(
                         span,
-                        format!("list at least one form of `{name}`: {}", names(kernel.forms(), Form::name)),
+                        format!(
+                            "list at least one form of `{name}`: {}",
+                            names(kernel.forms(), Form::name)
+                        ),
                     ));
                 }
                 let mut fs = Vec::new();
                 for f in forms {
                     let fname = f.to_string();
-                    let form = Form::parse(&fname).filter(|x| kernel.forms().contains(x)).ok_or_else(|| {
-                        syn::Error::new(
-                            f.span(),
-                            format!(
-                                "kernel `{name}` has no form `{fname}`; available: {}",
-                                names(kernel.forms(), Form::name)
-                            ),
-                        )
-                    })?;
+                    let form = Form::parse(&fname)
+                        .filter(|x| kernel.forms().contains(x))
+                        .ok_or_else(|| {
+                            syn::Error::new(
+                                f.span(),
+                                format!(
+                                    "kernel `{name}` has no form `{fname}`; available: {}",
+                                    names(kernel.forms(), Form::name)
+                                ),
+                            )
+                        })?;
                     if fs.contains(&form) {
-                        return Err(syn::Error::new(f.span(), format!("form `{fname}` given twice")));
+                        return Err(syn::Error::new(
+                            f.span(),
+                            format!("form `{fname}` given twice"),
+                        ));
                     }
                     fs.push(form);
                 }
@@ -114,13 +136,24 @@ pub fn parse(tokens: TokenStream) -> syn::Result<Request> {
             }
         }
     }
-    let precision = precision
-        .ok_or_else(|| syn::Error::new(Span::call_site(), "missing `precision = f32` or `precision = f64`"))?;
+    let precision = precision.ok_or_else(|| {
+        syn::Error::new(
+            Span::call_site(),
+            "missing `precision = f32` or `precision = f64`",
+        )
+    })?;
     if kernels.is_empty() {
         return Err(syn::Error::new(
             Span::call_site(),
-            format!("no kernel requested; add e.g. `sh2(quaternion)` (kernels: {})", names(&Kernel::ALL, Kernel::name)),
+            format!(
+                "no kernel requested; add e.g. `sh2(quaternion)` (kernels: {})",
+                names(&Kernel::ALL, Kernel::name)
+            ),
         ));
     }
-    Ok(Request { precision, kernels, math })
+    Ok(Request {
+        precision,
+        kernels,
+        math,
+    })
 }

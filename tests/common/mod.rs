@@ -17,7 +17,9 @@ pub struct Row {
 
 /// Loads `tests/data/{name}.csv`.
 pub fn load(name: &str) -> Vec<Row> {
-    let path = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("tests/data").join(format!("{name}.csv"));
+    let path = PathBuf::from(env!("CARGO_MANIFEST_DIR"))
+        .join("tests/data")
+        .join(format!("{name}.csv"));
     let text = std::fs::read_to_string(&path).unwrap_or_else(|e| panic!("{}: {e}", path.display()));
     let n_in = n_inputs(name);
     text.lines()
@@ -25,8 +27,18 @@ pub fn load(name: &str) -> Vec<Row> {
         .map(|l| {
             let mut f = l.split(',');
             let class = f.next().unwrap().to_string();
-            let nums: Vec<f64> = f.map(|x| x.trim().parse().unwrap_or_else(|_| panic!("bad number {x}"))).collect();
-            Row { class, input: nums[..n_in].to_vec(), output: nums[n_in..].to_vec() }
+            let nums: Vec<f64> = f
+                .map(|x| {
+                    x.trim()
+                        .parse()
+                        .unwrap_or_else(|_| panic!("bad number {x}"))
+                })
+                .collect();
+            Row {
+                class,
+                input: nums[..n_in].to_vec(),
+                output: nums[n_in..].to_vec(),
+            }
         })
         .collect()
 }
@@ -65,18 +77,24 @@ macro_rules! flat_eval {
             match (kernel, form) {
                 ("sh2", "theta_phi") => raw::$t::sh2_theta_phi(x[0], x[1]).as_flattened().to_vec(),
                 ("sh2", "euler") => raw::$t::sh2_euler(x[0], x[1], x[2]).as_flattened().to_vec(),
-                ("sh2", "quaternion") => raw::$t::sh2_quaternion([x[0], x[1], x[2], x[3]]).as_flattened().to_vec(),
+                ("sh2", "quaternion") => raw::$t::sh2_quaternion([x[0], x[1], x[2], x[3]])
+                    .as_flattened()
+                    .to_vec(),
                 ("sh2", "matrix") => raw::$t::sh2_matrix(cols(x)).as_flattened().to_vec(),
-                ("wigner_d2", "euler") => {
-                    raw::$t::wigner_d2_euler(x[0], x[1], x[2]).as_flattened().as_flattened().to_vec()
-                }
-                ("wigner_d2", "quaternion") => raw::$t::wigner_d2_quaternion([x[0], x[1], x[2], x[3]])
+                ("wigner_d2", "euler") => raw::$t::wigner_d2_euler(x[0], x[1], x[2])
                     .as_flattened()
                     .as_flattened()
                     .to_vec(),
-                ("wigner_d2", "matrix") => {
-                    raw::$t::wigner_d2_matrix(cols(x)).as_flattened().as_flattened().to_vec()
+                ("wigner_d2", "quaternion") => {
+                    raw::$t::wigner_d2_quaternion([x[0], x[1], x[2], x[3]])
+                        .as_flattened()
+                        .as_flattened()
+                        .to_vec()
                 }
+                ("wigner_d2", "matrix") => raw::$t::wigner_d2_matrix(cols(x))
+                    .as_flattened()
+                    .as_flattened()
+                    .to_vec(),
                 _ => panic!("unknown kernel/form {kernel}/{form}"),
             }
         }
@@ -97,5 +115,8 @@ pub fn scale(kernel: &str) -> f64 {
 /// Max absolute difference.
 pub fn max_abs_diff(a: &[f64], b: &[f64]) -> f64 {
     assert_eq!(a.len(), b.len());
-    a.iter().zip(b).map(|(x, y)| (x - y).abs()).fold(0.0, f64::max)
+    a.iter()
+        .zip(b)
+        .map(|(x, y)| (x - y).abs())
+        .fold(0.0, f64::max)
 }

@@ -82,7 +82,9 @@ impl Big {
     fn cmp(&self, o: &Big) -> Ordering {
         let a = self.clone().trim();
         let b = o.clone().trim();
-        a.0.len().cmp(&b.0.len()).then_with(|| a.0.iter().rev().cmp(b.0.iter().rev()))
+        a.0.len()
+            .cmp(&b.0.len())
+            .then_with(|| a.0.iter().rev().cmp(b.0.iter().rev()))
     }
 
     fn sub(&self, o: &Big) -> Big {
@@ -203,14 +205,19 @@ impl Big {
 /// notation (`-1.2345e-3`). Digits are truncated, not rounded: with 40 digits the
 /// literal is within 1e-39 relative of the true value, far below an f64 ulp.
 pub fn literal(c: Rational, b: u64, pi_half_powers: u32, sig: usize) -> String {
-    assert!(pi_half_powers <= 1, "s2l2-codegen: only π^(-1/2) factors are supported");
+    assert!(
+        pi_half_powers <= 1,
+        "s2l2-codegen: only π^(-1/2) factors are supported"
+    );
     if c.is_zero() {
         return "0.0".into();
     }
     let neg = c.num() < 0;
     let (n, d) = (c.num().unsigned_abs(), c.den() as u128);
     // value² = n² b / (d² π^k) = num / den.
-    let mut num = Big::from_u128(n).mul(&Big::from_u128(n)).mul(&Big::from_u128(b as u128));
+    let mut num = Big::from_u128(n)
+        .mul(&Big::from_u128(n))
+        .mul(&Big::from_u128(b as u128));
     let mut den = Big::from_u128(d).mul(&Big::from_u128(d));
     if pi_half_powers == 1 {
         num = num.mul(&Big::pow10(PI_100.len() - 1));
@@ -223,7 +230,13 @@ pub fn literal(c: Rational, b: u64, pi_half_powers: u32, sig: usize) -> String {
     // value = digits · 10^{-p}; exponent of the leading digit:
     let exp = digits.len() as i64 - 1 - p as i64;
     let mantissa: String = digits.chars().take(sig).collect();
-    format!("{}{}.{}e{}", if neg { "-" } else { "" }, &mantissa[..1], &mantissa[1..], exp)
+    format!(
+        "{}{}.{}e{}",
+        if neg { "-" } else { "" },
+        &mantissa[..1],
+        &mantissa[1..],
+        exp
+    )
 }
 
 #[cfg(test)]
@@ -232,12 +245,24 @@ mod tests {
 
     #[test]
     fn known_constants() {
-        assert_eq!(literal(Rational::int(1), 2, 0, 20), "1.4142135623730950488e0");
+        assert_eq!(
+            literal(Rational::int(1), 2, 0, 20),
+            "1.4142135623730950488e0"
+        );
         // 1/√π = 0.56418958354775628694807945156...
-        assert_eq!(literal(Rational::int(1), 1, 1, 20), "5.6418958354775628694e-1");
+        assert_eq!(
+            literal(Rational::int(1), 1, 1, 20),
+            "5.6418958354775628694e-1"
+        );
         // √(5/(4π)) = 0.63078313050504001206...
-        assert_eq!(literal(Rational::new(1, 2), 5, 1, 18), "6.30783130505040012e-1");
+        assert_eq!(
+            literal(Rational::new(1, 2), 5, 1, 18),
+            "6.30783130505040012e-1"
+        );
         assert_eq!(literal(Rational::new(-3, 1000), 1, 0, 5), "-3.0000e-3");
-        assert_eq!(Big::from_decimal("123456789012345678901234567890").to_decimal(), "123456789012345678901234567890");
+        assert_eq!(
+            Big::from_decimal("123456789012345678901234567890").to_decimal(),
+            "123456789012345678901234567890"
+        );
     }
 }

@@ -82,7 +82,10 @@ impl Num {
 
     /// `√r` of a non-negative rational `r`.
     pub fn sqrt_rat(r: Rational) -> Num {
-        assert!(r.num() >= 0, "s2l2-codegen: square root of a negative rational");
+        assert!(
+            r.num() >= 0,
+            "s2l2-codegen: square root of a negative rational"
+        );
         if r.is_zero() {
             return Num::zero();
         }
@@ -166,7 +169,10 @@ impl Add for Num {
     type Output = Num;
     fn add(mut self, o: Num) -> Num {
         for (b, (x, y)) in o.terms {
-            let e = self.terms.entry(b).or_insert((Rational::ZERO, Rational::ZERO));
+            let e = self
+                .terms
+                .entry(b)
+                .or_insert((Rational::ZERO, Rational::ZERO));
             e.0 = e.0 + x;
             e.1 = e.1 + y;
             if e.0.is_zero() && e.1.is_zero() {
@@ -227,7 +233,11 @@ impl fmt::Display for Num {
         }
         let mut first = true;
         for (&b, &(x, y)) in &self.terms {
-            let rad = if b == 1 { String::new() } else { format!("√{b}") };
+            let rad = if b == 1 {
+                String::new()
+            } else {
+                format!("√{b}")
+            };
             for (c, unit) in [(x, ""), (y, "i")] {
                 if c.is_zero() {
                     continue;
@@ -236,7 +246,11 @@ impl fmt::Display for Num {
                     write!(f, " + ")?;
                 }
                 first = false;
-                let sep = if rad.is_empty() && unit.is_empty() { "" } else { "·" };
+                let sep = if rad.is_empty() && unit.is_empty() {
+                    ""
+                } else {
+                    "·"
+                };
                 write!(f, "({c}){sep}{unit}{rad}")?;
             }
         }
@@ -263,7 +277,10 @@ mod tests {
         assert_eq!(&r2 * &r3, r6);
         assert_eq!(&r6 * &r3, Num::sqrt_rat(Rational::int(18)));
         assert_eq!(Num::sqrt_rat(Rational::int(18)), Num::int(3) * r2.clone());
-        assert_eq!(Num::sqrt_rat(Rational::new(1, 2)), r2.scale(Rational::new(1, 2)));
+        assert_eq!(
+            Num::sqrt_rat(Rational::new(1, 2)),
+            r2.scale(Rational::new(1, 2))
+        );
         assert_eq!(Num::i() * Num::i(), Num::int(-1));
         assert_eq!((Num::i() + Num::int(1)).conj(), Num::int(1) - Num::i());
         assert_eq!(square_free_split(72), (6, 2));

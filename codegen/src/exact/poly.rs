@@ -128,7 +128,10 @@ impl Poly {
 
     /// `x^e` (negative `e` only for unit variables).
     pub fn var_pow(x: Var, e: i8) -> Poly {
-        assert!(e >= 0 || x.kind() == Kind::Unit, "s2l2-codegen: negative power of a real variable");
+        assert!(
+            e >= 0 || x.kind() == Kind::Unit,
+            "s2l2-codegen: negative power of a real variable"
+        );
         let mut m = [0; NV];
         m[x.0 as usize] = e;
         let mut p = Poly::zero();
@@ -249,14 +252,22 @@ impl Poly {
     }
 
     fn invert_monomial(&self) -> Poly {
-        assert!(self.terms.len() == 1, "s2l2-codegen: inverting a non-monomial");
+        assert!(
+            self.terms.len() == 1,
+            "s2l2-codegen: inverting a non-monomial"
+        );
         let (m, k) = self.terms.iter().next().expect("one term");
         let mut mi = *m;
         for (i, e) in mi.iter_mut().enumerate() {
-            assert!(*e == 0 || VARS[i].1 == Kind::Unit, "s2l2-codegen: inverting a real variable");
+            assert!(
+                *e == 0 || VARS[i].1 == Kind::Unit,
+                "s2l2-codegen: inverting a real variable"
+            );
             *e = -*e;
         }
-        let kr = k.as_rational().expect("s2l2-codegen: inverting a non-rational coefficient");
+        let kr = k
+            .as_rational()
+            .expect("s2l2-codegen: inverting a non-rational coefficient");
         let mut p = Poly::zero();
         p.add_term(mi, Num::rat(kr.recip()));
         p
@@ -328,7 +339,11 @@ pub fn format_mono(m: &Mono) -> String {
             continue;
         }
         let name = VARS[i].0;
-        parts.push(if e == 1 { name.to_string() } else { format!("{name}^{e}") });
+        parts.push(if e == 1 {
+            name.to_string()
+        } else {
+            format!("{name}^{e}")
+        });
     }
     if parts.is_empty() {
         "1".to_string()
@@ -453,7 +468,15 @@ mod tests {
         // (a²)^-1 substitution of u → a².
         let inv = Poly::var_pow(Var::named("u"), -1);
         let a2 = Poly::var("a").pow(2);
-        assert_eq!(inv.subst(&[(Var::named("u"), a2)]), Poly::var_pow(Var::named("a"), -2));
-        assert_eq!((&c + &s).pow(2).homogeneous_degree(&[Var::named("C"), Var::named("S")]), Some(2));
+        assert_eq!(
+            inv.subst(&[(Var::named("u"), a2)]),
+            Poly::var_pow(Var::named("a"), -2)
+        );
+        assert_eq!(
+            (&c + &s)
+                .pow(2)
+                .homogeneous_degree(&[Var::named("C"), Var::named("S")]),
+            Some(2)
+        );
     }
 }

@@ -97,7 +97,10 @@ impl Add for Rational {
 impl Neg for Rational {
     type Output = Rational;
     fn neg(self) -> Rational {
-        Rational { num: checked("negation", self.num.checked_neg()), den: self.den }
+        Rational {
+            num: checked("negation", self.num.checked_neg()),
+            den: self.den,
+        }
     }
 }
 

@@ -1,0 +1,214 @@
+//! The command line.
+
+use std::ffi::OsString;
+use std::fmt;
+
+use crate::eval;
+use crate::kernel::Kernel;
+use crate::real::Precision;
+use crate::usage;
+
+/// What to do.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Command {
+    /// Print this help text to stdout.
+    Help(&'static str),
+    /// `s2l2 eval`.
+    Eval(eval::Options),
+}
+
+/// A bad command line: the problem and the synopsis of the command.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct UsageError {
+    /// The problem.
+    pub message: String,
+    /// The command's one-line synopsis.
+    pub synopsis: &'static str,
+    /// How to get the full help.
+    pub help: &'static str,
+}
+
+impl fmt::Display for UsageError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        write!(
+            f,
+            "{}\n{}\nRun '{}' for details.",
+            self.message, self.synopsis, self.help
+        )
+    }
+}
+
+/// Parses the arguments after the program name.
+pub fn parse<I: IntoIterator<Item = S>, S: Into<OsString>>(args: I) -> Result<Command, UsageError> {
+    let main = |message: String| UsageError {
+        message,
+        synopsis: usage::MAIN_SYNOPSIS,
+        help: "s2l2 --help",
+    };
+    let args = args
+        .into_iter()
+        .map(|a| {
+            a.into()
+                .into_string()
+                .map_err(|a| main(format!("argument {a:?} is not valid UTF-8")))
+        })
+        .collect::<Result<Vec<String>, _>>()?;
+    let Some((command, rest)) = args.split_first() else {
+        return Err(main("missing COMMAND".into()));
+    };
+    match command.as_str() {
+        "-h" | "--help" => Ok(Command::Help(usage::MAIN)),
+        "eval" => parse_eval(rest),
+        flag if flag.starts_with('-') => Err(main(format!("unknown option {flag:?}"))),
+        other => Err(main(format!("unknown command {other:?} (expected eval)"))),
+    }
+}
+
+/// Parses the arguments of `s2l2 eval`.
+fn parse_eval(args: &[String]) -> Result<Command, UsageError> {
+    let error = |message: String| UsageError {
+        message,
+        synopsis: usage::EVAL_SYNOPSIS,
+        help: "s2l2 eval --help",
+    };
+    if args.iter().any(|a| a == "-h" || a == "--help") {
+        return Ok(Command::Help(usage::EVAL));
+    }
+    let (mut kernel, mut form, mut precision) = (None, None, None);
+    let mut args = args.iter();
+    while let Some(arg) = args.next() {
+        let (flag, inline) = match arg.split_once('=') {
+            Some((flag, value)) if flag.starts_with("--") => (flag, Some(value)),
+            _ => (arg.as_str(), None),
+        };
+        let slot = match flag {
+            "--form" => &mut form,
+            "--precision" => &mut precision,
+            _ if flag.starts_with('-') => return Err(error(format!("unknown option {arg:?}"))),
+            _ if kernel.is_some() => return Err(error(format!("unexpected argument {arg:?}"))),
+            _ => {
+                kernel = Some(arg.as_str());
+                continue;
+            }
+        };
+        if slot.is_some() {
+            return Err(error(format!("{flag} given twice")));
+        }
+        let value = inline.or_else(|| args.next().map(String::as_str));
+        *slot = Some(value.ok_or_else(|| error(format!("{flag} needs a value")))?);
+    }
+    let kernel = kernel.ok_or_else(|| error("missing KERNEL (sh2 or wigner-d2)".into()))?;
+    let kernel = Kernel::new(kernel, form).map_err(error)?;
+    let precision = precision
+        .map_or(Ok(Precision::F64), Precision::parse)
+        .map_err(error)?;
+    Ok(Command::Eval(eval::Options { kernel, precision }))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::kernel::{Form, Rotation};
+
+    fn eval(kernel: Kernel, precision: Precision) -> Result<Command, UsageError> {
+        Ok(Command::Eval(eval::Options { kernel, precision }))
+    }
+
+    fn message(args: &[&str]) -> String {
+        parse(args).unwrap_err().message
+    }
+
+    #[test]
+    fn eval_options() {
+        let q = Kernel::Sh2(Form::Rotation(Rotation::Quaternion));
+        assert_eq!(
+            parse(["eval", "sh2", "--form", "quaternion"]),
+            eval(q, Precision::F64)
+        );
+        assert_eq!(
+            parse(["eval", "--form=quaternion", "sh2"]),
+            eval(q, Precision::F64)
+        );
+        assert_eq!(
+            parse(["eval", "sh2", "--precision", "f32", "--form", "quaternion"]),
+            eval(q, Precision::F32)
+        );
+        let d = Kernel::WignerD2(Rotation::Matrix);
+        assert_eq!(
+            parse(["eval", "wigner-d2", "--form", "matrix", "--precision=f64"]),
+            eval(d, Precision::F64)
+        );
+    }
+
+    #[test]
+    fn help() {
+        assert_eq!(parse(["--help"]), Ok(Command::Help(usage::MAIN)));
+        assert_eq!(parse(["-h"]), Ok(Command::Help(usage::MAIN)));
+        assert_eq!(parse(["eval", "--help"]), Ok(Command::Help(usage::EVAL)));
+        assert_eq!(
+            parse(["eval", "bogus", "--bogus", "-h"]),
+            Ok(Command::Help(usage::EVAL))
+        );
+    }
+
+    #[test]
+    fn usage_errors() {
+        assert_eq!(message(&[]), "missing COMMAND");
+        assert_eq!(
+            message(&["validate"]),
+            "unknown command \"validate\" (expected eval)"
+        );
+        assert_eq!(message(&["--form"]), "unknown option \"--form\"");
+        assert_eq!(message(&["eval"]), "missing KERNEL (sh2 or wigner-d2)");
+        assert_eq!(
+            message(&["eval", "--form", "euler"]),
+            "missing KERNEL (sh2 or wigner-d2)"
+        );
+        assert_eq!(message(&["eval", "sh2"]), "missing --form FORM");
+        assert_eq!(message(&["eval", "sh2", "--form"]), "--form needs a value");
+        assert_eq!(
+            message(&["eval", "sh2", "--form", "euler", "--form", "euler"]),
+            "--form given twice"
+        );
+        assert_eq!(
+            message(&["eval", "sh2", "--form", "euler", "--fast"]),
+            "unknown option \"--fast\""
+        );
+        assert_eq!(
+            message(&["eval", "sh2", "--form", "euler", "-x"]),
+            "unknown option \"-x\""
+        );
+        assert_eq!(
+            message(&["eval", "sh2", "wigner-d2", "--form", "euler"]),
+            "unexpected argument \"wigner-d2\""
+        );
+        assert!(message(&["eval", "sh3", "--form", "euler"]).starts_with("unknown kernel \"sh3\""));
+        assert!(message(&["eval", "sh2", "--form", "polar"]).starts_with("unknown form \"polar\""));
+        assert!(message(&["eval", "wigner-d2", "--form", "theta-phi"])
+            .contains("theta-phi is not valid for wigner-d2"));
+        assert!(
+            message(&["eval", "sh2", "--form", "euler", "--precision", "f16"])
+                .starts_with("unknown precision \"f16\"")
+        );
+    }
+
+    #[test]
+    fn error_text_names_the_problem_and_the_synopsis() {
+        let e = parse(["eval", "sh2"]).unwrap_err();
+        assert_eq!(
+            e.to_string(),
+            format!(
+                "missing --form FORM\n{}\nRun 's2l2 eval --help' for details.",
+                usage::EVAL_SYNOPSIS
+            )
+        );
+    }
+
+    #[cfg(unix)]
+    #[test]
+    fn non_utf8_argument() {
+        use std::os::unix::ffi::OsStringExt;
+        let e = parse([OsString::from("eval"), OsString::from_vec(vec![0xff])]).unwrap_err();
+        assert!(e.message.contains("not valid UTF-8"));
+    }
+}

@@ -1,0 +1,208 @@
+//! `s2l2 eval`: one output row per input row, streamed.
+
+use std::fmt;
+use std::io::{self, BufRead, BufReader, BufWriter, Read, Write};
+
+use crate::kernel::{Kernel, Output};
+use crate::real::{Precision, Real};
+use crate::rows::{self, RowError};
+
+/// The options of `s2l2 eval`.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct Options {
+    /// The kernel and its input form.
+    pub kernel: Kernel,
+    /// The precision of the inputs, kernels and outputs.
+    pub precision: Precision,
+}
+
+/// Why `s2l2 eval` stopped.
+#[derive(Debug)]
+pub enum Error {
+    /// A bad input line (every earlier row has been written and flushed).
+    Input {
+        /// Its 1-based number.
+        line: usize,
+        /// What is wrong with it.
+        error: LineError,
+    },
+    /// Reading the input failed.
+    Read(io::Error),
+    /// Writing the output failed.
+    Write(io::Error),
+}
+
+/// What is wrong with an input line.
+#[derive(Debug, PartialEq, Eq)]
+pub enum LineError {
+    /// Not a row of the form.
+    Row(RowError),
+    /// Not UTF-8 from this 1-based character column on.
+    Utf8 {
+        /// The column.
+        column: usize,
+    },
+}
+
+impl fmt::Display for Error {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            Self::Input {
+                line,
+                error: LineError::Row(e),
+            } => match e.column() {
+                Some(column) => write!(f, "line {line}, column {column}: {e}"),
+                None => write!(f, "line {line}: {e}"),
+            },
+            Self::Input {
+                line,
+                error: LineError::Utf8 { column },
+            } => write!(f, "line {line}, column {column}: not valid UTF-8"),
+            Self::Read(e) => write!(f, "error reading the input: {e}"),
+            Self::Write(e) => write!(f, "error writing the output: {e}"),
+        }
+    }
+}
+
+/// Evaluates `options.kernel` on each row of `input` and writes the results to
+/// `output`, flushing whenever no more input is buffered.
+pub fn run<R: Read, W: Write>(options: Options, input: R, output: W) -> Result<(), Error> {
+    let input = BufReader::with_capacity(1 << 16, input);
+    let output = BufWriter::with_capacity(1 << 16, output);
+    match options.precision {
+        Precision::F64 => stream::<f64, _, _>(options.kernel, input, output),
+        Precision::F32 => stream::<f32, _, _>(options.kernel, input, output),
+    }
+}
+
+fn stream<T: Real, R: Read, W: Write>(
+    kernel: Kernel,
+    mut input: BufReader<R>,
+    mut output: BufWriter<W>,
+) -> Result<(), Error> {
+    let form = kernel.form();
+    let names = form.columns();
+    let mut line = Vec::new();
+    let mut x = [T::default(); 9];
+    let x = &mut x[..names.len()];
+    for number in 1.. {
+        if input.buffer().is_empty() {
+            output.flush().map_err(Error::Write)?;
+        }
+        line.clear();
+        if input.read_until(b'\n', &mut line).map_err(Error::Read)? == 0 {
+            break;
+        }
+        let parsed = match std::str::from_utf8(&line) {
+            Ok(text) if rows::is_ignored(text) => continue,
+            Ok(text) => rows::parse_row(text, form.name(), names, x).map_err(LineError::Row),
+            Err(e) => Err(LineError::Utf8 {
+                column: String::from_utf8_lossy(&line[..e.valid_up_to()])
+                    .chars()
+                    .count()
+                    + 1,
+            }),
+        };
+        if let Err(error) = parsed {
+            output.flush().map_err(Error::Write)?;
+            return Err(Error::Input {
+                line: number,
+                error,
+            });
+        }
+        write_row(&mut output, kernel.evaluate(x)).map_err(Error::Write)?;
+    }
+    output.flush().map_err(Error::Write)
+}
+
+/// Writes the numbers of `out` comma-separated, in shortest round-trip form.
+fn write_row<T: Real, W: Write>(w: &mut W, out: Output<T>) -> io::Result<()> {
+    let mut sep = "";
+    let mut put = |x: &T| {
+        let r = write!(w, "{sep}{x:?}");
+        sep = ",";
+        r
+    };
+    match out {
+        Output::Sh2(y) => y.iter().flatten().try_for_each(&mut put)?,
+        Output::WignerD2(d) => d.iter().flatten().flatten().try_for_each(&mut put)?,
+    }
+    writeln!(w)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::kernel::{Form, Rotation};
+
+    const SH2_Q: Options = Options {
+        kernel: Kernel::Sh2(Form::Rotation(Rotation::Quaternion)),
+        precision: Precision::F64,
+    };
+
+    fn eval(options: Options, input: &str) -> (String, Result<(), Error>) {
+        let mut out = Vec::new();
+        let r = run(options, input.as_bytes(), &mut out);
+        (String::from_utf8(out).unwrap(), r)
+    }
+
+    #[test]
+    fn identity_row() {
+        let (out, r) = eval(SH2_Q, "# q0 q1 q2 q3\n\n1,0,0,0\n");
+        r.unwrap();
+        let y: Vec<f64> = out
+            .strip_suffix('\n')
+            .unwrap()
+            .split(',')
+            .map(|x| x.parse().unwrap())
+            .collect();
+        assert_eq!(y.len(), 10);
+        assert!((y[0] - (5.0 / (4.0 * std::f64::consts::PI)).sqrt()).abs() < 1e-15);
+        assert!(y[1..].iter().all(|&x| x == 0.0));
+    }
+
+    #[test]
+    fn no_newline_at_end_and_crlf() {
+        let (out, r) = eval(SH2_Q, "1 0 0 0\r\n1 0 0 0");
+        r.unwrap();
+        assert_eq!(out.lines().count(), 2);
+    }
+
+    #[test]
+    fn bad_row_stops_after_the_rows_before() {
+        let (out, r) = eval(SH2_Q, "1,0,0,0\n# c\n1,0,zero,0\n1,0,0,0\n");
+        assert_eq!(out.lines().count(), 1);
+        let e = r.unwrap_err();
+        assert_eq!(
+            e.to_string(),
+            "line 3, column 5: \"zero\" is not a number (field 3 of 4, q2)"
+        );
+        let (_, r) = eval(SH2_Q, "1,0,0\n");
+        assert_eq!(
+            r.unwrap_err().to_string(),
+            "line 1: expected 4 numbers for quaternion input, found 3"
+        );
+    }
+
+    #[test]
+    fn invalid_utf8() {
+        let mut out = Vec::new();
+        let e = run(SH2_Q, &b"1,0,0,0\n1,\xce\xb8,\xff\n"[..], &mut out).unwrap_err();
+        assert_eq!(e.to_string(), "line 2, column 5: not valid UTF-8");
+        assert_eq!(out.iter().filter(|&&b| b == b'\n').count(), 1);
+    }
+
+    #[test]
+    fn wigner_rows_have_50_numbers() {
+        let options = Options {
+            kernel: Kernel::WignerD2(Rotation::Euler),
+            precision: Precision::F32,
+        };
+        let (out, r) = eval(options, "0 0 0\n0.1 0.2 0.3\n");
+        r.unwrap();
+        for row in out.lines() {
+            assert_eq!(row.split(',').count(), 50);
+            assert!(row.split(',').all(|x| x.parse::<f32>().is_ok()));
+        }
+    }
+}

@@ -1,0 +1,74 @@
+//! The `s2l2` command line: a reference oracle over the library's kernels.
+//!
+//! `s2l2 eval KERNEL --form FORM [--precision f64|f32]` reads rows of numbers
+//! from stdin and writes one row of kernel values per row to stdout; see
+//! [`usage::EVAL`].
+
+#![warn(missing_docs)]
+
+pub mod args;
+pub mod eval;
+pub mod kernel;
+pub mod real;
+pub mod rows;
+pub mod usage;
+
+use std::ffi::OsString;
+use std::io::{self, Read, Write};
+
+use args::Command;
+
+/// Exit status on success.
+pub const EXIT_OK: u8 = 0;
+/// Exit status on an I/O error.
+pub const EXIT_IO: u8 = 1;
+/// Exit status on a usage error or bad input.
+pub const EXIT_USAGE: u8 = 2;
+
+/// Runs the command line `args` (without the program name) and returns the
+/// exit status; messages go to `stderr`.
+pub fn run<I, S, R, W, E>(args: I, stdin: R, mut stdout: W, mut stderr: E) -> u8
+where
+    I: IntoIterator<Item = S>,
+    S: Into<OsString>,
+    R: Read,
+    W: Write,
+    E: Write,
+{
+    let command = match args::parse(args) {
+        Ok(command) => command,
+        Err(e) => {
+            let _ = writeln!(stderr, "s2l2: {e}");
+            return EXIT_USAGE;
+        }
+    };
+    match command {
+        Command::Help(text) => match stdout
+            .write_all(text.as_bytes())
+            .and_then(|()| stdout.flush())
+        {
+            Ok(()) => EXIT_OK,
+            Err(e) => write_failed(&e, stderr),
+        },
+        Command::Eval(options) => match eval::run(options, stdin, stdout) {
+            Ok(()) => EXIT_OK,
+            Err(eval::Error::Write(e)) => write_failed(&e, stderr),
+            Err(e @ eval::Error::Read(_)) => {
+                let _ = writeln!(stderr, "s2l2: {e}");
+                EXIT_IO
+            }
+            Err(e @ eval::Error::Input { .. }) => {
+                let _ = writeln!(stderr, "s2l2: {e}");
+                EXIT_USAGE
+            }
+        },
+    }
+}
+
+/// A failed write to stdout: quiet on a broken pipe (the reader is gone).
+fn write_failed<E: Write>(e: &io::Error, mut stderr: E) -> u8 {
+    if e.kind() != io::ErrorKind::BrokenPipe {
+        let _ = writeln!(stderr, "s2l2: error writing stdout: {e}");
+    }
+    EXIT_IO
+}

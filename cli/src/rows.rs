@@ -1,0 +1,338 @@
+//! Splitting an input line into numbers.
+//!
+//! Fields are separated by white space and/or one comma. A comma before the
+//! first field, after the last one or right after another comma makes an empty
+//! field, which is an error. Columns are 1-based character (not byte) columns.
+
+use std::fmt;
+use std::str::FromStr;
+
+/// One field of a line.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct Field<'a> {
+    /// 1-based number of the field in its line.
+    pub number: usize,
+    /// 1-based character column of its first character.
+    pub column: usize,
+    /// The text, without separators.
+    pub text: &'a str,
+}
+
+/// Why a line is not a row of numbers.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub enum RowError {
+    /// A leading, trailing or doubled comma, at the column of that comma.
+    EmptyField {
+        /// The number the field would have.
+        number: usize,
+        /// The column of the extra comma.
+        column: usize,
+    },
+    /// Not as many fields as the form has columns.
+    Count {
+        /// The name of the form.
+        form: &'static str,
+        /// Its number of columns.
+        expected: usize,
+        /// The number of fields.
+        found: usize,
+    },
+    /// A field that `str::parse` rejects.
+    NotANumber {
+        /// The field's number.
+        number: usize,
+        /// The number of fields in the row.
+        of: usize,
+        /// The name of the column.
+        name: &'static str,
+        /// Its column.
+        column: usize,
+        /// Its text.
+        text: String,
+    },
+}
+
+impl RowError {
+    /// The column the error points at, if any.
+    pub fn column(&self) -> Option<usize> {
+        match self {
+            Self::EmptyField { column, .. } | Self::NotANumber { column, .. } => Some(*column),
+            Self::Count { .. } => None,
+        }
+    }
+}
+
+/// The message, without line and column.
+impl fmt::Display for RowError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            Self::EmptyField { number, .. } => write!(
+                f,
+                "field {number} is empty (leading, trailing or doubled comma)"
+            ),
+            Self::Count {
+                form,
+                expected,
+                found,
+            } => write!(
+                f,
+                "expected {expected} numbers for {form} input, found {found}"
+            ),
+            Self::NotANumber {
+                number,
+                of,
+                name,
+                text,
+                ..
+            } => write!(
+                f,
+                "{text:?} is not a number (field {number} of {of}, {name})"
+            ),
+        }
+    }
+}
+
+/// Whether a line holds no row: blank, or a comment (`#` first non-blank).
+pub fn is_ignored(line: &str) -> bool {
+    matches!(line.trim_start().chars().next(), None | Some('#'))
+}
+
+/// The fields of a line, in order; stops after the first error.
+pub fn fields(line: &str) -> Fields<'_> {
+    Fields {
+        rest: line,
+        column: 1,
+        number: 0,
+        comma: None,
+        done: false,
+    }
+}
+
+/// Iterator returned by [`fields`].
+#[derive(Clone, Debug)]
+pub struct Fields<'a> {
+    rest: &'a str,
+    /// The column of the first character of `rest`.
+    column: usize,
+    /// Fields returned so far.
+    number: usize,
+    /// The column of a comma not yet followed by a field.
+    comma: Option<usize>,
+    done: bool,
+}
+
+impl<'a> Fields<'a> {
+    fn advance(&mut self, bytes: usize) {
+        self.column += self.rest[..bytes].chars().count();
+        self.rest = &self.rest[bytes..];
+    }
+
+    fn empty(&mut self, column: usize) -> Option<Result<Field<'a>, RowError>> {
+        self.done = true;
+        Some(Err(RowError::EmptyField {
+            number: self.number + 1,
+            column,
+        }))
+    }
+}
+
+impl<'a> Iterator for Fields<'a> {
+    type Item = Result<Field<'a>, RowError>;
+
+    fn next(&mut self) -> Option<Self::Item> {
+        while !self.done {
+            let blank = self.rest.len() - self.rest.trim_start().len();
+            self.advance(blank);
+            match self.rest.chars().next() {
+                None => {
+                    self.done = true;
+                    return self.comma.and_then(|c| self.empty(c));
+                }
+                Some(',') => {
+                    if self.number == 0 || self.comma.is_some() {
+                        return self.empty(self.column);
+                    }
+                    self.comma = Some(self.column);
+                    self.advance(1);
+                }
+                Some(_) => {
+                    let len = self
+                        .rest
+                        .find(|c: char| c == ',' || c.is_whitespace())
+                        .unwrap_or(self.rest.len());
+                    let (text, column) = (&self.rest[..len], self.column);
+                    self.advance(len);
+                    self.number += 1;
+                    self.comma = None;
+                    return Some(Ok(Field {
+                        number: self.number,
+                        column,
+                        text,
+                    }));
+                }
+            }
+        }
+        None
+    }
+}
+
+/// Parses a row of `form` with the given column `names` into `out`
+/// (`out.len() == names.len()`): first the separators, then the count, then
+/// each number.
+pub fn parse_row<T: FromStr>(
+    line: &str,
+    form: &'static str,
+    names: &'static [&'static str],
+    out: &mut [T],
+) -> Result<(), RowError> {
+    debug_assert_eq!(out.len(), names.len());
+    let mut found = 0;
+    for field in fields(line) {
+        field?;
+        found += 1;
+    }
+    if found != names.len() {
+        return Err(RowError::Count {
+            form,
+            expected: names.len(),
+            found,
+        });
+    }
+    for ((field, slot), name) in fields(line).flatten().zip(out.iter_mut()).zip(names) {
+        *slot = field.text.parse().map_err(|_| RowError::NotANumber {
+            number: field.number,
+            of: found,
+            name,
+            column: field.column,
+            text: field.text.to_owned(),
+        })?;
+    }
+    Ok(())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// `(column, text)` of each field, or the error message with its column.
+    fn split(line: &str) -> Result<Vec<(usize, &str)>, String> {
+        fields(line)
+            .enumerate()
+            .map(|(i, f)| {
+                let f = f.map_err(|e| format!("{}: {e}", e.column().unwrap()))?;
+                assert_eq!(f.number, i + 1);
+                Ok((f.column, f.text))
+            })
+            .collect()
+    }
+
+    const Q: &[&str] = &["q0", "q1", "q2", "q3"];
+
+    fn quaternion(line: &str) -> Result<[f64; 4], String> {
+        let mut q = [0.0; 4];
+        parse_row(line, "quaternion", Q, &mut q).map_err(|e| match e.column() {
+            Some(c) => format!("column {c}: {e}"),
+            None => e.to_string(),
+        })?;
+        Ok(q)
+    }
+
+    #[test]
+    fn separators() {
+        let want = Ok(vec![(1, "1"), (3, "2"), (5, "3")]);
+        assert_eq!(split("1,2,3"), want);
+        assert_eq!(split("1 2 3"), want);
+        assert_eq!(split("1\t2\t3"), want);
+        assert_eq!(split("1 2,3\r"), want);
+        assert_eq!(
+            split("  1 ,  2\t,\t 3  "),
+            Ok(vec![(3, "1"), (8, "2"), (13, "3")])
+        );
+        assert_eq!(split("1, 2 ,3"), Ok(vec![(1, "1"), (4, "2"), (7, "3")]));
+        assert_eq!(split(""), Ok(vec![]));
+        assert_eq!(split(" \t "), Ok(vec![]));
+    }
+
+    #[test]
+    fn empty_fields_point_at_the_extra_comma() {
+        let msg = "(leading, trailing or doubled comma)";
+        assert_eq!(split("1,2,"), Err(format!("4: field 3 is empty {msg}")));
+        assert_eq!(split("1,2 , "), Err(format!("5: field 3 is empty {msg}")));
+        assert_eq!(split("1,,2"), Err(format!("3: field 2 is empty {msg}")));
+        assert_eq!(split("1, ,2"), Err(format!("4: field 2 is empty {msg}")));
+        assert_eq!(split(",1"), Err(format!("1: field 1 is empty {msg}")));
+        assert_eq!(split("  ,"), Err(format!("3: field 1 is empty {msg}")));
+    }
+
+    #[test]
+    fn columns_count_characters() {
+        assert_eq!(split("θ,φ 1"), Ok(vec![(1, "θ"), (3, "φ"), (5, "1")]));
+        assert_eq!(
+            quaternion("1,0,0,ψ").unwrap_err(),
+            "column 7: \"ψ\" is not a number (field 4 of 4, q3)"
+        );
+        assert_eq!(
+            quaternion("π, 0, abc, 0").unwrap_err(),
+            "column 1: \"π\" is not a number (field 1 of 4, q0)"
+        );
+    }
+
+    #[test]
+    fn comments_and_blank_lines() {
+        for line in ["", "   ", "\t\r", "#", "# 1,0,0,0", "  \t# x"] {
+            assert!(is_ignored(line), "{line:?}");
+        }
+        for line in ["1", " 1 # x", ",", "x#"] {
+            assert!(!is_ignored(line), "{line:?}");
+        }
+        // A `#` after a number is not a comment.
+        assert_eq!(
+            quaternion("1 0 0 #").unwrap_err(),
+            "column 7: \"#\" is not a number (field 4 of 4, q3)"
+        );
+    }
+
+    #[test]
+    fn numbers() {
+        assert_eq!(quaternion("1,0,0,0"), Ok([1.0, 0.0, 0.0, 0.0]));
+        assert_eq!(
+            quaternion("+1, -0, 1e-300, .5"),
+            Ok([1.0, -0.0, 1e-300, 0.5])
+        );
+        let q = quaternion("inf -inf NaN infinity").unwrap();
+        assert_eq!(
+            (q[0], q[1], q[3]),
+            (f64::INFINITY, f64::NEG_INFINITY, f64::INFINITY)
+        );
+        assert!(q[2].is_nan());
+        assert!(quaternion("-0,0,0,0").unwrap()[0].is_sign_negative());
+        let mut x = [0.0f32; 2];
+        parse_row("0.1 1e-40", "theta-phi", &["theta", "phi"], &mut x).unwrap();
+        assert_eq!(x, [0.1f32, 1e-40f32]);
+    }
+
+    #[test]
+    fn counts_and_errors_in_order() {
+        assert_eq!(
+            quaternion("1,0,0").unwrap_err(),
+            "expected 4 numbers for quaternion input, found 3"
+        );
+        assert_eq!(
+            quaternion("1 0 0 0 0").unwrap_err(),
+            "expected 4 numbers for quaternion input, found 5"
+        );
+        // Separators first, then the count, then the numbers.
+        assert_eq!(
+            quaternion("x,0,").unwrap_err(),
+            "column 4: field 3 is empty (leading, trailing or doubled comma)"
+        );
+        assert_eq!(
+            quaternion("x,0").unwrap_err(),
+            "expected 4 numbers for quaternion input, found 2"
+        );
+        assert_eq!(
+            quaternion("1,x,y,0").unwrap_err(),
+            "column 3: \"x\" is not a number (field 2 of 4, q1)"
+        );
+    }
+}
