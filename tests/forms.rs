@@ -10,7 +10,11 @@ fn zyz(phi: f64, theta: f64, psi: f64) -> DQuat {
     DQuat::from_rotation_z(phi) * DQuat::from_rotation_y(theta) * DQuat::from_rotation_z(psi)
 }
 
-fn close<T: Into<f64> + Copy + std::fmt::Debug>(a: &[Complex<T>], b: &[Complex<T>], tol: f64) -> Result<(), TestCaseError> {
+fn close<T: Into<f64> + Copy + std::fmt::Debug>(
+    a: &[Complex<T>],
+    b: &[Complex<T>],
+    tol: f64,
+) -> Result<(), TestCaseError> {
     for (x, y) in a.iter().zip(b) {
         let d = ((x.re.into() - y.re.into()).powi(2) + (x.im.into() - y.im.into()).powi(2)).sqrt();
         prop_assert!(d <= tol, "{a:?} vs {b:?}: diff {d}");
@@ -27,7 +31,11 @@ fn angles() -> impl Strategy<Value = (f64, f64, f64)> {
     prop_oneof![
         (-4.0 * pi..4.0 * pi, 0.0..pi, -4.0 * pi..4.0 * pi),
         // poles and gimbal lock
-        (-pi..pi, prop_oneof![Just(0.0), Just(pi), Just(1e-300), Just(pi - 1e-16)], -pi..pi),
+        (
+            -pi..pi,
+            prop_oneof![Just(0.0), Just(pi), Just(1e-300), Just(pi - 1e-16)],
+            -pi..pi
+        ),
     ]
 }
 
@@ -75,7 +83,9 @@ fn unit_grid_quaternions_agree_across_forms() {
     // The 80 normalized quaternions with components in {−1, 0, 1}.
     let mut n = 0;
     for code in 0..81 {
-        let c: Vec<f64> = (0..4).map(|i| ((code / 3_i32.pow(i)) % 3 - 1) as f64).collect();
+        let c: Vec<f64> = (0..4)
+            .map(|i| ((code / 3_i32.pow(i)) % 3 - 1) as f64)
+            .collect();
         if c.iter().all(|&x| x == 0.0) {
             continue;
         }
@@ -83,7 +93,12 @@ fn unit_grid_quaternions_agree_across_forms() {
         let q = DQuat::from_xyzw(c[1], c[2], c[3], c[0]).normalize();
         let m = DMat3::from_quat(q);
         close(&sh2::quaternion(q), &sh2::matrix(m), 1e-15).unwrap();
-        close(&flat(wigner::quaternion(q)), &flat(wigner::matrix(m)), 1e-15).unwrap();
+        close(
+            &flat(wigner::quaternion(q)),
+            &flat(wigner::matrix(m)),
+            1e-15,
+        )
+        .unwrap();
         // Unnormalized: the same rotation.
         close(&sh2::quaternion(q * 7.5), &sh2::quaternion(q), 1e-15).unwrap();
     }

@@ -7,7 +7,8 @@ use s2l2::{sh2, wigner};
 /// Every output is NaN, except outputs that are identically zero for every input
 /// (e.g. Im ₂Y₂₀ of the θφ form), which stay 0.
 fn all_nan(v: &[num_complex::Complex<f64>]) -> bool {
-    v.iter().all(|c| (c.re.is_nan() || c.re == 0.0) && (c.im.is_nan() || c.im == 0.0))
+    v.iter()
+        .all(|c| (c.re.is_nan() || c.re == 0.0) && (c.im.is_nan() || c.im == 0.0))
         && v.iter().any(|c| c.re.is_nan())
 }
 
@@ -29,8 +30,12 @@ fn nan_in_gives_nan_out_without_panicking() {
     let y = sh2::theta_phi(0.3, n);
     assert!(y.iter().enumerate().all(|(m, c)| (m == 2) != c.re.is_nan()));
     assert!(all_nan(&sh2::euler(0.1, 0.2, n)));
-    assert!(all_nan(&sh2::quaternion(DQuat::from_xyzw(n, 0.0, 0.0, 1.0))));
-    assert!(all_nan(&wigner::quaternion(DQuat::from_xyzw(0.0, n, 0.0, 1.0)).concat()));
+    assert!(all_nan(&sh2::quaternion(DQuat::from_xyzw(
+        n, 0.0, 0.0, 1.0
+    ))));
+    assert!(all_nan(
+        &wigner::quaternion(DQuat::from_xyzw(0.0, n, 0.0, 1.0)).concat()
+    ));
     assert!(all_nan(&wigner::euler(0.1, n, 0.3).concat()));
     // A NaN matrix entry reaches every output that reads it.
     let mut m = DMat3::IDENTITY;
@@ -48,7 +53,9 @@ fn infinite_angles_give_nan() {
 
 #[test]
 fn zero_quaternion_gives_nan_and_scaling_is_harmless() {
-    assert!(all_nan(&sh2::quaternion(DQuat::from_xyzw(0.0, 0.0, 0.0, 0.0))));
+    assert!(all_nan(&sh2::quaternion(DQuat::from_xyzw(
+        0.0, 0.0, 0.0, 0.0
+    ))));
     let q = DQuat::from_xyzw(0.3, -0.1, 0.5, 0.8).normalize();
     for s in [1e-3, 7.5, 1e5, 1e30, 1e-30] {
         let a = sh2::quaternion(q * s);
@@ -101,7 +108,10 @@ fn poles_and_gimbal_lock_depend_on_the_frame_only() {
         }
     }
     // R_a = 0 and R_b = 0 exactly.
-    for q in [DQuat::from_xyzw(0.6, 0.8, 0.0, 0.0), DQuat::from_xyzw(0.0, 0.0, 0.6, 0.8)] {
+    for q in [
+        DQuat::from_xyzw(0.6, 0.8, 0.0, 0.0),
+        DQuat::from_xyzw(0.0, 0.0, 0.6, 0.8),
+    ] {
         let m = DMat3::from_quat(q);
         let (y, ym) = (sh2::quaternion(q), sh2::matrix(m));
         for k in 0..5 {
@@ -117,7 +127,10 @@ fn huge_angles_stay_on_the_sphere() {
         let s: f64 = sh2::euler(x, x, x).iter().map(|y| y.norm_sqr()).sum();
         assert!((s - want).abs() < 1e-15, "{x}");
     }
-    let s: f32 = sh2::euler(1e15_f32, 3.0, -1e15).iter().map(|y| y.norm_sqr()).sum();
+    let s: f32 = sh2::euler(1e15_f32, 3.0, -1e15)
+        .iter()
+        .map(|y| y.norm_sqr())
+        .sum();
     assert!((s - 0.397_887_36).abs() < 1e-6);
     let _ = Quat::IDENTITY;
 }

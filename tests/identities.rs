@@ -10,7 +10,9 @@ type C = Complex<f64>;
 
 fn quat() -> impl Strategy<Value = DQuat> {
     (-1.0..1.0f64, -1.0..1.0f64, -1.0..1.0f64, -1.0..1.0f64)
-        .prop_filter("non-zero", |(a, b, c, d)| a * a + b * b + c * c + d * d > 1e-3)
+        .prop_filter("non-zero", |(a, b, c, d)| {
+            a * a + b * b + c * c + d * d > 1e-3
+        })
         .prop_map(|(w, x, y, z)| DQuat::from_xyzw(x, y, z, w).normalize())
 }
 

@@ -420,9 +420,7 @@ fn gauss_solve(mut rows: Vec<Vec<Num>>, n: usize) -> Option<Vec<Num>> {
     let mut pivot_row = 0;
     let mut pivots = Vec::new();
     for col in 0..n {
-        let Some(r) = (pivot_row..rows.len()).find(|&r| !rows[r][col].is_zero()) else {
-            return None;
-        };
+        let r = (pivot_row..rows.len()).find(|&r| !rows[r][col].is_zero())?;
         rows.swap(pivot_row, r);
         let inv = rows[pivot_row][col].inv()?;
         let prow: Vec<Num> = rows[pivot_row].iter().map(|x| x * &inv).collect();
@@ -477,7 +475,8 @@ impl Forms {
     }
 }
 
-/// Derives every form. Fails only if the matrix-form linear systems have no
+/// Derives every form.
+#[allow(clippy::needless_range_loop)] // tensor index notation reads best as indices Fails only if the matrix-form linear systems have no
 /// solution (which would mean the quaternion form is not an ℓ = 2 object).
 pub fn derive() -> Result<Forms, String> {
     let ms: Vec<i32> = (-L..=L).collect();

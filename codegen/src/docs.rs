@@ -82,7 +82,7 @@ pub fn derivations(v: &Verified) -> Result<String, String> {
         .wigner(Form::Matrix)
         .iter()
         .flatten()
-        .map(|p| p.len())
+        .map(|p| p.n_terms())
         .sum();
     ctx.insert("wigner_matrix_terms", &mt);
     let proofs: Vec<Row> = v

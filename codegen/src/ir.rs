@@ -49,6 +49,17 @@ pub enum Node {
     Cos(Id),
 }
 
+/// A monomial as sorted `(variable slot, exponent)` pairs.
+type SparseMono = Vec<(usize, i8)>;
+
+/// The result of [`Program::eval_symbolic`].
+pub struct Evaluated {
+    /// Each output's polynomial and its power of `1/√π`.
+    pub outputs: Vec<(Poly, u32)>,
+    /// The arguments of the `Recip` nodes (each `Recip` evaluates to `rho`).
+    pub reciprocals: Vec<Poly>,
+}
+
 /// A complex value as two optional real nodes (`None` is an exact zero).
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
 pub struct Cx {
@@ -252,7 +263,7 @@ impl Program {
                 .iter()
                 .any(|(a, c)| a.0 as usize == v && c.im.is_some())
         };
-        let mut groups: BTreeMap<Vec<(usize, i8)>, Vec<(Vec<(usize, i8)>, Num)>> = BTreeMap::new();
+        let mut groups: BTreeMap<SparseMono, Vec<(SparseMono, Num)>> = BTreeMap::new();
         for (m, k) in p.terms() {
             let (mut cpart, mut rpart) = (Vec::new(), Vec::new());
             for (v, &e) in m.iter().enumerate() {
@@ -278,8 +289,8 @@ impl Program {
                 .expect("atom")
                 .1
         };
-        let mut rmemo: HashMap<Vec<(usize, i8)>, Id> = HashMap::new();
-        let mut cmemo: HashMap<Vec<(usize, i8)>, Cx> = HashMap::new();
+        let mut rmemo: HashMap<SparseMono, Id> = HashMap::new();
+        let mut cmemo: HashMap<SparseMono, Cx> = HashMap::new();
         let mut total = Cx { re: None, im: None };
         for (cpart, terms) in groups {
             let (mut re, mut im) = (None, None);
@@ -318,7 +329,7 @@ impl Program {
         &mut self,
         m: &[(usize, i8)],
         atom: &dyn Fn(usize) -> Cx,
-        memo: &mut HashMap<Vec<(usize, i8)>, Id>,
+        memo: &mut HashMap<SparseMono, Id>,
     ) -> Option<Id> {
         if m.is_empty() {
             return None;
@@ -355,7 +366,7 @@ impl Program {
         &mut self,
         m: &[(usize, i8)],
         atom: &dyn Fn(usize) -> Cx,
-        memo: &mut HashMap<Vec<(usize, i8)>, Cx>,
+        memo: &mut HashMap<SparseMono, Cx>,
     ) -> Cx {
         if let Some(&c) = memo.get(m) {
             return c;
@@ -441,7 +452,7 @@ impl Program {
         &self,
         inputs: &[Poly],
         trig: &dyn Fn(usize, bool) -> (Poly, Poly),
-    ) -> Result<(Vec<(Poly, u32)>, Vec<Poly>), String> {
+    ) -> Result<Evaluated, String> {
         let mut vals: Vec<(Poly, Option<u32>)> = Vec::with_capacity(self.nodes.len());
         let mut recips = Vec::new();
         let live = self.live();
@@ -508,12 +519,15 @@ impl Program {
             };
             vals.push(v);
         }
-        let outs = self
+        let outputs = self
             .outputs
             .iter()
             .map(|&o| (vals[o].0.clone(), vals[o].1.unwrap_or(0)))
             .collect();
-        Ok((outs, recips))
+        Ok(Evaluated {
+            outputs,
+            reciprocals: recips,
+        })
     }
 }
 

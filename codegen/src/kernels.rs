@@ -325,7 +325,8 @@ fn prove_inner(kp: &KernelProgram, f: &Forms) -> Result<usize, String> {
             _ => panic!("s2l2-codegen: unexpected trig node"),
         }
     };
-    let (outs, recips) = kp.program.eval_symbolic(&inputs, &trig)?;
+    let ev = kp.program.eval_symbolic(&inputs, &trig)?;
+    let (outs, recips) = (ev.outputs, ev.reciprocals);
     let want_pi = (kp.kernel == Kernel::Sh2) as u32;
     let rho = Poly::var("rho");
     if kp.normalizes {
@@ -350,7 +351,7 @@ fn prove_inner(kp: &KernelProgram, f: &Forms) -> Result<usize, String> {
                 Form::ThetaPhi | Form::Euler => (got - &want).reduce_half_angle(),
                 _ => got - &want,
             };
-            terms += got.len();
+            terms += got.n_terms();
             if !diff.is_zero() {
                 return Err(format!("output {} differs from the derivation", 2 * i));
             }

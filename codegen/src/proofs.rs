@@ -56,7 +56,7 @@ impl Ctx {
         let mut holds = true;
         let mut terms = 0;
         for (l, r) in pairs {
-            terms += l.len() + r.len();
+            terms += l.n_terms() + r.n_terms();
             if !(&l - &r).is_zero() {
                 holds = false;
             }

@@ -141,7 +141,7 @@ mod tests {
             ),
             (quote!(colour = red, sh2(euler)), "unknown option `colour`"),
         ] {
-            let err = options::parse(input).err().expect("an error");
+            let err = options::parse(input).expect_err("an error");
             assert!(
                 err.to_string().contains(msg),
                 "{err} does not contain {msg}"

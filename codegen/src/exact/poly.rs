@@ -164,7 +164,7 @@ impl Poly {
     }
 
     /// Number of terms.
-    pub fn len(&self) -> usize {
+    pub fn n_terms(&self) -> usize {
         self.terms.len()
     }
 

@@ -7,7 +7,7 @@
     clippy::neg_multiply,
     clippy::let_and_return
 )]
-pub fn sh2_theta_phi(_theta: f64, _phi: f64) -> [[f64; 2]; 5] {
+pub fn sh2_theta_phi(theta: f64, phi: f64) -> [[f64; 2]; 5] {
     let t0 = crate::math::sin_cos(theta * 0.5);
     let t1 = t0.0;
     let t2 = t0.1;
