@@ -35,3 +35,8 @@ pub mod wigner;
 
 pub use num_complex::Complex;
 pub use real::{Frame, Quaternion, Real};
+
+/// The README's examples, run as doctests.
+#[cfg(doctest)]
+#[doc = include_str!("../README.md")]
+pub struct ReadmeDoctests;
