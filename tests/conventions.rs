@@ -11,7 +11,9 @@ use std::path::PathBuf;
 type C = Complex<f64>;
 
 fn rows(name: &str) -> Vec<(String, Vec<f64>)> {
-    let path = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("tests/data").join(name);
+    let path = PathBuf::from(env!("CARGO_MANIFEST_DIR"))
+        .join("tests/data")
+        .join(name);
     std::fs::read_to_string(&path)
         .unwrap_or_else(|e| panic!("{}: {e}", path.display()))
         .lines()
@@ -44,8 +46,20 @@ fn wigner_is_the_wikipedia_sakurai_matrix() {
         }
     };
     let ours = wigner::euler(alpha, beta, gamma);
-    for (mp, m) in [(2, 2), (2, 1), (2, 0), (2, -1), (2, -2), (1, 1), (1, 0), (1, -1), (0, 0)] {
-        let want = C::from_polar(1.0, -(mp as f64) * alpha) * d(mp, m) * C::from_polar(1.0, -(m as f64) * gamma);
+    for (mp, m) in [
+        (2, 2),
+        (2, 1),
+        (2, 0),
+        (2, -1),
+        (2, -2),
+        (1, 1),
+        (1, 0),
+        (1, -1),
+        (0, 0),
+    ] {
+        let want = C::from_polar(1.0, -(mp as f64) * alpha)
+            * d(mp, m)
+            * C::from_polar(1.0, -(m as f64) * gamma);
         let got = ours[(mp + 2) as usize][(m + 2) as usize];
         assert!((got - want).norm() < 1e-15, "D_{mp},{m}: {got} vs {want}");
     }
@@ -86,15 +100,23 @@ fn mitsuba_rotate_stokes_basis_is_our_spin_law() {
             let x = (b - w * b.dot(w)).normalize();
             DMat3::from_cols(x, w.cross(x), w)
         };
-        let (f1, f2) = (frame(DVec3::new(v[3], v[4], v[5])), frame(DVec3::new(v[6], v[7], v[8])));
+        let (f1, f2) = (
+            frame(DVec3::new(v[3], v[4], v[5])),
+            frame(DVec3::new(v[6], v[7], v[8])),
+        );
         let (y1, y2) = (sh2::matrix(f1), sh2::matrix(f2));
         // e^{−2iψ} from our kernels: ₂Y(F2) = z ₂Y(F1) for every m.
-        let z: C = (0..5).map(|m| y2[m] * y1[m].conj()).sum::<C>() / y1.iter().map(|y| y.norm_sqr()).sum::<f64>();
+        let z: C = (0..5).map(|m| y2[m] * y1[m].conj()).sum::<C>()
+            / y1.iter().map(|y| y.norm_sqr()).sum::<f64>();
         let ours = [[z.re, -z.im], [z.im, z.re]];
         let m = |i: usize, j: usize| v[9 + 4 * i + j];
         for i in 0..2 {
             for j in 0..2 {
-                assert!((m(i + 1, j + 1) - ours[i][j]).abs() < 2e-6, "{class}: {:?} vs {ours:?}", m(i + 1, j + 1));
+                assert!(
+                    (m(i + 1, j + 1) - ours[i][j]).abs() < 2e-6,
+                    "{class}: {:?} vs {ours:?}",
+                    m(i + 1, j + 1)
+                );
             }
         }
         assert!((m(0, 0) - 1.0).abs() < 1e-6 && (m(3, 3) - 1.0).abs() < 1e-6);
@@ -112,7 +134,10 @@ fn mitsuba_rotator_is_the_spin_law_matrix() {
         let ours = [[z.re, -z.im], [z.im, z.re]];
         for i in 0..2 {
             for j in 0..2 {
-                assert!((m(i + 1, j + 1) - ours[i][j]).abs() < 2e-6, "{class} θ = {theta}");
+                assert!(
+                    (m(i + 1, j + 1) - ours[i][j]).abs() < 2e-6,
+                    "{class} θ = {theta}"
+                );
             }
         }
     }

@@ -9,15 +9,22 @@ fn every_public_function_has_a_test() {
     let tests: String = std::fs::read_dir(root.join("tests"))
         .unwrap()
         .filter_map(|e| e.ok())
-        .filter(|e| e.path().extension().is_some_and(|x| x == "rs") && e.file_name() != "public_api.rs")
+        .filter(|e| {
+            e.path().extension().is_some_and(|x| x == "rs") && e.file_name() != "public_api.rs"
+        })
         .map(|e| std::fs::read_to_string(e.path()).unwrap())
         .collect();
     for module in ["sh2", "wigner"] {
         let src = std::fs::read_to_string(root.join("src").join(format!("{module}.rs"))).unwrap();
         for line in src.lines() {
-            let Some(rest) = line.trim_start().strip_prefix("pub fn ") else { continue };
+            let Some(rest) = line.trim_start().strip_prefix("pub fn ") else {
+                continue;
+            };
             let name = rest.split(['<', '(']).next().unwrap();
-            assert!(tests.contains(&format!("{module}::{name}(")), "{module}::{name} has no integration test");
+            assert!(
+                tests.contains(&format!("{module}::{name}(")),
+                "{module}::{name} has no integration test"
+            );
         }
     }
 }
