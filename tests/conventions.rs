@@ -3,6 +3,8 @@
 //! `tests/data/peer_spherical.csv`) and Mitsuba 3's Stokes rotator
 //! (`tests/data/peer_mitsuba_*.csv`), both written by `tests/reference/peers.py`.
 
+#![allow(clippy::needless_range_loop)] // index notation mirrors the formulas
+
 use glam::{DMat3, DQuat, DVec3};
 use num_complex::Complex;
 use s2l2::{sh2, wigner};
