@@ -27,14 +27,19 @@
 #![cfg_attr(not(feature = "std"), no_std)]
 #![deny(missing_docs)]
 
+pub mod frame;
+pub mod frame_field;
 pub mod math;
 pub mod raw;
 mod real;
+pub mod representation;
 pub mod sh2;
+pub mod stokes;
 pub mod wigner;
 
+pub use frame_field::FrameField;
 pub use num_complex::Complex;
-pub use real::{Frame, Quaternion, Real};
+pub use real::{Direction, Frame, Quaternion, Real};
 
 /// The README's examples, run as doctests.
 #[cfg(doctest)]

@@ -1,35 +1,51 @@
-//! The one place where the kernels get their transcendental functions.
+//! The one place where the crate gets its floating-point functions.
 //!
 //! The emitted θφ and Euler kernels call [`sin_cos`]; quaternion and matrix
-//! kernels use only `+ − × ÷`. With the `std` feature the standard library's
-//! correctly argument-reduced `sin_cos` is used (accurate for huge angles such as
-//! 1e15 rad).
+//! kernels use only `+ − × ÷`. Frame fields and conversions use the other
+//! functions of [`Float`]. With the `std` feature the standard library is used
+//! (its `sin_cos` is correctly argument-reduced, accurate for 1e15 rad).
 
-/// Floats with a simultaneous sine and cosine.
-pub trait SinCos: Copy {
+/// The floating-point functions the crate needs, for `f32` and `f64`.
+pub trait Float: Copy {
     /// `(sin x, cos x)`.
     fn sin_cos_(self) -> (Self, Self);
+    /// Square root.
+    fn sqrt_(self) -> Self;
+    /// `atan2(self, x)`.
+    fn atan2_(self, x: Self) -> Self;
+    /// Fused multiply-add `self · a + b` (one rounding).
+    fn mul_add_(self, a: Self, b: Self) -> Self;
 }
 
-#[cfg(feature = "std")]
-impl SinCos for f32 {
-    #[inline]
-    fn sin_cos_(self) -> (f32, f32) {
-        f32::sin_cos(self)
-    }
+macro_rules! impl_float {
+    ($t:ident) => {
+        #[cfg(feature = "std")]
+        impl Float for $t {
+            #[inline]
+            fn sin_cos_(self) -> ($t, $t) {
+                $t::sin_cos(self)
+            }
+            #[inline]
+            fn sqrt_(self) -> $t {
+                $t::sqrt(self)
+            }
+            #[inline]
+            fn atan2_(self, x: $t) -> $t {
+                $t::atan2(self, x)
+            }
+            #[inline]
+            fn mul_add_(self, a: $t, b: $t) -> $t {
+                $t::mul_add(self, a, b)
+            }
+        }
+    };
 }
-
-#[cfg(feature = "std")]
-impl SinCos for f64 {
-    #[inline]
-    fn sin_cos_(self) -> (f64, f64) {
-        f64::sin_cos(self)
-    }
-}
+impl_float!(f32);
+impl_float!(f64);
 
 /// `(sin x, cos x)`. NaN or ±∞ in gives NaN out.
 #[inline]
 #[must_use]
-pub fn sin_cos<T: SinCos>(x: T) -> (T, T) {
+pub fn sin_cos<T: Float>(x: T) -> (T, T) {
     x.sin_cos_()
 }

@@ -1,7 +1,8 @@
 //! The emitted kernels over plain arrays, one module per precision.
 //!
 //! Outputs are `[re, im]` pairs: ₂Y₂ₘ for m = −2…2, and D²_{m′m} with rows
-//! m′ = −2…2 and columns m = −2…2. These are exactly what
+//! m′ = −2…2 and columns m = −2…2; S2L2 vectors are `[r0, …, r11]` and Stokes
+//! vectors `[s0, s1, s2, s3]`. These are exactly what
 //! [`s2l2_macros::kernels!`] emits into any crate; the typed API
 //! ([`crate::sh2`], [`crate::wigner`]) wraps them.
 
@@ -11,6 +12,8 @@ pub mod f64 {
         precision = f64,
         sh2(theta_phi, euler, quaternion, matrix),
         wigner_d2(euler, quaternion, matrix),
+        encode(theta_phi, euler, quaternion, matrix),
+        decode(theta_phi, euler, quaternion, matrix),
         math = crate::math
     );
 }
@@ -21,6 +24,8 @@ pub mod f32 {
         precision = f32,
         sh2(theta_phi, euler, quaternion, matrix),
         wigner_d2(euler, quaternion, matrix),
+        encode(theta_phi, euler, quaternion, matrix),
+        decode(theta_phi, euler, quaternion, matrix),
         math = crate::math
     );
 }

@@ -10,11 +10,14 @@ mod sealed {
     impl Sealed for glam::DQuat {}
     impl Sealed for glam::Mat3 {}
     impl Sealed for glam::DMat3 {}
+    impl Sealed for glam::Vec3 {}
+    impl Sealed for glam::DVec3 {}
 }
 
 /// `f32` or `f64`, with the raw kernels of that precision.
 pub trait Real:
-    sealed::Sealed
+    crate::math::Float
+    + sealed::Sealed
     + Copy
     + Default
     + core::fmt::Debug
@@ -22,7 +25,15 @@ pub trait Real:
     + core::ops::Add<Output = Self>
     + core::ops::Sub<Output = Self>
     + core::ops::Mul<Output = Self>
+    + core::ops::Div<Output = Self>
+    + core::ops::Neg<Output = Self>
 {
+    /// The nearest value to `x`.
+    fn from_f64(x: f64) -> Self;
+    /// As `f64` (exact).
+    fn to_f64(self) -> f64;
+    /// Whether the sign bit is set (true for −0.0).
+    fn is_sign_negative_(self) -> bool;
     #[doc(hidden)]
     fn sh2_theta_phi(theta: Self, phi: Self) -> [[Self; 2]; 5];
     #[doc(hidden)]
@@ -37,11 +48,39 @@ pub trait Real:
     fn wigner_d2_quaternion(q: [Self; 4]) -> [[[Self; 2]; 5]; 5];
     #[doc(hidden)]
     fn wigner_d2_matrix(cols: [[Self; 3]; 3]) -> [[[Self; 2]; 5]; 5];
+    #[doc(hidden)]
+    fn encode_theta_phi(theta: Self, phi: Self, s: [Self; 4]) -> [Self; 12];
+    #[doc(hidden)]
+    fn encode_euler(phi: Self, theta: Self, psi: Self, s: [Self; 4]) -> [Self; 12];
+    #[doc(hidden)]
+    fn encode_quaternion(q: [Self; 4], s: [Self; 4]) -> [Self; 12];
+    #[doc(hidden)]
+    fn encode_matrix(cols: [[Self; 3]; 3], s: [Self; 4]) -> [Self; 12];
+    #[doc(hidden)]
+    fn decode_theta_phi(theta: Self, phi: Self, r: [Self; 12]) -> [Self; 4];
+    #[doc(hidden)]
+    fn decode_euler(phi: Self, theta: Self, psi: Self, r: [Self; 12]) -> [Self; 4];
+    #[doc(hidden)]
+    fn decode_quaternion(q: [Self; 4], r: [Self; 12]) -> [Self; 4];
+    #[doc(hidden)]
+    fn decode_matrix(cols: [[Self; 3]; 3], r: [Self; 12]) -> [Self; 4];
 }
 
 macro_rules! impl_real {
     ($t:ident) => {
         impl Real for $t {
+            #[inline]
+            fn from_f64(x: f64) -> $t {
+                x as $t
+            }
+            #[inline]
+            fn to_f64(self) -> f64 {
+                self as f64
+            }
+            #[inline]
+            fn is_sign_negative_(self) -> bool {
+                self.is_sign_negative()
+            }
             #[inline]
             fn sh2_theta_phi(theta: $t, phi: $t) -> [[$t; 2]; 5] {
                 raw::$t::sh2_theta_phi(theta, phi)
@@ -70,6 +109,38 @@ macro_rules! impl_real {
             fn wigner_d2_matrix(cols: [[$t; 3]; 3]) -> [[[$t; 2]; 5]; 5] {
                 raw::$t::wigner_d2_matrix(cols)
             }
+            #[inline]
+            fn encode_theta_phi(theta: $t, phi: $t, s: [$t; 4]) -> [$t; 12] {
+                raw::$t::encode_theta_phi(theta, phi, s)
+            }
+            #[inline]
+            fn encode_euler(phi: $t, theta: $t, psi: $t, s: [$t; 4]) -> [$t; 12] {
+                raw::$t::encode_euler(phi, theta, psi, s)
+            }
+            #[inline]
+            fn encode_quaternion(q: [$t; 4], s: [$t; 4]) -> [$t; 12] {
+                raw::$t::encode_quaternion(q, s)
+            }
+            #[inline]
+            fn encode_matrix(cols: [[$t; 3]; 3], s: [$t; 4]) -> [$t; 12] {
+                raw::$t::encode_matrix(cols, s)
+            }
+            #[inline]
+            fn decode_theta_phi(theta: $t, phi: $t, r: [$t; 12]) -> [$t; 4] {
+                raw::$t::decode_theta_phi(theta, phi, r)
+            }
+            #[inline]
+            fn decode_euler(phi: $t, theta: $t, psi: $t, r: [$t; 12]) -> [$t; 4] {
+                raw::$t::decode_euler(phi, theta, psi, r)
+            }
+            #[inline]
+            fn decode_quaternion(q: [$t; 4], r: [$t; 12]) -> [$t; 4] {
+                raw::$t::decode_quaternion(q, r)
+            }
+            #[inline]
+            fn decode_matrix(cols: [[$t; 3]; 3], r: [$t; 12]) -> [$t; 4] {
+                raw::$t::decode_matrix(cols, r)
+            }
         }
     };
 }
@@ -82,6 +153,8 @@ pub trait Quaternion: sealed::Sealed + Copy {
     type Real: Real;
     /// `[q0, q1, q2, q3] = [w, x, y, z]`.
     fn scalar_first(self) -> [Self::Real; 4];
+    /// From `[q0, q1, q2, q3]`.
+    fn from_scalar_first(q: [Self::Real; 4]) -> Self;
 }
 
 impl Quaternion for glam::Quat {
@@ -89,6 +162,10 @@ impl Quaternion for glam::Quat {
     #[inline]
     fn scalar_first(self) -> [f32; 4] {
         [self.w, self.x, self.y, self.z]
+    }
+    #[inline]
+    fn from_scalar_first(q: [f32; 4]) -> Self {
+        glam::Quat::from_xyzw(q[1], q[2], q[3], q[0])
     }
 }
 
@@ -98,6 +175,10 @@ impl Quaternion for glam::DQuat {
     fn scalar_first(self) -> [f64; 4] {
         [self.w, self.x, self.y, self.z]
     }
+    #[inline]
+    fn from_scalar_first(q: [f64; 4]) -> Self {
+        glam::DQuat::from_xyzw(q[1], q[2], q[3], q[0])
+    }
 }
 
 /// A glam 3×3 matrix (`Mat3` or `DMat3`) holding a frame: columns `x̂, ŷ, ω̂`.
@@ -106,6 +187,8 @@ pub trait Frame: sealed::Sealed + Copy {
     type Real: Real;
     /// The columns.
     fn columns(self) -> [[Self::Real; 3]; 3];
+    /// From columns.
+    fn from_columns(cols: [[Self::Real; 3]; 3]) -> Self;
 }
 
 impl Frame for glam::Mat3 {
@@ -114,6 +197,10 @@ impl Frame for glam::Mat3 {
     fn columns(self) -> [[f32; 3]; 3] {
         self.to_cols_array_2d()
     }
+    #[inline]
+    fn from_columns(cols: [[f32; 3]; 3]) -> Self {
+        glam::Mat3::from_cols_array_2d(&cols)
+    }
 }
 
 impl Frame for glam::DMat3 {
@@ -121,5 +208,41 @@ impl Frame for glam::DMat3 {
     #[inline]
     fn columns(self) -> [[f64; 3]; 3] {
         self.to_cols_array_2d()
+    }
+    #[inline]
+    fn from_columns(cols: [[f64; 3]; 3]) -> Self {
+        glam::DMat3::from_cols_array_2d(&cols)
+    }
+}
+
+/// A glam direction vector (`Vec3` or `DVec3`) with its frame and quaternion types.
+pub trait Direction: sealed::Sealed + Copy {
+    /// Its precision.
+    type Real: Real;
+    /// The matching frame matrix type.
+    type Frame: Frame<Real = Self::Real>;
+    /// The matching quaternion type.
+    type Quat: Quaternion<Real = Self::Real>;
+    /// `[x, y, z]`.
+    fn components(self) -> [Self::Real; 3];
+}
+
+impl Direction for glam::Vec3 {
+    type Real = f32;
+    type Frame = glam::Mat3;
+    type Quat = glam::Quat;
+    #[inline]
+    fn components(self) -> [f32; 3] {
+        self.to_array()
+    }
+}
+
+impl Direction for glam::DVec3 {
+    type Real = f64;
+    type Frame = glam::DMat3;
+    type Quat = glam::DQuat;
+    #[inline]
+    fn components(self) -> [f64; 3] {
+        self.to_array()
     }
 }

@@ -53,6 +53,10 @@ fn doc(kp: &KernelProgram) -> String {
     let what = match kp.kernel {
         Kernel::Sh2 => "Spin-2 spherical harmonics ₂Y₂ₘ(F), m = −2…2, as `[re, im]` pairs.",
         Kernel::WignerD2 => "Wigner D²_{m′m}(R) (Wikipedia/Sakurai convention), rows m′ = −2…2, columns m = −2…2, as `[re, im]` pairs.",
+        Kernel::Encode => "S2L2 encode (Eq. 8): the Stokes vector `s = [s0, s1, s2, s3]` given in the frame F → \
+             `r = [r0, …, r11]` with `r0 = s0`, `r_{2m+5} + i r_{2m+6} = √(4π/5) conj(₂Y₂ₘ(F)) (s1 + i s2)`, `r11 = s3`.",
+        Kernel::Decode => "S2L2 decode (Eq. 9): `r = [r0, …, r11]` → the Stokes vector `[s0, s1, s2, s3]` in the frame F, \
+             `s1 + i s2 = √(4π/5) Σ_m ₂Y₂ₘ(F) (r_{2m+5} + i r_{2m+6})`.",
     };
     let input = match kp.form {
         Form::ThetaPhi => "Input: θ, φ (the θφ frame field F = R_z(φ) R_y(θ), i.e. ψ = 0).",
@@ -118,6 +122,23 @@ pub fn function(kp: &KernelProgram, p: Precision, math: Option<&TokenStream>) ->
                 .collect();
             (quote!(cols: [[#t; 3]; 3]), quote!(let [#(#cols),*] = cols;))
         }
+    };
+    let n_frame = crate::kernels::frame_input_names(kp.form).len();
+    let (params, destructure) = match kp.kernel {
+        Kernel::Encode | Kernel::Decode => {
+            let n = Literal::usize_unsuffixed(prog.inputs.len() - n_frame);
+            let vars: Vec<_> = (n_frame..prog.inputs.len()).map(inp).collect();
+            let (arg, len) = if kp.kernel == Kernel::Encode {
+                (format_ident!("s"), n)
+            } else {
+                (format_ident!("r"), n)
+            };
+            (
+                quote!(#params, #arg: [#t; #len]),
+                quote!(#destructure let [#(#vars),*] = #arg;),
+            )
+        }
+        _ => (params, destructure),
     };
     let mut body = Vec::new();
     for (i, (n, l)) in prog.nodes.iter().zip(&live).enumerate() {
@@ -196,6 +217,10 @@ pub fn function(kp: &KernelProgram, p: Precision, math: Option<&TokenStream>) ->
         Kernel::WignerD2 => {
             let rows: Vec<TokenStream> = pairs.chunks(5).map(|r| quote!([#(#r),*])).collect();
             (quote!([[[#t; 2]; 5]; 5]), quote!([#(#rows),*]))
+        }
+        Kernel::Encode | Kernel::Decode => {
+            let n = Literal::usize_unsuffixed(outs.len());
+            (quote!([#t; #n]), quote!([#(#outs),*]))
         }
     };
     let doc = doc(kp);

@@ -15,17 +15,28 @@ pub enum Kernel {
     Sh2,
     /// D²_{m′m}: 5×5 complex outputs.
     WignerD2,
+    /// S2L2 encode (Eq. 8): frame and Stokes `s0…s3` → `r0…r11`.
+    Encode,
+    /// S2L2 decode (Eq. 9): frame and `r0…r11` → Stokes `s0…s3`.
+    Decode,
 }
 
 impl Kernel {
     /// Every kernel.
-    pub const ALL: [Kernel; 2] = [Kernel::Sh2, Kernel::WignerD2];
+    pub const ALL: [Kernel; 4] = [
+        Kernel::Sh2,
+        Kernel::WignerD2,
+        Kernel::Encode,
+        Kernel::Decode,
+    ];
 
     /// Option/CLI name.
     pub fn name(self) -> &'static str {
         match self {
             Kernel::Sh2 => "sh2",
             Kernel::WignerD2 => "wigner_d2",
+            Kernel::Encode => "encode",
+            Kernel::Decode => "decode",
         }
     }
 
@@ -37,7 +48,7 @@ impl Kernel {
     /// The forms this kernel is available in.
     pub fn forms(self) -> &'static [Form] {
         match self {
-            Kernel::Sh2 => &Form::ALL,
+            Kernel::Sh2 | Kernel::Encode | Kernel::Decode => &Form::ALL,
             Kernel::WignerD2 => &[Form::Euler, Form::Quaternion, Form::Matrix],
         }
     }
@@ -63,8 +74,20 @@ impl KernelProgram {
     }
 }
 
-/// Input names of a form.
-pub fn input_names(form: Form) -> Vec<String> {
+/// Input names of a kernel in a form: the frame's, then the Stokes vector
+/// (`s0…s3`, encode) or the S2L2 vector (`r0…r11`, decode).
+pub fn input_names(kernel: Kernel, form: Form) -> Vec<String> {
+    let mut names = frame_input_names(form);
+    match kernel {
+        Kernel::Encode => names.extend((0..4).map(|i| format!("s{i}"))),
+        Kernel::Decode => names.extend((0..12).map(|i| format!("r{i}"))),
+        _ => {}
+    }
+    names
+}
+
+/// Input names of a frame form.
+pub fn frame_input_names(form: Form) -> Vec<String> {
     match form {
         Form::ThetaPhi => vec!["theta".into(), "phi".into()],
         Form::Euler => vec!["phi".into(), "theta".into(), "psi".into()],
@@ -165,109 +188,164 @@ fn normalize(p: &mut Program, vals: &mut [Cx]) {
     }
 }
 
+/// The frame atoms of a form: half-angle and unit exponentials for the angle
+/// forms, `R_a, R̄_a, R_b, R̄_b, |R_a|², |R_b|²` for quaternions, and for
+/// matrices `w_j = (x̂ + iŷ)_j` (or its conjugate, `conj_w`) as t0…t2, or the
+/// nine real entries as `F_rc` (`real_entries`).
+fn frame_atoms(p: &mut Program, form: Form, conj_w: bool, real_entries: bool) -> Vec<(Var, Cx)> {
+    match form {
+        Form::ThetaPhi => {
+            let (c, s) = half_angle(p, 0);
+            let u = unit(p, 1);
+            vec![atom("C", c), atom("S", s), atom("u", u)]
+        }
+        Form::Euler => {
+            let (c, s) = half_angle(p, 1);
+            let u = unit(p, 0);
+            let v = unit(p, 2);
+            vec![atom("C", c), atom("S", s), atom("u", u), atom("v", v)]
+        }
+        Form::Quaternion => quaternion_atoms(p),
+        Form::Matrix if real_entries => (0..9)
+            .map(|i| {
+                let id = p.input(i);
+                (derive::fvar(i / 3, i % 3), Cx::real(id))
+            })
+            .collect(),
+        Form::Matrix => (0..3)
+            .map(|j| {
+                let (x, y) = (p.input(3 * j), p.input(3 * j + 1));
+                let w = Cx {
+                    re: Some(x),
+                    im: Some(y),
+                };
+                atom(&format!("t{j}"), if conj_w { p.cconj(w) } else { w })
+            })
+            .collect(),
+    }
+}
+
+/// `√π ₂Y₂ₘ` (or its conjugate) in the formal atoms of [`frame_atoms`].
+fn sh2_formal(f: &Forms, form: Form, m: i32, conj: bool) -> Poly {
+    match form {
+        Form::ThetaPhi | Form::Euler => {
+            let y = &f.sh2(form)[idx(m)];
+            if conj {
+                y.conj()
+            } else {
+                y.clone()
+            }
+        }
+        // √π ₂Y₂ₘ = √(5/4) conj(D_{m,−2}).
+        Form::Quaternion => wigner_formal(m, -2, !conj).scale(&Num::sqrt_rat(Rational::new(5, 4))),
+        Form::Matrix => {
+            let a = &f.sh2_tensors[idx(m)];
+            let mut y = Poly::zero();
+            for (j, row) in a.iter().enumerate() {
+                for (k, c) in row.iter().enumerate() {
+                    let c = if conj { c.conj() } else { c.clone() };
+                    y = y + (&Poly::var(&format!("t{j}")) * &Poly::var(&format!("t{k}"))).scale(&c);
+                }
+            }
+            y
+        }
+    }
+}
+
+/// `√(4/5)`: `√(4π/5) · ₂Y₂ₘ = √(4/5) · √π ₂Y₂ₘ`.
+fn s2l2_scale() -> Num {
+    Num::sqrt_rat(Rational::new(4, 5))
+}
+
 /// Builds the program of a kernel in a form.
 pub fn build(kernel: Kernel, form: Form, f: &Forms) -> KernelProgram {
-    let names = input_names(form);
+    let names = input_names(kernel, form);
     let refs: Vec<&str> = names.iter().map(|s| s.as_str()).collect();
     let mut p = Program::new(&refs);
-    let pi = kernel == Kernel::Sh2;
+    let n_frame = frame_input_names(form).len();
     let ms: Vec<i32> = (-L..=L).collect();
-    // Trig atoms.
-    let trig_atoms = |p: &mut Program, form: Form| -> Vec<(Var, Cx)> {
-        match form {
-            Form::ThetaPhi => {
-                let (c, s) = half_angle(p, 0);
-                let u = unit(p, 1);
-                vec![atom("C", c), atom("S", s), atom("u", u)]
-            }
-            Form::Euler => {
-                let (c, s) = half_angle(p, 1);
-                let u = unit(p, 0);
-                let v = unit(p, 2);
-                vec![atom("C", c), atom("S", s), atom("u", u), atom("v", v)]
-            }
-            _ => unreachable!(),
-        }
-    };
+    let quat = form == Form::Quaternion;
     let mut vals: Vec<Cx> = Vec::new();
-    let mut normalizes = false;
-    match (kernel, form) {
-        (_, Form::ThetaPhi | Form::Euler) => {
-            let atoms = trig_atoms(&mut p, form);
-            let polys: Vec<Poly> = match kernel {
-                Kernel::Sh2 => f.sh2(form).to_vec(),
-                Kernel::WignerD2 => f.wigner(form).iter().flatten().cloned().collect(),
-            };
-            for y in &polys {
-                vals.push(p.eval_poly(y, &atoms, pi));
-            }
-        }
-        (Kernel::Sh2, Form::Quaternion) => {
-            let atoms = quaternion_atoms(&mut p);
-            let k = Num::sqrt_rat(Rational::new(5, 4));
+    // Real pass-through outputs (r0, r11 or s0, s3) are added around `vals`.
+    let mut passthrough: Option<(usize, usize)> = None;
+    match kernel {
+        Kernel::Sh2 => {
+            let atoms = frame_atoms(&mut p, form, false, false);
             for &m in &ms {
-                let y = wigner_formal(m, -2, true).scale(&k);
+                let y = sh2_formal(f, form, m, false);
                 vals.push(p.eval_poly(&y, &atoms, true));
             }
-            normalizes = true;
         }
-        (Kernel::WignerD2, Form::Quaternion) => {
-            let atoms = quaternion_atoms(&mut p);
+        Kernel::WignerD2 => {
+            let atoms = frame_atoms(&mut p, form, false, true);
             for &a in &ms {
                 for &b in &ms {
-                    vals.push(p.eval_poly(&wigner_formal(a, b, false), &atoms, false));
+                    let d = match form {
+                        Form::Quaternion => wigner_formal(a, b, false),
+                        _ => f.wigner(form)[idx(a)][idx(b)].clone(),
+                    };
+                    vals.push(p.eval_poly(&d, &atoms, false));
                 }
             }
-            normalizes = true;
         }
-        (Kernel::Sh2, Form::Matrix) => {
-            // w_j = F_j0 + i F_j1 = (x̂ + iŷ)_j.
-            let mut atoms = Vec::new();
-            for j in 0..3 {
-                let (x, y) = (p.input(3 * j), p.input(3 * j + 1));
+        Kernel::Encode => {
+            // r_{2m+5} + i r_{2m+6} = √(4π/5) conj(₂Y₂ₘ(F)) (s1 + i s2).
+            let mut atoms = frame_atoms(&mut p, form, true, false);
+            let (s1, s2) = (p.input(n_frame + 1), p.input(n_frame + 2));
+            atoms.push(atom(
+                "t6",
+                Cx {
+                    re: Some(s1),
+                    im: Some(s2),
+                },
+            ));
+            for &m in &ms {
+                let e = (&sh2_formal(f, form, m, true) * &Poly::var("t6")).scale(&s2l2_scale());
+                vals.push(p.eval_poly(&e, &atoms, false));
+            }
+            passthrough = Some((n_frame, n_frame + 3));
+        }
+        Kernel::Decode => {
+            // s1 + i s2 = √(4π/5) Σ_m ₂Y₂ₘ(F) (r_{2m+5} + i r_{2m+6}).
+            let mut atoms = frame_atoms(&mut p, form, false, false);
+            let mut sum = Poly::zero();
+            for &m in &ms {
+                let k = 2 * m + 5;
+                let (re, im) = (
+                    p.input(n_frame + k as usize),
+                    p.input(n_frame + k as usize + 1),
+                );
+                let t = format!("t{}", 6 + idx(m));
                 atoms.push(atom(
-                    &format!("t{j}"),
+                    &t,
                     Cx {
-                        re: Some(x),
-                        im: Some(y),
+                        re: Some(re),
+                        im: Some(im),
                     },
                 ));
+                sum = sum + &sh2_formal(f, form, m, false) * &Poly::var(&t);
             }
-            for a in &f.sh2_tensors {
-                let mut y = Poly::zero();
-                for (j, row) in a.iter().enumerate() {
-                    for (k, c) in row.iter().enumerate() {
-                        y = y
-                            + (&Poly::var(&format!("t{j}")) * &Poly::var(&format!("t{k}")))
-                                .scale(c);
-                    }
-                }
-                vals.push(p.eval_poly(&y, &atoms, true));
-            }
-        }
-        (Kernel::WignerD2, Form::Matrix) => {
-            let atoms: Vec<(Var, Cx)> = (0..9)
-                .map(|i| {
-                    let id = p.input(i);
-                    (derive::fvar(i / 3, i % 3), Cx::real(id))
-                })
-                .collect();
-            for row in f.wigner(Form::Matrix) {
-                for d in row {
-                    vals.push(p.eval_poly(d, &atoms, false));
-                }
-            }
+            vals.push(p.eval_poly(&sum.scale(&s2l2_scale()), &atoms, false));
+            passthrough = Some((n_frame, n_frame + 11));
         }
     }
-    if normalizes {
+    if quat {
         normalize(&mut p, &mut vals);
     }
+    if let Some((first, _)) = passthrough {
+        let x = p.input(first);
+        p.output(Some(x));
+    }
     emit_outputs(&mut p, &vals);
+    if let Some((_, last)) = passthrough {
+        let x = p.input(last);
+        p.output(Some(x));
+    }
     KernelProgram {
         kernel,
         form,
         program: p,
-        normalizes,
+        normalizes: quat,
     }
 }
 
@@ -278,7 +356,7 @@ pub fn prove(kp: &KernelProgram, f: &Forms) -> Proof {
         id: format!("kernel.{}", kp.fn_name()),
         equation: String::new(),
         statement: format!(
-            "the emitted program `{}` ({} operations) evaluates exactly to the derived {} form{}",
+            "the emitted program `{}` ({} nodes) evaluates exactly to the derived {} form{}",
             kp.fn_name(),
             kp.program.nodes.len(),
             kp.form.name(),
@@ -291,22 +369,51 @@ pub fn prove(kp: &KernelProgram, f: &Forms) -> Proof {
     }
 }
 
+/// The derived value of each real output, and whether it is divided by `(q·q)²`.
+fn targets(kp: &KernelProgram, f: &Forms) -> Vec<(Poly, bool)> {
+    let n = kp.normalizes;
+    let split = |c: &Poly| [(c.re(), n), (c.im(), n)];
+    let sigma = &Poly::var("s1") + &Poly::var("s2").scale(&Num::i());
+    let ys = f.sh2(kp.form);
+    match kp.kernel {
+        Kernel::Sh2 => ys.iter().flat_map(split).collect(),
+        Kernel::WignerD2 => f.wigner(kp.form).iter().flatten().flat_map(split).collect(),
+        Kernel::Encode => {
+            let mut t = vec![(Poly::var("s0"), false)];
+            for y in ys {
+                t.extend(split(&(&y.conj() * &sigma).scale(&s2l2_scale())));
+            }
+            t.push((Poly::var("s3"), false));
+            t
+        }
+        Kernel::Decode => {
+            let mut sum = Poly::zero();
+            for (i, y) in ys.iter().enumerate() {
+                let r = &Poly::var(&format!("r{}", 2 * i + 1))
+                    + &Poly::var(&format!("r{}", 2 * i + 2)).scale(&Num::i());
+                sum = sum + y * &r;
+            }
+            let mut t = vec![(Poly::var("r0"), false)];
+            t.extend(split(&sum.scale(&s2l2_scale())));
+            t.push((Poly::var("r11"), false));
+            t
+        }
+    }
+}
+
 fn prove_inner(kp: &KernelProgram, f: &Forms) -> Result<usize, String> {
-    let (inputs, target): (Vec<Poly>, Vec<Poly>) = {
-        let names = input_names(kp.form);
-        let inputs = match kp.form {
-            Form::ThetaPhi | Form::Euler => names.iter().map(|_| Poly::zero()).collect(),
-            Form::Quaternion => names.iter().map(|n| Poly::var(n)).collect(),
-            Form::Matrix => (0..9)
-                .map(|i| Poly::var_pow(derive::fvar(i / 3, i % 3), 1))
-                .collect(),
-        };
-        let target = match kp.kernel {
-            Kernel::Sh2 => f.sh2(kp.form).to_vec(),
-            Kernel::WignerD2 => f.wigner(kp.form).iter().flatten().cloned().collect(),
-        };
-        (inputs, target)
-    };
+    let names = input_names(kp.kernel, kp.form);
+    let n_frame = frame_input_names(kp.form).len();
+    let inputs: Vec<Poly> = names
+        .iter()
+        .enumerate()
+        .map(|(i, n)| match kp.form {
+            _ if i >= n_frame => Poly::var(n),
+            Form::ThetaPhi | Form::Euler => Poly::zero(),
+            Form::Quaternion => Poly::var(n),
+            Form::Matrix => Poly::var_pow(derive::fvar(i / 3, i % 3), 1),
+        })
+        .collect();
     let half = Rational::new(1, 2);
     let half_i = Num::i().scale(Rational::new(-1, 2));
     let unit = |n: &str| {
@@ -326,37 +433,37 @@ fn prove_inner(kp: &KernelProgram, f: &Forms) -> Result<usize, String> {
         }
     };
     let ev = kp.program.eval_symbolic(&inputs, &trig)?;
-    let (outs, recips) = (ev.outputs, ev.reciprocals);
     let want_pi = (kp.kernel == Kernel::Sh2) as u32;
     let rho = Poly::var("rho");
     if kp.normalizes {
-        let n2 = derive::quat_norm2();
-        if recips.len() != 1 || recips[0] != n2.pow(2) {
+        if ev.reciprocals.len() != 1 || ev.reciprocals[0] != derive::quat_norm2().pow(2) {
             return Err("the reciprocal is not 1/(q·q)²".into());
         }
-    } else if !recips.is_empty() {
+    } else if !ev.reciprocals.is_empty() {
         return Err("unexpected reciprocal".into());
     }
+    let targets = targets(kp, f);
+    if targets.len() != ev.outputs.len() {
+        return Err(format!(
+            "{} outputs, {} derived values",
+            ev.outputs.len(),
+            targets.len()
+        ));
+    }
     let mut terms = 0;
-    for (i, t) in target.iter().enumerate() {
-        for (part, (got, pw)) in [t.re(), t.im()]
-            .into_iter()
-            .zip([&outs[2 * i], &outs[2 * i + 1]])
-        {
-            if !part.is_zero() && *pw != want_pi {
-                return Err(format!("output {i}: wrong power of 1/√π"));
-            }
-            let want = if kp.normalizes { &part * &rho } else { part };
-            let diff = match kp.form {
-                Form::ThetaPhi | Form::Euler => (got - &want).reduce_half_angle(),
-                _ => got - &want,
-            };
-            terms += got.n_terms();
-            if !diff.is_zero() {
-                return Err(format!("output {} differs from the derivation", 2 * i));
-            }
+    for (i, ((want, scaled), (got, pw))) in targets.into_iter().zip(&ev.outputs).enumerate() {
+        if !want.is_zero() && *pw != want_pi {
+            return Err(format!("output {i}: wrong power of 1/√π"));
+        }
+        let want = if scaled { &want * &rho } else { want };
+        let diff = match kp.form {
+            Form::ThetaPhi | Form::Euler => (got - &want).reduce_half_angle(),
+            _ => got - &want,
+        };
+        terms += got.n_terms();
+        if !diff.is_zero() {
+            return Err(format!("output {i} differs from the derivation"));
         }
     }
-    let _ = idx;
     Ok(terms)
 }

@@ -23,7 +23,7 @@ pub enum Kind {
 }
 
 /// Number of variable slots in a monomial.
-pub const NV: usize = 40;
+pub const NV: usize = 56;
 
 /// A variable of the derivations.
 #[derive(Clone, Copy, PartialEq, Eq, PartialOrd, Ord, Hash, Debug)]
@@ -71,6 +71,22 @@ pub const VARS: [(&str, Kind, &str); NV] = [
     ("t8", Kind::Real, "auxiliary"),
     ("t9", Kind::Real, "auxiliary"),
     ("rho", Kind::Real, "1/(q·q)² in normalizing kernels"),
+    ("s0", Kind::Real, "Stokes s0"),
+    ("s3", Kind::Real, "Stokes s3"),
+    ("r0", Kind::Real, "S2L2 component r0"),
+    ("r1", Kind::Real, "S2L2 component r1"),
+    ("r2", Kind::Real, "S2L2 component r2"),
+    ("r3", Kind::Real, "S2L2 component r3"),
+    ("r4", Kind::Real, "S2L2 component r4"),
+    ("r5", Kind::Real, "S2L2 component r5"),
+    ("r6", Kind::Real, "S2L2 component r6"),
+    ("r7", Kind::Real, "S2L2 component r7"),
+    ("r8", Kind::Real, "S2L2 component r8"),
+    ("r9", Kind::Real, "S2L2 component r9"),
+    ("r10", Kind::Real, "S2L2 component r10"),
+    ("r11", Kind::Real, "S2L2 component r11"),
+    ("t10", Kind::Real, "auxiliary"),
+    ("t11", Kind::Real, "auxiliary"),
 ];
 
 impl Var {

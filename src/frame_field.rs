@@ -1,0 +1,186 @@
+//! Frame fields (Appendix A and E): a direction ω ↦ a frame `F = [x̂, ŷ, ω̂]`.
+//!
+//! | field | formula | singular set | value returned there |
+//! |---|---|---|---|
+//! | [`FrameField::ThetaPhi`] | `R_z(φ) R_y(θ)` (Eq. 1a): x̂ = ∂ω/∂θ, ŷ = ∂ω/∂φ / sin θ | both poles | the limit along φ = 0: `R_y(0)`, `R_y(π)` |
+//! | [`FrameField::PhiTheta`] | `R_z(φ) R_y(θ) R_z(π/2)` (Eq. 1b, 37) | both poles | the limit along φ = 0 |
+//! | [`FrameField::Geodesic`] | `R_z(φ) R_y(θ) R_z(−φ)` (Eq. 1c, 35): parallel transport of F_g from ẑ | south pole (winding 2) | `R_y(π)` (limit along φ = 0) |
+//! | [`FrameField::Duff`] | Duff et al. 2017 = Mitsuba 3 `coordinate_system` (Eq. 1d, 36) | the equator z = ±0 (sign of z decides, as in Mitsuba) | itself (total) |
+//! | [`FrameField::Perspective`] | x̂ = normalize(u × ω), ŷ = ω × x̂ (Eq. 33, Mitsuba-perspective) | ω = ±u | the Duff frame |
+//! | [`FrameField::CubeMap`] | Eq. 34: perspective with u = −ŷ_g on the top (+z) face, +ŷ_g on the bottom face, ẑ_g elsewhere | the boundaries of the top and bottom faces | face by the rule below |
+//!
+//! Cube-map faces: ω is on the top face when `z > 0`, `z ≥ |x|` and `z ≥ |y|`, on the bottom
+//! face when `z < 0`, `−z ≥ |x|` and `−z ≥ |y|` (edges and corners belong to the top/bottom
+//! faces), and on a side face otherwise.
+//!
+//! All fields are trig-free. ω is expected to be a unit vector (the fields do not normalize
+//! it); for finite input the result is finite, never NaN. The third column of every frame is ω.
+
+use crate::real::{Direction, Frame, Quaternion, Real};
+
+/// A frame field. A small closed set; see the module table for formulas and singularities.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum FrameField {
+    /// θφ field (Eq. 1a).
+    ThetaPhi,
+    /// φθ field (Eq. 1b, 37): the θφ frame turned by π/2 about ω.
+    PhiTheta,
+    /// Geodesic field (Eq. 1c, 35).
+    Geodesic,
+    /// Duff et al.'s field, bit-compatible with Mitsuba 3 (Eq. 1d, 36).
+    Duff,
+    /// Mitsuba-perspective field with up vector `up` (Eq. 33); `up` need not be unit.
+    Perspective {
+        /// The camera's up vector.
+        up: [f64; 3],
+    },
+    /// Cube-map field (Eq. 34; the top face is the +z face).
+    CubeMap,
+}
+
+type V<T> = [T; 3];
+
+fn cross<T: Real>(a: V<T>, b: V<T>) -> V<T> {
+    [
+        a[1] * b[2] - a[2] * b[1],
+        a[2] * b[0] - a[0] * b[2],
+        a[0] * b[1] - a[1] * b[0],
+    ]
+}
+
+fn dot<T: Real>(a: V<T>, b: V<T>) -> T {
+    a[0] * b[0] + a[1] * b[1] + a[2] * b[2]
+}
+
+fn zero<T: Real>() -> T {
+    T::from_f64(0.0)
+}
+
+fn one<T: Real>() -> T {
+    T::from_f64(1.0)
+}
+
+/// θφ frame columns `[x̂, ŷ, ω]` (poles: φ = 0).
+fn theta_phi<T: Real>(w: V<T>) -> [V<T>; 3] {
+    let [x, y, z] = w;
+    let rho = (x * x + y * y).sqrt_();
+    let (c, s) = if rho > zero() {
+        (x / rho, y / rho)
+    } else {
+        (one(), zero())
+    };
+    // At a pole (ρ = 0) x̂ = (z, 0, 0): R_y(0) or R_y(π).
+    let xh = if rho > zero() {
+        [z * c, z * s, -rho]
+    } else {
+        [z, zero(), zero()]
+    };
+    [xh, [-s, c, zero()], w]
+}
+
+/// Geodesic frame: the minimal rotation taking ẑ to ω, `I + [k]× + [k]×²/(1 + z)`
+/// with `k = ẑ × ω`. Written with `x²/(1 + z) = (1 − z) cos²φ` (exact on the unit
+/// sphere), so that the rounding of ω is not amplified near the south pole; at the
+/// poles (`ρ = 0`) φ = 0 is used, which gives `R_y(π)` at the south pole.
+fn geodesic<T: Real>(w: V<T>) -> [V<T>; 3] {
+    let [x, y, z] = w;
+    let rho = (x * x + y * y).sqrt_();
+    let (c, s) = if rho > zero() {
+        (x / rho, y / rho)
+    } else {
+        (one(), zero())
+    };
+    let t = one::<T>() - z;
+    let xy = -(t * c * s);
+    [
+        [one::<T>() - t * c * c, xy, -x],
+        [xy, one::<T>() - t * s * s, -y],
+        w,
+    ]
+}
+
+/// Duff et al. / Mitsuba 3 `coordinate_system(ω)`, operation for operation:
+/// `sign = copysign(1, z)`, `a = −1/(sign + z)`, `b = x y a`,
+/// `s = (mulsign(x² a, z) + 1, mulsign(b, z), mulsign_neg(x, z))`,
+/// `t = (b, fma(y, y a, sign), −y)`.
+fn duff<T: Real>(w: V<T>) -> [V<T>; 3] {
+    let [x, y, z] = w;
+    let neg = z.is_sign_negative_();
+    let sign = if neg { -one::<T>() } else { one() };
+    let a = -(one::<T>() / (sign + z));
+    let b = x * y * a;
+    let mulsign = |v: T| if neg { -v } else { v };
+    let s = [
+        mulsign(x * x * a) + one(),
+        mulsign(b),
+        if neg { x } else { -x },
+    ];
+    let t = [b, y.mul_add_(y * a, sign), -y];
+    [s, t, w]
+}
+
+fn perspective<T: Real>(w: V<T>, up: V<T>) -> [V<T>; 3] {
+    let c = cross(up, w);
+    let n = dot(c, c).sqrt_();
+    let usable = n > zero() && n.to_f64().is_finite();
+    if !usable {
+        return duff(w);
+    }
+    let xh = [c[0] / n, c[1] / n, c[2] / n];
+    [xh, cross(w, xh), w]
+}
+
+fn cube_up<T: Real>(w: V<T>) -> V<T> {
+    let [x, y, z] = w.map(|c| c.to_f64());
+    let (ax, ay) = (x.abs(), y.abs());
+    if z > 0.0 && z >= ax && z >= ay {
+        [zero(), -one::<T>(), zero()]
+    } else if z < 0.0 && -z >= ax && -z >= ay {
+        [zero(), one(), zero()]
+    } else {
+        [zero(), zero(), one()]
+    }
+}
+
+impl FrameField {
+    /// The frame columns `[x̂, ŷ, ω]` at a unit direction `w` (arrays).
+    #[must_use]
+    pub fn columns<T: Real>(self, w: [T; 3]) -> [[T; 3]; 3] {
+        match self {
+            FrameField::ThetaPhi => theta_phi(w),
+            FrameField::PhiTheta => {
+                let [xh, yh, w] = theta_phi(w);
+                [yh, xh.map(|c| -c), w]
+            }
+            FrameField::Geodesic => geodesic(w),
+            FrameField::Duff => duff(w),
+            FrameField::Perspective { up } => perspective(w, up.map(T::from_f64)),
+            FrameField::CubeMap => perspective(w, cube_up(w)),
+        }
+    }
+
+    /// The frame at a unit direction, as a glam matrix (`Mat3` for `Vec3`, `DMat3` for `DVec3`).
+    ///
+    /// ```
+    /// use glam::DVec3;
+    /// use s2l2::FrameField;
+    /// let f = FrameField::Geodesic.frame(DVec3::Z);
+    /// assert_eq!(f, glam::DMat3::IDENTITY);
+    /// ```
+    #[must_use]
+    pub fn frame<D: Direction>(self, w: D) -> D::Frame {
+        D::Frame::from_columns(self.columns(w.components()))
+    }
+
+    /// The frame as a unit quaternion (see [`crate::frame::to_quaternion`]).
+    #[must_use]
+    pub fn quaternion<D: Direction>(self, w: D) -> D::Quat {
+        D::Quat::from_scalar_first(crate::frame::to_quaternion(self.columns(w.components())))
+    }
+
+    /// The frame as ZYZ Euler angles `(φ, θ, ψ)` (see [`crate::frame::to_euler`]).
+    #[must_use]
+    pub fn euler<D: Direction>(self, w: D) -> (D::Real, D::Real, D::Real) {
+        crate::frame::to_euler(self.columns(w.components()))
+    }
+}

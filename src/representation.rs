@@ -1,0 +1,159 @@
+//! The S2L2 representation (Eqs. 8, 9, 28–30): 12 numbers per Stokes vector,
+//! independent of the frame it was written in.
+//!
+//! `r0 = s0`, `r_{2m+5} + i r_{2m+6} = √(4π/5) conj(₂Y₂ₘ(F)) (s1 + i s2)` for
+//! m = −2…2, `r11 = s3`; decoding in any frame at the same direction inverts it
+//! exactly (Eq. 18) and `|r_{1..10}| = |(s1, s2)|` (Eq. 19). Rotating the light by
+//! `R` maps `r ↦ R_S2L2(R) r` (Eqs. 25, 28), an orthogonal matrix, so the
+//! Euclidean [`distance`] is rotation invariant.
+//!
+//! The fast functions accept any input (see each form's notes); the `try_` functions
+//! reject frames that are not rotations or do not sit at the given direction.
+
+use crate::frame::{check_frame_at, check_rotation, FrameError};
+use crate::frame_field::FrameField;
+use crate::real::{Direction, Frame, Quaternion, Real};
+
+/// Encodes `s = [s0, s1, s2, s3]` given in the frame `f` (columns x̂, ŷ, ω̂).
+#[inline]
+#[must_use]
+pub fn encode_frame<M: Frame>(f: M, s: [M::Real; 4]) -> [M::Real; 12] {
+    M::Real::encode_matrix(f.columns(), s)
+}
+
+/// Encodes a Stokes vector given in the frame `R(q)` (any non-zero `q`, meaning `q/|q|`).
+#[inline]
+#[must_use]
+pub fn encode_quaternion<Q: Quaternion>(q: Q, s: [Q::Real; 4]) -> [Q::Real; 12] {
+    Q::Real::encode_quaternion(q.scalar_first(), s)
+}
+
+/// Encodes a Stokes vector given in the frame `R_z(φ) R_y(θ) R_z(ψ)`.
+#[inline]
+#[must_use]
+pub fn encode_euler<T: Real>(phi: T, theta: T, psi: T, s: [T; 4]) -> [T; 12] {
+    T::encode_euler(phi, theta, psi, s)
+}
+
+/// Encodes a Stokes vector given in the θφ frame at `(θ, φ)`.
+#[inline]
+#[must_use]
+pub fn encode_theta_phi<T: Real>(theta: T, phi: T, s: [T; 4]) -> [T; 12] {
+    T::encode_theta_phi(theta, phi, s)
+}
+
+/// Encodes a Stokes vector given in the frame of `field` at the unit direction `w`.
+#[inline]
+#[must_use]
+pub fn encode_direction<D: Direction>(w: D, field: FrameField, s: [D::Real; 4]) -> [D::Real; 12] {
+    D::Real::encode_matrix(field.columns(w.components()), s)
+}
+
+/// Decodes `r` into the Stokes vector in the frame `f`.
+#[inline]
+#[must_use]
+pub fn decode_frame<M: Frame>(f: M, r: [M::Real; 12]) -> [M::Real; 4] {
+    M::Real::decode_matrix(f.columns(), r)
+}
+
+/// Decodes `r` into the frame `R(q)`.
+#[inline]
+#[must_use]
+pub fn decode_quaternion<Q: Quaternion>(q: Q, r: [Q::Real; 12]) -> [Q::Real; 4] {
+    Q::Real::decode_quaternion(q.scalar_first(), r)
+}
+
+/// Decodes `r` into the frame `R_z(φ) R_y(θ) R_z(ψ)`.
+#[inline]
+#[must_use]
+pub fn decode_euler<T: Real>(phi: T, theta: T, psi: T, r: [T; 12]) -> [T; 4] {
+    T::decode_euler(phi, theta, psi, r)
+}
+
+/// Decodes `r` into the θφ frame at `(θ, φ)`.
+#[inline]
+#[must_use]
+pub fn decode_theta_phi<T: Real>(theta: T, phi: T, r: [T; 12]) -> [T; 4] {
+    T::decode_theta_phi(theta, phi, r)
+}
+
+/// Decodes `r` into the frame of `field` at the unit direction `w`.
+#[inline]
+#[must_use]
+pub fn decode_direction<D: Direction>(w: D, field: FrameField, r: [D::Real; 12]) -> [D::Real; 4] {
+    D::Real::decode_matrix(field.columns(w.components()), r)
+}
+
+/// [`encode_frame`], rejecting a frame that is not a rotation.
+pub fn try_encode_frame<M: Frame>(f: M, s: [M::Real; 4]) -> Result<[M::Real; 12], FrameError> {
+    check_rotation(f.columns())?;
+    Ok(encode_frame(f, s))
+}
+
+/// [`encode_frame`] for a frame at the direction `w`, rejecting a frame that is
+/// not a rotation or whose third column is not `w`, and a non-unit `w`.
+pub fn try_encode_frame_at<D: Direction>(
+    w: D,
+    f: D::Frame,
+    s: [D::Real; 4],
+) -> Result<[D::Real; 12], FrameError> {
+    check_frame_at(f.columns(), w.components())?;
+    Ok(encode_frame(f, s))
+}
+
+/// [`decode_frame`], rejecting a frame that is not a rotation.
+pub fn try_decode_frame<M: Frame>(f: M, r: [M::Real; 12]) -> Result<[M::Real; 4], FrameError> {
+    check_rotation(f.columns())?;
+    Ok(decode_frame(f, r))
+}
+
+/// `R_S2L2(R)` (Eq. 29): the 12×12 orthogonal matrix with
+/// `S2L2(R_S s) = R_S2L2(R) S2L2(s)`; the 10×10 block is `R²ˣ²(D²_{mm′}(R))`
+/// with `R²ˣ²(x + iy) = [[x, −y], [y, x]]`.
+#[must_use]
+pub fn rotation<Q: Quaternion>(r: Q) -> [[Q::Real; 12]; 12] {
+    let d = Q::Real::wigner_d2_quaternion(r.scalar_first());
+    let zero = Q::Real::from_f64(0.0);
+    let mut m = [[zero; 12]; 12];
+    m[0][0] = Q::Real::from_f64(1.0);
+    m[11][11] = m[0][0];
+    for (i, row) in d.iter().enumerate() {
+        for (j, &[re, im]) in row.iter().enumerate() {
+            let (a, b) = (1 + 2 * i, 1 + 2 * j);
+            m[a][b] = re;
+            m[a][b + 1] = -im;
+            m[a + 1][b] = im;
+            m[a + 1][b + 1] = re;
+        }
+    }
+    m
+}
+
+/// `R_S2L2(R) r` without forming the matrix.
+#[must_use]
+pub fn rotate<Q: Quaternion>(r: Q, v: [Q::Real; 12]) -> [Q::Real; 12] {
+    let d = Q::Real::wigner_d2_quaternion(r.scalar_first());
+    let mut out = v;
+    for (i, row) in d.iter().enumerate() {
+        let (mut re, mut im) = (Q::Real::from_f64(0.0), Q::Real::from_f64(0.0));
+        for (j, &[dr, di]) in row.iter().enumerate() {
+            let (x, y) = (v[1 + 2 * j], v[2 + 2 * j]);
+            re = re + dr * x - di * y;
+            im = im + dr * y + di * x;
+        }
+        out[1 + 2 * i] = re;
+        out[2 + 2 * i] = im;
+    }
+    out
+}
+
+/// `d_S2L2(a, b) = ‖a − b‖₂`, the rotation-invariant metric.
+#[must_use]
+pub fn distance<T: Real>(a: &[T; 12], b: &[T; 12]) -> T {
+    let mut s = T::from_f64(0.0);
+    for i in 0..12 {
+        let d = a[i] - b[i];
+        s = s + d * d;
+    }
+    s.sqrt_()
+}

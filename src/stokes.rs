@@ -1,0 +1,35 @@
+//! Stokes frame calculus: re-expressing a Stokes vector `s = [s0, s1, s2, s3]`
+//! in another frame at the same direction (the rotator of Eq. 2).
+//!
+//! With `F₂ = F₁ R_z(ψ)`, `s1 + i s2 ↦ e^{−2iψ} (s1 + i s2)`; `cos ψ = x̂₁·x̂₂`,
+//! `sin ψ = ŷ₁·x̂₂`, so no trigonometric function is evaluated. This equals
+//! Mitsuba 3's `mueller.rotate_stokes_basis` applied to `s`.
+
+use crate::frame::{check_frame_at, FrameError};
+use crate::real::{Frame, Real};
+
+/// `(cos 2ψ, sin 2ψ)` of the turn `ψ` about ω̂ that takes frame `a` to frame `b`
+/// (both at the same direction), normalized so that non-unit columns cancel.
+#[must_use]
+pub fn double_angle<T: Real>(a: [[T; 3]; 3], b: [[T; 3]; 3]) -> (T, T) {
+    let dot = |u: [T; 3], v: [T; 3]| u[0] * v[0] + u[1] * v[1] + u[2] * v[2];
+    let (c, s) = (dot(a[0], b[0]), dot(a[1], b[0]));
+    let n = c * c + s * s;
+    ((c * c - s * s) / n, (T::from_f64(2.0) * c * s) / n)
+}
+
+/// `s` (given in `from`) expressed in `to`. Both frames must share ω̂; the fast
+/// function does not check it (see [`try_rotate`]).
+#[must_use]
+pub fn rotate<M: Frame>(s: [M::Real; 4], from: M, to: M) -> [M::Real; 4] {
+    let (c2, s2) = double_angle(from.columns(), to.columns());
+    [s[0], c2 * s[1] + s2 * s[2], c2 * s[2] - s2 * s[1], s[3]]
+}
+
+/// [`rotate`], rejecting frames that are not rotations or do not share ω̂.
+pub fn try_rotate<M: Frame>(s: [M::Real; 4], from: M, to: M) -> Result<[M::Real; 4], FrameError> {
+    let (a, b) = (from.columns(), to.columns());
+    check_frame_at(a, a[2])?;
+    check_frame_at(b, a[2])?;
+    Ok(rotate(s, from, to))
+}

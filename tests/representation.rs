@@ -1,0 +1,159 @@
+//! The S2L2 representation: decode ∘ encode = id (18), norm preservation (19),
+//! ℂ-linearity (23), the global conversion (25) = R_S2L2, orthogonality of R_S2L2
+//! and rotation invariance of d_S2L2, and frame independence, in f64 and f32.
+
+use glam::{DMat3, DQuat, DVec3, Quat};
+use proptest::prelude::*;
+use s2l2::representation::*;
+use s2l2::{stokes, FrameField};
+
+fn quat() -> impl Strategy<Value = DQuat> {
+    prop::array::uniform4(-1.0..1.0f64)
+        .prop_filter("non-zero", |a| a.iter().map(|x| x * x).sum::<f64>() > 1e-3)
+        .prop_map(|a| DQuat::from_xyzw(a[1], a[2], a[3], a[0]).normalize())
+}
+
+fn stokes_vec() -> impl Strategy<Value = [f64; 4]> {
+    prop::array::uniform4(-1.0..1.0f64)
+}
+
+fn max_diff<const N: usize>(a: &[f64; N], b: &[f64; N]) -> f64 {
+    a.iter()
+        .zip(b)
+        .map(|(x, y)| (x - y).abs())
+        .fold(0.0, f64::max)
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig::with_cases(512))]
+
+    #[test]
+    fn decode_inverts_encode_in_every_form(q in quat(), s in stokes_vec()) {
+        let f = DMat3::from_quat(q);
+        let r = encode_quaternion(q, s);
+        prop_assert!(max_diff(&decode_quaternion(q, r), &s) < 4e-16 * 4.0);
+        prop_assert!(max_diff(&encode_frame(f, s), &r) < 2e-15);
+        prop_assert!(max_diff(&decode_frame(f, r), &s) < 2e-15);
+        let (a, b, c) = s2l2::frame::to_euler(f.to_cols_array_2d());
+        prop_assert!(max_diff(&encode_euler(a, b, c, s), &r) < 4e-15);
+        prop_assert!(max_diff(&decode_euler(a, b, c, r), &s) < 4e-15);
+    }
+
+    #[test]
+    fn norm_preservation(q in quat(), s in stokes_vec()) {
+        let r = encode_quaternion(q, s);
+        let n10: f64 = r[1..11].iter().map(|x| x * x).sum();
+        prop_assert!((n10 - (s[1] * s[1] + s[2] * s[2])).abs() < 3e-15);
+        prop_assert_eq!((r[0], r[11]), (s[0], s[3]));
+    }
+
+    #[test]
+    fn complex_linearity(q in quat(), s in stokes_vec(), z in prop::array::uniform2(-2.0..2.0f64)) {
+        let zs = [s[0], z[0] * s[1] - z[1] * s[2], z[0] * s[2] + z[1] * s[1], s[3]];
+        let (r, rz) = (encode_quaternion(q, s), encode_quaternion(q, zs));
+        for k in 0..5 {
+            let (a, b) = (r[1 + 2 * k], r[2 + 2 * k]);
+            prop_assert!((rz[1 + 2 * k] - (z[0] * a - z[1] * b)).abs() < 1e-14);
+            prop_assert!((rz[2 + 2 * k] - (z[0] * b + z[1] * a)).abs() < 1e-14);
+        }
+    }
+
+    #[test]
+    fn global_conversion_is_r_s2l2_and_orthogonal(rot in quat(), q in quat(), s in stokes_vec()) {
+        // S2L2(R_S s) = S2L2(s; R F) = R_S2L2(R) S2L2(s; F)   (Eqs. 24, 25, 28)
+        let moved = encode_quaternion(rot * q, s);
+        let via = rotate(rot, encode_quaternion(q, s));
+        prop_assert!(max_diff(&moved, &via) < 4e-15);
+        let m = rotation(rot);
+        let r = encode_quaternion(q, s);
+        let mr: Vec<f64> = (0..12).map(|i| (0..12).map(|j| m[i][j] * r[j]).sum()).collect();
+        prop_assert!(max_diff(&moved, &mr.try_into().unwrap()) < 4e-15);
+        for i in 0..12 {
+            for j in 0..12 {
+                let d: f64 = (0..12).map(|k| m[i][k] * m[j][k]).sum();
+                let want = if i == j { 1.0 } else { 0.0 };
+                prop_assert!((d - want).abs() < 2e-15);
+            }
+        }
+    }
+
+    #[test]
+    fn distance_is_rotation_invariant(rot in quat(), q1 in quat(), q2 in quat(), s in stokes_vec(), t in stokes_vec()) {
+        let d0 = distance(&encode_quaternion(q1, s), &encode_quaternion(q2, t));
+        let d1 = distance(&encode_quaternion(rot * q1, s), &encode_quaternion(rot * q2, t));
+        prop_assert!((d0 - d1).abs() < 4e-15);
+    }
+
+    #[test]
+    fn frame_independence(theta in 0.0..std::f64::consts::PI, phi in -4.0..4.0f64, s in stokes_vec()) {
+        // The same physical Stokes vector, written in the θφ, Duff, geodesic and
+        // perspective frames at the same direction, encodes to the same 12 numbers.
+        let w = DVec3::new(theta.sin() * phi.cos(), theta.sin() * phi.sin(), theta.cos());
+        let base = FrameField::ThetaPhi.frame(w);
+        let r = encode_frame(base, s);
+        for field in [FrameField::PhiTheta, FrameField::Geodesic, FrameField::Duff, FrameField::CubeMap,
+                      FrameField::Perspective { up: [0.3, -0.2, 0.9] }] {
+            let f = field.frame(w);
+            let sf = stokes::rotate(s, base, f);
+            prop_assert!(max_diff(&encode_direction(w, field, sf), &r) < 4e-15, "{field:?}");
+            prop_assert!(max_diff(&decode_direction(w, field, r), &sf) < 4e-15);
+        }
+        prop_assert!(max_diff(&encode_theta_phi(theta, phi, s), &r) < 4e-15);
+    }
+
+    #[test]
+    fn f32_round_trip(q in quat(), s in stokes_vec()) {
+        let q = q.as_quat();
+        let s32 = s.map(|x| x as f32);
+        let back = decode_quaternion(q, encode_quaternion(q, s32));
+        for i in 0..4 {
+            prop_assert!((back[i] - s32[i]).abs() < 1e-6);
+        }
+        let _ = Quat::IDENTITY;
+    }
+}
+
+#[test]
+fn checked_api_rejects_bad_frames() {
+    use s2l2::frame::FrameError;
+    let s = [1.0, 0.5, 0.0, 0.0];
+    let mut f = DMat3::IDENTITY;
+    assert!(try_encode_frame(f, s).is_ok());
+    f.x_axis.x = 1.1;
+    assert_eq!(try_encode_frame(f, s), Err(FrameError::NotOrthonormal));
+    assert_eq!(
+        try_decode_frame(f, [0.0; 12]),
+        Err(FrameError::NotOrthonormal)
+    );
+    f.x_axis.x = f64::NAN;
+    assert_eq!(try_encode_frame(f, s), Err(FrameError::NotFinite));
+    assert_eq!(
+        try_encode_frame_at(DVec3::X, DMat3::IDENTITY, s),
+        Err(FrameError::NotAligned)
+    );
+    assert_eq!(
+        try_encode_frame_at(DVec3::Z * 2.0, DMat3::IDENTITY, s),
+        Err(FrameError::NotUnit)
+    );
+    assert!(try_encode_frame_at(DVec3::Z, DMat3::IDENTITY, s).is_ok());
+    // A reflection (det −1) is not a frame.
+    assert_eq!(
+        try_encode_frame(DMat3::from_diagonal(DVec3::new(1.0, 1.0, -1.0)), s),
+        Err(FrameError::NotOrthonormal)
+    );
+    assert_eq!(
+        stokes::try_rotate(s, DMat3::IDENTITY, FrameField::Duff.frame(DVec3::X)),
+        Err(FrameError::NotAligned)
+    );
+}
+
+#[test]
+fn stokes_rotation_matches_the_spin_law() {
+    let f = FrameField::Duff.frame(DVec3::new(0.3, -0.4, 0.5).normalize());
+    let psi = 0.37_f64;
+    let g = f * DMat3::from_rotation_z(psi);
+    let s = stokes::rotate([1.0, 0.6, -0.2, 0.1], f, g);
+    let (c, sn) = ((2.0 * psi).cos(), (2.0 * psi).sin());
+    let want = [1.0, c * 0.6 + sn * -0.2, c * -0.2 - sn * 0.6, 0.1];
+    assert!(max_diff(&s, &want) < 1e-15);
+}
