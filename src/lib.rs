@@ -30,6 +30,7 @@
 pub mod frame;
 pub mod frame_field;
 pub mod math;
+pub mod mueller;
 pub mod raw;
 mod real;
 pub mod representation;

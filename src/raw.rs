@@ -12,8 +12,24 @@ pub mod f64 {
         precision = f64,
         sh2(theta_phi, euler, quaternion, matrix),
         wigner_d2(euler, quaternion, matrix),
-        encode(theta_phi, euler, quaternion, matrix),
-        decode(theta_phi, euler, quaternion, matrix),
+        encode(
+            theta_phi,
+            euler,
+            quaternion,
+            matrix,
+            upper,
+            geodesic_lower,
+            duff_lower
+        ),
+        decode(
+            theta_phi,
+            euler,
+            quaternion,
+            matrix,
+            upper,
+            geodesic_lower,
+            duff_lower
+        ),
         math = crate::math
     );
 }
@@ -24,8 +40,24 @@ pub mod f32 {
         precision = f32,
         sh2(theta_phi, euler, quaternion, matrix),
         wigner_d2(euler, quaternion, matrix),
-        encode(theta_phi, euler, quaternion, matrix),
-        decode(theta_phi, euler, quaternion, matrix),
+        encode(
+            theta_phi,
+            euler,
+            quaternion,
+            matrix,
+            upper,
+            geodesic_lower,
+            duff_lower
+        ),
+        decode(
+            theta_phi,
+            euler,
+            quaternion,
+            matrix,
+            upper,
+            geodesic_lower,
+            duff_lower
+        ),
         math = crate::math
     );
 }

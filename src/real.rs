@@ -64,6 +64,18 @@ pub trait Real:
     fn decode_quaternion(q: [Self; 4], r: [Self; 12]) -> [Self; 4];
     #[doc(hidden)]
     fn decode_matrix(cols: [[Self; 3]; 3], r: [Self; 12]) -> [Self; 4];
+    #[doc(hidden)]
+    fn encode_upper(w: [Self; 3], s: [Self; 4]) -> [Self; 12];
+    #[doc(hidden)]
+    fn decode_upper(w: [Self; 3], r: [Self; 12]) -> [Self; 4];
+    #[doc(hidden)]
+    fn encode_geodesic_lower(w: [Self; 3], s: [Self; 4]) -> [Self; 12];
+    #[doc(hidden)]
+    fn decode_geodesic_lower(w: [Self; 3], r: [Self; 12]) -> [Self; 4];
+    #[doc(hidden)]
+    fn encode_duff_lower(w: [Self; 3], s: [Self; 4]) -> [Self; 12];
+    #[doc(hidden)]
+    fn decode_duff_lower(w: [Self; 3], r: [Self; 12]) -> [Self; 4];
 }
 
 macro_rules! impl_real {
@@ -140,6 +152,30 @@ macro_rules! impl_real {
             #[inline]
             fn decode_matrix(cols: [[$t; 3]; 3], r: [$t; 12]) -> [$t; 4] {
                 raw::$t::decode_matrix(cols, r)
+            }
+            #[inline]
+            fn encode_upper(w: [$t; 3], s: [$t; 4]) -> [$t; 12] {
+                raw::$t::encode_upper(w, s)
+            }
+            #[inline]
+            fn decode_upper(w: [$t; 3], r: [$t; 12]) -> [$t; 4] {
+                raw::$t::decode_upper(w, r)
+            }
+            #[inline]
+            fn encode_geodesic_lower(w: [$t; 3], s: [$t; 4]) -> [$t; 12] {
+                raw::$t::encode_geodesic_lower(w, s)
+            }
+            #[inline]
+            fn decode_geodesic_lower(w: [$t; 3], r: [$t; 12]) -> [$t; 4] {
+                raw::$t::decode_geodesic_lower(w, r)
+            }
+            #[inline]
+            fn encode_duff_lower(w: [$t; 3], s: [$t; 4]) -> [$t; 12] {
+                raw::$t::encode_duff_lower(w, s)
+            }
+            #[inline]
+            fn decode_duff_lower(w: [$t; 3], r: [$t; 12]) -> [$t; 4] {
+                raw::$t::decode_duff_lower(w, r)
             }
         }
     };

@@ -42,11 +42,43 @@ pub fn encode_theta_phi<T: Real>(theta: T, phi: T, s: [T; 4]) -> [T; 12] {
     T::encode_theta_phi(theta, phi, s)
 }
 
+/// Which emitted direction-plus-field kernel serves `field` at `w`, if any:
+/// geodesic (except at its singular south pole, whose frame the field defines
+/// separately) and Duff (upper or lower hemisphere by the sign of z, as Mitsuba).
+enum FieldKernel {
+    Upper,
+    GeodesicLower,
+    DuffLower,
+    Frame,
+}
+
+fn field_kernel<T: Real>(field: FrameField, w: [T; 3]) -> FieldKernel {
+    let lower = w[2].is_sign_negative_();
+    let zero = T::from_f64(0.0);
+    match field {
+        FrameField::Geodesic | FrameField::Duff if !lower => FieldKernel::Upper,
+        // The south pole itself (x = y = 0) is the geodesic field's singular point.
+        FrameField::Geodesic if w[0] != zero || w[1] != zero => FieldKernel::GeodesicLower,
+        FrameField::Duff => FieldKernel::DuffLower,
+        _ => FieldKernel::Frame,
+    }
+}
+
 /// Encodes a Stokes vector given in the frame of `field` at the unit direction `w`.
+///
+/// The geodesic and Duff fields use kernels emitted per field (trig- and
+/// sqrt-free: the field's quaternion is a polynomial in ω, see
+/// `docs/derivations.md`); the other fields build the frame and use the matrix form.
 #[inline]
 #[must_use]
 pub fn encode_direction<D: Direction>(w: D, field: FrameField, s: [D::Real; 4]) -> [D::Real; 12] {
-    D::Real::encode_matrix(field.columns(w.components()), s)
+    let c = w.components();
+    match field_kernel(field, c) {
+        FieldKernel::Upper => D::Real::encode_upper(c, s),
+        FieldKernel::GeodesicLower => D::Real::encode_geodesic_lower(c, s),
+        FieldKernel::DuffLower => D::Real::encode_duff_lower(c, s),
+        FieldKernel::Frame => D::Real::encode_matrix(field.columns(c), s),
+    }
 }
 
 /// Decodes `r` into the Stokes vector in the frame `f`.
@@ -77,11 +109,18 @@ pub fn decode_theta_phi<T: Real>(theta: T, phi: T, r: [T; 12]) -> [T; 4] {
     T::decode_theta_phi(theta, phi, r)
 }
 
-/// Decodes `r` into the frame of `field` at the unit direction `w`.
+/// Decodes `r` into the frame of `field` at the unit direction `w` (kernels as
+/// in [`encode_direction`]).
 #[inline]
 #[must_use]
 pub fn decode_direction<D: Direction>(w: D, field: FrameField, r: [D::Real; 12]) -> [D::Real; 4] {
-    D::Real::decode_matrix(field.columns(w.components()), r)
+    let c = w.components();
+    match field_kernel(field, c) {
+        FieldKernel::Upper => D::Real::decode_upper(c, r),
+        FieldKernel::GeodesicLower => D::Real::decode_geodesic_lower(c, r),
+        FieldKernel::DuffLower => D::Real::decode_duff_lower(c, r),
+        FieldKernel::Frame => D::Real::decode_matrix(field.columns(c), r),
+    }
 }
 
 /// [`encode_frame`], rejecting a frame that is not a rotation.

@@ -2,7 +2,7 @@
 //! ℂ-linearity (23), the global conversion (25) = R_S2L2, orthogonality of R_S2L2
 //! and rotation invariance of d_S2L2, and frame independence, in f64 and f32.
 
-use glam::{DMat3, DQuat, DVec3, Quat};
+use glam::{DMat3, DQuat, DVec3, Quat, Vec3};
 use proptest::prelude::*;
 use s2l2::representation::*;
 use s2l2::{stokes, FrameField};
@@ -98,7 +98,11 @@ proptest! {
             prop_assert!(max_diff(&encode_direction(w, field, sf), &r) < 4e-15, "{field:?}");
             prop_assert!(max_diff(&decode_direction(w, field, r), &sf) < 4e-15);
         }
-        prop_assert!(max_diff(&encode_theta_phi(theta, phi, s), &r) < 4e-15);
+        // The angle form names the same frame except at the poles, where the
+        // field uses φ = 0 and the angles carry their own φ.
+        if theta.sin() > 1e-12 {
+            prop_assert!(max_diff(&encode_theta_phi(theta, phi, s), &r) < 4e-15);
+        }
     }
 
     #[test]
@@ -111,6 +115,33 @@ proptest! {
         }
         let _ = Quat::IDENTITY;
     }
+}
+
+#[test]
+fn field_kernels_agree_with_the_frame_path_on_both_hemispheres_and_the_equator() {
+    let s = [1.0, 0.4, -0.7, 0.2];
+    let dirs = [
+        DVec3::Z,
+        DVec3::NEG_Z,
+        DVec3::X,
+        DVec3::new(1.0, 0.0, -0.0),
+        DVec3::new(0.0, -1.0, 0.0),
+        DVec3::new(0.3, -0.4, -0.866_025_403_784_438_6).normalize(),
+        DVec3::new(1e-9, 2e-9, -1.0).normalize(),
+    ];
+    for w in dirs {
+        for field in [FrameField::Geodesic, FrameField::Duff] {
+            let via_frame = encode_frame(field.frame(w), s);
+            let direct = encode_direction(w, field, s);
+            assert!(max_diff(&direct, &via_frame) < 4e-15, "{field:?} at {w}");
+            assert!(max_diff(&decode_direction(w, field, direct), &s) < 4e-15);
+        }
+    }
+    // f32 too
+    let w = Vec3::new(0.3, -0.4, -0.5).normalize();
+    let r = encode_direction(w, FrameField::Duff, [1.0, 0.4, -0.7, 0.2]);
+    let back = decode_direction(w, FrameField::Duff, r);
+    assert!((back[1] - 0.4).abs() < 1e-6 && (back[2] + 0.7).abs() < 1e-6);
 }
 
 #[test]

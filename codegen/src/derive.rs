@@ -26,11 +26,20 @@ pub enum Form {
     Quaternion,
     /// The frame matrix F (columns x̂, ŷ, ω̂).
     Matrix,
+    /// A unit direction ω = (x, y, z) with z ≥ +0 and the geodesic frame field
+    /// (Eq. 1c, 35), which is also Duff's field there (Eq. 36).
+    Upper,
+    /// A unit direction with z ≤ −0 and the geodesic frame field.
+    GeodesicLower,
+    /// A unit direction with z ≤ −0 and Duff's frame field (Eq. 36, lower branch).
+    DuffLower,
 }
 
 impl Form {
-    /// Every form, in documentation order.
+    /// The frame forms of ₂Y₂ₘ, in documentation order.
     pub const ALL: [Form; 4] = [Form::ThetaPhi, Form::Euler, Form::Quaternion, Form::Matrix];
+    /// The direction-plus-field forms (trig-free, sqrt-free).
+    pub const FIELDS: [Form; 3] = [Form::Upper, Form::GeodesicLower, Form::DuffLower];
 
     /// The option/CLI name (`theta_phi`, `euler`, `quaternion`, `matrix`).
     pub fn name(self) -> &'static str {
@@ -39,12 +48,18 @@ impl Form {
             Form::Euler => "euler",
             Form::Quaternion => "quaternion",
             Form::Matrix => "matrix",
+            Form::Upper => "upper",
+            Form::GeodesicLower => "geodesic_lower",
+            Form::DuffLower => "duff_lower",
         }
     }
 
     /// Parses a name as written by [`Form::name`].
     pub fn parse(s: &str) -> Option<Form> {
-        Form::ALL.into_iter().find(|f| f.name() == s)
+        Form::ALL
+            .into_iter()
+            .chain(Form::FIELDS)
+            .find(|f| f.name() == s)
     }
 }
 
@@ -224,6 +239,60 @@ pub fn full_to_half_angles() -> [(Var, Poly); 2] {
         (Var::named("u"), var("a").pow(2)),
         (Var::named("v"), var("b").pow(2)),
     ]
+}
+
+/// A quaternion (scalar first, not normalized) of a direction-plus-field form,
+/// as polynomials in ω = (x, y, z), chosen to be well conditioned on its
+/// hemisphere: the geodesic rotation from ẑ to ω is `(1 + z, −y, x, 0)` (axis
+/// ẑ × ω) on the upper hemisphere, and the same times `1 − z`,
+/// `(x² + y², −y(1 − z), x(1 − z), 0)`, on the lower one (`(1 + z)(1 − z) = x² + y²`
+/// avoids the cancellation in `1 + z`); Duff's lower branch
+/// `R_x(π) F_geo(R_x(π) ω)` is `(0, 1, 0, 0) ⊗ (1 − z, y, x, 0) = (−y, 1 − z, 0, x)`.
+/// Proved to be the field's frame in the `field.*` proofs.
+pub fn field_quaternion(form: Form) -> Option<[Poly; 4]> {
+    let (x, y, z) = (var("x"), var("y"), var("z"));
+    let one = Poly::int(1);
+    match form {
+        Form::Upper => Some([&one + &z, -y, x, Poly::zero()]),
+        Form::GeodesicLower => {
+            let t = &one - &z;
+            Some([&x.pow(2) + &y.pow(2), -(&y * &t), &x * &t, Poly::zero()])
+        }
+        Form::DuffLower => Some([-y, &one - &z, Poly::zero(), x]),
+        _ => None,
+    }
+}
+
+/// `d · F_field(ω)` (columns), with `d = 1 + z` (geodesic, Duff upper) or `1 − z`
+/// (Duff lower): the frame fields' formulas (Eqs. 1c, 36; Mitsuba's
+/// `coordinate_system`) cleared of their denominator.
+pub fn field_frame_times_denominator(form: Form) -> Option<(Poly, [[Poly; 3]; 3])> {
+    let (x, y, z) = (var("x"), var("y"), var("z"));
+    let one = Poly::int(1);
+    let w = |d: &Poly| [&x * d, &y * d, &z * d];
+    match form {
+        Form::Upper | Form::GeodesicLower => {
+            let d = &one + &z;
+            let xy = -(&x * &y);
+            let cols = [
+                [&d - &x.pow(2), xy.clone(), -(&x * &d)],
+                [xy, &d - &y.pow(2), -(&y * &d)],
+                w(&d),
+            ];
+            Some((d, cols))
+        }
+        Form::DuffLower => {
+            // sign = −1: a = 1/(1 − z), s = (1 − x² a, −x y a, x), t = (x y a, y² a − 1, −y).
+            let d = &one - &z;
+            let cols = [
+                [&d - &x.pow(2), -(&x * &y), &x * &d],
+                [&x * &y, &y.pow(2) - &d, -(&y * &d)],
+                w(&d),
+            ];
+            Some((d, cols))
+        }
+        _ => None,
+    }
 }
 
 /// Frame-matrix variable `F{row}{col}`.

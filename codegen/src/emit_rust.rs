@@ -65,6 +65,20 @@ fn doc(kp: &KernelProgram) -> String {
             "Input: a quaternion `[q0, q1, q2, q3]` (scalar first), F = R(q/|q|): any non-zero \
              finite q is accepted and the result is that of q/|q| (q and −q agree); q = 0 gives NaN."
         }
+        Form::Upper => {
+            "Input: a unit direction ω = (x, y, z) with z ≥ +0, for the geodesic field (Eq. 1c) and \
+             Duff's (Mitsuba's) field, which agree there: internally the quaternion (1 + z, −y, x, 0), \
+             so the kernel is trig- and sqrt-free."
+        }
+        Form::GeodesicLower => {
+            "Input: a unit direction ω = (x, y, z) with z ≤ −0, for the geodesic field: internally the \
+             quaternion (x² + y², −y(1 − z), x(1 − z), 0); trig- and sqrt-free; NaN at the south pole \
+             (z = −1), the field's singular point."
+        }
+        Form::DuffLower => {
+            "Input: a unit direction ω = (x, y, z) with z ≤ −0 and Duff's (Mitsuba's) frame field \
+             (Eq. 36): internally the quaternion (−y, 1 − z, 0, x); trig- and sqrt-free."
+        }
         Form::Matrix => {
             "Input: the columns `[x̂, ŷ, ω̂]` of F. The result is a quadratic form in the entries, exact \
              for a rotation matrix; a non-orthonormal input is not projected."
@@ -111,6 +125,10 @@ pub fn function(kp: &KernelProgram, p: Precision, math: Option<&TokenStream>) ->
         Form::Quaternion => {
             let qs: Vec<_> = (0..4).map(inp).collect();
             (quote!(q: [#t; 4]), quote!(let [#(#qs),*] = q;))
+        }
+        Form::Upper | Form::GeodesicLower | Form::DuffLower => {
+            let ws: Vec<_> = (0..3).map(inp).collect();
+            (quote!(w: [#t; 3]), quote!(let [#(#ws),*] = w;))
         }
         Form::Matrix => {
             // cols[c][r] = F_rc.

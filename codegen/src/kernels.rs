@@ -5,7 +5,7 @@
 
 use crate::derive::{self, idx, Form, Forms, L};
 use crate::exact::{Num, Poly, Rational, Var};
-use crate::ir::{Cx, Node, Program};
+use crate::ir::{Cx, Id, Node, Program};
 use crate::proofs::Proof;
 
 /// A kernel family.
@@ -48,11 +48,23 @@ impl Kernel {
     /// The forms this kernel is available in.
     pub fn forms(self) -> &'static [Form] {
         match self {
-            Kernel::Sh2 | Kernel::Encode | Kernel::Decode => &Form::ALL,
+            Kernel::Sh2 => &Form::ALL,
+            Kernel::Encode | Kernel::Decode => &S2L2_FORMS,
             Kernel::WignerD2 => &[Form::Euler, Form::Quaternion, Form::Matrix],
         }
     }
 }
+
+/// Forms of encode and decode: the frame forms and the direction-plus-field forms.
+const S2L2_FORMS: [Form; 7] = [
+    Form::ThetaPhi,
+    Form::Euler,
+    Form::Quaternion,
+    Form::Matrix,
+    Form::Upper,
+    Form::GeodesicLower,
+    Form::DuffLower,
+];
 
 /// A built kernel.
 #[derive(Clone, Debug)]
@@ -95,6 +107,9 @@ pub fn frame_input_names(form: Form) -> Vec<String> {
         Form::Matrix => (0..3)
             .flat_map(|r| (0..3).map(move |c| format!("f{r}{c}")))
             .collect(),
+        Form::Upper | Form::GeodesicLower | Form::DuffLower => {
+            vec!["x".into(), "y".into(), "z".into()]
+        }
     }
 }
 
@@ -120,29 +135,42 @@ fn half_angle(p: &mut Program, input: usize) -> (Cx, Cx) {
 
 /// Formal variables of the quaternion kernels: t0 = R_a, t1 = R̄_a, t2 = R_b,
 /// t3 = R̄_b (complex), t4 = |R_a|², t5 = |R_b|² (real).
-fn quaternion_atoms(p: &mut Program) -> Vec<(Var, Cx)> {
-    let q: Vec<_> = (0..4).map(|i| p.input(i)).collect();
-    let ra = Cx {
-        re: Some(q[0]),
-        im: Some(q[3]),
-    };
-    let rb = Cx {
-        re: Some(q[2]),
-        im: Some(q[1]),
-    };
+fn quaternion_atoms(p: &mut Program, q: [Option<Id>; 4]) -> Vec<(Var, Cx)> {
+    let ra = Cx { re: q[0], im: q[3] };
+    let rb = Cx { re: q[2], im: q[1] };
     let (ra_c, rb_c) = (p.cconj(ra), p.cconj(rb));
-    let (a0, a3) = (p.mul(q[0], q[0]), p.mul(q[3], q[3]));
-    let (b2, b1) = (p.mul(q[2], q[2]), p.mul(q[1], q[1]));
-    let ma = p.add(a0, a3);
-    let mb = p.add(b2, b1);
+    let sq = |p: &mut Program, x: Option<Id>| p.mul_opt(x, x);
+    let (a0, a3) = (sq(p, q[0]), sq(p, q[3]));
+    let (b2, b1) = (sq(p, q[2]), sq(p, q[1]));
+    let ma = p.add_opt(a0, a3);
+    let mb = p.add_opt(b2, b1);
+    let real = |x: Option<Id>| Cx { re: x, im: None };
     vec![
         atom("t0", ra),
         atom("t1", ra_c),
         atom("t2", rb),
         atom("t3", rb_c),
-        atom("t4", Cx::real(ma)),
-        atom("t5", Cx::real(mb)),
+        atom("t4", real(ma)),
+        atom("t5", real(mb)),
     ]
+}
+
+/// The quaternion nodes of a quaternion or direction-plus-field form.
+fn quaternion_nodes(p: &mut Program, form: Form) -> [Option<Id>; 4] {
+    match derive::field_quaternion(form) {
+        None => core::array::from_fn(|i| Some(p.input(i))),
+        Some(q) => {
+            let atoms: Vec<(Var, Cx)> = ["x", "y", "z"]
+                .iter()
+                .enumerate()
+                .map(|(i, n)| {
+                    let id = p.input(i);
+                    atom(n, Cx::real(id))
+                })
+                .collect();
+            q.map(|c| p.eval_poly(&c, &atoms, false).re)
+        }
+    }
 }
 
 /// D²_{m′m} (conjugated when `conj`) as a polynomial in the formal atoms of
@@ -174,12 +202,11 @@ fn emit_outputs(p: &mut Program, vals: &[Cx]) {
     }
 }
 
-fn normalize(p: &mut Program, vals: &mut [Cx]) {
-    let q: Vec<_> = (0..4).map(|i| p.input(i)).collect();
-    let sq: Vec<_> = q.iter().map(|&x| p.mul(x, x)).collect();
-    let s01 = p.add(sq[0], sq[1]);
-    let s23 = p.add(sq[2], sq[3]);
-    let n = p.add(s01, s23);
+fn normalize(p: &mut Program, q: [Option<Id>; 4], vals: &mut [Cx]) {
+    let sq: Vec<_> = q.iter().map(|&x| p.mul_opt(x, x)).collect();
+    let s01 = p.add_opt(sq[0], sq[1]);
+    let s23 = p.add_opt(sq[2], sq[3]);
+    let n = p.add_opt(s01, s23).expect("a non-zero quaternion");
     let n2 = p.mul(n, n);
     let rho = p.node(Node::Recip(n2));
     for v in vals.iter_mut() {
@@ -205,7 +232,10 @@ fn frame_atoms(p: &mut Program, form: Form, conj_w: bool, real_entries: bool) ->
             let v = unit(p, 2);
             vec![atom("C", c), atom("S", s), atom("u", u), atom("v", v)]
         }
-        Form::Quaternion => quaternion_atoms(p),
+        Form::Quaternion | Form::Upper | Form::GeodesicLower | Form::DuffLower => {
+            let q = quaternion_nodes(p, form);
+            quaternion_atoms(p, q)
+        }
         Form::Matrix if real_entries => (0..9)
             .map(|i| {
                 let id = p.input(i);
@@ -237,7 +267,9 @@ fn sh2_formal(f: &Forms, form: Form, m: i32, conj: bool) -> Poly {
             }
         }
         // √π ₂Y₂ₘ = √(5/4) conj(D_{m,−2}).
-        Form::Quaternion => wigner_formal(m, -2, !conj).scale(&Num::sqrt_rat(Rational::new(5, 4))),
+        Form::Quaternion | Form::Upper | Form::GeodesicLower | Form::DuffLower => {
+            wigner_formal(m, -2, !conj).scale(&Num::sqrt_rat(Rational::new(5, 4)))
+        }
         Form::Matrix => {
             let a = &f.sh2_tensors[idx(m)];
             let mut y = Poly::zero();
@@ -264,7 +296,7 @@ pub fn build(kernel: Kernel, form: Form, f: &Forms) -> KernelProgram {
     let mut p = Program::new(&refs);
     let n_frame = frame_input_names(form).len();
     let ms: Vec<i32> = (-L..=L).collect();
-    let quat = form == Form::Quaternion;
+    let quat = form == Form::Quaternion || derive::field_quaternion(form).is_some();
     let mut vals: Vec<Cx> = Vec::new();
     // Real pass-through outputs (r0, r11 or s0, s3) are added around `vals`.
     let mut passthrough: Option<(usize, usize)> = None;
@@ -330,7 +362,8 @@ pub fn build(kernel: Kernel, form: Form, f: &Forms) -> KernelProgram {
         }
     }
     if quat {
-        normalize(&mut p, &mut vals);
+        let q = quaternion_nodes(&mut p, form);
+        normalize(&mut p, q, &mut vals);
     }
     if let Some((first, _)) = passthrough {
         let x = p.input(first);
@@ -374,7 +407,21 @@ fn targets(kp: &KernelProgram, f: &Forms) -> Vec<(Poly, bool)> {
     let n = kp.normalizes;
     let split = |c: &Poly| [(c.re(), n), (c.im(), n)];
     let sigma = &Poly::var("s1") + &Poly::var("s2").scale(&Num::i());
-    let ys = f.sh2(kp.form);
+    let ys: Vec<Poly> = match derive::field_quaternion(kp.form) {
+        None => f.sh2(kp.form).to_vec(),
+        Some(q) => {
+            let map: Vec<(Var, Poly)> = q
+                .into_iter()
+                .enumerate()
+                .map(|(i, c)| (Var::named(&format!("q{i}")), c))
+                .collect();
+            f.sh2(Form::Quaternion)
+                .iter()
+                .map(|y| y.subst(&map))
+                .collect()
+        }
+    };
+    let ys = &ys;
     match kp.kernel {
         Kernel::Sh2 => ys.iter().flat_map(split).collect(),
         Kernel::WignerD2 => f.wigner(kp.form).iter().flatten().flat_map(split).collect(),
@@ -410,7 +457,7 @@ fn prove_inner(kp: &KernelProgram, f: &Forms) -> Result<usize, String> {
         .map(|(i, n)| match kp.form {
             _ if i >= n_frame => Poly::var(n),
             Form::ThetaPhi | Form::Euler => Poly::zero(),
-            Form::Quaternion => Poly::var(n),
+            Form::Quaternion | Form::Upper | Form::GeodesicLower | Form::DuffLower => Poly::var(n),
             Form::Matrix => Poly::var_pow(derive::fvar(i / 3, i % 3), 1),
         })
         .collect();
@@ -436,7 +483,11 @@ fn prove_inner(kp: &KernelProgram, f: &Forms) -> Result<usize, String> {
     let want_pi = (kp.kernel == Kernel::Sh2) as u32;
     let rho = Poly::var("rho");
     if kp.normalizes {
-        if ev.reciprocals.len() != 1 || ev.reciprocals[0] != derive::quat_norm2().pow(2) {
+        let n2 = match derive::field_quaternion(kp.form) {
+            None => derive::quat_norm2(),
+            Some(q) => q.iter().fold(Poly::zero(), |acc, c| acc + c.pow(2)),
+        };
+        if ev.reciprocals.len() != 1 || ev.reciprocals[0] != n2.pow(2) {
             return Err("the reciprocal is not 1/(q·q)²".into());
         }
     } else if !ev.reciprocals.is_empty() {

@@ -552,6 +552,7 @@ pub fn prove_all(f: &Forms) -> Vec<Proof> {
         rrt_printed,
         false,
     );
+    field_checks(&mut cx);
     printed_checks(&mut cx, f);
     cx.proofs
 }
@@ -666,4 +667,42 @@ fn printed_checks(cx: &mut Ctx, f: &Forms) {
         )],
         true,
     );
+}
+
+/// The direction-plus-field quaternions are the fields' frames: on the unit sphere,
+/// `R(q) · d = (q·q) · (d F_field)` with `d = 1 ± z`, i.e. `R(q/|q|) = F_field`.
+fn field_checks(cx: &mut Ctx) {
+    let rq = derive::matrix_of_quaternion();
+    for form in Form::FIELDS {
+        let q = derive::field_quaternion(form).expect("field form");
+        let (d, cols) = derive::field_frame_times_denominator(form).expect("field form");
+        let qmap: Vec<(Var, Poly)> = q
+            .iter()
+            .enumerate()
+            .map(|(i, c)| (Var::named(&format!("q{i}")), c.clone()))
+            .collect();
+        let qq = q.iter().fold(Poly::zero(), |acc, c| acc + c.pow(2));
+        let mut pairs = Vec::new();
+        for (v, entry) in &rq {
+            let (r, c) = (
+                (v.0 as usize - derive::fvar(0, 0).0 as usize) / 3,
+                (v.0 as usize - derive::fvar(0, 0).0 as usize) % 3,
+            );
+            let lhs = (&entry.subst(&qmap) * &d).reduce_sphere();
+            let rhs = (&qq * &cols[c][r]).reduce_sphere();
+            pairs.push((lhs, rhs));
+        }
+        cx.check_all(
+            &format!("field.{}_quaternion", form.name()),
+            if form == Form::DuffLower { "36" } else { "35" },
+            &format!(
+                "the quaternion q(ω) of the `{}` direction form is the field's frame: R(q)·d = (q·q)·(d·F_field) on the unit sphere (d = 1 {} z), i.e. R(q/|q|) = F_field",
+                form.name(),
+                if form == Form::DuffLower { "−" } else { "+" }
+            ),
+            "substitute q(ω) into the homogeneous rotation matrix; reduce modulo x² + y² + z² = 1",
+            pairs,
+            true,
+        );
+    }
 }

@@ -23,7 +23,7 @@ pub enum Kind {
 }
 
 /// Number of variable slots in a monomial.
-pub const NV: usize = 56;
+pub const NV: usize = 60;
 
 /// A variable of the derivations.
 #[derive(Clone, Copy, PartialEq, Eq, PartialOrd, Ord, Hash, Debug)]
@@ -87,6 +87,10 @@ pub const VARS: [(&str, Kind, &str); NV] = [
     ("r11", Kind::Real, "S2L2 component r11"),
     ("t10", Kind::Real, "auxiliary"),
     ("t11", Kind::Real, "auxiliary"),
+    ("x", Kind::Real, "direction ω, x component"),
+    ("y", Kind::Real, "direction ω, y component"),
+    ("z", Kind::Real, "direction ω, z component"),
+    ("t12", Kind::Real, "auxiliary"),
 ];
 
 impl Var {
@@ -311,6 +315,28 @@ impl Poly {
             let mut t = Poly::zero();
             t.add_term(base, k.clone());
             out = out + &t * &one_minus.pow((e / 2) as u32);
+        }
+        out
+    }
+
+    /// Reduces modulo `x² + y² + z² = 1` (the unit sphere), replacing every `x²`
+    /// by `1 − y² − z²`; the result has `x`-degree ≤ 1, a canonical form of the
+    /// quotient ring.
+    pub fn reduce_sphere(&self) -> Poly {
+        let (x, y, z) = (Var::named("x"), Var::named("y"), Var::named("z"));
+        let rest = &(Poly::int(1) - Poly::var_pow(y, 2)) - &Poly::var_pow(z, 2);
+        let mut out = Poly::zero();
+        for (m, k) in &self.terms {
+            let e = m[x.0 as usize];
+            if e < 2 {
+                out.add_term(*m, k.clone());
+                continue;
+            }
+            let mut base = *m;
+            base[x.0 as usize] = e % 2;
+            let mut t = Poly::zero();
+            t.add_term(base, k.clone());
+            out = out + &t * &rest.pow((e / 2) as u32);
         }
         out
     }

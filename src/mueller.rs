@@ -1,0 +1,307 @@
+//! Mueller matrices, their frame calculus, and the frame-free directional Mueller
+//! calculus of the S2L2 representation.
+//!
+//! A Mueller matrix `M` (4×4, row-major `M[row][col]`) maps a Stokes vector in an
+//! incoming frame `F_in` (at direction ω_in) to one in an outgoing frame `F_out`.
+//! Conventions follow Mitsuba 3 (`mitsuba/render/mueller.h`), which shares our
+//! Stokes convention (`docs/conventions.md`): [`rotator`] is the change of
+//! Stokes numbers when the frame turns by θ about ω̂ (`s1 + i s2 ↦ e^{−2iθ}(s1 + i s2)`).
+//!
+//! [`lift`] turns `M` into the 12×12 operator `S2L2(·; F_out) ∘ M ∘ S2L2Inv(·; F_in)`
+//! on S2L2 vectors, which does not depend on the frames chosen (re-expressing `M`
+//! for other frames at the same directions gives the same operator) and composes
+//! along a light path (`lift(M₂) lift(M₁) = lift(M₂ M₁)`: the intermediate frame
+//! cancels because decode ∘ encode = id).
+
+use crate::real::{Frame, Real};
+use crate::stokes::double_angle;
+use num_complex::Complex;
+
+/// A 4×4 Mueller matrix, row-major.
+pub type Mueller<T> = [[T; 4]; 4];
+
+fn z<T: Real>() -> T {
+    T::from_f64(0.0)
+}
+
+fn one<T: Real>() -> T {
+    T::from_f64(1.0)
+}
+
+/// `A B`.
+#[must_use]
+pub fn mul<T: Real>(a: &Mueller<T>, b: &Mueller<T>) -> Mueller<T> {
+    core::array::from_fn(|i| {
+        core::array::from_fn(|j| (0..4).fold(z(), |acc, k| acc + a[i][k] * b[k][j]))
+    })
+}
+
+/// `M s`.
+#[must_use]
+pub fn apply<T: Real>(m: &Mueller<T>, s: [T; 4]) -> [T; 4] {
+    core::array::from_fn(|i| (0..4).fold(z(), |acc, k| acc + m[i][k] * s[k]))
+}
+
+/// The rotator for a frame turn given by `(cos 2θ, sin 2θ)`.
+fn rotator_cs<T: Real>(c: T, s: T) -> Mueller<T> {
+    [
+        [one(), z(), z(), z()],
+        [z(), c, s, z()],
+        [z(), -s, c, z()],
+        [z(), z(), z(), one()],
+    ]
+}
+
+/// Stokes numbers after turning the frame by `theta` about ω̂ (Mitsuba's `rotator`):
+/// `[[1,0,0,0],[0,cos 2θ, sin 2θ,0],[0,−sin 2θ, cos 2θ,0],[0,0,0,1]]`.
+#[must_use]
+pub fn rotator<T: Real>(theta: T) -> Mueller<T> {
+    let (s, c) = (T::from_f64(2.0) * theta).sin_cos_();
+    rotator_cs(c, s)
+}
+
+/// An ideal linear polarizer transmitting along x̂, scaled by `value` (Collett,
+/// *Polarized Light*, ch. 5; Mitsuba's `linear_polarizer`): `value/2 · [[1,1,0,0],[1,1,0,0],0,0]`.
+#[must_use]
+pub fn linear_polarizer<T: Real>(value: T) -> Mueller<T> {
+    let a = value * T::from_f64(0.5);
+    [[a, a, z(), z()], [a, a, z(), z()], [z(); 4], [z(); 4]]
+}
+
+/// A linear retarder with its fast axis along x̂ and retardance `phase` (Goldstein,
+/// *Polarized Light*, 3rd ed., eq. 6.43; Mitsuba 3's `linear_retarder`):
+/// `[[1,0,0,0],[0,1,0,0],[0,0,cos δ, sin δ],[0,0,−sin δ, cos δ]]`.
+#[must_use]
+pub fn linear_retarder<T: Real>(phase: T) -> Mueller<T> {
+    let (s, c) = phase.sin_cos_();
+    [
+        [one(), z(), z(), z()],
+        [z(), one(), z(), z()],
+        [z(), z(), c, s],
+        [z(), z(), -s, c],
+    ]
+}
+
+/// An ideal depolarizer: `diag(value, 0, 0, 0)`.
+#[must_use]
+pub fn depolarizer<T: Real>(value: T) -> Mueller<T> {
+    let mut m = [[z(); 4]; 4];
+    m[0][0] = value;
+    m
+}
+
+/// The element `m` turned by `theta` about the optical axis:
+/// `rotator(−θ) · m · rotator(θ)` (Mitsuba's `rotated_element`).
+#[must_use]
+pub fn rotated_element<T: Real>(theta: T, m: &Mueller<T>) -> Mueller<T> {
+    mul(&mul(&rotator(-theta), m), &rotator(theta))
+}
+
+/// The change of Stokes numbers from frame `from` to frame `to` at the same
+/// direction (columns x̂, ŷ, ω̂), trig-free; equals Mitsuba's
+/// `rotate_stokes_basis(ω, x̂_from, x̂_to)`.
+#[must_use]
+pub fn frame_change<M: Frame>(from: M, to: M) -> Mueller<M::Real> {
+    let (c, s) = double_angle(from.columns(), to.columns());
+    rotator_cs(c, s)
+}
+
+/// Mitsuba's `rotate_stokes_basis(forward, basis_current, basis_target)`: the
+/// frames are `(b, ω × b, ω)`; `b` is made orthogonal to ω and normalized first.
+#[must_use]
+pub fn rotate_stokes_basis<T: Real>(
+    forward: [T; 3],
+    current: [T; 3],
+    target: [T; 3],
+) -> Mueller<T> {
+    let (c, s) = double_angle(
+        stokes_frame(forward, current),
+        stokes_frame(forward, target),
+    );
+    rotator_cs(c, s)
+}
+
+/// The frame columns `(b, ω × b, ω)` of Mitsuba's Stokes basis convention.
+#[must_use]
+pub fn stokes_frame<T: Real>(w: [T; 3], b: [T; 3]) -> [[T; 3]; 3] {
+    let d = w[0] * b[0] + w[1] * b[1] + w[2] * b[2];
+    let p = [b[0] - d * w[0], b[1] - d * w[1], b[2] - d * w[2]];
+    let n = (p[0] * p[0] + p[1] * p[1] + p[2] * p[2]).sqrt_();
+    let x = p.map(|c| c / n);
+    let y = [
+        w[1] * x[2] - w[2] * x[1],
+        w[2] * x[0] - w[0] * x[2],
+        w[0] * x[1] - w[1] * x[0],
+    ];
+    [x, y, w]
+}
+
+/// `M` re-expressed for new incoming and outgoing frames:
+/// `change(out_old → out_new) · M · change(in_new → in_old)` (Mitsuba's
+/// `rotate_mueller_basis`, with frames instead of reference vectors).
+#[must_use]
+pub fn rotate_mueller_basis<F: Frame>(
+    m: &Mueller<F::Real>,
+    in_old: F,
+    in_new: F,
+    out_old: F,
+    out_new: F,
+) -> Mueller<F::Real> {
+    mul(
+        &mul(&frame_change(out_old, out_new), m),
+        &frame_change(in_new, in_old),
+    )
+}
+
+/// The 12×12 S2L2 operator of a Mueller matrix from `(ω_in, F_in)` to `(ω_out, F_out)`:
+/// `L r = S2L2(M · S2L2Inv(r; F_in); F_out)`, column by column. Frame-free: it
+/// depends only on the physical element (see the module docs).
+#[must_use]
+pub fn lift<F: Frame>(m: &Mueller<F::Real>, f_in: F, f_out: F) -> [[F::Real; 12]; 12] {
+    let (cin, cout) = (f_in.columns(), f_out.columns());
+    let mut l = [[z(); 12]; 12];
+    for k in 0..12 {
+        let mut e = [z(); 12];
+        e[k] = one();
+        let s = F::Real::decode_matrix(cin, e);
+        let r = F::Real::encode_matrix(cout, apply(m, s));
+        for (i, v) in r.iter().enumerate() {
+            l[i][k] = *v;
+        }
+    }
+    l
+}
+
+/// Mitsuba's `rotate_mueller_basis(M, in_forward, in_current, in_target,
+/// out_forward, out_current, out_target)` with reference vectors:
+/// `rotate_stokes_basis(out) · M · rotate_stokes_basis(in_forward, in_target, in_current)`.
+#[must_use]
+#[allow(clippy::too_many_arguments)]
+pub fn rotate_mueller_basis_vectors<T: Real>(
+    m: &Mueller<T>,
+    in_forward: [T; 3],
+    in_current: [T; 3],
+    in_target: [T; 3],
+    out_forward: [T; 3],
+    out_current: [T; 3],
+    out_target: [T; 3],
+) -> Mueller<T> {
+    let out = rotate_stokes_basis(out_forward, out_current, out_target);
+    let inn = rotate_stokes_basis(in_forward, in_target, in_current);
+    mul(&mul(&out, m), &inn)
+}
+
+/// Fresnel amplitudes at a dielectric interface with real relative index `eta`
+/// (transmitted over incident side when `cos_i ≥ +0`; light arriving from the
+/// other side, `cos_i < 0`, swaps the media), in Mitsuba 3's convention
+/// (`fresnel_polarized`): `a_s = (|c_i| − η c_t)/(|c_i| + η c_t)`,
+/// `a_p = (η |c_i| − c_t)/(η |c_i| + c_t)` (so `a_p = −a_s` at normal incidence),
+/// with `c_t = −i √(−c_t²)` under total internal reflection. Returns `(a_s, a_p,
+/// η_it)` with `η_it` the index ratio used. Sources: Hecht, *Optics*, §4.6;
+/// Mitsuba 3 `fresnel.h`.
+#[must_use]
+pub fn fresnel_amplitudes<T: Real>(cos_i: T, eta: T) -> (Complex<T>, Complex<T>, T, Complex<T>) {
+    let one = one::<T>();
+    let eta_it = if cos_i.is_sign_negative_() {
+        one / eta
+    } else {
+        eta
+    };
+    let eta_ti = one / eta_it;
+    let ci = if cos_i.is_sign_negative_() {
+        -cos_i
+    } else {
+        cos_i
+    };
+    let ct2 = one - (one - ci * ci) * eta_ti * eta_ti;
+    let ct = if ct2 >= z() {
+        Complex::new(ct2.sqrt_(), z())
+    } else {
+        Complex::new(z(), -(-ct2).sqrt_())
+    };
+    if eta == one {
+        return (Complex::new(z(), z()), Complex::new(z(), z()), eta_it, ct);
+    }
+    // a_s = (c − η c_t)/(c + η c_t), a_p = (η c − c_t)/(η c + c_t), c real.
+    let div = |n: Complex<T>, d: Complex<T>| {
+        let q = d.re * d.re + d.im * d.im;
+        Complex::new(
+            (n.re * d.re + n.im * d.im) / q,
+            (n.im * d.re - n.re * d.im) / q,
+        )
+    };
+    let ect = Complex::new(eta_it * ct.re, eta_it * ct.im);
+    let a_s = div(
+        Complex::new(ci - ect.re, -ect.im),
+        Complex::new(ci + ect.re, ect.im),
+    );
+    let ec = eta_it * ci;
+    let a_p = div(
+        Complex::new(ec - ct.re, -ct.im),
+        Complex::new(ec + ct.re, ct.im),
+    );
+    (a_s, a_p, eta_it, ct)
+}
+
+/// The Mueller matrix of specular reflection at a dielectric (real `eta`), in the
+/// frames of Mitsuba 3's `specular_reflection`: `[[A, B, 0, 0], [B, A, 0, 0],
+/// [0, 0, C, S], [0, 0, −S, C]]` with `A = (|a_s|² + |a_p|²)/2`,
+/// `B = (|a_s|² − |a_p|²)/2`, `C + iS = a_s conj(a_p)` (Collett, *Polarized
+/// Light*, ch. 8; Mitsuba 3 `mueller.h`). `s1 = +1` is s-polarized light.
+#[must_use]
+pub fn specular_reflection<T: Real>(cos_i: T, eta: T) -> Mueller<T> {
+    let (a_s, a_p, _, _) = fresnel_amplitudes(cos_i, eta);
+    let half = T::from_f64(0.5);
+    let (rs, rp) = (
+        a_s.re * a_s.re + a_s.im * a_s.im,
+        a_p.re * a_p.re + a_p.im * a_p.im,
+    );
+    let (a, b) = (half * (rs + rp), half * (rs - rp));
+    // a_s · conj(a_p)
+    let (c, s) = (
+        a_s.re * a_p.re + a_s.im * a_p.im,
+        a_s.im * a_p.re - a_s.re * a_p.im,
+    );
+    [
+        [a, b, z(), z()],
+        [b, a, z(), z()],
+        [z(), z(), c, s],
+        [z(), z(), -s, c],
+    ]
+}
+
+/// The Mueller matrix of specular transmission through a dielectric interface
+/// (real `eta`), as Mitsuba 3's `specular_transmission`:
+/// `f · [[A, B, 0, 0], [B, A, 0, 0], [0, 0, C, 0], [0, 0, 0, C]]` with
+/// `t_s = 1 + a_s`, `t_p = (1 + a_p)/η_it`, `A = (t_s² + t_p²)/2`,
+/// `B = (t_s² − t_p²)/2`, `C = t_s t_p` and the radiance factor
+/// `f = η_it c_t / |c_i|` (0 under total internal reflection or for `|c_i| ≤ 1e-8`).
+#[must_use]
+pub fn specular_transmission<T: Real>(cos_i: T, eta: T) -> Mueller<T> {
+    let (a_s, a_p, eta_it, ct) = fresnel_amplitudes(cos_i, eta);
+    let ci = if cos_i.is_sign_negative_() {
+        -cos_i
+    } else {
+        cos_i
+    };
+    let tir = ct.im != z();
+    if tir || ci.to_f64() <= 1e-8 {
+        return [[z(); 4]; 4];
+    }
+    let one = one::<T>();
+    let ts = one + a_s.re;
+    let tp = (one + a_p.re) / eta_it;
+    let half = T::from_f64(0.5);
+    let f = eta_it * ct.re / ci;
+    let (a, b, c) = (
+        f * half * (ts * ts + tp * tp),
+        f * half * (ts * ts - tp * tp),
+        f * ts * tp,
+    );
+    [
+        [a, b, z(), z()],
+        [b, a, z(), z()],
+        [z(), z(), c, z()],
+        [z(), z(), z(), c],
+    ]
+}
