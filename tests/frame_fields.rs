@@ -115,6 +115,23 @@ fn singular_directions_have_defined_frames() {
 }
 
 #[test]
+fn array_columns_are_the_glam_frame() {
+    let w = [0.36_f64, -0.48, 0.8];
+    for field in [
+        FrameField::ThetaPhi,
+        FrameField::Geodesic,
+        FrameField::Duff,
+        FrameField::CubeMap,
+    ] {
+        assert_eq!(
+            field.columns(w),
+            field.frame(DVec3::from_array(w)).to_cols_array_2d()
+        );
+        assert_eq!(field.columns(w)[2], w);
+    }
+}
+
+#[test]
 fn cube_map_uses_the_face_up_vectors() {
     let w = DVec3::new(0.1, 0.2, 0.9).normalize(); // top face: up = −ŷ
     assert_eq!(

@@ -81,6 +81,21 @@ proptest! {
 }
 
 #[test]
+fn stokes_frame_is_mitsubas_basis_convention() {
+    // (b, ω × b, ω), with b projected onto the plane ⊥ ω and normalized.
+    let w = [0.0, 0.0, 1.0];
+    let f = mueller::stokes_frame(w, [2.0, 0.0, 0.5]);
+    assert_eq!(f, [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], w]);
+    let g = mueller::stokes_frame(w, [0.0, 1.0, 0.0]);
+    // Turning the reference by +90° about ω flips s1 and s2 (ψ = π/2 → 2ψ = π).
+    let m = mueller::rotate_stokes_basis(w, f[0], g[0]);
+    assert_eq!(
+        mueller::apply(&m, [1.0, 0.5, 0.25, 0.0]),
+        [1.0, -0.5, -0.25, 0.0]
+    );
+}
+
+#[test]
 fn malus_law_and_crossed_polarizers() {
     let theta = 30f64.to_radians();
     let p = mueller::rotated_element(theta, &mueller::linear_polarizer(1.0));
@@ -214,5 +229,25 @@ fn rotate_mueller_basis_matches_mitsuba() {
             vec3(15),
         );
         assert_mueller_close(&out, &v[34..50], 4e-6, &class);
+    }
+}
+
+#[test]
+fn fresnel_amplitudes_match_mitsuba() {
+    let rows = peer_rows("peer_mitsuba_fresnel_polarized.csv");
+    assert!(rows.len() >= 30);
+    for (class, v) in rows {
+        let (a_s, a_p, eta_it, _) = mueller::fresnel_amplitudes(v[0], v[1]);
+        let want = [v[2], v[3], v[4], v[5]];
+        let got = [a_s.re, a_s.im, a_p.re, a_p.im];
+        for k in 0..4 {
+            assert!(
+                (got[k] - want[k]).abs() < 2e-6,
+                "{class} cos {} η {}: {got:?} vs {want:?}",
+                v[0],
+                v[1]
+            );
+        }
+        assert!((eta_it - v[7]).abs() < 1e-6, "{class}");
     }
 }

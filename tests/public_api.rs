@@ -14,17 +14,36 @@ fn every_public_function_has_a_test() {
         })
         .map(|e| std::fs::read_to_string(e.path()).unwrap())
         .collect();
-    for module in ["sh2", "wigner"] {
+    for module in [
+        "sh2",
+        "wigner",
+        "representation",
+        "stokes",
+        "mueller",
+        "frame",
+        "frame_field",
+    ] {
         let src = std::fs::read_to_string(root.join("src").join(format!("{module}.rs"))).unwrap();
         for line in src.lines() {
             let Some(rest) = line.trim_start().strip_prefix("pub fn ") else {
                 continue;
             };
             let name = rest.split(['<', '(']).next().unwrap();
-            assert!(
-                tests.contains(&format!("{module}::{name}(")),
-                "{module}::{name} has no integration test"
-            );
+            let used = calls(&tests, name);
+            assert!(used, "{module}::{name} has no integration test");
         }
     }
+}
+
+/// Whether `name(` or `name::<` occurs as a call (not as the tail of a longer
+/// identifier, nor a definition).
+fn calls(text: &str, name: &str) -> bool {
+    [format!("{name}("), format!("{name}::<")]
+        .iter()
+        .any(|pat| {
+            text.match_indices(pat.as_str()).any(|(i, _)| {
+                !text[..i].ends_with(|c: char| c.is_alphanumeric() || c == '_')
+                    && !text[..i].ends_with("fn ")
+            })
+        })
 }

@@ -102,6 +102,7 @@ proptest! {
         // field uses φ = 0 and the angles carry their own φ.
         if theta.sin() > 1e-12 {
             prop_assert!(max_diff(&encode_theta_phi(theta, phi, s), &r) < 4e-15);
+            prop_assert!(max_diff(&decode_theta_phi(theta, phi, r), &s) < 4e-15);
         }
     }
 
@@ -167,6 +168,17 @@ fn checked_api_rejects_bad_frames() {
         Err(FrameError::NotUnit)
     );
     assert!(try_encode_frame_at(DVec3::Z, DMat3::IDENTITY, s).is_ok());
+    // Within the stated tolerance a frame is accepted, beyond it rejected.
+    assert_eq!(s2l2::frame::tolerance::<f64>(), 1e-12);
+    assert_eq!(s2l2::frame::tolerance::<f32>(), 1e-6);
+    let mut g = DMat3::IDENTITY;
+    g.x_axis.x = 1.0 + 2e-13;
+    assert!(s2l2::frame::check_rotation(g.to_cols_array_2d()).is_ok());
+    g.x_axis.x = 1.0 + 2e-12;
+    assert_eq!(
+        s2l2::frame::check_rotation(g.to_cols_array_2d()),
+        Err(FrameError::NotOrthonormal)
+    );
     // A reflection (det −1) is not a frame.
     assert_eq!(
         try_encode_frame(DMat3::from_diagonal(DVec3::new(1.0, 1.0, -1.0)), s),
@@ -187,4 +199,8 @@ fn stokes_rotation_matches_the_spin_law() {
     let (c, sn) = ((2.0 * psi).cos(), (2.0 * psi).sin());
     let want = [1.0, c * 0.6 + sn * -0.2, c * -0.2 - sn * 0.6, 0.1];
     assert!(max_diff(&s, &want) < 1e-15);
+    // The double angle is read off the frames without trigonometry, and is
+    // insensitive to the scale of the columns.
+    let (c2, s2) = stokes::double_angle(f.to_cols_array_2d(), (g * 3.0).to_cols_array_2d());
+    assert!((c2 - c).abs() < 1e-15 && (s2 - sn).abs() < 1e-15);
 }
