@@ -10,10 +10,17 @@
 //! let y = sh2_quaternion([1.0, 0.0, 0.0, 0.0]); // [[f32; 2]; 5]
 //! ```
 //!
-//! Options: `precision = f32 | f64` (required); one `KERNEL(FORM, …)` per kernel,
-//! with kernels `sh2` (forms `theta_phi`, `euler`, `quaternion`, `matrix`) and
-//! `wigner_d2` (forms `euler`, `quaternion`, `matrix`); `math = path` naming a
-//! module with `fn sin_cos(x) -> (sin, cos)` for `no_std` builds.
+//! Options: `precision = f32 | f64` (required); one `KERNEL(FORM, …)` per kernel:
+//!
+//! | kernel | output | forms |
+//! |---|---|---|
+//! | `sh2` | ₂Y₂ₘ, m = −2…2, `[[T; 2]; 5]` | `theta_phi`, `euler`, `quaternion`, `matrix` |
+//! | `wigner_d2` | D²_{m′m}, `[[[T; 2]; 5]; 5]` | `euler`, `quaternion`, `matrix` |
+//! | `encode` | S2L2 `[T; 12]` from a frame and `s: [T; 4]` | the four above, and `upper`, `geodesic_lower`, `duff_lower` (a unit direction `w: [T; 3]` with the geodesic/Duff frame field, trig- and sqrt-free) |
+//! | `decode` | Stokes `[T; 4]` from a frame and `r: [T; 12]` | as `encode` |
+//!
+//! `math = path` names a module with `fn sin_cos<T>(x: T) -> (T, T)` (used by the
+//! `theta_phi` and `euler` forms) for `no_std` builds.
 
 mod options;
 
