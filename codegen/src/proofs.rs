@@ -220,6 +220,25 @@ pub fn prove_all(f: &Forms) -> Vec<Proof> {
         true,
     );
 
+    // Frame independence of S2L2: the same physical Stokes vector written in
+    // F R_z(ψ) has s1 + i s2 multiplied by e^{−2iψ} (Eq. 2) and encodes to the
+    // same numbers as in F.
+    let sigma_rot = &sigma() * &phase;
+    let cs2 = (&var("c").pow(2) + &var("s").pow(2)).pow(4);
+    cx.check_all(
+        "s2l2.frame_independence",
+        "8",
+        "S2L2([s]_{F R_z(ψ)}; F R_z(ψ)) = S2L2([s]_F; F): the representation does not depend on the frame",
+        "quaternion form with q ⊗ (cos ψ/2, 0, 0, sin ψ/2) and s1 + i s2 → e^{−2iψ}(s1 + i s2); homogeneous in (c, s): both sides carry (c² + s²)⁴",
+        y_q.iter()
+            .map(|y| {
+                let lhs = (&y.subst(&qr).conj() * &sigma_rot).scale(&Num::sqrt_rat(Rational::new(4, 5)));
+                (lhs, &encode(y) * &cs2)
+            })
+            .collect(),
+        true,
+    );
+
     // ---- forms of D² ---------------------------------------------------------
     cx.check_all(
         "wigner.quaternion_eq_euler",
