@@ -25,44 +25,84 @@ struct Measured {
     f32_ulps: f64,
 }
 
+/// The Stokes vector used for the encode/decode rows.
+const STOKES: [f64; 4] = [0.5, 0.6, -0.8, 0.25];
+
+/// S2L2 of `STOKES` from oracle ₂Y₂ₘ values (Eq. 8): `r = √(4π/5) conj(Y) (s1 + i s2)`.
+fn encode_from_oracle(y: &[f64]) -> Vec<f64> {
+    let k = (4.0 * std::f64::consts::PI / 5.0).sqrt();
+    let (s1, s2) = (STOKES[1], STOKES[2]);
+    let mut r = vec![STOKES[0]];
+    for m in 0..5 {
+        let (yr, yi) = (k * y[2 * m], -k * y[2 * m + 1]);
+        r.extend([yr * s1 - yi * s2, yr * s2 + yi * s1]);
+    }
+    r.push(STOKES[3]);
+    r
+}
+
+/// The (kernel, inputs, oracle outputs) cases of one oracle row: the row itself,
+/// and for ₂Y₂ₘ rows also encode (against Eq. 8 applied to the oracle ₂Y₂ₘ) and
+/// decode (of that S2L2 vector, against `STOKES`).
+fn cases(kernel: &'static str, row: &Row) -> Vec<(&'static str, Vec<f64>, Vec<f64>)> {
+    let mut v = vec![(kernel, row.input.clone(), row.output.clone())];
+    if kernel == "sh2" {
+        let r = encode_from_oracle(&row.output);
+        let mut enc_in = row.input.clone();
+        enc_in.extend(STOKES);
+        let mut dec_in = row.input.clone();
+        dec_in.extend(&r);
+        v.push(("encode", enc_in, r));
+        v.push(("decode", dec_in, STOKES.to_vec()));
+    }
+    v
+}
+
 fn measure() -> BTreeMap<(String, String, String), Measured> {
     let mut out = BTreeMap::new();
-    for (file, kernel, form) in FILES {
-        let s = scale(kernel);
-        for row in load(file) {
-            let got = eval_f64(kernel, form, &row.input);
-            let e64 = max_abs_diff(&got, &row.output) / (f64::EPSILON * s);
-            let x32: Vec<f32> = row.input.iter().map(|&x| x as f32).collect();
-            let got32: Vec<f64> = eval_f32(kernel, form, &x32)
-                .into_iter()
-                .map(f64::from)
-                .collect();
-            let ref64 = eval_f64(
-                kernel,
-                form,
-                &x32.iter().map(|&x| f64::from(x)).collect::<Vec<_>>(),
-            );
-            let e32 = if ref64.iter().all(|x| x.is_finite()) {
-                max_abs_diff(&got32, &ref64) / (f32::EPSILON as f64 * s)
-            } else {
-                0.0 // the f32-rounded input left the domain (e.g. a subnormal quaternion rounded to 0)
-            };
-            let m = out
-                .entry((kernel.to_string(), form.to_string(), row.class.clone()))
-                .or_insert(Measured {
-                    rows: 0,
-                    f64_ulps: 0.0,
-                    f32_ulps: 0.0,
-                });
-            m.rows += 1;
-            assert!(
-                e64.is_finite(),
-                "{file} {}: non-finite f64 error for {:?}",
-                row.class,
-                row.input
-            );
-            m.f64_ulps = m.f64_ulps.max(e64);
-            m.f32_ulps = m.f32_ulps.max(e32);
+    for (file, file_kernel, form) in FILES {
+        for row0 in load(file) {
+            for (kernel, input, output) in cases(file_kernel, &row0) {
+                let row = Row {
+                    class: row0.class.clone(),
+                    input,
+                    output,
+                };
+                let s = scale(kernel);
+                let got = eval_f64(kernel, form, &row.input);
+                let e64 = max_abs_diff(&got, &row.output) / (f64::EPSILON * s);
+                let x32: Vec<f32> = row.input.iter().map(|&x| x as f32).collect();
+                let got32: Vec<f64> = eval_f32(kernel, form, &x32)
+                    .into_iter()
+                    .map(f64::from)
+                    .collect();
+                let ref64 = eval_f64(
+                    kernel,
+                    form,
+                    &x32.iter().map(|&x| f64::from(x)).collect::<Vec<_>>(),
+                );
+                let e32 = if ref64.iter().all(|x| x.is_finite()) {
+                    max_abs_diff(&got32, &ref64) / (f32::EPSILON as f64 * s)
+                } else {
+                    0.0 // the f32-rounded input left the domain (e.g. a subnormal quaternion rounded to 0)
+                };
+                let m = out
+                    .entry((kernel.to_string(), form.to_string(), row.class.clone()))
+                    .or_insert(Measured {
+                        rows: 0,
+                        f64_ulps: 0.0,
+                        f32_ulps: 0.0,
+                    });
+                m.rows += 1;
+                assert!(
+                    e64.is_finite(),
+                    "{file} {}: non-finite f64 error for {:?}",
+                    row.class,
+                    row.input
+                );
+                m.f64_ulps = m.f64_ulps.max(e64);
+                m.f32_ulps = m.f32_ulps.max(e32);
+            }
         }
     }
     out
@@ -93,7 +133,9 @@ fn write_accuracy(m: &BTreeMap<(String, String, String), Measured>) {
          Each kernel and form against the independent oracle of `tests/reference/oracle.py` (Goldberg's and \
          Wigner's general sums evaluated with mpmath at 50 digits, vectors in `tests/data/`). Errors are the \
          maximum absolute error over the class, in ulps of the output scale: `max |error| / (ε · scale)` with \
-         scale = √(5/(4π)) for ₂Y₂ₘ and 1 for D², ε = 2⁻⁵² (f64) or 2⁻²³ (f32). The f32 column compares the \
+         scale = √(5/(4π)) for ₂Y₂ₘ and 1 for D² and for S2L2 vectors (encode, decode), ε = 2⁻⁵² (f64) or 2⁻²³ (f32). \
+         Encode is compared with Eq. (8) applied (in f64) to the oracle's ₂Y₂ₘ for the Stokes vector \
+         (0.5, 0.6, −0.8, 0.25), and decode of that S2L2 vector with the Stokes vector itself. The f32 column compares the \
          f32 kernel with the f64 kernel at the same f32-rounded input, so input rounding is not counted.\n\n\
          Budgets (enforced by the test): f64 ≤ 4 ulps, f32 ≤ 4 ulps.\n\n",
     );

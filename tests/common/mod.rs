@@ -95,6 +95,26 @@ macro_rules! flat_eval {
                     .as_flattened()
                     .as_flattened()
                     .to_vec(),
+                ("encode", "theta_phi") => {
+                    raw::$t::encode_theta_phi(x[0], x[1], arr(&x[2..])).to_vec()
+                }
+                ("encode", "euler") => {
+                    raw::$t::encode_euler(x[0], x[1], x[2], arr(&x[3..])).to_vec()
+                }
+                ("encode", "quaternion") => {
+                    raw::$t::encode_quaternion(arr(&x[..4]), arr(&x[4..])).to_vec()
+                }
+                ("encode", "matrix") => raw::$t::encode_matrix(cols(x), arr(&x[9..])).to_vec(),
+                ("decode", "theta_phi") => {
+                    raw::$t::decode_theta_phi(x[0], x[1], arr(&x[2..])).to_vec()
+                }
+                ("decode", "euler") => {
+                    raw::$t::decode_euler(x[0], x[1], x[2], arr(&x[3..])).to_vec()
+                }
+                ("decode", "quaternion") => {
+                    raw::$t::decode_quaternion(arr(&x[..4]), arr(&x[4..])).to_vec()
+                }
+                ("decode", "matrix") => raw::$t::decode_matrix(cols(x), arr(&x[9..])).to_vec(),
                 _ => panic!("unknown kernel/form {kernel}/{form}"),
             }
         }
@@ -103,9 +123,16 @@ macro_rules! flat_eval {
 flat_eval!(eval_f64, f64);
 flat_eval!(eval_f32, f32);
 
+/// A fixed-size array from a slice of exactly that length.
+pub fn arr<T: Copy + Default, const N: usize>(x: &[T]) -> [T; N] {
+    let mut a = [T::default(); N];
+    a.copy_from_slice(x);
+    a
+}
+
 /// Output scale of a kernel: max |₂Y₂ₘ| = √(5/(4π)); max |D_{m′m}| = 1.
 pub fn scale(kernel: &str) -> f64 {
-    if kernel == "sh2" {
+    if kernel == "sh2" || kernel == "sh2_oracle" {
         (5.0 / (4.0 * std::f64::consts::PI)).sqrt()
     } else {
         1.0
