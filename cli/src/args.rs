@@ -2,19 +2,23 @@
 
 use std::ffi::OsString;
 use std::fmt;
+use std::path::PathBuf;
 
 use crate::eval;
 use crate::kernel::Kernel;
 use crate::real::Precision;
 use crate::usage;
+use crate::validate;
 
 /// What to do.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+#[derive(Clone, Debug, PartialEq, Eq)]
 pub enum Command {
     /// Print this help text to stdout.
     Help(&'static str),
     /// `s2l2 eval`.
     Eval(eval::Options),
+    /// `s2l2 validate`.
+    Validate(validate::Options),
 }
 
 /// A bad command line: the problem and the synopsis of the command.
@@ -59,8 +63,11 @@ pub fn parse<I: IntoIterator<Item = S>, S: Into<OsString>>(args: I) -> Result<Co
     match command.as_str() {
         "-h" | "--help" => Ok(Command::Help(usage::MAIN)),
         "eval" => parse_eval(rest),
+        "validate" => parse_validate(rest),
         flag if flag.starts_with('-') => Err(main(format!("unknown option {flag:?}"))),
-        other => Err(main(format!("unknown command {other:?} (expected eval)"))),
+        other => Err(main(format!(
+            "unknown command {other:?} (expected eval or validate)"
+        ))),
     }
 }
 
@@ -105,6 +112,120 @@ fn parse_eval(args: &[String]) -> Result<Command, UsageError> {
     Ok(Command::Eval(eval::Options { kernel, precision }))
 }
 
+/// Parses the arguments of `s2l2 validate`.
+fn parse_validate(args: &[String]) -> Result<Command, UsageError> {
+    let error = |message: String| UsageError {
+        message,
+        synopsis: usage::VALIDATE_SYNOPSIS,
+        help: "s2l2 validate --help",
+    };
+    if args.iter().any(|a| a == "-h" || a == "--help") {
+        return Ok(Command::Help(usage::VALIDATE));
+    }
+    let mut config = validate::Config {
+        progress: true,
+        ..validate::Config::default()
+    };
+    let (mut json, mut plots, mut quiet) = (false, true, false);
+    let mut out = PathBuf::from("validation");
+    let mut seen: Vec<&str> = Vec::new();
+    let mut args = args.iter();
+    while let Some(arg) = args.next() {
+        let (flag, inline) = match arg.split_once('=') {
+            Some((flag, value)) if flag.starts_with("--") => (flag, Some(value)),
+            _ => (arg.as_str(), None),
+        };
+        if matches!(flag, "--json" | "--quiet" | "-q" | "--no-plots") {
+            if inline.is_some() {
+                return Err(error(format!("{flag} takes no value")));
+            }
+            match flag {
+                "--json" => json = true,
+                "--no-plots" => plots = false,
+                _ => quiet = true,
+            }
+            continue;
+        }
+        let takes_value = [
+            "--directions",
+            "--pairs",
+            "--angles",
+            "--seed",
+            "--experiments",
+            "--precision",
+            "--method",
+            "--out",
+            "--threads",
+        ];
+        let Some(&flag) = takes_value.iter().find(|&&f| f == flag) else {
+            return Err(error(if flag.starts_with('-') {
+                format!("unknown option {arg:?}")
+            } else {
+                format!("unexpected argument {arg:?}")
+            }));
+        };
+        if seen.contains(&flag) {
+            return Err(error(format!("{flag} given twice")));
+        }
+        seen.push(flag);
+        let value = inline
+            .or_else(|| args.next().map(String::as_str))
+            .ok_or_else(|| error(format!("{flag} needs a value")))?;
+        let count = |min: u64| -> Result<u64, UsageError> {
+            match value.parse::<u64>() {
+                Ok(n) if n >= min => Ok(n),
+                _ => Err(error(format!(
+                    "{flag} needs a whole number of at least {min}, not {value:?}"
+                ))),
+            }
+        };
+        let size = |min: u64, max: u64| -> Result<usize, UsageError> {
+            let n = count(min)?;
+            if n > max {
+                return Err(error(format!("{flag} is at most {max}, not {value:?}")));
+            }
+            usize::try_from(n).map_err(|_| error(format!("{flag} {value:?} is too large")))
+        };
+        match flag {
+            "--directions" => config.directions = size(1, 100_000_000)?,
+            "--pairs" => config.pairs = size(1, 1_000_000_000)?,
+            "--angles" => config.angles = size(2, 1_000_000)?,
+            "--threads" => config.threads = size(1, 4096)?,
+            "--seed" => config.seed = count(0)?,
+            "--precision" => config.precision = Precision::parse(value).map_err(error)?,
+            "--method" => config.method = validate::Method::parse(value).map_err(error)?,
+            "--out" => {
+                if value.is_empty() {
+                    return Err(error("--out needs a folder".into()));
+                }
+                out = PathBuf::from(value);
+            }
+            _ => {
+                let (mut continuity, mut invariance) = (false, false);
+                for name in value.split(',') {
+                    match name.trim() {
+                        "continuity" => continuity = true,
+                        "invariance" => invariance = true,
+                        "all" => (continuity, invariance) = (true, true),
+                        other => {
+                            return Err(error(format!(
+                            "unknown experiment {other:?} (expected continuity, invariance or all)"
+                        )))
+                        }
+                    }
+                }
+                (config.continuity, config.invariance) = (continuity, invariance);
+            }
+        }
+    }
+    config.progress = !quiet;
+    Ok(Command::Validate(validate::Options {
+        config,
+        json,
+        out: plots.then_some(out),
+    }))
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -141,6 +262,66 @@ mod tests {
     }
 
     #[test]
+    fn validate_options() {
+        let default = validate::Options {
+            config: validate::Config {
+                progress: true,
+                ..validate::Config::default()
+            },
+            json: false,
+            out: Some(PathBuf::from("validation")),
+        };
+        assert_eq!(parse(["validate"]), Ok(Command::Validate(default.clone())));
+        let mut custom = default;
+        custom.config = validate::Config {
+            directions: 100,
+            pairs: 7,
+            angles: 3,
+            seed: 9,
+            continuity: false,
+            invariance: true,
+            precision: Precision::F32,
+            method: validate::Method::Wigner,
+            threads: 2,
+            progress: false,
+        };
+        custom.json = true;
+        custom.out = None;
+        assert_eq!(
+            parse([
+                "validate",
+                "--directions=100",
+                "--pairs",
+                "7",
+                "--angles",
+                "3",
+                "--seed=9",
+                "--experiments",
+                "invariance",
+                "--precision",
+                "f32",
+                "--method=wigner",
+                "--threads",
+                "2",
+                "--json",
+                "--no-plots",
+                "-q",
+            ]),
+            Ok(Command::Validate(custom))
+        );
+        let Ok(Command::Validate(o)) = parse(["validate", "--out", "x/y", "--experiments=all"])
+        else {
+            panic!()
+        };
+        assert_eq!(o.out, Some(PathBuf::from("x/y")));
+        assert!(o.config.continuity && o.config.invariance);
+        assert_eq!(
+            parse(["validate", "--bogus", "--help"]),
+            Ok(Command::Help(usage::VALIDATE))
+        );
+    }
+
+    #[test]
     fn help() {
         assert_eq!(parse(["--help"]), Ok(Command::Help(usage::MAIN)));
         assert_eq!(parse(["-h"]), Ok(Command::Help(usage::MAIN)));
@@ -155,8 +336,8 @@ mod tests {
     fn usage_errors() {
         assert_eq!(message(&[]), "missing COMMAND");
         assert_eq!(
-            message(&["validate"]),
-            "unknown command \"validate\" (expected eval)"
+            message(&["check"]),
+            "unknown command \"check\" (expected eval or validate)"
         );
         assert_eq!(message(&["--form"]), "unknown option \"--form\"");
         assert_eq!(message(&["eval"]), "missing KERNEL (sh2 or wigner-d2)");

@@ -2,7 +2,8 @@
 //!
 //! `s2l2 eval KERNEL --form FORM [--precision f64|f32]` reads rows of numbers
 //! from stdin and writes one row of kernel values per row to stdout; see
-//! [`usage::EVAL`].
+//! [`usage::EVAL`]. `s2l2 validate` reproduces the paper's numerical
+//! validation (supplement, Appendix D); see [`usage::VALIDATE`] and [`validate`].
 
 #![warn(missing_docs)]
 
@@ -12,6 +13,7 @@ pub mod kernel;
 pub mod real;
 pub mod rows;
 pub mod usage;
+pub mod validate;
 
 use std::ffi::OsString;
 use std::io::{self, Read, Write};
@@ -62,6 +64,44 @@ where
                 EXIT_USAGE
             }
         },
+        Command::Validate(options) => run_validate(&options, stdout, stderr),
+    }
+}
+
+/// `s2l2 validate`: runs the experiments, writes the plots, then the table or
+/// the JSON object.
+fn run_validate<W: Write, E: Write>(
+    options: &validate::Options,
+    mut stdout: W,
+    mut stderr: E,
+) -> u8 {
+    let report = validate::run(&options.config);
+    let mut status = EXIT_OK;
+    let mut written = Vec::new();
+    if let Some(dir) = &options.out {
+        match validate::plot::write_all(&report, dir) {
+            Ok(paths) => written = paths,
+            Err(e) => {
+                let _ = writeln!(stderr, "s2l2: {e}");
+                status = EXIT_IO;
+            }
+        }
+    }
+    let mut text = if options.json {
+        validate::output::json(&report)
+    } else {
+        validate::output::table(&report)
+    };
+    if !options.json && !written.is_empty() {
+        let paths: Vec<String> = written.iter().map(|p| p.display().to_string()).collect();
+        text.push_str(&format!("\nplots: {}\n", paths.join(", ")));
+    }
+    match stdout
+        .write_all(text.as_bytes())
+        .and_then(|()| stdout.flush())
+    {
+        Ok(()) => status,
+        Err(e) => write_failed(&e, stderr),
     }
 }
 

@@ -8,7 +8,8 @@ fn main() -> ExitCode {
         std::env::args_os().skip(1),
         io::stdin().lock(),
         io::stdout().lock(),
-        io::stderr().lock(),
+        // Not locked: `validate`'s progress bar writes to stderr from worker threads.
+        io::stderr(),
     );
     ExitCode::from(status)
 }

@@ -7,13 +7,16 @@ s2l2: reference oracle for the spin-2 harmonics 2Y2m and the Wigner matrix D2
 Usage: s2l2 COMMAND [ARGS]
 
 Commands:
-  eval    evaluate a kernel on rows of numbers read from stdin
+  eval        evaluate a kernel on rows of numbers read from stdin
+  validate    reproduce the paper's numerical validation (supplement,
+              Appendix D): continuity and rotation invariance of the S2L2
+              distance against two frame fields
 
 Run 's2l2 COMMAND --help' for the options of a command.
 ";
 
 /// The one-line synopsis of `s2l2`, shown with a usage error.
-pub const MAIN_SYNOPSIS: &str = "Usage: s2l2 COMMAND [ARGS] (commands: eval)";
+pub const MAIN_SYNOPSIS: &str = "Usage: s2l2 COMMAND [ARGS] (commands: eval, validate)";
 
 /// `s2l2 eval --help`.
 pub const EVAL: &str = "\
@@ -55,3 +58,58 @@ rows have been written; 1 on an I/O error (quietly on a broken pipe).
 
 /// The one-line synopsis of `s2l2 eval`, shown with a usage error.
 pub const EVAL_SYNOPSIS: &str = "Usage: s2l2 eval KERNEL --form FORM [--precision f64|f32]";
+
+/// `s2l2 validate --help`.
+pub const VALIDATE: &str = "\
+Usage: s2l2 validate [OPTIONS]
+
+Reproduces Appendix D of the paper's supplement (see docs/validation.md).
+Data set: N spherical Fibonacci directions w_i (z_i = 1 - (2i+1)/N,
+phi_i = i * golden angle) and at each the four unit spin-2 Stokes vectors
+(0, c, d, 0), (c, d) = (1,0), (0,1), (-1,0), (0,-1), in the theta-phi frame:
+4N vectors. Three distances: |[s]_F - [t]_F| (4 Stokes numbers) in the
+theta-phi and in Duff et al.'s frame field, and |S2L2(s) - S2L2(t)|.
+
+D.1 continuity: for each vector s, max over the N rotations by 0.1 rad about
+    w_1..w_N of d(s, R s); min, median, max and count >= 1.9 over the 4N.
+D.2 rotation invariance: for each of P pairs (s, t), max over the N (K-1)
+    rotations by 2 pi k/K (k = 1..K-1) about w_1..w_N of
+    |d(R s, R t) - d(s, t)|; max and median over the pairs.
+
+Options:
+  --directions N      directions (default 1000)
+  --pairs P           pairs of D.2 (default 50000), sampled without
+                      replacement from all 4N(4N-1)/2; all of them when P
+                      is at least that
+  --angles K          angles 2 pi k/K of D.2, k = 1..K-1 (default 8, at
+                      least 2; k = 0 is the identity and is skipped)
+  --seed S            seed of the pair sample (default 1)
+  --experiments LIST  comma-separated: continuity, invariance, all
+                      (default all)
+  --precision P       f64 (default) or f32: kernels, frames and rotations
+                      in P (distances are accumulated in f64)
+  --method M          how the S2L2 vector of a rotated vector [s]_{R F} is
+                      computed: quaternion (default: encode the composed
+                      quaternion q_R q_F), matrix (encode the product matrix
+                      R F) or wigner (R_S2L2(R) applied to S2L2(s), Eq. 28)
+  --threads T         worker threads (default: all cores)
+  --json              print one JSON object instead of the table
+  --out DIR           folder of the histograms continuity.png and
+                      invariance.png (default validation)
+  --no-plots          do not draw the histograms
+  -q, --quiet         no progress bar (it is shown only when stderr is a
+                      terminal)
+  -h, --help          print this help
+
+Output: a table of our figures beside the paper's on stdout, or with --json
+one object: directions, vectors, perturbation_angle, continuity (per
+distance theta_phi, duff, s2l2: min, median, max, count_ge_1_9),
+rotation_invariance (pairs, rotations, and per distance max, median),
+precision, seconds. An experiment not run is null.
+
+Exit status: 0 on success; 2 on a usage error; 1 on an I/O error.
+";
+
+/// The one-line synopsis of `s2l2 validate`, shown with a usage error.
+pub const VALIDATE_SYNOPSIS: &str = "Usage: s2l2 validate [--directions N] [--pairs P] [--angles K] [--seed S] \
+[--experiments LIST] [--precision f64|f32] [--method M] [--threads T] [--json] [--out DIR] [--no-plots] [--quiet]";

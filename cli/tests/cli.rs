@@ -262,7 +262,7 @@ fn usage_errors_exit_2() {
         &["eval", "sh2", "--form", "euler", "--precision", "f16"],
         &["eval", "sh2", "--form", "euler", "--verbose"],
         &["eval", "sh2", "euler", "--form", "euler"],
-        &["validate"],
+        &["validate", "--directions", "0"],
         &[],
     ];
     for args in cases {
