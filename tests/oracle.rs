@@ -214,7 +214,7 @@ fn s2l2_properties() -> Vec<(&'static str, f64, f64)> {
             fi[1],
         ),
         (
-            "rotation invariance |d_S2L2(Rs, Rt) − d_S2L2(s, t)|",
+            "rotation invariance: abs(d_S2L2(Rs, Rt) − d_S2L2(s, t))",
             ri[0],
             ri[1],
         ),
