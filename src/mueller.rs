@@ -13,6 +13,7 @@
 //! along a light path (`lift(M₂) lift(M₁) = lift(M₂ M₁)`: the intermediate frame
 //! cancels because decode ∘ encode = id).
 
+use crate::frame::{check_frame_at, check_rotation, FrameError};
 use crate::real::{Frame, Real};
 use crate::stokes::double_angle;
 use num_complex::Complex;
@@ -304,4 +305,32 @@ pub fn specular_transmission<T: Real>(cos_i: T, eta: T) -> Mueller<T> {
         [z(), z(), c, z()],
         [z(), z(), z(), c],
     ]
+}
+
+/// [`rotate_mueller_basis`], rejecting frames that are not rotations and new
+/// frames that do not share ω̂ with the old ones.
+pub fn try_rotate_mueller_basis<F: Frame>(
+    m: &Mueller<F::Real>,
+    in_old: F,
+    in_new: F,
+    out_old: F,
+    out_new: F,
+) -> Result<Mueller<F::Real>, FrameError> {
+    for (old, new) in [(in_old, in_new), (out_old, out_new)] {
+        let (a, b) = (old.columns(), new.columns());
+        check_frame_at(a, a[2])?;
+        check_frame_at(b, a[2])?;
+    }
+    Ok(rotate_mueller_basis(m, in_old, in_new, out_old, out_new))
+}
+
+/// [`lift`], rejecting frames that are not rotations.
+pub fn try_lift<F: Frame>(
+    m: &Mueller<F::Real>,
+    f_in: F,
+    f_out: F,
+) -> Result<[[F::Real; 12]; 12], FrameError> {
+    check_rotation(f_in.columns())?;
+    check_rotation(f_out.columns())?;
+    Ok(lift(m, f_in, f_out))
 }

@@ -251,3 +251,25 @@ fn fresnel_amplitudes_match_mitsuba() {
         assert!((eta_it - v[7]).abs() < 1e-6, "{class}");
     }
 }
+
+#[test]
+fn checked_mueller_api_rejects_bad_frames() {
+    use s2l2::frame::FrameError;
+    let w = DVec3::new(0.2, -0.3, 0.9).normalize();
+    let (f, g) = (FrameField::ThetaPhi.frame(w), FrameField::Duff.frame(w));
+    let m = mueller::linear_polarizer(1.0);
+    assert_eq!(
+        mueller::try_rotate_mueller_basis(&m, f, g, f, g),
+        Ok(mueller::rotate_mueller_basis(&m, f, g, f, g))
+    );
+    let elsewhere = FrameField::Duff.frame(DVec3::X);
+    assert_eq!(
+        mueller::try_rotate_mueller_basis(&m, f, elsewhere, f, g),
+        Err(FrameError::NotAligned)
+    );
+    assert!(mueller::try_lift(&m, f, g).is_ok());
+    assert_eq!(
+        mueller::try_lift(&m, f * 2.0, g),
+        Err(FrameError::NotOrthonormal)
+    );
+}
