@@ -4,60 +4,28 @@
 //! m′ = −2…2 and columns m = −2…2; S2L2 vectors are `[r0, …, r11]` and Stokes
 //! vectors `[s0, s1, s2, s3]`. These are exactly what
 //! [`s2l2_macros::kernels!`] emits into any crate; the typed API
-//! ([`crate::sh2`], [`crate::wigner`]) wraps them.
+//! ([`crate::sh2`], [`crate::wigner`], [`crate::representation`]) wraps them.
+
+/// Every kernel in every form, in one precision.
+macro_rules! all_kernels {
+    ($precision:ident) => {
+        s2l2_macros::kernels!(
+            precision = $precision,
+            sh2(theta_phi, euler, quaternion, matrix),
+            wigner_d2(euler, quaternion, matrix),
+            encode(theta_phi, euler, quaternion, matrix, upper, geodesic_lower, duff_lower),
+            decode(theta_phi, euler, quaternion, matrix, upper, geodesic_lower, duff_lower),
+            math = crate::math
+        );
+    };
+}
 
 /// `f64` kernels.
 pub mod f64 {
-    s2l2_macros::kernels!(
-        precision = f64,
-        sh2(theta_phi, euler, quaternion, matrix),
-        wigner_d2(euler, quaternion, matrix),
-        encode(
-            theta_phi,
-            euler,
-            quaternion,
-            matrix,
-            upper,
-            geodesic_lower,
-            duff_lower
-        ),
-        decode(
-            theta_phi,
-            euler,
-            quaternion,
-            matrix,
-            upper,
-            geodesic_lower,
-            duff_lower
-        ),
-        math = crate::math
-    );
+    all_kernels!(f64);
 }
 
 /// `f32` kernels.
 pub mod f32 {
-    s2l2_macros::kernels!(
-        precision = f32,
-        sh2(theta_phi, euler, quaternion, matrix),
-        wigner_d2(euler, quaternion, matrix),
-        encode(
-            theta_phi,
-            euler,
-            quaternion,
-            matrix,
-            upper,
-            geodesic_lower,
-            duff_lower
-        ),
-        decode(
-            theta_phi,
-            euler,
-            quaternion,
-            matrix,
-            upper,
-            geodesic_lower,
-            duff_lower
-        ),
-        math = crate::math
-    );
+    all_kernels!(f32);
 }
