@@ -11,7 +11,7 @@ use crate::usage;
 use crate::validate;
 
 /// What to do.
-#[derive(Clone, Debug, PartialEq, Eq)]
+#[derive(Clone, Debug, PartialEq)]
 pub enum Command {
     /// Print this help text to stdout.
     Help(&'static str),
@@ -82,6 +82,7 @@ fn parse_eval(args: &[String]) -> Result<Command, UsageError> {
         return Ok(Command::Help(usage::EVAL));
     }
     let (mut kernel, mut form, mut precision) = (None, None, None);
+    let (mut field, mut up) = (None, None);
     let mut args = args.iter();
     while let Some(arg) = args.next() {
         let (flag, inline) = match arg.split_once('=') {
@@ -91,6 +92,8 @@ fn parse_eval(args: &[String]) -> Result<Command, UsageError> {
         let slot = match flag {
             "--form" => &mut form,
             "--precision" => &mut precision,
+            "--field" => &mut field,
+            "--up" => &mut up,
             _ if flag.starts_with('-') => return Err(error(format!("unknown option {arg:?}"))),
             _ if kernel.is_some() => return Err(error(format!("unexpected argument {arg:?}"))),
             _ => {
@@ -104,8 +107,9 @@ fn parse_eval(args: &[String]) -> Result<Command, UsageError> {
         let value = inline.or_else(|| args.next().map(String::as_str));
         *slot = Some(value.ok_or_else(|| error(format!("{flag} needs a value")))?);
     }
-    let kernel = kernel.ok_or_else(|| error("missing KERNEL (sh2 or wigner-d2)".into()))?;
-    let kernel = Kernel::new(kernel, form).map_err(error)?;
+    let kernel = kernel
+        .ok_or_else(|| error("missing KERNEL (sh2, wigner-d2, frame, encode or decode)".into()))?;
+    let kernel = Kernel::parse(kernel, form, field, up).map_err(error)?;
     let precision = precision
         .map_or(Ok(Precision::F64), Precision::parse)
         .map_err(error)?;
@@ -262,6 +266,81 @@ mod tests {
     }
 
     #[test]
+    fn frame_encode_decode_options() {
+        use s2l2::FrameField;
+        assert_eq!(
+            parse(["eval", "frame", "--field", "cubemap"]),
+            eval(Kernel::Frame(FrameField::CubeMap), Precision::F64)
+        );
+        assert_eq!(
+            parse([
+                "eval",
+                "frame",
+                "--field=perspective",
+                "--up",
+                "-1,0,0",
+                "--precision",
+                "f32"
+            ]),
+            eval(
+                Kernel::Frame(FrameField::Perspective {
+                    up: [-1.0, 0.0, 0.0]
+                }),
+                Precision::F32
+            )
+        );
+        assert_eq!(
+            parse([
+                "eval",
+                "decode",
+                "--up=0,1,0",
+                "--form",
+                "direction",
+                "--field",
+                "perspective"
+            ]),
+            eval(
+                Kernel::Decode(Form::Direction(FrameField::Perspective {
+                    up: [0.0, 1.0, 0.0]
+                })),
+                Precision::F64
+            )
+        );
+        assert_eq!(
+            parse(["eval", "encode", "--form", "matrix"]),
+            eval(
+                Kernel::Encode(Form::Rotation(Rotation::Matrix)),
+                Precision::F64
+            )
+        );
+        assert_eq!(
+            message(&["eval", "frame", "--field", "duff", "--field", "duff"]),
+            "--field given twice"
+        );
+        assert_eq!(
+            message(&["eval", "frame", "--field", "perspective", "--up"]),
+            "--up needs a value"
+        );
+        assert_eq!(
+            message(&["eval", "frame", "--field", "duff", "--up", "0,0,1"]),
+            "--up is only valid with --field perspective, not with --field duff"
+        );
+        assert!(message(&["eval", "encode", "--form", "direction"])
+            .starts_with("--form direction needs --field"));
+        assert!(message(&["eval", "wigner-d2", "--form", "direction"])
+            .starts_with("form direction is not valid for wigner-d2"));
+        assert!(
+            message(&["eval", "sh2", "--form", "quaternion", "--field", "duff"]).starts_with(
+                "--field is only valid with the frame kernel or with --form direction"
+            )
+        );
+        assert_eq!(
+            message(&["eval", "frame", "--field", "perspective", "--up", "0,0,0"]),
+            "--up must not be the zero vector"
+        );
+    }
+
+    #[test]
     fn validate_options() {
         let default = validate::Options {
             config: validate::Config {
@@ -340,10 +419,13 @@ mod tests {
             "unknown command \"check\" (expected eval or validate)"
         );
         assert_eq!(message(&["--form"]), "unknown option \"--form\"");
-        assert_eq!(message(&["eval"]), "missing KERNEL (sh2 or wigner-d2)");
+        assert_eq!(
+            message(&["eval"]),
+            "missing KERNEL (sh2, wigner-d2, frame, encode or decode)"
+        );
         assert_eq!(
             message(&["eval", "--form", "euler"]),
-            "missing KERNEL (sh2 or wigner-d2)"
+            "missing KERNEL (sh2, wigner-d2, frame, encode or decode)"
         );
         assert_eq!(message(&["eval", "sh2"]), "missing --form FORM");
         assert_eq!(message(&["eval", "sh2", "--form"]), "--form needs a value");

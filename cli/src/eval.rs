@@ -3,12 +3,12 @@
 use std::fmt;
 use std::io::{self, BufRead, BufReader, BufWriter, Read, Write};
 
-use crate::kernel::{Kernel, Output};
+use crate::kernel::{DirectionError, Kernel, Output, MAX_COLUMNS};
 use crate::real::{Precision, Real};
 use crate::rows::{self, RowError};
 
 /// The options of `s2l2 eval`.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+#[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Options {
     /// The kernel and its input form.
     pub kernel: Kernel,
@@ -33,10 +33,17 @@ pub enum Error {
 }
 
 /// What is wrong with an input line.
-#[derive(Debug, PartialEq, Eq)]
+#[derive(Debug, PartialEq)]
 pub enum LineError {
     /// Not a row of the form.
     Row(RowError),
+    /// A row whose direction is not a finite unit vector.
+    Direction {
+        /// The 1-based character column of the field it points at.
+        column: usize,
+        /// What is wrong.
+        error: DirectionError,
+    },
     /// Not UTF-8 from this 1-based character column on.
     Utf8 {
         /// The column.
@@ -54,6 +61,10 @@ impl fmt::Display for Error {
                 Some(column) => write!(f, "line {line}, column {column}: {e}"),
                 None => write!(f, "line {line}: {e}"),
             },
+            Self::Input {
+                line,
+                error: LineError::Direction { column, error },
+            } => write!(f, "line {line}, column {column}: {error}"),
             Self::Input {
                 line,
                 error: LineError::Utf8 { column },
@@ -80,10 +91,9 @@ fn stream<T: Real, R: Read, W: Write>(
     mut input: BufReader<R>,
     mut output: BufWriter<W>,
 ) -> Result<(), Error> {
-    let form = kernel.form();
-    let names = form.columns();
+    let names = kernel.columns();
     let mut line = Vec::new();
-    let mut x = [T::default(); 9];
+    let mut x = [T::default(); MAX_COLUMNS];
     let x = &mut x[..names.len()];
     for number in 1.. {
         if input.buffer().is_empty() {
@@ -95,7 +105,14 @@ fn stream<T: Real, R: Read, W: Write>(
         }
         let parsed = match std::str::from_utf8(&line) {
             Ok(text) if rows::is_ignored(text) => continue,
-            Ok(text) => rows::parse_row(text, form.name(), names, x).map_err(LineError::Row),
+            Ok(text) => rows::parse_row(text, kernel.label(), names, x)
+                .map_err(LineError::Row)
+                .and_then(|()| {
+                    kernel.check(x).map_err(|error| LineError::Direction {
+                        column: rows::column_of(text, error.field() + 1).unwrap_or(1),
+                        error,
+                    })
+                }),
             Err(e) => Err(LineError::Utf8 {
                 column: String::from_utf8_lossy(&line[..e.valid_up_to()])
                     .chars()
@@ -126,6 +143,9 @@ fn write_row<T: Real, W: Write>(w: &mut W, out: Output<T>) -> io::Result<()> {
     match out {
         Output::Sh2(y) => y.iter().flatten().try_for_each(&mut put)?,
         Output::WignerD2(d) => d.iter().flatten().flatten().try_for_each(&mut put)?,
+        Output::Frame(f) => f.iter().flatten().try_for_each(&mut put)?,
+        Output::Encode(r) => r.iter().try_for_each(&mut put)?,
+        Output::Decode(s) => s.iter().try_for_each(&mut put)?,
     }
     writeln!(w)
 }
@@ -190,6 +210,56 @@ mod tests {
         let e = run(SH2_Q, &b"1,0,0,0\n1,\xce\xb8,\xff\n"[..], &mut out).unwrap_err();
         assert_eq!(e.to_string(), "line 2, column 5: not valid UTF-8");
         assert_eq!(out.iter().filter(|&&b| b == b'\n').count(), 1);
+    }
+
+    #[test]
+    fn bad_direction_names_line_and_column() {
+        let frame = Options {
+            kernel: Kernel::Frame(s2l2::FrameField::Geodesic),
+            precision: Precision::F64,
+        };
+        let (out, r) = eval(frame, "0 0 1\n# x y z\n 1, 0, 0.5\n0 0 1\n");
+        assert_eq!(out.lines().count(), 1);
+        assert!(r.unwrap_err().to_string().starts_with(
+            "line 3, column 2: the direction (x, y, z) = (1.0, 0.0, 0.5) is not a unit vector"
+        ));
+        let (out, r) = eval(frame, "0 0 1\n0, inf, 1\n");
+        assert_eq!(out.lines().count(), 1);
+        assert_eq!(
+            r.unwrap_err().to_string(),
+            "line 2, column 4: y = inf is not finite (the direction x, y, z must be a finite unit vector)"
+        );
+        let (out, r) = eval(frame, "0 0 1 0\n");
+        assert_eq!(out, "");
+        assert_eq!(
+            r.unwrap_err().to_string(),
+            "line 1: expected 3 numbers for frame input, found 4"
+        );
+    }
+
+    #[test]
+    fn frame_encode_decode_row_lengths() {
+        let field = s2l2::FrameField::Duff;
+        for (kernel, input, n) in [
+            (Kernel::Frame(field), "0 -0.6 -0.8\n", 9),
+            (
+                Kernel::Encode(Form::Direction(field)),
+                "0 -0.6 -0.8 1 0.5 0 0\n",
+                12,
+            ),
+            (
+                Kernel::Decode(Form::Rotation(Rotation::Euler)),
+                "0.1 0.2 0.3 1 0 0 0 0 0 0 0 0 0 0 1\n",
+                4,
+            ),
+        ] {
+            for precision in [Precision::F64, Precision::F32] {
+                let (out, r) = eval(Options { kernel, precision }, input);
+                r.unwrap();
+                assert_eq!(out.lines().count(), 1);
+                assert_eq!(out.trim_end().split(',').count(), n, "{kernel:?}");
+            }
+        }
     }
 
     #[test]

@@ -176,6 +176,14 @@ impl<'a> Iterator for Fields<'a> {
     }
 }
 
+/// The column of field `number` (1-based) of a line, if it has that many.
+pub fn column_of(line: &str, number: usize) -> Option<usize> {
+    fields(line)
+        .map_while(Result::ok)
+        .find(|f| f.number == number)
+        .map(|f| f.column)
+}
+
 /// Parses a row of `form` with the given column `names` into `out`
 /// (`out.len() == names.len()`): first the separators, then the count, then
 /// each number.
@@ -309,6 +317,15 @@ mod tests {
         let mut x = [0.0f32; 2];
         parse_row("0.1 1e-40", "theta-phi", &["theta", "phi"], &mut x).unwrap();
         assert_eq!(x, [0.1f32, 1e-40f32]);
+    }
+
+    #[test]
+    fn column_of_a_field() {
+        assert_eq!(column_of(" 1, θ,  3", 1), Some(2));
+        assert_eq!(column_of(" 1, θ,  3", 2), Some(5));
+        assert_eq!(column_of(" 1, θ,  3", 3), Some(9));
+        assert_eq!(column_of(" 1, θ,  3", 4), None);
+        assert_eq!(column_of("1,,3", 3), None);
     }
 
     #[test]

@@ -21,24 +21,58 @@ pub const MAIN_SYNOPSIS: &str = "Usage: s2l2 COMMAND [ARGS] (commands: eval, val
 /// `s2l2 eval --help`.
 pub const EVAL: &str = "\
 Usage: s2l2 eval KERNEL --form FORM [--precision f64|f32]
+       s2l2 eval encode|decode --form direction --field FIELD [--up X,Y,Z] [...]
+       s2l2 eval frame --field FIELD [--up X,Y,Z] [--precision f64|f32]
 
 Reads rows of numbers from stdin and writes one comma-separated row of
 results per input row to stdout.
 
-Kernels (output columns):
-  sh2         10 numbers: Re, Im of 2Y2m(F) for m = -2..2
-  wigner-d2   50 numbers: D2_{m'm}(F) row by row (m' = -2..2), each row
-              m = -2..2, each entry Re, Im
+Kernels (input columns; output columns):
+  sh2         the frame columns of FORM; 10 numbers: Re, Im of 2Y2m(F) for
+              m = -2..2
+  wigner-d2   the frame columns of FORM (a rotation); 50 numbers:
+              D2_{m'm}(F) row by row (m' = -2..2), each row m = -2..2, each
+              entry Re, Im
+  frame       x, y, z, a unit direction omega; 9 numbers: the frame F of
+              --field at omega row by row, F11 F12 F13 F21 .. F33 (the
+              columns of F are x, y and omega)
+  encode      the frame columns of FORM, then the Stokes vector s0, s1, s2,
+              s3 in that frame; 12 numbers: its S2L2 vector r0 .. r11,
+              r0 = s0, r(2m+5) + i r(2m+6) = sqrt(4 pi/5) conj(2Y2m(F))
+              (s1 + i s2) for m = -2..2, r11 = s3
+  decode      the frame columns of FORM, then r0 .. r11; 4 numbers: the
+              Stokes vector s0 .. s3 in that frame
 
-Forms (input columns):
-  theta-phi   theta, phi: 2Y2m(theta, phi) (sh2 only)
+Forms (frame columns):
+  theta-phi   theta, phi: the theta-phi frame, F = Rz(phi) Ry(theta) (sh2,
+              encode, decode)
   euler       phi, theta, psi: F = Rz(phi) Ry(theta) Rz(psi)
   quaternion  q0, q1, q2, q3: F = R(q), scalar first
   matrix      the 9 entries of F row by row, F11 F12 F13 F21 .. F33
               (the columns of F are x, y and the direction omega)
+  direction   x, y, z: a unit direction omega, F the frame of --field at
+              omega (encode, decode; needs --field)
+
+Frame fields (--field, for frame and --form direction):
+  theta-phi   F = Rz(phi) Ry(theta) (Eq. 1a; at the poles phi = 0)
+  phi-theta   F = Rz(phi) Ry(theta) Rz(pi/2) (Eq. 1b; at the poles phi = 0)
+  geodesic    F = Rz(phi) Ry(theta) Rz(-phi), parallel transport from +z
+              (Eq. 1c; at the south pole Ry(pi))
+  duff        Duff et al. 2017, bit for bit Mitsuba 3's coordinate_system
+              (Eq. 1d): the sign of z picks the hemisphere, so z = -0 and
+              z = +0 give different frames
+  perspective x = normalize(up x omega), y = omega x x (Eq. 33), with --up
+              (default 0,0,1); at omega parallel to up, the duff frame
+  cubemap     Eq. 34: perspective with up -y on the top (+z) face, +y on
+              the bottom (-z) face and +z on the side faces (edges and
+              corners belong to the top and bottom faces)
 
 Options:
-  --form FORM        input columns (required)
+  --form FORM        frame columns (required, except for frame)
+  --field FIELD      the frame field (frame and --form direction only)
+  --up X,Y,Z         the up vector of --field perspective: three numbers
+                     separated by commas, finite and not all zero; it need
+                     not be unit length (perspective only)
   --precision P      f64 (default) or f32: parse the inputs as P and use
                      the P kernels
   -h, --help         print this help
@@ -47,6 +81,10 @@ Input: numbers separated by commas and/or white space, in any syntax that
 Rust's str::parse accepts (0.5, -0, 1e-300, inf, NaN, ...). Blank lines and
 lines whose first non-blank character is '#' are ignored. A leading,
 trailing or doubled comma makes an empty field, which is an error.
+Directions (x, y, z of frame and --form direction) must be finite and of
+length 1 within 1e-6 (1e-5 with --precision f32); they are not normalized,
+and any other direction is a bad input row. The sign of a zero is kept
+(-0 selects the lower hemisphere of duff).
 
 Output: each number in shortest round-trip form (0.5, 1e-300, -0.0, NaN,
 inf, -inf); output is flushed whenever the input has no more rows ready.
@@ -56,8 +94,10 @@ on stderr with its line and character column (1-based) after all earlier
 rows have been written; 1 on an I/O error (quietly on a broken pipe).
 ";
 
-/// The one-line synopsis of `s2l2 eval`, shown with a usage error.
-pub const EVAL_SYNOPSIS: &str = "Usage: s2l2 eval KERNEL --form FORM [--precision f64|f32]";
+/// The synopsis of `s2l2 eval`, shown with a usage error.
+pub const EVAL_SYNOPSIS: &str = "\
+Usage: s2l2 eval KERNEL --form FORM [--field FIELD [--up X,Y,Z]] [--precision f64|f32]
+       s2l2 eval frame --field FIELD [--up X,Y,Z] [--precision f64|f32]";
 
 /// `s2l2 validate --help`.
 pub const VALIDATE: &str = "\

@@ -371,3 +371,457 @@ fn broken_pipe_ends_quietly() {
     assert_eq!(status.code(), Some(1));
     assert_eq!(stderr, "");
 }
+
+/// Unit directions from a fixed-seed generator (xorshift64*), uniform on the sphere.
+fn random_directions(n: usize, mut seed: u64) -> Vec<[f64; 3]> {
+    let mut next = move || {
+        seed ^= seed >> 12;
+        seed ^= seed << 25;
+        seed ^= seed >> 27;
+        (seed.wrapping_mul(0x2545_f491_4f6c_dd1d) >> 11) as f64 / (1u64 << 53) as f64
+    };
+    (0..n)
+        .map(|_| {
+            let z = 2.0 * next() - 1.0;
+            let phi = 2.0 * std::f64::consts::PI * next();
+            let rho = (1.0 - z * z).sqrt();
+            let w = [rho * phi.cos(), rho * phi.sin(), z];
+            let n = w.iter().map(|c| c * c).sum::<f64>().sqrt();
+            w.map(|c| c / n)
+        })
+        .collect()
+}
+
+fn direction_rows(ws: &[[f64; 3]]) -> String {
+    ws.iter()
+        .map(|[x, y, z]| format!("{x:?} {y:?} {z:?}\n"))
+        .collect()
+}
+
+/// A printed row of 9 numbers as F, `f[row][column]`.
+fn as_matrix(row: &[f64]) -> Mat {
+    assert_eq!(row.len(), 9);
+    [0, 1, 2].map(|r| [0, 1, 2].map(|c| row[3 * r + c]))
+}
+
+const FIELDS: [&str; 6] = [
+    "theta-phi",
+    "phi-theta",
+    "geodesic",
+    "duff",
+    "perspective",
+    "cubemap",
+];
+
+#[test]
+fn geodesic_frame_at_the_north_pole_is_the_identity() {
+    let f = rows(&["eval", "frame", "--field", "geodesic"], "0 0 1\n");
+    assert_eq!(f.len(), 1);
+    assert_eq!(
+        as_matrix(&f[0]),
+        [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]]
+    );
+}
+
+/// Mitsuba's `coordinate_system`: the sign of z, even of a zero, picks the branch.
+#[test]
+fn duff_frame_follows_the_sign_of_zero() {
+    let f = rows(&["eval", "frame", "--field", "duff"], "1,0,0\n1,0,-0\n");
+    let x_hat = |f: &[f64]| [f[0], f[3], f[6]].map(f64::to_bits);
+    assert_eq!(x_hat(&f[0]), [0.0, -0.0, -1.0].map(f64::to_bits));
+    assert_eq!(x_hat(&f[1]), [0.0, -0.0, 1.0].map(f64::to_bits));
+    for row in &f {
+        assert_eq!([row[2], row[5], row[8]], [1.0, 0.0, 0.0]);
+    }
+}
+
+#[test]
+fn perspective_with_up_z_is_phi_theta() {
+    let input = direction_rows(&random_directions(16, 7));
+    let a = rows(
+        &["eval", "frame", "--field", "perspective", "--up", "0,0,1"],
+        &input,
+    );
+    let b = rows(&["eval", "frame", "--field", "phi-theta"], &input);
+    assert_close(&a, &b, 1e-15);
+    let c = rows(&["eval", "frame", "--field=perspective"], &input);
+    assert_eq!(a, c, "--up defaults to 0,0,1");
+}
+
+#[test]
+fn frames_are_rotations_whose_third_column_is_the_direction() {
+    let mut ws = random_directions(32, 3);
+    let r = std::f64::consts::FRAC_1_SQRT_2;
+    ws.extend([
+        [0.0, 0.0, 1.0],
+        [0.0, 0.0, -1.0],
+        [1.0, 0.0, 0.0],
+        [1.0, 0.0, -0.0],
+        [0.0, -1.0, 0.0],
+        [r, 0.0, r],
+        [0.0, r, -r],
+        [0.6, 0.0, 0.8],
+    ]);
+    let input = direction_rows(&ws);
+    let mut args: Vec<Vec<&str>> = FIELDS
+        .iter()
+        .map(|&field| vec!["eval", "frame", "--field", field])
+        .collect();
+    args.push(vec![
+        "eval",
+        "frame",
+        "--field",
+        "perspective",
+        "--up",
+        "0.3,-2,0.5",
+    ]);
+    for args in args {
+        let frames = rows(&args, &input);
+        assert_eq!(frames.len(), ws.len());
+        for (row, w) in frames.iter().zip(&ws) {
+            let f = as_matrix(row);
+            assert_eq!([f[0][2], f[1][2], f[2][2]], *w, "{args:?}");
+            let mut ft = [[0.0; 3]; 3];
+            for (i, row) in f.iter().enumerate() {
+                for (j, &x) in row.iter().enumerate() {
+                    ft[j][i] = x;
+                }
+            }
+            let ftf = mul(ft, f);
+            for (i, row) in ftf.iter().enumerate() {
+                for (j, x) in row.iter().enumerate() {
+                    let want = if i == j { 1.0 } else { 0.0 };
+                    assert!((x - want).abs() < 1e-15, "{args:?} at {w:?}: {f:?}");
+                }
+            }
+            let det = f[0][0] * (f[1][1] * f[2][2] - f[1][2] * f[2][1])
+                - f[0][1] * (f[1][0] * f[2][2] - f[1][2] * f[2][0])
+                + f[0][2] * (f[1][0] * f[2][1] - f[1][1] * f[2][0]);
+            assert!((det - 1.0).abs() < 1e-15, "{args:?} at {w:?}");
+        }
+    }
+}
+
+fn join(x: &[f64]) -> String {
+    x.iter()
+        .map(|x| format!("{x:?}"))
+        .collect::<Vec<_>>()
+        .join(" ")
+}
+
+const STOKES: [[f64; 4]; 4] = [
+    [1.0, 0.3, -0.4, 0.2],
+    [1.0, 0.0, 0.0, 0.0],
+    [2.5, -1.2, 0.5, -0.9],
+    [0.7, 0.0, 0.7, 0.0],
+];
+
+#[test]
+fn decode_inverts_encode_in_every_form() {
+    let q = unit([0.3, -0.2, 0.7, 0.4]);
+    let ws = random_directions(2, 11);
+    let frames: Vec<(Vec<&str>, Vec<f64>)> = vec![
+        (vec!["--form", "theta-phi"], vec![0.4, 1.3]),
+        (vec!["--form", "euler"], vec![0.3, 1.1, -0.7]),
+        (vec!["--form", "quaternion"], q.to_vec()),
+        (
+            vec!["--form", "matrix"],
+            rotation(q).iter().flatten().copied().collect(),
+        ),
+        (
+            vec!["--form", "direction", "--field", "geodesic"],
+            ws[0].to_vec(),
+        ),
+        (
+            vec!["--form", "direction", "--field", "duff"],
+            vec![0.0, 0.6, -0.8],
+        ),
+        (
+            vec!["--form", "direction", "--field", "cubemap"],
+            ws[1].to_vec(),
+        ),
+        (
+            vec![
+                "--form",
+                "direction",
+                "--field",
+                "perspective",
+                "--up",
+                "1,1,0",
+            ],
+            ws[1].to_vec(),
+        ),
+    ];
+    for (form, frame) in frames {
+        let encode_input: String = STOKES
+            .iter()
+            .map(|s| format!("{} {}\n", join(&frame), join(s)))
+            .collect();
+        let r = rows(&[&["eval", "encode"], &form[..]].concat(), &encode_input);
+        assert_eq!(r.len(), STOKES.len());
+        let decode_input: String = r
+            .iter()
+            .map(|r| {
+                assert_eq!(r.len(), 12);
+                format!("{}, {}\n", join(&frame), join(r))
+            })
+            .collect();
+        let s = rows(&[&["eval", "decode"], &form[..]].concat(), &decode_input);
+        let want: Vec<Vec<f64>> = STOKES.iter().map(|s| s.to_vec()).collect();
+        assert_close(&s, &want, 1e-15);
+        for (r, s) in r.iter().zip(&STOKES) {
+            assert_eq!((r[0], r[11]), (s[0], s[3]), "{form:?}");
+            let polarized = r[1..11].iter().map(|x| x * x).sum::<f64>().sqrt();
+            assert!((polarized - s[1].hypot(s[2])).abs() < 1e-15, "{form:?}");
+        }
+    }
+}
+
+/// `encode --form direction --field duff` equals `encode --form matrix` with
+/// the matrix that `frame --field duff` prints.
+#[test]
+fn direction_form_equals_matrix_form_of_the_printed_frame() {
+    let mut ws = random_directions(12, 5);
+    ws.extend([
+        [1.0, 0.0, 0.0],
+        [1.0, 0.0, -0.0],
+        [0.0, 0.0, -1.0],
+        [0.0, 0.0, 1.0],
+    ]);
+    let s = STOKES[0];
+    for field in ["duff", "geodesic", "cubemap"] {
+        let frames = rows(&["eval", "frame", "--field", field], &direction_rows(&ws));
+        let by_matrix: String = frames
+            .iter()
+            .map(|f| format!("{}, {}\n", join(f), join(&s)))
+            .collect();
+        let by_direction: String = ws
+            .iter()
+            .map(|w| format!("{}, {}\n", join(w), join(&s)))
+            .collect();
+        let a = rows(&["eval", "encode", "--form", "matrix"], &by_matrix);
+        let b = rows(
+            &["eval", "encode", "--form", "direction", "--field", field],
+            &by_direction,
+        );
+        assert_close(&a, &b, 1e-14);
+    }
+}
+
+/// Turning the frame by psi about omega multiplies s1 + i s2 by e^{-2 i psi}
+/// and leaves r unchanged (and `theta-phi` is `euler` with psi = 0).
+#[test]
+fn the_same_light_in_two_frames_has_the_same_s2l2_vector() {
+    let (phi, theta) = (0.8, 2.2);
+    let s = STOKES[2];
+    let mut a_input = String::new();
+    let mut b_input = String::new();
+    for psi in [0.4f64, -1.3, 2.9] {
+        let (sin, cos) = (-2.0 * psi).sin_cos();
+        let turned = [s[0], s[1] * cos - s[2] * sin, s[1] * sin + s[2] * cos, s[3]];
+        a_input += &format!("{phi:?} {theta:?} 0 {}\n", join(&s));
+        b_input += &format!("{phi:?} {theta:?} {psi:?} {}\n", join(&turned));
+    }
+    let a = rows(&["eval", "encode", "--form", "euler"], &a_input);
+    let b = rows(&["eval", "encode", "--form", "euler"], &b_input);
+    assert_close(&a, &b, 1e-14);
+    let c = rows(
+        &["eval", "encode", "--form", "theta-phi"],
+        &format!("{theta:?} {phi:?} {}\n", join(&s)),
+    );
+    assert_close(&a[..1], &c, 1e-15);
+}
+
+#[test]
+fn f32_frame_and_encode() {
+    let w = "0.48 -0.6 0.64\n";
+    let args = ["eval", "frame", "--field", "cubemap", "--precision", "f32"];
+    let run = s2l2(&args, w);
+    assert_eq!(run.status, 0, "{}", run.stderr);
+    assert!(run
+        .stdout
+        .trim_end()
+        .split(',')
+        .all(|x| x.parse::<f32>().is_ok()));
+    let f32s: Vec<f64> = run
+        .stdout
+        .trim_end()
+        .split(',')
+        .map(|x| f64::from(x.parse::<f32>().unwrap()))
+        .collect();
+    let f64s = rows(&args[..4], w);
+    assert_close(&[f32s], &f64s, 1e-6);
+    let input = "0.48 -0.6 0.64 1 0.3 -0.4 0.2\n";
+    let encode = ["eval", "encode", "--form", "direction", "--field", "duff"];
+    let a = rows(&[&encode[..], &["--precision", "f32"]].concat(), input);
+    let b = rows(&encode, input);
+    assert_close(&a, &b, 1e-6);
+    // f32 directions may be off unit length by up to 1e-5.
+    let run = s2l2(&args, "0 0 1.000005\n0 0 1.00002\n");
+    assert_eq!(run.status, 2);
+    assert_eq!(run.stdout.lines().count(), 1);
+    assert!(run.stderr.contains("line 2, column 1:"), "{}", run.stderr);
+}
+
+#[test]
+fn non_unit_direction_on_line_2() {
+    for args in [
+        &["eval", "frame", "--field", "geodesic"][..],
+        &["eval", "encode", "--form", "direction", "--field", "duff"],
+        &[
+            "eval",
+            "decode",
+            "--form",
+            "direction",
+            "--field",
+            "theta-phi",
+        ],
+    ] {
+        let n = if args[1] == "frame" {
+            0
+        } else if args[1] == "encode" {
+            4
+        } else {
+            12
+        };
+        let tail = " 0".repeat(n);
+        let input = format!("0 0 1{tail}\n0.6 0.8 0.1{tail}\n0 0 1{tail}\n");
+        let run = s2l2(args, &input);
+        assert_eq!(run.status, 2, "{args:?}");
+        assert!(
+            run.stderr.starts_with(
+                "s2l2: line 2, column 1: the direction (x, y, z) = (0.6, 0.8, 0.1) is not a unit vector"
+            ),
+            "{args:?}: {}",
+            run.stderr
+        );
+        assert_eq!(run.stdout.lines().count(), 1, "{args:?}");
+    }
+    let run = s2l2(&["eval", "frame", "--field", "duff"], "0,0,1\n0,0,NaN\n");
+    assert_eq!(run.status, 2);
+    assert!(
+        run.stderr
+            .contains("line 2, column 5: z = NaN is not finite"),
+        "{}",
+        run.stderr
+    );
+    assert_eq!(run.stdout.lines().count(), 1);
+}
+
+#[test]
+fn encode_and_decode_count_the_frame_and_the_stokes_columns() {
+    let run = s2l2(
+        &["eval", "encode", "--form", "quaternion"],
+        "1 0 0 0 1 0 0 0\n1 0 0 0 1 0 0\n",
+    );
+    assert_eq!(run.status, 2);
+    assert!(
+        run.stderr
+            .contains("line 2: expected 8 numbers for encode --form quaternion input, found 7"),
+        "{}",
+        run.stderr
+    );
+    assert_eq!(run.stdout.lines().count(), 1);
+    let run = s2l2(
+        &["eval", "decode", "--form", "matrix"],
+        "1 0 0 0 1 0 0 0 1 1\n",
+    );
+    assert!(run.stderr.contains("expected 21 numbers"), "{}", run.stderr);
+    let run = s2l2(&["eval", "frame", "--field", "duff"], "1 0\n");
+    assert!(
+        run.stderr
+            .contains("expected 3 numbers for frame input, found 2"),
+        "{}",
+        run.stderr
+    );
+}
+
+#[test]
+fn field_and_up_usage_errors_exit_2() {
+    let cases: [(&[&str], &str); 12] = [
+        (
+            &["eval", "frame", "--field", "duff", "--up", "0,0,1"],
+            "--up is only valid with --field perspective, not with --field duff",
+        ),
+        (
+            &["eval", "wigner-d2", "--form", "direction"],
+            "form direction is not valid for wigner-d2",
+        ),
+        (
+            &[
+                "eval",
+                "wigner-d2",
+                "--form",
+                "direction",
+                "--field",
+                "duff",
+            ],
+            "form direction is not valid for wigner-d2",
+        ),
+        (
+            &["eval", "encode", "--form", "direction"],
+            "--form direction needs --field FIELD",
+        ),
+        (
+            &["eval", "sh2", "--form", "euler", "--field", "duff"],
+            "--field is only valid with the frame kernel or with --form direction",
+        ),
+        (
+            &["eval", "decode", "--form", "matrix", "--field", "geodesic"],
+            "--field is only valid with the frame kernel or with --form direction",
+        ),
+        (
+            &["eval", "encode", "--form", "euler", "--up", "0,0,1"],
+            "--up is only valid with --field perspective",
+        ),
+        (&["eval", "frame"], "missing --field FIELD"),
+        (
+            &["eval", "frame", "--field", "perspective", "--up", "0,0,0"],
+            "--up must not be the zero vector",
+        ),
+        (
+            &["eval", "frame", "--field", "perspective", "--up", "0,inf,1"],
+            "--up must be finite",
+        ),
+        (
+            &["eval", "frame", "--field", "perspective", "--up", "0 0 1"],
+            "--up needs three numbers separated by commas",
+        ),
+        (
+            &["eval", "frame", "--field", "mitsuba"],
+            "unknown field \"mitsuba\"",
+        ),
+    ];
+    for (args, want) in cases {
+        let run = s2l2(args, "0,0,1\n");
+        assert_eq!(run.status, 2, "{args:?}");
+        assert!(
+            run.stderr.starts_with(&format!("s2l2: {want}")),
+            "{args:?}: {}",
+            run.stderr
+        );
+        assert!(run.stderr.contains("Usage: s2l2 eval"), "{args:?}");
+        assert_eq!(run.stdout, "");
+    }
+}
+
+#[test]
+fn help_names_the_new_kernels_forms_and_fields() {
+    let run = s2l2(&["eval", "--help"], "");
+    assert_eq!(run.status, 0);
+    for word in [
+        "frame",
+        "encode",
+        "decode",
+        "direction",
+        "--field FIELD",
+        "--up X,Y,Z",
+        "r0 .. r11",
+        "s0, s1, s2",
+    ]
+    .into_iter()
+    .chain(FIELDS)
+    {
+        assert!(run.stdout.contains(word), "{word}");
+    }
+}
