@@ -13,8 +13,24 @@ macro_rules! all_kernels {
             precision = $precision,
             sh2(theta_phi, euler, quaternion, matrix),
             wigner_d2(euler, quaternion, matrix),
-            encode(theta_phi, euler, quaternion, matrix, upper, geodesic_lower, duff_lower),
-            decode(theta_phi, euler, quaternion, matrix, upper, geodesic_lower, duff_lower),
+            encode(
+                theta_phi,
+                euler,
+                quaternion,
+                matrix,
+                upper,
+                geodesic_lower,
+                duff_lower
+            ),
+            decode(
+                theta_phi,
+                euler,
+                quaternion,
+                matrix,
+                upper,
+                geodesic_lower,
+                duff_lower
+            ),
             math = crate::math
         );
     };
