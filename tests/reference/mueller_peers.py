@@ -27,7 +27,6 @@ import cmath
 import math
 import os
 import random
-import subprocess
 import sys
 
 HERE = os.path.dirname(os.path.abspath(__file__))
@@ -42,30 +41,8 @@ fmt, write_csv, report_candidates = peers.fmt, peers.write_csv, peers.report_can
 
 
 def bootstrap():
-    """peers.bootstrap(), but re-executing this file."""
-    if os.path.realpath(sys.prefix) == os.path.realpath(VENV):
-        return
-    if os.environ.get(REEXEC_FLAG):
-        sys.exit("mueller_peers.py: re-executed, but not inside %s (sys.prefix=%s)" % (VENV, sys.prefix))
-    py = peers._venv_python()
-    if not os.path.exists(py):
-        print("mueller_peers.py: creating virtual environment", VENV, flush=True)
-        subprocess.check_call([sys.executable, "-m", "venv", VENV])
-    want = peers._sha256(REQ)
-    have = open(STAMP).read().strip() if os.path.exists(STAMP) else None
-    if want != have:
-        print("mueller_peers.py: installing", REQ, flush=True)
-        pip = [py, "-m", "pip", "install", "--disable-pip-version-check"]
-        if subprocess.call(pip + ["-r", REQ]) == 0:
-            with open(STAMP, "w") as f:
-                f.write(want + "\n")
-        else:
-            failed = [r for r in peers._requirements() if subprocess.call(pip + [r]) != 0]
-            print("mueller_peers.py: WARNING: could not install:", ", ".join(failed) or "(?)",
-                  file=sys.stderr, flush=True)
-    env = dict(os.environ)
-    env[REEXEC_FLAG] = "1"
-    os.execve(py, [py, os.path.abspath(__file__)] + sys.argv[1:], env)
+    """peers.bootstrap(), re-executing this file."""
+    peers.bootstrap(__file__, REEXEC_FLAG)
 
 
 MCOLS = ["M%d%d" % (i, j) for i in range(4) for j in range(4)]

@@ -67,20 +67,25 @@ def _requirements():
         return [l.strip() for l in f if l.strip() and not l.lstrip().startswith("#")]
 
 
-def bootstrap():
-    """Make sure we run inside tests/reference/.venv with the pinned packages."""
+def bootstrap(script=None, flag=REEXEC_FLAG):
+    """Make sure we run inside tests/reference/.venv with the pinned packages:
+    create and fill it if needed, then re-execute `script` (default: this file)
+    with the venv's python. `flag` is the environment variable that marks the
+    re-execution (one per script)."""
+    script = os.path.abspath(script or __file__)
+    name = os.path.basename(script)
     if os.path.realpath(sys.prefix) == os.path.realpath(VENV):
         return
-    if os.environ.get(REEXEC_FLAG):
-        sys.exit("peers.py: re-executed, but not inside %s (sys.prefix=%s)" % (VENV, sys.prefix))
+    if os.environ.get(flag):
+        sys.exit("%s: re-executed, but not inside %s (sys.prefix=%s)" % (name, VENV, sys.prefix))
     py = _venv_python()
     if not os.path.exists(py):
-        print("peers.py: creating virtual environment", VENV, flush=True)
+        print(name + ": creating virtual environment", VENV, flush=True)
         subprocess.check_call([sys.executable, "-m", "venv", VENV])
     want = _sha256(REQ)
     have = open(STAMP).read().strip() if os.path.exists(STAMP) else None
     if want != have:
-        print("peers.py: installing", REQ, flush=True)
+        print(name + ": installing", REQ, flush=True)
         pip = [py, "-m", "pip", "install", "--disable-pip-version-check"]
         if subprocess.call(pip + ["-r", REQ]) == 0:
             with open(STAMP, "w") as f:
@@ -88,11 +93,11 @@ def bootstrap():
         else:
             # Install what can be installed; the parts whose imports fail are skipped.
             failed = [r for r in _requirements() if subprocess.call(pip + [r]) != 0]
-            print("peers.py: WARNING: could not install:", ", ".join(failed) or "(?)",
+            print(name + ": WARNING: could not install:", ", ".join(failed) or "(?)",
                   file=sys.stderr, flush=True)
     env = dict(os.environ)
-    env[REEXEC_FLAG] = "1"
-    os.execve(py, [py, os.path.abspath(__file__)] + sys.argv[1:], env)
+    env[flag] = "1"
+    os.execve(py, [py, script] + sys.argv[1:], env)
 
 
 # ---------------------------------------------------------------------------
