@@ -4,6 +4,7 @@ use std::ffi::OsString;
 use std::fmt;
 use std::path::PathBuf;
 
+use crate::emit;
 use crate::eval;
 use crate::kernel::Kernel;
 use crate::real::Precision;
@@ -19,6 +20,8 @@ pub enum Command {
     Eval(eval::Options),
     /// `s2l2 validate`.
     Validate(validate::Options),
+    /// `s2l2 emit`.
+    Emit(emit::Options),
 }
 
 /// A bad command line: the problem and the synopsis of the command.
@@ -64,11 +67,87 @@ pub fn parse<I: IntoIterator<Item = S>, S: Into<OsString>>(args: I) -> Result<Co
         "-h" | "--help" => Ok(Command::Help(usage::MAIN)),
         "eval" => parse_eval(rest),
         "validate" => parse_validate(rest),
+        "emit" => parse_emit(rest),
         flag if flag.starts_with('-') => Err(main(format!("unknown option {flag:?}"))),
         other => Err(main(format!(
-            "unknown command {other:?} (expected eval or validate)"
+            "unknown command {other:?} (expected eval, validate or emit)"
         ))),
     }
+}
+
+/// Parses the arguments of `s2l2 emit`.
+fn parse_emit(args: &[String]) -> Result<Command, UsageError> {
+    use s2l2_codegen::emit::Lang;
+    use s2l2_codegen::Precision as P;
+    let error = |message: String| UsageError {
+        message,
+        synopsis: usage::EMIT_SYNOPSIS,
+        help: "s2l2 emit --help",
+    };
+    if args.iter().any(|a| a == "-h" || a == "--help") {
+        return Ok(Command::Help(usage::EMIT));
+    }
+    let (mut lang, mut kernels, mut precision, mut out) = (None, None, None, None);
+    let mut seen: Vec<&str> = Vec::new();
+    let mut args = args.iter();
+    while let Some(arg) = args.next() {
+        let (flag, inline) = match arg.split_once('=') {
+            Some((flag, value)) if flag.starts_with("--") => (flag, Some(value.to_string())),
+            _ => (arg.as_str(), None),
+        };
+        if !matches!(flag, "--lang" | "--kernels" | "--precision" | "--out") {
+            return Err(error(if flag.starts_with('-') {
+                format!("unknown option {flag:?}")
+            } else {
+                format!("unexpected argument {flag:?}")
+            }));
+        }
+        let value = match inline.or_else(|| args.next().cloned()) {
+            Some(v) => v,
+            None => return Err(error(format!("{flag} needs a value"))),
+        };
+        if seen.contains(&flag) {
+            return Err(error(format!("{flag} given twice")));
+        }
+        seen.push(flag);
+        match flag {
+            "--lang" => {
+                lang = Some(Lang::parse(&value).ok_or_else(|| {
+                    error(format!(
+                        "unknown language {value:?} (expected rust, c, cuda, glsl, wgsl or numpy)"
+                    ))
+                })?)
+            }
+            "--kernels" => kernels = Some(emit::parse_kernels(&value).map_err(error)?),
+            "--precision" => {
+                precision = Some(match value.as_str() {
+                    "f32" => P::F32,
+                    "f64" => P::F64,
+                    _ => {
+                        return Err(error(format!(
+                            "unknown precision {value:?} (expected f32 or f64)"
+                        )))
+                    }
+                })
+            }
+            _ => out = Some(PathBuf::from(value)),
+        }
+    }
+    let lang = lang.ok_or_else(|| error("missing --lang".into()))?;
+    let kernels = kernels.ok_or_else(|| error("missing --kernels".into()))?;
+    let precision = precision.unwrap_or(if lang.has_f64() { P::F64 } else { P::F32 });
+    if precision == P::F64 && !lang.has_f64() {
+        return Err(error(format!(
+            "{} kernels are f32 only: use --precision f32",
+            lang.name()
+        )));
+    }
+    Ok(Command::Emit(emit::Options {
+        lang,
+        kernels,
+        precision,
+        out,
+    }))
 }
 
 /// Parses the arguments of `s2l2 eval`.
@@ -416,7 +495,7 @@ mod tests {
         assert_eq!(message(&[]), "missing COMMAND");
         assert_eq!(
             message(&["check"]),
-            "unknown command \"check\" (expected eval or validate)"
+            "unknown command \"check\" (expected eval, validate or emit)"
         );
         assert_eq!(message(&["--form"]), "unknown option \"--form\"");
         assert_eq!(

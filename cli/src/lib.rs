@@ -11,6 +11,7 @@
 #![warn(missing_docs)]
 
 pub mod args;
+pub mod emit;
 pub mod eval;
 pub mod kernel;
 pub mod real;
@@ -68,6 +69,34 @@ where
             }
         },
         Command::Validate(options) => run_validate(&options, stdout, stderr),
+        Command::Emit(options) => run_emit(&options, stdout, stderr),
+    }
+}
+
+/// `s2l2 emit`: the source text to stdout or, atomically, to `--out`.
+fn run_emit<W: Write, E: Write>(options: &emit::Options, mut stdout: W, mut stderr: E) -> u8 {
+    let text = match emit::source(options) {
+        Ok(t) => t,
+        Err(e) => {
+            let _ = writeln!(stderr, "s2l2: {e}");
+            return EXIT_USAGE;
+        }
+    };
+    match &options.out {
+        Some(path) => match emit::write_atomic(path, &text) {
+            Ok(()) => EXIT_OK,
+            Err(e) => {
+                let _ = writeln!(stderr, "s2l2: {}: {e}", path.display());
+                EXIT_IO
+            }
+        },
+        None => match stdout
+            .write_all(text.as_bytes())
+            .and_then(|()| stdout.flush())
+        {
+            Ok(()) => EXIT_OK,
+            Err(e) => write_failed(&e, stderr),
+        },
     }
 }
 

@@ -11,12 +11,43 @@ Commands:
   validate    reproduce the paper's numerical validation (supplement,
               Appendix D): continuity and rotation invariance of the S2L2
               distance against two frame fields
+  emit        write the proved kernels as C, CUDA, GLSL, WGSL, NumPy or
+              Rust source
 
 Run 's2l2 COMMAND --help' for the options of a command.
 ";
 
 /// The one-line synopsis of `s2l2`, shown with a usage error.
-pub const MAIN_SYNOPSIS: &str = "Usage: s2l2 COMMAND [ARGS] (commands: eval, validate)";
+pub const MAIN_SYNOPSIS: &str = "Usage: s2l2 COMMAND [ARGS] (commands: eval, validate, emit)";
+
+/// `s2l2 emit --help`.
+pub const EMIT: &str = "\
+Usage: s2l2 emit --lang LANG --kernels K1,K2,... [--precision f32|f64] [--out FILE]
+
+Writes the kernels, emitted from the same proved expression trees as the Rust
+kernels, as one source file (stdout, or FILE written atomically).
+
+  --lang LANG        rust, c (C99 header, static inline), cuda (__host__
+                     __device__), glsl (450, f32 only), wgsl (f32 only),
+                     numpy (vectorized functions on arrays)
+  --kernels LIST     comma-separated items KERNEL or KERNEL:FORM[+FORM...]:
+                     sh2 (theta-phi, euler, quaternion, matrix), wigner-d2
+                     (euler, quaternion, matrix), encode and decode (those
+                     four and upper, geodesic-lower, duff-lower: a unit
+                     direction with the geodesic/Duff frame field); a bare
+                     KERNEL means all its forms
+  --precision P      f32 or f64 (default: f32 for glsl and wgsl, else f64)
+  --out FILE         write FILE instead of stdout
+  -h, --help         print this help
+
+The file's header states the generator version, the conventions and the
+identities proved; see docs/kernels/README.md and docs/derivations.md.
+Exit status: 0 on success, 2 on a usage error, 1 on an I/O error.
+";
+
+/// The one-line synopsis of `s2l2 emit`.
+pub const EMIT_SYNOPSIS: &str =
+    "Usage: s2l2 emit --lang LANG --kernels K1,K2,... [--precision f32|f64] [--out FILE]";
 
 /// `s2l2 eval --help`.
 pub const EVAL: &str = "\

@@ -825,3 +825,62 @@ fn help_names_the_new_kernels_forms_and_fields() {
         assert!(run.stdout.contains(word), "{word}");
     }
 }
+
+#[test]
+fn emit_writes_a_c_header_and_rejects_bad_options() {
+    let dir = std::env::temp_dir().join(format!("s2l2-emit-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let out = dir.join("k.h");
+    let status = std::process::Command::new(env!("CARGO_BIN_EXE_s2l2"))
+        .args([
+            "emit",
+            "--lang",
+            "c",
+            "--kernels",
+            "sh2:quaternion,encode:upper",
+            "--precision",
+            "f32",
+            "--out",
+        ])
+        .arg(&out)
+        .status()
+        .unwrap();
+    assert!(status.success());
+    let text = std::fs::read_to_string(&out).unwrap();
+    assert!(text.contains("s2l2_sh2_quaternion_f32") && text.contains("s2l2_encode_upper_f32"));
+    assert!(!text.contains("wigner"));
+    // stdout, and the shader precision rule.
+    let o = std::process::Command::new(env!("CARGO_BIN_EXE_s2l2"))
+        .args(["emit", "--lang", "wgsl", "--kernels", "sh2:matrix"])
+        .output()
+        .unwrap();
+    assert!(
+        o.status.success() && String::from_utf8_lossy(&o.stdout).contains("fn s2l2_sh2_matrix")
+    );
+    for args in [
+        vec![
+            "emit",
+            "--lang",
+            "glsl",
+            "--kernels",
+            "sh2",
+            "--precision",
+            "f64",
+        ],
+        vec!["emit", "--lang", "fortran", "--kernels", "sh2"],
+        vec!["emit", "--kernels", "sh2"],
+        vec!["emit", "--lang", "c", "--kernels", "wigner-d2:theta-phi"],
+        vec!["emit", "--lang", "c", "--lang", "c", "--kernels", "sh2"],
+    ] {
+        let o = std::process::Command::new(env!("CARGO_BIN_EXE_s2l2"))
+            .args(&args)
+            .output()
+            .unwrap();
+        assert_eq!(o.status.code(), Some(2), "{args:?}");
+        assert!(
+            String::from_utf8_lossy(&o.stderr).contains("s2l2 emit"),
+            "{args:?}"
+        );
+    }
+    std::fs::remove_dir_all(&dir).unwrap();
+}

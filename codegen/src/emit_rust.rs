@@ -49,7 +49,8 @@ fn literal(c: &Const, p: Precision) -> TokenStream {
     }
 }
 
-fn doc(kp: &KernelProgram) -> String {
+/// The documentation of a kernel function (shared by every language's printer).
+pub fn doc(kp: &KernelProgram) -> String {
     let what = match kp.kernel {
         Kernel::Sh2 => "Spin-2 spherical harmonics ₂Y₂ₘ(F), m = −2…2, as `[re, im]` pairs.",
         Kernel::WignerD2 => "Wigner D²_{m′m}(R) (Wikipedia/Sakurai convention), rows m′ = −2…2, columns m = −2…2, as `[re, im]` pairs.",

@@ -9,11 +9,15 @@
 //! No floating-point arithmetic is used in any derivation or proof; see
 //! [`exact`]. [`verified`] runs everything once per process.
 
+pub mod accuracy;
 pub mod derive;
 pub mod docs;
+pub mod emit;
 pub mod emit_rust;
 pub mod exact;
+pub mod interp;
 pub mod ir;
+pub mod kernel_docs;
 pub mod kernels;
 pub mod proofs;
 

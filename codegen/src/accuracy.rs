@@ -1,0 +1,268 @@
+//! Test inputs of every kernel and form, read at run time from the oracle vectors
+//! of `tests/data/` (never at build time: the proc-macro does not need them), and
+//! the f32/f64 error of each kernel program measured with [`crate::interp`].
+//!
+//! Error unit (as `tests/oracle.rs`): ulps of the output scale, `max |error| /
+//! (ε · scale)` with scale = √(5/(4π)) for ₂Y₂ₘ and 1 otherwise, ε = 2⁻⁵² (f64)
+//! or 2⁻²³ (f32). The f32 error compares the f32 evaluation with the f64 one at
+//! the same f32-rounded input, so that input rounding is not counted.
+
+use crate::derive::Form;
+use crate::interp;
+use crate::kernels::{Kernel, KernelProgram};
+use crate::Verified;
+use std::path::Path;
+
+/// f64 budget, in ulps of the output scale (vs the oracle).
+pub const BUDGET_F64: f64 = 4.0;
+/// f32 budget, in f32 ulps of the output scale (vs f64 at the f32-rounded input).
+pub const BUDGET_F32: f64 = 4.0;
+
+/// The Stokes vector of the encode/decode cases (as `tests/oracle.rs`).
+pub const STOKES: [f64; 4] = [0.5, 0.6, -0.8, 0.25];
+
+/// One test input of a kernel program.
+#[derive(Clone, Debug)]
+pub struct Case {
+    /// Case class of the oracle row (`random`, `pole`, …).
+    pub class: String,
+    /// Flat inputs in the order of the program's inputs (matrices row by row).
+    pub input: Vec<f64>,
+    /// The 50-digit oracle's outputs rounded to f64, where there is an oracle
+    /// (every frame form; not the direction-plus-field forms).
+    pub oracle: Option<Vec<f64>>,
+}
+
+/// Output scale of a kernel: max |₂Y₂ₘ| = √(5/(4π)); 1 for D² and S2L2 vectors.
+pub fn scale(k: Kernel) -> f64 {
+    match k {
+        Kernel::Sh2 => (5.0 / (4.0 * std::f64::consts::PI)).sqrt(),
+        _ => 1.0,
+    }
+}
+
+/// An oracle row: (class, inputs, outputs).
+type Row = (String, Vec<f64>, Vec<f64>);
+
+/// Rows of `tests/data/{name}.csv`.
+fn load(data: &Path, name: &str, n_in: usize) -> Result<Vec<Row>, String> {
+    let path = data.join(format!("{name}.csv"));
+    let text = std::fs::read_to_string(&path).map_err(|e| format!("{}: {e}", path.display()))?;
+    let mut rows = Vec::new();
+    for (i, l) in text.lines().enumerate() {
+        if l.starts_with('#') || l.trim().is_empty() {
+            continue;
+        }
+        let mut f = l.split(',');
+        let class = f.next().unwrap_or_default().to_string();
+        let nums = f
+            .map(|x| x.trim().parse::<f64>())
+            .collect::<Result<Vec<f64>, _>>()
+            .map_err(|e| format!("{}:{}: {e}", path.display(), i + 1))?;
+        if nums.len() <= n_in {
+            return Err(format!("{}:{}: too few columns", path.display(), i + 1));
+        }
+        rows.push((class, nums[..n_in].to_vec(), nums[n_in..].to_vec()));
+    }
+    Ok(rows)
+}
+
+fn n_frame_inputs(form: Form) -> usize {
+    crate::kernels::frame_input_names(form).len()
+}
+
+/// S2L2 of [`STOKES`] from ₂Y₂ₘ values (Eq. 8): `r = √(4π/5) conj(Y) (s1 + i s2)`.
+fn encode_from_oracle(y: &[f64]) -> Vec<f64> {
+    let k = (4.0 * std::f64::consts::PI / 5.0).sqrt();
+    let (s1, s2) = (STOKES[1], STOKES[2]);
+    let mut r = vec![STOKES[0]];
+    for m in 0..5 {
+        let (yr, yi) = (k * y[2 * m], -k * y[2 * m + 1]);
+        r.extend([yr * s1 - yi * s2, yr * s2 + yi * s1]);
+    }
+    r.push(STOKES[3]);
+    r
+}
+
+/// The cases of a kernel in a form, from the oracle files in `data`
+/// (`tests/data`): the oracle rows themselves (₂Y₂ₘ, D²); for encode and
+/// decode, the ₂Y₂ₘ rows with [`STOKES`] (encode, against Eq. 8 of the oracle's
+/// ₂Y₂ₘ; decode of that S2L2 vector, against [`STOKES`]); for the
+/// direction-plus-field forms, the directions ω̂ (third column) of the ₂Y₂ₘ
+/// matrix rows on the form's hemisphere, without oracle (and for decode the
+/// S2L2 vector that the f64 encode program gives for [`STOKES`]).
+pub fn cases(v: &Verified, data: &Path, k: Kernel, f: Form) -> Result<Vec<Case>, String> {
+    let frame = match f {
+        Form::Upper | Form::GeodesicLower | Form::DuffLower => None,
+        _ => Some(f),
+    };
+    let Some(frame) = frame else {
+        let upper = f == Form::Upper;
+        let rows = load(data, "sh2_matrix", 9)?;
+        let encode = v
+            .kernel(Kernel::Encode, f)
+            .ok_or_else(|| format!("no encode_{}", f.name()))?;
+        let mut out = Vec::new();
+        for (class, x, _) in rows {
+            let w = vec![x[2], x[5], x[8]];
+            if w[2].is_sign_negative() == upper {
+                continue;
+            }
+            let input = match k {
+                Kernel::Sh2 | Kernel::WignerD2 => w,
+                Kernel::Encode => [w, STOKES.to_vec()].concat(),
+                Kernel::Decode => {
+                    let r =
+                        interp::eval_f64(&encode.program, &[w.clone(), STOKES.to_vec()].concat());
+                    [w, r].concat()
+                }
+            };
+            out.push(Case {
+                class,
+                input,
+                oracle: None,
+            });
+        }
+        return Ok(out);
+    };
+    let n_in = n_frame_inputs(frame);
+    let file_kernel = match k {
+        Kernel::WignerD2 => Kernel::WignerD2,
+        _ => Kernel::Sh2,
+    };
+    let rows = load(
+        data,
+        &format!("{}_{}", file_kernel.name(), frame.name()),
+        n_in,
+    )?;
+    Ok(rows
+        .into_iter()
+        .map(|(class, x, y)| {
+            let (input, oracle) = match k {
+                Kernel::Sh2 | Kernel::WignerD2 => (x, y),
+                Kernel::Encode => ([x, STOKES.to_vec()].concat(), encode_from_oracle(&y)),
+                Kernel::Decode => ([x, encode_from_oracle(&y)].concat(), STOKES.to_vec()),
+            };
+            Case {
+                class,
+                input,
+                oracle: Some(oracle),
+            }
+        })
+        .collect())
+}
+
+/// Max absolute difference.
+pub fn max_abs_diff(a: &[f64], b: &[f64]) -> f64 {
+    assert_eq!(a.len(), b.len(), "s2l2-codegen: output lengths differ");
+    a.iter()
+        .zip(b)
+        .map(|(x, y)| (x - y).abs())
+        .fold(0.0, f64::max)
+}
+
+/// The measured error of one kernel program.
+#[derive(Clone, Debug)]
+pub struct Measured {
+    /// `sh2_quaternion`, …
+    pub name: String,
+    /// Which kernel.
+    pub kernel: Kernel,
+    /// Which form.
+    pub form: Form,
+    /// Number of cases.
+    pub rows: usize,
+    /// Max f64 error vs the oracle, ulps of scale (`None`: no oracle for the form).
+    pub f64_ulps: Option<f64>,
+    /// Max f32 error vs f64 at the f32-rounded input, f32 ulps of scale.
+    pub f32_ulps: f64,
+    /// Cases skipped for the f32 error because the f64 value at the rounded
+    /// input is not finite (the rounded input left the domain: a subnormal
+    /// quaternion rounded to 0, or the geodesic field's south pole).
+    pub f32_skipped: usize,
+    /// Cases where f64 is finite but f32 is not: the f32 range was left (only
+    /// allowed by [`f32_underflow_allowed`]); not counted in `f32_ulps`.
+    pub f32_nonfinite: usize,
+}
+
+/// Whether a form may leave the f32 range inside its domain: the geodesic
+/// field's lower branch, whose quaternion `(x² + y², −y(1 − z), x(1 − z), 0)`
+/// has magnitude ≈ 2ρ (ρ = |(x, y)|, the angle to the south pole, the field's
+/// singular point), so that `(q·q)² ≈ 16ρ⁴` underflows f32 for ρ ≲ 2·10⁻¹⁰.
+pub fn f32_underflow_allowed(f: Form) -> bool {
+    f == Form::GeodesicLower
+}
+
+/// The f32 error of a program on `cases`: `(max ulps, skipped, non-finite)`
+/// (see [`Measured`]).
+pub fn f32_error(kp: &KernelProgram, cases: &[Case]) -> (f64, usize, usize) {
+    let s = scale(kp.kernel);
+    let mut worst: f64 = 0.0;
+    let (mut skipped, mut nonfinite) = (0, 0);
+    for c in cases {
+        let x32: Vec<f64> = c.input.iter().map(|&x| x as f32 as f64).collect();
+        let want = interp::eval_f64(&kp.program, &x32);
+        if !want.iter().all(|x| x.is_finite()) {
+            skipped += 1;
+            continue;
+        }
+        let got = interp::eval_f32(&kp.program, &x32);
+        if !got.iter().all(|x| x.is_finite()) {
+            nonfinite += 1;
+            continue;
+        }
+        worst = worst.max(max_abs_diff(&got, &want) / (f32::EPSILON as f64 * s));
+    }
+    (worst, skipped, nonfinite)
+}
+
+/// Measures every kernel program of `v` on the oracle vectors in `data`
+/// (`tests/data`).
+pub fn measure(v: &Verified, data: &Path) -> Result<Vec<Measured>, String> {
+    let mut out = Vec::new();
+    for kp in &v.kernels {
+        let cases = cases(v, data, kp.kernel, kp.form)?;
+        let s = scale(kp.kernel);
+        let mut f64_ulps = None;
+        for c in &cases {
+            if let Some(o) = &c.oracle {
+                let got = interp::eval_f64(&kp.program, &c.input);
+                let e = max_abs_diff(&got, o) / (f64::EPSILON * s);
+                let e = if e.is_nan() { f64::INFINITY } else { e };
+                f64_ulps = Some(f64_ulps.unwrap_or(0.0f64).max(e));
+            }
+        }
+        let (f32_ulps, f32_skipped, f32_nonfinite) = f32_error(kp, &cases);
+        out.push(Measured {
+            name: kp.fn_name(),
+            kernel: kp.kernel,
+            form: kp.form,
+            rows: cases.len(),
+            f64_ulps,
+            f32_ulps,
+            f32_skipped,
+            f32_nonfinite,
+        });
+    }
+    Ok(out)
+}
+
+/// The measurements over budget, as messages.
+pub fn over_budget(m: &[Measured]) -> Vec<String> {
+    m.iter()
+        .filter(|m| {
+            m.f32_ulps > BUDGET_F32
+                || m.f64_ulps.is_some_and(|e| e > BUDGET_F64)
+                || (m.f32_nonfinite > 0 && !f32_underflow_allowed(m.form))
+        })
+        .map(|m| {
+            format!(
+                "{}: f64 {} ulps (budget {BUDGET_F64}), f32 {:.2} ulps (budget {BUDGET_F32}), {} f32 non-finite",
+                m.name,
+                m.f64_ulps.map_or("-".into(), |e| format!("{e:.2}")),
+                m.f32_ulps,
+                m.f32_nonfinite
+            )
+        })
+        .collect()
+}

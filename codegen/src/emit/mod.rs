@@ -1,0 +1,643 @@
+//! Multi-language kernel emission: Rust, C99, CUDA, GLSL 450, WGSL and NumPy.
+//!
+//! Every language has one expression printer here (a submodule: each node of a
+//! kernel's straight-line [`Program`](crate::ir::Program) becomes one statement)
+//! and one tera template in `codegen/templates/kernels/` (file header and the
+//! per-kernel function wrapper). No formula is written in a template: the
+//! template only places the statements that the printer made from the proved
+//! program.
+//!
+//! Constants are printed as the *exact* decimal expansion of their correctly
+//! rounded `f32`/`f64` value (Rust: the 40-digit literal of
+//! [`crate::emit_rust::const_text`]), so every conforming parser yields the
+//! intended bits, whatever its rounding of inexact literals.
+
+mod c;
+mod glsl;
+mod numpy;
+mod rust;
+mod wgsl;
+
+use crate::derive::Form;
+use crate::emit_rust::{const_text, Precision};
+use crate::ir::{Const, Node};
+use crate::kernels::{frame_input_names, Kernel, KernelProgram};
+use crate::Verified;
+use std::collections::BTreeMap;
+
+/// A target language.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, PartialOrd, Ord, Hash)]
+pub enum Lang {
+    /// Rust functions over plain arrays (the `s2l2-macros` printer).
+    Rust,
+    /// A C99 header of `static inline` functions.
+    C,
+    /// A CUDA header of `static inline __host__ __device__` functions.
+    Cuda,
+    /// GLSL 4.50 functions (f32 only).
+    Glsl,
+    /// WGSL functions (f32 only).
+    Wgsl,
+    /// A NumPy module of vectorized functions.
+    Numpy,
+}
+
+impl Lang {
+    /// Every language.
+    pub const ALL: [Lang; 6] = [
+        Lang::Rust,
+        Lang::C,
+        Lang::Cuda,
+        Lang::Glsl,
+        Lang::Wgsl,
+        Lang::Numpy,
+    ];
+
+    /// Option/CLI name: `rust`, `c`, `cuda`, `glsl`, `wgsl`, `numpy`.
+    pub fn name(self) -> &'static str {
+        match self {
+            Lang::Rust => "rust",
+            Lang::C => "c",
+            Lang::Cuda => "cuda",
+            Lang::Glsl => "glsl",
+            Lang::Wgsl => "wgsl",
+            Lang::Numpy => "numpy",
+        }
+    }
+
+    /// Parses [`Lang::name`].
+    pub fn parse(s: &str) -> Option<Lang> {
+        Lang::ALL.into_iter().find(|l| l.name() == s)
+    }
+
+    /// The usual file extension.
+    pub fn extension(self) -> &'static str {
+        match self {
+            Lang::Rust => "rs",
+            Lang::C => "h",
+            Lang::Cuda => "cuh",
+            Lang::Glsl => "glsl",
+            Lang::Wgsl => "wgsl",
+            Lang::Numpy => "py",
+        }
+    }
+
+    /// Whether the language has `f64` kernels.
+    pub fn has_f64(self) -> bool {
+        !matches!(self, Lang::Glsl | Lang::Wgsl)
+    }
+
+    /// The name of a kernel's function in this language and precision:
+    /// `sh2_quaternion` (Rust, NumPy), `s2l2_sh2_quaternion_f64` (C, CUDA: both
+    /// precisions can be included together), `s2l2_sh2_quaternion` (GLSL, WGSL).
+    pub fn fn_name(self, kp: &KernelProgram, p: Precision) -> String {
+        match self {
+            Lang::Rust | Lang::Numpy => kp.fn_name(),
+            Lang::C | Lang::Cuda => format!("s2l2_{}_{}", kp.fn_name(), p.name()),
+            Lang::Glsl | Lang::Wgsl => format!("s2l2_{}", kp.fn_name()),
+        }
+    }
+}
+
+/// Emits the requested kernels (each in the given forms, in the given order) as
+/// one source file of `lang` in `precision`.
+///
+/// Errors: a kernel without one of the forms, an empty request, or `f64` for
+/// GLSL/WGSL (their kernels are `f32` only).
+pub fn emit(
+    lang: Lang,
+    kernels: &[(Kernel, Vec<Form>)],
+    precision: Precision,
+) -> Result<String, String> {
+    if precision == Precision::F64 && !lang.has_f64() {
+        return Err(format!(
+            "s2l2 emit: {} kernels are f32 only (`--precision f32`); f64 is available for rust, c, cuda and numpy",
+            lang.name()
+        ));
+    }
+    let v = crate::verified()?;
+    let mut kps = Vec::new();
+    for (k, forms) in kernels {
+        for &f in forms {
+            let kp = v
+                .kernel(*k, f)
+                .ok_or_else(|| format!("kernel `{}` has no form `{}`", k.name(), f.name()))?;
+            kps.push(kp);
+        }
+    }
+    if kps.is_empty() {
+        return Err("s2l2 emit: no kernel requested".into());
+    }
+    let mut ctx = header_context(v, &kps, lang, precision)?;
+    let printed = printed(lang, &kps, precision);
+    ctx.insert("kernels", &printed);
+    let template = match lang {
+        Lang::Rust => include_str!("../../templates/kernels/rust.tera"),
+        Lang::C => include_str!("../../templates/kernels/c.tera"),
+        Lang::Cuda => include_str!("../../templates/kernels/cuda.tera"),
+        Lang::Glsl => include_str!("../../templates/kernels/glsl.tera"),
+        Lang::Wgsl => include_str!("../../templates/kernels/wgsl.tera"),
+        Lang::Numpy => include_str!("../../templates/kernels/numpy.tera"),
+    };
+    render(template, &ctx)
+}
+
+/// The template fields of each kernel's function: `name`, `doc` (lines),
+/// `params`, and per language `body` (statements), `ret` (WGSL), `code` (Rust).
+fn printed(
+    lang: Lang,
+    kps: &[&KernelProgram],
+    precision: Precision,
+) -> Vec<BTreeMap<&'static str, tera::Value>> {
+    kps.iter()
+        .map(|kp| {
+            let mut m = match lang {
+                Lang::Rust => rust::function(kp, precision),
+                Lang::C | Lang::Cuda => c::function(kp, precision, lang),
+                Lang::Glsl => glsl::function(kp),
+                Lang::Wgsl => wgsl::function(kp),
+                Lang::Numpy => numpy::function(kp, precision),
+            };
+            m.insert("name", lang.fn_name(kp, precision).into());
+            m.insert("doc", tera::to_value(doc_lines(kp, lang)).expect("doc"));
+            m
+        })
+        .collect()
+}
+
+/// The signature (declaration) of each requested kernel's function, e.g.
+/// `void s2l2_sh2_quaternion_f32(const float q[4], float y[5][2]);`.
+pub fn signatures(
+    lang: Lang,
+    kernels: &[(Kernel, Vec<Form>)],
+    precision: Precision,
+) -> Result<Vec<String>, String> {
+    let v = crate::verified()?;
+    let mut kps = Vec::new();
+    for (k, forms) in kernels {
+        for &f in forms {
+            kps.push(
+                v.kernel(*k, f)
+                    .ok_or_else(|| format!("kernel `{}` has no form `{}`", k.name(), f.name()))?,
+            );
+        }
+    }
+    let s = |m: &BTreeMap<&str, tera::Value>, key: &str| {
+        m.get(key)
+            .and_then(|x| x.as_str())
+            .unwrap_or_default()
+            .to_string()
+    };
+    Ok(printed(lang, &kps, precision)
+        .iter()
+        .zip(&kps)
+        .map(|(m, kp)| {
+            let (name, params) = (s(m, "name"), s(m, "params"));
+            match lang {
+                Lang::Rust => {
+                    let code = s(m, "code");
+                    let l = code
+                        .lines()
+                        .find(|l| l.starts_with("pub fn"))
+                        .unwrap_or_default();
+                    format!("{};", l.trim_end_matches(" {"))
+                }
+                Lang::C => format!("void {name}({params});"),
+                Lang::Cuda => format!("__host__ __device__ void {name}({params});"),
+                Lang::Glsl => format!("void {name}({params});"),
+                Lang::Wgsl => format!("fn {name}({params}) -> {}", s(m, "ret")),
+                Lang::Numpy => {
+                    let tail: Vec<String> = output_shape(kp.kernel)
+                        .iter()
+                        .map(|d| d.to_string())
+                        .collect();
+                    format!(
+                        "{name}({params}) -> array of shape (..., {})",
+                        tail.join(", ")
+                    )
+                }
+            }
+        })
+        .collect())
+}
+
+/// Renders a template (no autoescaping).
+pub(crate) fn render(template: &str, ctx: &tera::Context) -> Result<String, String> {
+    tera::Tera::one_off(template, ctx, false).map_err(|e| format!("tera: {e:?}"))
+}
+
+/// The context shared by every language's template: `version`, `lang`,
+/// `precision`, `header` (the header's lines: conventions, proofs, pointers),
+/// `needs_math` (some kernel calls sin/cos), `guard` (an include guard).
+fn header_context(
+    v: &Verified,
+    kps: &[&KernelProgram],
+    lang: Lang,
+    p: Precision,
+) -> Result<tera::Context, String> {
+    let mut proofs = Vec::new();
+    for kp in kps {
+        let id = format!("kernel.{}", kp.fn_name());
+        let proof = v
+            .proofs
+            .iter()
+            .find(|pr| pr.id == id)
+            .ok_or_else(|| format!("no proof {id}"))?;
+        if !(proof.holds && proof.expected) {
+            return Err(format!("proof {id} does not hold"));
+        }
+        proofs.push(id);
+    }
+    let n_proved = v.proofs.iter().filter(|p| p.holds && p.expected).count();
+    let mut ctx = tera::Context::new();
+    ctx.insert("version", env!("CARGO_PKG_VERSION"));
+    ctx.insert("lang", lang.name());
+    ctx.insert("precision", p.name());
+    ctx.insert("n_proved", &n_proved);
+    ctx.insert("n_checks", &v.proofs.len());
+    ctx.insert("proofs", &proofs);
+    ctx.insert("proof_lines", &wrap(&format!("{}.", proofs.join(", ")), 88));
+    ctx.insert("n_kernels", &kps.len());
+    let header = render(include_str!("../../templates/kernels/header.tera"), &ctx)?;
+    let header: Vec<String> = header
+        .trim_end()
+        .lines()
+        .map(|l| l.trim_end().to_string())
+        .collect();
+    ctx.insert("header", &header);
+    ctx.insert(
+        "needs_math",
+        &kps.iter().any(|kp| {
+            let live = kp.program.live();
+            kp.program
+                .nodes
+                .iter()
+                .zip(&live)
+                .any(|(n, l)| *l && matches!(n, Node::SinCos { .. }))
+        }),
+    );
+    ctx.insert(
+        "guard",
+        &format!("S2L2_KERNELS_{}_H", p.name().to_uppercase()),
+    );
+    Ok(ctx)
+}
+
+/// A kernel's documentation, word-wrapped, plus its proof id.
+fn doc_lines(kp: &KernelProgram, lang: Lang) -> Vec<String> {
+    let mut text = crate::emit_rust::doc(kp);
+    text.push_str(&format!(
+        "\n\n Proof: `kernel.{}`. {}",
+        kp.fn_name(),
+        signature_doc(kp, lang)
+    ));
+    let mut out = Vec::new();
+    for para in text.split("\n\n") {
+        if !out.is_empty() {
+            out.push(String::new());
+        }
+        out.extend(wrap(para.trim(), 88));
+    }
+    out
+}
+
+/// How the outputs are laid out, in words.
+fn signature_doc(kp: &KernelProgram, lang: Lang) -> String {
+    let (glsl_like, numpy) = (matches!(lang, Lang::Glsl | Lang::Wgsl), lang == Lang::Numpy);
+    let lead = if numpy { "..., " } else { "" };
+    match kp.kernel {
+        Kernel::Sh2 if glsl_like => "Output: `y[m + 2] = (re, im)` of ₂Y₂ₘ.".into(),
+        Kernel::Sh2 => format!("Output: `y[{lead}m + 2, 0..2] = (re, im)` of ₂Y₂ₘ."),
+        Kernel::WignerD2 if glsl_like => {
+            "Output: `d[m′ + 2][m + 2] = (re, im)` of D²_{m′m}.".into()
+        }
+        Kernel::WignerD2 => {
+            format!("Output: `d[{lead}m′ + 2, m + 2, 0..2] = (re, im)` of D²_{{m′m}}.")
+        }
+        Kernel::Encode => "Output: the S2L2 vector `r[0..12]`.".into(),
+        Kernel::Decode => "Output: the Stokes vector `s[0..4]`.".into(),
+    }
+}
+
+/// Greedy word wrap.
+fn wrap(text: &str, width: usize) -> Vec<String> {
+    let mut lines = Vec::new();
+    let mut line = String::new();
+    for w in text.split_whitespace() {
+        if !line.is_empty() && line.chars().count() + 1 + w.chars().count() > width {
+            lines.push(std::mem::take(&mut line));
+        }
+        if !line.is_empty() {
+            line.push(' ');
+        }
+        line.push_str(w);
+    }
+    if !line.is_empty() {
+        lines.push(line);
+    }
+    lines
+}
+
+/// How an input scalar is reached from the function's parameters.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub(crate) enum Access {
+    /// A scalar parameter.
+    Scalar(String),
+    /// `array[i]`.
+    Elem(&'static str, usize),
+    /// `array[i][j]`.
+    Elem2(&'static str, usize, usize),
+}
+
+/// The parameter layout of a kernel's inputs: scalar angles by name, `q[4]`,
+/// `w[3]`, `cols[c][r] = F_rc`, then `s[4]` (encode) or `r[12]` (decode).
+pub(crate) fn input_access(kp: &KernelProgram) -> Vec<Access> {
+    let names = &kp.program.inputs;
+    let n_frame = frame_input_names(kp.form).len();
+    (0..names.len())
+        .map(|i| {
+            if i >= n_frame {
+                let arr = if kp.kernel == Kernel::Encode {
+                    "s"
+                } else {
+                    "r"
+                };
+                return Access::Elem(arr, i - n_frame);
+            }
+            match kp.form {
+                Form::ThetaPhi | Form::Euler => Access::Scalar(names[i].clone()),
+                Form::Quaternion => Access::Elem("q", i),
+                Form::Upper | Form::GeodesicLower | Form::DuffLower => Access::Elem("w", i),
+                Form::Matrix => Access::Elem2("cols", i % 3, i / 3),
+            }
+        })
+        .collect()
+}
+
+/// The parameters of a kernel, in order.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub(crate) enum Param {
+    /// A scalar angle (its input index).
+    Angle(usize),
+    /// `q[4]`.
+    Quaternion,
+    /// `w[3]`.
+    Direction,
+    /// `cols[3][3]`.
+    Columns,
+    /// `s[4]` (encode input).
+    Stokes,
+    /// `r[12]` (decode input).
+    S2l2,
+}
+
+/// The input parameters of a kernel (the output parameter, if any, follows).
+pub(crate) fn params(kp: &KernelProgram) -> Vec<Param> {
+    let mut p = match kp.form {
+        Form::ThetaPhi => vec![Param::Angle(0), Param::Angle(1)],
+        Form::Euler => vec![Param::Angle(0), Param::Angle(1), Param::Angle(2)],
+        Form::Quaternion => vec![Param::Quaternion],
+        Form::Upper | Form::GeodesicLower | Form::DuffLower => vec![Param::Direction],
+        Form::Matrix => vec![Param::Columns],
+    };
+    match kp.kernel {
+        Kernel::Encode => p.push(Param::Stokes),
+        Kernel::Decode => p.push(Param::S2l2),
+        _ => {}
+    }
+    p
+}
+
+/// The name of the output (array or parameter): `y`, `d`, `r` or `s`.
+pub(crate) fn output_name(k: Kernel) -> &'static str {
+    match k {
+        Kernel::Sh2 => "y",
+        Kernel::WignerD2 => "d",
+        Kernel::Encode => "r",
+        Kernel::Decode => "s",
+    }
+}
+
+/// The shape of a kernel's output: `[5, 2]`, `[5, 5, 2]`, `[12]` or `[4]`.
+pub(crate) fn output_shape(k: Kernel) -> &'static [usize] {
+    match k {
+        Kernel::Sh2 => &[5, 2],
+        Kernel::WignerD2 => &[5, 5, 2],
+        Kernel::Encode => &[12],
+        Kernel::Decode => &[4],
+    }
+}
+
+/// The multi-index of flat output `i` in [`output_shape`] (row-major).
+pub(crate) fn output_index(k: Kernel, i: usize) -> Vec<usize> {
+    let shape = output_shape(k);
+    let mut idx = vec![0; shape.len()];
+    let mut r = i;
+    for d in (0..shape.len()).rev() {
+        idx[d] = r % shape[d];
+        r /= shape[d];
+    }
+    idx
+}
+
+/// The correctly rounded value of a constant in a precision, as `f64`.
+pub(crate) fn const_value(c: &Const, p: Precision) -> f64 {
+    let t = const_text(c);
+    match p {
+        Precision::F64 => t.parse::<f64>().expect("literal"),
+        Precision::F32 => t.parse::<f32>().expect("literal") as f64,
+    }
+}
+
+/// The exact decimal expansion of a finite `f64`, positional, with at least
+/// one digit after the point (`0.5`, `1.0`, `-0.630783130505040…`).
+pub fn exact_decimal(x: f64) -> String {
+    assert!(x.is_finite(), "s2l2-codegen: non-finite constant");
+    let sign = if x.is_sign_negative() { "-" } else { "" };
+    let bits = x.abs().to_bits();
+    let (exp, frac) = ((bits >> 52) as i64, bits & ((1u64 << 52) - 1));
+    if exp == 0 && frac == 0 {
+        return format!("{sign}0.0");
+    }
+    let (mut m, mut e) = if exp == 0 {
+        (frac, -1074i64)
+    } else {
+        (frac | (1u64 << 52), exp - 1075)
+    };
+    while m % 2 == 0 && e < 0 {
+        m /= 2;
+        e += 1;
+    }
+    // x = m · 2^e. Base-10⁹ digits of m · 2^e (e ≥ 0) or m · 5^(−e) (e < 0).
+    let mut big: Vec<u64> = vec![m % 1_000_000_000, m / 1_000_000_000];
+    let (factor, times) = if e >= 0 { (2u64, e) } else { (5u64, -e) };
+    for _ in 0..times {
+        let mut carry = 0u64;
+        for d in big.iter_mut() {
+            let t = *d * factor + carry;
+            *d = t % 1_000_000_000;
+            carry = t / 1_000_000_000;
+        }
+        if carry > 0 {
+            big.push(carry);
+        }
+    }
+    while big.len() > 1 && big.last() == Some(&0) {
+        big.pop();
+    }
+    let mut digits = big.last().expect("digit").to_string();
+    for d in big.iter().rev().skip(1) {
+        digits.push_str(&format!("{d:09}"));
+    }
+    if e >= 0 {
+        return format!("{sign}{digits}.0");
+    }
+    let k = (-e) as usize;
+    if digits.len() <= k {
+        digits = format!("{}{digits}", "0".repeat(k + 1 - digits.len()));
+    }
+    let (int, frac) = digits.split_at(digits.len() - k);
+    let frac = frac.trim_end_matches('0');
+    format!("{sign}{int}.{}", if frac.is_empty() { "0" } else { frac })
+}
+
+/// The live nodes of a program, with their ids.
+pub(crate) fn live_nodes(kp: &KernelProgram) -> Vec<(usize, &Node)> {
+    let live = kp.program.live();
+    kp.program
+        .nodes
+        .iter()
+        .enumerate()
+        .filter(|(i, _)| live[*i])
+        .collect()
+}
+
+/// One operation of a node, language-neutral, for the statement printers.
+pub(crate) enum Op<'a> {
+    /// An input scalar.
+    Input(&'a Access),
+    /// A constant, as its correctly rounded value.
+    Const(f64),
+    /// `t_a + t_b`.
+    Add(usize, usize),
+    /// `t_a − t_b`.
+    Sub(usize, usize),
+    /// `t_a · t_b`.
+    Mul(usize, usize),
+    /// `−t_a`.
+    Neg(usize),
+    /// `1 / t_a`.
+    Recip(usize),
+    /// The argument of a sin/cos pair: an input, or that input times 0.5.
+    Arg(&'a Access, bool),
+    /// `sin t_a` (of an [`Op::Arg`] node).
+    Sin(usize),
+    /// `cos t_a` (of an [`Op::Arg`] node).
+    Cos(usize),
+}
+
+/// The statements of a kernel as `(node id, operation)`, in order.
+pub(crate) fn ops<'a>(
+    kp: &'a KernelProgram,
+    access: &'a [Access],
+    p: Precision,
+) -> Vec<(usize, Op<'a>)> {
+    live_nodes(kp)
+        .into_iter()
+        .map(|(i, n)| {
+            let op = match *n {
+                Node::Input(k) => Op::Input(&access[k]),
+                Node::Const(ref c) => Op::Const(const_value(c, p)),
+                Node::Add(a, b) => Op::Add(a, b),
+                Node::Sub(a, b) => Op::Sub(a, b),
+                Node::Mul(a, b) => Op::Mul(a, b),
+                Node::Neg(a) => Op::Neg(a),
+                Node::Recip(a) => Op::Recip(a),
+                Node::SinCos { input, half } => Op::Arg(&access[input], half),
+                Node::Sin(a) => Op::Sin(a),
+                Node::Cos(a) => Op::Cos(a),
+            };
+            (i, op)
+        })
+        .collect()
+}
+
+/// The C-like text of an access: `theta`, `q[0]`, `cols[1][2]`.
+pub(crate) fn c_access(a: &Access) -> String {
+    match a {
+        Access::Scalar(n) => n.clone(),
+        Access::Elem(n, i) => format!("{n}[{i}]"),
+        Access::Elem2(n, i, j) => format!("{n}[{i}][{j}]"),
+    }
+}
+
+/// A C-like right-hand side (`lit` prints a constant, `sin`/`cos` name the
+/// functions, `half` is the literal 0.5, `one` the literal 1).
+pub(crate) struct CLike<'a> {
+    pub lit: &'a dyn Fn(f64) -> String,
+    pub sin: &'a str,
+    pub cos: &'a str,
+    pub half: &'a str,
+    pub one: &'a str,
+    pub access: &'a dyn Fn(&Access) -> String,
+}
+
+impl CLike<'_> {
+    /// The expression of an operation.
+    pub fn expr(&self, op: &Op) -> String {
+        let t = |i: &usize| format!("t{i}");
+        match op {
+            Op::Input(a) => (self.access)(a),
+            Op::Const(x) => (self.lit)(*x),
+            Op::Add(a, b) => format!("{} + {}", t(a), t(b)),
+            Op::Sub(a, b) => format!("{} - {}", t(a), t(b)),
+            Op::Mul(a, b) => format!("{} * {}", t(a), t(b)),
+            Op::Neg(a) => format!("-{}", t(a)),
+            Op::Recip(a) => format!("{} / {}", self.one, t(a)),
+            Op::Arg(a, false) => (self.access)(a),
+            Op::Arg(a, true) => format!("{} * {}", (self.access)(a), self.half),
+            Op::Sin(a) => format!("{}({})", self.sin, t(a)),
+            Op::Cos(a) => format!("{}({})", self.cos, t(a)),
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn exact_decimals() {
+        assert_eq!(exact_decimal(0.5), "0.5");
+        assert_eq!(exact_decimal(1.0), "1.0");
+        assert_eq!(exact_decimal(-2.0), "-2.0");
+        assert_eq!(exact_decimal(0.0), "0.0");
+        assert_eq!(exact_decimal(1e22), "10000000000000000000000.0");
+        assert_eq!(
+            exact_decimal(0.1),
+            "0.1000000000000000055511151231257827021181583404541015625"
+        );
+        assert_eq!(
+            exact_decimal(0.1f32 as f64),
+            "0.100000001490116119384765625"
+        );
+        for x in [
+            0.6307831305050401,
+            1.0 / 3.0,
+            -7.5e-5,
+            123.456,
+            5e-324,
+            1.7e308,
+        ] {
+            assert_eq!(exact_decimal(x).parse::<f64>().unwrap(), x);
+        }
+    }
+
+    #[test]
+    fn output_indices() {
+        assert_eq!(output_index(Kernel::WignerD2, 0), vec![0, 0, 0]);
+        assert_eq!(output_index(Kernel::WignerD2, 13), vec![1, 1, 1]);
+        assert_eq!(output_index(Kernel::Sh2, 9), vec![4, 1]);
+        assert_eq!(output_index(Kernel::Encode, 11), vec![11]);
+    }
+}

@@ -1,0 +1,912 @@
+//! The emitted kernels of every language, compiled (or parsed and validated) and
+//! run on the oracle vectors of `tests/data/`, with the Rust kernels' budgets:
+//! f64 ≤ 4 ulps of the output scale vs the oracle (the direction forms, which
+//! have no oracle: vs the f64 program interpreter), f32 ≤ 4 f32 ulps vs the same
+//! language's f64 kernel at the f32-rounded input. Each language must also agree
+//! with the interpreter of the program (`s2l2_codegen::interp`), an independent
+//! check of its printer.
+//!
+//! C: `cc -std=c99 -Wall -Werror -O2 -lm`. CUDA: `nvcc` where present, and
+//! always as C++ (`c++ -std=c++14 -Wall -Werror`, `__host__`/`__device__`
+//! defined empty). Rust: `rustc -D warnings`. NumPy: `python3` (skipped with a
+//! message where numpy is missing, except under CI). GLSL and WGSL: parsed and
+//! validated by naga.
+
+use s2l2_codegen::accuracy::{self, Case, BUDGET_F32, BUDGET_F64};
+use s2l2_codegen::emit::{self, Lang};
+use s2l2_codegen::kernel_docs::all_kernels;
+use s2l2_codegen::kernels::{frame_input_names, KernelProgram};
+use s2l2_codegen::{interp, Form, Kernel, Precision};
+use std::fmt::Write as _;
+use std::path::{Path, PathBuf};
+use std::process::Command;
+use std::sync::OnceLock;
+
+fn root() -> PathBuf {
+    PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("..")
+}
+
+fn tmp(name: &str) -> PathBuf {
+    let d = std::env::temp_dir().join(format!("s2l2-emit-{}-{name}", std::process::id()));
+    std::fs::create_dir_all(&d).unwrap();
+    d
+}
+
+/// Every kernel program with its cases.
+struct Suite {
+    kps: Vec<&'static KernelProgram>,
+    cases: Vec<Vec<Case>>,
+}
+
+fn suite() -> &'static Suite {
+    static S: OnceLock<Suite> = OnceLock::new();
+    S.get_or_init(|| {
+        let v = s2l2_codegen::verified().unwrap();
+        let data = root().join("tests/data");
+        let mut kps = Vec::new();
+        let mut cases = Vec::new();
+        for (k, forms) in all_kernels() {
+            for f in forms {
+                let kp = v.kernel(k, f).unwrap();
+                cases.push(accuracy::cases(v, &data, k, f).unwrap());
+                kps.push(kp);
+            }
+        }
+        Suite { kps, cases }
+    })
+}
+
+fn round32(x: &[f64]) -> Vec<f64> {
+    x.iter().map(|&x| x as f32 as f64).collect()
+}
+
+/// One evaluation asked of a driver: kernel program `kp`, case, and which of
+/// (f64 at the input, f64 at the f32-rounded input, f32 at the rounded input).
+#[derive(Clone, Copy, PartialEq)]
+enum Variant {
+    F64,
+    F64Rounded,
+    F32,
+}
+
+const VARIANTS: [Variant; 3] = [Variant::F64, Variant::F64Rounded, Variant::F32];
+
+/// Results of one language: `[kp][case][variant]`.
+type Results = Vec<Vec<[Vec<f64>; 3]>>;
+
+/// Driver input: one line per (kp, case, variant): `id n x1 … xn`, with
+/// `id = 2·kp + (variant is f32)`.
+fn driver_input(s: &Suite) -> String {
+    let mut out = String::new();
+    for (i, cases) in s.cases.iter().enumerate() {
+        for c in cases {
+            for v in VARIANTS {
+                let x = if v == Variant::F64 {
+                    c.input.clone()
+                } else {
+                    round32(&c.input)
+                };
+                let id = 2 * i + (v == Variant::F32) as usize;
+                write!(out, "{id} {}", x.len()).unwrap();
+                for x in x {
+                    write!(out, " {x:e}").unwrap();
+                }
+                out.push('\n');
+            }
+        }
+    }
+    out
+}
+
+fn parse_value(t: &str, f32: bool) -> f64 {
+    if t.to_ascii_lowercase().contains("nan") {
+        return f64::NAN;
+    }
+    if f32 {
+        t.parse::<f32>()
+            .unwrap_or_else(|_| panic!("bad number {t}")) as f64
+    } else {
+        t.parse::<f64>()
+            .unwrap_or_else(|_| panic!("bad number {t}"))
+    }
+}
+
+/// Parses a driver's output (one line per line of [`driver_input`]).
+fn parse_driver_output(s: &Suite, text: &str) -> Results {
+    let mut lines = text.lines();
+    s.cases
+        .iter()
+        .map(|cases| {
+            cases
+                .iter()
+                .map(|_| {
+                    VARIANTS.map(|v| {
+                        let l = lines.next().expect("a line per evaluation");
+                        l.split_whitespace()
+                            .map(|t| parse_value(t, v == Variant::F32))
+                            .collect()
+                    })
+                })
+                .collect()
+        })
+        .collect()
+}
+
+fn ulps(a: &[f64], b: &[f64], eps: f64, scale: f64) -> f64 {
+    let e = accuracy::max_abs_diff(a, b) / (eps * scale);
+    if e.is_nan() {
+        f64::INFINITY
+    } else {
+        e
+    }
+}
+
+/// Checks a language's results against the budgets and the interpreter.
+/// `f32_budget` may be larger than the kernels' budget only where a language's
+/// own `sin`/`cos` (NumPy's SIMD f32 ones) are not those of the interpreter.
+/// `exact`: the language must agree with the interpreter bit for bit (same
+/// operations, same libm).
+fn assess(
+    lang: &str,
+    s: &Suite,
+    r: &Results,
+    exact: bool,
+    f32_budget: &dyn Fn(&KernelProgram) -> f64,
+) {
+    let mut failures = Vec::new();
+    println!("{lang}: function | f64 vs oracle (–: vs interpreter) | f32 | vs interpreter f64, f32 (ulps)");
+    for (i, kp) in s.kps.iter().enumerate() {
+        let scale = accuracy::scale(kp.kernel);
+        let (e32, f64eps) = (f32::EPSILON as f64, f64::EPSILON);
+        let (mut w64, mut w32, mut d64, mut d32) = (0.0f64, 0.0f64, 0.0f64, 0.0f64);
+        let mut oracle = false;
+        let mut nonfinite = 0;
+        let mut mismatches = 0;
+        for (c, out) in s.cases[i].iter().zip(&r[i]) {
+            let [o64, o64r, o32] = out;
+            let i64 = interp::eval_f64(&kp.program, &c.input);
+            let x32 = round32(&c.input);
+            let i64r = interp::eval_f64(&kp.program, &x32);
+            let i32v = interp::eval_f32(&kp.program, &x32);
+            let finite = |v: &[f64]| v.iter().all(|x| x.is_finite());
+            match &c.oracle {
+                Some(o) => {
+                    oracle = true;
+                    w64 = w64.max(ulps(o64, o, f64eps, scale));
+                }
+                None if finite(&i64) => w64 = w64.max(ulps(o64, &i64, f64eps, scale)),
+                None => {}
+            }
+            if finite(&i64) {
+                d64 = d64.max(ulps(o64, &i64, f64eps, scale));
+            }
+            if exact {
+                let same = |a: &[f64], b: &[f64]| {
+                    a.iter()
+                        .zip(b)
+                        .all(|(x, y)| x.to_bits() == y.to_bits() || (x.is_nan() && y.is_nan()))
+                };
+                if !same(o64, &i64) || !same(o32, &i32v) {
+                    mismatches += 1;
+                }
+            }
+            if finite(&i64r) && finite(o64r) {
+                if !finite(o32) && finite(&i32v) == finite(o32) {
+                    // Out of the f32 range (the interpreter agrees): see
+                    // `accuracy::f32_underflow_allowed`.
+                    nonfinite += 1;
+                    continue;
+                }
+                w32 = w32.max(ulps(o32, o64r, e32, scale));
+                d32 = d32.max(ulps(o32, &i32v, e32, scale));
+            }
+        }
+        println!(
+            "  {:28} {:>8.2}{} {:>8.2} {:>8.2} {:>8.2}{}",
+            kp.fn_name(),
+            w64,
+            if oracle { " " } else { "–" },
+            w32,
+            d64,
+            d32,
+            if nonfinite > 0 {
+                format!("  ({nonfinite} f32 non-finite)")
+            } else {
+                String::new()
+            }
+        );
+        if mismatches > 0 {
+            failures.push(format!(
+                "{}: {mismatches} cases differ from the interpreter",
+                kp.fn_name()
+            ));
+        }
+        if nonfinite > 0 && !accuracy::f32_underflow_allowed(kp.form) {
+            failures.push(format!(
+                "{}: {nonfinite} non-finite f32 results",
+                kp.fn_name()
+            ));
+        }
+        if w64 > BUDGET_F64 {
+            failures.push(format!("{}: f64 {w64:.2} ulps", kp.fn_name()));
+        }
+        if w32 > f32_budget(kp) {
+            failures.push(format!("{}: f32 {w32:.2} ulps", kp.fn_name()));
+        }
+    }
+    assert!(
+        failures.is_empty(),
+        "{lang} over budget:\n{}",
+        failures.join("\n")
+    );
+}
+
+fn kernel_budget(_: &KernelProgram) -> f64 {
+    BUDGET_F32
+}
+
+/// Whether a program is available, by running `prog --version`.
+fn have(prog: &str) -> bool {
+    Command::new(prog)
+        .arg("--version")
+        .output()
+        .is_ok_and(|o| o.status.success())
+}
+
+fn run(cmd: &mut Command) -> String {
+    let out = cmd.output().unwrap_or_else(|e| panic!("{cmd:?}: {e}"));
+    assert!(
+        out.status.success(),
+        "{cmd:?} failed:\n{}\n{}",
+        String::from_utf8_lossy(&out.stdout),
+        String::from_utf8_lossy(&out.stderr)
+            .chars()
+            .take(20_000)
+            .collect::<String>()
+    );
+    String::from_utf8(out.stdout).unwrap()
+}
+
+fn write(path: &Path, text: &str) {
+    std::fs::write(path, text).unwrap_or_else(|e| panic!("{}: {e}", path.display()));
+}
+
+fn all(lang: Lang, p: Precision) -> String {
+    emit::emit(lang, &all_kernels(), p).unwrap_or_else(|e| panic!("{e}"))
+}
+
+fn out_len(k: Kernel) -> usize {
+    match k {
+        Kernel::Sh2 => 10,
+        Kernel::WignerD2 => 50,
+        Kernel::Encode => 12,
+        Kernel::Decode => 4,
+    }
+}
+
+/// The C (or C++) statement of one `case` of the driver.
+fn c_case(kp: &KernelProgram, lang: Lang, p: Precision) -> String {
+    let t = if p == Precision::F64 {
+        "double"
+    } else {
+        "float"
+    };
+    let nf = frame_input_names(kp.form).len();
+    let x = |i: usize| format!("({t})x[{i}]");
+    let xs = |r: std::ops::Range<usize>| r.map(x).collect::<Vec<_>>().join(", ");
+    let mut decl = String::new();
+    let mut args = Vec::new();
+    match kp.form {
+        Form::ThetaPhi | Form::Euler => args.extend((0..nf).map(x)),
+        Form::Quaternion => {
+            decl += &format!("const {t} q[4] = {{{}}}; ", xs(0..4));
+            args.push("q".to_string());
+        }
+        Form::Upper | Form::GeodesicLower | Form::DuffLower => {
+            decl += &format!("const {t} w[3] = {{{}}}; ", xs(0..3));
+            args.push("w".to_string());
+        }
+        Form::Matrix => {
+            let cols: Vec<String> = (0..3)
+                .map(|c| format!("{{{}, {}, {}}}", x(c), x(3 + c), x(6 + c)))
+                .collect();
+            decl += &format!("const {t} cols[3][3] = {{{}}}; ", cols.join(", "));
+            args.push("cols".to_string());
+        }
+    }
+    match kp.kernel {
+        Kernel::Encode => {
+            decl += &format!("const {t} s[4] = {{{}}}; ", xs(nf..nf + 4));
+            args.push("s".into());
+        }
+        Kernel::Decode => {
+            decl += &format!("const {t} r[12] = {{{}}}; ", xs(nf..nf + 12));
+            args.push("r".into());
+        }
+        _ => {}
+    }
+    let shape = match kp.kernel {
+        Kernel::Sh2 => "[5][2]",
+        Kernel::WignerD2 => "[5][5][2]",
+        Kernel::Encode => "[12]",
+        Kernel::Decode => "[4]",
+    };
+    args.push("o".into());
+    format!(
+        "{{ {decl}{t} o{shape}; {}({}); put_{}((const {t} *)o, {}); }}",
+        lang.fn_name(kp, p),
+        args.join(", "),
+        p.name(),
+        out_len(kp.kernel)
+    )
+}
+
+/// A C driver (also valid C++) for both precisions of every kernel.
+fn c_driver(s: &Suite, lang: Lang, headers: [&str; 2]) -> String {
+    let mut cases = String::new();
+    for (i, kp) in s.kps.iter().enumerate() {
+        for (j, p) in [Precision::F64, Precision::F32].into_iter().enumerate() {
+            writeln!(
+                cases,
+                "        case {}: {} break;",
+                2 * i + j,
+                c_case(kp, lang, p)
+            )
+            .unwrap();
+        }
+    }
+    format!(
+        r#"#include <stdio.h>
+#include "{}"
+#include "{}"
+
+static void put_f64(const double *o, int n) {{
+    for (int i = 0; i < n; i++) printf("%s%.17g", i ? " " : "", o[i]);
+    printf("\n");
+}}
+
+static void put_f32(const float *o, int n) {{
+    for (int i = 0; i < n; i++) printf("%s%.9g", i ? " " : "", (double)o[i]);
+    printf("\n");
+}}
+
+int main(int argc, char **argv) {{
+    if (argc != 2) return 2;
+    FILE *f = fopen(argv[1], "r");
+    if (!f) return 2;
+    int id, n;
+    double x[32];
+    while (fscanf(f, "%d %d", &id, &n) == 2) {{
+        if (n > 32) return 2;
+        for (int i = 0; i < n; i++)
+            if (fscanf(f, "%lf", &x[i]) != 1) return 2;
+        switch (id) {{
+{cases}        default: return 3;
+        }}
+    }}
+    fclose(f);
+    return 0;
+}}
+"#,
+        headers[0], headers[1]
+    )
+}
+
+#[test]
+fn c_kernels_match_the_oracle() {
+    if !have("cc") {
+        println!("SKIPPED: no C compiler (`cc`) found; the C kernels are not compiled");
+        return;
+    }
+    let s = suite();
+    let dir = tmp("c");
+    write(
+        &dir.join("s2l2_kernels_f64.h"),
+        &all(Lang::C, Precision::F64),
+    );
+    write(
+        &dir.join("s2l2_kernels_f32.h"),
+        &all(Lang::C, Precision::F32),
+    );
+    write(
+        &dir.join("driver.c"),
+        &c_driver(s, Lang::C, ["s2l2_kernels_f64.h", "s2l2_kernels_f32.h"]),
+    );
+    write(&dir.join("input.txt"), &driver_input(s));
+    run(Command::new("cc")
+        .args(["-std=c99", "-Wall", "-Werror", "-O2", "-o"])
+        .arg(dir.join("driver"))
+        .arg(dir.join("driver.c"))
+        .arg("-lm"));
+    let out = run(Command::new(dir.join("driver")).arg(dir.join("input.txt")));
+    let r = parse_driver_output(s, &out);
+    assess("C", s, &r, true, &kernel_budget);
+    // The f32 and f64 headers together, and a header alone with -Wpedantic.
+    for h in ["s2l2_kernels_f64.h", "s2l2_kernels_f32.h"] {
+        write(
+            &dir.join("one.c"),
+            &format!("#include \"{h}\"\n#include \"{h}\"\nint main(void) {{ return 0; }}\n"),
+        );
+        run(Command::new("cc")
+            .args([
+                "-std=c99",
+                "-Wall",
+                "-Wextra",
+                "-Wpedantic",
+                "-Werror",
+                "-fsyntax-only",
+            ])
+            .arg(dir.join("one.c")));
+    }
+    std::fs::remove_dir_all(&dir).ok();
+}
+
+#[test]
+fn cuda_kernels_compile_and_match_the_oracle_as_cpp() {
+    let s = suite();
+    let dir = tmp("cuda");
+    write(
+        &dir.join("s2l2_kernels_f64.cuh"),
+        &all(Lang::Cuda, Precision::F64),
+    );
+    write(
+        &dir.join("s2l2_kernels_f32.cuh"),
+        &all(Lang::Cuda, Precision::F32),
+    );
+    let driver = c_driver(
+        s,
+        Lang::Cuda,
+        ["s2l2_kernels_f64.cuh", "s2l2_kernels_f32.cuh"],
+    );
+    if have("nvcc") {
+        write(&dir.join("driver.cu"), &driver);
+        run(Command::new("nvcc")
+            .args(["-O2", "-Werror", "all-warnings", "-o"])
+            .arg(dir.join("driver_nvcc"))
+            .arg(dir.join("driver.cu")));
+        println!("CUDA: compiled with nvcc");
+    } else {
+        println!(
+            "CUDA: no nvcc here; compiled and run as C++ with __host__/__device__ defined empty"
+        );
+    }
+    if !have("c++") {
+        println!(
+            "SKIPPED: no C++ compiler (`c++`) found; the CUDA kernels are not compiled as C++"
+        );
+        return;
+    }
+    write(
+        &dir.join("driver.cpp"),
+        &format!("#define __host__\n#define __device__\n{driver}"),
+    );
+    for h in ["s2l2_kernels_f64.cuh", "s2l2_kernels_f32.cuh"] {
+        run(Command::new("c++")
+            .args(["-std=c++14", "-Wall", "-Werror", "-fsyntax-only"])
+            .args(["-D__host__=", "-D__device__=", "-x", "c++"])
+            .arg(dir.join(h)));
+    }
+    run(Command::new("c++")
+        .args(["-std=c++14", "-Wall", "-Werror", "-O2", "-o"])
+        .arg(dir.join("driver"))
+        .arg(dir.join("driver.cpp")));
+    write(&dir.join("input.txt"), &driver_input(s));
+    let out = run(Command::new(dir.join("driver")).arg(dir.join("input.txt")));
+    assess(
+        "CUDA (as C++)",
+        s,
+        &parse_driver_output(s, &out),
+        true,
+        &kernel_budget,
+    );
+    std::fs::remove_dir_all(&dir).ok();
+}
+
+/// The Rust arguments of a kernel call on `x: &[f64]` (cast to `t`).
+fn rust_args(kp: &KernelProgram, t: &str) -> String {
+    let nf = frame_input_names(kp.form).len();
+    let x = |i: usize| format!("x[{i}] as {t}");
+    let arr = |r: std::ops::Range<usize>| format!("[{}]", r.map(x).collect::<Vec<_>>().join(", "));
+    let mut args = match kp.form {
+        Form::ThetaPhi | Form::Euler => (0..nf).map(x).collect::<Vec<_>>(),
+        Form::Quaternion => vec![arr(0..4)],
+        Form::Upper | Form::GeodesicLower | Form::DuffLower => vec![arr(0..3)],
+        Form::Matrix => vec![format!(
+            "[{}]",
+            (0..3)
+                .map(|c| format!("[{}, {}, {}]", x(c), x(3 + c), x(6 + c)))
+                .collect::<Vec<_>>()
+                .join(", ")
+        )],
+    };
+    match kp.kernel {
+        Kernel::Encode => args.push(arr(nf..nf + 4)),
+        Kernel::Decode => args.push(arr(nf..nf + 12)),
+        _ => {}
+    }
+    args.join(", ")
+}
+
+#[test]
+fn rust_kernels_compile_and_match_the_oracle() {
+    let rustc = std::env::var("RUSTC").unwrap_or_else(|_| "rustc".into());
+    let s = suite();
+    let dir = tmp("rust");
+    write(&dir.join("k64.rs"), &all(Lang::Rust, Precision::F64));
+    write(&dir.join("k32.rs"), &all(Lang::Rust, Precision::F32));
+    let mut arms = String::new();
+    for (i, kp) in s.kps.iter().enumerate() {
+        for (j, (m, t)) in [("k64", "f64"), ("k32", "f32")].into_iter().enumerate() {
+            writeln!(
+                arms,
+                "            {} => flat(&{m}::{}({})),",
+                2 * i + j,
+                kp.fn_name(),
+                rust_args(kp, t)
+            )
+            .unwrap();
+        }
+    }
+    let main = format!(
+        r#"mod k64 {{
+    include!("k64.rs");
+}}
+mod k32 {{
+    include!("k32.rs");
+}}
+
+fn flat<T: std::fmt::Debug>(o: &T) -> String {{
+    format!("{{o:?}}").replace(['[', ']', ','], " ").split_whitespace().collect::<Vec<_>>().join(" ")
+}}
+
+fn main() {{
+    let path = std::env::args().nth(1).unwrap();
+    let text = std::fs::read_to_string(path).unwrap();
+    let mut out = String::new();
+    for line in text.lines() {{
+        let mut it = line.split_whitespace();
+        let id: usize = it.next().unwrap().parse().unwrap();
+        let _n: usize = it.next().unwrap().parse().unwrap();
+        let x: Vec<f64> = it.map(|v| v.parse().unwrap()).collect();
+        let s = match id {{
+{arms}            _ => panic!("unknown id"),
+        }};
+        out.push_str(&s);
+        out.push('\n');
+    }}
+    print!("{{out}}");
+}}
+"#
+    );
+    write(&dir.join("main.rs"), &main);
+    run(Command::new(&rustc)
+        .args([
+            "--edition",
+            "2021",
+            "-D",
+            "warnings",
+            "-C",
+            "opt-level=1",
+            "-o",
+        ])
+        .arg(dir.join("driver"))
+        .arg(dir.join("main.rs")));
+    write(&dir.join("input.txt"), &driver_input(s));
+    let out = run(Command::new(dir.join("driver")).arg(dir.join("input.txt")));
+    assess(
+        "Rust",
+        s,
+        &parse_driver_output(s, &out),
+        true,
+        &kernel_budget,
+    );
+    std::fs::remove_dir_all(&dir).ok();
+}
+
+/// The NumPy arguments of a kernel call on the rows of `X` (shape `(n, inputs)`).
+fn numpy_args(kp: &KernelProgram) -> String {
+    let nf = frame_input_names(kp.form).len();
+    let mut args: Vec<String> = match kp.form {
+        Form::ThetaPhi | Form::Euler => (0..nf).map(|i| format!("X[:, {i}]")).collect(),
+        Form::Quaternion => vec!["X[:, 0:4]".into()],
+        Form::Upper | Form::GeodesicLower | Form::DuffLower => vec!["X[:, 0:3]".into()],
+        // cols[n, c, r] = X[n, 3 r + c].
+        Form::Matrix => vec!["X[:, 0:9].reshape(-1, 3, 3).transpose(0, 2, 1)".into()],
+    };
+    if matches!(kp.kernel, Kernel::Encode | Kernel::Decode) {
+        args.push(format!("X[:, {nf}:]"));
+    }
+    args.join(", ")
+}
+
+fn have_numpy() -> bool {
+    Command::new("python3")
+        .args(["-c", "import numpy"])
+        .output()
+        .is_ok_and(|o| o.status.success())
+}
+
+#[test]
+fn numpy_kernels_match_the_oracle() {
+    if !have_numpy() {
+        assert!(
+            std::env::var_os("CI").is_none(),
+            "numpy is missing under CI: .ci/run installs it (python3 -m pip install numpy)"
+        );
+        println!("SKIPPED: python3 with numpy not found; the NumPy kernels are not run (pip install numpy)");
+        return;
+    }
+    let s = suite();
+    let dir = tmp("numpy");
+    write(&dir.join("k64.py"), &all(Lang::Numpy, Precision::F64));
+    write(&dir.join("k32.py"), &all(Lang::Numpy, Precision::F32));
+    let mut calls = String::new();
+    for (i, kp) in s.kps.iter().enumerate() {
+        let mut rows = String::new();
+        let mut rows32 = String::new();
+        for c in &s.cases[i] {
+            let line = |x: &[f64]| {
+                x.iter()
+                    .map(|v| format!("{v:e}"))
+                    .collect::<Vec<_>>()
+                    .join(" ")
+                    + "\n"
+            };
+            rows.push_str(&line(&c.input));
+            rows32.push_str(&line(&round32(&c.input)));
+        }
+        write(&dir.join(format!("in{i}.txt")), &rows);
+        write(&dir.join(format!("in{i}_32.txt")), &rows32);
+        writeln!(
+            calls,
+            "run({i}, lambda m, X: m.{}({}))",
+            kp.fn_name(),
+            numpy_args(kp)
+        )
+        .unwrap();
+    }
+    let script = format!(
+        r#"import sys, importlib.util
+import numpy as np
+
+def load(name):
+    spec = importlib.util.spec_from_file_location(name, sys.argv[1] + "/" + name + ".py")
+    m = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(m)
+    return m
+
+k64, k32 = load("k64"), load("k32")
+np.seterr(all="ignore")
+
+def run(i, f):
+    X = np.loadtxt(sys.argv[1] + "/in%d.txt" % i, ndmin=2)
+    X32 = np.loadtxt(sys.argv[1] + "/in%d_32.txt" % i, ndmin=2)
+    for m, x, dt, fmt in ((k64, X, np.float64, "%.17g"), (k64, X32, np.float64, "%.17g"), (k32, X32, np.float32, "%.9g")):
+        y = f(m, x)
+        assert y.dtype == dt, (i, y.dtype)
+        np.savetxt(sys.argv[1] + "/out%d_%s_%d.txt" % (i, dt.__name__, x is X32), y.reshape(len(x), -1), fmt=fmt)
+
+{calls}
+# Shapes: no batch, and broadcast batches.
+assert k64.sh2_quaternion([1.0, 0.0, 0.0, 0.0]).shape == (5, 2)
+assert k32.wigner_d2_matrix(np.eye(3)).shape == (5, 5, 2)
+assert k64.sh2_theta_phi(np.zeros((3, 1)), np.zeros(4)).shape == (3, 4, 5, 2)
+assert k64.encode_quaternion(np.ones((2, 3, 4)), [1.0, 0.0, 0.0, 0.0]).shape == (2, 3, 12)
+assert k64.decode_upper(np.array([0.0, 0.0, 1.0]), np.zeros((7, 12))).shape == (7, 4)
+print("ok")
+"#
+    );
+    write(&dir.join("run.py"), &script);
+    let out = run(Command::new("python3").arg(dir.join("run.py")).arg(&dir));
+    assert!(out.contains("ok"));
+    let read = |i: usize, t: &str, rounded: bool, f32: bool| -> Vec<Vec<f64>> {
+        let text =
+            std::fs::read_to_string(dir.join(format!("out{i}_{t}_{}.txt", rounded as u8))).unwrap();
+        text.lines()
+            .map(|l| l.split_whitespace().map(|v| parse_value(v, f32)).collect())
+            .collect()
+    };
+    let r: Results = (0..s.kps.len())
+        .map(|i| {
+            let (a, b, c) = (
+                read(i, "float64", false, false),
+                read(i, "float64", true, false),
+                read(i, "float32", true, true),
+            );
+            a.into_iter()
+                .zip(b)
+                .zip(c)
+                .map(|((a, b), c)| [a, b, c])
+                .collect()
+        })
+        .collect();
+    // NumPy's f32 sin/cos are its own SIMD implementations (up to a few ulps),
+    // not the platform's sinf/cosf: the angle forms get a wider f32 budget.
+    let budget = |kp: &KernelProgram| {
+        if matches!(kp.form, Form::ThetaPhi | Form::Euler) {
+            4.0 * BUDGET_F32
+        } else {
+            BUDGET_F32
+        }
+    };
+    assess("NumPy", s, &r, false, &budget);
+    std::fs::remove_dir_all(&dir).ok();
+}
+
+fn naga_validate(module: &naga::Module) -> Result<(), String> {
+    naga::valid::Validator::new(
+        naga::valid::ValidationFlags::all(),
+        naga::valid::Capabilities::all(),
+    )
+    .validate(module)
+    .map(|_| ())
+    .map_err(|e| format!("{e:?}"))
+}
+
+#[test]
+fn wgsl_kernels_parse_and_validate() {
+    let src = all(Lang::Wgsl, Precision::F32);
+    let module =
+        naga::front::wgsl::parse_str(&src).unwrap_or_else(|e| panic!("{}", e.emit_to_string(&src)));
+    assert_eq!(module.functions.len(), suite().kps.len());
+    naga_validate(&module).unwrap();
+    // The checked-in sample is the same text.
+    let sample =
+        std::fs::read_to_string(root().join("docs/kernels/s2l2_kernels.wgsl")).unwrap_or_default();
+    assert!(
+        sample == src,
+        "docs/kernels/s2l2_kernels.wgsl is stale: cargo run -p s2l2-codegen -- --write"
+    );
+}
+
+#[test]
+fn glsl_kernels_parse_and_validate() {
+    let src = all(Lang::Glsl, Precision::F32);
+    let shader = format!("#version 450\n{src}\nlayout(local_size_x = 1) in;\nvoid main() {{}}\n");
+    let module = naga::front::glsl::Frontend::default()
+        .parse(
+            &naga::front::glsl::Options::from(naga::ShaderStage::Compute),
+            &shader,
+        )
+        .unwrap_or_else(|e| panic!("{}", e.emit_to_string(&shader)));
+    assert!(module.functions.len() >= suite().kps.len());
+    naga_validate(&module).unwrap();
+}
+
+#[test]
+fn f64_is_refused_for_shading_languages() {
+    for lang in [Lang::Glsl, Lang::Wgsl] {
+        let e = emit::emit(
+            lang,
+            &[(Kernel::Sh2, vec![Form::Quaternion])],
+            Precision::F64,
+        )
+        .unwrap_err();
+        assert!(e.contains("f32 only"), "{e}");
+    }
+    let e = emit::emit(
+        Lang::C,
+        &[(Kernel::WignerD2, vec![Form::ThetaPhi])],
+        Precision::F64,
+    )
+    .unwrap_err();
+    assert!(e.contains("no form"), "{e}");
+}
+
+#[test]
+fn emission_is_exactly_what_was_asked() {
+    let c = emit::emit(
+        Lang::C,
+        &[(Kernel::Sh2, vec![Form::Quaternion])],
+        Precision::F32,
+    )
+    .unwrap();
+    assert!(c.contains("s2l2_sh2_quaternion_f32(const float q[4], float y[5][2])"));
+    assert!(!c.contains("wigner") && !c.contains("#include <math.h>"));
+    assert!(c.contains("kernel.sh2_quaternion"));
+    assert!(c.contains(env!("CARGO_PKG_VERSION")));
+    let c = emit::emit(
+        Lang::C,
+        &[(Kernel::Encode, vec![Form::Euler])],
+        Precision::F64,
+    )
+    .unwrap();
+    assert!(c.contains("#include <math.h>") && c.contains("sin(") && !c.contains("sinf("));
+    let py = emit::emit(
+        Lang::Numpy,
+        &[(Kernel::Decode, vec![Form::Matrix])],
+        Precision::F64,
+    )
+    .unwrap();
+    assert!(py.contains("def decode_matrix(cols, r):"));
+}
+
+#[test]
+fn every_kernel_is_within_budget_in_the_interpreter() {
+    let v = s2l2_codegen::verified().unwrap();
+    let m = accuracy::measure(v, &root().join("tests/data")).unwrap();
+    assert_eq!(m.len(), v.kernels.len());
+    for x in &m {
+        println!(
+            "{:28} f64 {:>6} f32 {:.2}",
+            x.name,
+            x.f64_ulps.map_or("-".into(), |e| format!("{e:.2}")),
+            x.f32_ulps
+        );
+        assert!(x.rows > 0, "{}: no cases", x.name);
+    }
+    let over = accuracy::over_budget(&m);
+    assert!(over.is_empty(), "{}", over.join("\n"));
+}
+
+/// `1.5f` → `1.5`: drops an `f` suffix that follows a digit.
+fn drop_f_suffix(s: &str) -> String {
+    let c: Vec<char> = s.chars().collect();
+    let mut out = String::new();
+    for (i, &ch) in c.iter().enumerate() {
+        let after_digit = i > 0 && c[i - 1].is_ascii_digit();
+        let ends = c
+            .get(i + 1)
+            .is_none_or(|n| !n.is_alphanumeric() && *n != '_');
+        if ch == 'f' && after_digit && ends {
+            continue;
+        }
+        out.push(ch);
+    }
+    out
+}
+
+/// The statements `tN = …` of a source, normalized across C, GLSL and WGSL.
+fn statements(src: &str, prefix: &str) -> Vec<String> {
+    src.lines()
+        .filter_map(|l| l.trim_start().strip_prefix(prefix))
+        .filter(|l| l.starts_with('t'))
+        .map(|l| drop_f_suffix(&l.replace("sinf(", "sin(").replace("cosf(", "cos(")))
+        .collect()
+}
+
+/// GLSL and WGSL cannot be run here: their statements must be those of the C
+/// f32 kernels (run above), one for one, up to the declaration keyword and the
+/// `f` suffix; inputs index `vec4`/`vec3`/`mat3` exactly as C indexes `q[4]`,
+/// `w[3]` and `cols[3][3]` (a `mat3` is column-major: `cols[c][r] = F_rc`).
+#[test]
+fn shading_language_statements_are_the_tested_c_statements() {
+    let c = statements(&all(Lang::C, Precision::F32), "const float ");
+    assert!(c.len() > 1000);
+    assert_eq!(statements(&all(Lang::Glsl, Precision::F32), "float "), c);
+    assert_eq!(statements(&all(Lang::Wgsl, Precision::F32), "let "), c);
+    // CUDA is C with other qualifiers.
+    assert_eq!(
+        statements(&all(Lang::Cuda, Precision::F32), "const float "),
+        c
+    );
+}
+
+/// Where glslang is installed, the GLSL also compiles to SPIR-V with a compute
+/// shader that calls a function of each kernel (optional: naga is the check).
+#[test]
+fn glsl_compiles_with_glslang_where_present() {
+    if !have("glslangValidator") {
+        println!("SKIPPED: glslangValidator not found (optional; naga validated the GLSL)");
+        return;
+    }
+    let dir = tmp("glslang");
+    let shader = format!(
+        "#version 450\n{}\nlayout(local_size_x = 1) in;\n\
+         layout(std430, binding = 0) buffer B {{ float o[]; }};\n\
+         void main() {{\n\
+         vec2 y[5]; s2l2_sh2_quaternion(vec4(1.0, 0.0, 0.0, 0.0), y);\n\
+         vec2 d[5][5]; s2l2_wigner_d2_matrix(mat3(1.0), d);\n\
+         float r[12]; s2l2_encode_upper(vec3(0.0, 0.0, 1.0), vec4(1.0), r);\n\
+         vec4 s; s2l2_decode_euler(0.1, 0.2, 0.3, r, s);\n\
+         o[0] = y[1].x + d[2][3].y + r[5] + s.y;\n}}\n",
+        all(Lang::Glsl, Precision::F32)
+    );
+    write(&dir.join("k.comp"), &shader);
+    run(Command::new("glslangValidator")
+        .arg("-V")
+        .arg(dir.join("k.comp"))
+        .arg("-o")
+        .arg(dir.join("k.spv")));
+    std::fs::remove_dir_all(&dir).ok();
+}
