@@ -54,11 +54,14 @@ enum FieldKernel {
 
 fn field_kernel<T: Real>(field: FrameField, w: [T; 3]) -> FieldKernel {
     let lower = w[2].is_sign_negative_();
-    let zero = T::from_f64(0.0);
     match field {
         FrameField::Geodesic | FrameField::Duff if !lower => FieldKernel::Upper,
-        // The south pole itself (x = y = 0) is the geodesic field's singular point.
-        FrameField::Geodesic if w[0] != zero || w[1] != zero => FieldKernel::GeodesicLower,
+        // Within ~1e-9 rad of the south pole (the geodesic field's singular point)
+        // the lower-hemisphere quaternion is so small that (q·q)² underflows f32:
+        // there the frame path (which defines the pole's frame) is used.
+        FrameField::Geodesic if w[0] * w[0] + w[1] * w[1] > T::from_f64(1e-18) => {
+            FieldKernel::GeodesicLower
+        }
         FrameField::Duff => FieldKernel::DuffLower,
         _ => FieldKernel::Frame,
     }

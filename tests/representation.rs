@@ -138,6 +138,18 @@ fn field_kernels_agree_with_the_frame_path_on_both_hemispheres_and_the_equator()
             assert!(max_diff(&decode_direction(w, field, direct), &s) < 4e-15);
         }
     }
+    // Next to the south pole the f32 geodesic kernel would underflow; the
+    // result stays finite and equals the frame path.
+    for eps in [1e-12_f32, 6e-11, 1e-9, 1e-7] {
+        let w = Vec3::new(eps, eps, -1.0);
+        let r = encode_direction(w, FrameField::Geodesic, [1.0, 0.4, -0.7, 0.2]);
+        assert!(r.iter().all(|x| x.is_finite()), "{eps}: {r:?}");
+        let via = encode_frame(FrameField::Geodesic.frame(w), [1.0, 0.4, -0.7, 0.2]);
+        assert!(
+            r.iter().zip(&via).all(|(a, b)| (a - b).abs() < 1e-5),
+            "{eps}"
+        );
+    }
     // f32 too
     let w = Vec3::new(0.3, -0.4, -0.5).normalize();
     let r = encode_direction(w, FrameField::Duff, [1.0, 0.4, -0.7, 0.2]);
