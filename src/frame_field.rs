@@ -60,15 +60,20 @@ fn one<T: Real>() -> T {
     T::from_f64(1.0)
 }
 
+/// `(ρ, cos φ, sin φ)` of ω's projection `(x, y)`, with φ = 0 where `ρ = 0` (the poles).
+fn azimuth<T: Real>(x: T, y: T) -> (T, T, T) {
+    let rho = (x * x + y * y).sqrt_();
+    if rho > zero() {
+        (rho, x / rho, y / rho)
+    } else {
+        (rho, one(), zero())
+    }
+}
+
 /// θφ frame columns `[x̂, ŷ, ω]` (poles: φ = 0).
 fn theta_phi<T: Real>(w: V<T>) -> [V<T>; 3] {
     let [x, y, z] = w;
-    let rho = (x * x + y * y).sqrt_();
-    let (c, s) = if rho > zero() {
-        (x / rho, y / rho)
-    } else {
-        (one(), zero())
-    };
+    let (rho, c, s) = azimuth(x, y);
     // At a pole (ρ = 0) x̂ = (z, 0, 0): R_y(0) or R_y(π).
     let xh = if rho > zero() {
         [z * c, z * s, -rho]
@@ -84,12 +89,7 @@ fn theta_phi<T: Real>(w: V<T>) -> [V<T>; 3] {
 /// poles (`ρ = 0`) φ = 0 is used, which gives `R_y(π)` at the south pole.
 fn geodesic<T: Real>(w: V<T>) -> [V<T>; 3] {
     let [x, y, z] = w;
-    let rho = (x * x + y * y).sqrt_();
-    let (c, s) = if rho > zero() {
-        (x / rho, y / rho)
-    } else {
-        (one(), zero())
-    };
+    let (_, c, s) = azimuth(x, y);
     let t = one::<T>() - z;
     let xy = -(t * c * s);
     [
