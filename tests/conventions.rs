@@ -5,28 +5,14 @@
 
 #![allow(clippy::needless_range_loop)] // index notation mirrors the formulas
 
+mod common;
+use common::peer_rows;
+
 use glam::{DMat3, DQuat, DVec3};
 use num_complex::Complex;
 use s2l2::{sh2, wigner};
-use std::path::PathBuf;
 
 type C = Complex<f64>;
-
-fn rows(name: &str) -> Vec<(String, Vec<f64>)> {
-    let path = PathBuf::from(env!("CARGO_MANIFEST_DIR"))
-        .join("tests/data")
-        .join(name);
-    std::fs::read_to_string(&path)
-        .unwrap_or_else(|e| panic!("{}: {e}", path.display()))
-        .lines()
-        .filter(|l| !l.starts_with('#') && !l.trim().is_empty())
-        .map(|l| {
-            let mut f = l.split(',');
-            let class = f.next().unwrap().to_string();
-            (class, f.map(|x| x.parse().unwrap()).collect())
-        })
-        .collect()
-}
 
 #[test]
 fn wigner_is_the_wikipedia_sakurai_matrix() {
@@ -69,7 +55,7 @@ fn wigner_is_the_wikipedia_sakurai_matrix() {
 
 #[test]
 fn boyle_spherical_d_is_our_conjugate_and_sylm_is_ours() {
-    let data = rows("peer_spherical.csv");
+    let data = peer_rows("peer_spherical.csv");
     assert!(data.len() >= 40);
     let mut max = (0.0_f64, 0.0_f64);
     for (class, v) in &data {
@@ -94,7 +80,7 @@ fn mitsuba_rotate_stokes_basis_is_our_spin_law() {
     // Mitsuba's frame for a reference vector b is (b, w × b, w); changing b1 → b2
     // maps (s1, s2) by diag-block [[cos 2ψ, sin 2ψ], [−sin 2ψ, cos 2ψ]], i.e.
     // s1 + i s2 ↦ e^{−2iψ} (s1 + i s2): the spin law ₂Y(F R_z(ψ)) = e^{−2iψ} ₂Y(F).
-    let data = rows("peer_mitsuba_rotate_stokes_basis.csv");
+    let data = peer_rows("peer_mitsuba_rotate_stokes_basis.csv");
     assert!(data.len() >= 40);
     for (class, v) in &data {
         let w = DVec3::new(v[0], v[1], v[2]).normalize();
@@ -128,7 +114,7 @@ fn mitsuba_rotate_stokes_basis_is_our_spin_law() {
 #[test]
 fn mitsuba_rotator_is_the_spin_law_matrix() {
     // rotator(θ) = the change of (s1, s2) when the frame turns by θ about ω̂.
-    for (class, v) in rows("peer_mitsuba_rotator.csv") {
+    for (class, v) in peer_rows("peer_mitsuba_rotator.csv") {
         let theta = v[0];
         let q = DQuat::from_xyzw(0.2, 0.4, -0.1, 0.9).normalize();
         let z = sh2::quaternion(q * DQuat::from_rotation_z(theta))[1] / sh2::quaternion(q)[1];

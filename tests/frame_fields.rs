@@ -2,12 +2,14 @@
 //! Mitsuba 3's `coordinate_system` bit for bit (Eq. 1d, 36), and their
 //! documented values at singular directions.
 
+mod common;
+use common::peer_rows;
+
 use glam::{DMat3, DVec3, Vec3};
 use proptest::prelude::*;
 use s2l2::frame::{to_euler, to_quaternion};
 use s2l2::FrameField;
 use std::f64::consts::PI;
-use std::path::PathBuf;
 
 fn zyz(phi: f64, theta: f64, psi: f64) -> DMat3 {
     DMat3::from_rotation_z(phi) * DMat3::from_rotation_y(theta) * DMat3::from_rotation_z(psi)
@@ -161,27 +163,18 @@ fn cube_map_uses_the_face_up_vectors() {
 
 #[test]
 fn duff_is_bit_for_bit_mitsuba_coordinate_system() {
-    let path =
-        PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("tests/data/peer_mitsuba_stokes_basis.csv");
-    let text = std::fs::read_to_string(path).unwrap();
-    let mut n = 0;
-    for line in text.lines().filter(|l| !l.starts_with('#')) {
-        let v: Vec<f64> = line
-            .split(',')
-            .skip(1)
-            .map(|x| x.parse().unwrap())
-            .collect();
+    let rows = peer_rows("peer_mitsuba_stokes_basis.csv");
+    assert!(rows.len() >= 50);
+    for (class, v) in rows {
         let w = Vec3::new(v[0] as f32, v[1] as f32, v[2] as f32);
         let f = FrameField::Duff.frame(w);
         let want = [v[3] as f32, v[4] as f32, v[5] as f32];
         assert_eq!(
             f.x_axis.to_array().map(f32::to_bits),
             want.map(f32::to_bits),
-            "{line}"
+            "{class}: {v:?}"
         );
-        n += 1;
     }
-    assert!(n >= 50);
 }
 
 #[test]

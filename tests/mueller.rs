@@ -4,11 +4,13 @@
 
 #![allow(clippy::needless_range_loop)] // index notation mirrors the formulas
 
+mod common;
+use common::peer_rows;
+
 use glam::{DMat3, DVec3};
 use proptest::prelude::*;
 use s2l2::mueller::{self, Mueller};
 use s2l2::{stokes, FrameField};
-use std::path::PathBuf;
 
 fn dir() -> impl Strategy<Value = DVec3> {
     (0.05..3.09f64, -3.1..3.1f64)
@@ -117,40 +119,16 @@ fn malus_law_and_crossed_polarizers() {
 
 #[test]
 fn rotate_stokes_basis_matches_mitsuba() {
-    let path = PathBuf::from(env!("CARGO_MANIFEST_DIR"))
-        .join("tests/data/peer_mitsuba_rotate_stokes_basis.csv");
-    let text = std::fs::read_to_string(path).unwrap();
-    for line in text.lines().filter(|l| !l.starts_with('#')) {
-        let v: Vec<f64> = line
-            .split(',')
-            .skip(1)
-            .map(|x| x.parse().unwrap())
-            .collect();
+    for (class, v) in peer_rows("peer_mitsuba_rotate_stokes_basis.csv") {
         let (w, b1, b2) = ([v[0], v[1], v[2]], [v[3], v[4], v[5]], [v[6], v[7], v[8]]);
         let m = mueller::rotate_stokes_basis(w, b1, b2);
         for i in 0..4 {
             for j in 0..4 {
-                assert!((m[i][j] - v[9 + 4 * i + j]).abs() < 2e-6, "{line}");
+                assert!((m[i][j] - v[9 + 4 * i + j]).abs() < 2e-6, "{class}: {v:?}");
             }
         }
     }
     let _ = DMat3::IDENTITY;
-}
-
-fn peer_rows(name: &str) -> Vec<(String, Vec<f64>)> {
-    let path = PathBuf::from(env!("CARGO_MANIFEST_DIR"))
-        .join("tests/data")
-        .join(name);
-    std::fs::read_to_string(path)
-        .unwrap()
-        .lines()
-        .filter(|l| !l.starts_with('#') && !l.trim().is_empty())
-        .map(|l| {
-            let mut f = l.split(',');
-            let kind = f.next().unwrap().to_string();
-            (kind, f.map(|x| x.parse().unwrap()).collect())
-        })
-        .collect()
 }
 
 fn assert_mueller_close(m: &Mueller<f64>, want: &[f64], tol: f64, what: &str) {

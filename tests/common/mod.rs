@@ -43,6 +43,29 @@ pub fn load(name: &str) -> Vec<Row> {
         .collect()
 }
 
+/// Rows of a peer file `tests/data/NAME` (`kind,numbers…` after one `#` header
+/// line), as `(kind, numbers)`.
+pub fn peer_rows(name: &str) -> Vec<(String, Vec<f64>)> {
+    let path = PathBuf::from(env!("CARGO_MANIFEST_DIR"))
+        .join("tests/data")
+        .join(name);
+    std::fs::read_to_string(&path)
+        .unwrap_or_else(|e| panic!("{}: {e}", path.display()))
+        .lines()
+        .filter(|l| !l.starts_with('#') && !l.trim().is_empty())
+        .map(|l| {
+            let mut f = l.split(',');
+            let kind = f.next().unwrap().to_string();
+            let nums = f.map(|x| {
+                x.trim()
+                    .parse()
+                    .unwrap_or_else(|_| panic!("{name}: bad number {x}"))
+            });
+            (kind, nums.collect())
+        })
+        .collect()
+}
+
 /// Number of input columns of a data file.
 pub fn n_inputs(name: &str) -> usize {
     match name.rsplit('_').next().unwrap() {
