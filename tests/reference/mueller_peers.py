@@ -50,19 +50,9 @@ MCOLS = ["M%d%d" % (i, j) for i in range(4) for j in range(4)]
 
 def main():
     import numpy as np
-    import drjit as dr
-    import mitsuba as mi
 
     os.makedirs(DATA, exist_ok=True)
-    variants = mi.variants()
-    double = [v for v in variants if v.startswith("scalar") and "double" in v]
-    variant = double[0] if double else "scalar_rgb"
-    mi.set_variant(variant)
-    versions = "mitsuba %s, drjit %s, variant %s (%s)" % (
-        mi.__version__, dr.__version__, variant,
-        "double precision" if double else
-        "float32: the wheel has no double-precision scalar variant; every input was rounded "
-        "to f32 first and every f32 output is printed as its exact f64 repr")
+    mi, dr, double, versions = peers.mitsuba_setup()
     print("=== Mitsuba (%s) ===" % versions)
     ftype = np.float64 if double else np.float32
     Complex = dr.scalar.Complex2d if double else dr.scalar.Complex2f

@@ -378,8 +378,10 @@ def run_spherical():
 # Part 2: Mitsuba 3
 # ---------------------------------------------------------------------------
 
-def run_mitsuba():
-    import numpy as np
+def mitsuba_setup():
+    """Selects Mitsuba's double-precision scalar variant if the wheel has one,
+    else scalar_rgb (float32). Returns (mi, dr, double, versions) with `versions`
+    the sentence the data headers carry."""
     import drjit as dr
     import mitsuba as mi
 
@@ -392,6 +394,13 @@ def run_mitsuba():
         "double precision" if double else
         "float32: the wheel has no double-precision scalar variant; every input was rounded "
         "to f32 first and every f32 output is printed as its exact f64 repr")
+    return mi, dr, bool(double), versions
+
+
+def run_mitsuba():
+    import numpy as np
+
+    mi, dr, double, versions = mitsuba_setup()
     print("\n=== Mitsuba (%s) ===" % versions)
     ftype = np.float64 if double else np.float32
 
