@@ -1,7 +1,7 @@
 //! Every form of every kernel against every other, on random and hard inputs,
 //! in f64 and f32.
 
-use glam::{DMat3, DQuat, Mat3, Quat};
+use glam::{DMat3, DQuat, Mat3};
 use num_complex::Complex;
 use proptest::prelude::*;
 use s2l2::{sh2, wigner};
@@ -74,7 +74,6 @@ proptest! {
         close(&lift(sh2::matrix(Mat3::from_quat(q))), &sh2::matrix(DMat3::from_quat(q64)), 4e-6)?;
         let w32: Vec<Complex<f64>> = flat(wigner::quaternion(q)).iter().map(|c| Complex::new(c.re as f64, c.im as f64)).collect();
         close(&w32, &flat(wigner::quaternion(q64)), 6e-6)?;
-        let _ = Quat::IDENTITY;
     }
 }
 

@@ -1,7 +1,7 @@
 //! Hard inputs: non-finite values, zero and non-normalized quaternions,
 //! non-orthonormal matrices, signed zeros, subnormals, huge angles.
 
-use glam::{DMat3, DQuat, Quat};
+use glam::{DMat3, DQuat};
 use s2l2::{sh2, wigner};
 
 /// Every output is NaN, except outputs that are identically zero for every input
@@ -132,5 +132,4 @@ fn huge_angles_stay_on_the_sphere() {
         .map(|y| y.norm_sqr())
         .sum();
     assert!((s - 0.397_887_36).abs() < 1e-6);
-    let _ = Quat::IDENTITY;
 }

@@ -7,7 +7,7 @@
 mod common;
 use common::peer_rows;
 
-use glam::{DMat3, DVec3};
+use glam::DVec3;
 use proptest::prelude::*;
 use s2l2::mueller::{self, Mueller};
 use s2l2::{stokes, FrameField};
@@ -128,7 +128,6 @@ fn rotate_stokes_basis_matches_mitsuba() {
             }
         }
     }
-    let _ = DMat3::IDENTITY;
 }
 
 fn assert_mueller_close(m: &Mueller<f64>, want: &[f64], tol: f64, what: &str) {

@@ -2,7 +2,7 @@
 //! ℂ-linearity (23), the global conversion (25) = R_S2L2, orthogonality of R_S2L2
 //! and rotation invariance of d_S2L2, and frame independence, in f64 and f32.
 
-use glam::{DMat3, DQuat, DVec3, Quat, Vec3};
+use glam::{DMat3, DQuat, DVec3, Vec3};
 use proptest::prelude::*;
 use s2l2::representation::*;
 use s2l2::{stokes, FrameField};
@@ -114,7 +114,6 @@ proptest! {
         for i in 0..4 {
             prop_assert!((back[i] - s32[i]).abs() < 1e-6);
         }
-        let _ = Quat::IDENTITY;
     }
 }
 
