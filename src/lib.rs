@@ -27,6 +27,8 @@
 #![cfg_attr(not(feature = "std"), no_std)]
 #![deny(missing_docs)]
 
+#[cfg(feature = "std")]
+pub mod envmap;
 pub mod frame;
 pub mod frame_field;
 pub mod math;
