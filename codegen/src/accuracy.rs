@@ -109,7 +109,7 @@ pub fn cases(v: &Verified, data: &Path, k: Kernel, f: Form) -> Result<Vec<Case>,
                 continue;
             }
             let input = match k {
-                Kernel::Sh2 | Kernel::WignerD2 => w,
+                Kernel::Sh2 | Kernel::WignerD2 | Kernel::Frame => w,
                 Kernel::Encode => [w, STOKES.to_vec()].concat(),
                 Kernel::Decode => {
                     let r =
@@ -139,7 +139,7 @@ pub fn cases(v: &Verified, data: &Path, k: Kernel, f: Form) -> Result<Vec<Case>,
         .into_iter()
         .map(|(class, x, y)| {
             let (input, oracle) = match k {
-                Kernel::Sh2 | Kernel::WignerD2 => (x, y),
+                Kernel::Sh2 | Kernel::WignerD2 | Kernel::Frame => (x, y),
                 Kernel::Encode => ([x, STOKES.to_vec()].concat(), encode_from_oracle(&y)),
                 Kernel::Decode => ([x, encode_from_oracle(&y)].concat(), STOKES.to_vec()),
             };

@@ -58,6 +58,9 @@ pub fn doc(kp: &KernelProgram) -> String {
              `r = [r0, …, r11]` with `r0 = s0`, `r_{2m+5} + i r_{2m+6} = √(4π/5) conj(₂Y₂ₘ(F)) (s1 + i s2)`, `r11 = s3`.",
         Kernel::Decode => "S2L2 decode (Eq. 9): `r = [r0, …, r11]` → the Stokes vector `[s0, s1, s2, s3]` in the frame F, \
              `s1 + i s2 = √(4π/5) Σ_m ₂Y₂ₘ(F) (r_{2m+5} + i r_{2m+6})`.",
+        Kernel::Frame => "The frame field's frame F(ω) as its columns `[x̂, ŷ, ω̂]`: x̂ and ŷ are the first two \
+             columns of R(q(ω))/(q·q), ω̂ is the input ω (exact). For a unit ω this is the field's frame (proved modulo \
+             x² + y² + z² = 1); ω is not normalized.",
     };
     let input = match kp.form {
         Form::ThetaPhi => "Input: θ, φ (the θφ frame field F = R_z(φ) R_y(θ), i.e. ψ = 0).",
@@ -225,7 +228,7 @@ pub fn function(kp: &KernelProgram, p: Precision, math: Option<&TokenStream>) ->
         })
         .collect();
     let pairs: Vec<TokenStream> = outs
-        .chunks(2)
+        .chunks_exact(2)
         .map(|c| {
             let (a, b) = (&c[0], &c[1]);
             quote!([#a, #b])
@@ -240,6 +243,10 @@ pub fn function(kp: &KernelProgram, p: Precision, math: Option<&TokenStream>) ->
         Kernel::Encode | Kernel::Decode => {
             let n = Literal::usize_unsuffixed(outs.len());
             (quote!([#t; #n]), quote!([#(#outs),*]))
+        }
+        Kernel::Frame => {
+            let cols: Vec<TokenStream> = outs.chunks(3).map(|c| quote!([#(#c),*])).collect();
+            (quote!([[#t; 3]; 3]), quote!([#(#cols),*]))
         }
     };
     let doc = doc(kp);

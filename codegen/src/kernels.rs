@@ -19,15 +19,18 @@ pub enum Kernel {
     Encode,
     /// S2L2 decode (Eq. 9): frame and `r0…r11` → Stokes `s0…s3`.
     Decode,
+    /// A frame field's frame at a unit direction ω: the columns `(x̂, ŷ, ω̂)`.
+    Frame,
 }
 
 impl Kernel {
     /// Every kernel.
-    pub const ALL: [Kernel; 4] = [
+    pub const ALL: [Kernel; 5] = [
         Kernel::Sh2,
         Kernel::WignerD2,
         Kernel::Encode,
         Kernel::Decode,
+        Kernel::Frame,
     ];
 
     /// Option/CLI name.
@@ -37,6 +40,7 @@ impl Kernel {
             Kernel::WignerD2 => "wigner_d2",
             Kernel::Encode => "encode",
             Kernel::Decode => "decode",
+            Kernel::Frame => "frame",
         }
     }
 
@@ -51,6 +55,7 @@ impl Kernel {
             Kernel::Sh2 => &Form::ALL,
             Kernel::Encode | Kernel::Decode => &S2L2_FORMS,
             Kernel::WignerD2 => &[Form::Euler, Form::Quaternion, Form::Matrix],
+            Kernel::Frame => &Form::FIELDS,
         }
     }
 }
@@ -75,7 +80,8 @@ pub struct KernelProgram {
     pub form: Form,
     /// The program; outputs are `Re, Im` pairs in row-major order.
     pub program: Program,
-    /// Whether the outputs are divided by `(q·q)²` (quaternion forms).
+    /// Whether the outputs are divided by `(q·q)²` (quaternion forms; `q·q` for
+    /// [`Kernel::Frame`]).
     pub normalizes: bool,
 }
 
@@ -291,6 +297,9 @@ fn s2l2_scale() -> Num {
 
 /// Builds the program of a kernel in a form.
 pub fn build(kernel: Kernel, form: Form, f: &Forms) -> KernelProgram {
+    if kernel == Kernel::Frame {
+        return build_frame(form);
+    }
     let names = input_names(kernel, form);
     let refs: Vec<&str> = names.iter().map(|s| s.as_str()).collect();
     let mut p = Program::new(&refs);
@@ -360,6 +369,7 @@ pub fn build(kernel: Kernel, form: Form, f: &Forms) -> KernelProgram {
             vals.push(p.eval_poly(&sum.scale(&s2l2_scale()), &atoms, false));
             passthrough = Some((n_frame, n_frame + 11));
         }
+        Kernel::Frame => unreachable!("built by build_frame"),
     }
     if quat {
         let q = quaternion_nodes(&mut p, form);
@@ -382,9 +392,102 @@ pub fn build(kernel: Kernel, form: Form, f: &Forms) -> KernelProgram {
     }
 }
 
+/// The frame kernel of a direction form: `x̂, ŷ = R(q)ẑ-free columns / (q·q)` with the
+/// field's quaternion `q(ω)`, and `ω̂ = ω` (the input, exact). Outputs column by column,
+/// `cols[c][r] = F_rc`.
+fn build_frame(form: Form) -> KernelProgram {
+    let mut p = Program::new(&["x", "y", "z"]);
+    let q = quaternion_nodes(&mut p, form);
+    let zero: Vec<(Var, Poly)> = (0..4)
+        .filter(|&i| q[i].is_none())
+        .map(|i| (Var::named(&format!("q{i}")), Poly::zero()))
+        .collect();
+    let atoms: Vec<(Var, Cx)> = (0..4)
+        .filter_map(|i| q[i].map(|id| atom(&format!("q{i}"), Cx::real(id))))
+        .collect();
+    let rq = derive::matrix_of_quaternion();
+    let rho = {
+        let sq: Vec<_> = q.iter().map(|&x| p.mul_opt(x, x)).collect();
+        let s01 = p.add_opt(sq[0], sq[1]);
+        let s23 = p.add_opt(sq[2], sq[3]);
+        let n = p.add_opt(s01, s23).expect("a non-zero quaternion");
+        p.node(Node::Recip(n))
+    };
+    let mut outs = Vec::new();
+    for c in 0..2 {
+        for r in 0..3 {
+            let entry = &rq[3 * r + c].1;
+            let v = p.eval_poly(&entry.subst(&zero), &atoms, false).re;
+            outs.push(v.map(|x| p.mul(x, rho)));
+        }
+    }
+    for r in 0..3 {
+        outs.push(Some(p.input(r)));
+    }
+    for o in outs {
+        p.output(o);
+    }
+    KernelProgram {
+        kernel: Kernel::Frame,
+        form,
+        program: p,
+        normalizes: true,
+    }
+}
+
+/// Proves a frame kernel: the program is exactly `R(q)/(q·q)` (columns x̂, ŷ) and ω
+/// (column ω̂), and `R(q)·d = (q·q)·(d F_field)` on the unit sphere (`d = 1 ± z`), so
+/// the outputs are the field's frame for unit ω.
+fn prove_frame(kp: &KernelProgram) -> Result<usize, String> {
+    let form = kp.form;
+    let inputs: Vec<Poly> = ["x", "y", "z"].iter().map(|n| Poly::var(n)).collect();
+    let ev = kp.program.eval_symbolic(&inputs, &|_, _| {
+        panic!("s2l2-codegen: trig in a frame kernel")
+    })?;
+    let q = derive::field_quaternion(form).ok_or("not a direction form")?;
+    let qq = q.iter().fold(Poly::zero(), |acc, c| acc + c.pow(2));
+    if ev.reciprocals.len() != 1 || ev.reciprocals[0] != qq {
+        return Err("the reciprocal is not 1/(q·q)".into());
+    }
+    let qmap: Vec<(Var, Poly)> = q
+        .iter()
+        .enumerate()
+        .map(|(i, c)| (Var::named(&format!("q{i}")), c.clone()))
+        .collect();
+    let (d, cols) = derive::field_frame_times_denominator(form).ok_or("no field frame")?;
+    let rq = derive::matrix_of_quaternion();
+    let rho = Poly::var("rho");
+    let mut terms = 0;
+    for (i, (got, _)) in ev.outputs.iter().enumerate() {
+        let (c, r) = (i / 3, i % 3);
+        terms += got.n_terms();
+        if c == 2 {
+            if *got != inputs[r] {
+                return Err(format!("output {i} is not ω"));
+            }
+            continue;
+        }
+        let num = rq[3 * r + c].1.subst(&qmap);
+        if *got != &num * &rho {
+            return Err(format!("output {i} is not R(q)/(q·q)"));
+        }
+        if !(&(&num * &d) - &(&qq * &cols[c][r]))
+            .reduce_sphere()
+            .is_zero()
+        {
+            return Err(format!("output {i} is not the field's frame"));
+        }
+    }
+    Ok(terms)
+}
+
 /// Proves that a kernel's program evaluates exactly to the derived form.
 pub fn prove(kp: &KernelProgram, f: &Forms) -> Proof {
-    let result = prove_inner(kp, f);
+    let result = if kp.kernel == Kernel::Frame {
+        prove_frame(kp)
+    } else {
+        prove_inner(kp, f)
+    };
     Proof {
         id: format!("kernel.{}", kp.fn_name()),
         equation: String::new(),
@@ -393,9 +496,17 @@ pub fn prove(kp: &KernelProgram, f: &Forms) -> Proof {
             kp.fn_name(),
             kp.program.nodes.len(),
             kp.form.name(),
-            if kp.normalizes { ", divided by (q·q)²" } else { "" }
+            match (kp.kernel, kp.normalizes) {
+                (Kernel::Frame, _) => ", and is the field's frame on the unit sphere",
+                (_, true) => ", divided by (q·q)²",
+                _ => "",
+            }
         ),
-        method: "symbolic evaluation of the straight-line program back to exact polynomials; trig nodes map to C, S, e^{iα}".into(),
+        method: if kp.kernel == Kernel::Frame {
+            "symbolic evaluation to R(q(ω))/(q·q) and ω; R(q)·d = (q·q)·(d F_field) modulo x² + y² + z² = 1".into()
+        } else {
+            "symbolic evaluation of the straight-line program back to exact polynomials; trig nodes map to C, S, e^{iα}".into()
+        },
         holds: result.is_ok(),
         expected: true,
         terms: *result.as_ref().unwrap_or(&0),
@@ -445,6 +556,7 @@ fn targets(kp: &KernelProgram, f: &Forms) -> Vec<(Poly, bool)> {
             t.push((Poly::var("r11"), false));
             t
         }
+        Kernel::Frame => unreachable!("proved by prove_frame"),
     }
 }
 

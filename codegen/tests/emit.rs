@@ -281,6 +281,7 @@ fn out_len(k: Kernel) -> usize {
         Kernel::WignerD2 => 50,
         Kernel::Encode => 12,
         Kernel::Decode => 4,
+        Kernel::Frame => 9,
     }
 }
 
@@ -330,6 +331,7 @@ fn c_case(kp: &KernelProgram, lang: Lang, p: Precision) -> String {
         Kernel::WignerD2 => "[5][5][2]",
         Kernel::Encode => "[12]",
         Kernel::Decode => "[4]",
+        Kernel::Frame => "[3][3]",
     };
     args.push("o".into());
     format!(

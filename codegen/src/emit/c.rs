@@ -40,6 +40,7 @@ pub(crate) fn function(
         Kernel::WignerD2 => format!("{t} {out}[5][5][2]"),
         Kernel::Encode => format!("{t} {out}[12]"),
         Kernel::Decode => format!("{t} {out}[4]"),
+        Kernel::Frame => format!("{t} {out}[3][3]"),
     });
     let access = input_access(kp);
     let lit = |x: f64| format!("{}{suffix}", exact_decimal(x));

@@ -26,6 +26,7 @@ pub(crate) fn function(kp: &KernelProgram) -> BTreeMap<&'static str, tera::Value
         Kernel::WignerD2 => format!("out vec2 {out}[5][5]"),
         Kernel::Encode => format!("out float {out}[12]"),
         Kernel::Decode => format!("out vec4 {out}"),
+        Kernel::Frame => format!("out mat3 {out}"),
     });
     let access = input_access(kp);
     let lit = |x: f64| exact_decimal(x);
@@ -70,6 +71,11 @@ pub(crate) fn function(kp: &KernelProgram) -> BTreeMap<&'static str, tera::Value
                 "{out} = vec4(t{}, t{}, t{}, t{});",
                 o[0], o[1], o[2], o[3]
             ));
+        }
+        Kernel::Frame => {
+            let col =
+                |c: usize| format!("vec3(t{}, t{}, t{})", o[3 * c], o[3 * c + 1], o[3 * c + 2]);
+            body.push(format!("{out} = mat3({}, {}, {});", col(0), col(1), col(2)));
         }
     }
     let mut m = BTreeMap::new();

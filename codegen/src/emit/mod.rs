@@ -316,6 +316,10 @@ fn signature_doc(kp: &KernelProgram, lang: Lang) -> String {
         }
         Kernel::Encode => "Output: the S2L2 vector `r[0..12]`.".into(),
         Kernel::Decode => "Output: the Stokes vector `s[0..4]`.".into(),
+        Kernel::Frame if glsl_like => {
+            "Output: the frame as a 3×3 matrix with columns `(x̂, ŷ, ω̂)`: `f[c][r] = F_rc`.".into()
+        }
+        Kernel::Frame => format!("Output: the frame's columns `f[{lead}c, r] = F_rc` (x̂, ŷ, ω̂)."),
     }
 }
 
@@ -408,23 +412,25 @@ pub(crate) fn params(kp: &KernelProgram) -> Vec<Param> {
     p
 }
 
-/// The name of the output (array or parameter): `y`, `d`, `r` or `s`.
+/// The name of the output (array or parameter): `y`, `d`, `r`, `s` or `f`.
 pub(crate) fn output_name(k: Kernel) -> &'static str {
     match k {
         Kernel::Sh2 => "y",
         Kernel::WignerD2 => "d",
         Kernel::Encode => "r",
         Kernel::Decode => "s",
+        Kernel::Frame => "f",
     }
 }
 
-/// The shape of a kernel's output: `[5, 2]`, `[5, 5, 2]`, `[12]` or `[4]`.
+/// The shape of a kernel's output: `[5, 2]`, `[5, 5, 2]`, `[12]`, `[4]` or `[3, 3]`.
 pub(crate) fn output_shape(k: Kernel) -> &'static [usize] {
     match k {
         Kernel::Sh2 => &[5, 2],
         Kernel::WignerD2 => &[5, 5, 2],
         Kernel::Encode => &[12],
         Kernel::Decode => &[4],
+        Kernel::Frame => &[3, 3],
     }
 }
 

@@ -26,6 +26,7 @@ pub(crate) fn function(kp: &KernelProgram) -> BTreeMap<&'static str, tera::Value
         Kernel::WignerD2 => "array<array<vec2<f32>, 5>, 5>",
         Kernel::Encode => "array<f32, 12>",
         Kernel::Decode => "vec4<f32>",
+        Kernel::Frame => "mat3x3<f32>",
     };
     let access = input_access(kp);
     let lit = |x: f64| format!("{}f", exact_decimal(x));
@@ -65,6 +66,17 @@ pub(crate) fn function(kp: &KernelProgram) -> BTreeMap<&'static str, tera::Value
                 .join(", ")
         ),
         Kernel::Decode => format!("vec4<f32>(t{}, t{}, t{}, t{})", o[0], o[1], o[2], o[3]),
+        Kernel::Frame => {
+            let col = |c: usize| {
+                format!(
+                    "vec3<f32>(t{}, t{}, t{})",
+                    o[3 * c],
+                    o[3 * c + 1],
+                    o[3 * c + 2]
+                )
+            };
+            format!("mat3x3<f32>({}, {}, {})", col(0), col(1), col(2))
+        }
     };
     body.push(format!("return {value};"));
     let mut m = BTreeMap::new();

@@ -1,0 +1,118 @@
+//! The emitted `frame_*` kernels (`kernels!(… frame(…))`, the same programs that
+//! `s2l2 emit` prints for C, CUDA, GLSL, WGSL and NumPy) against the hand-written
+//! frame fields of `s2l2::FrameField`, on each kernel's hemisphere, including the
+//! poles, the equator (z = ±0) and directions next to the south pole.
+
+use glam::{DVec3, Vec3};
+use proptest::prelude::*;
+use s2l2::FrameField;
+
+mod f64k {
+    s2l2_macros::kernels!(precision = f64, frame(upper, geodesic_lower, duff_lower));
+}
+mod f32k {
+    s2l2_macros::kernels!(precision = f32, frame(upper, geodesic_lower, duff_lower));
+}
+
+fn cols64(f: glam::DMat3) -> [[f64; 3]; 3] {
+    [f.x_axis.into(), f.y_axis.into(), f.z_axis.into()]
+}
+
+fn max_diff<const N: usize, T: Into<f64> + Copy>(a: [[T; N]; 3], b: [[T; N]; 3]) -> f64 {
+    let mut m = 0.0f64;
+    for c in 0..3 {
+        for r in 0..N {
+            m = m.max((a[c][r].into() - b[c][r].into()).abs());
+        }
+    }
+    m
+}
+
+fn unit(theta: f64, phi: f64) -> DVec3 {
+    DVec3::new(
+        theta.sin() * phi.cos(),
+        theta.sin() * phi.sin(),
+        theta.cos(),
+    )
+}
+
+/// (kernel, field, hemisphere: upper when true) for each emitted frame kernel.
+fn check64(w: DVec3, tol: f64) -> Result<(), TestCaseError> {
+    let a = w.to_array();
+    if !w.z.is_sign_negative() {
+        let k = f64k::frame_upper(a);
+        for field in [FrameField::Geodesic, FrameField::Duff] {
+            let d = max_diff(k, cols64(field.frame(w)));
+            prop_assert!(d <= tol, "upper vs {field:?} at {w}: {d:e}");
+        }
+    } else {
+        let d = max_diff(f64k::frame_duff_lower(a), cols64(FrameField::Duff.frame(w)));
+        prop_assert!(d <= tol, "duff_lower at {w}: {d:e}");
+        if w.x != 0.0 || w.y != 0.0 {
+            let d = max_diff(
+                f64k::frame_geodesic_lower(a),
+                cols64(FrameField::Geodesic.frame(w)),
+            );
+            prop_assert!(d <= tol, "geodesic_lower at {w}: {d:e}");
+        }
+    }
+    // The third column is ω itself, bit for bit.
+    prop_assert_eq!(f64k::frame_upper(a)[2], a);
+    Ok(())
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig::with_cases(2000))]
+
+    #[test]
+    fn f64_frames_are_the_fields(theta in 0.0..std::f64::consts::PI, phi in -3.2..3.2f64) {
+        check64(unit(theta, phi), 8e-16)?;
+    }
+
+    #[test]
+    fn f32_frames_are_the_fields(theta in 0.0..std::f64::consts::PI, phi in -3.2..3.2f64) {
+        let w = unit(theta, phi).as_vec3();
+        let a = w.to_array();
+        let field = |f: FrameField| {
+            let m = f.frame(w);
+            [m.x_axis.to_array(), m.y_axis.to_array(), m.z_axis.to_array()]
+        };
+        // Away from the geodesic field's singular south pole (where f32 loses
+        // digits in both the kernel and the field), a few f32 ulps.
+        if !w.z.is_sign_negative() {
+            prop_assert!(max_diff(f32k::frame_upper(a), field(FrameField::Duff)) <= 6e-7);
+        } else {
+            prop_assert!(max_diff(f32k::frame_duff_lower(a), field(FrameField::Duff)) <= 6e-7);
+            if w.z > -0.999 {
+                let d = max_diff(f32k::frame_geodesic_lower(a), field(FrameField::Geodesic));
+                prop_assert!(d <= 2e-6, "{w}: {d:e}");
+            }
+        }
+    }
+}
+
+#[test]
+fn hard_directions() {
+    let s = 0.5f64.sqrt();
+    for w in [
+        DVec3::Z,
+        DVec3::NEG_Z,
+        DVec3::X,
+        DVec3::new(0.0, 1.0, -0.0),
+        DVec3::new(s, -s, 0.0),
+        DVec3::new(s, s, -0.0),
+        DVec3::new(1e-9, 0.0, -1.0),
+        DVec3::new(0.0, -1e-5, -(1.0f64 - 1e-10).sqrt()),
+        unit(std::f64::consts::PI - 1e-7, 2.0),
+    ] {
+        check64(w.normalize(), 8e-16).unwrap();
+    }
+    // The geodesic field's singular south pole: 0/0 in the kernel (documented), the
+    // library returns the limit along φ = 0.
+    assert!(f64k::frame_geodesic_lower([0.0, 0.0, -1.0])[0][0].is_nan());
+    let f32_pole = f32k::frame_duff_lower(Vec3::NEG_Z.to_array());
+    assert_eq!(
+        f32_pole,
+        [[1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, -1.0]]
+    );
+}
