@@ -66,7 +66,7 @@ proptest! {
 
     #[test]
     fn f64_frames_are_the_fields(theta in 0.0..std::f64::consts::PI, phi in -3.2..3.2f64) {
-        check64(unit(theta, phi), 8e-16)?;
+        check64(unit(theta, phi), 2e-15)?;
     }
 
     #[test]
@@ -105,7 +105,7 @@ fn hard_directions() {
         DVec3::new(0.0, -1e-5, -(1.0f64 - 1e-10).sqrt()),
         unit(std::f64::consts::PI - 1e-7, 2.0),
     ] {
-        check64(w.normalize(), 8e-16).unwrap();
+        check64(w.normalize(), 2e-15).unwrap();
     }
     // The geodesic field's singular south pole: 0/0 in the kernel (documented), the
     // library returns the limit along φ = 0.

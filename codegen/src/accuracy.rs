@@ -219,42 +219,50 @@ pub fn f32_error(kp: &KernelProgram, cases: &[Case]) -> (f64, usize, usize) {
 /// Measures every kernel program of `v` on the oracle vectors in `data`
 /// (`tests/data`).
 pub fn measure(v: &Verified, data: &Path) -> Result<Vec<Measured>, String> {
-    let mut out = Vec::new();
-    for kp in &v.kernels {
-        let cases = cases(v, data, kp.kernel, kp.form)?;
-        let s = scale(kp.kernel);
-        let mut f64_ulps = None;
-        for c in &cases {
-            if let Some(o) = &c.oracle {
-                let got = interp::eval_f64(&kp.program, &c.input);
-                let e = max_abs_diff(&got, o) / (f64::EPSILON * s);
-                let e = if e.is_nan() { f64::INFINITY } else { e };
-                f64_ulps = Some(f64_ulps.unwrap_or(0.0f64).max(e));
-            }
+    v.kernels
+        .iter()
+        .map(|kp| measure_program(v, data, kp))
+        .collect()
+}
+
+/// Measures one kernel program (of `v` or a candidate built beside it) on the
+/// oracle vectors in `data`.
+pub fn measure_program(v: &Verified, data: &Path, kp: &KernelProgram) -> Result<Measured, String> {
+    let cases = cases(v, data, kp.kernel, kp.form)?;
+    let s = scale(kp.kernel);
+    let mut f64_ulps = None;
+    for c in &cases {
+        if let Some(o) = &c.oracle {
+            let got = interp::eval_f64(&kp.program, &c.input);
+            let e = max_abs_diff(&got, o) / (f64::EPSILON * s);
+            let e = if e.is_nan() { f64::INFINITY } else { e };
+            f64_ulps = Some(f64_ulps.unwrap_or(0.0f64).max(e));
         }
-        let (f32_ulps, f32_skipped, f32_nonfinite) = f32_error(kp, &cases);
-        out.push(Measured {
-            name: kp.fn_name(),
-            kernel: kp.kernel,
-            form: kp.form,
-            rows: cases.len(),
-            f64_ulps,
-            f32_ulps,
-            f32_skipped,
-            f32_nonfinite,
-        });
     }
-    Ok(out)
+    let (f32_ulps, f32_skipped, f32_nonfinite) = f32_error(kp, &cases);
+    Ok(Measured {
+        name: kp.fn_name(),
+        kernel: kp.kernel,
+        form: kp.form,
+        rows: cases.len(),
+        f64_ulps,
+        f32_ulps,
+        f32_skipped,
+        f32_nonfinite,
+    })
+}
+
+/// Whether a measurement is within the f32 and f64 budgets.
+pub fn within_budget(m: &Measured) -> bool {
+    m.f32_ulps <= BUDGET_F32
+        && m.f64_ulps.is_none_or(|e| e <= BUDGET_F64)
+        && (m.f32_nonfinite == 0 || f32_underflow_allowed(m.form))
 }
 
 /// The measurements over budget, as messages.
 pub fn over_budget(m: &[Measured]) -> Vec<String> {
     m.iter()
-        .filter(|m| {
-            m.f32_ulps > BUDGET_F32
-                || m.f64_ulps.is_some_and(|e| e > BUDGET_F64)
-                || (m.f32_nonfinite > 0 && !f32_underflow_allowed(m.form))
-        })
+        .filter(|m| !within_budget(m))
         .map(|m| {
             format!(
                 "{}: f64 {} ulps (budget {BUDGET_F64}), f32 {:.2} ulps (budget {BUDGET_F32}), {} f32 non-finite",

@@ -79,6 +79,30 @@ impl Cx {
     }
 }
 
+/// How [`Program::eval_poly`] orders the operations of a real polynomial.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, PartialOrd, Ord, Hash)]
+pub enum Order {
+    /// A sum of monomials, each a product of powers (shared between terms).
+    #[default]
+    Expanded,
+    /// Multivariate Horner: the variable that occurs in most terms is factored
+    /// out, recursively (`p = x·p₁ + p₀`).
+    Horner,
+}
+
+impl Order {
+    /// Every order.
+    pub const ALL: [Order; 2] = [Order::Expanded, Order::Horner];
+
+    /// Name in tables and generated code.
+    pub fn name(self) -> &'static str {
+        match self {
+            Order::Expanded => "expanded",
+            Order::Horner => "horner",
+        }
+    }
+}
+
 /// A straight-line program with named inputs and real outputs.
 #[derive(Clone, Debug, Default)]
 pub struct Program {
@@ -88,6 +112,8 @@ pub struct Program {
     pub nodes: Vec<Node>,
     /// Output nodes.
     pub outputs: Vec<Id>,
+    /// The operation order of [`Program::eval_poly`].
+    pub order: Order,
     index: HashMap<Node, Id>,
 }
 
@@ -293,24 +319,10 @@ impl Program {
         let mut cmemo: HashMap<SparseMono, Cx> = HashMap::new();
         let mut total = Cx { re: None, im: None };
         for (cpart, terms) in groups {
-            let (mut re, mut im) = (None, None);
-            for (rpart, k) in terms {
-                let mono = self.real_monomial(&rpart, &atom, &mut rmemo);
-                for (part, acc) in [(k.re(), &mut re), (k.im(), &mut im)] {
-                    if part.is_zero() {
-                        continue;
-                    }
-                    let t = match mono {
-                        Some(x) => self.scale(x, &part, inv_sqrt_pi),
-                        None => {
-                            let (c, b) = part.as_single_real().expect("single radicand");
-                            Some(self.constant(Const { c, b, inv_sqrt_pi }))
-                        }
-                    };
-                    *acc = self.add_opt(*acc, t);
-                }
-            }
-            let sum = Cx { re, im };
+            let sum = match self.order {
+                Order::Expanded => self.term_sum(terms, &atom, inv_sqrt_pi, &mut rmemo),
+                Order::Horner => self.horner(terms, &atom, inv_sqrt_pi, &mut rmemo),
+            };
             let prod = if cpart.is_empty() {
                 sum
             } else {
@@ -323,6 +335,80 @@ impl Program {
             };
         }
         total
+    }
+
+    /// `Σ k · monomial` over the terms, in order (real and imaginary parts of `k`).
+    fn term_sum(
+        &mut self,
+        terms: Vec<(SparseMono, Num)>,
+        atom: &dyn Fn(usize) -> Cx,
+        inv_sqrt_pi: bool,
+        rmemo: &mut HashMap<SparseMono, Id>,
+    ) -> Cx {
+        let (mut re, mut im) = (None, None);
+        for (rpart, k) in terms {
+            let mono = self.real_monomial(&rpart, atom, rmemo);
+            for (part, acc) in [(k.re(), &mut re), (k.im(), &mut im)] {
+                if part.is_zero() {
+                    continue;
+                }
+                let t = match mono {
+                    Some(x) => self.scale(x, &part, inv_sqrt_pi),
+                    None => {
+                        let (c, b) = part.as_single_real().expect("single radicand");
+                        Some(self.constant(Const { c, b, inv_sqrt_pi }))
+                    }
+                };
+                *acc = self.add_opt(*acc, t);
+            }
+        }
+        Cx { re, im }
+    }
+
+    /// [`Order::Horner`]: factor out the real variable that occurs in most terms
+    /// (ties: the lowest slot), `p = x·p₁ + p₀`, until no variable is shared.
+    fn horner(
+        &mut self,
+        terms: Vec<(SparseMono, Num)>,
+        atom: &dyn Fn(usize) -> Cx,
+        inv_sqrt_pi: bool,
+        rmemo: &mut HashMap<SparseMono, Id>,
+    ) -> Cx {
+        let mut count: BTreeMap<usize, usize> = BTreeMap::new();
+        for (m, _) in &terms {
+            for &(v, _) in m {
+                *count.entry(v).or_default() += 1;
+            }
+        }
+        let best = count
+            .iter()
+            .filter(|(_, &c)| c >= 2)
+            .max_by_key(|(&v, &c)| (c, core::cmp::Reverse(v)))
+            .map(|(&v, _)| v);
+        let Some(v) = best else {
+            return self.term_sum(terms, atom, inv_sqrt_pi, rmemo);
+        };
+        let (mut with, mut without) = (Vec::new(), Vec::new());
+        for (mut m, k) in terms {
+            match m.iter().position(|&(u, _)| u == v) {
+                Some(i) => {
+                    m[i].1 -= 1;
+                    if m[i].1 == 0 {
+                        m.remove(i);
+                    }
+                    with.push((m, k));
+                }
+                None => without.push((m, k)),
+            }
+        }
+        let x = atom(v).re.expect("real atom");
+        let w = self.horner(with, atom, inv_sqrt_pi, rmemo);
+        let (wr, wi) = (self.mul_opt(w.re, Some(x)), self.mul_opt(w.im, Some(x)));
+        let o = self.horner(without, atom, inv_sqrt_pi, rmemo);
+        Cx {
+            re: self.add_opt(wr, o.re),
+            im: self.add_opt(wi, o.im),
+        }
     }
 
     fn real_monomial(

@@ -5,7 +5,7 @@
 
 use crate::derive::{self, idx, Form, Forms, L};
 use crate::exact::{Num, Poly, Rational, Var};
-use crate::ir::{Cx, Id, Node, Program};
+use crate::ir::{Cx, Id, Node, Order, Program};
 use crate::proofs::Proof;
 
 /// A kernel family.
@@ -83,6 +83,8 @@ pub struct KernelProgram {
     /// Whether the outputs are divided by `(q·q)²` (quaternion forms; `q·q` for
     /// [`Kernel::Frame`]).
     pub normalizes: bool,
+    /// The operation order its polynomials were built in.
+    pub order: Order,
 }
 
 impl KernelProgram {
@@ -295,14 +297,34 @@ fn s2l2_scale() -> Num {
     Num::sqrt_rat(Rational::new(4, 5))
 }
 
-/// Builds the program of a kernel in a form.
+/// The operation order chosen for a kernel in a form (`codegen/src/orders.rs`,
+/// generated from measured f32 errors by `s2l2-codegen --write`); expanded when
+/// the table has no entry.
+pub fn chosen_order(kernel: Kernel, form: Form) -> Order {
+    let name = format!("{}_{}", kernel.name(), form.name());
+    crate::orders::CHOSEN
+        .iter()
+        .find(|(n, _)| *n == name)
+        .map_or(Order::Expanded, |&(_, o)| o)
+}
+
+/// The source of the compiled-in order table (to detect that `--write` changed it).
+pub const ORDERS_RS: &str = include_str!("orders.rs");
+
+/// Builds the program of a kernel in a form, in its [`chosen_order`].
 pub fn build(kernel: Kernel, form: Form, f: &Forms) -> KernelProgram {
+    build_with(kernel, form, f, chosen_order(kernel, form))
+}
+
+/// Builds the program of a kernel in a form with the given operation order.
+pub fn build_with(kernel: Kernel, form: Form, f: &Forms, order: Order) -> KernelProgram {
     if kernel == Kernel::Frame {
-        return build_frame(form);
+        return build_frame(form, order);
     }
     let names = input_names(kernel, form);
     let refs: Vec<&str> = names.iter().map(|s| s.as_str()).collect();
     let mut p = Program::new(&refs);
+    p.order = order;
     let n_frame = frame_input_names(form).len();
     let ms: Vec<i32> = (-L..=L).collect();
     let quat = form == Form::Quaternion || derive::field_quaternion(form).is_some();
@@ -389,14 +411,16 @@ pub fn build(kernel: Kernel, form: Form, f: &Forms) -> KernelProgram {
         form,
         program: p,
         normalizes: quat,
+        order,
     }
 }
 
 /// The frame kernel of a direction form: `x̂, ŷ = R(q)ẑ-free columns / (q·q)` with the
 /// field's quaternion `q(ω)`, and `ω̂ = ω` (the input, exact). Outputs column by column,
 /// `cols[c][r] = F_rc`.
-fn build_frame(form: Form) -> KernelProgram {
+fn build_frame(form: Form, order: Order) -> KernelProgram {
     let mut p = Program::new(&["x", "y", "z"]);
+    p.order = order;
     let q = quaternion_nodes(&mut p, form);
     let zero: Vec<(Var, Poly)> = (0..4)
         .filter(|&i| q[i].is_none())
@@ -432,6 +456,7 @@ fn build_frame(form: Form) -> KernelProgram {
         form,
         program: p,
         normalizes: true,
+        order,
     }
 }
 

@@ -19,6 +19,7 @@ pub mod interp;
 pub mod ir;
 pub mod kernel_docs;
 pub mod kernels;
+mod orders;
 pub mod proofs;
 
 pub use derive::Form;

@@ -139,6 +139,11 @@ fn docs(write: bool) -> Result<(), String> {
             stale.push(rel);
         }
     }
+    // The orders are compiled in: a rewritten orders.rs takes effect on the next build.
+    let orders_rs = std::fs::read_to_string(root.join("codegen/src/orders.rs")).unwrap_or_default();
+    if write && orders_rs != s2l2_codegen::kernels::ORDERS_RS {
+        return Err("codegen/src/orders.rs changed (another operation order was chosen): run `cargo run -p s2l2-codegen -- --write` again so that the samples are built with it".into());
+    }
     if stale.is_empty() {
         Ok(())
     } else {
