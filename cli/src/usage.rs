@@ -34,8 +34,9 @@ kernels, as one source file (stdout, or FILE written atomically).
                      sh2 (theta-phi, euler, quaternion, matrix), wigner-d2
                      (euler, quaternion, matrix), encode and decode (those
                      four and upper, geodesic-lower, duff-lower: a unit
-                     direction with the geodesic/Duff frame field); a bare
-                     KERNEL means all its forms
+                     direction with the geodesic/Duff frame field), frame
+                     (upper, geodesic-lower, duff-lower: that field's frame
+                     itself); a bare KERNEL means all its forms
   --precision P      f32 or f64 (default: f32 for glsl and wgsl, else f64)
   --out FILE         write FILE instead of stdout
   -h, --help         print this help

@@ -857,6 +857,24 @@ fn emit_writes_a_c_header_and_rejects_bad_options() {
     assert!(
         o.status.success() && String::from_utf8_lossy(&o.stdout).contains("fn s2l2_sh2_matrix")
     );
+    // The frame-field kernels, by CLI names.
+    let o = std::process::Command::new(env!("CARGO_BIN_EXE_s2l2"))
+        .args([
+            "emit",
+            "--lang",
+            "numpy",
+            "--kernels",
+            "frame:duff-lower+upper",
+        ])
+        .output()
+        .unwrap();
+    let text = String::from_utf8_lossy(&o.stdout);
+    assert!(
+        o.status.success()
+            && text.contains("def frame_duff_lower(")
+            && text.contains("def frame_upper(")
+    );
+    assert!(!text.contains("def frame_geodesic_lower("));
     for args in [
         vec![
             "emit",
@@ -870,6 +888,7 @@ fn emit_writes_a_c_header_and_rejects_bad_options() {
         vec!["emit", "--lang", "fortran", "--kernels", "sh2"],
         vec!["emit", "--kernels", "sh2"],
         vec!["emit", "--lang", "c", "--kernels", "wigner-d2:theta-phi"],
+        vec!["emit", "--lang", "c", "--kernels", "frame:matrix"],
         vec!["emit", "--lang", "c", "--lang", "c", "--kernels", "sh2"],
     ] {
         let o = std::process::Command::new(env!("CARGO_BIN_EXE_s2l2"))
