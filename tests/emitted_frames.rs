@@ -1,14 +1,26 @@
 //! The emitted `frame_*` kernels (`kernels!(… frame(…))`, the same programs that
 //! `s2l2 emit` prints for C, CUDA, GLSL, WGSL and NumPy) against the hand-written
 //! frame fields of `s2l2::FrameField`, on each kernel's hemisphere, including the
-//! poles, the equator (z = ±0) and directions next to the south pole.
+//! poles, the equator (z = ±0) and directions next to the south pole; the
+//! square-root fields (θφ, φθ, perspective, and the cube map through perspective)
+//! everywhere off their singular sets.
 
 use glam::{DVec3, Vec3};
 use proptest::prelude::*;
 use s2l2::FrameField;
 
 mod f64k {
-    s2l2_macros::kernels!(precision = f64, frame(upper, geodesic_lower, duff_lower));
+    s2l2_macros::kernels!(
+        precision = f64,
+        frame(
+            upper,
+            geodesic_lower,
+            duff_lower,
+            theta_phi_field,
+            phi_theta_field,
+            perspective
+        )
+    );
 }
 mod f32k {
     s2l2_macros::kernels!(precision = f32, frame(upper, geodesic_lower, duff_lower));
@@ -61,8 +73,66 @@ fn check64(w: DVec3, tol: f64) -> Result<(), TestCaseError> {
     Ok(())
 }
 
+/// The square-root frame kernels against `FrameField` (relative tolerance `tol`).
+fn check_sqrt64(w: DVec3, up: DVec3, tol: f64) -> Result<(), TestCaseError> {
+    let a = w.to_array();
+    if w.x != 0.0 || w.y != 0.0 {
+        let d = max_diff(
+            f64k::frame_theta_phi_field(a),
+            cols64(FrameField::ThetaPhi.frame(w)),
+        );
+        prop_assert!(d <= tol, "θφ at {w}: {d:e}");
+        let d = max_diff(
+            f64k::frame_phi_theta_field(a),
+            cols64(FrameField::PhiTheta.frame(w)),
+        );
+        prop_assert!(d <= tol, "φθ at {w}: {d:e}");
+    }
+    if up.cross(w).length() > 1e-6 * up.length() {
+        let field = FrameField::Perspective { up: up.to_array() };
+        let d = max_diff(
+            f64k::frame_perspective(a, up.to_array()),
+            cols64(field.frame(w)),
+        );
+        prop_assert!(d <= tol, "perspective up {up} at {w}: {d:e}");
+    }
+    Ok(())
+}
+
+/// The cube-map field's up vector on ω's face (`s2l2::frame_field`'s face rule).
+fn cube_up(w: DVec3) -> DVec3 {
+    let m = w.x.abs().max(w.y.abs());
+    if w.z > 0.0 && w.z >= m {
+        DVec3::NEG_Y
+    } else if w.z < 0.0 && -w.z >= m {
+        DVec3::Y
+    } else {
+        DVec3::Z
+    }
+}
+
 proptest! {
     #![proptest_config(ProptestConfig::with_cases(2000))]
+
+    #[test]
+    fn f64_sqrt_frames_are_the_fields(
+        theta in 0.0..std::f64::consts::PI,
+        phi in -3.2..3.2f64,
+        up in prop::array::uniform3(-2.0..2.0f64),
+    ) {
+        check_sqrt64(unit(theta, phi), DVec3::from_array(up), 4e-15)?;
+    }
+
+    #[test]
+    fn the_cube_map_field_is_perspective_with_the_face_up_vector(
+        theta in 0.0..std::f64::consts::PI,
+        phi in -3.2..3.2f64,
+    ) {
+        let w = unit(theta, phi);
+        let k = f64k::frame_perspective(w.to_array(), cube_up(w).to_array());
+        let d = max_diff(k, cols64(FrameField::CubeMap.frame(w)));
+        prop_assert!(d <= 4e-15, "{w}: {d:e}");
+    }
 
     #[test]
     fn f64_frames_are_the_fields(theta in 0.0..std::f64::consts::PI, phi in -3.2..3.2f64) {
@@ -106,7 +176,13 @@ fn hard_directions() {
         unit(std::f64::consts::PI - 1e-7, 2.0),
     ] {
         check64(w.normalize(), 2e-15).unwrap();
+        check_sqrt64(w.normalize(), DVec3::new(0.0, 1.0, 0.0), 4e-15).unwrap();
+        check_sqrt64(w.normalize(), DVec3::new(0.0, 0.0, -3.0), 4e-15).unwrap();
     }
+    // Singular sets: the poles (θφ, φθ) and ω ∥ u (perspective) give NaN.
+    assert!(f64k::frame_theta_phi_field([0.0, 0.0, 1.0])[0][0].is_nan());
+    assert!(f64k::frame_phi_theta_field([0.0, 0.0, -1.0])[1][0].is_nan());
+    assert!(f64k::frame_perspective([0.0, 0.0, 1.0], [0.0, 0.0, 2.0])[0][0].is_nan());
     // The geodesic field's singular south pole: 0/0 in the kernel (documented), the
     // library returns the limit along φ = 0.
     assert!(f64k::frame_geodesic_lower([0.0, 0.0, -1.0])[0][0].is_nan());

@@ -94,6 +94,9 @@ fn encode_from_oracle(y: &[f64]) -> Vec<f64> {
 pub fn cases(v: &Verified, data: &Path, k: Kernel, f: Form) -> Result<Vec<Case>, String> {
     let frame = match f {
         Form::Upper | Form::GeodesicLower | Form::DuffLower => None,
+        Form::ThetaPhiField | Form::PhiThetaField | Form::Perspective => {
+            return sqrt_field_cases(data, f);
+        }
         _ => Some(f),
     };
     let Some(frame) = frame else {
@@ -150,6 +153,42 @@ pub fn cases(v: &Verified, data: &Path, k: Kernel, f: Form) -> Result<Vec<Case>,
             }
         })
         .collect())
+}
+
+/// The cases of the square-root frame kernels: every direction ω̂ of the ₂Y₂ₘ
+/// matrix rows (both hemispheres) except the field's singular set (the poles;
+/// ω ∥ u), with the up vectors ẑ, ŷ and (0.3, −0.5, 0.8) in turn for the
+/// perspective field.
+fn sqrt_field_cases(data: &Path, f: Form) -> Result<Vec<Case>, String> {
+    const UPS: [[f64; 3]; 3] = [[0.0, 0.0, 1.0], [0.0, 1.0, 0.0], [0.3, -0.5, 0.8]];
+    let rows = load(data, "sh2_matrix", 9)?;
+    let mut out = Vec::new();
+    for (i, (class, x, _)) in rows.into_iter().enumerate() {
+        let w = vec![x[2], x[5], x[8]];
+        let input = if f == Form::Perspective {
+            let u = UPS[i % 3];
+            let c = [
+                u[1] * w[2] - u[2] * w[1],
+                u[2] * w[0] - u[0] * w[2],
+                u[0] * w[1] - u[1] * w[0],
+            ];
+            if c.iter().map(|e| e * e).sum::<f64>() < 1e-24 {
+                continue;
+            }
+            [w, u.to_vec()].concat()
+        } else {
+            if w[0] * w[0] + w[1] * w[1] < 1e-24 {
+                continue;
+            }
+            w
+        };
+        out.push(Case {
+            class,
+            input,
+            oracle: None,
+        });
+    }
+    Ok(out)
 }
 
 /// Max absolute difference.

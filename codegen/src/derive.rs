@@ -33,6 +33,14 @@ pub enum Form {
     GeodesicLower,
     /// A unit direction with z ≤ −0 and Duff's frame field (Eq. 36, lower branch).
     DuffLower,
+    /// A unit direction and the θφ frame field (Eq. 1a), through `√(x² + y²)`
+    /// (frame kernels only).
+    ThetaPhiField,
+    /// A unit direction and the φθ frame field (Eq. 1b, 37) (frame kernels only).
+    PhiThetaField,
+    /// A unit direction and an up vector `u`: the Mitsuba-perspective field
+    /// (Eq. 33), `x̂ = normalize(u × ω)`, `ŷ = ω × x̂` (frame kernels only).
+    Perspective,
 }
 
 impl Form {
@@ -40,6 +48,9 @@ impl Form {
     pub const ALL: [Form; 4] = [Form::ThetaPhi, Form::Euler, Form::Quaternion, Form::Matrix];
     /// The direction-plus-field forms (trig-free, sqrt-free).
     pub const FIELDS: [Form; 3] = [Form::Upper, Form::GeodesicLower, Form::DuffLower];
+    /// The direction-plus-field forms that need a square root (frame kernels only).
+    pub const SQRT_FIELDS: [Form; 3] =
+        [Form::ThetaPhiField, Form::PhiThetaField, Form::Perspective];
 
     /// The option/CLI name (`theta_phi`, `euler`, `quaternion`, `matrix`).
     pub fn name(self) -> &'static str {
@@ -51,6 +62,9 @@ impl Form {
             Form::Upper => "upper",
             Form::GeodesicLower => "geodesic_lower",
             Form::DuffLower => "duff_lower",
+            Form::ThetaPhiField => "theta_phi_field",
+            Form::PhiThetaField => "phi_theta_field",
+            Form::Perspective => "perspective",
         }
     }
 
@@ -59,6 +73,7 @@ impl Form {
         Form::ALL
             .into_iter()
             .chain(Form::FIELDS)
+            .chain(Form::SQRT_FIELDS)
             .find(|f| f.name() == s)
     }
 }

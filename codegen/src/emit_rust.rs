@@ -58,6 +58,9 @@ pub fn doc(kp: &KernelProgram) -> String {
              `r = [r0, …, r11]` with `r0 = s0`, `r_{2m+5} + i r_{2m+6} = √(4π/5) conj(₂Y₂ₘ(F)) (s1 + i s2)`, `r11 = s3`.",
         Kernel::Decode => "S2L2 decode (Eq. 9): `r = [r0, …, r11]` → the Stokes vector `[s0, s1, s2, s3]` in the frame F, \
              `s1 + i s2 = √(4π/5) Σ_m ₂Y₂ₘ(F) (r_{2m+5} + i r_{2m+6})`.",
+        Kernel::Frame if Form::SQRT_FIELDS.contains(&kp.form) => {
+            "The frame field's frame F(ω) as its columns `[x̂, ŷ, ω̂]`, with ω̂ the input ω (exact); ω is not normalized."
+        }
         Kernel::Frame => "The frame field's frame F(ω) as its columns `[x̂, ŷ, ω̂]`: x̂ and ŷ are the first two \
              columns of R(q(ω))/(q·q), ω̂ is the input ω (exact). For a unit ω this is the field's frame (proved modulo \
              x² + y² + z² = 1); ω is not normalized.",
@@ -86,6 +89,21 @@ pub fn doc(kp: &KernelProgram) -> String {
         Form::Matrix => {
             "Input: the columns `[x̂, ŷ, ω̂]` of F. The result is a quadratic form in the entries, exact \
              for a rotation matrix; a non-orthonormal input is not projected."
+        }
+        Form::ThetaPhiField => {
+            "Input: a unit direction ω = (x, y, z); the θφ field (Eq. 1a) F = R_z(φ) R_y(θ): with \
+             ρ = √(x² + y²), x̂ = (z x/ρ, z y/ρ, −ρ), ŷ = (−y/ρ, x/ρ, 0). NaN at the poles (ρ = 0), \
+             the field's singular set (s2l2::FrameField returns the limit along φ = 0 there)."
+        }
+        Form::PhiThetaField => {
+            "Input: a unit direction ω; the φθ field (Eq. 1b, 37) F = R_z(φ) R_y(θ) R_z(π/2): the θφ \
+             frame's (ŷ, −x̂). NaN at the poles, the field's singular set."
+        }
+        Form::Perspective => {
+            "Input: a unit direction ω and an up vector u (any length); the Mitsuba-perspective field \
+             (Eq. 33): x̂ = (u × ω)/|u × ω|, ŷ = ω × x̂. NaN where ω ∥ u, the field's singular set. The \
+             cube-map field (Eq. 34) is this field with u = −ŷ_g on the +z face, +ŷ_g on the −z face \
+             and ẑ_g on the side faces."
         }
     };
     let ops = kp.program.op_counts();
@@ -130,9 +148,21 @@ pub fn function(kp: &KernelProgram, p: Precision, math: Option<&TokenStream>) ->
             let qs: Vec<_> = (0..4).map(inp).collect();
             (quote!(q: [#t; 4]), quote!(let [#(#qs),*] = q;))
         }
-        Form::Upper | Form::GeodesicLower | Form::DuffLower => {
+        Form::Upper
+        | Form::GeodesicLower
+        | Form::DuffLower
+        | Form::ThetaPhiField
+        | Form::PhiThetaField => {
             let ws: Vec<_> = (0..3).map(inp).collect();
             (quote!(w: [#t; 3]), quote!(let [#(#ws),*] = w;))
+        }
+        Form::Perspective => {
+            let ws: Vec<_> = (0..3).map(inp).collect();
+            let us: Vec<_> = (3..6).map(inp).collect();
+            (
+                quote!(w: [#t; 3], u: [#t; 3]),
+                quote!(let [#(#ws),*] = w; let [#(#us),*] = u;),
+            )
         }
         Form::Matrix => {
             // cols[c][r] = F_rc.
@@ -194,6 +224,13 @@ pub fn function(kp: &KernelProgram, p: Precision, math: Option<&TokenStream>) ->
                 let a = id(*a);
                 let one = Literal::f64_unsuffixed(1.0);
                 quote!(#one / #a)
+            }
+            Node::Sqrt(a) => {
+                let a = id(*a);
+                match math {
+                    Some(m) => quote!(#m::sqrt(#a)),
+                    None => quote!(#t::sqrt(#a)),
+                }
             }
             Node::SinCos { input, half } => {
                 let x = format_ident!("{}", prog.inputs[*input]);

@@ -27,6 +27,8 @@ pub trait Real: Copy + std::fmt::Debug {
     fn neg(self) -> Self;
     /// `1 / a`.
     fn recip(self) -> Self;
+    /// `√a` (correctly rounded).
+    fn sqrt(self) -> Self;
     /// `a · 0.5` (exact).
     fn half(self) -> Self;
     /// `(sin a, cos a)`.
@@ -84,6 +86,9 @@ macro_rules! real {
             fn recip(self) -> $t {
                 1.0 / self
             }
+            fn sqrt(self) -> $t {
+                $t::sqrt(self)
+            }
             fn half(self) -> $t {
                 self * 0.5
             }
@@ -126,6 +131,7 @@ pub fn eval<T: Real>(program: &Program, inputs: &[T]) -> Vec<T> {
             Node::Mul(a, b) => v[a].0.mul(v[b].0),
             Node::Neg(a) => v[a].0.neg(),
             Node::Recip(a) => v[a].0.recip(),
+            Node::Sqrt(a) => v[a].0.sqrt(),
             Node::SinCos { input, half } => {
                 let x = if half {
                     inputs[input].half()

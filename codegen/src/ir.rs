@@ -36,6 +36,8 @@ pub enum Node {
     Neg(Id),
     /// `1 / a`.
     Recip(Id),
+    /// `√a`.
+    Sqrt(Id),
     /// `(sin x, cos x)` of the i-th input `x` (or of `x / 2` when `half`).
     SinCos {
         /// Input index.
@@ -58,6 +60,8 @@ pub struct Evaluated {
     pub outputs: Vec<(Poly, u32)>,
     /// The arguments of the `Recip` nodes (each `Recip` evaluates to `rho`).
     pub reciprocals: Vec<Poly>,
+    /// The arguments of the `Sqrt` nodes (each `Sqrt` evaluates to `sq`).
+    pub sqrts: Vec<Poly>,
 }
 
 /// A complex value as two optional real nodes (`None` is an exact zero).
@@ -505,7 +509,9 @@ impl Program {
             live[id] = true;
             match self.nodes[id] {
                 Node::Add(a, b) | Node::Sub(a, b) | Node::Mul(a, b) => stack.extend([a, b]),
-                Node::Neg(a) | Node::Recip(a) | Node::Sin(a) | Node::Cos(a) => stack.push(a),
+                Node::Neg(a) | Node::Recip(a) | Node::Sqrt(a) | Node::Sin(a) | Node::Cos(a) => {
+                    stack.push(a)
+                }
                 _ => {}
             }
         }
@@ -522,6 +528,7 @@ impl Program {
                 Node::Mul(..) => c.mul += 1,
                 Node::Neg(_) => c.neg += 1,
                 Node::Recip(_) => c.div += 1,
+                Node::Sqrt(_) => c.sqrt += 1,
                 Node::SinCos { .. } => c.sincos += 1,
                 _ => {}
             }
@@ -541,6 +548,7 @@ impl Program {
     ) -> Result<Evaluated, String> {
         let mut vals: Vec<(Poly, Option<u32>)> = Vec::with_capacity(self.nodes.len());
         let mut recips = Vec::new();
+        let mut sqrts = Vec::new();
         let live = self.live();
         for (i, n) in self.nodes.iter().enumerate() {
             if !live[i] {
@@ -594,6 +602,13 @@ impl Program {
                     recips.push(vals[*a].0.clone());
                     (Poly::var("rho"), Some(0))
                 }
+                Node::Sqrt(a) => {
+                    if vals[*a].1.unwrap_or(0) != 0 {
+                        return Err("square root of a π-scaled value".into());
+                    }
+                    sqrts.push(vals[*a].0.clone());
+                    (Poly::var("sq"), Some(0))
+                }
                 Node::SinCos { .. } => (Poly::zero(), Some(0)),
                 Node::Sin(a) | Node::Cos(a) => {
                     let Node::SinCos { input, half } = self.nodes[*a] else {
@@ -613,6 +628,7 @@ impl Program {
         Ok(Evaluated {
             outputs,
             reciprocals: recips,
+            sqrts,
         })
     }
 }
@@ -628,6 +644,8 @@ pub struct OpCounts {
     pub neg: usize,
     /// Divisions (reciprocals).
     pub div: usize,
+    /// Square roots.
+    pub sqrt: usize,
     /// `sin_cos` calls.
     pub sincos: usize,
 }

@@ -126,6 +126,7 @@ pub fn readme(
         r.insert("mul", s(c.mul));
         r.insert("neg", s(c.neg));
         r.insert("div", s(c.div));
+        r.insert("sqrt", s(c.sqrt));
         r.insert("sincos", s(c.sincos));
         let mut notes = Vec::new();
         if m.f32_skipped > 0 {

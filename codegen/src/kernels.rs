@@ -55,7 +55,7 @@ impl Kernel {
             Kernel::Sh2 => &Form::ALL,
             Kernel::Encode | Kernel::Decode => &S2L2_FORMS,
             Kernel::WignerD2 => &[Form::Euler, Form::Quaternion, Form::Matrix],
-            Kernel::Frame => &Form::FIELDS,
+            Kernel::Frame => &FRAME_FORMS,
         }
     }
 }
@@ -69,6 +69,17 @@ const S2L2_FORMS: [Form; 7] = [
     Form::Upper,
     Form::GeodesicLower,
     Form::DuffLower,
+];
+
+/// Forms of the frame kernels: the trig- and sqrt-free fields, then those
+/// through one square root.
+const FRAME_FORMS: [Form; 6] = [
+    Form::Upper,
+    Form::GeodesicLower,
+    Form::DuffLower,
+    Form::ThetaPhiField,
+    Form::PhiThetaField,
+    Form::Perspective,
 ];
 
 /// A built kernel.
@@ -115,9 +126,12 @@ pub fn frame_input_names(form: Form) -> Vec<String> {
         Form::Matrix => (0..3)
             .flat_map(|r| (0..3).map(move |c| format!("f{r}{c}")))
             .collect(),
-        Form::Upper | Form::GeodesicLower | Form::DuffLower => {
-            vec!["x".into(), "y".into(), "z".into()]
-        }
+        Form::Upper
+        | Form::GeodesicLower
+        | Form::DuffLower
+        | Form::ThetaPhiField
+        | Form::PhiThetaField => vec!["x".into(), "y".into(), "z".into()],
+        Form::Perspective => ["x", "y", "z", "ux", "uy", "uz"].map(String::from).to_vec(),
     }
 }
 
@@ -250,6 +264,9 @@ fn frame_atoms(p: &mut Program, form: Form, conj_w: bool, real_entries: bool) ->
                 (derive::fvar(i / 3, i % 3), Cx::real(id))
             })
             .collect(),
+        Form::ThetaPhiField | Form::PhiThetaField | Form::Perspective => {
+            unreachable!("frame kernels only")
+        }
         Form::Matrix => (0..3)
             .map(|j| {
                 let (x, y) = (p.input(3 * j), p.input(3 * j + 1));
@@ -289,6 +306,9 @@ fn sh2_formal(f: &Forms, form: Form, m: i32, conj: bool) -> Poly {
             }
             y
         }
+        Form::ThetaPhiField | Form::PhiThetaField | Form::Perspective => {
+            unreachable!("frame kernels only")
+        }
     }
 }
 
@@ -319,6 +339,9 @@ pub fn build(kernel: Kernel, form: Form, f: &Forms) -> KernelProgram {
 /// Builds the program of a kernel in a form with the given operation order.
 pub fn build_with(kernel: Kernel, form: Form, f: &Forms, order: Order) -> KernelProgram {
     if kernel == Kernel::Frame {
+        if Form::SQRT_FIELDS.contains(&form) {
+            return build_sqrt_frame(form, order);
+        }
         return build_frame(form, order);
     }
     let names = input_names(kernel, form);
@@ -460,6 +483,188 @@ fn build_frame(form: Form, order: Order) -> KernelProgram {
     }
 }
 
+/// The frame kernels through one square root, outputs column by column:
+/// θφ: `ρ = √(x² + y²)`, `x̂ = (z x/ρ, z y/ρ, −ρ)`, `ŷ = (−y/ρ, x/ρ, 0)` (Eq. 1a);
+/// φθ: `(ŷ, −x̂)` of θφ (Eq. 1b); perspective: `c = u × ω`, `x̂ = c/|c|`,
+/// `ŷ = ω × x̂` (Eq. 33). `ω̂ = ω` (the input) in each.
+fn build_sqrt_frame(form: Form, order: Order) -> KernelProgram {
+    let names = frame_input_names(form);
+    let refs: Vec<&str> = names.iter().map(|s| s.as_str()).collect();
+    let mut p = Program::new(&refs);
+    p.order = order;
+    let w: [Id; 3] = core::array::from_fn(|i| p.input(i));
+    let cross = |p: &mut Program, a: [Id; 3], b: [Id; 3]| -> [Id; 3] {
+        core::array::from_fn(|i| {
+            let (j, k) = ((i + 1) % 3, (i + 2) % 3);
+            let l = p.mul(a[j], b[k]);
+            let r = p.mul(a[k], b[j]);
+            p.sub(l, r)
+        })
+    };
+    let cols: [[Option<Id>; 3]; 3] = match form {
+        Form::ThetaPhiField | Form::PhiThetaField => {
+            let [x, y, z] = w;
+            let (xx, yy) = (p.mul(x, x), p.mul(y, y));
+            let r2 = p.add(xx, yy);
+            let rho = p.node(Node::Sqrt(r2));
+            let inv = p.node(Node::Recip(rho));
+            let (zx, zy) = (p.mul(z, x), p.mul(z, y));
+            let xh = [Some(p.mul(zx, inv)), Some(p.mul(zy, inv)), Some(p.neg(rho))];
+            let yi = p.mul(y, inv);
+            let yh = [Some(p.neg(yi)), Some(p.mul(x, inv)), None];
+            let wc = w.map(Some);
+            if form == Form::ThetaPhiField {
+                [xh, yh, wc]
+            } else {
+                let nx = xh.map(|e| e.map(|e| p.neg(e)));
+                [yh, nx, wc]
+            }
+        }
+        Form::Perspective => {
+            let u: [Id; 3] = core::array::from_fn(|i| p.input(3 + i));
+            let c = cross(&mut p, u, w);
+            let sq: Vec<Id> = c.iter().map(|&e| p.mul(e, e)).collect();
+            let s01 = p.add(sq[0], sq[1]);
+            let n2 = p.add(s01, sq[2]);
+            let n = p.node(Node::Sqrt(n2));
+            let inv = p.node(Node::Recip(n));
+            let xh = c.map(|e| p.mul(e, inv));
+            let yh = cross(&mut p, w, xh);
+            [xh.map(Some), yh.map(Some), w.map(Some)]
+        }
+        _ => unreachable!("not a square-root field"),
+    };
+    for col in cols {
+        for e in col {
+            p.output(e);
+        }
+    }
+    KernelProgram {
+        kernel: Kernel::Frame,
+        form,
+        program: p,
+        normalizes: false,
+        order,
+    }
+}
+
+/// `a × b` of polynomial vectors.
+fn poly_cross(a: &[Poly; 3], b: &[Poly; 3]) -> [Poly; 3] {
+    core::array::from_fn(|i| {
+        let (j, k) = ((i + 1) % 3, (i + 2) % 3);
+        &(&a[j] * &b[k]) - &(&a[k] * &b[j])
+    })
+}
+
+/// `a · b` of 3×3 polynomial matrices (rows).
+fn poly_matmul(a: &[[Poly; 3]; 3], b: &[[Poly; 3]; 3]) -> [[Poly; 3]; 3] {
+    core::array::from_fn(|r| {
+        core::array::from_fn(|c| (0..3).fold(Poly::zero(), |acc, k| acc + &a[r][k] * &b[k][c]))
+    })
+}
+
+/// Proves a square-root frame kernel. θφ, φθ: with ω = (sin θ cos φ, sin θ sin φ,
+/// cos θ) in half-angle variables, `√(x² + y²) = sin θ = 2CS` (θ ∈ [0, π]), every
+/// output times `sin θ` equals `sin θ` times the entry of `R_z(φ) R_y(θ)` (·`R_z(π/2)`
+/// for φθ) — the matrix product, not its columns written out — modulo
+/// C² + S² = 1. Perspective: the outputs are exactly `(u × ω)/√|u × ω|²`,
+/// `ω × x̂` and ω.
+fn prove_sqrt_frame(kp: &KernelProgram) -> Result<usize, String> {
+    let names = frame_input_names(kp.form);
+    let inputs: Vec<Poly> = names.iter().map(|n| Poly::var(n)).collect();
+    let ev = kp.program.eval_symbolic(&inputs, &|_, _| {
+        panic!("s2l2-codegen: trig in a frame kernel")
+    })?;
+    if ev.sqrts.len() != 1 || ev.reciprocals != [Poly::var("sq")] {
+        return Err("expected one square root and the reciprocal of it".into());
+    }
+    let (rho, sq) = (Poly::var("rho"), Poly::var("sq"));
+    let w = [inputs[0].clone(), inputs[1].clone(), inputs[2].clone()];
+    let mut terms = 0;
+    if kp.form == Form::Perspective {
+        let u = [inputs[3].clone(), inputs[4].clone(), inputs[5].clone()];
+        let c = poly_cross(&u, &w);
+        let n2 = c.iter().fold(Poly::zero(), |acc, e| acc + e.pow(2));
+        if ev.sqrts[0] != n2 {
+            return Err("the square root is not √|u × ω|²".into());
+        }
+        let xh: [Poly; 3] = core::array::from_fn(|i| &c[i] * &rho);
+        let yh = poly_cross(&w, &xh);
+        let want: Vec<&Poly> = xh.iter().chain(&yh).chain(&w).collect();
+        for (i, (got, _)) in ev.outputs.iter().enumerate() {
+            terms += got.n_terms();
+            if got != want[i] {
+                return Err(format!("output {i} is not Eq. 33's frame"));
+            }
+        }
+        return Ok(terms);
+    }
+    if ev.sqrts[0] != &w[0].pow(2) + &w[1].pow(2) {
+        return Err("the square root is not √(x² + y²)".into());
+    }
+    // Half-angle substitution: cos θ = C² − S², sin θ = 2CS, e^{iφ} = u.
+    let (c, s, u) = (Poly::var("C"), Poly::var("S"), Poly::var("u"));
+    let ub = u.conj();
+    let half = Rational::new(1, 2);
+    let cos_t = &c.pow(2) - &s.pow(2);
+    let sin_t = (&c * &s).scale_rat(Rational::int(2));
+    let cos_p = (&u + &ub).scale_rat(half);
+    let sin_p = (&u - &ub).scale(&Num::i().scale(Rational::new(-1, 2)));
+    let zero = Poly::zero;
+    let one = || Poly::int(1);
+    let rz = [
+        [cos_p.clone(), -sin_p.clone(), zero()],
+        [sin_p.clone(), cos_p.clone(), zero()],
+        [zero(), zero(), one()],
+    ];
+    let ry = [
+        [cos_t.clone(), zero(), sin_t.clone()],
+        [zero(), one(), zero()],
+        [-sin_t.clone(), zero(), cos_t.clone()],
+    ];
+    let mut f = poly_matmul(&rz, &ry);
+    if kp.form == Form::PhiThetaField {
+        let rz90 = [
+            [zero(), -one(), zero()],
+            [one(), zero(), zero()],
+            [zero(), zero(), one()],
+        ];
+        f = poly_matmul(&f, &rz90);
+    }
+    let map = [
+        (Var::named("x"), &sin_t * &cos_p),
+        (Var::named("y"), &sin_t * &sin_p),
+        (Var::named("z"), cos_t.clone()),
+        (Var::named("sq"), sin_t.clone()),
+    ];
+    for (i, (got, _)) in ev.outputs.iter().enumerate() {
+        let (col, row) = (i / 3, i % 3);
+        terms += got.n_terms();
+        // got = a + b·rho with rho = 1/sq: compare sq·got = sq·a + b.
+        let (mut a, mut b) = (Poly::zero(), Poly::zero());
+        for (m, k) in got.terms() {
+            let e = m[Var::named("rho").0 as usize];
+            let mut t = Poly::constant(k.clone());
+            for (v, &ex) in m.iter().enumerate() {
+                if ex != 0 && v != Var::named("rho").0 as usize {
+                    t = &t * &Poly::var_pow(Var(v as u8), ex);
+                }
+            }
+            match e {
+                0 => a = a + t,
+                1 => b = b + t,
+                _ => return Err(format!("output {i}: rho to a power > 1")),
+            }
+        }
+        let lhs = (&(&a * &sq) + &b).subst(&map);
+        let rhs = &f[row][col] * &sin_t;
+        if !(&lhs - &rhs).reduce_half_angle().is_zero() {
+            return Err(format!("output {i} is not the field's frame"));
+        }
+    }
+    Ok(terms)
+}
+
 /// Proves a frame kernel: the program is exactly `R(q)/(q·q)` (columns x̂, ŷ) and ω
 /// (column ω̂), and `R(q)·d = (q·q)·(d F_field)` on the unit sphere (`d = 1 ± z`), so
 /// the outputs are the field's frame for unit ω.
@@ -508,7 +713,9 @@ fn prove_frame(kp: &KernelProgram) -> Result<usize, String> {
 
 /// Proves that a kernel's program evaluates exactly to the derived form.
 pub fn prove(kp: &KernelProgram, f: &Forms) -> Proof {
-    let result = if kp.kernel == Kernel::Frame {
+    let result = if kp.kernel == Kernel::Frame && Form::SQRT_FIELDS.contains(&kp.form) {
+        prove_sqrt_frame(kp)
+    } else if kp.kernel == Kernel::Frame {
         prove_frame(kp)
     } else {
         prove_inner(kp, f)
@@ -522,12 +729,15 @@ pub fn prove(kp: &KernelProgram, f: &Forms) -> Proof {
             kp.program.nodes.len(),
             kp.form.name(),
             match (kp.kernel, kp.normalizes) {
+                (Kernel::Frame, false) => ", the field's frame (Eqs. 1a, 1b, 33)",
                 (Kernel::Frame, _) => ", and is the field's frame on the unit sphere",
                 (_, true) => ", divided by (q·q)²",
                 _ => "",
             }
         ),
-        method: if kp.kernel == Kernel::Frame {
+        method: if kp.kernel == Kernel::Frame && Form::SQRT_FIELDS.contains(&kp.form) {
+            "symbolic evaluation with √ → sq, 1/√ → rho; θφ/φθ: ω in half-angle variables, sq = sin θ = 2CS, sq·output = sin θ · (R_z(φ) R_y(θ) [R_z(π/2)]) modulo C² + S² = 1; perspective: exactly (u × ω)/√|u × ω|², ω × x̂, ω".into()
+        } else if kp.kernel == Kernel::Frame {
             "symbolic evaluation to R(q(ω))/(q·q) and ω; R(q)·d = (q·q)·(d F_field) modulo x² + y² + z² = 1".into()
         } else {
             "symbolic evaluation of the straight-line program back to exact polynomials; trig nodes map to C, S, e^{iα}".into()
@@ -596,6 +806,9 @@ fn prove_inner(kp: &KernelProgram, f: &Forms) -> Result<usize, String> {
             Form::ThetaPhi | Form::Euler => Poly::zero(),
             Form::Quaternion | Form::Upper | Form::GeodesicLower | Form::DuffLower => Poly::var(n),
             Form::Matrix => Poly::var_pow(derive::fvar(i / 3, i % 3), 1),
+            Form::ThetaPhiField | Form::PhiThetaField | Form::Perspective => {
+                unreachable!("frame kernels only")
+            }
         })
         .collect();
     let half = Rational::new(1, 2);

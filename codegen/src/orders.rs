@@ -30,4 +30,7 @@ pub(crate) const CHOSEN: &[(&str, Order)] = &[
     ("frame_upper", Order::Expanded),
     ("frame_geodesic_lower", Order::Expanded),
     ("frame_duff_lower", Order::Expanded),
+    ("frame_theta_phi_field", Order::Expanded),
+    ("frame_phi_theta_field", Order::Expanded),
+    ("frame_perspective", Order::Expanded),
 ];

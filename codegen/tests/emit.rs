@@ -303,9 +303,19 @@ fn c_case(kp: &KernelProgram, lang: Lang, p: Precision) -> String {
             decl += &format!("const {t} q[4] = {{{}}}; ", xs(0..4));
             args.push("q".to_string());
         }
-        Form::Upper | Form::GeodesicLower | Form::DuffLower => {
+        Form::Upper
+        | Form::GeodesicLower
+        | Form::DuffLower
+        | Form::ThetaPhiField
+        | Form::PhiThetaField => {
             decl += &format!("const {t} w[3] = {{{}}}; ", xs(0..3));
             args.push("w".to_string());
+        }
+        Form::Perspective => {
+            decl += &format!("const {t} w[3] = {{{}}}; ", xs(0..3));
+            decl += &format!("const {t} u[3] = {{{}}}; ", xs(3..6));
+            args.push("w".to_string());
+            args.push("u".to_string());
         }
         Form::Matrix => {
             let cols: Vec<String> = (0..3)
@@ -513,6 +523,8 @@ fn rust_args(kp: &KernelProgram, t: &str) -> String {
         Form::ThetaPhi | Form::Euler => (0..nf).map(x).collect::<Vec<_>>(),
         Form::Quaternion => vec![arr(0..4)],
         Form::Upper | Form::GeodesicLower | Form::DuffLower => vec![arr(0..3)],
+        Form::ThetaPhiField | Form::PhiThetaField => vec![arr(0..3)],
+        Form::Perspective => vec![arr(0..3), arr(3..6)],
         Form::Matrix => vec![format!(
             "[{}]",
             (0..3)
@@ -612,6 +624,8 @@ fn numpy_args(kp: &KernelProgram) -> String {
         Form::ThetaPhi | Form::Euler => (0..nf).map(|i| format!("X[:, {i}]")).collect(),
         Form::Quaternion => vec!["X[:, 0:4]".into()],
         Form::Upper | Form::GeodesicLower | Form::DuffLower => vec!["X[:, 0:3]".into()],
+        Form::ThetaPhiField | Form::PhiThetaField => vec!["X[:, 0:3]".into()],
+        Form::Perspective => vec!["X[:, 0:3]".into(), "X[:, 3:6]".into()],
         // cols[n, c, r] = X[n, 3 r + c].
         Form::Matrix => vec!["X[:, 0:9].reshape(-1, 3, 3).transpose(0, 2, 1)".into()],
     };
@@ -863,7 +877,13 @@ fn statements(src: &str, prefix: &str) -> Vec<String> {
     src.lines()
         .filter_map(|l| l.trim_start().strip_prefix(prefix))
         .filter(|l| l.starts_with('t'))
-        .map(|l| drop_f_suffix(&l.replace("sinf(", "sin(").replace("cosf(", "cos(")))
+        .map(|l| {
+            drop_f_suffix(
+                &l.replace("sinf(", "sin(")
+                    .replace("cosf(", "cos(")
+                    .replace("sqrtf(", "sqrt("),
+            )
+        })
         .collect()
 }
 

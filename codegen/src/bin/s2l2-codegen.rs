@@ -11,7 +11,8 @@ const USAGE: &str = "usage: s2l2-codegen --write | --check
        s2l2-codegen --emit LANG [--kernels K1,K2,…] [--forms F1,F2,…] [--precision f32|f64] [--out FILE]
   LANG: rust, c, cuda, glsl, wgsl, numpy (glsl and wgsl: f32 only)
   K: sh2, wigner_d2, encode, decode, frame (default: all)
-  F: theta_phi, euler, quaternion, matrix, upper, geodesic_lower, duff_lower
+  F: theta_phi, euler, quaternion, matrix, upper, geodesic_lower, duff_lower,
+     theta_phi_field, phi_theta_field, perspective (the last three: frame only)
      (default: every form of each kernel; otherwise the listed forms each kernel has)
   --precision: default f64";
 

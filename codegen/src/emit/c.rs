@@ -29,6 +29,7 @@ pub(crate) fn function(
             Param::Angle(i) => format!("{t} {}", kp.program.inputs[i]),
             Param::Quaternion => format!("const {t} q[4]"),
             Param::Direction => format!("const {t} w[3]"),
+            Param::Up => format!("const {t} u[3]"),
             Param::Columns => format!("const {t} cols[3][3]"),
             Param::Stokes => format!("const {t} s[4]"),
             Param::S2l2 => format!("const {t} r[12]"),
@@ -46,14 +47,15 @@ pub(crate) fn function(
     let lit = |x: f64| format!("{}{suffix}", exact_decimal(x));
     let half = format!("0.5{suffix}");
     let one = format!("1.0{suffix}");
-    let (sin, cos) = match p {
-        Precision::F64 => ("sin", "cos"),
-        Precision::F32 => ("sinf", "cosf"),
+    let (sin, cos, sqrt) = match p {
+        Precision::F64 => ("sin", "cos", "sqrt"),
+        Precision::F32 => ("sinf", "cosf", "sqrtf"),
     };
     let printer = CLike {
         lit: &lit,
         sin,
         cos,
+        sqrt,
         half: &half,
         one: &one,
         access: &c_access,

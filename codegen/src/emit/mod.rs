@@ -371,7 +371,13 @@ pub(crate) fn input_access(kp: &KernelProgram) -> Vec<Access> {
             match kp.form {
                 Form::ThetaPhi | Form::Euler => Access::Scalar(names[i].clone()),
                 Form::Quaternion => Access::Elem("q", i),
-                Form::Upper | Form::GeodesicLower | Form::DuffLower => Access::Elem("w", i),
+                Form::Upper
+                | Form::GeodesicLower
+                | Form::DuffLower
+                | Form::ThetaPhiField
+                | Form::PhiThetaField => Access::Elem("w", i),
+                Form::Perspective if i < 3 => Access::Elem("w", i),
+                Form::Perspective => Access::Elem("u", i - 3),
                 Form::Matrix => Access::Elem2("cols", i % 3, i / 3),
             }
         })
@@ -387,6 +393,8 @@ pub(crate) enum Param {
     Quaternion,
     /// `w[3]`.
     Direction,
+    /// `u[3]` (the perspective field's up vector).
+    Up,
     /// `cols[3][3]`.
     Columns,
     /// `s[4]` (encode input).
@@ -401,7 +409,12 @@ pub(crate) fn params(kp: &KernelProgram) -> Vec<Param> {
         Form::ThetaPhi => vec![Param::Angle(0), Param::Angle(1)],
         Form::Euler => vec![Param::Angle(0), Param::Angle(1), Param::Angle(2)],
         Form::Quaternion => vec![Param::Quaternion],
-        Form::Upper | Form::GeodesicLower | Form::DuffLower => vec![Param::Direction],
+        Form::Upper
+        | Form::GeodesicLower
+        | Form::DuffLower
+        | Form::ThetaPhiField
+        | Form::PhiThetaField => vec![Param::Direction],
+        Form::Perspective => vec![Param::Direction, Param::Up],
         Form::Matrix => vec![Param::Columns],
     };
     match kp.kernel {
@@ -534,6 +547,8 @@ pub(crate) enum Op<'a> {
     Neg(usize),
     /// `1 / t_a`.
     Recip(usize),
+    /// `√t_a`.
+    Sqrt(usize),
     /// The argument of a sin/cos pair: an input, or that input times 0.5.
     Arg(&'a Access, bool),
     /// `sin t_a` (of an [`Op::Arg`] node).
@@ -559,6 +574,7 @@ pub(crate) fn ops<'a>(
                 Node::Mul(a, b) => Op::Mul(a, b),
                 Node::Neg(a) => Op::Neg(a),
                 Node::Recip(a) => Op::Recip(a),
+                Node::Sqrt(a) => Op::Sqrt(a),
                 Node::SinCos { input, half } => Op::Arg(&access[input], half),
                 Node::Sin(a) => Op::Sin(a),
                 Node::Cos(a) => Op::Cos(a),
@@ -583,6 +599,7 @@ pub(crate) struct CLike<'a> {
     pub lit: &'a dyn Fn(f64) -> String,
     pub sin: &'a str,
     pub cos: &'a str,
+    pub sqrt: &'a str,
     pub half: &'a str,
     pub one: &'a str,
     pub access: &'a dyn Fn(&Access) -> String,
@@ -600,6 +617,7 @@ impl CLike<'_> {
             Op::Mul(a, b) => format!("{} * {}", t(a), t(b)),
             Op::Neg(a) => format!("-{}", t(a)),
             Op::Recip(a) => format!("{} / {}", self.one, t(a)),
+            Op::Sqrt(a) => format!("{}({})", self.sqrt, t(a)),
             Op::Arg(a, false) => (self.access)(a),
             Op::Arg(a, true) => format!("{} * {}", (self.access)(a), self.half),
             Op::Sin(a) => format!("{}({})", self.sin, t(a)),

@@ -23,7 +23,7 @@ pub enum Kind {
 }
 
 /// Number of variable slots in a monomial.
-pub const NV: usize = 60;
+pub const NV: usize = 64;
 
 /// A variable of the derivations.
 #[derive(Clone, Copy, PartialEq, Eq, PartialOrd, Ord, Hash, Debug)]
@@ -91,6 +91,10 @@ pub const VARS: [(&str, Kind, &str); NV] = [
     ("y", Kind::Real, "direction ω, y component"),
     ("z", Kind::Real, "direction ω, z component"),
     ("t12", Kind::Real, "auxiliary"),
+    ("ux", Kind::Real, "up vector, x component"),
+    ("uy", Kind::Real, "up vector, y component"),
+    ("uz", Kind::Real, "up vector, z component"),
+    ("sq", Kind::Real, "a square root in frame kernels"),
 ];
 
 impl Var {
