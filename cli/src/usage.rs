@@ -36,7 +36,9 @@ kernels, as one source file (stdout, or FILE written atomically).
                      four and upper, geodesic-lower, duff-lower: a unit
                      direction with the geodesic/Duff frame field), frame
                      (upper, geodesic-lower, duff-lower: that field's frame
-                     itself); a bare KERNEL means all its forms
+                     itself; theta-phi-field, phi-theta-field, perspective:
+                     through one square root; perspective takes an up
+                     vector); a bare KERNEL means all its forms
   --precision P      f32 or f64 (default: f32 for glsl and wgsl, else f64)
   --out FILE         write FILE instead of stdout
   -h, --help         print this help
