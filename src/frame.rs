@@ -98,6 +98,11 @@ pub enum FrameError {
     NotAligned,
     /// The direction is not a unit vector (within the tolerance).
     NotUnit,
+    /// The quaternion is zero: it is no rotation.
+    ZeroQuaternion,
+    /// A reference vector is parallel to the direction (or zero), so it spans no
+    /// Stokes basis.
+    Parallel,
 }
 
 impl core::fmt::Display for FrameError {
@@ -107,12 +112,14 @@ impl core::fmt::Display for FrameError {
             FrameError::NotOrthonormal => "frame is not a rotation (orthonormal, det +1)",
             FrameError::NotAligned => "the frame's third column is not the direction",
             FrameError::NotUnit => "direction is not a unit vector",
+            FrameError::ZeroQuaternion => "the quaternion is zero",
+            FrameError::Parallel => "the reference vector is parallel to the direction",
         })
     }
 }
 
-#[cfg(feature = "std")]
-impl std::error::Error for FrameError {}
+/// `core::error::Error`, so that it also converts into `std` errors (no_std too).
+impl core::error::Error for FrameError {}
 
 /// Tolerance of the checks: `1e-6` in f32 and `1e-12` in f64, on every entry of
 /// `FᵀF − I` and on `det F − 1`.
@@ -159,8 +166,22 @@ pub fn check_frame_at<T: Real>(cols: [[T; 3]; 3], w: [T; 3]) -> Result<(), Frame
     if ((w[0] * w[0] + w[1] * w[1] + w[2] * w[2]) - 1.0).abs() > tol {
         return Err(FrameError::NotUnit);
     }
-    if (0..3).any(|i| (cols[2][i].to_f64() - w[i]).abs() > tol.sqrt()) {
+    let tol_aligned = crate::math::Float::sqrt_(tol);
+    if (0..3).any(|i| (cols[2][i].to_f64() - w[i]).abs() > tol_aligned) {
         return Err(FrameError::NotAligned);
+    }
+    Ok(())
+}
+
+/// Checks that `q` (scalar first) is finite and non-zero, i.e. the rotation
+/// `q/|q|` (its magnitude is free: the typed API rescales it exactly).
+pub fn check_quaternion<T: Real>(q: [T; 4]) -> Result<(), FrameError> {
+    let c = q.map(|x| x.to_f64());
+    if c.iter().any(|x| !x.is_finite()) {
+        return Err(FrameError::NotFinite);
+    }
+    if c.iter().all(|&x| x == 0.0) {
+        return Err(FrameError::ZeroQuaternion);
     }
     Ok(())
 }

@@ -119,8 +119,17 @@ fn duff<T: Real>(w: V<T>) -> [V<T>; 3] {
     [s, t, w]
 }
 
+/// `x̂ = normalize(u × ω)`, `ŷ = ω × x̂`; the Duff frame where `u × ω = 0` (or
+/// is not finite). `u` and `u × ω` are rescaled by powers of two (exact), so any
+/// finite non-zero `u` works without overflow or underflow, and `u × ω` is
+/// projected onto the plane ⊥ ω (a rounding-level correction, which matters
+/// near ω = ±u, where the rounding of `u × ω` is large against it), so the
+/// frame is orthonormal everywhere off the singular set.
 fn perspective<T: Real>(w: V<T>, up: V<T>) -> [V<T>; 3] {
-    let c = cross(up, w);
+    let up = crate::real::rescale_pow2(up);
+    let c0 = crate::real::rescale_pow2(cross(up, w));
+    let d = dot(c0, w);
+    let c = crate::real::rescale_pow2([c0[0] - d * w[0], c0[1] - d * w[1], c0[2] - d * w[2]]);
     let n = dot(c, c).sqrt_();
     let usable = n > zero() && n.to_f64().is_finite();
     if !usable {
@@ -154,7 +163,9 @@ impl FrameField {
             }
             FrameField::Geodesic => geodesic(w),
             FrameField::Duff => duff(w),
-            FrameField::Perspective { up } => perspective(w, up.map(T::from_f64)),
+            FrameField::Perspective { up } => {
+                perspective(w, crate::real::rescale_pow2(up).map(T::from_f64))
+            }
             FrameField::CubeMap => perspective(w, cube_up(w)),
         }
     }

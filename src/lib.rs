@@ -27,6 +27,7 @@
 #![cfg_attr(not(feature = "std"), no_std)]
 #![deny(missing_docs)]
 
+pub mod batch;
 #[cfg(feature = "std")]
 pub mod envmap;
 pub mod frame;

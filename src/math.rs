@@ -2,8 +2,14 @@
 //!
 //! The emitted θφ and Euler kernels call [`sin_cos`]; quaternion and matrix
 //! kernels use only `+ − × ÷`. Frame fields and conversions use the other
-//! functions of [`Float`]. With the `std` feature the standard library is used
-//! (its `sin_cos` is correctly argument-reduced, accurate for 1e15 rad).
+//! functions of [`Float`]. With the `std` feature (the default) the standard
+//! library is used (its `sin_cos` is correctly argument-reduced, accurate for
+//! 1e15 rad). Without `std`, the `libm` feature supplies the same functions from
+//! the pure-Rust [`libm`](https://docs.rs/libm) crate (also correctly argument
+//! reduced; `fma` is the correctly rounded software fused multiply-add), so the
+//! crate builds on `no_std` targets:
+//! `s2l2 = { default-features = false, features = ["libm"] }`. When both are
+//! enabled, `std` wins. Building with neither is a compile error.
 
 /// The floating-point functions the crate needs, for `f32` and `f64`.
 pub trait Float: Copy {
@@ -42,6 +48,35 @@ macro_rules! impl_float {
 }
 impl_float!(f32);
 impl_float!(f64);
+
+macro_rules! impl_float_libm {
+    ($t:ident, $sincos:ident, $sqrt:ident, $atan2:ident, $fma:ident) => {
+        #[cfg(all(feature = "libm", not(feature = "std")))]
+        impl Float for $t {
+            #[inline]
+            fn sin_cos_(self) -> ($t, $t) {
+                libm::$sincos(self)
+            }
+            #[inline]
+            fn sqrt_(self) -> $t {
+                libm::$sqrt(self)
+            }
+            #[inline]
+            fn atan2_(self, x: $t) -> $t {
+                libm::$atan2(self, x)
+            }
+            #[inline]
+            fn mul_add_(self, a: $t, b: $t) -> $t {
+                libm::$fma(self, a, b)
+            }
+        }
+    };
+}
+impl_float_libm!(f32, sincosf, sqrtf, atan2f, fmaf);
+impl_float_libm!(f64, sincos, sqrt, atan2, fma);
+
+#[cfg(not(any(feature = "std", feature = "libm")))]
+compile_error!("s2l2 needs its math from `std` (default feature) or `libm` (for no_std)");
 
 /// `(sin x, cos x)`. NaN or ±∞ in gives NaN out.
 #[inline]

@@ -122,9 +122,13 @@ pub fn rotate_stokes_basis<T: Real>(
     rotator_cs(c, s)
 }
 
-/// The frame columns `(b, ω × b, ω)` of Mitsuba's Stokes basis convention.
+/// The frame columns `(b, ω × b, ω)` of Mitsuba's Stokes basis convention, `b`
+/// made orthogonal to the unit `ω` and normalized (any finite non-zero scale of
+/// `b` works: it is first rescaled exactly by a power of two). NaN when `b` is
+/// parallel to ω or zero (see [`try_stokes_frame`]).
 #[must_use]
 pub fn stokes_frame<T: Real>(w: [T; 3], b: [T; 3]) -> [[T; 3]; 3] {
+    let b = crate::real::rescale_pow2(b);
     let d = w[0] * b[0] + w[1] * b[1] + w[2] * b[2];
     let p = [b[0] - d * w[0], b[1] - d * w[1], b[2] - d * w[2]];
     let n = (p[0] * p[0] + p[1] * p[1] + p[2] * p[2]).sqrt_();
@@ -333,4 +337,61 @@ pub fn try_lift<F: Frame>(
     check_rotation(f_in.columns())?;
     check_rotation(f_out.columns())?;
     Ok(lift(m, f_in, f_out))
+}
+
+/// Checks a Stokes-basis reference vector `b` at the unit direction `w`.
+fn check_reference<T: Real>(w: [T; 3], b: [T; 3]) -> Result<(), FrameError> {
+    let (w, b) = (w.map(|x| x.to_f64()), b.map(|x| x.to_f64()));
+    if w.iter().chain(&b).any(|x| !x.is_finite()) {
+        return Err(FrameError::NotFinite);
+    }
+    let tol = crate::frame::tolerance::<T>();
+    if ((w[0] * w[0] + w[1] * w[1] + w[2] * w[2]) - 1.0).abs() > tol {
+        return Err(FrameError::NotUnit);
+    }
+    // |w × b̂| ≤ √tol: b is too close to ±ω for its projection to be accurate.
+    let m = b.iter().fold(0.0_f64, |m, x| m.max(x.abs()));
+    if m == 0.0 {
+        return Err(FrameError::Parallel);
+    }
+    let b = b.map(|x| x / m);
+    let c = [
+        w[1] * b[2] - w[2] * b[1],
+        w[2] * b[0] - w[0] * b[2],
+        w[0] * b[1] - w[1] * b[0],
+    ];
+    let (cc, bb) = (
+        c[0] * c[0] + c[1] * c[1] + c[2] * c[2],
+        b[0] * b[0] + b[1] * b[1] + b[2] * b[2],
+    );
+    if cc <= tol * bb {
+        return Err(FrameError::Parallel);
+    }
+    Ok(())
+}
+
+/// [`stokes_frame`], rejecting a non-finite input ([`FrameError::NotFinite`]),
+/// a non-unit `w` ([`FrameError::NotUnit`]) and a `b` within `√tolerance` rad
+/// of ±ω or zero ([`FrameError::Parallel`]).
+///
+/// ```
+/// use s2l2::{frame::FrameError, mueller};
+/// assert_eq!(mueller::try_stokes_frame([0.0, 0.0, 1.0], [0.0, 0.0, 2.0]), Err(FrameError::Parallel));
+/// let f = mueller::try_stokes_frame([0.0, 0.0, 1.0], [3.0, 0.0, 1.0]).unwrap();
+/// assert_eq!(f[0], [1.0, 0.0, 0.0]);
+/// ```
+pub fn try_stokes_frame<T: Real>(w: [T; 3], b: [T; 3]) -> Result<[[T; 3]; 3], FrameError> {
+    check_reference(w, b)?;
+    Ok(stokes_frame(w, b))
+}
+
+/// [`rotate_stokes_basis`], rejecting the inputs [`try_stokes_frame`] rejects.
+pub fn try_rotate_stokes_basis<T: Real>(
+    forward: [T; 3],
+    current: [T; 3],
+    target: [T; 3],
+) -> Result<Mueller<T>, FrameError> {
+    check_reference(forward, current)?;
+    check_reference(forward, target)?;
+    Ok(rotate_stokes_basis(forward, current, target))
 }

@@ -183,6 +183,52 @@ macro_rules! impl_real {
 impl_real!(f32);
 impl_real!(f64);
 
+/// `q · 2ᵏ` with the power of two `k` that brings the largest `|q_i|` into
+/// `[1, 2)`: exact (no rounding, except components below 2⁻¹⁰²² (f64) or 2⁻¹²⁶
+/// (f32) of the largest, which become subnormal and are far under an ulp of
+/// it), so a kernel that normalizes by `(q·q)²` gives the same bits for `q` and
+/// `c q` for every power of two `c` (up to those subnormal components), and
+/// never overflows or underflows. `q = 0` is returned unchanged and `q` with
+/// a NaN or infinite component becomes all NaN (the kernels then give NaN).
+#[inline]
+pub(crate) fn rescale_quaternion<T: Real>(q: [T; 4]) -> [T; 4] {
+    if q.iter().any(|x| !x.to_f64().is_finite()) {
+        // No rotation: NaN everywhere (an infinite component would otherwise
+        // leave outputs that do not read it at 0).
+        return [T::from_f64(f64::NAN); 4];
+    }
+    rescale_pow2(q)
+}
+
+/// [`rescale_quaternion`] for any short vector.
+#[inline]
+pub(crate) fn rescale_pow2<T: Real, const N: usize>(q: [T; N]) -> [T; N] {
+    let c = q.map(|x| x.to_f64());
+    let m = c.iter().fold(0.0_f64, |m, x| {
+        let a = x.abs();
+        if a > m {
+            a
+        } else {
+            m
+        }
+    });
+    if !(m > 0.0 && m.is_finite()) || c.iter().any(|x| x.is_nan()) {
+        return q;
+    }
+    // 2^k for k in [-1022, 1023], by its bits.
+    let pow2 = |k: i64| f64::from_bits(((k + 1023) as u64) << 52);
+    let (c, m) = if m < pow2(-900) {
+        (c.map(|x| x * pow2(900)), m * pow2(900))
+    } else {
+        (c, m)
+    };
+    // Scale by 2^-e in two steps (2^-1023 itself is subnormal); each
+    // intermediate lies between x and its final value, so it rounds no more.
+    let e = ((m.to_bits() >> 52) & 0x7ff) as i64 - 1023;
+    let (f1, f2) = (pow2(-e / 2), pow2(-e - (-e / 2)));
+    c.map(|x| T::from_f64(x * f1 * f2))
+}
+
 /// A glam quaternion (`Quat` or `DQuat`), read scalar first: `[w, x, y, z]`.
 pub trait Quaternion: sealed::Sealed + Copy {
     /// Its precision.

@@ -10,9 +10,9 @@
 //! The fast functions accept any input (see each form's notes); the `try_` functions
 //! reject frames that are not rotations or do not sit at the given direction.
 
-use crate::frame::{check_frame_at, check_rotation, FrameError};
+use crate::frame::{check_frame_at, check_quaternion, check_rotation, FrameError};
 use crate::frame_field::FrameField;
-use crate::real::{Direction, Frame, Quaternion, Real};
+use crate::real::{rescale_quaternion, Direction, Frame, Quaternion, Real};
 
 /// Encodes `s = [s0, s1, s2, s3]` given in the frame `f` (columns x̂, ŷ, ω̂).
 #[inline]
@@ -21,11 +21,12 @@ pub fn encode_frame<M: Frame>(f: M, s: [M::Real; 4]) -> [M::Real; 12] {
     M::Real::encode_matrix(f.columns(), s)
 }
 
-/// Encodes a Stokes vector given in the frame `R(q)` (any non-zero `q`, meaning `q/|q|`).
+/// Encodes a Stokes vector given in the frame `R(q)` (any non-zero finite `q`,
+/// meaning `q/|q|`, at every magnitude; `q = 0` or non-finite gives NaN).
 #[inline]
 #[must_use]
 pub fn encode_quaternion<Q: Quaternion>(q: Q, s: [Q::Real; 4]) -> [Q::Real; 12] {
-    Q::Real::encode_quaternion(q.scalar_first(), s)
+    Q::Real::encode_quaternion(rescale_quaternion(q.scalar_first()), s)
 }
 
 /// Encodes a Stokes vector given in the frame `R_z(φ) R_y(θ) R_z(ψ)`.
@@ -95,7 +96,7 @@ pub fn decode_frame<M: Frame>(f: M, r: [M::Real; 12]) -> [M::Real; 4] {
 #[inline]
 #[must_use]
 pub fn decode_quaternion<Q: Quaternion>(q: Q, r: [Q::Real; 12]) -> [Q::Real; 4] {
-    Q::Real::decode_quaternion(q.scalar_first(), r)
+    Q::Real::decode_quaternion(rescale_quaternion(q.scalar_first()), r)
 }
 
 /// Decodes `r` into the frame `R_z(φ) R_y(θ) R_z(ψ)`.
@@ -149,12 +150,42 @@ pub fn try_decode_frame<M: Frame>(f: M, r: [M::Real; 12]) -> Result<[M::Real; 4]
     Ok(decode_frame(f, r))
 }
 
+/// [`encode_quaternion`], rejecting `q = 0` and non-finite components of `q`.
+pub fn try_encode_quaternion<Q: Quaternion>(
+    q: Q,
+    s: [Q::Real; 4],
+) -> Result<[Q::Real; 12], FrameError> {
+    check_quaternion(q.scalar_first())?;
+    Ok(encode_quaternion(q, s))
+}
+
+/// [`decode_quaternion`], rejecting `q = 0` and non-finite components of `q`.
+pub fn try_decode_quaternion<Q: Quaternion>(
+    q: Q,
+    r: [Q::Real; 12],
+) -> Result<[Q::Real; 4], FrameError> {
+    check_quaternion(q.scalar_first())?;
+    Ok(decode_quaternion(q, r))
+}
+
+/// [`rotation`], rejecting `q = 0` and non-finite components of `q`.
+pub fn try_rotation<Q: Quaternion>(r: Q) -> Result<[[Q::Real; 12]; 12], FrameError> {
+    check_quaternion(r.scalar_first())?;
+    Ok(rotation(r))
+}
+
+/// [`rotate`], rejecting `q = 0` and non-finite components of `q`.
+pub fn try_rotate<Q: Quaternion>(r: Q, v: [Q::Real; 12]) -> Result<[Q::Real; 12], FrameError> {
+    check_quaternion(r.scalar_first())?;
+    Ok(rotate(r, v))
+}
+
 /// `R_S2L2(R)` (Eq. 29): the 12×12 orthogonal matrix with
 /// `S2L2(R_S s) = R_S2L2(R) S2L2(s)`; the 10×10 block is `R²ˣ²(D²_{mm′}(R))`
 /// with `R²ˣ²(x + iy) = [[x, −y], [y, x]]`.
 #[must_use]
 pub fn rotation<Q: Quaternion>(r: Q) -> [[Q::Real; 12]; 12] {
-    let d = Q::Real::wigner_d2_quaternion(r.scalar_first());
+    let d = Q::Real::wigner_d2_quaternion(rescale_quaternion(r.scalar_first()));
     let zero = Q::Real::from_f64(0.0);
     let mut m = [[zero; 12]; 12];
     m[0][0] = Q::Real::from_f64(1.0);
@@ -174,7 +205,7 @@ pub fn rotation<Q: Quaternion>(r: Q) -> [[Q::Real; 12]; 12] {
 /// `R_S2L2(R) r` without forming the matrix.
 #[must_use]
 pub fn rotate<Q: Quaternion>(r: Q, v: [Q::Real; 12]) -> [Q::Real; 12] {
-    let d = Q::Real::wigner_d2_quaternion(r.scalar_first());
+    let d = Q::Real::wigner_d2_quaternion(rescale_quaternion(r.scalar_first()));
     let mut out = v;
     for (i, row) in d.iter().enumerate() {
         let (mut re, mut im) = (Q::Real::from_f64(0.0), Q::Real::from_f64(0.0));
@@ -189,13 +220,34 @@ pub fn rotate<Q: Quaternion>(r: Q, v: [Q::Real; 12]) -> [Q::Real; 12] {
     out
 }
 
-/// `d_S2L2(a, b) = ‖a − b‖₂`, the rotation-invariant metric.
+/// `d_S2L2(a, b) = ‖a − b‖₂`, the rotation-invariant metric. Total: finite for
+/// finite input of any magnitude (the differences are rescaled by a power of two
+/// when their squares would overflow or underflow), `+∞` when a difference is
+/// infinite, NaN when an entry is NaN.
+///
+/// ```
+/// let a = [1e300; 12];
+/// let d = s2l2::representation::distance(&a, &[0.0; 12]);
+/// assert!((d / (1e300 * 12f64.sqrt()) - 1.0).abs() < 1e-15);
+/// ```
 #[must_use]
 pub fn distance<T: Real>(a: &[T; 12], b: &[T; 12]) -> T {
-    let mut s = T::from_f64(0.0);
-    for i in 0..12 {
-        let d = a[i] - b[i];
-        s = s + d * d;
+    let d: [T; 12] = core::array::from_fn(|i| a[i] - b[i]);
+    let sum = |d: &[T; 12]| d.iter().fold(T::from_f64(0.0), |s, &x| s + x * x);
+    let s = sum(&d);
+    let sf = s.to_f64();
+    // Fast path when no square overflowed or lost bits to underflow (2⁻⁶⁰…2⁶⁰ is
+    // safe in f32 and f64); otherwise rescale exactly and undo the scale after.
+    let all_zero = || d.iter().all(|x| x.to_f64() == 0.0);
+    if (8.7e-19..=1.2e18).contains(&sf) || sf.is_nan() || (sf == 0.0 && all_zero()) {
+        return s.sqrt_();
     }
-    s.sqrt_()
+    if d.iter().any(|x| x.to_f64().is_infinite()) {
+        return T::from_f64(f64::INFINITY);
+    }
+    let m = d.iter().fold(0.0_f64, |m, x| m.max(x.to_f64().abs()));
+    let scaled = crate::real::rescale_pow2(d);
+    let ms = scaled.iter().fold(0.0_f64, |m, x| m.max(x.to_f64().abs()));
+    // The scale 2ᵏ = ms/m is exact; the result is ‖scaled‖ / 2ᵏ.
+    T::from_f64(sum(&scaled).sqrt_().to_f64() * (m / ms))
 }

@@ -9,7 +9,8 @@
 //! cosines, quaternion components or matrix entries; at the poles (θ = 0, π) and
 //! in gimbal lock the value is the limit, since it depends on the frame only.
 
-use crate::real::{Frame, Quaternion, Real};
+use crate::frame::{check_quaternion, FrameError};
+use crate::real::{rescale_quaternion, Frame, Quaternion, Real};
 use num_complex::Complex;
 
 #[inline]
@@ -37,11 +38,31 @@ pub fn euler<T: Real>(phi: T, theta: T, psi: T) -> [Complex<T>; 5] {
 }
 
 /// ₂Y₂ₘ of `F = R(q)` (Eq. 7, corrected: see `docs/errata.md`). Any non-zero
-/// finite `q` is the rotation `q/|q|`; `q = 0` gives NaN.
+/// finite `q` is the rotation `q/|q|`, at every magnitude from the smallest
+/// subnormal to the largest float (`q` is first scaled by a power of two, which
+/// is exact, so `q` and `2ᵏ q` give the same bits); `q = 0` or a NaN or infinite
+/// component gives NaN (see [`try_quaternion`]).
 #[inline]
 #[must_use]
 pub fn quaternion<Q: Quaternion>(q: Q) -> [Complex<Q::Real>; 5] {
-    cx(Q::Real::sh2_quaternion(q.scalar_first()))
+    cx(Q::Real::sh2_quaternion(rescale_quaternion(
+        q.scalar_first(),
+    )))
+}
+
+/// [`quaternion`], rejecting `q = 0` ([`FrameError::ZeroQuaternion`]) and
+/// non-finite components ([`FrameError::NotFinite`]).
+///
+/// ```
+/// use glam::DQuat;
+/// use s2l2::frame::FrameError;
+/// let zero = DQuat::from_xyzw(0.0, 0.0, 0.0, 0.0);
+/// assert_eq!(s2l2::sh2::try_quaternion(zero), Err(FrameError::ZeroQuaternion));
+/// assert_eq!(s2l2::sh2::try_quaternion(DQuat::IDENTITY * 1e300), Ok(s2l2::sh2::quaternion(DQuat::IDENTITY)));
+/// ```
+pub fn try_quaternion<Q: Quaternion>(q: Q) -> Result<[Complex<Q::Real>; 5], FrameError> {
+    check_quaternion(q.scalar_first())?;
+    Ok(quaternion(q))
 }
 
 /// ₂Y₂ₘ of a frame matrix (columns `x̂, ŷ, ω̂`), read directly from the columns:

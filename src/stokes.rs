@@ -9,12 +9,22 @@ use crate::frame::{check_frame_at, FrameError};
 use crate::real::{Frame, Real};
 
 /// `(cos 2ψ, sin 2ψ)` of the turn `ψ` about ω̂ that takes frame `a` to frame `b`
-/// (both at the same direction), normalized so that non-unit columns cancel.
+/// (both at the same direction), normalized so that non-unit columns cancel
+/// (any finite non-zero scale of the columns, even 1e±300: `(c, s)` are rescaled
+/// by a power of two when `c² + s²` would overflow or underflow). NaN when
+/// `x̂_b` has no component in the `(x̂_a, ŷ_a)` plane (`c = s = 0`) or an entry
+/// is not finite; [`try_rotate`] rejects those frames.
 #[must_use]
 pub fn double_angle<T: Real>(a: [[T; 3]; 3], b: [[T; 3]; 3]) -> (T, T) {
     let dot = |u: [T; 3], v: [T; 3]| u[0] * v[0] + u[1] * v[1] + u[2] * v[2];
-    let (c, s) = (dot(a[0], b[0]), dot(a[1], b[0]));
-    let n = c * c + s * s;
+    let (mut c, mut s) = (dot(a[0], b[0]), dot(a[1], b[0]));
+    let mut n = c * c + s * s;
+    let nf = n.to_f64();
+    // Outside [2⁻⁶⁰, 2⁶⁰] (safe in f32 and f64), rescale exactly.
+    if !(8.7e-19..=1.2e18).contains(&nf) {
+        [c, s] = crate::real::rescale_pow2([c, s]);
+        n = c * c + s * s;
+    }
     ((c * c - s * s) / n, (T::from_f64(2.0) * c * s) / n)
 }
 

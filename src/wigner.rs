@@ -9,7 +9,8 @@
 //!
 //! Singularities: none (polynomial in every form).
 
-use crate::real::{Frame, Quaternion, Real};
+use crate::frame::{check_quaternion, FrameError};
+use crate::real::{rescale_quaternion, Frame, Quaternion, Real};
 use num_complex::Complex;
 
 /// D² as complex numbers.
@@ -32,11 +33,28 @@ pub fn euler<T: Real>(phi: T, theta: T, psi: T) -> Matrix<T> {
     cx(T::wigner_d2_euler(phi, theta, psi))
 }
 
-/// D² of `R(q)`; any non-zero finite `q` is the rotation `q/|q|`, `q = 0` gives NaN.
+/// D² of `R(q)`; any non-zero finite `q` is the rotation `q/|q|` at every
+/// magnitude (exact power-of-two rescaling, as [`crate::sh2::quaternion`]);
+/// `q = 0` or a non-finite component gives NaN (see [`try_quaternion`]).
 #[inline]
 #[must_use]
 pub fn quaternion<Q: Quaternion>(q: Q) -> Matrix<Q::Real> {
-    cx(Q::Real::wigner_d2_quaternion(q.scalar_first()))
+    cx(Q::Real::wigner_d2_quaternion(rescale_quaternion(
+        q.scalar_first(),
+    )))
+}
+
+/// [`quaternion`], rejecting `q = 0` and non-finite components.
+///
+/// ```
+/// use glam::DQuat;
+/// let d = s2l2::wigner::try_quaternion(DQuat::IDENTITY).unwrap();
+/// assert_eq!(d[0][0].re, 1.0);
+/// assert!(s2l2::wigner::try_quaternion(DQuat::from_xyzw(f64::NAN, 0.0, 0.0, 1.0)).is_err());
+/// ```
+pub fn try_quaternion<Q: Quaternion>(q: Q) -> Result<Matrix<Q::Real>, FrameError> {
+    check_quaternion(q.scalar_first())?;
+    Ok(quaternion(q))
 }
 
 /// D² of a rotation matrix, as `⟨T_{m′}, R T_m Rᵀ⟩` with the spherical tensors

@@ -64,8 +64,12 @@ fn zero_quaternion_gives_nan_and_scaling_is_harmless() {
             assert!((a[m] - b[m]).norm() < 1e-15, "scale {s}");
         }
     }
-    // Documented limit of the (q·q)² normalization: |q| beyond ~1e77 overflows.
-    assert!(sh2::quaternion(q * 1e100)[0].re.is_nan());
+    // The typed API rescales q by a power of two first, so the (q·q)²
+    // normalization of the raw kernel cannot overflow (it did for |q| ≳ 1e77).
+    let b = sh2::quaternion(q);
+    let a = sh2::quaternion(q * 1e100);
+    assert!((0..5).all(|m| (a[m] - b[m]).norm() < 1e-15));
+    assert!(s2l2::raw::f64::sh2_quaternion([q.w, q.x, q.y, q.z].map(|x| x * 1e100))[0][0].is_nan());
 }
 
 #[test]

@@ -22,6 +22,10 @@ pub enum Command {
     Validate(validate::Options),
     /// `s2l2 emit`.
     Emit(emit::Options),
+    /// `s2l2 bench`.
+    Bench(crate::bench::Options),
+    /// `s2l2 envmap`.
+    Envmap(crate::envmap::Options),
 }
 
 /// A bad command line: the problem and the synopsis of the command.
@@ -68,6 +72,16 @@ pub fn parse<I: IntoIterator<Item = S>, S: Into<OsString>>(args: I) -> Result<Co
         "eval" => parse_eval(rest),
         "validate" => parse_validate(rest),
         "emit" => parse_emit(rest),
+        "envmap" => crate::envmap::parse(rest),
+        "bench" => match crate::bench::parse(rest) {
+            Ok(Some(o)) => Ok(Command::Bench(o)),
+            Ok(None) => Ok(Command::Help(crate::bench::USAGE)),
+            Err(message) => Err(UsageError {
+                message,
+                synopsis: crate::bench::SYNOPSIS,
+                help: "s2l2 bench --help",
+            }),
+        },
         flag if flag.starts_with('-') => Err(main(format!("unknown option {flag:?}"))),
         other => Err(main(format!(
             "unknown command {other:?} (expected eval, validate or emit)"

@@ -49,7 +49,13 @@ pub enum LineError {
         /// The column.
         column: usize,
     },
+    /// Longer than [`MAX_LINE`] bytes (no row of any form comes near it): the
+    /// line is not buffered whole, so memory stays bounded on any input.
+    TooLong,
 }
+
+/// The longest input line accepted, in bytes (with its newline): 64 KiB.
+pub const MAX_LINE: usize = 1 << 16;
 
 impl fmt::Display for Error {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
@@ -69,6 +75,10 @@ impl fmt::Display for Error {
                 line,
                 error: LineError::Utf8 { column },
             } => write!(f, "line {line}, column {column}: not valid UTF-8"),
+            Self::Input {
+                line,
+                error: LineError::TooLong,
+            } => write!(f, "line {line}: longer than {MAX_LINE} bytes"),
             Self::Read(e) => write!(f, "error reading the input: {e}"),
             Self::Write(e) => write!(f, "error writing the output: {e}"),
         }
@@ -100,10 +110,18 @@ fn stream<T: Real, R: Read, W: Write>(
             output.flush().map_err(Error::Write)?;
         }
         line.clear();
-        if input.read_until(b'\n', &mut line).map_err(Error::Read)? == 0 {
+        let limit = (MAX_LINE + 1) as u64;
+        let n = (&mut input)
+            .take(limit)
+            .read_until(b'\n', &mut line)
+            .map_err(Error::Read)?;
+        if n == 0 {
             break;
         }
+        // `take` stops one byte past the limit: memory per line is bounded.
+        let too_long = line.len() > MAX_LINE;
         let parsed = match std::str::from_utf8(&line) {
+            _ if too_long => Err(LineError::TooLong),
             Ok(text) if rows::is_ignored(text) => continue,
             Ok(text) => rows::parse_row(text, kernel.label(), names, x)
                 .map_err(LineError::Row)

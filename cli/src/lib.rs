@@ -11,7 +11,10 @@
 #![warn(missing_docs)]
 
 pub mod args;
+pub mod atomic;
+pub mod bench;
 pub mod emit;
+pub mod envmap;
 pub mod eval;
 pub mod kernel;
 pub mod real;
@@ -70,6 +73,8 @@ where
         },
         Command::Validate(options) => run_validate(&options, stdout, stderr),
         Command::Emit(options) => run_emit(&options, stdout, stderr),
+        Command::Bench(options) => run_bench(&options, stdout, stderr),
+        Command::Envmap(options) => envmap::run(&options, stdout, stderr),
     }
 }
 
@@ -83,7 +88,7 @@ fn run_emit<W: Write, E: Write>(options: &emit::Options, mut stdout: W, mut stde
         }
     };
     match &options.out {
-        Some(path) => match emit::write_atomic(path, &text) {
+        Some(path) => match atomic::write_atomic(path, text.as_bytes()) {
             Ok(()) => EXIT_OK,
             Err(e) => {
                 let _ = writeln!(stderr, "s2l2: {}: {e}", path.display());
@@ -133,6 +138,29 @@ fn run_validate<W: Write, E: Write>(
         .and_then(|()| stdout.flush())
     {
         Ok(()) => status,
+        Err(e) => write_failed(&e, stderr),
+    }
+}
+
+/// `s2l2 bench`: the table or the JSON object.
+fn run_bench<W: Write, E: Write>(options: &bench::Options, mut stdout: W, mut stderr: E) -> u8 {
+    let report = match bench::run(options) {
+        Ok(r) => r,
+        Err(e) => {
+            let _ = writeln!(stderr, "s2l2: {e}");
+            return EXIT_IO;
+        }
+    };
+    let text = if options.json {
+        bench::json(&report)
+    } else {
+        bench::table(&report)
+    };
+    match stdout
+        .write_all(text.as_bytes())
+        .and_then(|()| stdout.flush())
+    {
+        Ok(()) => EXIT_OK,
         Err(e) => write_failed(&e, stderr),
     }
 }

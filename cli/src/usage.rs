@@ -13,6 +13,10 @@ Commands:
               distance against two frame fields
   emit        write the proved kernels as C, CUDA, GLSL, WGSL, NumPy or
               Rust source
+  bench       time the batch kernels against the memory floor, with their
+              errors against the oracle
+  envmap      polarized environment maps: synth, convert (frame-free S2L2
+              resampling between mappings), show (PNG panels), report
 
 Run 's2l2 COMMAND --help' for the options of a command.
 ";

@@ -114,8 +114,30 @@ pub fn doc(kp: &KernelProgram) -> String {
     )
 }
 
-/// The function tokens of one kernel.
+/// How an emitted function is marked for inlining.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub enum Inline {
+    /// `#[inline]` (the default: the scalar API and user crates).
+    #[default]
+    Hint,
+    /// `#[inline(always)]`: for batch loops, so that the same kernel is compiled
+    /// inside each `#[target_feature]` clone of the loop (see `s2l2::batch`).
+    Always,
+}
+
+/// The function tokens of one kernel, marked `#[inline]`.
 pub fn function(kp: &KernelProgram, p: Precision, math: Option<&TokenStream>) -> TokenStream {
+    function_inline(kp, p, math, Inline::Hint)
+}
+
+/// The function tokens of one kernel with the given inlining attribute; apart
+/// from that attribute the tokens are those of [`function`].
+pub fn function_inline(
+    kp: &KernelProgram,
+    p: Precision,
+    math: Option<&TokenStream>,
+    inline: Inline,
+) -> TokenStream {
     let t = format_ident!("{}", p.name());
     let name = format_ident!("{}", kp.fn_name());
     let prog = &kp.program;
@@ -287,9 +309,13 @@ pub fn function(kp: &KernelProgram, p: Precision, math: Option<&TokenStream>) ->
         }
     };
     let doc = doc(kp);
+    let inline = match inline {
+        Inline::Hint => quote!(#[inline]),
+        Inline::Always => quote!(#[inline(always)]),
+    };
     quote! {
         #[doc = #doc]
-        #[inline]
+        #inline
         #[must_use]
         #[allow(clippy::excessive_precision, clippy::unreadable_literal, clippy::neg_multiply, clippy::let_and_return)]
         pub fn #name(#params) -> #ret {

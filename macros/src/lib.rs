@@ -20,7 +20,9 @@
 //! | `decode` | Stokes `[T; 4]` from a frame and `r: [T; 12]` | as `encode` |
 //!
 //! `math = path` names a module with `fn sin_cos<T>(x: T) -> (T, T)` (used by the
-//! `theta_phi` and `euler` forms) for `no_std` builds.
+//! `theta_phi` and `euler` forms) for `no_std` builds. `inline = always` marks
+//! the functions `#[inline(always)]` instead of `#[inline]` (the runtime's batch
+//! loops use it so that every `#[target_feature]` clone compiles the kernel in).
 
 mod options;
 
@@ -34,12 +36,35 @@ pub fn kernels(input: TokenStream) -> TokenStream {
 
 fn expand(input: proc_macro2::TokenStream) -> proc_macro2::TokenStream {
     match options::parse(input) {
-        Ok(req) => match s2l2_codegen::emit_rust(&req) {
+        Ok(parsed) => match emit(&parsed) {
             Ok(ts) => ts,
             Err(msg) => syn::Error::new(proc_macro2::Span::call_site(), msg).to_compile_error(),
         },
         Err(e) => e.to_compile_error(),
     }
+}
+
+fn emit(parsed: &options::Parsed) -> Result<proc_macro2::TokenStream, String> {
+    let req = &parsed.request;
+    if parsed.inline == s2l2_codegen::emit_rust::Inline::Hint {
+        return s2l2_codegen::emit_rust(req);
+    }
+    let v = s2l2_codegen::verified()?;
+    let mut out = proc_macro2::TokenStream::new();
+    for (k, forms) in &req.kernels {
+        for &f in forms {
+            let kp = v
+                .kernel(*k, f)
+                .ok_or_else(|| format!("kernel `{}` has no form `{}`", k.name(), f.name()))?;
+            out.extend(s2l2_codegen::emit_rust::function_inline(
+                kp,
+                req.precision,
+                req.math.as_ref(),
+                parsed.inline,
+            ));
+        }
+    }
+    Ok(out)
 }
 
 #[cfg(test)]
@@ -109,6 +134,20 @@ mod tests {
     }
 
     #[test]
+    fn inline_always_changes_only_the_attribute() {
+        let hint = expand(quote!(precision = f32, encode(quaternion, upper))).to_string();
+        let always = expand(quote!(
+            precision = f32,
+            encode(quaternion, upper),
+            inline = always
+        ))
+        .to_string();
+        assert_eq!(hint.matches("# [inline]").count(), 2);
+        assert_eq!(always.matches("# [inline (always)]").count(), 2);
+        assert_eq!(always.replace("# [inline (always)]", "# [inline]"), hint);
+    }
+
+    #[test]
     fn only_requested_kernels_are_emitted() {
         let s = expand(quote!(precision = f64, wigner_d2(euler, quaternion))).to_string();
         assert!(s.contains("wigner_d2_euler") && s.contains("wigner_d2_quaternion"));
@@ -147,6 +186,14 @@ mod tests {
                 "`precision` given twice",
             ),
             (quote!(colour = red, sh2(euler)), "unknown option `colour`"),
+            (
+                quote!(precision = f32, sh2(euler), inline = never),
+                "unknown inline `never`",
+            ),
+            (
+                quote!(precision = f32, sh2(euler), inline = always, inline = hint),
+                "`inline` given twice",
+            ),
         ] {
             let err = options::parse(input).expect_err("an error");
             assert!(

@@ -2,9 +2,11 @@
 //!
 //! Grammar (comma separated, any order):
 //! `precision = f32 | f64` (required), `KERNEL(FORM, …)` once per kernel
-//! (at least one), `math = path::to::module` (optional).
+//! (at least one), `math = path::to::module` (optional), `inline = always`
+//! (optional: `#[inline(always)]` instead of `#[inline]`, for batch loops).
 
 use proc_macro2::{Span, TokenStream};
+use s2l2_codegen::emit_rust::Inline;
 use s2l2_codegen::{Form, Kernel, Precision, Request};
 use syn::parse::{Parse, ParseStream};
 use syn::punctuated::Punctuated;
@@ -13,6 +15,7 @@ use syn::{parenthesized, Ident, Path, Token};
 enum Item {
     Precision(Ident),
     Math(Path),
+    Inline(Ident),
     Kernel(Ident, Vec<Ident>, Span),
 }
 
@@ -24,10 +27,11 @@ impl Parse for Item {
             return match key.to_string().as_str() {
                 "precision" => Ok(Item::Precision(input.parse()?)),
                 "math" => Ok(Item::Math(input.parse()?)),
+                "inline" => Ok(Item::Inline(input.parse()?)),
                 other => Err(syn::Error::new(
                     key.span(),
                     format!(
-                        "unknown option `{other}`; expected `precision = f32|f64` or `math = path`"
+                        "unknown option `{other}`; expected `precision = f32|f64`, `math = path` or `inline = always`"
                     ),
                 )),
             };
@@ -54,12 +58,22 @@ fn names<T: Copy>(all: &[T], f: fn(T) -> &'static str) -> String {
     all.iter().map(|&x| f(x)).collect::<Vec<_>>().join(", ")
 }
 
+/// The parsed macro input.
+#[derive(Debug)]
+pub struct Parsed {
+    /// What to emit.
+    pub request: Request,
+    /// The inlining attribute of the emitted functions.
+    pub inline: Inline,
+}
+
 /// Parses the macro input.
-pub fn parse(tokens: TokenStream) -> syn::Result<Request> {
+pub fn parse(tokens: TokenStream) -> syn::Result<Parsed> {
     let items =
         syn::parse::Parser::parse2(Punctuated::<Item, Token![,]>::parse_terminated, tokens)?;
     let mut precision = None;
     let mut math = None;
+    let mut inline = None;
     let mut kernels: Vec<(Kernel, Vec<Form>)> = Vec::new();
     for item in items {
         match item {
@@ -83,6 +97,21 @@ pub fn parse(tokens: TokenStream) -> syn::Result<Request> {
                     return Err(syn::Error::new_spanned(p, "`math` given twice"));
                 }
                 math = Some(quote::ToTokens::to_token_stream(&p));
+            }
+            Item::Inline(id) => {
+                if inline.is_some() {
+                    return Err(syn::Error::new(id.span(), "`inline` given twice"));
+                }
+                inline = Some(match id.to_string().as_str() {
+                    "always" => Inline::Always,
+                    "hint" => Inline::Hint,
+                    other => {
+                        return Err(syn::Error::new(
+                            id.span(),
+                            format!("unknown inline `{other}`; expected `always` or `hint`"),
+                        ))
+                    }
+                });
             }
             Item::Kernel(id, forms, span) => {
                 let name = id.to_string();
@@ -151,9 +180,12 @@ pub fn parse(tokens: TokenStream) -> syn::Result<Request> {
             ),
         ));
     }
-    Ok(Request {
-        precision,
-        kernels,
-        math,
+    Ok(Parsed {
+        request: Request {
+            precision,
+            kernels,
+            math,
+        },
+        inline: inline.unwrap_or_default(),
     })
 }

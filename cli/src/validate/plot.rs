@@ -230,14 +230,7 @@ fn write_png(path: &Path, pixels: &[u8]) -> Result<(), Error> {
         writer.write_image_data(pixels).map_err(draw)?;
         writer.finish().map_err(draw)?;
     }
-    let mut tmp = path.as_os_str().to_owned();
-    tmp.push(".tmp");
-    let tmp = PathBuf::from(tmp);
-    fs::write(&tmp, &data).map_err(|e| Error::Io(tmp.clone(), e))?;
-    fs::rename(&tmp, path).map_err(|e| {
-        let _ = fs::remove_file(&tmp);
-        Error::Io(path.to_owned(), e)
-    })
+    crate::atomic::write_atomic(path, &data).map_err(|e| Error::Io(path.to_owned(), e))
 }
 
 #[cfg(test)]

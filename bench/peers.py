@@ -1,0 +1,451 @@
+#!/usr/bin/env python3
+"""Side-by-side speed of s2l2's batch kernels and their peers; writes docs/performance.md.
+
+    python3 bench/peers.py [--quick]
+
+The first run creates a virtual environment at bench/.venv (git-ignored), installs
+bench/requirements.txt into it and re-executes itself with the venv's python.
+Mitsuba 3's llvm variants need LLVM >= 15 with a newer API than Debian 12's default:
+when run as root the script apt-get installs Debian's libllvm19 and points
+DRJIT_LIBLLVM_PATH at its libLLVM.so.19*. A peer that cannot be installed or run is
+reported as skipped, with the reason, in the output and in the document.
+
+In one run, single thread (NUMBA_NUM_THREADS, OMP_NUM_THREADS = 1,
+dr.set_thread_count(1)), at the same N (4096 and 1e6):
+  - Mike Boyle's `spherical`: Wigner(2).sYlm(2, R) and Wigner(2).D(R) (numba);
+  - Mitsuba 3 (llvm_ad_rgb, f32, JIT): mueller.stokes_basis and rotate_stokes_basis;
+  - sphericart: real spherical harmonics up to l = 2 from xyz, f64 and f32;
+  - a numpy closed form: our encode/sh2 quaternion kernels emitted for NumPy
+    (`s2l2 emit --lang numpy`);
+  - ours: `cargo run --release -- bench --json` (every kernel, form, precision, layout),
+    and the scaling of the batch encode with N (1e3 ... 1e7) and threads (1, 2).
+Every time is the median over samples of ns per item.
+"""
+
+import glob
+import hashlib
+import json
+import os
+import platform
+import shutil
+import subprocess
+import sys
+import time
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+ROOT = os.path.dirname(HERE)
+VENV = os.path.join(HERE, ".venv")
+REQ = os.path.join(HERE, "requirements.txt")
+STAMP = os.path.join(VENV, ".requirements.sha256")
+DOC = os.path.join(ROOT, "docs", "performance.md")
+FIGS = os.path.join(ROOT, "docs", "performance")
+FLAG = "S2L2_BENCH_PEERS_REEXEC"
+NOTES = []  # what was skipped and why, for the document
+
+
+def note(msg):
+    print("peers.py:", msg, file=sys.stderr, flush=True)
+    NOTES.append(msg)
+
+
+def _venv_python():
+    return os.path.join(VENV, "bin", "python")
+
+
+def bootstrap():
+    if os.path.realpath(sys.prefix) == os.path.realpath(VENV):
+        return
+    if os.environ.get(FLAG):
+        sys.exit("peers.py: re-executed, but not inside %s" % VENV)
+    py = _venv_python()
+    if not os.path.exists(py):
+        print("peers.py: creating virtual environment", VENV, flush=True)
+        subprocess.check_call([sys.executable, "-m", "venv", VENV])
+    want = hashlib.sha256(open(REQ, "rb").read()).hexdigest()
+    have = open(STAMP).read().strip() if os.path.exists(STAMP) else None
+    if want != have:
+        print("peers.py: installing", REQ, flush=True)
+        pip = [py, "-m", "pip", "install", "--disable-pip-version-check"]
+        if subprocess.call(pip + ["-r", REQ]) == 0:
+            with open(STAMP, "w") as f:
+                f.write(want + "\n")
+        else:
+            reqs = [l.strip() for l in open(REQ) if l.strip() and not l.startswith("#")]
+            failed = [r for r in reqs if subprocess.call(pip + [r]) != 0]
+            print("peers.py: WARNING: could not install:", ", ".join(failed) or "(?)",
+                  file=sys.stderr, flush=True)
+    env = dict(os.environ)
+    env[FLAG] = "1"
+    os.execve(py, [py, os.path.abspath(__file__)] + sys.argv[1:], env)
+
+
+def find_llvm():
+    pats = ["/usr/lib/x86_64-linux-gnu/libLLVM.so.19*", "/usr/lib/x86_64-linux-gnu/libLLVM-19.so*",
+            "/usr/lib/llvm-19/lib/libLLVM*.so*", "/usr/lib/*/libLLVM.so.19*"]
+    for p in pats:
+        hits = sorted(glob.glob(p))
+        if hits:
+            return hits[0]
+    return None
+
+
+def setup_llvm():
+    if os.environ.get("DRJIT_LIBLLVM_PATH"):
+        return
+    lib = find_llvm()
+    if lib is None and hasattr(os, "geteuid") and os.geteuid() == 0 and shutil.which("apt-get"):
+        print("peers.py: apt-get install libllvm19 (for Mitsuba's llvm variants)", flush=True)
+        subprocess.call(["apt-get", "install", "-y", "-q", "libllvm19"],
+                        stdout=subprocess.DEVNULL)
+        lib = find_llvm()
+    if lib is None:
+        note("libLLVM.so.19 not found (and not installable here): Mitsuba's llvm variant may not start")
+    else:
+        os.environ["DRJIT_LIBLLVM_PATH"] = lib
+
+
+def median(xs):
+    xs = sorted(xs)
+    n = len(xs)
+    return xs[n // 2] if n % 2 else 0.5 * (xs[n // 2 - 1] + xs[n // 2])
+
+
+def time_ns_per_item(f, n, samples):
+    """Median ns/item of f() over `samples` samples (each repeats f until >= 0.2 s or 1 call)."""
+    f()
+    t = time.perf_counter()
+    f()
+    one = time.perf_counter() - t
+    reps = max(1, int(0.2 / max(one, 1e-9)))
+    out = []
+    for _ in range(samples):
+        t = time.perf_counter()
+        for _ in range(reps):
+            f()
+        out.append((time.perf_counter() - t) / reps / n * 1e9)
+    return median(out)
+
+
+def random_quaternions(np, n, rng):
+    q = rng.normal(size=(n, 4))
+    return q / np.linalg.norm(q, axis=1)[:, None]
+
+
+def random_directions(np, n, rng):
+    w = rng.normal(size=(n, 3))
+    return w / np.linalg.norm(w, axis=1)[:, None]
+
+
+def cargo(args, env=None):
+    cmd = ["cargo", "run", "--release", "--quiet", "--"] + args
+    print("peers.py: running", " ".join(cmd), flush=True)
+    return subprocess.run(cmd, cwd=ROOT, check=True, capture_output=True, text=True, env=env).stdout
+
+
+# ---------------------------------------------------------------------------
+# Peers
+# ---------------------------------------------------------------------------
+
+def peer_spherical(np, sizes, samples, rng):
+    out = []
+    try:
+        import quaternionic
+        import spherical
+    except Exception as e:  # noqa: BLE001
+        note("spherical skipped: %s" % e)
+        return out
+    wig = spherical.Wigner(2)
+    for n in sizes:
+        R = quaternionic.array(random_quaternions(np, n, rng))
+        s = max(1, min(samples, 3 if n > 100000 else samples))
+        out.append(("spherical", "sYlm(2, R)", "f64", n, time_ns_per_item(lambda: wig.sYlm(2, R), n, s)))
+        out.append(("spherical", "D(R) (l <= 2)", "f64", n, time_ns_per_item(lambda: wig.D(R), n, s)))
+    return out
+
+
+def peer_mitsuba(np, sizes, samples, rng):
+    out = []
+    try:
+        import drjit as dr
+        import mitsuba as mi
+        variant = "llvm_ad_rgb"
+        if variant not in mi.variants():
+            note("Mitsuba: variant %s not in this wheel (%s)" % (variant, mi.variants()))
+            return out
+        mi.set_variant(variant)
+        dr.set_thread_count(1)
+    except Exception as e:  # noqa: BLE001
+        note("Mitsuba llvm_ad_rgb skipped: %s" % e)
+        return out
+    for n in sizes:
+        w = random_directions(np, n, rng).astype(np.float32)
+        v = mi.Vector3f(w[:, 0], w[:, 1], w[:, 2])
+        b1 = mi.mueller.stokes_basis(v)
+        b2 = mi.Vector3f(-b1.y, b1.x, b1.z)  # another basis vector (not unit-checked by Mitsuba)
+        dr.eval(v, b1, b2)
+
+        def basis():
+            r = mi.mueller.stokes_basis(v)
+            dr.eval(r)
+            dr.sync_thread()
+
+        def rotate():
+            r = mi.mueller.rotate_stokes_basis(v, b1, b2)
+            dr.eval(r)
+            dr.sync_thread()
+
+        out.append(("Mitsuba 3", "stokes_basis(w)", "f32", n, time_ns_per_item(basis, n, samples)))
+        out.append(("Mitsuba 3", "rotate_stokes_basis(w, b1, b2)", "f32", n, time_ns_per_item(rotate, n, samples)))
+    return out
+
+
+def peer_sphericart(np, sizes, samples, rng):
+    out = []
+    try:
+        import sphericart
+        sh = sphericart.SphericalHarmonics(2)
+    except Exception as e:  # noqa: BLE001
+        note("sphericart skipped: %s" % e)
+        return out
+    for n in sizes:
+        for dt, name in ((np.float64, "f64"), (np.float32, "f32")):
+            xyz = random_directions(np, n, rng).astype(dt)
+            out.append(("sphericart", "real SH l <= 2 (xyz)", name, n,
+                        time_ns_per_item(lambda: sh.compute(xyz), n, samples)))
+    return out
+
+
+def peer_numpy(np, sizes, samples, rng):
+    out = []
+    for prec in ("f64", "f32"):
+        try:
+            src = cargo(["emit", "--lang", "numpy", "--kernels", "encode:quaternion,sh2:quaternion",
+                         "--precision", prec])
+            mod = {}
+            exec(compile(src, "s2l2_numpy_%s" % prec, "exec"), mod)
+        except Exception as e:  # noqa: BLE001
+            note("numpy closed form (%s) skipped: %s" % (prec, e))
+            continue
+        enc = mod.get("encode_quaternion")
+        sh2 = mod.get("sh2_quaternion")
+        if enc is None or sh2 is None:
+            note("numpy closed form: emitted module has no encode_quaternion/sh2_quaternion")
+            continue
+        dt = np.float64 if prec == "f64" else np.float32
+        for n in sizes:
+            q = random_quaternions(np, n, rng).astype(dt)
+            s = np.stack([np.ones(n), rng.uniform(-.5, .5, n), rng.uniform(-.5, .5, n),
+                          rng.uniform(-.5, .5, n)], axis=1).astype(dt)
+            out.append(("numpy closed form", "encode quaternion", prec, n,
+                        time_ns_per_item(lambda: enc(q, s), n, samples)))
+            out.append(("numpy closed form", "sh2 quaternion", prec, n,
+                        time_ns_per_item(lambda: sh2(q), n, samples)))
+    return out
+
+
+# ---------------------------------------------------------------------------
+# The document
+# ---------------------------------------------------------------------------
+
+def best(ours, kernel, form, prec, n):
+    rows = [r for r in ours if r["kernel"] == kernel and r["form"] == form
+            and r["precision"] == prec and r["n"] == n]
+    return min(rows, key=lambda r: r["ns_per_item"]) if rows else None
+
+
+# (peer name, peer op) -> (our kernel, form, what differs)
+COMPARE = {
+    ("spherical", "sYlm(2, R)"): ("sh2", "quaternion", "same values (5 complex numbers)"),
+    ("spherical", "D(R) (l <= 2)"): ("wigner-d2", "quaternion", "spherical computes l = 0, 1, 2 (35 entries), we l = 2 (25)"),
+    ("Mitsuba 3", "stokes_basis(w)"): ("frame-field", "duff", "Mitsuba returns x̂ (3 numbers), we the whole frame (9)"),
+    ("Mitsuba 3", "rotate_stokes_basis(w, b1, b2)"): ("encode", "direction-duff", "not the same operation: Mitsuba builds the 4×4 basis-change matrix, we make the Stokes vector frame-free (S2L2 replaces the basis change)"),
+    ("sphericart", "real SH l <= 2 (xyz)"): ("sh2", "quaternion", "sphericart: 9 real scalar SH from xyz; we 5 complex spin-2 SH of a frame"),
+    ("numpy closed form", "encode quaternion"): ("encode", "quaternion", "the same proved program, emitted for NumPy (`s2l2 emit --lang numpy`), on (N, 4) arrays"),
+    ("numpy closed form", "sh2 quaternion"): ("sh2", "quaternion", "the same proved program, emitted for NumPy, on (N, 4) arrays"),
+}
+
+
+def fmt(x, d=3):
+    if x is None:
+        return "–"
+    if x == 0:
+        return "0"
+    if abs(x) < 1e-3 or abs(x) >= 1e5:
+        return "%.2e" % x
+    return ("%%.%df" % d) % x
+
+
+def plot_error(ours, path):
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    fig, axes = plt.subplots(1, 2, figsize=(12, 5.5), sharey=False)
+    n = 1000000 if any(r["n"] == 1000000 for r in ours) else max(r["n"] for r in ours)
+    for ax, prec in zip(axes, ("f32", "f64")):
+        kernels = sorted({r["kernel"] for r in ours})
+        markers = dict(zip(kernels, "os^Dv*P"))
+        colors = dict(zip(kernels, ["C%d" % i for i in range(10)]))
+        for r in ours:
+            if r["precision"] != prec or r["n"] != n or r["layout"] != "soa" or not r["max_abs_error"]:
+                continue
+            ax.scatter(r["ns_per_item"], r["max_abs_error"], marker=markers[r["kernel"]], s=30,
+                       color=colors[r["kernel"]], label=r["kernel"])
+            ax.annotate(r["form"], (r["ns_per_item"], r["max_abs_error"]), fontsize=6,
+                        xytext=(3, 2), textcoords="offset points")
+        h, l = ax.get_legend_handles_labels()
+        uniq = dict(zip(l, h))
+        ax.legend(uniq.values(), uniq.keys(), fontsize=7)
+        ax.set_xscale("log")
+        ax.set_yscale("log")
+        ax.set_xlabel("ns per item (SoA, N = %d, one thread)" % n)
+        ax.set_ylabel("max abs error vs oracle")
+        ax.set_title(prec)
+        ax.grid(True, which="both", alpha=0.3)
+    fig.tight_layout()
+    fig.savefig(path, dpi=110)
+    plt.close(fig)
+
+
+def plot_scaling(scaling, path):
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    fig, ax = plt.subplots(figsize=(7, 4.5))
+    for (threads, prec, layout), rows in sorted(scaling.items()):
+        rows = sorted(rows, key=lambda r: r["n"])
+        ax.plot([r["n"] for r in rows], [r["ns_per_item"] for r in rows], marker="o",
+                label="%s %s, %d thread%s" % (prec, layout, threads, "s" if threads > 1 else ""))
+        if layout == "soa":
+            ax.plot([r["n"] for r in rows], [r["floor_ns_per_item"] for r in rows], ls=":",
+                    color=ax.lines[-1].get_color(), alpha=0.6)
+    ax.set_xscale("log")
+    ax.set_yscale("log")
+    ax.set_xlabel("N (items)")
+    ax.set_ylabel("ns per item (dotted: floor)")
+    ax.set_title("encode from quaternions")
+    ax.grid(True, which="both", alpha=0.3)
+    ax.legend(fontsize=7)
+    fig.tight_layout()
+    fig.savefig(path, dpi=110)
+    plt.close(fig)
+
+
+def write_doc(cpu, ours, peers, scaling, quick, wall):
+    os.makedirs(FIGS, exist_ok=True)
+    plots = []
+    try:
+        plot_error(ours, os.path.join(FIGS, "speed_vs_error.png"))
+        plot_scaling(scaling, os.path.join(FIGS, "scaling.png"))
+        plots = True
+    except Exception as e:  # noqa: BLE001
+        note("plots skipped: %s" % e)
+        plots = False
+    L = []
+    L.append("# Performance: speed against error\n")
+    L.append("> Generated by `python3 bench/peers.py%s` (%.0f s); do not edit by hand. Our figures come "
+             "from `cargo run --release -- bench --json` in the same run.\n" % (" --quick" if quick else "", wall))
+    L.append("Machine: %s; Python %s. One thread everywhere (rayon, numba, OpenMP, Dr.Jit) except the "
+             "thread-scaling plot. Times are medians of ns per item; the machine is shared, so compare "
+             "figures of one run only.\n" % (cpu, platform.python_version()))
+    L.append("## Ours against the memory floor\n")
+    L.append("The floor is a plain streaming pass that reads the same input bytes and writes the same "
+             "output bytes as the kernel, timed alternately with the kernel: per sample the faster of "
+             "`Batch::stream_floor` (the same struct-of-arrays loop, with the kernel replaced by copies) "
+             "and a memcpy per slice. For the array-of-structs layout the floor is the same (same bytes, "
+             "SoA shape). Errors: max abs error against "
+             "the 50-digit oracle vectors in `tests/data` (f32: against the f64 kernel at the same f32 "
+             "inputs); see `cli/src/bench/oracle.rs` for the reference of each form.\n")
+    L.append("| kernel | form | prec | layout | N | ns/item | floor | ratio | max abs error |")
+    L.append("|---|---|---|---|---|---|---|---|---|")
+    for r in ours:
+        L.append("| %s | %s | %s | %s | %d | %s | %s | %.2f | %s |" % (
+            r["kernel"], r["form"], r["precision"], r["layout"], r["n"], fmt(r["ns_per_item"]),
+            fmt(r["floor_ns_per_item"]), r["ratio_to_floor"] or 0, fmt(r["max_abs_error"])))
+    L.append("")
+    L.append("## Peers, side by side\n")
+    L.append("Our time is the faster layout of the closest kernel (named in the last column with what "
+             "differs); speedup = peer / ours.\n")
+    L.append("| peer | operation | prec | N | peer ns/item | ours | our ns/item | speedup | note |")
+    L.append("|---|---|---|---|---|---|---|---|---|")
+    for (peer, op, prec, n, ns) in peers:
+        k, f, what = COMPARE[(peer, op)]
+        # Mitsuba is f32 only; spherical f64 only.
+        o = best(ours, k, f, prec, n)
+        L.append("| %s | %s | %s | %d | %s | %s %s | %s | %s | %s |" % (
+            peer, op, prec, n, fmt(ns), k, f, fmt(o["ns_per_item"]) if o else "–",
+            ("%.1f×" % (ns / o["ns_per_item"])) if o else "–", what))
+    L.append("")
+    if NOTES:
+        L.append("Skipped or degraded in this run:\n")
+        for m in NOTES:
+            L.append("- %s" % m)
+        L.append("")
+    L.append("## Speed against error\n")
+    L.append("Pick the fastest form that meets your accuracy need (N = 1e6, one thread; best layout):\n")
+    L.append("| kernel | form | f32 ns/item | f32 max error | f64 ns/item | f64 max error |")
+    L.append("|---|---|---|---|---|---|")
+    n_big = max(r["n"] for r in ours)
+    seen = []
+    for r in ours:
+        if (r["kernel"], r["form"]) not in seen:
+            seen.append((r["kernel"], r["form"]))
+    for k, f in seen:
+        a, b = best(ours, k, f, "f32", n_big), best(ours, k, f, "f64", n_big)
+        L.append("| %s | %s | %s | %s | %s | %s |" % (
+            k, f, fmt(a and a["ns_per_item"]), fmt(a and a["max_abs_error"]),
+            fmt(b and b["ns_per_item"]), fmt(b and b["max_abs_error"])))
+    L.append("")
+    if plots:
+        L.append("![ns per item against max error](performance/speed_vs_error.png)\n")
+    L.append("## Scaling with N and threads (encode from quaternions)\n")
+    L.append("`s2l2 bench --json --only encode:quaternion --sizes 1000,...,10000000 --threads T`, T = 1, 2 "
+             "(rayon, 16384 items per task).\n")
+    L.append("| threads | prec | layout | " + " | ".join("N = %g" % n for n in sorted({r["n"] for rows in scaling.values() for r in rows})) + " |")
+    L.append("|---|---|---|" + "---|" * len({r["n"] for rows in scaling.values() for r in rows}))
+    for (threads, prec, layout), rows in sorted(scaling.items()):
+        rows = sorted(rows, key=lambda r: r["n"])
+        L.append("| %d | %s | %s | %s |" % (threads, prec, layout, " | ".join(
+            "%s (%.2f× floor)" % (fmt(r["ns_per_item"]), r["ratio_to_floor"] or 0) for r in rows)))
+    L.append("")
+    if plots:
+        L.append("![scaling](performance/scaling.png)\n")
+    L.append("Environment-map resampling is not timed here (no resampler API was available to this "
+             "script when it was written).\n")
+    with open(DOC, "w") as f:
+        f.write("\n".join(L))
+    print("peers.py: wrote", DOC, flush=True)
+
+
+def main():
+    quick = "--quick" in sys.argv[1:]
+    for k in ("NUMBA_NUM_THREADS", "OMP_NUM_THREADS", "MKL_NUM_THREADS", "OPENBLAS_NUM_THREADS"):
+        os.environ[k] = "1"
+    bootstrap()
+    setup_llvm()
+    import numpy as np
+    t0 = time.perf_counter()
+    rng = np.random.default_rng(1)
+    sizes = [4096, 1000000]
+    samples = 3 if quick else 7
+    bench = ["bench", "--json"] + (["--quick"] if quick else [])
+    report = json.loads(cargo(bench))
+    cpu, ours = report["cpu"], report["results"]
+    peers = []
+    peers += peer_spherical(np, sizes, samples, rng)
+    peers += peer_mitsuba(np, sizes, samples, rng)
+    peers += peer_sphericart(np, sizes, samples, rng)
+    peers += peer_numpy(np, sizes, samples, rng)
+    scaling = {}
+    big = "1000,10000,100000,1000000,10000000"
+    for threads in (1, 2):
+        rep = json.loads(cargo(["bench", "--json", "--only", "encode:quaternion", "--sizes", big,
+                                "--threads", str(threads)] + (["--quick"] if quick else [])))
+        for r in rep["results"]:
+            scaling.setdefault((threads, r["precision"], r["layout"]), []).append(r)
+    for p in peers:
+        print("%-18s %-34s %s N=%-8d %10.3f ns/item" % p)
+    write_doc(cpu, ours, peers, scaling, quick, time.perf_counter() - t0)
+
+
+if __name__ == "__main__":
+    main()

@@ -1,0 +1,466 @@
+//! `s2l2 envmap`: synth → convert → show round trip, the report's files, and bad input
+//! (exit status 2 with a message naming the problem).
+
+use std::path::{Path, PathBuf};
+use std::process::Command;
+
+struct Run {
+    status: i32,
+    stdout: String,
+    stderr: String,
+}
+
+fn s2l2(args: &[&str]) -> Run {
+    let out = Command::new(env!("CARGO_BIN_EXE_s2l2"))
+        .args(args)
+        .output()
+        .expect("run s2l2");
+    Run {
+        status: out.status.code().unwrap_or(-1),
+        stdout: String::from_utf8_lossy(&out.stdout).into_owned(),
+        stderr: String::from_utf8_lossy(&out.stderr).into_owned(),
+    }
+}
+
+fn tmp(name: &str) -> PathBuf {
+    let d = std::env::temp_dir().join(format!("s2l2-envmap-{}-{name}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&d);
+    std::fs::create_dir_all(&d).unwrap();
+    d
+}
+
+fn p(path: &Path) -> &str {
+    path.to_str().unwrap()
+}
+
+#[test]
+fn synth_convert_show() {
+    let d = tmp("round");
+    let eq = d.join("sky.exr");
+    let r = s2l2(&[
+        "envmap",
+        "synth",
+        "--field-kind",
+        "rayleigh",
+        "--sun",
+        "0.5,0.3,0.6",
+        "--mapping",
+        "equirect",
+        "--size",
+        "64x32",
+        p(&eq),
+    ]);
+    assert_eq!(r.status, 0, "{}", r.stderr);
+    assert!(r.stdout.contains("equirect:theta-phi"), "{}", r.stdout);
+    // The file carries its mapping: convert needs no --from.
+    let (img, attr) = s2l2::envmap::exr::read(&eq).unwrap();
+    assert_eq!(attr.as_deref(), Some("equirect:theta-phi"));
+    assert_eq!(
+        (img.width(), img.height(), img.channels().len()),
+        (64, 32, 3)
+    );
+    let cube = d.join("cube.exr");
+    for method in ["s2l2", "naive"] {
+        let r = s2l2(&[
+            "envmap",
+            "convert",
+            p(&eq),
+            "--to",
+            "cube",
+            "--size",
+            "96x16",
+            "--method",
+            method,
+            "--filter",
+            "bilinear",
+            "--threads",
+            "2",
+            p(&cube),
+        ]);
+        assert_eq!(r.status, 0, "{}", r.stderr);
+    }
+    let (c, attr) = s2l2::envmap::exr::read(&cube).unwrap();
+    assert_eq!(attr.as_deref(), Some("cube:cubemap"));
+    assert_eq!((c.width(), c.height()), (96, 16));
+    // The converted values agree with the sky rendered directly in the cube map.
+    let truth = s2l2::envmap::sky::Field::Rayleigh {
+        sun: [0.5, 0.3, 0.6].map(|v: f64| v / (0.7f64).sqrt()),
+    }
+    .render("cube".parse().unwrap(), 96, 16, &["R", "G", "B"])
+    .unwrap();
+    let max = c
+        .data()
+        .iter()
+        .zip(truth.image.data())
+        .map(|(a, b)| (a - b).abs())
+        .fold(0.0f32, f32::max);
+    assert!(max < 0.05, "{max}");
+    // Box downsampling and an explicit --from.
+    let small = d.join("small.exr");
+    let r = s2l2(&[
+        "envmap",
+        "convert",
+        p(&eq),
+        "--from",
+        "equirect:theta-phi",
+        "--to",
+        "octahedral",
+        "--size",
+        "8x8",
+        "--filter",
+        "box",
+        p(&small),
+    ]);
+    assert_eq!(r.status, 0, "{}", r.stderr);
+    let out = d.join("panels");
+    let r = s2l2(&[
+        "envmap",
+        "show",
+        p(&cube),
+        "--out",
+        p(&out),
+        "--prefix",
+        "c",
+    ]);
+    assert_eq!(r.status, 0, "{}", r.stderr);
+    for panel in ["s0", "s1", "s2", "s3", "dolp", "aolp"] {
+        assert!(out.join(format!("c_{panel}.png")).is_file(), "{panel}");
+    }
+    for kind in [
+        &["--field-kind", "uniform", "--s3", "-0.25"][..],
+        &["--field-kind", "axial", "--axis", "1,0,0"],
+    ] {
+        let f = d.join("f.exr");
+        let mut args = vec![
+            "envmap",
+            "synth",
+            "--mapping",
+            "mirrorball",
+            "--size",
+            "16x16",
+            "--channels",
+            "y",
+        ];
+        args.extend_from_slice(kind);
+        args.push(p(&f));
+        let r = s2l2(&args);
+        assert_eq!(r.status, 0, "{}", r.stderr);
+    }
+    let _ = std::fs::remove_dir_all(&d);
+}
+
+#[test]
+fn report_writes_the_page_and_images() {
+    let d = tmp("report");
+    let r = s2l2(&[
+        "envmap",
+        "report",
+        "--out",
+        p(&d),
+        "--runs",
+        "1",
+        "--bench-size",
+        "64x32",
+    ]);
+    assert_eq!(r.status, 0, "{}", r.stderr);
+    let md = std::fs::read_to_string(d.join("envmaps.md")).unwrap();
+    for needle in [
+        "| experiment",
+        "## Throughput",
+        "M texels/s",
+        "`cube:cubemap` 768×128 → `equirect:theta-phi` 512×256",
+    ] {
+        assert!(md.contains(needle), "missing {needle}");
+    }
+    for line in r.stdout.lines().skip(1) {
+        assert!(Path::new(line).is_file(), "{line}");
+        assert!(
+            md.contains(Path::new(line).file_name().unwrap().to_str().unwrap()),
+            "{line}"
+        );
+    }
+    let _ = std::fs::remove_dir_all(&d);
+}
+
+#[test]
+fn bad_input_is_exit_status_2_with_a_message() {
+    let d = tmp("bad");
+    let good = d.join("g.exr");
+    assert_eq!(
+        s2l2(&[
+            "envmap",
+            "synth",
+            "--mapping",
+            "equirect",
+            "--size",
+            "8x4",
+            p(&good)
+        ])
+        .status,
+        0
+    );
+    let junk = d.join("junk.exr");
+    std::fs::write(&junk, b"not an exr file").unwrap();
+    let bytes = std::fs::read(&good).unwrap();
+    let trunc = d.join("trunc.exr");
+    std::fs::write(&trunc, &bytes[..bytes.len() / 2]).unwrap();
+    let o = d.join("o.exr");
+    let cases: Vec<(Vec<&str>, &str)> = vec![
+        (vec!["envmap"], "missing SUBCOMMAND"),
+        (vec!["envmap", "warp"], "unknown envmap subcommand"),
+        (
+            vec![
+                "envmap",
+                "synth",
+                "--mapping",
+                "sphere",
+                "--size",
+                "8x4",
+                p(&o),
+            ],
+            "unknown mapping",
+        ),
+        (
+            vec![
+                "envmap",
+                "synth",
+                "--mapping",
+                "cube",
+                "--size",
+                "8x4",
+                p(&o),
+            ],
+            "6n x n",
+        ),
+        (
+            vec![
+                "envmap",
+                "synth",
+                "--mapping",
+                "equirect",
+                "--size",
+                "8by4",
+                p(&o),
+            ],
+            "not WxH",
+        ),
+        (
+            vec![
+                "envmap",
+                "synth",
+                "--mapping",
+                "equirect",
+                "--size",
+                "0x4",
+                p(&o),
+            ],
+            "not WxH",
+        ),
+        (
+            vec![
+                "envmap",
+                "synth",
+                "--mapping",
+                "equirect",
+                "--size",
+                "8x4",
+                "--sun",
+                "0,0,0",
+                p(&o),
+            ],
+            "--sun",
+        ),
+        (
+            vec![
+                "envmap",
+                "synth",
+                "--mapping",
+                "equirect",
+                "--size",
+                "8x4",
+                "--field-kind",
+                "fog",
+                p(&o),
+            ],
+            "--field-kind",
+        ),
+        (
+            vec![
+                "envmap",
+                "synth",
+                "--mapping",
+                "equirect:nope",
+                "--size",
+                "8x4",
+                p(&o),
+            ],
+            "unknown frame field",
+        ),
+        (
+            vec!["envmap", "synth", "--mapping", "equirect", "--size", "8x4"],
+            "one output file",
+        ),
+        (
+            vec![
+                "envmap",
+                "synth",
+                "--mapping",
+                "equirect",
+                "--size",
+                "8x4",
+                "--bogus",
+                "1",
+                p(&o),
+            ],
+            "unknown option",
+        ),
+        (
+            vec![
+                "envmap",
+                "convert",
+                p(&good),
+                "--to",
+                "cube",
+                "--size",
+                "10x4",
+                p(&o),
+            ],
+            "6n x n",
+        ),
+        (
+            vec![
+                "envmap",
+                "convert",
+                p(&good),
+                "--to",
+                "cube",
+                "--size",
+                "24x4",
+                "--method",
+                "fast",
+                p(&o),
+            ],
+            "--method",
+        ),
+        (
+            vec![
+                "envmap",
+                "convert",
+                p(&good),
+                "--to",
+                "cube",
+                "--size",
+                "24x4",
+                "--filter",
+                "cubic",
+                p(&o),
+            ],
+            "--filter",
+        ),
+        (
+            vec![
+                "envmap",
+                "convert",
+                p(&good),
+                "--to",
+                "cube",
+                "--size",
+                "24x4",
+                "--threads",
+                "0",
+                p(&o),
+            ],
+            "--threads",
+        ),
+        (
+            vec![
+                "envmap",
+                "convert",
+                p(&good),
+                "--to",
+                "perspective/fov=200",
+                "--size",
+                "8x8",
+                p(&o),
+            ],
+            "fov",
+        ),
+        (
+            vec![
+                "envmap",
+                "convert",
+                p(&junk),
+                "--to",
+                "cube",
+                "--size",
+                "24x4",
+                p(&o),
+            ],
+            "junk.exr",
+        ),
+        (
+            vec![
+                "envmap",
+                "convert",
+                p(&trunc),
+                "--to",
+                "cube",
+                "--size",
+                "24x4",
+                p(&o),
+            ],
+            "trunc.exr",
+        ),
+        (
+            vec![
+                "envmap",
+                "convert",
+                p(&good),
+                "--from",
+                "cube",
+                "--to",
+                "cube",
+                "--size",
+                "24x4",
+                p(&o),
+            ],
+            "6n x n",
+        ),
+        (vec!["envmap", "show", p(&junk), "--out", p(&d)], "junk.exr"),
+        (vec!["envmap", "show", p(&good)], "missing --out"),
+        (vec!["envmap", "report", "--runs", "0"], "--runs"),
+    ];
+    for (args, needle) in cases {
+        let r = s2l2(&args);
+        assert_eq!(r.status, 2, "{args:?}: {}", r.stderr);
+        assert!(
+            r.stderr.contains(needle),
+            "{args:?}: {:?} lacks {needle:?}",
+            r.stderr
+        );
+        assert!(!o.exists(), "{args:?} wrote output");
+    }
+    // A missing file is an I/O error (status 1), not a usage error.
+    let r = s2l2(&[
+        "envmap",
+        "convert",
+        p(&d.join("none.exr")),
+        "--to",
+        "cube",
+        "--size",
+        "24x4",
+        p(&o),
+    ]);
+    assert_eq!(r.status, 1, "{}", r.stderr);
+    // Help.
+    for sub in ["synth", "convert", "show", "report"] {
+        let r = s2l2(&["envmap", sub, "--help"]);
+        assert_eq!(r.status, 0);
+        assert!(
+            r.stdout.starts_with(&format!("Usage: s2l2 envmap {sub}")),
+            "{}",
+            r.stdout
+        );
+    }
+    let _ = std::fs::remove_dir_all(&d);
+}

@@ -1,0 +1,478 @@
+//! OpenEXR I/O of [`StokesImage`]s in the channel layout of Mitsuba 3's polarized film
+//! (feature `exr`).
+//!
+//! # Layout
+//!
+//! Mitsuba 3 (`*_polarized` variants, `stokes` integrator around `path`, `hdrfilm`) writes one
+//! layer with the channels `S0.R S0.G S0.B S1.R … S3.B` (Stokes component `k` of colour channel
+//! `c` is the channel `S{k}.{c}`; even the monochromatic variants write `R`, `G`, `B`), next to
+//! its ordinary film channels (`R G B`, `Y`, `A`, `X Y Z`, … by `pixel_format`), in `f16`
+//! (the `hdrfilm` default) or `f32`. The frame of each pixel's Stokes vector is documented in
+//! `docs/conventions.md` ("Mitsuba's polarized film").
+//!
+//! [`read()`] looks channels up **by name** (OpenEXR stores them alphabetically): the colour
+//! channels of the image are the suffixes `c` with a channel `S0.c`, in the order `R`, `G`, `B`
+//! first, then the others alphabetically; each needs all of `S1.c`, `S2.c`, `S3.c`. Every other
+//! channel (plain `R`, `A`, …) is ignored. `f16` and `f32` samples are read (`f16` widened
+//! exactly), `u32` samples are an error. Only the first layer and its full resolution are read.
+//!
+//! [`write()`] writes the `S{k}.{c}` channels in `f32`, plus one plain channel `c` = `s0` per
+//! colour channel (so that ordinary EXR viewers show the intensity), ZIP-compressed (lossless),
+//! and the mapping spec, if any, in the string attribute [`MAPPING_ATTRIBUTE`]. The file is
+//! written to a temporary file in the target folder, synced, and renamed over the target
+//! (then the folder is synced, best effort).
+//!
+//! Rows run from the top of the image (OpenEXR's smallest `y`), as in [`StokesImage`].
+
+use std::fs::File;
+use std::io::{BufReader, BufWriter, Seek, SeekFrom, Write};
+use std::path::{Path, PathBuf};
+
+use exr::prelude::{
+    AnyChannel, AnyChannels, AttributeValue, Encoding, FlatSamples, Image, Layer, LayerAttributes,
+    MetaData, ReadChannels, ReadLayers, SmallVec, Text, Vec2, WritableImage,
+};
+
+use super::image::{ImageError, StokesImage};
+
+/// The name of the string header attribute that holds the mapping spec.
+pub const MAPPING_ATTRIBUTE: &str = "s2l2:mapping";
+
+/// The largest image [`read()`] accepts, in pixels (`width · height`): 2²⁸, 16 times a
+/// 4096 × 4096 map. A header that declares more is rejected before any pixel is decoded.
+pub const MAX_PIXELS: usize = 1 << 28;
+
+/// Why an EXR file could not be read or written.
+#[derive(Debug)]
+#[non_exhaustive]
+pub enum ExrError {
+    /// Opening, reading, writing, syncing or renaming a file failed.
+    Io {
+        /// The file.
+        path: PathBuf,
+        /// The operating system's error.
+        source: std::io::Error,
+    },
+    /// The OpenEXR decoder or encoder rejected the file (malformed, truncated, not an EXR file,
+    /// or an unsupported feature such as deep data).
+    Format {
+        /// The file.
+        path: PathBuf,
+        /// The decoder's message.
+        message: String,
+    },
+    /// The first layer's data window is empty (a defensive check: exr 1.74 normalizes every
+    /// window to at least 1 × 1, so its files never produce this).
+    ZeroSize {
+        /// The file.
+        path: PathBuf,
+    },
+    /// The first layer declares more than [`MAX_PIXELS`] pixels.
+    TooLarge {
+        /// The file.
+        path: PathBuf,
+        /// Declared width.
+        width: usize,
+        /// Declared height.
+        height: usize,
+    },
+    /// No `S0.c` channel: the file holds no Stokes image.
+    NoStokesChannels {
+        /// The file.
+        path: PathBuf,
+        /// The channel names found.
+        found: Vec<String>,
+    },
+    /// A colour channel `c` has `S0.c` but lacks this Stokes channel.
+    MissingChannel {
+        /// The file.
+        path: PathBuf,
+        /// The missing channel's name, e.g. `S1.G`.
+        channel: String,
+    },
+    /// A Stokes channel holds `u32` samples.
+    UnsupportedSampleType {
+        /// The file.
+        path: PathBuf,
+        /// The channel.
+        channel: String,
+    },
+    /// A Stokes channel has a different number of samples than `width · height` (e.g. it is
+    /// subsampled).
+    ChannelSize {
+        /// The file.
+        path: PathBuf,
+        /// The channel.
+        channel: String,
+        /// `width · height`.
+        expected: usize,
+        /// The number of samples found.
+        found: usize,
+    },
+    /// The [`MAPPING_ATTRIBUTE`] attribute exists but is not a string.
+    MappingNotText {
+        /// The file.
+        path: PathBuf,
+    },
+    /// On write: the mapping spec has a character outside Latin-1, which EXR text cannot hold.
+    MappingNotLatin1,
+    /// On write: a channel name is empty or contains `.`.
+    ChannelName {
+        /// The offending name.
+        name: String,
+    },
+    /// The pixel data does not form a [`StokesImage`].
+    Image(ImageError),
+}
+
+impl core::fmt::Display for ExrError {
+    fn fmt(&self, f: &mut core::fmt::Formatter<'_>) -> core::fmt::Result {
+        match self {
+            ExrError::Io { path, source } => write!(f, "{}: {source}", path.display()),
+            ExrError::Format { path, message } => {
+                write!(
+                    f,
+                    "{}: not a readable OpenEXR file: {message}",
+                    path.display()
+                )
+            }
+            ExrError::ZeroSize { path } => write!(f, "{}: image has zero size", path.display()),
+            ExrError::TooLarge {
+                path,
+                width,
+                height,
+            } => write!(
+                f,
+                "{}: declared size {width}x{height} exceeds the limit of {MAX_PIXELS} pixels",
+                path.display()
+            ),
+            ExrError::NoStokesChannels { path, found } => write!(
+                f,
+                "{}: no Stokes channels (S0.R, S0.Y, ...); channels found: [{}]",
+                path.display(),
+                found.join(", ")
+            ),
+            ExrError::MissingChannel { path, channel } => {
+                write!(f, "{}: missing Stokes channel {channel}", path.display())
+            }
+            ExrError::UnsupportedSampleType { path, channel } => write!(
+                f,
+                "{}: channel {channel} holds u32 samples (f16 or f32 needed)",
+                path.display()
+            ),
+            ExrError::ChannelSize {
+                path,
+                channel,
+                expected,
+                found,
+            } => write!(
+                f,
+                "{}: channel {channel} has {found} samples, expected {expected}",
+                path.display()
+            ),
+            ExrError::MappingNotText { path } => write!(
+                f,
+                "{}: attribute {MAPPING_ATTRIBUTE} is not a string",
+                path.display()
+            ),
+            ExrError::MappingNotLatin1 => write!(
+                f,
+                "mapping spec has characters outside Latin-1 (EXR text cannot hold them)"
+            ),
+            ExrError::ChannelName { name } => {
+                write!(f, "channel name {name:?} is empty or contains '.'")
+            }
+            ExrError::Image(e) => write!(f, "{e}"),
+        }
+    }
+}
+
+impl std::error::Error for ExrError {
+    fn source(&self) -> Option<&(dyn std::error::Error + 'static)> {
+        match self {
+            ExrError::Io { source, .. } => Some(source),
+            ExrError::Image(e) => Some(e),
+            _ => None,
+        }
+    }
+}
+
+fn io_err(path: &Path) -> impl FnOnce(std::io::Error) -> ExrError + '_ {
+    move |source| ExrError::Io {
+        path: path.to_path_buf(),
+        source,
+    }
+}
+
+fn format_err(path: &Path, e: exr::error::Error) -> ExrError {
+    match e {
+        exr::error::Error::Io(source) if source.kind() != std::io::ErrorKind::UnexpectedEof => {
+            ExrError::Io {
+                path: path.to_path_buf(),
+                source,
+            }
+        }
+        e => ExrError::Format {
+            path: path.to_path_buf(),
+            message: e.to_string(),
+        },
+    }
+}
+
+fn text_to_string(t: &Text) -> String {
+    // EXR text is Latin-1: each byte is one code point.
+    t.bytes().iter().map(|&b| char::from(b)).collect()
+}
+
+/// Colour-channel order: `R`, `G`, `B` first, then the rest alphabetically.
+fn colour_key(c: &str) -> (usize, &str) {
+    match c {
+        "R" => (0, ""),
+        "G" => (1, ""),
+        "B" => (2, ""),
+        other => (3, other),
+    }
+}
+
+/// Reads a Stokes image and its mapping spec (the [`MAPPING_ATTRIBUTE`] string, if present).
+/// See the module docs for the layout. Never panics on malformed input: every defect is an
+/// [`ExrError`].
+pub fn read(path: &Path) -> Result<(StokesImage, Option<String>), ExrError> {
+    let file = File::open(path).map_err(io_err(path))?;
+    let mut reader = BufReader::new(file);
+
+    // Check the declared size before decoding anything.
+    let meta = MetaData::read_from_buffered(&mut reader, false).map_err(|e| format_err(path, e))?;
+    if meta.headers.is_empty() {
+        return Err(ExrError::Format {
+            path: path.to_path_buf(),
+            message: "no header".into(),
+        });
+    }
+    // Every layer is checked (conservative: only the first valid one is decoded).
+    for header in &meta.headers {
+        let (w, h) = (header.layer_size.width(), header.layer_size.height());
+        if w == 0 || h == 0 {
+            return Err(ExrError::ZeroSize {
+                path: path.to_path_buf(),
+            });
+        }
+        if w.checked_mul(h).is_none_or(|n| n > MAX_PIXELS) {
+            return Err(ExrError::TooLarge {
+                path: path.to_path_buf(),
+                width: w,
+                height: h,
+            });
+        }
+    }
+    drop(meta);
+    reader.seek(SeekFrom::Start(0)).map_err(io_err(path))?;
+
+    let image = exr::prelude::read()
+        .no_deep_data()
+        .largest_resolution_level()
+        .all_channels()
+        .first_valid_layer()
+        .all_attributes()
+        .non_parallel()
+        .from_buffered(reader)
+        .map_err(|e| format_err(path, e))?;
+    let layer = &image.layer_data;
+    let (w, h) = (layer.size.width(), layer.size.height());
+    if w == 0 || h == 0 {
+        return Err(ExrError::ZeroSize {
+            path: path.to_path_buf(),
+        });
+    }
+    let n = w
+        .checked_mul(h)
+        .filter(|&n| n <= MAX_PIXELS)
+        .ok_or(ExrError::TooLarge {
+            path: path.to_path_buf(),
+            width: w,
+            height: h,
+        })?;
+
+    let names: Vec<String> = layer
+        .channel_data
+        .list
+        .iter()
+        .map(|c| text_to_string(&c.name))
+        .collect();
+    let find = |name: &str| names.iter().position(|c| c == name);
+    let mut colours: Vec<&str> = names.iter().filter_map(|c| c.strip_prefix("S0.")).collect();
+    if colours.is_empty() {
+        return Err(ExrError::NoStokesChannels {
+            path: path.to_path_buf(),
+            found: names.clone(),
+        });
+    }
+    colours.sort_by_key(|c| colour_key(c));
+
+    let nc = colours.len();
+    let total = n
+        .checked_mul(nc)
+        .and_then(|v| v.checked_mul(4))
+        .ok_or(ExrError::TooLarge {
+            path: path.to_path_buf(),
+            width: w,
+            height: h,
+        })?;
+    let mut data = vec![0.0f32; total];
+    for (ci, colour) in colours.iter().enumerate() {
+        for k in 0..4 {
+            let name = format!("S{k}.{colour}");
+            let idx = find(&name).ok_or_else(|| ExrError::MissingChannel {
+                path: path.to_path_buf(),
+                channel: name.clone(),
+            })?;
+            let samples = &layer.channel_data.list[idx].sample_data;
+            let len = match samples {
+                FlatSamples::F16(v) => v.len(),
+                FlatSamples::F32(v) => v.len(),
+                FlatSamples::U32(_) => {
+                    return Err(ExrError::UnsupportedSampleType {
+                        path: path.to_path_buf(),
+                        channel: name,
+                    })
+                }
+            };
+            if len != n {
+                return Err(ExrError::ChannelSize {
+                    path: path.to_path_buf(),
+                    channel: name,
+                    expected: n,
+                    found: len,
+                });
+            }
+            let out = data.iter_mut().skip(ci * 4 + k).step_by(nc * 4);
+            match samples {
+                FlatSamples::F16(v) => out.zip(v).for_each(|(o, s)| *o = s.to_f32()),
+                FlatSamples::F32(v) => out.zip(v).for_each(|(o, s)| *o = *s),
+                FlatSamples::U32(_) => unreachable!("rejected above"),
+            }
+        }
+    }
+
+    let mapping = match layer
+        .attributes
+        .other
+        .get(&Text::from_slice_unchecked(MAPPING_ATTRIBUTE.as_bytes()))
+        .or_else(|| {
+            image
+                .attributes
+                .other
+                .get(&Text::from_slice_unchecked(MAPPING_ATTRIBUTE.as_bytes()))
+        }) {
+        None => None,
+        Some(AttributeValue::Text(t)) => Some(text_to_string(t)),
+        Some(_) => {
+            return Err(ExrError::MappingNotText {
+                path: path.to_path_buf(),
+            })
+        }
+    };
+
+    let channels = colours.iter().map(|c| (*c).to_string()).collect();
+    let img = StokesImage::from_data(w, h, channels, data).map_err(ExrError::Image)?;
+    Ok((img, mapping))
+}
+
+/// Writes `img` (channels `S{k}.{c}` in `f32`, plus `c` = `s0`), with `mapping` in the
+/// [`MAPPING_ATTRIBUTE`] string attribute, atomically: a temporary file in `path`'s folder is
+/// written, synced and renamed over `path`. On error the temporary file is removed and `path`
+/// is untouched.
+pub fn write(path: &Path, img: &StokesImage, mapping: Option<&str>) -> Result<(), ExrError> {
+    for name in img.channels() {
+        if name.is_empty() || name.contains('.') {
+            return Err(ExrError::ChannelName { name: name.clone() });
+        }
+    }
+    let (w, h, nc) = (img.width(), img.height(), img.channels().len());
+    let text = |s: &str| Text::new_or_none(s).ok_or(ExrError::MappingNotLatin1);
+
+    let plane = |ci: usize, k: usize| -> Vec<f32> {
+        img.data()
+            .iter()
+            .skip(ci * 4 + k)
+            .step_by(nc * 4)
+            .copied()
+            .collect()
+    };
+    let mut list: SmallVec<[AnyChannel<FlatSamples>; 4]> = SmallVec::new();
+    for (ci, c) in img.channels().iter().enumerate() {
+        let name = |s: String| {
+            Text::new_or_none(&s).ok_or(ExrError::ChannelName {
+                name: c.to_string(),
+            })
+        };
+        list.push(AnyChannel::new(
+            name(c.clone())?,
+            FlatSamples::F32(plane(ci, 0)),
+        ));
+        for k in 0..4 {
+            list.push(AnyChannel::new(
+                name(format!("S{k}.{c}"))?,
+                FlatSamples::F32(plane(ci, k)),
+            ));
+        }
+    }
+    let channels = AnyChannels::sort(list);
+
+    let mut attributes = LayerAttributes::default();
+    if let Some(m) = mapping {
+        attributes
+            .other
+            .insert(text(MAPPING_ATTRIBUTE)?, AttributeValue::Text(text(m)?));
+    }
+    let layer = Layer::new(Vec2(w, h), attributes, Encoding::SMALL_LOSSLESS, channels);
+    let image = Image::from_layer(layer);
+
+    write_atomic(path, |file| {
+        let mut buf = BufWriter::new(file);
+        image
+            .write()
+            .non_parallel()
+            .to_buffered(&mut buf)
+            .map_err(|e| format_err(path, e))?;
+        buf.flush().map_err(io_err(path))
+    })
+}
+
+/// Temp file next to `path`, filled by `fill`, synced, renamed over `path`.
+fn write_atomic(
+    path: &Path,
+    fill: impl FnOnce(&mut File) -> Result<(), ExrError>,
+) -> Result<(), ExrError> {
+    let dir = match path.parent() {
+        Some(d) if !d.as_os_str().is_empty() => d.to_path_buf(),
+        _ => PathBuf::from("."),
+    };
+    let file_name = path.file_name().ok_or_else(|| ExrError::Io {
+        path: path.to_path_buf(),
+        source: std::io::Error::new(std::io::ErrorKind::InvalidInput, "path has no file name"),
+    })?;
+    let mut tmp_name = std::ffi::OsString::from(".");
+    tmp_name.push(file_name);
+    static COUNTER: std::sync::atomic::AtomicU64 = std::sync::atomic::AtomicU64::new(0);
+    let unique = COUNTER.fetch_add(1, std::sync::atomic::Ordering::Relaxed);
+    tmp_name.push(format!(".tmp-{}-{unique}", std::process::id()));
+    let tmp = dir.join(tmp_name);
+
+    let result = (|| {
+        let mut file = File::create(&tmp).map_err(io_err(&tmp))?;
+        fill(&mut file)?;
+        file.sync_all().map_err(io_err(&tmp))?;
+        drop(file);
+        std::fs::rename(&tmp, path).map_err(io_err(path))?;
+        // Make the rename durable (best effort: some file systems refuse to sync a folder).
+        if let Ok(d) = File::open(&dir) {
+            let _ = d.sync_all();
+        }
+        Ok(())
+    })();
+    if result.is_err() {
+        let _ = std::fs::remove_file(&tmp);
+    }
+    result
+}

@@ -1,0 +1,748 @@
+//! Spherical mappings: image pixel ↔ **viewing direction**, and the standard frame field of
+//! each mapping (Appendix E).
+//!
+//! # Coordinates
+//!
+//! An image is `w × h` pixels; continuous image coordinates `(x, y)` run over `[0, w] × [0, h]`
+//! with `y` down from the top row, and pixel `(i, j)` is the square `[i, i+1] × [j, j+1]` with
+//! its **centre at `(i + 0.5, j + 0.5)`**. [`Mapping::direction`] maps continuous coordinates to
+//! a unit direction, [`Mapping::pixel`] maps a unit direction back.
+//!
+//! # Viewing direction versus direction of travel
+//!
+//! A mapping indexes texels by the **viewing direction** `d`: the texel at `d` holds the light
+//! that arrives from `d` (as an environment map or a camera ray looking along `d`). That light
+//! travels along `ω = −d`, and the third axis of its Stokes frame is ω (docs/conventions.md,
+//! as in Mitsuba 3). So the frame of the texel at `d` is `field.columns(−d)`; this conversion
+//! happens in one place, [`travel`] (used by [`MapSpec::frame`]).
+//!
+//! # The mappings (all directions in the global frame, ẑ up)
+//!
+//! | mapping | size | pixel ↔ direction | standard field | field singular set in the image |
+//! |---|---|---|---|---|
+//! | [`Mapping::Equirect`] | any (2:1 usual) | φ = 2π x / w, θ = π y / h, `d = (sin θ cos φ, sin θ sin φ, cos θ)` (φ grows to the right, row 0 is +z) | θφ (or φθ) | top and bottom rows (poles) |
+//! | [`Mapping::Perspective`] | any | Mitsuba 3's `perspective` sensor with `look_at` (fov along x, aspect `w/h`) | Mitsuba-perspective with the camera's up (Eq. 33) | none in the image (±up lie outside for fov < 180°) |
+//! | [`Mapping::CubeMap`] | `6n × n` | a strip of six 90° perspective faces, see below | cube-map field (Eq. 34) | the edges of the ±z faces |
+//! | [`Mapping::MirrorBall`] | any, disc inscribed | a chrome ball photographed by an orthographic camera looking along +ẑ with up +ŷ: centre `d = −ẑ`, rim `d = +ẑ` | geodesic (Eq. 35) | the rim (ω = −ẑ ⇔ d = +ẑ) |
+//! | [`Mapping::Octahedral`] | any | Cigolle et al.'s octahedral encoding of `(d_x, d_y, −d_z)`: centre `d = −ẑ`, the four corners `d = +ẑ`, right +x, up +y | geodesic | the corners |
+//! | [`Mapping::Hemispheres`] | `2n × n` | two orthographic discs: left `d_z ≥ 0` seen from +z (right +x, up +y), right `d_z < 0` seen from −z (right +x, up −y) | Duff (Eq. 36) | the discs' rims (equator) |
+//!
+//! The mirror ball and the octahedral map put `d = +ẑ` (where the geodesic field of the travel
+//! direction `ω = −d` is singular) on the image boundary, as Appendix E asks.
+//!
+//! ## Cube map faces
+//!
+//! Face `k` occupies columns `[k n, (k+1) n)`, in the order **+x, −x, +y, −y, +z, −z** (OpenGL's
+//! face order). Each face is the image of a Mitsuba 3 `perspective` camera at the origin with
+//! fov 90° and `(forward, up)` = (+x, +z), (−x, +z), (+y, +z), (−y, +z), (+z, +ŷ), (−z, −ŷ).
+//! Why: with these up vectors each face's Mitsuba-perspective frame field is exactly Eq. 34's
+//! cube-map field of the travel direction (the field's "top face" ω_z > 0 is the viewing face
+//! −z, with `u = −ŷ`), so six Mitsuba renders with these cameras, concatenated, are a cube map
+//! in its standard field. A direction belongs to the face of its largest |component|; ties go
+//! to the ±z faces first (as [`FrameField::CubeMap`]), then to ±x.
+
+use core::fmt;
+
+use crate::frame_field::FrameField;
+
+/// A unit direction (f64).
+pub type Dir = [f64; 3];
+
+/// The direction of travel `ω = −d` of the light seen along the viewing direction `d`: the
+/// one place where mappings (indexed by `d`) meet frame fields (evaluated at ω).
+#[inline]
+#[must_use]
+pub fn travel(d: Dir) -> Dir {
+    [-d[0], -d[1], -d[2]]
+}
+
+/// A perspective camera at the origin: Mitsuba 3's `perspective` sensor with
+/// `to_world = look_at(0, forward, up)`, `fov_axis = x`; the aspect ratio is the image's
+/// `w / h`, as Mitsuba's film.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Camera {
+    /// The viewing direction of the image centre (need not be unit).
+    pub forward: Dir,
+    /// The up vector (need not be unit or orthogonal to `forward`).
+    pub up: Dir,
+    /// Horizontal field of view in degrees, in (0, 180).
+    pub fov_deg: f64,
+}
+
+/// The camera's orthonormal basis `(forward, right, up′)`, `right = forward × up` and
+/// `up′ = right × forward` (Mitsuba's `look_at`: its camera +x is `−right`).
+#[derive(Clone, Copy, Debug, PartialEq)]
+struct Basis {
+    f: Dir,
+    r: Dir,
+    u: Dir,
+}
+
+fn cross(a: Dir, b: Dir) -> Dir {
+    [
+        a[1] * b[2] - a[2] * b[1],
+        a[2] * b[0] - a[0] * b[2],
+        a[0] * b[1] - a[1] * b[0],
+    ]
+}
+
+fn dot(a: Dir, b: Dir) -> f64 {
+    a[0] * b[0] + a[1] * b[1] + a[2] * b[2]
+}
+
+fn normalize(a: Dir) -> Dir {
+    let n = dot(a, a).sqrt();
+    [a[0] / n, a[1] / n, a[2] / n]
+}
+
+impl Camera {
+    fn basis(&self) -> Basis {
+        let f = normalize(self.forward);
+        let r = normalize(cross(f, self.up));
+        let u = cross(r, f);
+        Basis { f, r, u }
+    }
+
+    /// The camera's orthonormal up vector `up′` (the y axis of Mitsuba's camera; the up
+    /// vector of its Stokes frames).
+    #[must_use]
+    pub fn true_up(&self) -> Dir {
+        self.basis().u
+    }
+
+    fn check(&self) -> Result<(), MappingError> {
+        let finite = |v: Dir| v.iter().all(|c| c.is_finite());
+        if !finite(self.forward) || !finite(self.up) || dot(self.forward, self.forward) == 0.0 {
+            return Err(MappingError::Camera(
+                "forward must be finite and non-zero".into(),
+            ));
+        }
+        if !(self.fov_deg > 0.0 && self.fov_deg < 180.0) {
+            return Err(MappingError::Camera(format!(
+                "fov {} is not in (0, 180) degrees",
+                self.fov_deg
+            )));
+        }
+        let c = cross(normalize(self.forward), self.up);
+        let across = dot(c, c).sqrt() > 1e-9 * dot(self.up, self.up).sqrt();
+        if !across {
+            return Err(MappingError::Camera(
+                "up is parallel to forward (or zero)".into(),
+            ));
+        }
+        Ok(())
+    }
+}
+
+/// A spherical mapping (see the module table).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum Mapping {
+    /// Equirectangular (latitude–longitude).
+    Equirect,
+    /// A perspective image.
+    Perspective(Camera),
+    /// A `6n × n` strip of cube faces.
+    CubeMap,
+    /// A mirror ball (chrome ball) image.
+    MirrorBall,
+    /// An octahedral map.
+    Octahedral,
+    /// Two orthographic hemispheres side by side, `2n × n`.
+    Hemispheres,
+}
+
+/// Why a mapping, a size or a spec is not acceptable.
+#[derive(Clone, Debug, PartialEq)]
+pub enum MappingError {
+    /// The image size does not fit the mapping.
+    Size(String),
+    /// Bad camera parameters.
+    Camera(String),
+    /// A spec string that does not parse.
+    Spec(String),
+}
+
+impl fmt::Display for MappingError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            MappingError::Size(m) | MappingError::Camera(m) | MappingError::Spec(m) => {
+                f.write_str(m)
+            }
+        }
+    }
+}
+
+#[cfg(feature = "std")]
+impl std::error::Error for MappingError {}
+
+/// Face `(forward, right, up)` of the cube strip, in the order +x, −x, +y, −y, +z, −z.
+const FACES: [Basis; 6] = [
+    Basis {
+        f: [1.0, 0.0, 0.0],
+        r: [0.0, -1.0, 0.0],
+        u: [0.0, 0.0, 1.0],
+    },
+    Basis {
+        f: [-1.0, 0.0, 0.0],
+        r: [0.0, 1.0, 0.0],
+        u: [0.0, 0.0, 1.0],
+    },
+    Basis {
+        f: [0.0, 1.0, 0.0],
+        r: [1.0, 0.0, 0.0],
+        u: [0.0, 0.0, 1.0],
+    },
+    Basis {
+        f: [0.0, -1.0, 0.0],
+        r: [-1.0, 0.0, 0.0],
+        u: [0.0, 0.0, 1.0],
+    },
+    Basis {
+        f: [0.0, 0.0, 1.0],
+        r: [-1.0, 0.0, 0.0],
+        u: [0.0, 1.0, 0.0],
+    },
+    Basis {
+        f: [0.0, 0.0, -1.0],
+        r: [-1.0, 0.0, 0.0],
+        u: [0.0, -1.0, 0.0],
+    },
+];
+
+/// The cube face of a direction (0…5 = +x, −x, +y, −y, +z, −z); ties go to ±z, then ±x.
+#[must_use]
+pub fn cube_face(d: Dir) -> usize {
+    let (ax, ay, az) = (d[0].abs(), d[1].abs(), d[2].abs());
+    if az >= ax && az >= ay && az > 0.0 {
+        if d[2] > 0.0 {
+            4
+        } else {
+            5
+        }
+    } else if ax >= ay {
+        if d[0].is_sign_negative() {
+            1
+        } else {
+            0
+        }
+    } else if d[1].is_sign_negative() {
+        3
+    } else {
+        2
+    }
+}
+
+/// The up vector of cube face `k` (its camera's up, the `u` of Eq. 34 for that face).
+#[must_use]
+pub fn cube_face_up(k: usize) -> Dir {
+    FACES[k.min(5)].u
+}
+
+impl Mapping {
+    /// The standard frame field of the mapping (Appendix E; θφ for the equirectangular map).
+    #[must_use]
+    pub fn standard_field(&self) -> FrameField {
+        match self {
+            Mapping::Equirect => FrameField::ThetaPhi,
+            Mapping::Perspective(c) => FrameField::Perspective { up: c.true_up() },
+            Mapping::CubeMap => FrameField::CubeMap,
+            Mapping::MirrorBall | Mapping::Octahedral => FrameField::Geodesic,
+            Mapping::Hemispheres => FrameField::Duff,
+        }
+    }
+
+    /// Checks that a `w × h` image fits the mapping (cube map `6n × n`, hemispheres `2n × n`,
+    /// non-zero sizes) and that a camera is valid.
+    pub fn check_size(&self, w: usize, h: usize) -> Result<(), MappingError> {
+        if w == 0 || h == 0 {
+            return Err(MappingError::Size(format!("size {w}x{h} is empty")));
+        }
+        match self {
+            Mapping::CubeMap if w != 6 * h => Err(MappingError::Size(format!(
+                "a cube map is 6n x n (a strip of six square faces), not {w}x{h}"
+            ))),
+            Mapping::Hemispheres if w != 2 * h => Err(MappingError::Size(format!(
+                "a hemispheres map is 2n x n (two square discs), not {w}x{h}"
+            ))),
+            Mapping::Perspective(c) => c.check(),
+            _ => Ok(()),
+        }
+    }
+
+    /// The viewing direction at continuous image coordinates `(x, y)` of a `w × h` image, or
+    /// `None` outside the mapped region (outside `[0, w] × [0, h]`, or outside a disc).
+    #[must_use]
+    pub fn direction(&self, w: usize, h: usize, x: f64, y: f64) -> Option<Dir> {
+        Sampler::new(*self, w, h).direction(x, y)
+    }
+
+    /// The viewing direction at the centre of pixel `(i, j)`.
+    #[must_use]
+    pub fn texel_direction(&self, w: usize, h: usize, i: usize, j: usize) -> Option<Dir> {
+        self.direction(w, h, i as f64 + 0.5, j as f64 + 0.5)
+    }
+
+    /// The continuous image coordinates of a unit viewing direction `d`, or `None` where the
+    /// mapping does not cover `d` (a perspective image outside its frustum) or `d` is not
+    /// finite. Total for the spherical mappings; at their singular points it returns one
+    /// fixed point: the equirectangular poles `x = 0`, the mirror ball's `d = +ẑ` the top of
+    /// the rim.
+    #[must_use]
+    pub fn pixel(&self, w: usize, h: usize, d: Dir) -> Option<[f64; 2]> {
+        Sampler::new(*self, w, h).pixel(d)
+    }
+
+    /// The texel that a filter tap `(i, j)` (integer pixel indices, possibly outside the
+    /// image) of a sample at continuous coordinates `p` reads, or `None` when the tap is
+    /// dropped. Equirectangular: columns wrap, a row above/below the image is the row itself
+    /// on the opposite meridian (`i + w/2`, exact across the pole; for even `w`). Cube map:
+    /// a tap off the sample's face reads the texel of the neighbouring face that contains
+    /// the direction of the tap's centre on the sample face's extended plane. Octahedral:
+    /// the fold's mirror symmetry across each edge. Discs: taps whose centre is outside the
+    /// disc (or in the other disc) are dropped. Perspective: taps outside are dropped.
+    #[must_use]
+    pub fn tap(&self, w: usize, h: usize, p: [f64; 2], i: i64, j: i64) -> Option<(usize, usize)> {
+        let (wi, hi) = (w as i64, h as i64);
+        match self {
+            Mapping::Equirect => {
+                let (mut i, mut j) = (i, j);
+                if j < 0 || j >= hi {
+                    if !w.is_multiple_of(2) || j < -1 || j > hi {
+                        return None;
+                    }
+                    j = if j < 0 { 0 } else { hi - 1 };
+                    i += wi / 2;
+                }
+                Some((i.rem_euclid(wi) as usize, j as usize))
+            }
+            Mapping::CubeMap => {
+                let n = hi;
+                let face = ((p[0] / n as f64) as i64).clamp(0, 5);
+                if i >= face * n && i < (face + 1) * n && j >= 0 && j < n {
+                    return Some((i as usize, j as usize));
+                }
+                // Off the face: the tap's centre on the face's plane, extended, points into
+                // a neighbouring face; read the texel there that contains that direction.
+                let nf = n as f64;
+                let a = 2.0 * (i as f64 + 0.5 - (face * n) as f64) / nf - 1.0;
+                let v = 1.0 - 2.0 * (j as f64 + 0.5) / nf;
+                if a.abs() > 3.0 || v.abs() > 3.0 {
+                    return None;
+                }
+                let d = normalize(plane(FACES[face as usize], a, v));
+                let q = Sampler::new(*self, w, h).pixel(d)?;
+                Some(((q[0] as usize).min(w - 1), (q[1] as usize).min(h - 1)))
+            }
+            Mapping::Octahedral => {
+                // The octahedral fold: across an edge, the image continues mirrored about
+                // the edge's midpoint, (−1, v) ~ (−1, −v).
+                let (mut i, mut j) = (i, j);
+                if i < 0 || i >= wi {
+                    i = if i < 0 { -1 - i } else { 2 * wi - 1 - i };
+                    j = hi - 1 - j;
+                }
+                if j < 0 || j >= hi {
+                    j = if j < 0 { -1 - j } else { 2 * hi - 1 - j };
+                    i = wi - 1 - i;
+                }
+                (i >= 0 && j >= 0 && i < wi && j < hi).then_some((i as usize, j as usize))
+            }
+            Mapping::MirrorBall | Mapping::Hemispheres => {
+                if i < 0 || j < 0 || i >= wi || j >= hi {
+                    return None;
+                }
+                if let Mapping::Hemispheres = self {
+                    let left = p[0] <= h as f64;
+                    if left != (i < hi) {
+                        return None;
+                    }
+                }
+                self.texel_direction(w, h, i as usize, j as usize)
+                    .map(|_| (i as usize, j as usize))
+            }
+            _ => (i >= 0 && j >= 0 && i < wi && j < hi).then_some((i as usize, j as usize)),
+        }
+    }
+
+    /// The name used in spec strings.
+    #[must_use]
+    pub fn name(&self) -> &'static str {
+        match self {
+            Mapping::Equirect => "equirect",
+            Mapping::Perspective(_) => "perspective",
+            Mapping::CubeMap => "cube",
+            Mapping::MirrorBall => "mirrorball",
+            Mapping::Octahedral => "octahedral",
+            Mapping::Hemispheres => "hemispheres",
+        }
+    }
+}
+
+/// A mapping prepared for one image size: the formulas of [`Mapping::direction`] and
+/// [`Mapping::pixel`] (which call it) with the per-image constants computed once (the
+/// resampler keeps one per image).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Sampler {
+    mapping: Mapping,
+    wf: f64,
+    hf: f64,
+    basis: Basis,
+    tx: f64,
+    ty: f64,
+}
+
+impl Sampler {
+    /// Prepares `mapping` for a `w × h` image.
+    #[must_use]
+    pub fn new(mapping: Mapping, w: usize, h: usize) -> Self {
+        let (wf, hf) = (w as f64, h as f64);
+        let (basis, tx) = match mapping {
+            Mapping::Perspective(c) => (c.basis(), (c.fov_deg.to_radians() * 0.5).tan()),
+            _ => (FACES[0], 1.0),
+        };
+        Self {
+            mapping,
+            wf,
+            hf,
+            basis,
+            tx,
+            ty: tx * hf / wf,
+        }
+    }
+
+    /// [`Mapping::direction`].
+    #[inline]
+    #[must_use]
+    pub fn direction(&self, x: f64, y: f64) -> Option<Dir> {
+        let (wf, hf) = (self.wf, self.hf);
+        if !(x >= 0.0 && x <= wf && y >= 0.0 && y <= hf) {
+            return None;
+        }
+        match self.mapping {
+            Mapping::Equirect => {
+                let phi = core::f64::consts::TAU * x / wf;
+                let theta = core::f64::consts::PI * y / hf;
+                let (st, ct) = theta.sin_cos();
+                let (sp, cp) = phi.sin_cos();
+                Some([st * cp, st * sp, ct])
+            }
+            Mapping::Perspective(_) => {
+                let a = (2.0 * x / wf - 1.0) * self.tx;
+                let v = (1.0 - 2.0 * y / hf) * self.ty;
+                Some(normalize(plane(self.basis, a, v)))
+            }
+            Mapping::CubeMap => {
+                let n = hf;
+                let k = ((x / n) as usize).min(5);
+                let a = 2.0 * (x - k as f64 * n) / n - 1.0;
+                let v = 1.0 - 2.0 * y / n;
+                Some(normalize(plane(FACES[k], a, v)))
+            }
+            Mapping::MirrorBall => {
+                let (u, v) = (2.0 * x / wf - 1.0, 1.0 - 2.0 * y / hf);
+                let r2 = u * u + v * v;
+                if r2 > 1.0 {
+                    return None;
+                }
+                // Normal n = (−u, v, −s) facing the camera at −z; d = ẑ + 2 s n.
+                let s = (1.0 - r2).sqrt();
+                Some([-2.0 * s * u, 2.0 * s * v, 1.0 - 2.0 * s * s])
+            }
+            Mapping::Octahedral => {
+                let (mut u, mut v) = (2.0 * x / wf - 1.0, 1.0 - 2.0 * y / hf);
+                let z = 1.0 - u.abs() - v.abs();
+                if z < 0.0 {
+                    let (au, av) = (u.abs(), v.abs());
+                    u = (1.0 - av).copysign(u);
+                    v = (1.0 - au).copysign(v);
+                }
+                let e = normalize([u, v, z]);
+                Some([e[0], e[1], -e[2]])
+            }
+            Mapping::Hemispheres => {
+                let n = hf;
+                let right = x > n;
+                let xl = if right { x - n } else { x };
+                let (u, v) = (2.0 * xl / n - 1.0, 1.0 - 2.0 * y / n);
+                let r2 = u * u + v * v;
+                if r2 > 1.0 {
+                    return None;
+                }
+                let s = (1.0 - r2).sqrt();
+                Some(if right { [u, -v, -s] } else { [u, v, s] })
+            }
+        }
+    }
+
+    /// [`Mapping::pixel`].
+    #[inline]
+    #[must_use]
+    pub fn pixel(&self, d: Dir) -> Option<[f64; 2]> {
+        if !(d[0].is_finite() && d[1].is_finite() && d[2].is_finite()) {
+            return None;
+        }
+        let (wf, hf) = (self.wf, self.hf);
+        match self.mapping {
+            Mapping::Equirect => {
+                let rho = (d[0] * d[0] + d[1] * d[1]).sqrt();
+                let theta = rho.atan2(d[2]);
+                // φ = 0 at the poles (atan2(±0, ±0) would give 0 or ±π by the signs).
+                let mut phi = if rho > 0.0 { d[1].atan2(d[0]) } else { 0.0 };
+                if phi < 0.0 {
+                    phi += core::f64::consts::TAU;
+                }
+                let mut x = phi / core::f64::consts::TAU * wf;
+                if x >= wf {
+                    x = 0.0; // φ = 2π − tiny rounds up to 2π: the same seam
+                }
+                Some([x, theta / core::f64::consts::PI * hf])
+            }
+            Mapping::Perspective(_) => {
+                let b = self.basis;
+                let z = dot(d, b.f);
+                if z.is_nan() || z <= 0.0 {
+                    return None;
+                }
+                let a = dot(d, b.r) / z / self.tx;
+                let v = dot(d, b.u) / z / self.ty;
+                let p = [(a + 1.0) * 0.5 * wf, (1.0 - v) * 0.5 * hf];
+                (p[0] >= 0.0 && p[0] <= wf && p[1] >= 0.0 && p[1] <= hf).then_some(p)
+            }
+            Mapping::CubeMap => {
+                let k = cube_face(d);
+                let b = FACES[k];
+                let z = dot(d, b.f);
+                let a = (dot(d, b.r) / z).clamp(-1.0, 1.0);
+                let v = (dot(d, b.u) / z).clamp(-1.0, 1.0);
+                // A direction on the face's right edge stays in the face (x < (k + 1) n).
+                let x = ((k as f64 + (a + 1.0) * 0.5) * hf)
+                    .min((k as f64 + 1.0) * hf * (1.0 - f64::EPSILON));
+                Some([x, (1.0 - v) * 0.5 * hf])
+            }
+            Mapping::MirrorBall => {
+                let rho2 = d[0] * d[0] + d[1] * d[1];
+                // s² = (1 − d_z)/2, written without cancellation near d_z = 1.
+                let s2 = if d[2] > 0.0 {
+                    rho2 / (2.0 * (1.0 + d[2]))
+                } else {
+                    (1.0 - d[2]) * 0.5
+                };
+                let s = s2.sqrt();
+                let (u, v) = if s > 0.0 {
+                    (-d[0] / (2.0 * s), d[1] / (2.0 * s))
+                } else {
+                    (0.0, 1.0)
+                };
+                Some([(u + 1.0) * 0.5 * wf, (1.0 - v) * 0.5 * hf])
+            }
+            Mapping::Octahedral => {
+                let e = [d[0], d[1], -d[2]];
+                let l1 = e[0].abs() + e[1].abs() + e[2].abs();
+                let (mut u, mut v) = (e[0] / l1, e[1] / l1);
+                if e[2] < 0.0 {
+                    let (au, av) = (u.abs(), v.abs());
+                    u = (1.0 - av).copysign(u);
+                    v = (1.0 - au).copysign(v);
+                }
+                Some([(u + 1.0) * 0.5 * wf, (1.0 - v) * 0.5 * hf])
+            }
+            Mapping::Hemispheres => {
+                let n = hf;
+                let (u, v, off) = if d[2].is_sign_negative() {
+                    (d[0], -d[1], n)
+                } else {
+                    (d[0], d[1], 0.0)
+                };
+                Some([off + (u + 1.0) * 0.5 * n, (1.0 - v) * 0.5 * n])
+            }
+        }
+    }
+}
+
+fn plane(b: Basis, a: f64, v: f64) -> Dir {
+    [
+        b.f[0] + a * b.r[0] + v * b.u[0],
+        b.f[1] + a * b.r[1] + v * b.u[1],
+        b.f[2] + a * b.r[2] + v * b.u[2],
+    ]
+}
+
+/// A mapping together with the frame field its Stokes vectors are written in; spec string
+/// `MAPPING[/KEY=VALUE…][:FIELD]` (see [`MapSpec::parse`]).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct MapSpec {
+    /// The mapping.
+    pub mapping: Mapping,
+    /// The frame field (of the travel direction ω = −d).
+    pub field: FrameField,
+}
+
+impl MapSpec {
+    /// The mapping in its standard frame field.
+    #[must_use]
+    pub fn standard(mapping: Mapping) -> Self {
+        Self {
+            mapping,
+            field: mapping.standard_field(),
+        }
+    }
+
+    /// The Stokes frame columns `[x̂, ŷ, ω]` of the texel at viewing direction `d`:
+    /// `field.columns(−d)`.
+    #[must_use]
+    pub fn frame(&self, d: Dir) -> [Dir; 3] {
+        self.field.columns(travel(d))
+    }
+
+    /// Parses `MAPPING[/KEY=VALUE…][:FIELD]`.
+    ///
+    /// - MAPPING: `equirect`, `perspective`, `cube`, `mirrorball`, `octahedral`,
+    ///   `hemispheres`. Perspective keys: `forward=X,Y,Z` (default `1,0,0`), `up=X,Y,Z`
+    ///   (default `0,0,1`), `fov=DEGREES` (default 90, horizontal).
+    /// - FIELD (default: the mapping's standard field): `theta-phi`, `phi-theta`,
+    ///   `geodesic`, `duff`, `cubemap`, `perspective` (up: the camera's up′ for a perspective
+    ///   mapping, else +z) or `perspective=X,Y,Z`.
+    pub fn parse(spec: &str) -> Result<Self, MappingError> {
+        let err = |m: String| Err(MappingError::Spec(m));
+        let (map_part, field_part) = match spec.split_once(':') {
+            Some((a, b)) => (a, Some(b)),
+            None => (spec, None),
+        };
+        let mut parts = map_part.split('/');
+        let name = parts.next().unwrap_or("");
+        let keys: Vec<&str> = parts.collect();
+        let mapping = match name {
+            "equirect" => Mapping::Equirect,
+            "cube" => Mapping::CubeMap,
+            "mirrorball" => Mapping::MirrorBall,
+            "octahedral" => Mapping::Octahedral,
+            "hemispheres" => Mapping::Hemispheres,
+            "perspective" => {
+                let mut c = Camera {
+                    forward: [1.0, 0.0, 0.0],
+                    up: [0.0, 0.0, 1.0],
+                    fov_deg: 90.0,
+                };
+                for kv in &keys {
+                    let Some((k, v)) = kv.split_once('=') else {
+                        return err(format!("perspective option {kv:?} is not KEY=VALUE"));
+                    };
+                    match k {
+                        "forward" => c.forward = parse_vec(v)?,
+                        "up" => c.up = parse_vec(v)?,
+                        "fov" => {
+                            c.fov_deg = v.parse().map_err(|_| {
+                                MappingError::Spec(format!("fov {v:?} is not a number"))
+                            })?
+                        }
+                        _ => {
+                            return err(format!(
+                                "unknown perspective option {k:?} (expected forward, up, fov)"
+                            ))
+                        }
+                    }
+                }
+                c.check()?;
+                Mapping::Perspective(c)
+            }
+            other => {
+                return err(format!(
+                    "unknown mapping {other:?} (expected equirect, perspective, cube, \
+                     mirrorball, octahedral or hemispheres)"
+                ))
+            }
+        };
+        if !keys.is_empty() && !matches!(mapping, Mapping::Perspective(_)) {
+            return err(format!("mapping {name} takes no options"));
+        }
+        let field = match field_part {
+            None => mapping.standard_field(),
+            Some(f) => parse_field(f, &mapping)?,
+        };
+        Ok(Self { mapping, field })
+    }
+}
+
+fn parse_vec(v: &str) -> Result<Dir, MappingError> {
+    let parts: Vec<&str> = v.split(',').collect();
+    let bad = || MappingError::Spec(format!("{v:?} is not a vector X,Y,Z"));
+    if parts.len() != 3 {
+        return Err(bad());
+    }
+    let mut out: Dir = [0.0; 3];
+    for (o, p) in out.iter_mut().zip(parts) {
+        *o = p.trim().parse().map_err(|_| bad())?;
+        if !o.is_finite() {
+            return Err(bad());
+        }
+    }
+    Ok(out)
+}
+
+fn parse_field(f: &str, mapping: &Mapping) -> Result<FrameField, MappingError> {
+    Ok(match f {
+        "theta-phi" => FrameField::ThetaPhi,
+        "phi-theta" => FrameField::PhiTheta,
+        "geodesic" => FrameField::Geodesic,
+        "duff" => FrameField::Duff,
+        "cubemap" => FrameField::CubeMap,
+        "perspective" => match mapping {
+            Mapping::Perspective(c) => FrameField::Perspective { up: c.true_up() },
+            _ => FrameField::Perspective {
+                up: [0.0, 0.0, 1.0],
+            },
+        },
+        other => match other.strip_prefix("perspective=") {
+            Some(v) => {
+                let up = parse_vec(v)?;
+                if dot(up, up) == 0.0 {
+                    return Err(MappingError::Spec("perspective up vector is zero".into()));
+                }
+                FrameField::Perspective { up }
+            }
+            None => {
+                return Err(MappingError::Spec(format!(
+                    "unknown frame field {other:?} (expected theta-phi, phi-theta, geodesic, \
+                     duff, cubemap, perspective or perspective=X,Y,Z)"
+                )))
+            }
+        },
+    })
+}
+
+fn fmt_vec(v: Dir) -> String {
+    format!("{},{},{}", v[0], v[1], v[2])
+}
+
+impl fmt::Display for MapSpec {
+    /// The canonical spec: every perspective option and the field written out, so that
+    /// `MapSpec::parse(&s.to_string()) == Ok(s)`.
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        f.write_str(self.mapping.name())?;
+        if let Mapping::Perspective(c) = &self.mapping {
+            write!(
+                f,
+                "/forward={}/up={}/fov={}",
+                fmt_vec(c.forward),
+                fmt_vec(c.up),
+                c.fov_deg
+            )?;
+        }
+        let field = match self.field {
+            FrameField::ThetaPhi => "theta-phi".to_string(),
+            FrameField::PhiTheta => "phi-theta".into(),
+            FrameField::Geodesic => "geodesic".into(),
+            FrameField::Duff => "duff".into(),
+            FrameField::CubeMap => "cubemap".into(),
+            FrameField::Perspective { up } => format!("perspective={}", fmt_vec(up)),
+        };
+        write!(f, ":{field}")
+    }
+}
+
+impl core::str::FromStr for MapSpec {
+    type Err = MappingError;
+    fn from_str(s: &str) -> Result<Self, Self::Err> {
+        Self::parse(s)
+    }
+}

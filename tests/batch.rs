@@ -1,0 +1,386 @@
+//! The batch kernels (`s2l2::batch`) against the scalar kernels, item by item and
+//! bit for bit, at every dispatch level this CPU has, in both layouts, at lengths
+//! 0, 1, 7, 4097 (and split across rayon's pool when the feature is on), on random and hard
+//! inputs: poles, ±0, NaN, ±∞, subnormals, non-normalized and zero quaternions,
+//! huge angles. NaN outputs must be NaN in both (payloads are not compared).
+
+use glam::{DQuat, DVec3, Quat, Vec3};
+use s2l2::batch::{Batch, BatchError, Level};
+use s2l2::{raw, representation as rep, FrameField};
+
+/// Lengths; with rayon also one above 2 × `PAR_CHUNK`, so that calls are split.
+fn lengths() -> Vec<usize> {
+    #[cfg_attr(not(feature = "rayon"), allow(unused_mut))]
+    let mut v = vec![0, 1, 7, 4097];
+    #[cfg(feature = "rayon")]
+    v.push(2 * s2l2::batch::PAR_CHUNK + 3);
+    v
+}
+
+/// SplitMix64.
+struct Rng(u64);
+impl Rng {
+    fn next(&mut self) -> f64 {
+        self.0 = self.0.wrapping_add(0x9E37_79B9_7F4A_7C15);
+        let mut z = self.0;
+        z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
+        z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
+        z ^= z >> 31;
+        2.0 * ((z >> 11) as f64 / (1u64 << 53) as f64) - 1.0
+    }
+}
+
+/// Hard values mixed into every input component.
+const HARD: [f64; 12] = [
+    0.0,
+    -0.0,
+    1.0,
+    -1.0,
+    f64::NAN,
+    f64::INFINITY,
+    f64::NEG_INFINITY,
+    1e-310,
+    1e15,
+    -3.0,
+    1e-20,
+    std::f64::consts::PI,
+];
+
+/// `n` items of `k` components: random in [−1, 1], every 5th item a unit
+/// direction at a pole or on the equator, every 7th with one hard component.
+fn items(n: usize, k: usize, seed: u64) -> Vec<Vec<f64>> {
+    let mut rng = Rng(seed);
+    (0..n)
+        .map(|i| {
+            let mut v: Vec<f64> = (0..k).map(|_| rng.next()).collect();
+            if i % 5 == 1 && k >= 3 {
+                let poles = [
+                    [0.0, 0.0, 1.0],
+                    [0.0, 0.0, -1.0],
+                    [1.0, 0.0, 0.0],
+                    [0.0, -1.0, -0.0],
+                    [-0.0, 0.0, -1.0],
+                ];
+                v[..3].copy_from_slice(&poles[(i / 5) % poles.len()]);
+            }
+            if i % 7 == 3 {
+                v[(i / 7) % k] = HARD[(i / 7) % HARD.len()];
+            }
+            if i % 11 == 4 && k == 4 {
+                // A non-normalized quaternion, or zero.
+                let s = [0.0, 1e-3, 7.0, 1e20][(i / 11) % 4];
+                v.iter_mut().for_each(|x| *x *= s);
+            }
+            v
+        })
+        .collect()
+}
+
+fn same<T: Copy + Into<f64>>(a: T, b: T) -> bool {
+    let (a, b): (f64, f64) = (a.into(), b.into());
+    (a.is_nan() && b.is_nan()) || a.to_bits() == b.to_bits()
+}
+
+fn handles<T>() -> Vec<Batch<T>> {
+    #[cfg_attr(not(feature = "rayon"), allow(unused_mut))]
+    let mut v: Vec<Batch<T>> = Level::ALL
+        .into_iter()
+        .filter(|l| l.is_supported())
+        .map(|l| Batch::with_level(l).unwrap())
+        .collect();
+    #[cfg(feature = "rayon")]
+    {
+        let par: Vec<Batch<T>> = v.iter().map(|b| b.parallel(true)).collect();
+        v.extend(par);
+    }
+    v
+}
+
+/// Compares one kernel: `scalar(a, b) -> out` per item against the SoA call and the
+/// AoS call on flat buffers, for every handle and length.
+macro_rules! check_kernel {
+    ($t:ident, $name:expr, $na:literal, $nb:literal, $no:literal, $scalar:expr, $soa:expr, $aos:expr) => {{
+        let scalar = $scalar;
+        for bt in handles::<$t>() {
+            for n in lengths() {
+                let a: Vec<Vec<$t>> = items(n, $na, 1 + n as u64)
+                    .into_iter()
+                    .map(|v| v.into_iter().map(|x| x as $t).collect())
+                    .collect();
+                let b: Vec<Vec<$t>> = items(n, $nb.max(1), 2 + n as u64)
+                    .into_iter()
+                    .map(|v| v.into_iter().take($nb).map(|x| x as $t).collect())
+                    .collect();
+                let want: Vec<[$t; $no]> = (0..n)
+                    .map(|i| scalar(a[i].clone().try_into().unwrap(), b[i].clone().try_into().unwrap()))
+                    .collect();
+                // SoA.
+                let ac: Vec<Vec<$t>> = (0..$na).map(|c| a.iter().map(|v| v[c]).collect()).collect();
+                let bc: Vec<Vec<$t>> = (0..$nb).map(|c| b.iter().map(|v| v[c]).collect()).collect();
+                let mut oc: Vec<Vec<$t>> = (0..$no).map(|_| vec![0.0; n]).collect();
+                {
+                    let ar: [&[$t]; $na] = core::array::from_fn(|c| ac[c].as_slice());
+                    let br: [&[$t]; $nb] = core::array::from_fn(|c| bc[c].as_slice());
+                    let mut it = oc.iter_mut();
+                    let or: [&mut [$t]; $no] = core::array::from_fn(|_| it.next().unwrap().as_mut_slice());
+                    $soa(&bt, ar, br, or).unwrap();
+                }
+                // AoS.
+                let af: Vec<[$t; $na]> = a.iter().map(|v| v.clone().try_into().unwrap()).collect();
+                let bf: Vec<[$t; $nb]> = b.iter().map(|v| v.clone().try_into().unwrap()).collect();
+                let mut of: Vec<[$t; $no]> = vec![[0.0; $no]; n];
+                $aos(&bt, &af, &bf, &mut of).unwrap();
+                for i in 0..n {
+                    for c in 0..$no {
+                        assert!(
+                            same(oc[c][i], want[i][c]) && same(of[i][c], want[i][c]),
+                            "{} {} at {:?}, n = {n}, item {i}, component {c}: soa {:e}, aos {:e}, scalar {:e} (input {:?} {:?})",
+                            $name, stringify!($t), bt.level(), oc[c][i], of[i][c], want[i][c], a[i], b[i]
+                        );
+                    }
+                }
+            }
+        }
+    }};
+}
+
+fn flat10<T: Copy>(y: [[T; 2]; 5]) -> [T; 10] {
+    y.as_flattened().try_into().unwrap()
+}
+
+fn flat50<T: Copy>(d: [[[T; 2]; 5]; 5]) -> [T; 50] {
+    d.as_flattened().as_flattened().try_into().unwrap()
+}
+
+fn cols<T: Copy>(m: [T; 9]) -> [[T; 3]; 3] {
+    [[m[0], m[1], m[2]], [m[3], m[4], m[5]], [m[6], m[7], m[8]]]
+}
+
+macro_rules! all_kernels {
+    ($t:ident, $v:ty) => {{
+        use raw::$t as k;
+        // One-input kernels: the AoS output arrays are reshaped views of the flat ones.
+        check_kernel!($t, "sh2_theta_phi", 2, 0, 10,
+            |a: [$t; 2], _: [$t; 0]| flat10(k::sh2_theta_phi(a[0], a[1])),
+            |bt: &Batch<$t>, a, _b: [&[$t]; 0], o| bt.sh2_theta_phi_soa(a, o),
+            |bt: &Batch<$t>, a: &[[$t; 2]], _b: &[[$t; 0]], o: &mut [[$t; 10]]| bt.sh2_theta_phi(a, o.as_flattened_mut().as_chunks_mut::<2>().0.as_chunks_mut::<5>().0));
+        check_kernel!($t, "sh2_euler", 3, 0, 10,
+            |a: [$t; 3], _: [$t; 0]| flat10(k::sh2_euler(a[0], a[1], a[2])),
+            |bt: &Batch<$t>, a, _b: [&[$t]; 0], o| bt.sh2_euler_soa(a, o),
+            |bt: &Batch<$t>, a: &[[$t; 3]], _b: &[[$t; 0]], o: &mut [[$t; 10]]| bt.sh2_euler(a, o.as_flattened_mut().as_chunks_mut::<2>().0.as_chunks_mut::<5>().0));
+        check_kernel!($t, "sh2_quaternion", 4, 0, 10,
+            |a: [$t; 4], _: [$t; 0]| flat10(k::sh2_quaternion(a)),
+            |bt: &Batch<$t>, a, _b: [&[$t]; 0], o| bt.sh2_quaternion_soa(a, o),
+            |bt: &Batch<$t>, a: &[[$t; 4]], _b: &[[$t; 0]], o: &mut [[$t; 10]]| bt.sh2_quaternion(a, o.as_flattened_mut().as_chunks_mut::<2>().0.as_chunks_mut::<5>().0));
+        check_kernel!($t, "sh2_matrix", 9, 0, 10,
+            |a: [$t; 9], _: [$t; 0]| flat10(k::sh2_matrix(cols(a))),
+            |bt: &Batch<$t>, a, _b: [&[$t]; 0], o| bt.sh2_matrix_soa(a, o),
+            |bt: &Batch<$t>, a: &[[$t; 9]], _b: &[[$t; 0]], o: &mut [[$t; 10]]| bt.sh2_matrix(a, o.as_flattened_mut().as_chunks_mut::<2>().0.as_chunks_mut::<5>().0));
+        check_kernel!($t, "wigner_d2_euler", 3, 0, 50,
+            |a: [$t; 3], _: [$t; 0]| flat50(k::wigner_d2_euler(a[0], a[1], a[2])),
+            |bt: &Batch<$t>, a, _b: [&[$t]; 0], o| bt.wigner_d2_euler_soa(a, o),
+            |bt: &Batch<$t>, a: &[[$t; 3]], _b: &[[$t; 0]], o: &mut [[$t; 50]]| bt.wigner_d2_euler(a, o.as_flattened_mut().as_chunks_mut::<2>().0.as_chunks_mut::<5>().0.as_chunks_mut::<5>().0));
+        check_kernel!($t, "wigner_d2_quaternion", 4, 0, 50,
+            |a: [$t; 4], _: [$t; 0]| flat50(k::wigner_d2_quaternion(a)),
+            |bt: &Batch<$t>, a, _b: [&[$t]; 0], o| bt.wigner_d2_quaternion_soa(a, o),
+            |bt: &Batch<$t>, a: &[[$t; 4]], _b: &[[$t; 0]], o: &mut [[$t; 50]]| bt.wigner_d2_quaternion(a, o.as_flattened_mut().as_chunks_mut::<2>().0.as_chunks_mut::<5>().0.as_chunks_mut::<5>().0));
+        check_kernel!($t, "wigner_d2_matrix", 9, 0, 50,
+            |a: [$t; 9], _: [$t; 0]| flat50(k::wigner_d2_matrix(cols(a))),
+            |bt: &Batch<$t>, a, _b: [&[$t]; 0], o| bt.wigner_d2_matrix_soa(a, o),
+            |bt: &Batch<$t>, a: &[[$t; 9]], _b: &[[$t; 0]], o: &mut [[$t; 50]]| bt.wigner_d2_matrix(a, o.as_flattened_mut().as_chunks_mut::<2>().0.as_chunks_mut::<5>().0.as_chunks_mut::<5>().0));
+        macro_rules! two {
+            ($name:literal, $na:literal, $nb:literal, $no:literal, $soa:ident, $aos:ident, $sc:expr) => {
+                check_kernel!($t, $name, $na, $nb, $no, $sc,
+                    |bt: &Batch<$t>, a, b, o| bt.$soa(a, b, o),
+                    |bt: &Batch<$t>, a: &[[$t; $na]], b: &[[$t; $nb]], o: &mut [[$t; $no]]| bt.$aos(a, b, o));
+            };
+        }
+        two!("encode_theta_phi", 2, 4, 12, encode_theta_phi_soa, encode_theta_phi, |a: [$t; 2], s| k::encode_theta_phi(a[0], a[1], s));
+        two!("encode_euler", 3, 4, 12, encode_euler_soa, encode_euler, |a: [$t; 3], s| k::encode_euler(a[0], a[1], a[2], s));
+        two!("encode_quaternion", 4, 4, 12, encode_quaternion_soa, encode_quaternion, |a: [$t; 4], s| k::encode_quaternion(a, s));
+        two!("encode_matrix", 9, 4, 12, encode_matrix_soa, encode_matrix, |a: [$t; 9], s| k::encode_matrix(cols(a), s));
+        two!("encode_upper", 3, 4, 12, encode_upper_soa, encode_upper, |a: [$t; 3], s| k::encode_upper(a, s));
+        two!("encode_geodesic_lower", 3, 4, 12, encode_geodesic_lower_soa, encode_geodesic_lower, |a: [$t; 3], s| k::encode_geodesic_lower(a, s));
+        two!("encode_duff_lower", 3, 4, 12, encode_duff_lower_soa, encode_duff_lower, |a: [$t; 3], s| k::encode_duff_lower(a, s));
+        two!("decode_theta_phi", 2, 12, 4, decode_theta_phi_soa, decode_theta_phi, |a: [$t; 2], r| k::decode_theta_phi(a[0], a[1], r));
+        two!("decode_euler", 3, 12, 4, decode_euler_soa, decode_euler, |a: [$t; 3], r| k::decode_euler(a[0], a[1], a[2], r));
+        two!("decode_quaternion", 4, 12, 4, decode_quaternion_soa, decode_quaternion, |a: [$t; 4], r| k::decode_quaternion(a, r));
+        two!("decode_matrix", 9, 12, 4, decode_matrix_soa, decode_matrix, |a: [$t; 9], r| k::decode_matrix(cols(a), r));
+        two!("decode_upper", 3, 12, 4, decode_upper_soa, decode_upper, |a: [$t; 3], r| k::decode_upper(a, r));
+        two!("decode_geodesic_lower", 3, 12, 4, decode_geodesic_lower_soa, decode_geodesic_lower, |a: [$t; 3], r| k::decode_geodesic_lower(a, r));
+        two!("decode_duff_lower", 3, 12, 4, decode_duff_lower_soa, decode_duff_lower, |a: [$t; 3], r| k::decode_duff_lower(a, r));
+        for field in [
+            FrameField::ThetaPhi,
+            FrameField::PhiTheta,
+            FrameField::Geodesic,
+            FrameField::Duff,
+            FrameField::Perspective { up: [0.3, -1.0, 2.0] },
+            FrameField::CubeMap,
+        ] {
+            check_kernel!($t, format!("frame_field {field:?}"), 3, 0, 9,
+                |w: [$t; 3], _: [$t; 0]| { let c = field.columns(w); let f: [$t; 9] = c.as_flattened().try_into().unwrap(); f },
+                |bt: &Batch<$t>, a, _b: [&[$t]; 0], o| bt.frame_field_soa(field, a, o),
+                |bt: &Batch<$t>, a: &[[$t; 3]], _b: &[[$t; 0]], o: &mut [[$t; 9]]| bt.frame_field(field, a, o.as_flattened_mut().as_chunks_mut::<3>().0.as_chunks_mut::<3>().0));
+            check_kernel!($t, format!("encode_direction {field:?}"), 3, 4, 12,
+                |w: [$t; 3], s| rep::encode_direction(<$v>::from_array(w), field, s),
+                |bt: &Batch<$t>, a, b, o| bt.encode_direction_soa(field, a, b, o),
+                |bt: &Batch<$t>, a: &[[$t; 3]], b: &[[$t; 4]], o: &mut [[$t; 12]]| bt.encode_direction(field, a, b, o));
+            check_kernel!($t, format!("decode_direction {field:?}"), 3, 12, 4,
+                |w: [$t; 3], r| rep::decode_direction(<$v>::from_array(w), field, r),
+                |bt: &Batch<$t>, a, b, o| bt.decode_direction_soa(field, a, b, o),
+                |bt: &Batch<$t>, a: &[[$t; 3]], b: &[[$t; 12]], o: &mut [[$t; 4]]| bt.decode_direction(field, a, b, o));
+        }
+    }};
+}
+
+#[test]
+fn every_kernel_matches_the_scalar_kernel_f32() {
+    all_kernels!(f32, Vec3);
+}
+
+#[test]
+fn every_kernel_matches_the_scalar_kernel_f64() {
+    all_kernels!(f64, DVec3);
+}
+
+#[test]
+fn glam_items_read_as_arrays() {
+    let mut rng = Rng(9);
+    let n = 37;
+    let q: Vec<Quat> = (0..n)
+        .map(|_| {
+            Quat::from_xyzw(
+                rng.next() as f32,
+                rng.next() as f32,
+                rng.next() as f32,
+                rng.next() as f32,
+            )
+        })
+        .collect();
+    let s: Vec<[f32; 4]> = (0..n)
+        .map(|_| [1.0, rng.next() as f32, rng.next() as f32, 0.1])
+        .collect();
+    let qa: Vec<[f32; 4]> = q.iter().map(|q| [q.w, q.x, q.y, q.z]).collect();
+    let (mut r1, mut r2) = (vec![[0.0f32; 12]; n], vec![[0.0f32; 12]; n]);
+    let bt = Batch::<f32>::new();
+    bt.encode_quaternion(&q, &s, &mut r1).unwrap();
+    bt.encode_quaternion(&qa, &s, &mut r2).unwrap();
+    assert_eq!(r1, r2);
+    for i in 0..n {
+        assert_eq!(r1[i], rep::encode_quaternion(q[i], s[i]));
+    }
+    // f64: DQuat, DMat3, DVec3.
+    let dq: Vec<DQuat> = q.iter().map(|q| q.as_dquat().normalize()).collect();
+    let m: Vec<glam::DMat3> = dq.iter().map(|q| glam::DMat3::from_quat(*q)).collect();
+    let mut y = vec![[[0.0f64; 2]; 5]; n];
+    Batch::<f64>::new().sh2_matrix(&m, &mut y).unwrap();
+    for i in 0..n {
+        assert_eq!(y[i], raw::f64::sh2_matrix(m[i].to_cols_array_2d()));
+    }
+    let w: Vec<DVec3> = dq.iter().map(|q| *q * DVec3::Z).collect();
+    let mut f = vec![[[0.0f64; 3]; 3]; n];
+    Batch::<f64>::new()
+        .frame_field(FrameField::Duff, &w, &mut f)
+        .unwrap();
+    for i in 0..n {
+        assert_eq!(f[i], FrameField::Duff.columns(w[i].to_array()));
+    }
+}
+
+#[test]
+fn length_mismatch_is_an_error_and_writes_nothing() {
+    let bt = Batch::<f64>::new();
+    let q = vec![[1.0, 0.0, 0.0, 0.0]; 5];
+    let s = vec![[1.0, 0.5, 0.0, 0.0]; 4];
+    let mut r = vec![[7.0; 12]; 5];
+    assert_eq!(
+        bt.encode_quaternion(&q, &s, &mut r),
+        Err(BatchError::Length {
+            argument: "s",
+            component: 0,
+            expected: 5,
+            found: 4
+        })
+    );
+    assert!(r.iter().all(|x| x.iter().all(|&v| v == 7.0)));
+    let mut short = vec![[0.0; 12]; 6];
+    assert!(matches!(
+        bt.encode_quaternion(&q, &q, &mut short),
+        Err(BatchError::Length {
+            argument: "r",
+            expected: 5,
+            found: 6,
+            ..
+        })
+    ));
+    // SoA: one short component.
+    let (c, c3) = (vec![0.0; 5], vec![0.0; 3]);
+    let mut o: Vec<Vec<f64>> = (0..10).map(|_| vec![0.0; 5]).collect();
+    let mut it = o.iter_mut();
+    let or: [&mut [f64]; 10] = core::array::from_fn(|_| it.next().unwrap().as_mut_slice());
+    let e = bt.sh2_quaternion_soa([&c, &c, &c3, &c], or).unwrap_err();
+    assert_eq!(
+        e,
+        BatchError::Length {
+            argument: "q",
+            component: 2,
+            expected: 5,
+            found: 3
+        }
+    );
+    assert!(e.to_string().contains("q[2] has 3 items, expected 5"));
+    // Empty is fine.
+    bt.encode_quaternion(&q[..0], &s[..0], &mut r[..0]).unwrap();
+}
+
+#[test]
+fn levels() {
+    assert!(Level::Portable.is_supported());
+    assert!(Level::detect().is_supported());
+    for l in Level::ALL {
+        match Batch::<f32>::with_level(l) {
+            Ok(b) => assert_eq!(b.level(), l),
+            Err(e) => {
+                assert_eq!(e, BatchError::Unsupported(l));
+                assert!(!l.is_supported());
+            }
+        }
+    }
+    #[cfg(target_arch = "x86_64")]
+    if std::is_x86_feature_detected!("avx2") && std::is_x86_feature_detected!("fma") {
+        assert!(Level::Avx2Fma.is_supported());
+    }
+}
+
+#[test]
+fn stream_floor_reads_and_writes_every_slice() {
+    for bt in handles::<f64>() {
+        for (na, nb, no) in [(4, 4, 12), (9, 12, 4), (3, 0, 50), (5, 1, 2), (1, 0, 3)] {
+            let n = 1000;
+            let a: Vec<Vec<f64>> = (0..na)
+                .map(|j| (0..n).map(|i| (i * 100 + j) as f64).collect())
+                .collect();
+            let b: Vec<Vec<f64>> = (0..nb)
+                .map(|j| (0..n).map(|i| (i * 100 + na + j) as f64).collect())
+                .collect();
+            let mut o: Vec<Vec<f64>> = (0..no).map(|_| vec![0.0; n]).collect();
+            let ar: Vec<&[f64]> = a.iter().map(Vec::as_slice).collect();
+            let br: Vec<&[f64]> = b.iter().map(Vec::as_slice).collect();
+            let mut or: Vec<&mut [f64]> = o.iter_mut().map(Vec::as_mut_slice).collect();
+            bt.stream_floor(&ar, &br, &mut or).unwrap();
+            let all = na + nb;
+            for (k, ok) in o.iter().enumerate() {
+                for (i, &v) in ok.iter().enumerate() {
+                    let x = |j: usize| (i * 100 + j) as f64;
+                    let mut want = x(k % all);
+                    let mut j = k + no;
+                    while j < all {
+                        want += x(j);
+                        j += no;
+                    }
+                    assert_eq!(v, want, "({na}, {nb}, {no}) output {k} item {i}");
+                }
+            }
+        }
+    }
+}
