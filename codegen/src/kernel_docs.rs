@@ -186,7 +186,7 @@ pub fn readme(
 pub struct Candidate {
     /// The order.
     pub order: Order,
-    /// Live operations: add/sub + mul + neg + div (+ sin_cos).
+    /// Live operations: add/sub + mul + neg + div + sqrt + sin_cos.
     pub ops: usize,
     /// Its errors.
     pub measured: Measured,
@@ -221,7 +221,7 @@ pub fn choose_orders(
             let n = c.program.op_counts();
             cands.push(Candidate {
                 order,
-                ops: n.add + n.mul + n.neg + n.div + n.sincos,
+                ops: n.add + n.mul + n.neg + n.div + n.sqrt + n.sincos,
                 measured: accuracy::measure_program(v, &data, &c)?,
             });
         }
