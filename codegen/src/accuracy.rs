@@ -42,10 +42,10 @@ pub fn scale(k: Kernel) -> f64 {
 }
 
 /// An oracle row: (class, inputs, outputs).
-type Row = (String, Vec<f64>, Vec<f64>);
+pub type Row = (String, Vec<f64>, Vec<f64>);
 
-/// Rows of `tests/data/{name}.csv`.
-fn load(data: &Path, name: &str, n_in: usize) -> Result<Vec<Row>, String> {
+/// Rows of `tests/data/{name}.csv` (`data` is `tests/data`) with `n_in` input columns.
+pub fn load(data: &Path, name: &str, n_in: usize) -> Result<Vec<Row>, String> {
     let path = data.join(format!("{name}.csv"));
     let text = std::fs::read_to_string(&path).map_err(|e| format!("{}: {e}", path.display()))?;
     let mut rows = Vec::new();
@@ -72,7 +72,7 @@ fn n_frame_inputs(form: Form) -> usize {
 }
 
 /// S2L2 of [`STOKES`] from ₂Y₂ₘ values (Eq. 8): `r = √(4π/5) conj(Y) (s1 + i s2)`.
-fn encode_from_oracle(y: &[f64]) -> Vec<f64> {
+pub fn encode_from_oracle(y: &[f64]) -> Vec<f64> {
     let k = (4.0 * std::f64::consts::PI / 5.0).sqrt();
     let (s1, s2) = (STOKES[1], STOKES[2]);
     let mut r = vec![STOKES[0]];

@@ -78,7 +78,7 @@ struct Basis {
     u: Dir,
 }
 
-fn cross(a: Dir, b: Dir) -> Dir {
+pub(super) fn cross(a: Dir, b: Dir) -> Dir {
     [
         a[1] * b[2] - a[2] * b[1],
         a[2] * b[0] - a[0] * b[2],
@@ -86,7 +86,7 @@ fn cross(a: Dir, b: Dir) -> Dir {
     ]
 }
 
-fn dot(a: Dir, b: Dir) -> f64 {
+pub(super) fn dot(a: Dir, b: Dir) -> f64 {
     a[0] * b[0] + a[1] * b[1] + a[2] * b[2]
 }
 

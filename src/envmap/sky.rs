@@ -19,7 +19,7 @@
 //!   `e = axis − (axis·d) d` (fully polarized where `|axis × d| = 1`), `s3 = 0`.
 
 use super::image::{ImageError, StokesImage};
-use super::mapping::{Dir, MapSpec};
+use super::mapping::{cross, dot, Dir, MapSpec};
 use super::EnvMap;
 
 /// An analytic Stokes field (see the module docs).
@@ -52,18 +52,6 @@ pub fn channel_weight(name: &str) -> f64 {
         _ => 550.0,
     };
     (550.0_f64 / lambda).powi(4)
-}
-
-fn cross(a: Dir, b: Dir) -> Dir {
-    [
-        a[1] * b[2] - a[2] * b[1],
-        a[2] * b[0] - a[0] * b[2],
-        a[0] * b[1] - a[1] * b[0],
-    ]
-}
-
-fn dot(a: Dir, b: Dir) -> f64 {
-    a[0] * b[0] + a[1] * b[1] + a[2] * b[2]
 }
 
 impl Field {

@@ -22,10 +22,12 @@
 //! kernel error; the f64 kernels are within a few f64 ulps of the oracle.
 
 use super::cases::{Case, Input, Reference, Second};
+// Eq. 8 from ₂Y₂ₘ (10 numbers, re/im for m = −2…2) for [`STOKES`].
 use s2l2::FrameField;
+use s2l2_codegen::accuracy::encode_from_oracle as encode_from_y;
 
 /// The Stokes vector of the encode/decode rows (that of `tests/oracle.rs`).
-pub const STOKES: [f64; 4] = [0.5, 0.6, -0.8, 0.25];
+pub use s2l2_codegen::accuracy::STOKES;
 
 /// One reference row: inputs `a` (frame, in the case's layout order), `b`, and the
 /// expected output.
@@ -45,36 +47,11 @@ fn data_dir() -> std::path::PathBuf {
 /// `(input, output)` numbers of one oracle row.
 type Numbers = (Vec<f64>, Vec<f64>);
 
-/// `(input, output)` rows of `tests/data/NAME.csv` with `n_in` input columns.
+/// `(input, output)` rows of `tests/data/NAME.csv` with `n_in` input columns
+/// (the generator's oracle reader, without the case class).
 fn load(name: &str, n_in: usize) -> Result<Vec<Numbers>, String> {
-    let path = data_dir().join(format!("{name}.csv"));
-    let text = std::fs::read_to_string(&path).map_err(|e| format!("{}: {e}", path.display()))?;
-    let mut rows = Vec::new();
-    for (i, line) in text.lines().enumerate() {
-        if line.starts_with('#') || line.trim().is_empty() {
-            continue;
-        }
-        let nums: Result<Vec<f64>, _> = line.split(',').skip(1).map(|x| x.trim().parse()).collect();
-        let nums = nums.map_err(|e| format!("{}:{}: {e}", path.display(), i + 1))?;
-        if nums.len() <= n_in {
-            return Err(format!("{}:{}: too few columns", path.display(), i + 1));
-        }
-        rows.push((nums[..n_in].to_vec(), nums[n_in..].to_vec()));
-    }
-    Ok(rows)
-}
-
-/// Eq. 8 from ₂Y₂ₘ (10 numbers, re/im for m = −2…2) for [`STOKES`].
-fn encode_from_y(y: &[f64]) -> Vec<f64> {
-    let k = (4.0 * std::f64::consts::PI / 5.0).sqrt();
-    let (s1, s2) = (STOKES[1], STOKES[2]);
-    let mut r = vec![STOKES[0]];
-    for m in 0..5 {
-        let (yr, yi) = (k * y[2 * m], -k * y[2 * m + 1]);
-        r.extend([yr * s1 - yi * s2, yr * s2 + yi * s1]);
-    }
-    r.push(STOKES[3]);
-    r
+    let rows = s2l2_codegen::accuracy::load(&data_dir(), name, n_in)?;
+    Ok(rows.into_iter().map(|(_, x, y)| (x, y)).collect())
 }
 
 fn form_file(input: Input) -> (&'static str, usize) {
