@@ -1,5 +1,15 @@
 //! Conversions of a frame `F = [x̂, ŷ, ω̂]` (a rotation matrix) to a quaternion and
 //! to ZYZ Euler angles, and the checks the checked APIs use.
+//!
+//! ```
+//! use glam::{DMat3, DQuat};
+//! use s2l2::frame;
+//! let q = DQuat::from_rotation_z(0.4) * DQuat::from_rotation_y(1.0) * DQuat::from_rotation_z(-0.6);
+//! let f = DMat3::from_quat(q).to_cols_array_2d();
+//! let back = frame::to_quaternion(f);
+//! assert!((DQuat::from_xyzw(back[1], back[2], back[3], back[0]).dot(q).abs() - 1.0).abs() < 1e-15);
+//! assert_eq!(frame::check_rotation(f), Ok(()));
+//! ```
 
 use crate::real::Real;
 
@@ -7,6 +17,17 @@ use crate::real::Real;
 /// by Shepperd's method (the largest of `1 + tr`, `1 + 2F_ii − tr` is the pivot),
 /// accurate for every rotation. A non-orthonormal input gives the quaternion of
 /// its pivot-based projection (not the nearest rotation).
+///
+/// ```
+/// use glam::DMat3;
+/// // A turn by 0.5 rad about ẑ: q = (cos 0.25, 0, 0, sin 0.25).
+/// let q = s2l2::frame::to_quaternion(DMat3::from_rotation_z(0.5).to_cols_array_2d());
+/// assert!((q[0] - 0.25f64.cos()).abs() < 1e-15 && (q[3] - 0.25f64.sin()).abs() < 1e-15);
+/// assert_eq!([q[1], q[2]], [0.0, 0.0]);
+/// // A half turn about x̂ (trace −1, pivot q1): q = (0, 1, 0, 0).
+/// let h = s2l2::frame::to_quaternion(DMat3::from_diagonal(glam::DVec3::new(1.0, -1.0, -1.0)).to_cols_array_2d());
+/// assert_eq!(h, [0.0, 1.0, 0.0, 0.0]);
+/// ```
 #[must_use]
 pub fn to_quaternion<T: Real>(cols: [[T; 3]; 3]) -> [T; 4] {
     let f = |r: usize, c: usize| cols[c][r];
@@ -68,6 +89,18 @@ pub fn to_quaternion<T: Real>(cols: [[T; 3]; 3]) -> [T; 4] {
 /// the quaternion: `θ = 2 atan2(|R_b|, |R_a|)`, `φ + ψ = 2 arg R_a`, `ψ − φ = 2 arg R_b`.
 /// In gimbal lock only one combination is defined and `ψ = 0` is returned
 /// (`R_b = 0`: φ = 2 arg R_a; `R_a = 0`: φ = −2 arg R_b).
+///
+/// ```
+/// use glam::DQuat;
+/// let (phi, theta, psi) = (0.7_f64, 1.9, -2.5);
+/// let q = DQuat::from_rotation_z(phi) * DQuat::from_rotation_y(theta) * DQuat::from_rotation_z(psi);
+/// let (a, b, c) = s2l2::frame::to_euler(glam::DMat3::from_quat(q).to_cols_array_2d());
+/// assert!((a - phi).abs() < 1e-14 && (b - theta).abs() < 1e-14 && (c - psi).abs() < 1e-14);
+/// // Gimbal lock (θ = 0): only φ + ψ is defined; ψ = 0 is returned.
+/// let lock = glam::DMat3::from_rotation_z(0.9).to_cols_array_2d();
+/// let (a, b, c) = s2l2::frame::to_euler(lock);
+/// assert!((a - 0.9).abs() < 1e-15 && b == 0.0 && c == 0.0);
+/// ```
 #[must_use]
 pub fn to_euler<T: Real>(cols: [[T; 3]; 3]) -> (T, T, T) {
     let [q0, q1, q2, q3] = to_quaternion(cols);
@@ -88,6 +121,15 @@ pub fn to_euler<T: Real>(cols: [[T; 3]; 3]) -> (T, T, T) {
 }
 
 /// Why a frame was rejected by a checked API.
+///
+/// ```
+/// use glam::DMat3;
+/// use s2l2::{frame::FrameError, representation as rep};
+/// let s = [1.0, 0.5, 0.0, 0.0];
+/// let scaled = DMat3::IDENTITY * 2.0;
+/// assert_eq!(rep::try_encode_frame(scaled, s), Err(FrameError::NotOrthonormal));
+/// assert_eq!(FrameError::ZeroQuaternion.to_string(), "the quaternion is zero");
+/// ```
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum FrameError {
     /// A component is NaN or infinite.
@@ -123,6 +165,11 @@ impl core::error::Error for FrameError {}
 
 /// Tolerance of the checks: `1e-6` in f32 and `1e-12` in f64, on every entry of
 /// `FᵀF − I` and on `det F − 1`.
+///
+/// ```
+/// assert_eq!(s2l2::frame::tolerance::<f32>(), 1e-6);
+/// assert_eq!(s2l2::frame::tolerance::<f64>(), 1e-12);
+/// ```
 pub fn tolerance<T: Real>() -> f64 {
     if core::mem::size_of::<T>() == 4 {
         1e-6
@@ -132,6 +179,18 @@ pub fn tolerance<T: Real>() -> f64 {
 }
 
 /// Checks that `cols` is a rotation matrix.
+///
+/// ```
+/// use glam::{DMat3, DVec3};
+/// use s2l2::frame::{check_rotation, FrameError};
+/// assert_eq!(check_rotation(DMat3::from_rotation_x(1.0).to_cols_array_2d()), Ok(()));
+/// // A reflection is orthonormal but has det −1.
+/// let mirror = DMat3::from_diagonal(DVec3::new(1.0, 1.0, -1.0)).to_cols_array_2d();
+/// assert_eq!(check_rotation(mirror), Err(FrameError::NotOrthonormal));
+/// let mut nan = DMat3::IDENTITY.to_cols_array_2d();
+/// nan[1][2] = f64::NAN;
+/// assert_eq!(check_rotation(nan), Err(FrameError::NotFinite));
+/// ```
 pub fn check_rotation<T: Real>(cols: [[T; 3]; 3]) -> Result<(), FrameError> {
     let c = cols.map(|v| v.map(|x| x.to_f64()));
     if c.iter().flatten().any(|x| !x.is_finite()) {
@@ -156,6 +215,15 @@ pub fn check_rotation<T: Real>(cols: [[T; 3]; 3]) -> Result<(), FrameError> {
 }
 
 /// Checks that `cols` is a rotation whose third column is the unit direction `w`.
+///
+/// ```
+/// use s2l2::{frame::{check_frame_at, FrameError}, FrameField};
+/// let w = [0.0, 0.6, -0.8];
+/// let f = FrameField::Duff.columns(w);
+/// assert_eq!(check_frame_at(f, w), Ok(()));
+/// assert_eq!(check_frame_at(f, [0.0, 0.0, 1.0]), Err(FrameError::NotAligned));
+/// assert_eq!(check_frame_at(f, [0.0, 1.2, -1.6]), Err(FrameError::NotUnit));
+/// ```
 pub fn check_frame_at<T: Real>(cols: [[T; 3]; 3], w: [T; 3]) -> Result<(), FrameError> {
     check_rotation(cols)?;
     let w = w.map(|x| x.to_f64());
@@ -175,6 +243,13 @@ pub fn check_frame_at<T: Real>(cols: [[T; 3]; 3], w: [T; 3]) -> Result<(), Frame
 
 /// Checks that `q` (scalar first) is finite and non-zero, i.e. the rotation
 /// `q/|q|` (its magnitude is free: the typed API rescales it exactly).
+///
+/// ```
+/// use s2l2::frame::{check_quaternion, FrameError};
+/// assert_eq!(check_quaternion([0.0_f32; 4]), Err(FrameError::ZeroQuaternion));
+/// assert_eq!(check_quaternion([f64::INFINITY, 0.0, 0.0, 0.0]), Err(FrameError::NotFinite));
+/// assert_eq!(check_quaternion([1e-300, 0.0, 0.0, 0.0]), Ok(())); // the identity, unnormalized
+/// ```
 pub fn check_quaternion<T: Real>(q: [T; 4]) -> Result<(), FrameError> {
     let c = q.map(|x| x.to_f64());
     if c.iter().any(|x| !x.is_finite()) {

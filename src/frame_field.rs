@@ -20,6 +20,7 @@ use crate::real::{Direction, Frame, Quaternion, Real};
 
 /// A frame field. A small closed set; see the module table for formulas and singularities.
 #[derive(Clone, Copy, Debug, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
 pub enum FrameField {
     /// θφ field (Eq. 1a).
     ThetaPhi,

@@ -10,16 +10,56 @@
 //! crate builds on `no_std` targets:
 //! `s2l2 = { default-features = false, features = ["libm"] }`. When both are
 //! enabled, `std` wins. Building with neither is a compile error.
+//!
+//! ```
+//! let (s, c) = s2l2::math::sin_cos(std::f64::consts::FRAC_PI_6);
+//! assert!((s - 0.5).abs() < 1e-16 && (c - 0.75f64.sqrt()).abs() < 1e-16);
+//! ```
 
 /// The floating-point functions the crate needs, for `f32` and `f64`.
+///
+/// ```
+/// use s2l2::math::Float;
+/// // Generic code over f32 and f64 with the crate's math (std or libm).
+/// fn hypot<T: Float + core::ops::Add<Output = T> + core::ops::Mul<Output = T>>(a: T, b: T) -> T {
+///     (a * a + b * b).sqrt_()
+/// }
+/// assert_eq!(hypot(3.0_f32, 4.0), 5.0);
+/// assert_eq!(hypot(5.0_f64, 12.0), 13.0);
+/// ```
 pub trait Float: Copy {
     /// `(sin x, cos x)`.
+    ///
+    /// ```
+    /// use s2l2::math::Float;
+    /// assert_eq!(0.0_f64.sin_cos_(), (0.0, 1.0));
+    /// // Argument-reduced exactly: sin(1e15) = 0.858272793170235835… (mpmath, 30 digits).
+    /// assert!((1e15_f64.sin_cos_().0 - 0.858_272_793_170_235_8).abs() < 2e-16);
+    /// ```
     fn sin_cos_(self) -> (Self, Self);
     /// Square root.
+    ///
+    /// ```
+    /// use s2l2::math::Float;
+    /// assert_eq!(2.0_f64.sqrt_(), std::f64::consts::SQRT_2); // correctly rounded
+    /// assert!((-1.0_f32).sqrt_().is_nan());
+    /// ```
     fn sqrt_(self) -> Self;
     /// `atan2(self, x)`.
+    ///
+    /// ```
+    /// use s2l2::math::Float;
+    /// assert_eq!(1.0_f64.atan2_(1.0), std::f64::consts::FRAC_PI_4);
+    /// assert_eq!(0.0_f64.atan2_(-1.0), std::f64::consts::PI);
+    /// ```
     fn atan2_(self, x: Self) -> Self;
     /// Fused multiply-add `self · a + b` (one rounding).
+    ///
+    /// ```
+    /// use s2l2::math::Float;
+    /// // One rounding: 0.1 · 10 − 1 is the representation error of 0.1 (2⁻⁵⁴), not 0.
+    /// assert_eq!(0.1_f64.mul_add_(10.0, -1.0), 2f64.powi(-54));
+    /// ```
     fn mul_add_(self, a: Self, b: Self) -> Self;
 }
 
@@ -79,6 +119,13 @@ impl_float_libm!(f64, sincos, sqrt, atan2, fma);
 compile_error!("s2l2 needs its math from `std` (default feature) or `libm` (for no_std)");
 
 /// `(sin x, cos x)`. NaN or ±∞ in gives NaN out.
+///
+/// ```
+/// let (s, c) = s2l2::math::sin_cos(0.5_f32);
+/// assert!((s * s + c * c - 1.0).abs() < 1e-7);
+/// let (s, c) = s2l2::math::sin_cos(f64::INFINITY);
+/// assert!(s.is_nan() && c.is_nan());
+/// ```
 #[inline]
 #[must_use]
 pub fn sin_cos<T: Float>(x: T) -> (T, T) {

@@ -1,4 +1,13 @@
 //! The two precisions and the glam types of each.
+//!
+//! ```
+//! use s2l2::{Direction, Frame, Quaternion, Real};
+//! // The typed API is generic over these: glam's quaternion is read scalar first.
+//! let q = glam::Quat::from_xyzw(0.0, 0.0, 1.0, 0.0);
+//! assert_eq!(q.scalar_first(), [0.0, 0.0, 0.0, 1.0]);
+//! assert_eq!(glam::DMat3::IDENTITY.columns()[2], glam::DVec3::Z.components());
+//! assert_eq!(f32::from_f64(0.5).to_f64(), 0.5);
+//! ```
 
 use crate::raw;
 
@@ -15,6 +24,15 @@ mod sealed {
 }
 
 /// `f32` or `f64`, with the raw kernels of that precision.
+///
+/// ```
+/// use s2l2::{sh2, Real};
+/// // Works in both precisions; the f32 result is within f32 rounding of the f64 one.
+/// fn y0<T: Real>(theta: f64) -> f64 {
+///     sh2::theta_phi(T::from_f64(theta), T::from_f64(0.0))[0].re.to_f64()
+/// }
+/// assert!((y0::<f32>(1.0) - y0::<f64>(1.0)).abs() < 1e-6);
+/// ```
 pub trait Real:
     crate::math::Float
     + sealed::Sealed
@@ -29,10 +47,26 @@ pub trait Real:
     + core::ops::Neg<Output = Self>
 {
     /// The nearest value to `x`.
+    ///
+    /// ```
+    /// use s2l2::Real;
+    /// assert_eq!(f32::from_f64(0.1), 0.1_f32); // rounded to nearest
+    /// assert_eq!(f32::from_f64(1e300), f32::INFINITY);
+    /// ```
     fn from_f64(x: f64) -> Self;
     /// As `f64` (exact).
+    ///
+    /// ```
+    /// use s2l2::Real;
+    /// assert_eq!(0.1_f32.to_f64(), 0.100_000_001_490_116_12); // exact widening
+    /// ```
     fn to_f64(self) -> f64;
     /// Whether the sign bit is set (true for −0.0).
+    ///
+    /// ```
+    /// use s2l2::Real;
+    /// assert!((-0.0_f64).is_sign_negative_() && !0.0_f32.is_sign_negative_());
+    /// ```
     fn is_sign_negative_(self) -> bool;
     #[doc(hidden)]
     fn sh2_theta_phi(theta: Self, phi: Self) -> [[Self; 2]; 5];
@@ -230,12 +264,30 @@ pub(crate) fn rescale_pow2<T: Real, const N: usize>(q: [T; N]) -> [T; N] {
 }
 
 /// A glam quaternion (`Quat` or `DQuat`), read scalar first: `[w, x, y, z]`.
+///
+/// ```
+/// use s2l2::Quaternion;
+/// let q = glam::DQuat::from_rotation_x(1.0);
+/// assert_eq!(q.scalar_first(), [q.w, q.x, q.y, q.z]);
+/// ```
 pub trait Quaternion: sealed::Sealed + Copy {
     /// Its precision.
     type Real: Real;
     /// `[q0, q1, q2, q3] = [w, x, y, z]`.
+    ///
+    /// ```
+    /// use s2l2::Quaternion;
+    /// assert_eq!(glam::Quat::from_xyzw(1.0, 2.0, 3.0, 4.0).scalar_first(), [4.0, 1.0, 2.0, 3.0]);
+    /// ```
     fn scalar_first(self) -> [Self::Real; 4];
     /// From `[q0, q1, q2, q3]`.
+    ///
+    /// ```
+    /// use s2l2::Quaternion;
+    /// let q = glam::DQuat::from_scalar_first([0.5, -0.5, 0.5, 0.5]);
+    /// assert_eq!((q.w, q.x, q.y, q.z), (0.5, -0.5, 0.5, 0.5));
+    /// assert_eq!(q.scalar_first(), [0.5, -0.5, 0.5, 0.5]);
+    /// ```
     fn from_scalar_first(q: [Self::Real; 4]) -> Self;
 }
 
@@ -264,12 +316,34 @@ impl Quaternion for glam::DQuat {
 }
 
 /// A glam 3×3 matrix (`Mat3` or `DMat3`) holding a frame: columns `x̂, ŷ, ω̂`.
+///
+/// ```
+/// use s2l2::Frame;
+/// // The frame's columns x̂, ŷ, ω̂: a turn by 90° about ẑ maps x̂ to ŷ.
+/// let f = glam::DMat3::from_rotation_z(std::f64::consts::FRAC_PI_2);
+/// let c = f.columns();
+/// assert!((c[0][1] - 1.0).abs() < 1e-16 && c[2] == [0.0, 0.0, 1.0]);
+/// ```
 pub trait Frame: sealed::Sealed + Copy {
     /// Its precision.
     type Real: Real;
     /// The columns.
+    ///
+    /// ```
+    /// use s2l2::Frame;
+    /// let f = glam::Mat3::from_cols_array(&[1.0, 2.0, 3.0, 4.0, 5.0, 6.0, 7.0, 8.0, 9.0]);
+    /// assert_eq!(f.columns()[1], [4.0, 5.0, 6.0]);
+    /// ```
     fn columns(self) -> [[Self::Real; 3]; 3];
     /// From columns.
+    ///
+    /// ```
+    /// use s2l2::Frame;
+    /// let cols = [[0.0, 1.0, 0.0], [-1.0, 0.0, 0.0], [0.0, 0.0, 1.0]];
+    /// let f = glam::DMat3::from_columns(cols);
+    /// assert_eq!(f.x_axis, glam::DVec3::Y);
+    /// assert_eq!(f.columns(), cols);
+    /// ```
     fn from_columns(cols: [[Self::Real; 3]; 3]) -> Self;
 }
 
@@ -298,6 +372,15 @@ impl Frame for glam::DMat3 {
 }
 
 /// A glam direction vector (`Vec3` or `DVec3`) with its frame and quaternion types.
+///
+/// ```
+/// use s2l2::{Direction, FrameField};
+/// // The frame and quaternion types follow the direction's precision.
+/// let w = glam::Vec3::new(0.0, 0.6, 0.8);
+/// let f: glam::Mat3 = FrameField::Geodesic.frame(w);
+/// assert!((f.z_axis - w).length() < 1e-7);
+/// assert_eq!(w.components(), [0.0, 0.6, 0.8]);
+/// ```
 pub trait Direction: sealed::Sealed + Copy {
     /// Its precision.
     type Real: Real;
@@ -306,6 +389,11 @@ pub trait Direction: sealed::Sealed + Copy {
     /// The matching quaternion type.
     type Quat: Quaternion<Real = Self::Real>;
     /// `[x, y, z]`.
+    ///
+    /// ```
+    /// use s2l2::Direction;
+    /// assert_eq!(glam::DVec3::new(1.0, -2.0, 0.5).components(), [1.0, -2.0, 0.5]);
+    /// ```
     fn components(self) -> [Self::Real; 3];
 }
 

@@ -659,34 +659,3 @@ fn bad_sizes_and_unit_helpers() {
         }
     }
 }
-
-/// The resampler's direct perspective / cube-map frames equal `FrameField::columns`.
-#[test]
-fn resampler_frames_match_the_frame_fields() {
-    let fields = [
-        FrameField::CubeMap,
-        FrameField::Perspective {
-            up: [0.0, 0.0, 1.0],
-        },
-        FrameField::Perspective {
-            up: [3.0, -1.0, 0.5],
-        },
-        FrameField::ThetaPhi,
-        FrameField::Duff,
-    ];
-    for field in fields {
-        for d in directions() {
-            let w = travel(d).map(|c| c as f32);
-            let a = s2l2::envmap::resample::frame_columns(field, w);
-            let b = field.columns(w);
-            for c in 0..3 {
-                for r in 0..3 {
-                    assert!(
-                        (a[c][r] - b[c][r]).abs() < 1e-6,
-                        "{field:?} {d:?}: {a:?} vs {b:?}"
-                    );
-                }
-            }
-        }
-    }
-}

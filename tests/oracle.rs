@@ -14,31 +14,14 @@ mod common;
 use common::*;
 use std::collections::BTreeMap;
 
-/// f64 budget, in ulps of the output scale.
-const BUDGET_F64: f64 = 4.0;
-/// f32 budget, in f32 ulps of the output scale.
-const BUDGET_F32: f64 = 4.0;
+// The budgets, the encode/decode Stokes vector and Eq. 8 on oracle values are the
+// generator's (`s2l2_codegen::accuracy`), so that docs/kernels and this test agree.
+use s2l2_codegen::accuracy::{encode_from_oracle, BUDGET_F32, BUDGET_F64, STOKES};
 
 struct Measured {
     rows: usize,
     f64_ulps: f64,
     f32_ulps: f64,
-}
-
-/// The Stokes vector used for the encode/decode rows.
-const STOKES: [f64; 4] = [0.5, 0.6, -0.8, 0.25];
-
-/// S2L2 of `STOKES` from oracle ₂Y₂ₘ values (Eq. 8): `r = √(4π/5) conj(Y) (s1 + i s2)`.
-fn encode_from_oracle(y: &[f64]) -> Vec<f64> {
-    let k = (4.0 * std::f64::consts::PI / 5.0).sqrt();
-    let (s1, s2) = (STOKES[1], STOKES[2]);
-    let mut r = vec![STOKES[0]];
-    for m in 0..5 {
-        let (yr, yi) = (k * y[2 * m], -k * y[2 * m + 1]);
-        r.extend([yr * s1 - yi * s2, yr * s2 + yi * s1]);
-    }
-    r.push(STOKES[3]);
-    r
 }
 
 /// The (kernel, inputs, oracle outputs) cases of one oracle row: the row itself,

@@ -23,6 +23,20 @@
 //! (then the folder is synced, best effort).
 //!
 //! Rows run from the top of the image (OpenEXR's smallest `y`), as in [`StokesImage`].
+//!
+//! ```
+//! use s2l2::envmap::{exr, StokesImage};
+//! let dir = std::env::temp_dir().join(format!("s2l2-doc-exr-{}", std::process::id()));
+//! std::fs::create_dir_all(&dir).unwrap();
+//! let path = dir.join("sky.exr");
+//! let mut img = StokesImage::zeros(4, 2, &["R", "G", "B"]).unwrap();
+//! img.set(3, 1, 1, [1.0, 0.5, -0.25, 0.125]);
+//! exr::write(&path, &img, Some("equirect:theta-phi")).unwrap();
+//! let (back, mapping) = exr::read(&path).unwrap();
+//! assert_eq!(back, img); // f32 and lossless compression: bit for bit
+//! assert_eq!(mapping.as_deref(), Some("equirect:theta-phi"));
+//! std::fs::remove_dir_all(&dir).unwrap();
+//! ```
 
 use std::fs::File;
 use std::io::{BufReader, BufWriter, Seek, SeekFrom, Write};
@@ -36,13 +50,34 @@ use exr::prelude::{
 use super::image::{ImageError, StokesImage};
 
 /// The name of the string header attribute that holds the mapping spec.
+///
+/// ```
+/// assert_eq!(s2l2::envmap::exr::MAPPING_ATTRIBUTE, "s2l2:mapping");
+/// ```
 pub const MAPPING_ATTRIBUTE: &str = "s2l2:mapping";
 
 /// The largest image [`read()`] accepts, in pixels (`width · height`): 2²⁸, 16 times a
 /// 4096 × 4096 map. A header that declares more is rejected before any pixel is decoded.
+///
+/// ```
+/// use s2l2::envmap::exr::MAX_PIXELS;
+/// assert_eq!(MAX_PIXELS, 16 * 4096 * 4096);
+/// ```
 pub const MAX_PIXELS: usize = 1 << 28;
 
 /// Why an EXR file could not be read or written.
+///
+/// ```
+/// use s2l2::envmap::{exr::{self, ExrError}, StokesImage};
+/// let dir = std::env::temp_dir().join(format!("s2l2-doc-exrerror-{}", std::process::id()));
+/// std::fs::create_dir_all(&dir).unwrap();
+/// assert!(matches!(exr::read(&dir.join("missing.exr")), Err(ExrError::Io { .. })));
+/// std::fs::write(dir.join("text.exr"), b"not an image").unwrap();
+/// assert!(matches!(exr::read(&dir.join("text.exr")), Err(ExrError::Format { .. })));
+/// let img = StokesImage::zeros(1, 1, &["S.0"]).unwrap();
+/// assert!(matches!(exr::write(&dir.join("bad.exr"), &img, None), Err(ExrError::ChannelName { .. })));
+/// std::fs::remove_dir_all(&dir).unwrap();
+/// ```
 #[derive(Debug)]
 #[non_exhaustive]
 pub enum ExrError {
@@ -237,6 +272,19 @@ fn colour_key(c: &str) -> (usize, &str) {
 /// Reads a Stokes image and its mapping spec (the [`MAPPING_ATTRIBUTE`] string, if present).
 /// See the module docs for the layout. Never panics on malformed input: every defect is an
 /// [`ExrError`].
+///
+/// ```
+/// use s2l2::envmap::{exr, StokesImage};
+/// let dir = std::env::temp_dir().join(format!("s2l2-doc-exrread-{}", std::process::id()));
+/// std::fs::create_dir_all(&dir).unwrap();
+/// let path = dir.join("y.exr");
+/// let img = StokesImage::from_data(1, 1, vec!["Y".into()], vec![2.0, 1.0, 0.0, -1.0]).unwrap();
+/// exr::write(&path, &img, None).unwrap();
+/// let (back, mapping) = exr::read(&path).unwrap();
+/// assert_eq!((back.channels(), back.get(0, 0, 0)), (img.channels(), [2.0, 1.0, 0.0, -1.0]));
+/// assert_eq!(mapping, None);
+/// std::fs::remove_dir_all(&dir).unwrap();
+/// ```
 pub fn read(path: &Path) -> Result<(StokesImage, Option<String>), ExrError> {
     let file = File::open(path).map_err(io_err(path))?;
     let mut reader = BufReader::new(file);
@@ -382,6 +430,21 @@ pub fn read(path: &Path) -> Result<(StokesImage, Option<String>), ExrError> {
 /// [`MAPPING_ATTRIBUTE`] string attribute, atomically: a temporary file in `path`'s folder is
 /// written, synced and renamed over `path`. On error the temporary file is removed and `path`
 /// is untouched.
+///
+/// ```
+/// use s2l2::envmap::{exr, StokesImage};
+/// let dir = std::env::temp_dir().join(format!("s2l2-doc-exrwrite-{}", std::process::id()));
+/// std::fs::create_dir_all(&dir).unwrap();
+/// let path = dir.join("map.exr");
+/// let old = StokesImage::zeros(2, 1, &["Y"]).unwrap();
+/// exr::write(&path, &old, Some("hemispheres")).unwrap();
+/// // A failed write leaves the old file as it was, and no temporary file behind.
+/// let bad = StokesImage::zeros(2, 1, &[""]).unwrap();
+/// assert!(exr::write(&path, &bad, None).is_err());
+/// assert_eq!(exr::read(&path).unwrap(), (old, Some("hemispheres".to_string())));
+/// assert_eq!(std::fs::read_dir(&dir).unwrap().count(), 1);
+/// std::fs::remove_dir_all(&dir).unwrap();
+/// ```
 pub fn write(path: &Path, img: &StokesImage, mapping: Option<&str>) -> Result<(), ExrError> {
     for name in img.channels() {
         if name.is_empty() || name.contains('.') {

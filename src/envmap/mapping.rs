@@ -60,6 +60,7 @@ pub fn travel(d: Dir) -> Dir {
 /// `to_world = look_at(0, forward, up)`, `fov_axis = x`; the aspect ratio is the image's
 /// `w / h`, as Mitsuba's film.
 #[derive(Clone, Copy, Debug, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
 pub struct Camera {
     /// The viewing direction of the image centre (need not be unit).
     pub forward: Dir,
@@ -72,10 +73,10 @@ pub struct Camera {
 /// The camera's orthonormal basis `(forward, right, up′)`, `right = forward × up` and
 /// `up′ = right × forward` (Mitsuba's `look_at`: its camera +x is `−right`).
 #[derive(Clone, Copy, Debug, PartialEq)]
-struct Basis {
-    f: Dir,
-    r: Dir,
-    u: Dir,
+pub(super) struct Basis {
+    pub(super) f: Dir,
+    pub(super) r: Dir,
+    pub(super) u: Dir,
 }
 
 pub(super) fn cross(a: Dir, b: Dir) -> Dir {
@@ -136,6 +137,7 @@ impl Camera {
 
 /// A spherical mapping (see the module table).
 #[derive(Clone, Copy, Debug, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
 pub enum Mapping {
     /// Equirectangular (latitude–longitude).
     Equirect,
@@ -176,7 +178,7 @@ impl fmt::Display for MappingError {
 impl std::error::Error for MappingError {}
 
 /// Face `(forward, right, up)` of the cube strip, in the order +x, −x, +y, −y, +z, −z.
-const FACES: [Basis; 6] = [
+pub(super) const FACES: [Basis; 6] = [
     Basis {
         f: [1.0, 0.0, 0.0],
         r: [0.0, -1.0, 0.0],
@@ -570,6 +572,7 @@ fn plane(b: Basis, a: f64, v: f64) -> Dir {
 /// A mapping together with the frame field its Stokes vectors are written in; spec string
 /// `MAPPING[/KEY=VALUE…][:FIELD]` (see [`MapSpec::parse`]).
 #[derive(Clone, Copy, Debug, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
 pub struct MapSpec {
     /// The mapping.
     pub mapping: Mapping,

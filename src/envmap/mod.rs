@@ -30,6 +30,7 @@
 
 #[cfg(feature = "exr")]
 pub mod exr;
+mod fast;
 pub mod image;
 pub mod mapping;
 pub mod resample;
@@ -41,7 +42,19 @@ pub use mapping::{MapSpec, Mapping};
 
 /// A polarized environment map: a Stokes image, its mapping, and the frame field its Stokes
 /// vectors are written in (of the travel direction `−d`, see the module docs).
+///
+/// With the `serde` feature it serializes as `{image, spec}`; deserializing checks what
+/// [`EnvMap::new`] checks (and the image what [`StokesImage::from_data`] checks).
+///
+/// ```
+/// use s2l2::envmap::{EnvMap, MapSpec, Mapping, StokesImage};
+/// let img = StokesImage::zeros(12, 2, &["Y"]).unwrap();
+/// let map = EnvMap::new(img, MapSpec::standard(Mapping::CubeMap)).unwrap();
+/// assert_eq!(map.spec.field, s2l2::FrameField::CubeMap);
+/// ```
 #[derive(Clone, Debug, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+#[cfg_attr(feature = "serde", serde(try_from = "UncheckedEnvMap"))]
 pub struct EnvMap {
     /// The pixels.
     pub image: StokesImage,
@@ -49,14 +62,50 @@ pub struct EnvMap {
     pub spec: MapSpec,
 }
 
+/// The serialized form of an [`EnvMap`], checked by `TryFrom` on deserialization.
+#[cfg(feature = "serde")]
+#[derive(serde::Deserialize)]
+#[serde(rename = "EnvMap", deny_unknown_fields)]
+struct UncheckedEnvMap {
+    image: StokesImage,
+    spec: MapSpec,
+}
+
+#[cfg(feature = "serde")]
+impl TryFrom<UncheckedEnvMap> for EnvMap {
+    type Error = mapping::MappingError;
+    fn try_from(u: UncheckedEnvMap) -> Result<Self, Self::Error> {
+        EnvMap::new(u.image, u.spec)
+    }
+}
+
 impl EnvMap {
-    /// A map from an image and a spec, checking that the size fits the mapping.
+    /// A map from an image and a spec, checking that the size fits the mapping (and that a
+    /// perspective camera is valid).
+    ///
+    /// ```
+    /// use s2l2::envmap::{EnvMap, MapSpec, Mapping, StokesImage};
+    /// let img = StokesImage::zeros(8, 2, &["Y"]).unwrap();
+    /// // A cube map is a 6n × n strip: 8 × 2 is not one, 8 × 4 is an equirect map.
+    /// assert!(EnvMap::new(img.clone(), MapSpec::standard(Mapping::CubeMap)).is_err());
+    /// assert!(EnvMap::new(img, MapSpec::standard(Mapping::Equirect)).is_ok());
+    /// ```
     pub fn new(image: StokesImage, spec: MapSpec) -> Result<Self, mapping::MappingError> {
         spec.mapping.check_size(image.width(), image.height())?;
         Ok(Self { image, spec })
     }
 
     /// The viewing direction of pixel `(i, j)`'s centre (`None` outside the mapped region).
+    ///
+    /// ```
+    /// use s2l2::envmap::{EnvMap, MapSpec, Mapping, StokesImage};
+    /// let img = StokesImage::zeros(4, 4, &["Y"]).unwrap();
+    /// let ball = EnvMap::new(img, MapSpec::standard(Mapping::MirrorBall)).unwrap();
+    /// // The corner texel's centre (0.5, 0.5) lies outside the ball's disc of radius 2.
+    /// assert_eq!(ball.texel_direction(0, 0), None);
+    /// let d = ball.texel_direction(1, 1).unwrap();
+    /// assert!((d[0] * d[0] + d[1] * d[1] + d[2] * d[2] - 1.0).abs() < 1e-12);
+    /// ```
     #[must_use]
     pub fn texel_direction(&self, i: usize, j: usize) -> Option<mapping::Dir> {
         self.spec
@@ -66,6 +115,20 @@ impl EnvMap {
 
     /// The same light written in another frame field of the same mapping (an exact,
     /// per-texel rotation; texels outside the mapped region stay as they are).
+    ///
+    /// ```
+    /// use s2l2::envmap::{sky::Field, MapSpec, Mapping};
+    /// use s2l2::FrameField;
+    /// let sky = Field::Rayleigh { sun: [0.0, 0.6, 0.8] };
+    /// let tp = sky.render(MapSpec::standard(Mapping::Equirect), 16, 8, &["Y"]).unwrap();
+    /// let duff = tp.with_field(FrameField::Duff);
+    /// // The same as rendering the field directly in Duff's frames (f32 rounding apart).
+    /// let spec = MapSpec { mapping: Mapping::Equirect, field: FrameField::Duff };
+    /// let direct = sky.render(spec, 16, 8, &["Y"]).unwrap();
+    /// for (a, b) in duff.image.data().iter().zip(direct.image.data()) {
+    ///     assert!((a - b).abs() < 1e-6);
+    /// }
+    /// ```
     #[must_use]
     pub fn with_field(&self, field: crate::FrameField) -> EnvMap {
         let to = MapSpec {

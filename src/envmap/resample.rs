@@ -21,11 +21,22 @@
 //! (m = −2…2, `Σ|c_m|² = 1`), and decoding is `p = Σ_m conj(c_m(F)) z_m`. So
 //! `p = Σ_k w_k g_k p_k` with `g_k = Σ_m conj(c_m(F_dst(−d))) c_m(F_src(−d_k))`: exactly the
 //! encode–interpolate–decode above, reassociated so that the 12-vectors of the colour
-//! channels are never formed. The coefficients `c_m(F_src(−d_k))` (10 `f32` per source texel,
-//! computed once with [`crate::representation::encode_direction`] of `s = (0, 1, 0, 0)`) are
-//! tabulated before the output rows are filled; the target's `c_m` are computed per output
-//! texel. Memory: the output image, plus 40 bytes per source texel for the table (less than
-//! the 48 bytes per texel of the RGB source itself); no allocation per texel.
+//! channels are never formed. The coefficients `c_m(F_src(−d_k))` (10 `f32` per source texel: the
+//! S2L2 encoding of `s = (0, 1, 0, 0)` in the source's frame there) are
+//! tabulated before the output rows are filled — or, for an equirectangular source in the θφ
+//! or φθ field, whose coefficients separate into a per-row vector and a per-column phase,
+//! rotated from the row's first texel per tap (no table); the target's `c_m` are computed per
+//! output texel (separable targets the same way). Memory: the output image, plus 40 bytes
+//! per source texel for the table where there is one; no allocation per texel.
+//!
+//! # Speed
+//!
+//! Directions, pixel lookups, frames and coefficients are evaluated in `f32` by the
+//! generator's emitted kernels and a polynomial `atan2` (the private `fast` module, tested
+//! against the f64 definitions of [`Sampler`] and [`crate::FrameField`]); output texels are
+//! visited in blocks of 32 columns × 8 rows, whose source footprint is compact; the block
+//! loop is compiled a second time for AVX2 + FMA and chosen at run time (same results: Rust
+//! does not contract `a * b + c`). Figures: `docs/envmaps.md` (`s2l2 envmap report`).
 //!
 //! # Filters
 //!
@@ -36,21 +47,19 @@
 //!   for [`Method::S2l2`], decoded at the output texel's centre). `n` is
 //!   `⌈√(source texels / output texels)⌉`, between 1 and 8, unless set in [`Options::box_n`].
 //!
-//! Work is split into tiles of rows over `threads` scoped threads.
+//! Work is split into tiles of 8 rows over `threads` scoped threads.
 
 use std::sync::atomic::{AtomicUsize, Ordering};
 use std::sync::Mutex;
 
-use glam::Vec3;
-
+use super::fast::{neg, Coeffs, Field, Lookup, Separable, Texels};
 use super::image::{ImageError, StokesImage};
-use super::mapping::{Dir, MapSpec, Mapping, MappingError, Sampler};
+use super::mapping::{MapSpec, Mapping, MappingError, Sampler};
 use super::EnvMap;
-use crate::frame_field::FrameField;
-use crate::representation;
 
 /// How to interpolate (see the module docs).
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
 pub enum Method {
     /// Frame-free: interpolate in S2L2 space.
     S2l2,
@@ -60,6 +69,7 @@ pub enum Method {
 
 /// Which source texels an output texel reads (see the module docs).
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
 pub enum Filter {
     /// The containing texel.
     Nearest,
@@ -71,6 +81,7 @@ pub enum Filter {
 
 /// Resampling options.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
 pub struct Options {
     /// The interpolation method.
     pub method: Method,
@@ -115,108 +126,103 @@ impl std::error::Error for ResampleError {}
 
 /// Rows per work tile.
 const TILE_ROWS: usize = 8;
+/// Columns per block within a tile.
+const BLOCK: usize = 32;
 /// The largest `n` of the box filter.
 const MAX_BOX: usize = 8;
 const MAX_TAPS: usize = 4 * MAX_BOX * MAX_BOX;
 
-/// The frame columns of `field` at the unit travel direction `w` (f32). For the
-/// Mitsuba-perspective and cube-map fields, away from their singular set
-/// (`|u × ω| > 10⁻³`), `x̂ = normalize(u × ω)`, `ŷ = ω × x̂` is computed here directly
-/// (the formula of [`FrameField::columns`], without its power-of-two rescaling, which only
-/// matters for extreme up vectors: `up` here is unit); the cube-map up vector is chosen by
-/// the same face rule. Everywhere else [`FrameField::columns`]. `tests/envmap.rs` checks
-/// the two agree.
-#[inline]
-pub fn frame_columns(field: FrameField, w: [f32; 3]) -> [[f32; 3]; 3] {
-    let u: [f32; 3] = match field {
-        FrameField::Perspective { up } => {
-            let n = (up[0] * up[0] + up[1] * up[1] + up[2] * up[2]).sqrt();
-            if !(n.is_finite() && n > 0.0) {
-                return field.columns(w);
-            }
-            [(up[0] / n) as f32, (up[1] / n) as f32, (up[2] / n) as f32]
-        }
-        FrameField::CubeMap => {
-            let [x, y, z] = w;
-            let (ax, ay) = (x.abs(), y.abs());
-            if z > 0.0 && z >= ax && z >= ay {
-                [0.0, -1.0, 0.0]
-            } else if z < 0.0 && -z >= ax && -z >= ay {
-                [0.0, 1.0, 0.0]
-            } else {
-                [0.0, 0.0, 1.0]
-            }
-        }
-        _ => return field.columns(w),
-    };
-    let c = [
-        u[1] * w[2] - u[2] * w[1],
-        u[2] * w[0] - u[0] * w[2],
-        u[0] * w[1] - u[1] * w[0],
-    ];
-    let n2 = c[0] * c[0] + c[1] * c[1] + c[2] * c[2];
-    if n2.is_nan() || n2 <= 1e-6 {
-        return field.columns(w);
-    }
-    let inv = 1.0 / n2.sqrt();
-    let x = [c[0] * inv, c[1] * inv, c[2] * inv];
-    let y = [
-        w[1] * x[2] - w[2] * x[1],
-        w[2] * x[0] - w[0] * x[2],
-        w[0] * x[1] - w[1] * x[0],
-    ];
-    [x, y, w]
+/// A filter tap: source texel `(i, j)` and its weight.
+type Tap = (u32, u32, f32);
+
+/// The `c_m` of the source texels.
+enum SourceCoeffs {
+    /// Not needed (naive method).
+    None,
+    /// 10 per texel, row by row.
+    Table(Vec<f32>),
+    /// Those of each row's first texel, rotated per column (an equirectangular source in the
+    /// θφ or φθ field; `fast` module docs).
+    Separable { sep: Separable, rows: Vec<Coeffs> },
 }
 
-/// `c_m(F)` for the frame of `field` at the travel direction `w` (10 numbers: Re, Im for
-/// m = −2…2), from the library's encoder.
-#[inline]
-fn coeffs(field: FrameField, w: Dir) -> [f32; 10] {
-    let v = [w[0] as f32, w[1] as f32, w[2] as f32];
-    let r = match field {
-        FrameField::Perspective { .. } | FrameField::CubeMap => {
-            let [a, b, c] = frame_columns(field, v);
-            let m = glam::Mat3::from_cols(Vec3::from(a), Vec3::from(b), Vec3::from(c));
-            representation::encode_frame(m, [0.0, 1.0, 0.0, 0.0])
+impl SourceCoeffs {
+    /// `c_m` of source texel `(i, j)` of a `ws`-wide source.
+    #[inline(always)]
+    fn at(&self, i: usize, j: usize, ws: usize) -> Coeffs {
+        match self {
+            SourceCoeffs::Table(t) => {
+                let k = (j * ws + i) * 10;
+                t[k..k + 10].try_into().expect("10 coefficients")
+            }
+            SourceCoeffs::Separable { sep, rows } => sep.at(i, &rows[j]),
+            SourceCoeffs::None => [0.0; 10],
         }
-        _ => representation::encode_direction(Vec3::from(v), field, [0.0, 1.0, 0.0, 0.0]),
-    };
-    let mut c = [0.0; 10];
-    c.copy_from_slice(&r[1..11]);
-    c
+    }
 }
 
 struct Ctx<'a> {
     src: &'a EnvMap,
-    to: MapSpec,
     opts: Options,
     box_n: usize,
-    src_s: Sampler,
+    src_l: Lookup,
     to_s: Sampler,
-    /// `(sin φ, cos φ)` of the output columns' centres for an equirectangular output.
-    cols: Vec<(f64, f64)>,
-    /// Source `c_m` per texel (S2L2 method only).
-    table: Vec<f32>,
+    src_field: Field,
+    to_field: Field,
+    /// Colour channels.
+    nc: usize,
+    /// The source's `c_m` (S2L2 method only).
+    coeffs: SourceCoeffs,
 }
 
 impl Ctx<'_> {
+    /// The four bilinear taps `(i0, j0), (i0 + 1, j0), (i0, j0 + 1), (i0 + 1, j0 + 1)` as
+    /// texel indices where all four are plain texels of the source (what
+    /// [`Mapping::tap`] returns there), else `None`.
+    #[inline(always)]
+    fn interior(&self, px: f32, i0: i64, j0: i64) -> Option<[(u32, u32); 4]> {
+        let (ws, hs) = (
+            self.src.image.width() as i64,
+            self.src.image.height() as i64,
+        );
+        let rect = |i0: i64| [(i0, j0), (i0 + 1, j0), (i0, j0 + 1), (i0 + 1, j0 + 1)];
+        let idx = match self.src.spec.mapping {
+            Mapping::Equirect if j0 >= 0 && j0 + 1 < hs && (-1..ws).contains(&i0) => {
+                let a = if i0 < 0 { i0 + ws } else { i0 };
+                let b = if i0 + 1 >= ws { i0 + 1 - ws } else { i0 + 1 };
+                [(a, j0), (b, j0), (a, j0 + 1), (b, j0 + 1)]
+            }
+            Mapping::CubeMap => {
+                let n = hs;
+                let face = ((px / n as f32) as i64).clamp(0, 5);
+                if !(i0 >= face * n && i0 + 1 < (face + 1) * n && j0 >= 0 && j0 + 1 < n) {
+                    return None;
+                }
+                rect(i0)
+            }
+            Mapping::Octahedral | Mapping::Perspective(_)
+                if i0 >= 0 && i0 + 1 < ws && j0 >= 0 && j0 + 1 < hs =>
+            {
+                rect(i0)
+            }
+            _ => return None,
+        };
+        Some(idx.map(|(i, j)| (i as u32, j as u32)))
+    }
+
     /// Bilinear (or nearest) taps of the source at sample point `p`, appended to `taps`
     /// with weights scaled by `scale`.
-    fn push_taps(
-        &self,
-        p: [f64; 2],
-        scale: f32,
-        taps: &mut [(usize, f32); MAX_TAPS],
-        n: &mut usize,
-    ) {
+    #[inline(always)]
+    fn push_taps(&self, p: [f32; 2], scale: f32, taps: &mut [Tap; MAX_TAPS], n: &mut usize) {
         let m = &self.src.spec.mapping;
         let (ws, hs) = (self.src.image.width(), self.src.image.height());
+        let pf = [f64::from(p[0]), f64::from(p[1])];
         let mut push = |i: i64, j: i64, wt: f32| {
             if wt <= 0.0 {
                 return;
             }
-            if let Some((a, b)) = m.tap(ws, hs, p, i, j) {
-                taps[*n] = (b * ws + a, wt * scale);
+            if let Some((a, b)) = m.tap(ws, hs, pf, i, j) {
+                taps[*n] = (a as u32, b as u32, wt * scale);
                 *n += 1;
             }
         };
@@ -229,23 +235,39 @@ impl Ctx<'_> {
             Filter::Bilinear | Filter::Box => {
                 let (fx, fy) = (p[0] - 0.5, p[1] - 0.5);
                 let (i0, j0) = (floor(fx), floor(fy));
-                let (tx, ty) = ((fx - i0 as f64) as f32, (fy - j0 as f64) as f32);
-                push(i0, j0, (1.0 - tx) * (1.0 - ty));
-                push(i0 + 1, j0, tx * (1.0 - ty));
-                push(i0, j0 + 1, (1.0 - tx) * ty);
-                push(i0 + 1, j0 + 1, tx * ty);
+                let (tx, ty) = (fx - i0 as f32, fy - j0 as f32);
+                let w = [
+                    (1.0 - tx) * (1.0 - ty),
+                    tx * (1.0 - ty),
+                    (1.0 - tx) * ty,
+                    tx * ty,
+                ];
+                if let Some(idx) = self.interior(p[0], i0, j0) {
+                    for k in 0..4 {
+                        taps[*n + k] = (idx[k].0, idx[k].1, w[k] * scale);
+                    }
+                    *n += 4;
+                } else {
+                    push(i0, j0, w[0]);
+                    push(i0 + 1, j0, w[1]);
+                    push(i0, j0 + 1, w[2]);
+                    push(i0 + 1, j0 + 1, w[3]);
+                }
             }
         }
     }
 
-    /// Fills output texel `(i, j)` (`out`: its `channels · 4` values, zeroed by the caller).
+    /// Fills output texel `(i, j)` at viewing direction `d` (`out`: its `channels · 4`
+    /// values, zeroed by the caller); `ct` is the target's `c_m` there (S2L2 method).
+    #[inline(always)]
     fn texel(
         &self,
         i: usize,
         j: usize,
-        d: Dir,
+        d: [f32; 3],
+        ct: &Coeffs,
         out: &mut [f32],
-        taps: &mut [(usize, f32); MAX_TAPS],
+        taps: &mut [Tap; MAX_TAPS],
     ) {
         let mut n = 0;
         if self.opts.filter == Filter::Box {
@@ -258,88 +280,180 @@ impl Ctx<'_> {
                     let Some(ds) = self.to_s.direction(x, y) else {
                         continue;
                     };
-                    if let Some(p) = self.src_s.pixel(ds) {
+                    if let Some(p) = self.src_l.pixel(ds.map(|c| c as f32)) {
                         self.push_taps(p, scale, taps, &mut n);
                     }
                 }
             }
-        } else if let Some(p) = self.src_s.pixel(d) {
+        } else if let Some(p) = self.src_l.pixel(d) {
             self.push_taps(p, 1.0, taps, &mut n);
         }
-        let total: f32 = taps[..n].iter().map(|t| t.1).sum();
+        let total: f32 = taps[..n].iter().map(|t| t.2).sum();
         if n == 0 || total.is_nan() || total <= 0.0 {
             return;
         }
         let inv = 1.0 / total;
-        let nc = self.src.image.channels().len();
+        match self.nc {
+            1 => self.accumulate::<1>(d, ct, &taps[..n], inv, out),
+            3 => self.accumulate::<3>(d, ct, &taps[..n], inv, out),
+            _ => self.accumulate::<0>(d, ct, &taps[..n], inv, out),
+        }
+    }
+
+    /// Adds the weighted taps into `out` (module docs); `NC` channels, or
+    /// `self.nc` where `NC = 0`.
+    #[inline(always)]
+    fn accumulate<const NC: usize>(
+        &self,
+        d: [f32; 3],
+        ct: &Coeffs,
+        taps: &[Tap],
+        inv: f32,
+        out: &mut [f32],
+    ) {
+        let len = 4 * if NC > 0 { NC } else { self.nc };
+        let out = &mut out[..len];
         let data = self.src.image.data();
-        let w_t = super::mapping::travel(d);
         match self.opts.method {
             Method::S2l2 => {
-                let ct = coeffs(self.to.field, w_t);
-                for &(idx, wt) in &taps[..n] {
-                    let ck = &self.table[idx * 10..idx * 10 + 10];
-                    // g = Σ conj(ct) ck
-                    let (mut gr, mut gi) = (0.0f32, 0.0f32);
-                    for m in 0..5 {
-                        let (ar, ai) = (ct[2 * m], ct[2 * m + 1]);
-                        let (br, bi) = (ck[2 * m], ck[2 * m + 1]);
-                        gr += ar * br + ai * bi;
-                        gi += ar * bi - ai * br;
+                // g = Σ_m conj(ct_m) ck_m = (ct · ck) + i (ct′ · ck) over the 10 interleaved
+                // floats, with ct′ = (−Im, Re) per m: two 10-term dot products per tap.
+                let mut ctp = [0.0f32; 10];
+                for m in 0..5 {
+                    ctp[2 * m] = -ct[2 * m + 1];
+                    ctp[2 * m + 1] = ct[2 * m];
+                }
+                let ws = self.src.image.width();
+                for &(ti, tj, wt) in taps {
+                    let (ti, tj) = (ti as usize, tj as usize);
+                    let ck = self.coeffs.at(ti, tj, ws);
+                    let idx = tj * ws + ti;
+                    let px = &data[idx * len..idx * len + len];
+                    let (mut pr, mut pi) = ([0.0f32; 10], [0.0f32; 10]);
+                    for k in 0..10 {
+                        pr[k] = ct[k] * ck[k];
+                        pi[k] = ctp[k] * ck[k];
                     }
+                    let gr = sum10(&pr);
+                    let gi = sum10(&pi);
                     let wt = wt * inv;
                     let (gr, gi) = (gr * wt, gi * wt);
-                    let px = &data[idx * nc * 4..(idx + 1) * nc * 4];
-                    for (o, s) in out.chunks_exact_mut(4).zip(px.chunks_exact(4)) {
-                        o[0] += wt * s[0];
-                        o[1] += gr * s[1] - gi * s[2];
-                        o[2] += gr * s[2] + gi * s[1];
-                        o[3] += wt * s[3];
+                    // Per channel, lane-wise: o += a ⊙ s + b ⊙ (s0, s2, s1, s3).
+                    let a = [wt, gr, gr, wt];
+                    let b = [0.0, -gi, gi, 0.0];
+                    let (o4, s4) = (out.as_chunks_mut::<4>().0, px.as_chunks::<4>().0);
+                    for c in 0..len / 4 {
+                        let s = s4[c];
+                        let sw = [s[0], s[2], s[1], s[3]];
+                        let o = &mut o4[c];
+                        for k in 0..4 {
+                            o[k] += a[k] * s[k] + b[k] * sw[k];
+                        }
                     }
                 }
             }
             Method::Naive => {
-                for &(idx, wt) in &taps[..n] {
+                let ws = self.src.image.width();
+                for &(ti, tj, wt) in taps {
                     let wt = wt * inv;
-                    let px = &data[idx * nc * 4..(idx + 1) * nc * 4];
-                    for (o, s) in out.iter_mut().zip(px) {
-                        *o += wt * s;
+                    let idx = tj as usize * ws + ti as usize;
+                    let px = &data[idx * len..idx * len + len];
+                    for k in 0..len {
+                        out[k] += wt * px[k];
                     }
                 }
-                let wf = w_t.map(|c| c as f32);
-                let a = frame_columns(self.src.spec.field, wf);
-                let b = frame_columns(self.to.field, wf);
+                let w = neg(d);
+                let (a, b) = (self.src_field.frame(w), self.to_field.frame(w));
                 let (c2, s2) = crate::stokes::double_angle(a, b);
-                for o in out.chunks_exact_mut(4) {
-                    let (s1, s2v) = (o[1], o[2]);
-                    o[1] = c2 * s1 + s2 * s2v;
-                    o[2] = c2 * s2v - s2 * s1;
+                for c in 0..len / 4 {
+                    let (s1, s2v) = (out[4 * c + 1], out[4 * c + 2]);
+                    out[4 * c + 1] = c2 * s1 + s2 * s2v;
+                    out[4 * c + 2] = c2 * s2v - s2 * s1;
                 }
             }
         }
     }
 }
 
-/// `(sin φ, cos φ)` of the pixel-centre columns of a `w`-wide equirectangular map (the
-/// terms of `Sampler::direction`, tabulated), or nothing when `!equirect`.
-fn equirect_columns(equirect: bool, w: usize) -> Vec<(f64, f64)> {
-    if !equirect {
-        return Vec::new();
+/// Output rows `j0…` of the map (`band`) to fill.
+struct Band<'a, 'b> {
+    ctx: &'a Ctx<'b>,
+    to: &'a Texels,
+    j0: usize,
+    w: usize,
+    band: &'a mut [f32],
+}
+
+impl Band<'_, '_> {
+    /// Fills the band in blocks of `BLOCK` columns of its rows, whose source footprint is
+    /// compact.
+    #[inline(always)]
+    fn run(self) {
+        let Band {
+            ctx,
+            to,
+            j0,
+            w,
+            band,
+        } = self;
+        let s2l2 = ctx.opts.method == Method::S2l2;
+        let texel_len = ctx.nc * 4;
+        let mut taps = [(0u32, 0u32, 0.0f32); MAX_TAPS];
+        let starts: Vec<_> = (0..band.len() / (w * texel_len))
+            .map(|r| to.row(j0 + r, s2l2))
+            .collect();
+        for i0 in (0..w).step_by(BLOCK) {
+            for (start, row) in starts.iter().zip(band.chunks_exact_mut(w * texel_len)) {
+                for i in i0..(i0 + BLOCK).min(w) {
+                    let Some(d) = to.direction(start, i) else {
+                        continue;
+                    };
+                    let ct = if s2l2 {
+                        to.coeffs(start, i, d)
+                    } else {
+                        [0.0; 10]
+                    };
+                    let out = &mut row[i * texel_len..(i + 1) * texel_len];
+                    ctx.texel(i, start.j, d, &ct, out, &mut taps);
+                }
+            }
+        }
     }
-    (0..w)
-        .map(|i| (core::f64::consts::TAU * (i as f64 + 0.5) / w as f64).sin_cos())
-        .collect()
+
+    /// [`Band::run`] compiled for AVX2 + FMA (the same operations: Rust does not contract
+    /// `a * b + c` into FMAs, so the results are bit-identical).
+    #[cfg(any(target_arch = "x86", target_arch = "x86_64"))]
+    fn run_avx2(self) {
+        #[target_feature(enable = "avx2,fma")]
+        unsafe fn go(b: Band<'_, '_>) {
+            b.run();
+        }
+        // SAFETY: called only where `Level::Avx2Fma.is_supported()`.
+        unsafe { go(self) }
+    }
+
+    #[cfg(not(any(target_arch = "x86", target_arch = "x86_64")))]
+    fn run_avx2(self) {
+        self.run();
+    }
+}
+
+/// The sum of 10 numbers as a fixed tree (which vectorizes).
+#[inline(always)]
+fn sum10(p: &[f32; 10]) -> f32 {
+    let q = [p[0] + p[4], p[1] + p[5], p[2] + p[6], p[3] + p[7]];
+    ((q[0] + q[2]) + (q[1] + q[3])) + (p[8] + p[9])
 }
 
 /// `⌊x⌋` for finite `x` of moderate size, without a libm call.
-#[inline]
-fn floor(x: f64) -> i64 {
+#[inline(always)]
+fn floor(x: f32) -> i64 {
     let i = x as i64;
-    i - i64::from((i as f64) > x)
+    i - i64::from((i as f32) > x)
 }
 
-/// Runs `f(row_index, row)` over the rows of `data` (rows of `row_len` values) in tiles on
-/// `threads` threads; `progress(rows_done)` after each tile.
+/// Runs `f(first_row, tile)` over tiles of `TILE_ROWS` rows of `data` (rows of `row_len`
+/// values) on `threads` threads; `progress(rows_done)` after each tile.
 fn for_rows<F>(
     data: &mut [f32],
     row_len: usize,
@@ -360,9 +474,7 @@ fn for_rows<F>(
         let next = queue.lock().map(|mut q| q.next()).unwrap_or(None);
         let Some((row0, chunk)) = next else { break };
         let rows = chunk.len() / row_len;
-        for (r, row) in chunk.chunks_exact_mut(row_len).enumerate() {
-            f(row0 + r, row);
-        }
+        f(row0, chunk);
         let total = done.fetch_add(rows, Ordering::Relaxed) + rows;
         if let Some(p) = progress {
             p(total);
@@ -390,6 +502,20 @@ pub fn resample(
     opts: Options,
     progress: Option<&(dyn Fn(usize) + Sync)>,
 ) -> Result<EnvMap, ResampleError> {
+    let avx2 = crate::batch::Level::Avx2Fma.is_supported();
+    resample_with(src, to, w, h, opts, progress, avx2)
+}
+
+/// [`resample`], with the AVX2 + FMA build of the block loop or the portable one.
+fn resample_with(
+    src: &EnvMap,
+    to: MapSpec,
+    w: usize,
+    h: usize,
+    opts: Options,
+    progress: Option<&(dyn Fn(usize) + Sync)>,
+    avx2: bool,
+) -> Result<EnvMap, ResampleError> {
     to.mapping
         .check_size(w, h)
         .map_err(ResampleError::Mapping)?;
@@ -397,64 +523,110 @@ pub fn resample(
     let mut out = StokesImage::zeros(w, h, &names).map_err(ResampleError::Image)?;
     let (ws, hs) = (src.image.width(), src.image.height());
     let threads = opts.threads.max(1);
-    let mut table = Vec::new();
-    if opts.method == Method::S2l2 {
-        table = vec![0.0f32; ws * hs * 10];
-        let spec = src.spec;
-        let ss = Sampler::new(spec.mapping, ws, hs);
-        let src_eq = spec.mapping == Mapping::Equirect;
-        let src_cols = equirect_columns(src_eq, ws);
-        for_rows(&mut table, ws * 10, threads, None, |j, row| {
-            let (st, ct) = (core::f64::consts::PI * (j as f64 + 0.5) / hs as f64).sin_cos();
-            for i in 0..ws {
-                let d = if src_eq {
-                    let (sp, cp) = src_cols[i];
-                    Some([st * cp, st * sp, ct])
-                } else {
-                    ss.direction(i as f64 + 0.5, j as f64 + 0.5)
-                };
-                if let Some(d) = d {
-                    row[i * 10..i * 10 + 10]
-                        .copy_from_slice(&coeffs(spec.field, super::mapping::travel(d)));
+    let src_t = Texels::new(src.spec.mapping, src.spec.field, ws, hs);
+    let coeffs = if opts.method == Method::Naive {
+        SourceCoeffs::None
+    } else if let Some(sep) = src_t.separable() {
+        SourceCoeffs::Separable {
+            sep: sep.clone(),
+            rows: (0..hs).map(|j| src_t.row_base(j)).collect(),
+        }
+    } else {
+        let mut table = vec![0.0f32; ws * hs * 10];
+        for_rows(&mut table, ws * 10, threads, None, |j, rows| {
+            for (r, row) in rows.chunks_exact_mut(ws * 10).enumerate() {
+                let start = src_t.row(j + r, true);
+                for (i, c) in row.chunks_exact_mut(10).enumerate() {
+                    if let Some(d) = src_t.direction(&start, i) {
+                        c.copy_from_slice(&src_t.coeffs(&start, i, d));
+                    }
                 }
             }
         });
-    }
+        SourceCoeffs::Table(table)
+    };
     let box_n = opts.box_n.unwrap_or_else(|| {
         let ratio = ((ws * hs) as f64 / (w * h) as f64).sqrt().ceil();
         ratio as usize
     });
-    let equirect = to.mapping == Mapping::Equirect;
-    let cols = equirect_columns(equirect, w);
+    let to_t = Texels::new(to.mapping, to.field, w, h);
     let ctx = Ctx {
         src,
-        to,
         opts,
         box_n: box_n.clamp(1, MAX_BOX),
-        src_s: Sampler::new(src.spec.mapping, ws, hs),
+        src_l: Lookup::new(src.spec.mapping, ws, hs),
         to_s: Sampler::new(to.mapping, w, h),
-        cols,
-        table,
+        src_field: *src_t.field(),
+        to_field: *to_t.field(),
+        nc: names.len(),
+        coeffs,
     };
-    let nc = names.len();
-    for_rows(out.data_mut(), w * nc * 4, threads, progress, |j, row| {
-        let mut taps = [(0usize, 0.0f32); MAX_TAPS];
-        // The same formula as Sampler::direction, with the column terms tabulated.
-        let (st, ct) = (core::f64::consts::PI * (j as f64 + 0.5) / h as f64).sin_cos();
-        for i in 0..w {
-            let d = if equirect {
-                let (sp, cp) = ctx.cols[i];
-                Some([st * cp, st * sp, ct])
-            } else {
-                ctx.to_s.direction(i as f64 + 0.5, j as f64 + 0.5)
+    let texel_len = names.len() * 4;
+    for_rows(
+        out.data_mut(),
+        w * texel_len,
+        threads,
+        progress,
+        |j0, band| {
+            let job = Band {
+                ctx: &ctx,
+                to: &to_t,
+                j0,
+                w,
+                band,
             };
-            if let Some(d) = d {
-                ctx.texel(i, j, d, &mut row[i * nc * 4..(i + 1) * nc * 4], &mut taps);
+            if avx2 {
+                job.run_avx2();
+            } else {
+                job.run();
             }
-        }
-    });
+        },
+    );
     Ok(EnvMap {
         image: out,
         spec: to,
     })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::envmap::sky::Field as Sky;
+
+    /// The AVX2 + FMA build of the block loop gives the portable build's bits.
+    #[test]
+    fn avx2_and_portable_agree() {
+        if !crate::batch::Level::Avx2Fma.is_supported() {
+            return;
+        }
+        let sky = Sky::Rayleigh {
+            sun: [0.3, -0.5, 0.81],
+        };
+        let eq = MapSpec::standard(Mapping::Equirect);
+        let cube = MapSpec::standard(Mapping::CubeMap);
+        let a = sky.render(eq, 64, 32, &["R", "G", "B"]).unwrap();
+        let b = sky.render(cube, 96, 16, &["Y"]).unwrap();
+        for (src, to, w, h) in [(&a, cube, 96, 16), (&b, eq, 64, 32)] {
+            for method in [Method::S2l2, Method::Naive] {
+                for filter in [Filter::Nearest, Filter::Bilinear, Filter::Box] {
+                    let opts = Options {
+                        method,
+                        filter,
+                        threads: 1,
+                        box_n: None,
+                    };
+                    let x = resample_with(src, to, w, h, opts, None, true).unwrap();
+                    let y = resample_with(src, to, w, h, opts, None, false).unwrap();
+                    let bits = |m: &EnvMap| {
+                        m.image
+                            .data()
+                            .iter()
+                            .map(|v| v.to_bits())
+                            .collect::<Vec<_>>()
+                    };
+                    assert_eq!(bits(&x), bits(&y), "{method:?} {filter:?} {to}");
+                }
+            }
+        }
+    }
 }

@@ -6,6 +6,15 @@
 //! the poles ±ẑ; geodesic the south pole −ẑ; Duff the equator; Mitsuba-perspective ±up;
 //! cube map the boundaries of the top (`z ≥ |x|, |y|`) and bottom faces (eight arcs of great
 //! circles between the cube's corner directions).
+//!
+//! ```
+//! use s2l2::{envmap::singular::distance, FrameField};
+//! use std::f64::consts::FRAC_PI_2;
+//! // The θφ field is singular at the poles, Duff's on the equator.
+//! assert_eq!(distance(FrameField::ThetaPhi, [0.0, 0.0, -1.0]), 0.0);
+//! assert_eq!(distance(FrameField::Duff, [0.0, 1.0, 0.0]), 0.0);
+//! assert!((distance(FrameField::Duff, [0.0, 0.0, 1.0]) - FRAC_PI_2).abs() < 1e-15);
+//! ```
 
 use super::mapping::Dir;
 use crate::frame_field::FrameField;
@@ -44,6 +53,18 @@ fn arc_distance(w: Dir, a: Dir, b: Dir) -> f64 {
 
 /// The angle in radians between the unit travel direction `w` and the singular set of
 /// `field` (0 on it).
+///
+/// ```
+/// use s2l2::{envmap::singular::distance, FrameField};
+/// // 30° above the equator: 60° from the θφ poles, 30° from Duff's equator, 120° from the
+/// // geodesic field's south pole; a cube-map face centre is 45° from the face boundaries.
+/// let w = [0.75_f64.sqrt(), 0.0, 0.5];
+/// let deg = |x: f64| x.to_degrees();
+/// assert!((deg(distance(FrameField::ThetaPhi, w)) - 60.0).abs() < 1e-12);
+/// assert!((deg(distance(FrameField::Duff, w)) - 30.0).abs() < 1e-12);
+/// assert!((deg(distance(FrameField::Geodesic, w)) - 120.0).abs() < 1e-12);
+/// assert!((deg(distance(FrameField::CubeMap, [0.0, 0.0, 1.0])) - 45.0).abs() < 1e-12);
+/// ```
 #[must_use]
 pub fn distance(field: FrameField, w: Dir) -> f64 {
     let rho = w[0].hypot(w[1]);

@@ -17,13 +17,35 @@
 //! - [`Field::Uniform`]: unpolarized `s0 = 1` with circular `s3` (both frame independent).
 //! - [`Field::Axial`]: `s0 = 1`, E-field along the projection of `axis` on the plane ⟂ d,
 //!   `e = axis − (axis·d) d` (fully polarized where `|axis × d| = 1`), `s3 = 0`.
+//!
+//! ```
+//! use s2l2::envmap::sky::Field;
+//! // The Rayleigh sky is fully polarized 90° from the sun, unpolarized towards it.
+//! let sky = Field::Rayleigh { sun: [0.0, 0.0, 1.0] };
+//! let frame = [[0.0, 1.0, 0.0], [1.0, 0.0, 0.0], [0.0, 0.0, 1.0]]; // any frame at ω = −d
+//! let s = sky.stokes_in([-1.0, 0.0, 0.0], frame, 1.0);
+//! assert!(((s[1] * s[1] + s[2] * s[2]).sqrt() / s[0] - 1.0).abs() < 1e-15);
+//! let (s0, e, _) = sky.components([0.0, 0.0, 1.0], 1.0);
+//! assert_eq!((s0, e), (2.0, [0.0; 3]));
+//! ```
 
 use super::image::{ImageError, StokesImage};
 use super::mapping::{cross, dot, Dir, MapSpec};
 use super::EnvMap;
 
 /// An analytic Stokes field (see the module docs).
+///
+/// ```
+/// use s2l2::envmap::sky::Field;
+/// // Unpolarized plus circular light has the same Stokes numbers in every frame.
+/// let f = Field::Uniform { s3: 0.25 };
+/// let a = f.stokes_in([0.0, 0.0, 1.0], [[1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, -1.0]], 1.0);
+/// let b = f.stokes_in([0.0, 0.0, 1.0], [[0.0, 1.0, 0.0], [1.0, 0.0, 0.0], [0.0, 0.0, -1.0]], 1.0);
+/// assert_eq!(a, [1.0, 0.0, 0.0, 0.25]);
+/// assert_eq!(a, b);
+/// ```
 #[derive(Clone, Copy, Debug, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
 pub enum Field {
     /// Single-scattering Rayleigh sky; `sun` is the unit direction towards the sun.
     Rayleigh {
@@ -43,6 +65,13 @@ pub enum Field {
 }
 
 /// Relative Rayleigh strength `(550/λ)⁴` of a channel name (`R`, `G`, `B`; else 1).
+///
+/// ```
+/// use s2l2::envmap::sky::channel_weight;
+/// assert_eq!(channel_weight("G"), 1.0);
+/// assert!((channel_weight("B") - (550.0_f64 / 440.0).powi(4)).abs() < 1e-15); // ≈ 2.44
+/// assert_eq!(channel_weight("Y"), 1.0);
+/// ```
 #[must_use]
 pub fn channel_weight(name: &str) -> f64 {
     let lambda = match name {
@@ -56,6 +85,16 @@ pub fn channel_weight(name: &str) -> f64 {
 
 impl Field {
     /// `(s0, e, s3)` at the unit viewing direction `d` for a channel of weight `k`.
+    ///
+    /// ```
+    /// use s2l2::envmap::sky::Field;
+    /// // 60° from the sun: s0 = k (1 + cos²γ) = 1.25 k, |e|² = k sin²γ = 0.75 k.
+    /// let sky = Field::Rayleigh { sun: [0.0, 0.0, 1.0] };
+    /// let d = [0.75_f64.sqrt(), 0.0, 0.5];
+    /// let (s0, e, s3) = sky.components(d, 2.0);
+    /// let e2 = e[0] * e[0] + e[1] * e[1] + e[2] * e[2];
+    /// assert!((s0 - 2.5).abs() < 1e-15 && (e2 - 1.5).abs() < 1e-15 && s3 == 0.0);
+    /// ```
     #[must_use]
     pub fn components(&self, d: Dir, k: f64) -> (f64, Dir, f64) {
         match *self {
@@ -73,6 +112,16 @@ impl Field {
     }
 
     /// The Stokes vector at viewing direction `d`, in the frame `[x̂, ŷ, ω]` (columns; ω = −d).
+    ///
+    /// ```
+    /// use s2l2::envmap::sky::Field;
+    /// // E along x̂ at d = ẑ: s1 = +1 in a frame whose x̂ is the axis, −1 when x̂ ⟂ axis.
+    /// let f = Field::Axial { axis: [1.0, 0.0, 0.0] };
+    /// let along = f.stokes_in([0.0, 0.0, 1.0], [[1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, -1.0]], 1.0);
+    /// let across = f.stokes_in([0.0, 0.0, 1.0], [[0.0, 1.0, 0.0], [1.0, 0.0, 0.0], [0.0, 0.0, -1.0]], 1.0);
+    /// assert_eq!(along, [1.0, 1.0, 0.0, 0.0]);
+    /// assert_eq!(across, [1.0, -1.0, 0.0, 0.0]);
+    /// ```
     #[must_use]
     pub fn stokes_in(&self, d: Dir, frame: [Dir; 3], k: f64) -> [f64; 4] {
         let (s0, e, s3) = self.components(d, k);
@@ -81,6 +130,13 @@ impl Field {
     }
 
     /// The Stokes vector at `d` in the frame field of `spec`.
+    ///
+    /// ```
+    /// use s2l2::envmap::{sky::Field, MapSpec, Mapping};
+    /// let (sky, d) = (Field::Rayleigh { sun: [0.6, 0.0, 0.8] }, [0.0, 1.0, 0.0]);
+    /// let spec = MapSpec::standard(Mapping::Equirect);
+    /// assert_eq!(sky.stokes(d, &spec, 1.0), sky.stokes_in(d, spec.frame(d), 1.0));
+    /// ```
     #[must_use]
     pub fn stokes(&self, d: Dir, spec: &MapSpec, k: f64) -> [f64; 4] {
         self.stokes_in(d, spec.frame(d), k)
@@ -88,6 +144,13 @@ impl Field {
 
     /// The field sampled at the pixel centres of a `w × h` map (texels outside the mapped
     /// region are zero), with one channel per name (weights [`channel_weight`]).
+    ///
+    /// ```
+    /// use s2l2::envmap::{sky::Field, MapSpec, Mapping};
+    /// let map = Field::Uniform { s3: -0.5 }.render(MapSpec::standard(Mapping::Octahedral), 4, 4, &["Y"]).unwrap();
+    /// // The octahedral map covers every texel.
+    /// assert!(map.image.stokes_vectors().iter().all(|s| *s == [1.0, 0.0, 0.0, -0.5]));
+    /// ```
     pub fn render(
         &self,
         spec: MapSpec,
@@ -122,6 +185,12 @@ impl Field {
 }
 
 /// Why a field could not be rendered.
+///
+/// ```
+/// use s2l2::envmap::{sky::{Field, RenderError}, MapSpec, Mapping};
+/// let r = Field::Uniform { s3: 0.0 }.render(MapSpec::standard(Mapping::CubeMap), 10, 2, &["Y"]);
+/// assert!(matches!(r, Err(RenderError::Mapping(_)))); // a cube map is 6n × n
+/// ```
 #[derive(Clone, Debug, PartialEq)]
 pub enum RenderError {
     /// The size does not fit the mapping.

@@ -15,30 +15,17 @@ pub struct Row {
     pub output: Vec<f64>,
 }
 
-/// Loads `tests/data/{name}.csv`.
+/// Loads `tests/data/{name}.csv` with the generator's reader
+/// (`s2l2_codegen::accuracy::load`, the one that `docs/kernels` and `s2l2 bench` use).
 pub fn load(name: &str) -> Vec<Row> {
-    let path = PathBuf::from(env!("CARGO_MANIFEST_DIR"))
-        .join("tests/data")
-        .join(format!("{name}.csv"));
-    let text = std::fs::read_to_string(&path).unwrap_or_else(|e| panic!("{}: {e}", path.display()));
-    let n_in = n_inputs(name);
-    text.lines()
-        .filter(|l| !l.starts_with('#') && !l.trim().is_empty())
-        .map(|l| {
-            let mut f = l.split(',');
-            let class = f.next().unwrap().to_string();
-            let nums: Vec<f64> = f
-                .map(|x| {
-                    x.trim()
-                        .parse()
-                        .unwrap_or_else(|_| panic!("bad number {x}"))
-                })
-                .collect();
-            Row {
-                class,
-                input: nums[..n_in].to_vec(),
-                output: nums[n_in..].to_vec(),
-            }
+    let data = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("tests/data");
+    s2l2_codegen::accuracy::load(&data, name, n_inputs(name))
+        .unwrap_or_else(|e| panic!("{e}"))
+        .into_iter()
+        .map(|(class, input, output)| Row {
+            class,
+            input,
+            output,
         })
         .collect()
 }

@@ -1,0 +1,597 @@
+//! `f32` fast paths of the resampler: the mapping, frame-field and coefficient formulas it
+//! evaluates per texel, written for throughput. Each one is a restatement of a reference
+//! definition — [`Sampler`] (f64) for pixel ↔ direction, [`FrameField::columns`] for the
+//! frames — and the tests below check it against that definition, including the singular
+//! sets, where these functions fall back to the reference itself.
+//!
+//! - Frames come from the generator's emitted, proved `frame_*` kernels and the S2L2
+//!   coefficients `c_m(F) = √(4π/5) conj(₂Y₂ₘ(F))` from its `encode_*` kernels (the same
+//!   programs as [`crate::raw`], emitted here with `inline = always`).
+//! - The equirectangular pixel lookup uses [`atan2`], a polynomial (`tests/reference/fit_atan.py`
+//!   fits it; max error 3.1·10⁻⁷ rad with the f32 octant fix-up), instead of libm's.
+//! - An equirectangular map in the θφ or φθ field has *separable* coefficients: texels of one
+//!   row differ by a rotation about ẑ, `F(θ, φ + α) = R_z(α) F(θ, φ)`, and
+//!   `₂Y₂ₘ(R_z(α) F) = e^{imα} ₂Y₂ₘ(F)` (Goldberg's `₂Y₂ₘ(θ, φ) ∝ e^{imφ}`), so
+//!   `c_m(i, j) = e^{−imα_i} c_m(0, j)` with `α_i = 2πi/w` ([`Separable`]).
+
+use super::mapping::{cube_face, Dir, Mapping, Sampler, FACES};
+use crate::frame_field::FrameField;
+
+#[allow(
+    clippy::excessive_precision,
+    clippy::unreadable_literal,
+    clippy::neg_multiply,
+    clippy::let_and_return,
+    dead_code
+)]
+mod emitted {
+    s2l2_macros::kernels!(
+        precision = f32,
+        encode(matrix),
+        frame(theta_phi_field, phi_theta_field, perspective),
+        inline = always
+    );
+}
+
+/// `c_m(F)` for m = −2…2 as `[Re, Im]` pairs: the S2L2 components `r1…r10` of the Stokes
+/// vector `(0, 1, 0, 0)` in `F`.
+pub(super) type Coeffs = [f32; 10];
+
+/// `|u × ω|²` below which the perspective frame is taken from [`FrameField::columns`] (which
+/// projects `u × ω` onto the plane ⊥ ω): above it the emitted kernel's frame is orthonormal
+/// to ~6·10⁻⁷ in f32.
+const PERSPECTIVE_SAFE: f32 = 1e-2;
+
+/// A frame field prepared for `f32` evaluation (the up vector normalized once).
+#[derive(Clone, Copy, Debug)]
+pub(super) struct Field {
+    field: FrameField,
+    kind: Kind,
+}
+
+#[derive(Clone, Copy, Debug)]
+enum Kind {
+    ThetaPhi,
+    PhiTheta,
+    Perspective([f32; 3]),
+    CubeMap,
+    /// Through [`crate::representation::encode_direction`] and [`FrameField::columns`].
+    Reference,
+}
+
+impl Field {
+    pub(super) fn new(field: FrameField) -> Self {
+        let kind = match field {
+            FrameField::ThetaPhi => Kind::ThetaPhi,
+            FrameField::PhiTheta => Kind::PhiTheta,
+            FrameField::CubeMap => Kind::CubeMap,
+            FrameField::Perspective { up } => {
+                let n = (up[0] * up[0] + up[1] * up[1] + up[2] * up[2]).sqrt();
+                if n.is_finite() && n > 1e-150 {
+                    Kind::Perspective(up.map(|c| (c / n) as f32))
+                } else {
+                    Kind::Reference
+                }
+            }
+            FrameField::Geodesic | FrameField::Duff => Kind::Reference,
+        };
+        Self { field, kind }
+    }
+
+    /// The frame columns `[x̂, ŷ, ω]` at the unit travel direction `w`.
+    #[inline(always)]
+    pub(super) fn frame(&self, w: [f32; 3]) -> [[f32; 3]; 3] {
+        let [x, y, z] = w;
+        match self.kind {
+            Kind::ThetaPhi if x * x + y * y > 1e-30 => emitted::frame_theta_phi_field(w),
+            Kind::PhiTheta if x * x + y * y > 1e-30 => emitted::frame_phi_theta_field(w),
+            Kind::Perspective(u) => perspective(w, u).unwrap_or_else(|| self.field.columns(w)),
+            Kind::CubeMap => {
+                let u = if z > 0.0 && z >= x.abs() && z >= y.abs() {
+                    [0.0, -1.0, 0.0]
+                } else if z < 0.0 && -z >= x.abs() && -z >= y.abs() {
+                    [0.0, 1.0, 0.0]
+                } else {
+                    [0.0, 0.0, 1.0]
+                };
+                perspective(w, u).unwrap_or_else(|| self.field.columns(w))
+            }
+            _ => self.field.columns(w),
+        }
+    }
+
+    /// `c_m(F(w))` at the unit travel direction `w`.
+    #[inline(always)]
+    pub(super) fn coeffs(&self, w: [f32; 3]) -> Coeffs {
+        let r = match self.kind {
+            Kind::Reference => crate::representation::encode_direction(
+                glam::Vec3::from(w),
+                self.field,
+                [0.0, 1.0, 0.0, 0.0],
+            ),
+            _ => emitted::encode_matrix(self.frame(w), [0.0, 1.0, 0.0, 0.0]),
+        };
+        let mut c = [0.0; 10];
+        c.copy_from_slice(&r[1..11]);
+        c
+    }
+}
+
+/// The emitted perspective frame, where `|u × ω|²` is safely away from the singular set.
+#[inline(always)]
+fn perspective(w: [f32; 3], u: [f32; 3]) -> Option<[[f32; 3]; 3]> {
+    let c = [
+        u[1] * w[2] - u[2] * w[1],
+        u[2] * w[0] - u[0] * w[2],
+        u[0] * w[1] - u[1] * w[0],
+    ];
+    (c[0] * c[0] + c[1] * c[1] + c[2] * c[2] > PERSPECTIVE_SAFE)
+        .then(|| emitted::frame_perspective(w, u))
+}
+
+/// `atan2(y, x)` in `f32`: max error 3.1·10⁻⁷ rad (1.3 ulp of π) against libm's f64
+/// `atan2` of the same finite inputs; `atan2(±0, ±0) = ±0`; NaN where an input is NaN or
+/// both are infinite. `atan(t)` on `[0, 1]` is the odd degree-15 polynomial fitted by
+/// `tests/reference/fit_atan.py`; the octant by `π/2 − a`, `π − a` and the sign of `y`.
+#[inline(always)]
+#[allow(clippy::excessive_precision)]
+pub fn atan2(y: f32, x: f32) -> f32 {
+    const C: [f32; 8] = [
+        0.999_999_335_638_273_3,
+        -0.333_298_608_716_277_6,
+        0.199_465_658_299_607_25,
+        -0.139_086_280_365_410_35,
+        0.096_421_894_114_426_13,
+        -0.055_912_179_864_153_87,
+        0.021_862_836_200_887_005,
+        -0.004_054_529_371_171_31,
+    ];
+    let (ax, ay) = (x.abs(), y.abs());
+    let (lo, hi) = if ay > ax { (ax, ay) } else { (ay, ax) };
+    let t = if hi > 0.0 { lo / hi } else { 0.0 };
+    let z = t * t;
+    let mut p = C[7];
+    for c in C[..7].iter().rev() {
+        p = p * z + c;
+    }
+    let mut a = p * t;
+    if ay > ax {
+        a = core::f32::consts::FRAC_PI_2 - a;
+    }
+    if x.is_sign_negative() && !(x == 0.0 && y == 0.0) {
+        a = core::f32::consts::PI - a;
+    }
+    if t.is_nan() || x.is_nan() || y.is_nan() {
+        return f32::NAN;
+    }
+    a.copysign(y)
+}
+
+/// Pixel ↔ direction of one mapping in `f32`: equirectangular and cube map written out,
+/// the other mappings through their [`Sampler`] (f64).
+#[derive(Clone, Copy, Debug)]
+pub(super) struct Lookup {
+    sampler: Sampler,
+    mapping: Mapping,
+    wf: f32,
+    hf: f32,
+}
+
+impl Lookup {
+    pub(super) fn new(mapping: Mapping, w: usize, h: usize) -> Self {
+        Self {
+            sampler: Sampler::new(mapping, w, h),
+            mapping,
+            wf: w as f32,
+            hf: h as f32,
+        }
+    }
+
+    /// The continuous image coordinates of the unit viewing direction `d`
+    /// ([`Sampler::pixel`]).
+    #[inline(always)]
+    pub(super) fn pixel(&self, d: [f32; 3]) -> Option<[f32; 2]> {
+        let [x, y, z] = d;
+        if !(x.is_finite() && y.is_finite() && z.is_finite()) {
+            return None;
+        }
+        match self.mapping {
+            Mapping::Equirect => {
+                use core::f32::consts::{PI, TAU};
+                let rho = (x * x + y * y).sqrt();
+                let theta = atan2(rho, z);
+                let mut phi = if rho > 0.0 { atan2(y, x) } else { 0.0 };
+                if phi < 0.0 {
+                    phi += TAU;
+                }
+                let mut px = phi * (self.wf / TAU);
+                if px >= self.wf {
+                    px = 0.0;
+                }
+                Some([px, theta * (self.hf / PI)])
+            }
+            Mapping::CubeMap => {
+                let k = cube_face([f64::from(x), f64::from(y), f64::from(z)]);
+                let b = &FACES[k];
+                let dot = |v: Dir| x * v[0] as f32 + y * v[1] as f32 + z * v[2] as f32;
+                let f = dot(b.f);
+                let a = (dot(b.r) / f).clamp(-1.0, 1.0);
+                let v = (dot(b.u) / f).clamp(-1.0, 1.0);
+                let n = self.hf;
+                let px = ((k as f32 + (a + 1.0) * 0.5) * n)
+                    .min((k as f32 + 1.0) * n * (1.0 - f32::EPSILON));
+                Some([px, (1.0 - v) * 0.5 * n])
+            }
+            _ => self
+                .sampler
+                .pixel([f64::from(x), f64::from(y), f64::from(z)])
+                .map(|p| [p[0] as f32, p[1] as f32]),
+        }
+    }
+
+    /// The viewing direction at the centre of pixel `(i, j)` ([`Sampler::direction`]);
+    /// `cols` are [`columns`] of this map (used by the equirectangular mapping).
+    #[inline(always)]
+    pub(super) fn texel(
+        &self,
+        i: usize,
+        j: usize,
+        row: &Row,
+        cols: &[[f32; 2]],
+    ) -> Option<[f32; 3]> {
+        match self.mapping {
+            Mapping::Equirect => {
+                let [sp, cp] = cols[i];
+                Some([row.st * cp, row.st * sp, row.ct])
+            }
+            Mapping::CubeMap => {
+                let n = self.hf;
+                let k = (i as f32 / n) as usize;
+                let k = k.min(5);
+                let b = &FACES[k];
+                let a = 2.0 * (i as f32 + 0.5 - k as f32 * n) / n - 1.0;
+                let v = 1.0 - 2.0 * (j as f32 + 0.5) / n;
+                let p = [0, 1, 2].map(|c| b.f[c] as f32 + a * b.r[c] as f32 + v * b.u[c] as f32);
+                let inv = 1.0 / (p[0] * p[0] + p[1] * p[1] + p[2] * p[2]).sqrt();
+                Some(p.map(|c| c * inv))
+            }
+            _ => self
+                .sampler
+                .direction(i as f64 + 0.5, j as f64 + 0.5)
+                .map(|d| d.map(|c| c as f32)),
+        }
+    }
+}
+
+/// Per-row constants of an equirectangular map: `(sin θ, cos θ)` of the row's centre.
+#[derive(Clone, Copy, Debug, Default)]
+pub(super) struct Row {
+    st: f32,
+    ct: f32,
+}
+
+impl Row {
+    /// Row `j` of a map `h` texels high.
+    pub(super) fn new(j: usize, h: usize) -> Self {
+        let (st, ct) = (core::f64::consts::PI * (j as f64 + 0.5) / h as f64).sin_cos();
+        Self {
+            st: st as f32,
+            ct: ct as f32,
+        }
+    }
+}
+
+/// `(sin φ, cos φ)` of the pixel-centre columns of a `w`-wide equirectangular map (nothing
+/// for other mappings).
+pub(super) fn columns(mapping: Mapping, w: usize) -> Vec<[f32; 2]> {
+    if mapping != Mapping::Equirect {
+        return Vec::new();
+    }
+    (0..w)
+        .map(|i| {
+            let (s, c) = (core::f64::consts::TAU * (i as f64 + 0.5) / w as f64).sin_cos();
+            [s as f32, c as f32]
+        })
+        .collect()
+}
+
+/// The separable coefficients of an equirectangular map in the θφ or φθ field (module
+/// docs): per column, `e^{−iα_i}` and `e^{−2iα_i}`.
+#[derive(Clone, Debug)]
+pub(super) struct Separable {
+    phases: Vec<[f32; 4]>,
+}
+
+impl Separable {
+    /// For a `w`-wide map in `mapping` with `field`, where the coefficients separate.
+    pub(super) fn new(mapping: Mapping, field: FrameField, w: usize) -> Option<Self> {
+        let separable = matches!(field, FrameField::ThetaPhi | FrameField::PhiTheta);
+        (mapping == Mapping::Equirect && separable).then(|| Self {
+            phases: (0..w)
+                .map(|i| {
+                    let a = core::f64::consts::TAU * i as f64 / w as f64;
+                    let (s1, c1) = a.sin_cos();
+                    let (s2, c2) = (2.0 * a).sin_cos();
+                    [c1 as f32, -s1 as f32, c2 as f32, -s2 as f32]
+                })
+                .collect(),
+        })
+    }
+
+    /// `c_m(i, j)` from `base = c_m(0, j)`.
+    #[inline(always)]
+    pub(super) fn at(&self, i: usize, base: &Coeffs) -> Coeffs {
+        let [c1, s1, c2, s2] = self.phases[i];
+        let mul = |re: f32, im: f32, pr: f32, pi: f32| [re * pr - im * pi, re * pi + im * pr];
+        // m = −2, −1 take the conjugate phases e^{+2iα}, e^{+iα}; m = 0 is unchanged.
+        let m2 = mul(base[0], base[1], c2, -s2);
+        let m1 = mul(base[2], base[3], c1, -s1);
+        let p1 = mul(base[6], base[7], c1, s1);
+        let p2 = mul(base[8], base[9], c2, s2);
+        [
+            m2[0], m2[1], m1[0], m1[1], base[4], base[5], p1[0], p1[1], p2[0], p2[1],
+        ]
+    }
+}
+
+/// The texels of one map, row by row: their viewing directions and the `c_m` of the map's
+/// field there (separable maps rotate the coefficients of the row's first texel).
+#[derive(Clone, Debug)]
+pub(super) struct Texels {
+    lookup: Lookup,
+    field: Field,
+    sep: Option<Separable>,
+    cols: Vec<[f32; 2]>,
+    h: usize,
+}
+
+/// What [`Texels`] computes once per row.
+#[derive(Clone, Copy, Debug)]
+pub(super) struct RowStart {
+    /// The row.
+    pub(super) j: usize,
+    row: Row,
+    base: Option<Coeffs>,
+}
+
+impl Texels {
+    /// The texels of a `w × h` map in `mapping` with `field`.
+    pub(super) fn new(mapping: Mapping, field: FrameField, w: usize, h: usize) -> Self {
+        Self {
+            lookup: Lookup::new(mapping, w, h),
+            field: Field::new(field),
+            sep: Separable::new(mapping, field, w),
+            cols: columns(mapping, w),
+            h,
+        }
+    }
+
+    /// The separable rotation of the coefficients, where the map has one.
+    pub(super) fn separable(&self) -> Option<&Separable> {
+        self.sep.as_ref()
+    }
+
+    /// `c_m` at texel 0 of row `j` (zero where unmapped).
+    pub(super) fn row_base(&self, j: usize) -> Coeffs {
+        let row = Row::new(j, self.h);
+        self.lookup
+            .texel(0, j, &row, &self.cols)
+            .map_or([0.0; 10], |d0| self.field.coeffs(neg(d0)))
+    }
+
+    /// The field, prepared.
+    pub(super) fn field(&self) -> &Field {
+        &self.field
+    }
+
+    /// Row `j`'s constants (`coeffs`: whether [`Texels::coeffs`] will be asked).
+    pub(super) fn row(&self, j: usize, coeffs: bool) -> RowStart {
+        let row = Row::new(j, self.h);
+        let base = match &self.sep {
+            Some(_) if coeffs => self
+                .lookup
+                .texel(0, j, &row, &self.cols)
+                .map(|d0| self.field.coeffs(neg(d0))),
+            _ => None,
+        };
+        RowStart { j, row, base }
+    }
+
+    /// The viewing direction of texel `i` of the row.
+    #[inline(always)]
+    pub(super) fn direction(&self, r: &RowStart, i: usize) -> Option<[f32; 3]> {
+        self.lookup.texel(i, r.j, &r.row, &self.cols)
+    }
+
+    /// `c_m` of the field at texel `i` of the row, whose viewing direction is `d`.
+    #[inline(always)]
+    pub(super) fn coeffs(&self, r: &RowStart, i: usize, d: [f32; 3]) -> Coeffs {
+        match (&self.sep, &r.base) {
+            (Some(sep), Some(base)) => sep.at(i, base),
+            _ => self.field.coeffs(neg(d)),
+        }
+    }
+}
+
+/// The travel direction `−d` of a viewing direction `d`.
+#[inline(always)]
+pub(super) fn neg(d: [f32; 3]) -> [f32; 3] {
+    [-d[0], -d[1], -d[2]]
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::envmap::mapping::travel;
+
+    fn directions() -> Vec<[f64; 3]> {
+        let mut v = vec![
+            [0.0, 0.0, 1.0],
+            [0.0, 0.0, -1.0],
+            [1.0, 0.0, 0.0],
+            [-1.0, 0.0, 0.0],
+            [0.0, 1.0, 0.0],
+            [0.0, -1.0, 0.0],
+            [1e-8, 0.0, 1.0],
+            [0.0, -1e-8, -1.0],
+            [0.0, 0.0, -0.0],
+        ];
+        let s = 0.5f64.sqrt();
+        v.extend([[s, 0.0, s], [0.0, s, s], [-s, 0.0, -s], [0.5, 0.5, s]]);
+        for k in 0..400 {
+            // A Fibonacci lattice.
+            let z = 1.0 - (k as f64 + 0.5) / 200.0;
+            let r = (1.0 - z * z).sqrt();
+            let p = 2.399_963_229_728_653 * k as f64;
+            v.push([r * p.cos(), r * p.sin(), z]);
+        }
+        v
+    }
+
+    fn fields() -> Vec<FrameField> {
+        vec![
+            FrameField::ThetaPhi,
+            FrameField::PhiTheta,
+            FrameField::Geodesic,
+            FrameField::Duff,
+            FrameField::CubeMap,
+            FrameField::Perspective {
+                up: [0.0, 0.0, 1.0],
+            },
+            FrameField::Perspective {
+                up: [3.0, -1.0, 0.5],
+            },
+            FrameField::Perspective {
+                up: [0.0, 0.0, 0.0],
+            },
+        ]
+    }
+
+    #[test]
+    fn frames_and_coefficients_match_the_frame_fields() {
+        for field in fields() {
+            let f = Field::new(field);
+            for d in directions() {
+                let w = d.map(|c| c as f32);
+                let (a, b) = (f.frame(w), field.columns(w));
+                for c in 0..3 {
+                    for r in 0..3 {
+                        assert!(
+                            (a[c][r] - b[c][r]).abs() < 1e-6,
+                            "{field:?} {d:?}: {a:?} {b:?}"
+                        );
+                    }
+                }
+                let c = f.coeffs(w);
+                let r = crate::representation::encode_direction(
+                    glam::DVec3::from(d),
+                    field,
+                    [0.0, 1.0, 0.0, 0.0],
+                );
+                for k in 0..10 {
+                    assert!((f64::from(c[k]) - r[k + 1]).abs() < 1e-6, "{field:?} {d:?}");
+                }
+            }
+        }
+    }
+
+    #[test]
+    fn atan2_is_within_its_bound() {
+        let mut worst = 0.0f64;
+        for k in 0..200_001 {
+            let a = -3.2 + 6.4 * k as f64 / 200_000.0;
+            for r in [1e-30f32, 1e-3, 1.0, 7.5, 3e30] {
+                let (y, x) = ((a.sin() as f32) * r, (a.cos() as f32) * r);
+                let e = (f64::from(atan2(y, x)) - f64::from(y).atan2(f64::from(x))).abs();
+                worst = worst.max(e);
+            }
+        }
+        assert!(worst < 3.5e-7, "{worst}");
+        // ±0 / ±0 is ±0 (libm's gives ±π for x = −0); the resampler never asks for it.
+        for (y, x) in [(0.0f32, 0.0f32), (-0.0, 0.0), (0.0, -0.0), (-0.0, -0.0)] {
+            let a = atan2(y, x);
+            assert!(
+                a == 0.0 && a.is_sign_negative() == y.is_sign_negative(),
+                "{y} {x}"
+            );
+        }
+        assert_eq!(atan2(1.0, 0.0), core::f32::consts::FRAC_PI_2);
+        assert!((atan2(0.0, -1.0) - core::f32::consts::PI).abs() < 1e-7);
+        assert!(atan2(f32::NAN, 1.0).is_nan() && atan2(1.0, f32::NAN).is_nan());
+        assert!(atan2(f32::INFINITY, f32::INFINITY).is_nan());
+    }
+
+    #[test]
+    fn lookups_match_the_samplers() {
+        let maps = [
+            (Mapping::Equirect, 64, 32),
+            (Mapping::CubeMap, 96, 16),
+            (Mapping::Octahedral, 20, 20),
+        ];
+        for (m, w, h) in maps {
+            let (l, s) = (Lookup::new(m, w, h), Sampler::new(m, w, h));
+            let cols = columns(m, w);
+            for j in 0..h {
+                let row = Row::new(j, h);
+                for i in 0..w {
+                    let a = l.texel(i, j, &row, &cols).unwrap();
+                    let b = s.direction(i as f64 + 0.5, j as f64 + 0.5).unwrap();
+                    for c in 0..3 {
+                        assert!((f64::from(a[c]) - b[c]).abs() < 1e-6, "{m:?} {i} {j}");
+                    }
+                }
+            }
+            for d in directions() {
+                let n = (d[0] * d[0] + d[1] * d[1] + d[2] * d[2]).sqrt();
+                if n == 0.0 {
+                    continue;
+                }
+                let d = d.map(|c| c / n);
+                let (a, b) = (l.pixel(d.map(|c| c as f32)), s.pixel(d));
+                let (Some(a), Some(b)) = (a, b) else {
+                    assert!(a.is_none() && b.is_none(), "{m:?} {d:?}");
+                    continue;
+                };
+                // The seam: x = 0 and x = w are the same meridian.
+                let dx = (f64::from(a[0]) - b[0]).abs();
+                let dx = dx.min((dx - w as f64).abs());
+                assert!(
+                    dx < 1e-4 && (f64::from(a[1]) - b[1]).abs() < 1e-4,
+                    "{m:?} {d:?}: {a:?} {b:?}"
+                );
+            }
+        }
+    }
+
+    #[test]
+    fn equirect_coefficients_separate() {
+        for field in [FrameField::ThetaPhi, FrameField::PhiTheta] {
+            let (w, h) = (36, 18);
+            let sep = Separable::new(Mapping::Equirect, field, w).unwrap();
+            let f = Field::new(field);
+            for j in 0..h {
+                let d0 = Sampler::new(Mapping::Equirect, w, h)
+                    .direction(0.5, j as f64 + 0.5)
+                    .unwrap();
+                let base = f.coeffs(travel(d0).map(|c| c as f32));
+                for i in 0..w {
+                    let d = Mapping::Equirect.texel_direction(w, h, i, j).unwrap();
+                    let want = crate::representation::encode_direction(
+                        glam::DVec3::from(travel(d)),
+                        field,
+                        [0.0, 1.0, 0.0, 0.0],
+                    );
+                    let got = sep.at(i, &base);
+                    for k in 0..10 {
+                        assert!(
+                            (f64::from(got[k]) - want[k + 1]).abs() < 1e-6,
+                            "{field:?} {i} {j} {k}"
+                        );
+                    }
+                }
+            }
+        }
+        assert!(Separable::new(Mapping::CubeMap, FrameField::ThetaPhi, 6).is_none());
+        assert!(Separable::new(Mapping::Equirect, FrameField::Duff, 6).is_none());
+    }
+}
