@@ -14,7 +14,7 @@
 //!   `₂Y₂ₘ(R_z(α) F) = e^{imα} ₂Y₂ₘ(F)` (Goldberg's `₂Y₂ₘ(θ, φ) ∝ e^{imφ}`), so
 //!   `c_m(i, j) = e^{−imα_i} c_m(0, j)` with `α_i = 2πi/w` ([`Separable`]).
 
-use super::mapping::{cube_face, Dir, Mapping, Sampler, FACES};
+use super::mapping::{Mapping, Sampler, FACES};
 use crate::frame_field::FrameField;
 
 #[allow(
@@ -167,6 +167,42 @@ pub fn atan2(y: f32, x: f32) -> f32 {
     a.copysign(y)
 }
 
+/// The cube faces' `(forward, right, up)` in `f32` (exact: the entries are 0, ±1).
+const FACES32: [[[f32; 3]; 3]; 6] = {
+    let mut t = [[[0.0f32; 3]; 3]; 6];
+    let mut k = 0;
+    while k < 6 {
+        let mut c = 0;
+        while c < 3 {
+            t[k][0][c] = FACES[k].f[c] as f32;
+            t[k][1][c] = FACES[k].r[c] as f32;
+            t[k][2][c] = FACES[k].u[c] as f32;
+            c += 1;
+        }
+        k += 1;
+    }
+    t
+};
+
+/// [`cube_face`] of an `f32` direction (the same rule; the comparisons are exact).
+#[inline(always)]
+fn cube_face32(d: [f32; 3]) -> usize {
+    let (ax, ay, az) = (d[0].abs(), d[1].abs(), d[2].abs());
+    if az >= ax && az >= ay && az > 0.0 {
+        if d[2] > 0.0 {
+            4
+        } else {
+            5
+        }
+    } else if ax >= ay {
+        usize::from(d[0].is_sign_negative())
+    } else if d[1].is_sign_negative() {
+        3
+    } else {
+        2
+    }
+}
+
 /// Pixel ↔ direction of one mapping in `f32`: equirectangular and cube map written out,
 /// the other mappings through their [`Sampler`] (f64).
 #[derive(Clone, Copy, Debug)]
@@ -211,12 +247,12 @@ impl Lookup {
                 Some([px, theta * (self.hf / PI)])
             }
             Mapping::CubeMap => {
-                let k = cube_face([f64::from(x), f64::from(y), f64::from(z)]);
-                let b = &FACES[k];
-                let dot = |v: Dir| x * v[0] as f32 + y * v[1] as f32 + z * v[2] as f32;
-                let f = dot(b.f);
-                let a = (dot(b.r) / f).clamp(-1.0, 1.0);
-                let v = (dot(b.u) / f).clamp(-1.0, 1.0);
+                let k = cube_face32(d);
+                let [bf, br, bu] = FACES32[k];
+                let dot = |v: [f32; 3]| x * v[0] + y * v[1] + z * v[2];
+                let f = dot(bf);
+                let a = (dot(br) / f).clamp(-1.0, 1.0);
+                let v = (dot(bu) / f).clamp(-1.0, 1.0);
                 let n = self.hf;
                 let px = ((k as f32 + (a + 1.0) * 0.5) * n)
                     .min((k as f32 + 1.0) * n * (1.0 - f32::EPSILON));
@@ -248,10 +284,14 @@ impl Lookup {
                 let n = self.hf;
                 let k = (i as f32 / n) as usize;
                 let k = k.min(5);
-                let b = &FACES[k];
+                let [bf, br, bu] = FACES32[k];
                 let a = 2.0 * (i as f32 + 0.5 - k as f32 * n) / n - 1.0;
                 let v = 1.0 - 2.0 * (j as f32 + 0.5) / n;
-                let p = [0, 1, 2].map(|c| b.f[c] as f32 + a * b.r[c] as f32 + v * b.u[c] as f32);
+                let p = [
+                    bf[0] + a * br[0] + v * bu[0],
+                    bf[1] + a * br[1] + v * bu[1],
+                    bf[2] + a * br[2] + v * bu[2],
+                ];
                 let inv = 1.0 / (p[0] * p[0] + p[1] * p[1] + p[2] * p[2]).sqrt();
                 Some(p.map(|c| c * inv))
             }
@@ -492,6 +532,28 @@ mod tests {
                     assert!((f64::from(c[k]) - r[k + 1]).abs() < 1e-6, "{field:?} {d:?}");
                 }
             }
+        }
+    }
+
+    #[test]
+    fn cube_faces_agree() {
+        let mut v = directions();
+        // Ties: edges and corners of the faces, ±0.
+        for a in [-1.0, -0.0, 0.0, 1.0] {
+            for b in [-1.0, -0.0, 0.0, 1.0] {
+                for c in [-1.0, -0.0, 0.0, 1.0] {
+                    v.push([a, b, c]);
+                }
+            }
+        }
+        for d in v {
+            let f = d.map(|c| c as f32);
+            let back = f.map(f64::from);
+            assert_eq!(
+                cube_face32(f),
+                crate::envmap::mapping::cube_face(back),
+                "{d:?}"
+            );
         }
     }
 

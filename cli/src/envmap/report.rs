@@ -631,8 +631,9 @@ width and height of the table's (files stay small); the artifacts are the same.
 
 const THROUGHPUT_NOTE: &str = "\
 Output texels per second of `s2l2::envmap::resample::resample` (bilinear, f32, RGB,
-`threads = 2`), including everything the call does (the S2L2 method's table of source
-coefficients, the output allocation). Medians of {runs} runs each, the two methods
+`threads = 2`), including everything the call does (the S2L2 method's source
+coefficients: a table for the cube-map source, per-row vectors and per-column phases for the
+separable equirectangular θφ source; the output allocation). Medians of {runs} runs each, the two methods
 alternating, in one process. Wall-clock throughput depends on what else runs on the
 machine; the CPU-time columns (output texels per second of process CPU time, all threads,
 from `/proc/self/stat`, 10 ms resolution) depend on it less (times 2 for two unshared
