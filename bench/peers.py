@@ -18,7 +18,9 @@ dr.set_thread_count(1)), at the same N (4096 and 1e6):
   - a numpy closed form: our encode/sh2 quaternion kernels emitted for NumPy
     (`s2l2 emit --lang numpy`);
   - ours: `cargo run --release -- bench --json` (every kernel, form, precision, layout),
-    and the scaling of the batch encode with N (1e3 ... 1e7) and threads (1, 2).
+    and the scaling of the batch encode with N (1e3 ... 1e7) and threads (1, 2), and of
+    environment-map resampling (`bench --json --resample`: S2L2 and naive, bilinear,
+    equirect to cube map, 1e3 ... 1e7 output texels, threads 1 and 2).
 Every time is the median over samples of ns per item.
 """
 
@@ -289,12 +291,17 @@ def plot_error(ours, path):
             if r["precision"] != prec or r["n"] != n or r["layout"] != "soa" or not r["max_abs_error"]:
                 continue
             ax.scatter(r["ns_per_item"], r["max_abs_error"], marker=markers[r["kernel"]], s=30,
-                       color=colors[r["kernel"]], label=r["kernel"])
+                       color=colors[r["kernel"]])
             ax.annotate(r["form"], (r["ns_per_item"], r["max_abs_error"]), fontsize=6,
                         xytext=(3, 2), textcoords="offset points")
-        h, l = ax.get_legend_handles_labels()
-        uniq = dict(zip(l, h))
-        ax.legend(uniq.values(), uniq.keys(), fontsize=7)
+        # The legend is drawn from the same marker/colour tables as the points (not
+        # from the first artist of each label), one entry per kernel plotted.
+        from matplotlib.lines import Line2D
+        shown = [k for k in kernels if any(
+            r["kernel"] == k and r["precision"] == prec and r["n"] == n and r["layout"] == "soa"
+            and r["max_abs_error"] for r in ours)]
+        ax.legend(handles=[Line2D([], [], ls="", marker=markers[k], color=colors[k], label=k)
+                           for k in shown], fontsize=7)
         ax.set_xscale("log")
         ax.set_yscale("log")
         ax.set_xlabel("ns per item (SoA, N = %d, one thread)" % n)
@@ -306,11 +313,11 @@ def plot_error(ours, path):
     plt.close(fig)
 
 
-def plot_scaling(scaling, path):
+def plot_scaling(scaling, resampling, path):
     import matplotlib
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
-    fig, ax = plt.subplots(figsize=(7, 4.5))
+    fig, (ax, bx) = plt.subplots(1, 2, figsize=(13, 4.8))
     for (threads, prec, layout), rows in sorted(scaling.items()):
         rows = sorted(rows, key=lambda r: r["n"])
         ax.plot([r["n"] for r in rows], [r["ns_per_item"] for r in rows], marker="o",
@@ -322,20 +329,41 @@ def plot_scaling(scaling, path):
     ax.set_yscale("log")
     ax.set_xlabel("N (items)")
     ax.set_ylabel("ns per item (dotted: floor)")
-    ax.set_title("encode from quaternions")
+    ax.set_title("batch encode from quaternions")
     ax.grid(True, which="both", alpha=0.3)
     ax.legend(fontsize=7)
+    for (method, threads), rows in sorted(resampling.items()):
+        rows = sorted(rows, key=lambda r: r["texels"])
+        bx.plot([r["texels"] for r in rows], [r["ns_per_texel"] for r in rows],
+                marker="o" if method == "s2l2" else "s", ls="-" if threads == 1 else "--",
+                color="C0" if method == "s2l2" else "C3",
+                label="%s, %d thread%s" % (method, threads, "s" if threads > 1 else ""))
+    bx.set_xscale("log")
+    bx.set_yscale("log")
+    bx.set_xlabel("output texels (6n × n cube map)")
+    bx.set_ylabel("ns per output texel")
+    bx.set_title("resample: equirect 1024×512 RGB → cube map, bilinear")
+    bx.grid(True, which="both", alpha=0.3)
+    if resampling:
+        bx.legend(fontsize=7)
     fig.tight_layout()
     fig.savefig(path, dpi=110)
     plt.close(fig)
 
 
-def write_doc(cpu, ours, peers, scaling, quick, wall):
+def load_average():
+    try:
+        return "%.1f" % os.getloadavg()[0]
+    except (AttributeError, OSError):
+        return "?"
+
+
+def write_doc(cpu, ours, peers, scaling, resampling, quick, wall, loads):
     os.makedirs(FIGS, exist_ok=True)
     plots = []
     try:
         plot_error(ours, os.path.join(FIGS, "speed_vs_error.png"))
-        plot_scaling(scaling, os.path.join(FIGS, "scaling.png"))
+        plot_scaling(scaling, resampling, os.path.join(FIGS, "scaling.png"))
         plots = True
     except Exception as e:  # noqa: BLE001
         note("plots skipped: %s" % e)
@@ -346,7 +374,9 @@ def write_doc(cpu, ours, peers, scaling, quick, wall):
              "from `cargo run --release -- bench --json` in the same run.\n" % (" --quick" if quick else "", wall))
     L.append("Machine: %s; Python %s. One thread everywhere (rayon, numba, OpenMP, Dr.Jit) except the "
              "thread-scaling plot. Times are medians of ns per item; the machine is shared, so compare "
-             "figures of one run only.\n" % (cpu, platform.python_version()))
+             "figures of one run only (1-minute load average at the start and the end of this run: "
+             "%s, %s; with a load near the core count the 2-thread figures cannot scale).\n"
+             % (cpu, platform.python_version(), loads[0], loads[1]))
     L.append("## Ours against the memory floor\n")
     L.append("The floor is a plain streaming pass that reads the same input bytes and writes the same "
              "output bytes as the kernel, timed alternately with the kernel: per sample the faster of "
@@ -409,8 +439,33 @@ def write_doc(cpu, ours, peers, scaling, quick, wall):
     L.append("")
     if plots:
         L.append("![scaling](performance/scaling.png)\n")
-    L.append("Environment-map resampling is not timed here (no resampler API was available to this "
-             "script when it was written).\n")
+    L.append("## Scaling of environment-map resampling\n")
+    L.append("`s2l2 bench --json --resample --sizes 1000,...,10000000 --threads T`, T = 1, 2: "
+             "`s2l2::envmap::resample::resample` (the public API) of a 1024×512 RGB equirect map of the "
+             "Rayleigh sky (θφ field) into a 6n×n cube-map strip (cube-map field) with 6n² ≈ N output "
+             "texels, bilinear; wall time per output texel (allocation of the output included), median "
+             "over samples; M/s = million output texels per second.\n")
+    if resampling:
+        sizes = sorted({r["texels"] for rows in resampling.values() for r in rows})
+        L.append("| method | threads | " + " | ".join("%d texels" % n for n in sizes) + " |")
+        L.append("|---|---|" + "---|" * len(sizes))
+        for (method, threads), rows in sorted(resampling.items()):
+            by = {r["texels"]: r for r in rows}
+            L.append("| %s | %d | %s |" % (method, threads, " | ".join(
+                ("%s ns (%.2f M/s)" % (fmt(by[n]["ns_per_texel"]), 1e3 / by[n]["ns_per_texel"]))
+                if n in by else "–" for n in sizes)))
+        ratio = []
+        for threads in (1, 2):
+            a = {r["texels"]: r for r in resampling.get(("s2l2", threads), [])}
+            b = {r["texels"]: r for r in resampling.get(("naive", threads), [])}
+            for n in sizes:
+                if n in a and n in b:
+                    ratio.append("%d thread%s, %d texels: %.2f" % (
+                        threads, "s" if threads > 1 else "", n, a[n]["ns_per_texel"] / b[n]["ns_per_texel"]))
+        L.append("")
+        L.append("S2L2 / naive time: " + "; ".join(ratio) + ".\n")
+    else:
+        L.append("(not measured in this run: see the notes above)\n")
     with open(DOC, "w") as f:
         f.write("\n".join(L))
     print("peers.py: wrote", DOC, flush=True)
@@ -424,6 +479,7 @@ def main():
     setup_llvm()
     import numpy as np
     t0 = time.perf_counter()
+    load0 = load_average()
     rng = np.random.default_rng(1)
     sizes = [4096, 1000000]
     samples = 3 if quick else 7
@@ -442,9 +498,20 @@ def main():
                                 "--threads", str(threads)] + (["--quick"] if quick else [])))
         for r in rep["results"]:
             scaling.setdefault((threads, r["precision"], r["layout"]), []).append(r)
+    resampling = {}
+    for threads in (1, 2):
+        try:
+            rep = json.loads(cargo(["bench", "--json", "--resample", "--sizes", big,
+                                    "--threads", str(threads)] + (["--quick"] if quick else [])))
+        except Exception as e:  # noqa: BLE001
+            note("resampling scaling (%d threads) skipped: %s" % (threads, e))
+            continue
+        for r in rep.get("scaling", []):
+            resampling.setdefault((r["method"], threads), []).append(r)
     for p in peers:
         print("%-18s %-34s %s N=%-8d %10.3f ns/item" % p)
-    write_doc(cpu, ours, peers, scaling, quick, time.perf_counter() - t0)
+    write_doc(cpu, ours, peers, scaling, resampling, quick, time.perf_counter() - t0,
+              (load0, load_average()))
 
 
 if __name__ == "__main__":

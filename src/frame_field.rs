@@ -15,10 +15,37 @@
 //!
 //! All fields are trig-free. ω is expected to be a unit vector (the fields do not normalize
 //! it); for finite input the result is finite, never NaN. The third column of every frame is ω.
+//!
+//! ```
+//! use glam::{DMat3, DVec3};
+//! use s2l2::FrameField;
+//! let w = DVec3::new(0.48, -0.6, 0.64); // a unit direction
+//! for f in [FrameField::ThetaPhi, FrameField::PhiTheta, FrameField::Geodesic, FrameField::Duff,
+//!           FrameField::Perspective { up: [0.0, 1.0, 0.0] }, FrameField::CubeMap] {
+//!     let m: DMat3 = f.frame(w);
+//!     // The third column is ω, and the frame is a rotation (orthonormal, right-handed).
+//!     assert_eq!(m.z_axis, w);
+//!     assert!((m.transpose() * m).abs_diff_eq(DMat3::IDENTITY, 1e-15), "{f:?}");
+//!     assert!((m.determinant() - 1.0).abs() < 1e-15, "{f:?}");
+//! }
+//! ```
 
 use crate::real::{Direction, Frame, Quaternion, Real};
 
 /// A frame field. A small closed set; see the module table for formulas and singularities.
+///
+/// ```
+/// use s2l2::FrameField;
+/// // The values on the singular sets (module table), exactly.
+/// let (n, s) = ([0.0, 0.0, 1.0], [0.0, 0.0, -1.0]);
+/// let r_y_pi = [[-1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, -1.0]]; // R_y(π), columns
+/// assert_eq!(FrameField::ThetaPhi.columns(n), [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], n]);
+/// assert_eq!(FrameField::ThetaPhi.columns(s), r_y_pi);
+/// assert_eq!(FrameField::Geodesic.columns(s), r_y_pi);
+/// // The perspective field at ω = ±up is the Duff frame.
+/// let p = FrameField::Perspective { up: [0.0, 0.0, 2.0] };
+/// assert_eq!(p.columns(s), FrameField::Duff.columns(s));
+/// ```
 #[derive(Clone, Copy, Debug, PartialEq)]
 #[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
 pub enum FrameField {
@@ -154,6 +181,21 @@ fn cube_up<T: Real>(w: V<T>) -> V<T> {
 
 impl FrameField {
     /// The frame columns `[x̂, ŷ, ω]` at a unit direction `w` (arrays).
+    ///
+    /// ```
+    /// use s2l2::FrameField;
+    /// let (t, p) = (1.1_f64, -2.3_f64);
+    /// let w = [t.sin() * p.cos(), t.sin() * p.sin(), t.cos()];
+    /// let close = |a: [f64; 3], b: [f64; 3]| (0..3).all(|k| (a[k] - b[k]).abs() < 1e-15);
+    /// // θφ (Eq. 1a): x̂ = ∂ω/∂θ, ŷ = ∂ω/∂φ / sin θ.
+    /// let [x, y, _] = FrameField::ThetaPhi.columns(w);
+    /// assert!(close(x, [t.cos() * p.cos(), t.cos() * p.sin(), -t.sin()]));
+    /// assert!(close(y, [-p.sin(), p.cos(), 0.0]));
+    /// // φθ is the perspective field with up ẑ (and θφ turned by π/2: x̂ = ŷ_θφ).
+    /// let [a, b, _] = FrameField::Perspective { up: [0.0, 0.0, 1.0] }.columns(w);
+    /// assert_eq!(FrameField::PhiTheta.columns(w)[0], y);
+    /// assert!(close(a, y) && close(b, x.map(|c| -c)));
+    /// ```
     #[must_use]
     pub fn columns<T: Real>(self, w: [T; 3]) -> [[T; 3]; 3] {
         match self {
@@ -185,12 +227,35 @@ impl FrameField {
     }
 
     /// The frame as a unit quaternion (see [`crate::frame::to_quaternion`]).
+    ///
+    /// ```
+    /// use glam::{DQuat, DVec3};
+    /// use s2l2::FrameField;
+    /// // The geodesic frame at ω(θ, φ) is R_z(φ) R_y(θ) R_z(−φ) (Eq. 35), scalar part ≥ 0.
+    /// let (t, p) = (2.5_f64, -0.7_f64);
+    /// let w = DVec3::new(t.sin() * p.cos(), t.sin() * p.sin(), t.cos());
+    /// let r = DQuat::from_rotation_z(p) * DQuat::from_rotation_y(t) * DQuat::from_rotation_z(-p);
+    /// let q = FrameField::Geodesic.quaternion(w);
+    /// assert!(q.abs_diff_eq(r, 1e-15) && q.w >= 0.0);
+    /// ```
     #[must_use]
     pub fn quaternion<D: Direction>(self, w: D) -> D::Quat {
         D::Quat::from_scalar_first(crate::frame::to_quaternion(self.columns(w.components())))
     }
 
     /// The frame as ZYZ Euler angles `(φ, θ, ψ)` (see [`crate::frame::to_euler`]).
+    ///
+    /// ```
+    /// use glam::DVec3;
+    /// use s2l2::FrameField;
+    /// let (t, p) = (0.8_f64, 2.0_f64);
+    /// let w = DVec3::new(t.sin() * p.cos(), t.sin() * p.sin(), t.cos());
+    /// // θφ is R_z(φ) R_y(θ): angles (φ, θ, 0); geodesic is R_z(φ) R_y(θ) R_z(−φ).
+    /// let (a, b, c) = FrameField::ThetaPhi.euler(w);
+    /// assert!((a - p).abs() < 1e-14 && (b - t).abs() < 1e-14 && c.abs() < 1e-14);
+    /// let (a, b, c) = FrameField::Geodesic.euler(w);
+    /// assert!((a - p).abs() < 1e-14 && (b - t).abs() < 1e-14 && (c + p).abs() < 1e-14);
+    /// ```
     #[must_use]
     pub fn euler<D: Direction>(self, w: D) -> (D::Real, D::Real, D::Real) {
         crate::frame::to_euler(self.columns(w.components()))

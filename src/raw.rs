@@ -6,9 +6,10 @@
 //! [`s2l2_macros::kernels!`] emits into any crate; the typed API
 //! ([`crate::sh2`], [`crate::wigner`], [`crate::representation`]) wraps them.
 
-/// Every kernel in every form, in one precision.
+/// Every kernel in every form, in one precision, with any further `kernels!`
+/// options (`crate::batch` adds `inline = always`).
 macro_rules! all_kernels {
-    ($precision:ident) => {
+    ($precision:ident $(, $opt:ident = $val:ident)*) => {
         s2l2_macros::kernels!(
             precision = $precision,
             sh2(theta_phi, euler, quaternion, matrix),
@@ -32,9 +33,11 @@ macro_rules! all_kernels {
                 duff_lower
             ),
             math = crate::math
+            $(, $opt = $val)*
         );
     };
 }
+pub(crate) use all_kernels;
 
 /// `f64` kernels.
 pub mod f64 {

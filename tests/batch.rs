@@ -384,3 +384,190 @@ fn stream_floor_reads_and_writes_every_slice() {
         }
     }
 }
+
+/// Directions on and near every field's singular set and case boundary: the
+/// poles with every sign of zero, the south pole approached down to subnormal
+/// distances (where the geodesic kernel leaves the emitted lower-hemisphere
+/// formula), the equator z = ±0, the cube-map face edges and corners (exact ties
+/// of |x|, |y|, |z|), ω ∥ ±u and nearly so, non-unit, zero, NaN and ±∞ inputs.
+fn hard_directions(ups: &[[f64; 3]]) -> Vec<[f64; 3]> {
+    let mut v: Vec<[f64; 3]> = Vec::new();
+    for sx in [0.0, -0.0] {
+        for sy in [0.0, -0.0] {
+            for z in [1.0, -1.0, 0.0, -0.0] {
+                v.push([sx, sy, z]);
+            }
+        }
+    }
+    for rho in [
+        1e-3f64, 1e-5, 1e-9, 3e-10, 1e-10, 1e-12, 1e-20, 1e-30, 1e-40, 1e-45, 1e-160, 1e-300,
+        1e-320,
+    ] {
+        for a in [0.0f64, 0.7, 2.0, -2.5] {
+            let z = (1.0 - rho * rho).sqrt();
+            v.push([rho * a.cos(), rho * a.sin(), -z]);
+            v.push([rho * a.cos(), rho * a.sin(), z]);
+        }
+    }
+    for a in [0.0f64, 0.3, 1.0, 2.0, -1.2] {
+        v.push([a.cos(), a.sin(), 0.0]);
+        v.push([a.cos(), a.sin(), -0.0]);
+    }
+    let r2 = std::f64::consts::FRAC_1_SQRT_2;
+    let r3 = 1.0 / 3f64.sqrt();
+    for s in [1.0, -1.0] {
+        for t in [1.0, -1.0] {
+            v.push([s * r2, 0.0, t * r2]);
+            v.push([0.0, s * r2, t * r2]);
+            v.push([s * r3, s * t * r3, t * r3]);
+            v.push([s * r3, -s * r3, t * r3]);
+            // One ulp either side of a face edge.
+            v.push([s * r2, 0.0, t * f64::from_bits(r2.to_bits() + 1)]);
+            v.push([s * r2, 0.0, t * f64::from_bits(r2.to_bits() - 1)]);
+            v.push([s * 0.5, t * 0.5, 0.5]);
+            v.push([s * 0.5, t * 0.5, -0.5]);
+        }
+    }
+    for u in ups {
+        let n = (u[0] * u[0] + u[1] * u[1] + u[2] * u[2]).sqrt();
+        if n > 0.0 && n.is_finite() {
+            let w = u.map(|c| c / n);
+            v.push(w);
+            v.push(w.map(|c| -c));
+            v.push(*u);
+            for e in [1e-4, 1e-8, 1e-12, 1e-17] {
+                let p = [w[0] + e, w[1] - e, w[2]];
+                let m = (p[0] * p[0] + p[1] * p[1] + p[2] * p[2]).sqrt();
+                v.push(p.map(|c| c / m));
+            }
+        }
+    }
+    for s in [2.0, 1e-20, 1e20, 1e-40, 1e-310, 1e200] {
+        v.push([0.3 * s, -0.5 * s, 0.8 * s]);
+        v.push([0.0, 0.0, -s]);
+    }
+    for bad in [f64::NAN, f64::INFINITY, f64::NEG_INFINITY] {
+        v.push([bad, 0.1, 0.2]);
+        v.push([0.1, bad, -0.2]);
+        v.push([0.1, 0.2, bad]);
+    }
+    v
+}
+
+macro_rules! hard_fields {
+    ($t:ident, $v:ty) => {{
+        let ups = [
+            [0.3, -1.0, 2.0],
+            [0.0, 0.0, 1.0],
+            [0.0, -1.0, 0.0],
+            [1e-30, 0.0, 1e-30],
+            [1e30, 2e30, -1e30],
+            [0.0, 0.0, 0.0],
+            [f64::NAN, 0.0, 1.0],
+        ];
+        let base: Vec<[$t; 3]> = hard_directions(&ups)
+            .into_iter()
+            .map(|w| w.map(|c| c as $t))
+            .collect();
+        let mut fields: Vec<FrameField> = vec![
+            FrameField::ThetaPhi,
+            FrameField::PhiTheta,
+            FrameField::Geodesic,
+            FrameField::Duff,
+            FrameField::CubeMap,
+        ];
+        fields.extend(ups.iter().map(|&up| FrameField::Perspective { up }));
+        let s = [0.5 as $t, 0.6, -0.8, 0.25];
+        let r: [$t; 12] = core::array::from_fn(|i| (i as $t - 5.5) / 7.0);
+        // The list itself (the item-by-item tail of the AoS loop) and cycled past
+        // both block sizes, at two offsets.
+        for n in [base.len(), 1000] {
+            for off in [0, 5] {
+                let w: Vec<[$t; 3]> = (0..n).map(|i| base[(i + off) % base.len()]).collect();
+                let wc: [Vec<$t>; 3] = core::array::from_fn(|c| w.iter().map(|x| x[c]).collect());
+                for bt in handles::<$t>() {
+                    for &field in &fields {
+                        let mut f = vec![[[0.0 as $t; 3]; 3]; n];
+                        bt.frame_field(field, &w, &mut f).unwrap();
+                        let mut fc: [Vec<$t>; 9] = core::array::from_fn(|_| vec![0.0; n]);
+                        {
+                            let [a, b, c, d, e, g, h, i, j] = &mut fc;
+                            bt.frame_field_soa(
+                                field,
+                                [&wc[0], &wc[1], &wc[2]],
+                                [a, b, c, d, e, g, h, i, j],
+                            )
+                            .unwrap();
+                        }
+                        let ss = vec![s; n];
+                        let mut e = vec![[0.0 as $t; 12]; n];
+                        bt.encode_direction(field, &w, &ss, &mut e).unwrap();
+                        let sc: [Vec<$t>; 4] = core::array::from_fn(|c| vec![s[c]; n]);
+                        let mut ec: [Vec<$t>; 12] = core::array::from_fn(|_| vec![0.0; n]);
+                        {
+                            let mut it = ec.iter_mut();
+                            let o: [&mut [$t]; 12] =
+                                core::array::from_fn(|_| it.next().unwrap().as_mut_slice());
+                            bt.encode_direction_soa(
+                                field,
+                                [&wc[0], &wc[1], &wc[2]],
+                                [&sc[0], &sc[1], &sc[2], &sc[3]],
+                                o,
+                            )
+                            .unwrap();
+                        }
+                        let rr = vec![r; n];
+                        let mut d = vec![[0.0 as $t; 4]; n];
+                        bt.decode_direction(field, &w, &rr, &mut d).unwrap();
+                        for i in 0..n {
+                            let want = field.columns(w[i]);
+                            let wv = <$v>::from_array(w[i]);
+                            let we = rep::encode_direction(wv, field, s);
+                            let wd = rep::decode_direction(wv, field, r);
+                            let ctx = format!(
+                                "{field:?} {} {:?} n {n} item {i} w {:?}",
+                                stringify!($t),
+                                bt.level(),
+                                w[i]
+                            );
+                            for c in 0..9 {
+                                let x = want.as_flattened()[c];
+                                assert!(
+                                    same(f[i].as_flattened()[c], x),
+                                    "frame aos {ctx} c {c}: {:?} vs {want:?}",
+                                    f[i]
+                                );
+                                assert!(same(fc[c][i], x), "frame soa {ctx} c {c}");
+                            }
+                            for c in 0..12 {
+                                assert!(
+                                    same(e[i][c], we[c]),
+                                    "encode {ctx} c {c}: {:?} vs {we:?}",
+                                    e[i]
+                                );
+                                assert!(same(ec[c][i], we[c]), "encode soa {ctx} c {c}");
+                            }
+                            for c in 0..4 {
+                                assert!(
+                                    same(d[i][c], wd[c]),
+                                    "decode {ctx} c {c}: {:?} vs {wd:?}",
+                                    d[i]
+                                );
+                            }
+                        }
+                    }
+                }
+            }
+        }
+    }};
+}
+
+#[test]
+fn hard_directions_match_the_scalar_fields_f32() {
+    hard_fields!(f32, Vec3);
+}
+
+#[test]
+fn hard_directions_match_the_scalar_fields_f64() {
+    hard_fields!(f64, DVec3);
+}

@@ -19,9 +19,21 @@
 //! here asked for `inline = always` so that each `#[target_feature]` clone of a
 //! loop compiles the kernel with that clone's instructions). Rust never contracts
 //! `a * b + c` into a fused multiply-add, so the AVX2+FMA and AVX-512 clones round
-//! exactly as the portable one. The direction-plus-field functions are
-//! [`crate::representation::encode_direction`] / `decode_direction` per item,
-//! the frame-field functions [`crate::FrameField::columns`] per item.
+//! exactly as the portable one.
+//!
+//! The frame-field and direction-plus-field functions are bit for bit
+//! [`crate::FrameField::columns`] and [`crate::representation::encode_direction`] /
+//! `decode_direction`, but not through them: the field is matched once per call,
+//! and each field has its own loop. The frame fields are `columns`' formulas with
+//! their `if`s as selects (`src/batch/fields.rs`); the geodesic and Duff direction
+//! forms evaluate both emitted hemisphere kernels (`encode_upper` and
+//! `encode_geodesic_lower` / `encode_duff_lower`) and select by the sign bit of z,
+//! the other fields go through their frame and the matrix form. The few inputs
+//! where these formulas would differ from the scalar functions — the geodesic
+//! field within ~1e-9 rad of the south pole, perspective and cube-map directions
+//! with ω ∥ u or `u × ω` outside the normal range, non-finite inputs there — are
+//! flagged per item and recomputed by the scalar function in a second pass over
+//! each block of items, so the main pass stays branch-free and vectorizes.
 //!
 //! ## Layouts
 //!
@@ -55,7 +67,17 @@ use core::marker::PhantomData;
 
 use crate::frame_field::FrameField;
 
+mod fields;
+
 /// A code path of the batch loops.
+///
+/// ```
+/// use s2l2::batch::Level;
+/// // The portable path runs everywhere; the detected level is one the CPU has.
+/// assert!(Level::Portable.is_supported());
+/// assert!(Level::detect().is_supported());
+/// assert_eq!(Level::Avx2Fma.name(), "avx2+fma");
+/// ```
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
 pub enum Level {
     /// The target's baseline instructions (SSE2 on x86-64).
@@ -202,6 +224,17 @@ impl<T> Batch<T> {
     }
 
     /// A given level; [`BatchError::Unsupported`] if this CPU or build lacks it.
+    ///
+    /// ```
+    /// use s2l2::batch::{Batch, BatchError, Level};
+    /// // Every level gives the same bits; forcing one is for testing and timing.
+    /// for level in Level::ALL {
+    ///     match Batch::<f64>::with_level(level) {
+    ///         Ok(b) => assert_eq!(b.level(), level),
+    ///         Err(e) => assert_eq!(e, BatchError::Unsupported(level)),
+    ///     }
+    /// }
+    /// ```
     pub fn with_level(level: Level) -> Result<Self, BatchError> {
         if level.is_supported() {
             Ok(Batch {
@@ -294,9 +327,27 @@ unsafe fn run_avx512<J: Job>(job: J) {
 }
 
 /// A kernel on flattened inputs `a` (frame), `b` (Stokes or S2L2 vector).
+///
+/// A kernel whose fast formula does not hold on a few inputs (`RARE`) flags
+/// them with `rare`; the loops then compute those items with `eval_rare` (the
+/// scalar API) in a second pass over each block, so that the main pass stays
+/// branch-free.
 trait Kern<T, const NA: usize, const NB: usize, const NO: usize>: Copy + Send + Sync {
+    /// Whether `rare` can ever be true.
+    const RARE: bool = false;
     fn eval(&self, a: [T; NA], b: [T; NB]) -> [T; NO];
+    #[inline(always)]
+    fn rare(&self, _a: [T; NA]) -> bool {
+        false
+    }
+    #[inline(always)]
+    fn eval_rare(&self, a: [T; NA], b: [T; NB]) -> [T; NO] {
+        self.eval(a, b)
+    }
 }
+
+/// Items per block of the rare-item pass of the struct-of-arrays loops.
+const RARE_BLOCK: usize = 256;
 
 mod sealed {
     pub trait Sealed {}
@@ -445,15 +496,65 @@ macro_rules! soa_arity {
             $(let $a = &$a[..n];)*
             $(let $b = &$b[..n];)*
             $(let $o = &mut $o[..n];)*
-            for i in 0..n {
-                let y = k.eval([$($a[i]),*], [$($b[i]),*]);
-                $o0[i] = y[0];
-                let mut c = 1;
-                $(
-                    $o[i] = y[c];
-                    c += 1;
-                )*
-                let _ = c;
+            if !K::RARE {
+                $f::body(k, $($a,)* $($b,)* $o0, $($o,)*);
+                return;
+            }
+            let mut start = 0;
+            while start < n {
+                let end = n.min(start + RARE_BLOCK);
+                $(let $a = &$a[start..end];)*
+                $(let $b = &$b[start..end];)*
+                $(let $o = &mut $o[start..end];)*
+                let $o0 = &mut $o0[start..end];
+                $f::body(k, $($a,)* $($b,)* $o0, $($o,)*);
+                let mut any = false;
+                for i in 0..end - start {
+                    any |= k.rare([$($a[i]),*]);
+                }
+                if any {
+                    for i in 0..end - start {
+                        if k.rare([$($a[i]),*]) {
+                            let y = k.eval_rare([$($a[i]),*], [$($b[i]),*]);
+                            $o0[i] = y[0];
+                            let mut c = 1;
+                            $(
+                                $o[i] = y[c];
+                                c += 1;
+                            )*
+                            let _ = c;
+                        }
+                    }
+                }
+                start = end;
+            }
+        }
+
+        mod $f {
+            /// The branch-free pass over equal-length slices.
+            #[inline(always)]
+            #[allow(clippy::too_many_arguments)]
+            pub(super) fn body<T: Copy, K: super::Kern<T, $na, $nb, $no>>(
+                k: &K,
+                $($a: &[T],)*
+                $($b: &[T],)*
+                $o0: &mut [T],
+                $($o: &mut [T],)*
+            ) {
+                let n = $o0.len();
+                $(let $a = &$a[..n];)*
+                $(let $b = &$b[..n];)*
+                $(let $o = &mut $o[..n];)*
+                for i in 0..n {
+                    let y = k.eval([$($a[i]),*], [$($b[i]),*]);
+                    $o0[i] = y[0];
+                    let mut c = 1;
+                    $(
+                        $o[i] = y[c];
+                        c += 1;
+                    )*
+                    let _ = c;
+                }
             }
         }
 
@@ -613,6 +714,23 @@ fn aos_blocks<K, A, B, O, T, const NA: usize, const NB: usize, const NO: usize>(
         for (i, d) in o[start..start + BLOCK].iter_mut().enumerate() {
             *d = O::from_array(core::array::from_fn(|c| lo[c][i]));
         }
+        if K::RARE {
+            let mut any = false;
+            #[allow(clippy::needless_range_loop)] // `i` indexes every component array
+            for i in 0..BLOCK {
+                any |= k.rare(core::array::from_fn(|c| la[c][i]));
+            }
+            if any {
+                for i in 0..BLOCK {
+                    if k.rare(core::array::from_fn(|c| la[c][i])) {
+                        o[start + i] = O::from_array(k.eval_rare(
+                            core::array::from_fn(|c| la[c][i]),
+                            core::array::from_fn(|c| lb[c][i]),
+                        ));
+                    }
+                }
+            }
+        }
         start += BLOCK;
     }
     // The tail, item by item.
@@ -621,7 +739,12 @@ fn aos_blocks<K, A, B, O, T, const NA: usize, const NB: usize, const NO: usize>(
             Some(b) => b[i].as_array(),
             None => core::array::from_fn(|_| a[i].as_array()[0]),
         };
-        o[i] = O::from_array(k.eval(a[i].as_array(), bi));
+        let ai = a[i].as_array();
+        o[i] = O::from_array(if K::RARE && k.rare(ai) {
+            k.eval_rare(ai, bi)
+        } else {
+            k.eval(ai, bi)
+        });
     }
 }
 
@@ -895,32 +1018,9 @@ macro_rules! precision_kernels {
     ($t:ident, $v:ty) => {
         #[allow(clippy::excessive_precision, clippy::unreadable_literal)]
         mod emitted {
-            s2l2_macros::kernels!(
-                precision = $t,
-                sh2(theta_phi, euler, quaternion, matrix),
-                wigner_d2(euler, quaternion, matrix),
-                encode(
-                    theta_phi,
-                    euler,
-                    quaternion,
-                    matrix,
-                    upper,
-                    geodesic_lower,
-                    duff_lower
-                ),
-                decode(
-                    theta_phi,
-                    euler,
-                    quaternion,
-                    matrix,
-                    upper,
-                    geodesic_lower,
-                    duff_lower
-                ),
-                math = crate::math,
-                inline = always
-            );
+            crate::raw::all_kernels!($t, inline = always);
         }
+        use super::fields::{sel, Frames};
         use crate::frame_field::FrameField;
         use emitted as e;
 
@@ -1006,32 +1106,99 @@ macro_rules! precision_kernels {
             w, r
         ));
 
+        /// The frame of a field (the branch-free formulas of [`super::fields`]).
         #[derive(Clone, Copy)]
-        pub(super) struct Field(pub(super) FrameField);
-        impl super::Kern<$t, 3, 0, 9> for Field {
+        pub(super) struct Field<F>(pub(super) F);
+        impl<F: Frames<$t>> super::Kern<$t, 3, 0, 9> for Field<F> {
+            const RARE: bool = F::RARE;
             #[inline(always)]
             fn eval(&self, w: [$t; 3], _: [$t; 0]) -> [$t; 9] {
-                flat!($t, 9, self.0.columns(w))
+                flat!($t, 9, self.0.cols(w))
+            }
+            #[inline(always)]
+            fn rare(&self, w: [$t; 3]) -> bool {
+                self.0.rare(w)
+            }
+            fn eval_rare(&self, w: [$t; 3], _: [$t; 0]) -> [$t; 9] {
+                flat!($t, 9, self.0.field().columns(w))
             }
         }
 
+        /// Encode in a field's frames through the matrix form (as
+        /// `representation::encode_direction` for the fields other than geodesic and Duff).
         #[derive(Clone, Copy)]
-        pub(super) struct EncodeDirection(pub(super) FrameField);
-        impl super::Kern<$t, 3, 4, 12> for EncodeDirection {
+        pub(super) struct EncodeFrame<F>(pub(super) F);
+        impl<F: Frames<$t>> super::Kern<$t, 3, 4, 12> for EncodeFrame<F> {
+            const RARE: bool = F::RARE;
             #[inline(always)]
             fn eval(&self, w: [$t; 3], s: [$t; 4]) -> [$t; 12] {
-                crate::representation::encode_direction(<$v>::from_array(w), self.0, s)
+                e::encode_matrix(self.0.cols(w), s)
+            }
+            #[inline(always)]
+            fn rare(&self, w: [$t; 3]) -> bool {
+                self.0.rare(w)
+            }
+            fn eval_rare(&self, w: [$t; 3], s: [$t; 4]) -> [$t; 12] {
+                crate::representation::encode_direction(<$v>::from_array(w), self.0.field(), s)
             }
         }
 
+        /// Decode through the matrix form.
         #[derive(Clone, Copy)]
-        pub(super) struct DecodeDirection(pub(super) FrameField);
-        impl super::Kern<$t, 3, 12, 4> for DecodeDirection {
+        pub(super) struct DecodeFrame<F>(pub(super) F);
+        impl<F: Frames<$t>> super::Kern<$t, 3, 12, 4> for DecodeFrame<F> {
+            const RARE: bool = F::RARE;
             #[inline(always)]
             fn eval(&self, w: [$t; 3], r: [$t; 12]) -> [$t; 4] {
-                crate::representation::decode_direction(<$v>::from_array(w), self.0, r)
+                e::decode_matrix(self.0.cols(w), r)
+            }
+            #[inline(always)]
+            fn rare(&self, w: [$t; 3]) -> bool {
+                self.0.rare(w)
+            }
+            fn eval_rare(&self, w: [$t; 3], r: [$t; 12]) -> [$t; 4] {
+                crate::representation::decode_direction(<$v>::from_array(w), self.0.field(), r)
             }
         }
+
+        /// Whether the geodesic direction forms leave the emitted lower-hemisphere
+        /// kernel for the frame path (as `representation::field_kernel`: within
+        /// ~1e-9 rad of the south pole, and NaN x or y, on the lower hemisphere).
+        #[inline(always)]
+        #[allow(clippy::neg_cmp_op_on_partial_ord)] // NaN must count as rare
+        fn geodesic_rare(w: [$t; 3]) -> bool {
+            w[2].is_sign_negative() && !(w[0] * w[0] + w[1] * w[1] > 1e-18)
+        }
+
+        /// Both hemispheres' emitted kernels, selected per item by the sign bit of z
+        /// (`upper` for z ≥ +0, `lower` for z ≤ −0).
+        macro_rules! hemispheres {
+            ($name:ident, $nb:literal, $no:literal, $upper:ident, $lower:ident, $field:ident, $scalar:ident, $rare:expr) => {
+                #[derive(Clone, Copy)]
+                pub(super) struct $name;
+                impl super::Kern<$t, 3, $nb, $no> for $name {
+                    const RARE: bool = $rare;
+                    #[inline(always)]
+                    fn eval(&self, w: [$t; 3], x: [$t; $nb]) -> [$t; $no] {
+                        let lower = w[2].is_sign_negative();
+                        let u = e::$upper(w, x);
+                        let l = e::$lower(w, x);
+                        core::array::from_fn(|i| sel(lower, l[i], u[i]))
+                    }
+                    #[inline(always)]
+                    fn rare(&self, w: [$t; 3]) -> bool {
+                        $rare && geodesic_rare(w)
+                    }
+                    fn eval_rare(&self, w: [$t; 3], x: [$t; $nb]) -> [$t; $no] {
+                        crate::representation::$scalar(<$v>::from_array(w), FrameField::$field, x)
+                    }
+                }
+            };
+        }
+        hemispheres!(EncodeGeodesic, 4, 12, encode_upper, encode_geodesic_lower, Geodesic, encode_direction, true);
+        hemispheres!(EncodeDuff, 4, 12, encode_upper, encode_duff_lower, Duff, encode_direction, false);
+        hemispheres!(DecodeGeodesic, 12, 4, decode_upper, decode_geodesic_lower, Geodesic, decode_direction, true);
+        hemispheres!(DecodeDuff, 12, 4, decode_upper, decode_duff_lower, Duff, decode_direction, false);
     };
 }
 
@@ -1101,6 +1268,61 @@ macro_rules! two_inputs {
     };
 }
 
+/// Runs `$body` with `$g` bound to the batch formula of `$field` (the match on
+/// the field is made once per call, outside the loop).
+macro_rules! by_field {
+    ($field:expr, $t:ident, |$g:ident| $body:expr) => {
+        match $field {
+            FrameField::ThetaPhi => {
+                let $g = fields::ThetaPhi;
+                $body
+            }
+            FrameField::PhiTheta => {
+                let $g = fields::PhiTheta;
+                $body
+            }
+            FrameField::Geodesic => {
+                let $g = fields::Geodesic;
+                $body
+            }
+            FrameField::Duff => {
+                let $g = fields::Duff;
+                $body
+            }
+            FrameField::Perspective { up } => {
+                let $g = fields::Perspective::<$t>::new(up);
+                $body
+            }
+            FrameField::CubeMap => {
+                let $g = fields::CubeMap;
+                $body
+            }
+        }
+    };
+}
+
+/// Runs `$body` with `$kv` bound to the direction-plus-field kernel of `$field`:
+/// the two emitted hemisphere kernels for the geodesic and Duff fields (as
+/// `representation::encode_direction`), the field's frame and the matrix form otherwise.
+macro_rules! by_direction {
+    ($field:expr, $t:ident, $k:ident, $geo:ident, $duff:ident, $frame:ident, |$kv:ident| $body:expr) => {
+        match $field {
+            FrameField::Geodesic => {
+                let $kv = $k::$geo;
+                $body
+            }
+            FrameField::Duff => {
+                let $kv = $k::$duff;
+                $body
+            }
+            other => by_field!(other, $t, |g| {
+                let $kv = $k::$frame(g);
+                $body
+            }),
+        }
+    };
+}
+
 macro_rules! batch_methods {
     ($t:ident, $k:ident) => {
         impl Batch<$t> {
@@ -1149,6 +1371,20 @@ macro_rules! batch_methods {
 
             /// The frames of `field` at unit directions (as [`FrameField::columns`]).
             /// Struct of arrays: `w` is 3 slices, `f` 9 (column by column).
+            ///
+            /// ```
+            /// use s2l2::{batch::Batch, FrameField};
+            #[doc = concat!("let (x, y, z) = ([0.0", stringify!($t), ", 0.6], [0.0, 0.0], [1.0, -0.8]);")]
+            #[doc = concat!("let mut f: [Vec<", stringify!($t), ">; 9] = Default::default();")]
+            /// f.iter_mut().for_each(|c| c.resize(2, 0.0));
+            /// let [a, b, c, d, e, g, h, i, j] = &mut f;
+            #[doc = concat!("Batch::<", stringify!($t), ">::new()")]
+            ///     .frame_field_soa(FrameField::Geodesic, [&x, &y, &z], [a, b, c, d, e, g, h, i, j])?;
+            /// // Item 1 is column by column the scalar frame at (0.6, 0, −0.8).
+            /// let want = FrameField::Geodesic.columns([x[1], y[1], z[1]]);
+            /// assert!((0..9).all(|k| f[k][1] == want[k / 3][k % 3]));
+            /// # Ok::<(), s2l2::batch::BatchError>(())
+            /// ```
             pub fn frame_field_soa(
                 &self,
                 field: FrameField,
@@ -1158,11 +1394,21 @@ macro_rules! batch_methods {
                 let n = first(&lens(&w));
                 check(n, "w", &lens(&w))?;
                 check(n, "f", &f.each_ref().map(|s| s.len()))?;
-                self.exec(Soa { k: $k::Field(field), a: w, b: [], o: f });
+                by_field!(field, $t, |g| self.exec(Soa { k: $k::Field(g), a: w, b: [], o: f }));
                 Ok(())
             }
 
             /// The frames of `field` at unit directions. Array of structs.
+            ///
+            /// ```
+            /// use s2l2::{batch::Batch, FrameField};
+            #[doc = concat!("let w = [[0.0", stringify!($t), ", 0.0, -1.0], [0.6, 0.0, 0.8]];")]
+            #[doc = concat!("let mut f = [[[0.0", stringify!($t), "; 3]; 3]; 2];")]
+            #[doc = concat!("Batch::<", stringify!($t), ">::new().frame_field(FrameField::Duff, &w, &mut f)?;")]
+            /// assert_eq!(f[0], FrameField::Duff.columns(w[0])); // the south pole, as Mitsuba
+            /// assert_eq!(f[1][2], w[1]); // the third column is ω
+            /// # Ok::<(), s2l2::batch::BatchError>(())
+            /// ```
             pub fn frame_field<V: AsArray<$t, 3>>(
                 &self,
                 field: FrameField,
@@ -1170,7 +1416,7 @@ macro_rules! batch_methods {
                 f: &mut [[[$t; 3]; 3]],
             ) -> Result<(), BatchError> {
                 check(w.len(), "f", &[f.len()])?;
-                self.exec(Aos1 { k: $k::Field(field), a: w, o: f, _t: PhantomData });
+                by_field!(field, $t, |g| self.exec(Aos1 { k: $k::Field(g), a: w, o: f, _t: PhantomData }));
                 Ok(())
             }
 
@@ -1187,11 +1433,23 @@ macro_rules! batch_methods {
                 check(n, "w", &lens(&w))?;
                 check(n, "s", &lens(&s))?;
                 check(n, "r", &r.each_ref().map(|x| x.len()))?;
-                self.exec(Soa { k: $k::EncodeDirection(field), a: w, b: s, o: r });
+                by_direction!(field, $t, $k, EncodeGeodesic, EncodeDuff, EncodeFrame, |k| self.exec(Soa { k, a: w, b: s, o: r }));
                 Ok(())
             }
 
             /// S2L2 encode in the frames of `field` at unit directions. Array of structs.
+            ///
+            /// ```
+            /// use s2l2::{batch::Batch, FrameField};
+            #[doc = concat!("let w = [[0.0", stringify!($t), ", 0.0, 1.0], [0.0, 0.0, -1.0]];")]
+            #[doc = concat!("let s = [[1.0", stringify!($t), ", 0.5, 0.0, 0.1]; 2];")]
+            #[doc = concat!("let mut r = [[0.0", stringify!($t), "; 12]; 2];")]
+            #[doc = concat!("Batch::<", stringify!($t), ">::new().encode_direction(FrameField::CubeMap, &w, &s, &mut r)?;")]
+            /// // The cube map's frame, then the matrix form (as `representation::encode_direction`).
+            #[doc = concat!("let want = s2l2::raw::", stringify!($t), "::encode_matrix(FrameField::CubeMap.columns(w[1]), s[1]);")]
+            /// assert_eq!(r[1], want);
+            /// # Ok::<(), s2l2::batch::BatchError>(())
+            /// ```
             pub fn encode_direction<V: AsArray<$t, 3>>(
                 &self,
                 field: FrameField,
@@ -1201,7 +1459,7 @@ macro_rules! batch_methods {
             ) -> Result<(), BatchError> {
                 check(w.len(), "s", &[s.len()])?;
                 check(w.len(), "r", &[r.len()])?;
-                self.exec(Aos2 { k: $k::EncodeDirection(field), a: w, b: s, o: r, _t: PhantomData });
+                by_direction!(field, $t, $k, EncodeGeodesic, EncodeDuff, EncodeFrame, |k| self.exec(Aos2 { k, a: w, b: s, o: r, _t: PhantomData }));
                 Ok(())
             }
 
@@ -1218,11 +1476,24 @@ macro_rules! batch_methods {
                 check(n, "w", &lens(&w))?;
                 check(n, "r", &lens(&r))?;
                 check(n, "s", &s.each_ref().map(|x| x.len()))?;
-                self.exec(Soa { k: $k::DecodeDirection(field), a: w, b: r, o: s });
+                by_direction!(field, $t, $k, DecodeGeodesic, DecodeDuff, DecodeFrame, |k| self.exec(Soa { k, a: w, b: r, o: s }));
                 Ok(())
             }
 
             /// S2L2 decode into the frames of `field` at unit directions. Array of structs.
+            ///
+            /// ```
+            /// use s2l2::{batch::Batch, FrameField};
+            #[doc = concat!("let w = [[0.0", stringify!($t), ", 0.6, -0.8]];")]
+            #[doc = concat!("let s = [[1.0", stringify!($t), ", 0.25, -0.5, 0.1]];")]
+            #[doc = concat!("let (mut r, mut back) = ([[0.0", stringify!($t), "; 12]], [[0.0; 4]]);")]
+            #[doc = concat!("let bt = Batch::<", stringify!($t), ">::new();")]
+            /// bt.encode_direction(FrameField::ThetaPhi, &w, &s, &mut r)?;
+            /// bt.decode_direction(FrameField::ThetaPhi, &w, &r, &mut back)?;
+            /// // Decoding in the same frames inverts the encode (Eq. 18).
+            /// assert!((0..4).all(|k| (back[0][k] - s[0][k]).abs() < 1e-6));
+            /// # Ok::<(), s2l2::batch::BatchError>(())
+            /// ```
             pub fn decode_direction<V: AsArray<$t, 3>>(
                 &self,
                 field: FrameField,
@@ -1232,7 +1503,7 @@ macro_rules! batch_methods {
             ) -> Result<(), BatchError> {
                 check(w.len(), "r", &[r.len()])?;
                 check(w.len(), "s", &[s.len()])?;
-                self.exec(Aos2 { k: $k::DecodeDirection(field), a: w, b: r, o: s, _t: PhantomData });
+                by_direction!(field, $t, $k, DecodeGeodesic, DecodeDuff, DecodeFrame, |k| self.exec(Aos2 { k, a: w, b: r, o: s, _t: PhantomData }));
                 Ok(())
             }
         }

@@ -40,16 +40,46 @@
 //! −z, with `u = −ŷ`), so six Mitsuba renders with these cameras, concatenated, are a cube map
 //! in its standard field. A direction belongs to the face of its largest |component|; ties go
 //! to the ±z faces first (as [`FrameField::CubeMap`]), then to ±x.
+//!
+//! ```
+//! use s2l2::envmap::mapping::Mapping;
+//! // Every texel centre in the mapped region maps to a direction and back to itself.
+//! for (m, w, h) in [(Mapping::Equirect, 16, 8), (Mapping::CubeMap, 24, 4),
+//!     (Mapping::MirrorBall, 8, 8), (Mapping::Octahedral, 8, 8), (Mapping::Hemispheres, 16, 8)] {
+//!     for (i, j) in (0..w).flat_map(|i| (0..h).map(move |j| (i, j))) {
+//!         let Some(d) = m.texel_direction(w, h, i, j) else { continue };
+//!         let [x, y] = m.pixel(w, h, d).unwrap();
+//!         assert!((x - i as f64 - 0.5).abs() < 1e-12 && (y - j as f64 - 0.5).abs() < 1e-12);
+//!     }
+//! }
+//! ```
 
 use core::fmt;
 
 use crate::frame_field::FrameField;
 
 /// A unit direction (f64).
+///
+/// ```
+/// use s2l2::envmap::mapping::{Dir, Mapping};
+/// // The top edge of an equirectangular map looks at +ẑ; every direction is unit.
+/// let d: Dir = Mapping::Equirect.direction(8, 4, 3.0, 0.0).unwrap();
+/// assert_eq!(d, [0.0, 0.0, 1.0]);
+/// let e: Dir = Mapping::Octahedral.direction(8, 8, 1.3, 2.9).unwrap();
+/// assert!((e.iter().map(|c| c * c).sum::<f64>() - 1.0).abs() < 1e-15);
+/// ```
 pub type Dir = [f64; 3];
 
 /// The direction of travel `ω = −d` of the light seen along the viewing direction `d`: the
 /// one place where mappings (indexed by `d`) meet frame fields (evaluated at ω).
+///
+/// ```
+/// use s2l2::envmap::mapping::{travel, MapSpec, Mapping};
+/// let d = [0.6, 0.0, 0.8];
+/// assert_eq!(travel(d), [-0.6, 0.0, -0.8]);
+/// // The third axis of a texel's Stokes frame is the travel direction, not d.
+/// assert_eq!(MapSpec::standard(Mapping::Octahedral).frame(d)[2], travel(d));
+/// ```
 #[inline]
 #[must_use]
 pub fn travel(d: Dir) -> Dir {
@@ -59,6 +89,17 @@ pub fn travel(d: Dir) -> Dir {
 /// A perspective camera at the origin: Mitsuba 3's `perspective` sensor with
 /// `to_world = look_at(0, forward, up)`, `fov_axis = x`; the aspect ratio is the image's
 /// `w / h`, as Mitsuba's film.
+///
+/// ```
+/// use s2l2::envmap::mapping::{Camera, Mapping};
+/// // Looking along +x̂ with +ẑ up: the image's right is forward × up = −ŷ.
+/// let cam = Camera { forward: [1.0, 0.0, 0.0], up: [0.0, 0.0, 1.0], fov_deg: 90.0 };
+/// let m = Mapping::Perspective(cam);
+/// assert_eq!(m.direction(4, 2, 2.0, 1.0), Some([1.0, 0.0, 0.0])); // the centre
+/// let r = m.direction(4, 2, 4.0, 1.0).unwrap(); // the right edge, 45° off
+/// let s = 0.5_f64.sqrt();
+/// assert!((r[0] - s).abs() < 1e-15 && (r[1] + s).abs() < 1e-15 && r[2] == 0.0);
+/// ```
 #[derive(Clone, Copy, Debug, PartialEq)]
 #[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
 pub struct Camera {
@@ -106,6 +147,18 @@ impl Camera {
 
     /// The camera's orthonormal up vector `up′` (the y axis of Mitsuba's camera; the up
     /// vector of its Stokes frames).
+    ///
+    /// ```
+    /// use s2l2::envmap::mapping::Camera;
+    /// // An up vector tilted towards forward is made orthogonal to it.
+    /// let cam = Camera { forward: [1.0, 0.0, 0.0], up: [1.0, 0.0, 1.0], fov_deg: 60.0 };
+    /// assert_eq!(cam.true_up(), [0.0, 0.0, 1.0]);
+    /// let c = Camera { forward: [0.3, -1.0, 0.2], up: [0.1, 0.2, 1.0], fov_deg: 60.0 };
+    /// let u = c.true_up();
+    /// let dot = |a: [f64; 3], b: [f64; 3]| a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
+    /// assert!(dot(u, c.forward).abs() < 1e-15 && (dot(u, u) - 1.0).abs() < 1e-15);
+    /// assert!(dot(u, c.up) > 0.0);
+    /// ```
     #[must_use]
     pub fn true_up(&self) -> Dir {
         self.basis().u
@@ -136,6 +189,16 @@ impl Camera {
 }
 
 /// A spherical mapping (see the module table).
+///
+/// ```
+/// use s2l2::envmap::mapping::Mapping;
+/// // Equirectangular: φ grows to the right from x = 0, θ down from +ẑ; x = w/4 looks at +ŷ.
+/// let d = Mapping::Equirect.direction(16, 8, 4.0, 4.0).unwrap();
+/// assert!(d[0].abs() < 1e-15 && (d[1] - 1.0).abs() < 1e-15 && d[2].abs() < 1e-15);
+/// // Octahedral: the centre looks at −ẑ, the four corners at +ẑ.
+/// assert_eq!(Mapping::Octahedral.direction(8, 8, 4.0, 4.0), Some([0.0, 0.0, -1.0]));
+/// assert_eq!(Mapping::Octahedral.direction(8, 8, 0.0, 8.0), Some([0.0, 0.0, 1.0]));
+/// ```
 #[derive(Clone, Copy, Debug, PartialEq)]
 #[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
 pub enum Mapping {
@@ -154,6 +217,16 @@ pub enum Mapping {
 }
 
 /// Why a mapping, a size or a spec is not acceptable.
+///
+/// ```
+/// use s2l2::envmap::mapping::{Camera, MapSpec, Mapping, MappingError};
+/// assert!(matches!(Mapping::CubeMap.check_size(12, 3), Err(MappingError::Size(_))));
+/// let cam = Camera { forward: [0.0, 0.0, 1.0], up: [0.0, 0.0, 2.0], fov_deg: 90.0 };
+/// let e = Mapping::Perspective(cam).check_size(4, 4).unwrap_err();
+/// assert_eq!(e, MappingError::Camera("up is parallel to forward (or zero)".into()));
+/// let e = MapSpec::parse("fisheye").unwrap_err();
+/// assert!(matches!(e, MappingError::Spec(_)) && e.to_string().contains("unknown mapping"));
+/// ```
 #[derive(Clone, Debug, PartialEq)]
 pub enum MappingError {
     /// The image size does not fit the mapping.
@@ -212,6 +285,15 @@ pub(super) const FACES: [Basis; 6] = [
 ];
 
 /// The cube face of a direction (0…5 = +x, −x, +y, −y, +z, −z); ties go to ±z, then ±x.
+///
+/// ```
+/// use s2l2::envmap::mapping::cube_face;
+/// assert_eq!(cube_face([1.0, 0.0, 0.0]), 0); // +x
+/// assert_eq!(cube_face([0.2, -0.9, 0.3]), 3); // −y
+/// assert_eq!(cube_face([0.0, 0.0, -1.0]), 5); // −z
+/// assert_eq!(cube_face([0.5, -0.5, 0.5]), 4); // a corner: ±z first …
+/// assert_eq!(cube_face([-0.5, 0.5, 0.0]), 1); // … then ±x
+/// ```
 #[must_use]
 pub fn cube_face(d: Dir) -> usize {
     let (ax, ay, az) = (d[0].abs(), d[1].abs(), d[2].abs());
@@ -235,6 +317,17 @@ pub fn cube_face(d: Dir) -> usize {
 }
 
 /// The up vector of cube face `k` (its camera's up, the `u` of Eq. 34 for that face).
+///
+/// ```
+/// use s2l2::envmap::mapping::{cube_face, cube_face_up, travel};
+/// use s2l2::FrameField;
+/// assert_eq!(cube_face_up(4), [0.0, 1.0, 0.0]); // the +z face: up +ŷ
+/// // Each face's perspective field is the cube-map field (Eq. 34) of the travel direction.
+/// for d in [[0.3, -0.2, 0.93], [0.1, 0.3, -0.95], [-0.9, 0.2, 0.39], [0.2, 0.9, -0.39]] {
+///     let persp = FrameField::Perspective { up: cube_face_up(cube_face(d)) };
+///     assert_eq!(persp.columns(travel(d)), FrameField::CubeMap.columns(travel(d)));
+/// }
+/// ```
 #[must_use]
 pub fn cube_face_up(k: usize) -> Dir {
     FACES[k.min(5)].u
@@ -242,6 +335,17 @@ pub fn cube_face_up(k: usize) -> Dir {
 
 impl Mapping {
     /// The standard frame field of the mapping (Appendix E; θφ for the equirectangular map).
+    ///
+    /// ```
+    /// use s2l2::envmap::mapping::{Camera, Mapping};
+    /// use s2l2::FrameField;
+    /// assert_eq!(Mapping::Equirect.standard_field(), FrameField::ThetaPhi);
+    /// assert_eq!(Mapping::MirrorBall.standard_field(), FrameField::Geodesic);
+    /// // A perspective image: Eq. 33 with the camera's orthogonalized up.
+    /// let cam = Camera { forward: [1.0, 0.0, 0.0], up: [1.0, 0.0, 1.0], fov_deg: 60.0 };
+    /// let up = [0.0, 0.0, 1.0];
+    /// assert_eq!(Mapping::Perspective(cam).standard_field(), FrameField::Perspective { up });
+    /// ```
     #[must_use]
     pub fn standard_field(&self) -> FrameField {
         match self {
@@ -255,6 +359,16 @@ impl Mapping {
 
     /// Checks that a `w × h` image fits the mapping (cube map `6n × n`, hemispheres `2n × n`,
     /// non-zero sizes) and that a camera is valid.
+    ///
+    /// ```
+    /// use s2l2::envmap::mapping::Mapping;
+    /// assert!(Mapping::CubeMap.check_size(12, 2).is_ok()); // 6n × n
+    /// assert!(Mapping::CubeMap.check_size(12, 3).is_err());
+    /// assert!(Mapping::Hemispheres.check_size(8, 4).is_ok()); // 2n × n
+    /// assert!(Mapping::Hemispheres.check_size(8, 8).is_err());
+    /// assert!(Mapping::Equirect.check_size(7, 3).is_ok());
+    /// assert!(Mapping::Equirect.check_size(0, 3).is_err());
+    /// ```
     pub fn check_size(&self, w: usize, h: usize) -> Result<(), MappingError> {
         if w == 0 || h == 0 {
             return Err(MappingError::Size(format!("size {w}x{h} is empty")));
@@ -273,12 +387,32 @@ impl Mapping {
 
     /// The viewing direction at continuous image coordinates `(x, y)` of a `w × h` image, or
     /// `None` outside the mapped region (outside `[0, w] × [0, h]`, or outside a disc).
+    ///
+    /// ```
+    /// use s2l2::envmap::mapping::Mapping;
+    /// // A mirror ball: the centre looks back at the camera (−ẑ), the rim behind the ball.
+    /// let ball = Mapping::MirrorBall;
+    /// assert_eq!(ball.direction(8, 8, 4.0, 4.0), Some([0.0, 0.0, -1.0]));
+    /// assert_eq!(ball.direction(8, 8, 4.0, 0.0), Some([0.0, 0.0, 1.0]));
+    /// assert_eq!(ball.direction(8, 8, 0.5, 0.5), None); // outside the disc
+    /// assert_eq!(Mapping::Equirect.direction(8, 4, 8.5, 1.0), None); // outside the image
+    /// ```
     #[must_use]
     pub fn direction(&self, w: usize, h: usize, x: f64, y: f64) -> Option<Dir> {
         Sampler::new(*self, w, h).direction(x, y)
     }
 
     /// The viewing direction at the centre of pixel `(i, j)`.
+    ///
+    /// ```
+    /// use s2l2::envmap::mapping::Mapping;
+    /// // A 6 × 1 cube map: texel k's centre is the centre of face k (+x, −x, +y, −y, +z, −z).
+    /// let faces = [[1.0, 0.0, 0.0], [-1.0, 0.0, 0.0], [0.0, 1.0, 0.0],
+    ///              [0.0, -1.0, 0.0], [0.0, 0.0, 1.0], [0.0, 0.0, -1.0]];
+    /// for (k, f) in faces.into_iter().enumerate() {
+    ///     assert_eq!(Mapping::CubeMap.texel_direction(6, 1, k, 0), Some(f));
+    /// }
+    /// ```
     #[must_use]
     pub fn texel_direction(&self, w: usize, h: usize, i: usize, j: usize) -> Option<Dir> {
         self.direction(w, h, i as f64 + 0.5, j as f64 + 0.5)
@@ -289,6 +423,16 @@ impl Mapping {
     /// finite. Total for the spherical mappings; at their singular points it returns one
     /// fixed point: the equirectangular poles `x = 0`, the mirror ball's `d = +ẑ` the top of
     /// the rim.
+    ///
+    /// ```
+    /// use s2l2::envmap::mapping::{Camera, Mapping};
+    /// assert_eq!(Mapping::Equirect.pixel(8, 4, [0.0, 0.0, -1.0]), Some([0.0, 4.0])); // pole
+    /// assert_eq!(Mapping::MirrorBall.pixel(8, 8, [0.0, 0.0, 1.0]), Some([4.0, 0.0])); // rim top
+    /// let cam = Camera { forward: [1.0, 0.0, 0.0], up: [0.0, 0.0, 1.0], fov_deg: 90.0 };
+    /// assert_eq!(Mapping::Perspective(cam).pixel(4, 4, [1.0, 0.0, 0.0]), Some([2.0, 2.0]));
+    /// assert_eq!(Mapping::Perspective(cam).pixel(4, 4, [-1.0, 0.0, 0.0]), None); // behind
+    /// assert_eq!(Mapping::Octahedral.pixel(8, 8, [f64::NAN, 0.0, 1.0]), None);
+    /// ```
     #[must_use]
     pub fn pixel(&self, w: usize, h: usize, d: Dir) -> Option<[f64; 2]> {
         Sampler::new(*self, w, h).pixel(d)
@@ -302,6 +446,17 @@ impl Mapping {
     /// the direction of the tap's centre on the sample face's extended plane. Octahedral:
     /// the fold's mirror symmetry across each edge. Discs: taps whose centre is outside the
     /// disc (or in the other disc) are dropped. Perspective: taps outside are dropped.
+    ///
+    /// ```
+    /// use s2l2::envmap::mapping::Mapping;
+    /// let (eq, p) = (Mapping::Equirect, [0.2, 0.7]); // an 8 × 4 map, near the top-left corner
+    /// assert_eq!(eq.tap(8, 4, p, -1, 0), Some((7, 0))); // columns wrap at the seam φ = 0
+    /// assert_eq!(eq.tap(8, 4, p, -1, -1), Some((3, 0))); // across the pole: column i + w/2
+    /// assert_eq!(eq.tap(8, 4, p, 0, -2), None);
+    /// // Octahedral: mirrored about the edge's midpoint, (−1, v) ~ (−1, −v).
+    /// assert_eq!(Mapping::Octahedral.tap(4, 4, [0.3, 1.5], -1, 1), Some((0, 2)));
+    /// assert_eq!(Mapping::MirrorBall.tap(8, 8, [1.0, 1.0], 0, 0), None); // outside the disc
+    /// ```
     #[must_use]
     pub fn tap(&self, w: usize, h: usize, p: [f64; 2], i: i64, j: i64) -> Option<(usize, usize)> {
         let (wi, hi) = (w as i64, h as i64);
@@ -367,6 +522,15 @@ impl Mapping {
     }
 
     /// The name used in spec strings.
+    ///
+    /// ```
+    /// use s2l2::envmap::mapping::{MapSpec, Mapping};
+    /// assert_eq!(Mapping::CubeMap.name(), "cube");
+    /// for m in [Mapping::Equirect, Mapping::CubeMap, Mapping::MirrorBall, Mapping::Octahedral,
+    ///           Mapping::Hemispheres] {
+    ///     assert_eq!(MapSpec::parse(m.name()), Ok(MapSpec::standard(m)));
+    /// }
+    /// ```
     #[must_use]
     pub fn name(&self) -> &'static str {
         match self {
@@ -383,6 +547,16 @@ impl Mapping {
 /// A mapping prepared for one image size: the formulas of [`Mapping::direction`] and
 /// [`Mapping::pixel`] (which call it) with the per-image constants computed once (the
 /// resampler keeps one per image).
+///
+/// ```
+/// use s2l2::envmap::mapping::{Mapping, Sampler};
+/// let s = Sampler::new(Mapping::Hemispheres, 16, 8);
+/// let (x, y) = (11.3, 2.6); // in the right disc, d_z < 0
+/// let d = s.direction(x, y).unwrap();
+/// assert!(d[2] < 0.0 && Some(d) == Mapping::Hemispheres.direction(16, 8, x, y));
+/// let [px, py] = s.pixel(d).unwrap();
+/// assert!((px - x).abs() < 1e-12 && (py - y).abs() < 1e-12);
+/// ```
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Sampler {
     mapping: Mapping,
@@ -395,6 +569,16 @@ pub struct Sampler {
 
 impl Sampler {
     /// Prepares `mapping` for a `w × h` image.
+    ///
+    /// ```
+    /// use s2l2::envmap::mapping::{Camera, Mapping, Sampler};
+    /// // A 6 × 4 image: the vertical half-angle is tan(fov/2) · h/w (aspect w/h, as Mitsuba).
+    /// let cam = Camera { forward: [0.0, 3.0, 0.0], up: [0.0, 0.0, 1.0], fov_deg: 90.0 };
+    /// let s = Sampler::new(Mapping::Perspective(cam), 6, 4);
+    /// assert_eq!(s.direction(3.0, 2.0), Some([0.0, 1.0, 0.0])); // the centre looks forward
+    /// let top = s.direction(3.0, 0.0).unwrap();
+    /// assert!((top[2] / top[1] - 4.0 / 6.0).abs() < 1e-15);
+    /// ```
     #[must_use]
     pub fn new(mapping: Mapping, w: usize, h: usize) -> Self {
         let (wf, hf) = (w as f64, h as f64);
@@ -413,6 +597,16 @@ impl Sampler {
     }
 
     /// [`Mapping::direction`].
+    ///
+    /// ```
+    /// use s2l2::envmap::mapping::{Mapping, Sampler};
+    /// // The left disc of a hemispheres map is seen from +ẑ: centre +ẑ, right +x̂, up +ŷ.
+    /// let s = Sampler::new(Mapping::Hemispheres, 8, 4);
+    /// assert_eq!(s.direction(2.0, 2.0), Some([0.0, 0.0, 1.0]));
+    /// assert_eq!(s.direction(4.0, 2.0), Some([1.0, 0.0, 0.0]));
+    /// assert_eq!(s.direction(2.0, 0.0), Some([0.0, 1.0, 0.0]));
+    /// assert_eq!(s.direction(6.0, 0.0), Some([0.0, -1.0, -0.0])); // right disc: up −ŷ
+    /// ```
     #[inline]
     #[must_use]
     pub fn direction(&self, x: f64, y: f64) -> Option<Dir> {
@@ -477,6 +671,16 @@ impl Sampler {
     }
 
     /// [`Mapping::pixel`].
+    ///
+    /// ```
+    /// use s2l2::envmap::mapping::{Mapping, Sampler};
+    /// // Octahedral: a direction and its pixel, both ways (here in the outer, d_z > 0 part).
+    /// let s = Sampler::new(Mapping::Octahedral, 8, 8);
+    /// let d = s.direction(0.9, 6.5).unwrap();
+    /// let [x, y] = s.pixel(d).unwrap();
+    /// assert!(d[2] > 0.0 && (x - 0.9).abs() < 1e-12 && (y - 6.5).abs() < 1e-12);
+    /// assert_eq!(s.pixel([0.0, 0.0, -1.0]), Some([4.0, 4.0])); // −ẑ: the centre
+    /// ```
     #[inline]
     #[must_use]
     pub fn pixel(&self, d: Dir) -> Option<[f64; 2]> {
@@ -571,6 +775,16 @@ fn plane(b: Basis, a: f64, v: f64) -> Dir {
 
 /// A mapping together with the frame field its Stokes vectors are written in; spec string
 /// `MAPPING[/KEY=VALUE…][:FIELD]` (see [`MapSpec::parse`]).
+///
+/// ```
+/// use s2l2::envmap::mapping::MapSpec;
+/// use s2l2::FrameField;
+/// let s: MapSpec = "perspective/forward=0,1,0/fov=60:duff".parse().unwrap();
+/// assert_eq!(s.field, FrameField::Duff);
+/// // Display writes the canonical spec, which parses back to the same spec.
+/// assert_eq!(s.to_string(), "perspective/forward=0,1,0/up=0,0,1/fov=60:duff");
+/// assert_eq!(MapSpec::parse(&s.to_string()), Ok(s));
+/// ```
 #[derive(Clone, Copy, Debug, PartialEq)]
 #[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
 pub struct MapSpec {
@@ -582,6 +796,15 @@ pub struct MapSpec {
 
 impl MapSpec {
     /// The mapping in its standard frame field.
+    ///
+    /// ```
+    /// use s2l2::envmap::mapping::{MapSpec, Mapping};
+    /// let ball = MapSpec::standard(Mapping::MirrorBall);
+    /// assert_eq!(ball.field, Mapping::MirrorBall.standard_field());
+    /// // At the ball's centre (d = −ẑ, travel ω = +ẑ) the geodesic frame is the global frame.
+    /// let id = [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]];
+    /// assert_eq!(ball.frame([0.0, 0.0, -1.0]), id);
+    /// ```
     #[must_use]
     pub fn standard(mapping: Mapping) -> Self {
         Self {
@@ -592,6 +815,15 @@ impl MapSpec {
 
     /// The Stokes frame columns `[x̂, ŷ, ω]` of the texel at viewing direction `d`:
     /// `field.columns(−d)`.
+    ///
+    /// ```
+    /// use s2l2::envmap::mapping::{Camera, MapSpec, Mapping};
+    /// // A perspective image in its standard field: at the centre x̂ is the image's right
+    /// // (forward × up), ŷ its up, and the third axis the travel direction −forward.
+    /// let cam = Camera { forward: [1.0, 0.0, 0.0], up: [0.0, 0.0, 1.0], fov_deg: 90.0 };
+    /// let f = MapSpec::standard(Mapping::Perspective(cam)).frame([1.0, 0.0, 0.0]);
+    /// assert_eq!(f, [[0.0, -1.0, 0.0], [0.0, 0.0, 1.0], [-1.0, 0.0, 0.0]]);
+    /// ```
     #[must_use]
     pub fn frame(&self, d: Dir) -> [Dir; 3] {
         self.field.columns(travel(d))
@@ -605,6 +837,19 @@ impl MapSpec {
     /// - FIELD (default: the mapping's standard field): `theta-phi`, `phi-theta`,
     ///   `geodesic`, `duff`, `cubemap`, `perspective` (up: the camera's up′ for a perspective
     ///   mapping, else +z) or `perspective=X,Y,Z`.
+    ///
+    /// ```
+    /// use s2l2::envmap::mapping::{MapSpec, Mapping, MappingError};
+    /// use s2l2::FrameField;
+    /// let s = MapSpec::parse("equirect:phi-theta").unwrap();
+    /// assert_eq!((s.mapping, s.field), (Mapping::Equirect, FrameField::PhiTheta));
+    /// assert_eq!(MapSpec::parse("cube").unwrap().field, FrameField::CubeMap); // standard
+    /// for bad in ["equirect/fov=60", "cube:nope", "perspective/fov=x", "perspective/up=1,0"] {
+    ///     assert!(matches!(MapSpec::parse(bad), Err(MappingError::Spec(_))), "{bad}");
+    /// }
+    /// let parallel = MapSpec::parse("perspective/up=2,0,0"); // up along the default forward
+    /// assert!(matches!(parallel, Err(MappingError::Camera(_))));
+    /// ```
     pub fn parse(spec: &str) -> Result<Self, MappingError> {
         let err = |m: String| Err(MappingError::Spec(m));
         let (map_part, field_part) = match spec.split_once(':') {

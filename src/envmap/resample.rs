@@ -48,6 +48,24 @@
 //!   `⌈√(source texels / output texels)⌉`, between 1 and 8, unless set in [`Options::box_n`].
 //!
 //! Work is split into tiles of 8 rows over `threads` scoped threads.
+//!
+//! ```
+//! use s2l2::envmap::{resample::*, sky::Field, MapSpec};
+//! // A Rayleigh sky in the Duff field, which jumps at the equator, resampled to θφ at another
+//! // size, against the field rendered there directly: the largest error in (s1, s2). Measured
+//! // by this example: S2L2 0.0042, naive 0.92 (taps across the equator, frames 90° apart).
+//! let sky = Field::Rayleigh { sun: [0.3, 0.4, 0.866] };
+//! let src = sky.render("equirect:duff".parse().unwrap(), 64, 32, &["Y"]).unwrap();
+//! let to: MapSpec = "equirect".parse().unwrap();
+//! let truth = sky.render(to, 50, 25, &["Y"]).unwrap();
+//! let err = |method| {
+//!     let opts = Options { method, threads: 1, ..Default::default() };
+//!     let out = resample(&src, to, 50, 25, opts, None).unwrap();
+//!     let v = out.image.stokes_vectors().iter().zip(truth.image.stokes_vectors());
+//!     v.map(|(a, b)| (a[1] - b[1]).abs().max((a[2] - b[2]).abs())).fold(0.0, f32::max)
+//! };
+//! assert!(err(Method::S2l2) < 0.01 && err(Method::Naive) > 0.5);
+//! ```
 
 use std::sync::atomic::{AtomicUsize, Ordering};
 use std::sync::Mutex;
@@ -58,6 +76,22 @@ use super::mapping::{MapSpec, Mapping, MappingError, Sampler};
 use super::EnvMap;
 
 /// How to interpolate (see the module docs).
+///
+/// ```
+/// use s2l2::envmap::{resample::*, sky::Field, MapSpec, Mapping};
+/// use s2l2::FrameField;
+/// // Same texels, θφ → φθ field (θφ turned by π/2): both methods negate (s1, s2) exactly.
+/// let sky = Field::Rayleigh { sun: [0.3, 0.4, 0.866] };
+/// let src = sky.render(MapSpec::standard(Mapping::Equirect), 16, 8, &["Y"]).unwrap();
+/// let to = MapSpec { mapping: Mapping::Equirect, field: FrameField::PhiTheta };
+/// for method in [Method::S2l2, Method::Naive] {
+///     let opts = Options { method, filter: Filter::Nearest, threads: 1, box_n: None };
+///     let out = resample(&src, to, 16, 8, opts, None).unwrap();
+///     for (a, b) in src.image.stokes_vectors().iter().zip(out.image.stokes_vectors()) {
+///         assert!((a[1] + b[1]).abs() < 1e-6 && (a[2] + b[2]).abs() < 1e-6 && a[0] == b[0]);
+///     }
+/// }
+/// ```
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 #[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
 pub enum Method {
@@ -68,6 +102,22 @@ pub enum Method {
 }
 
 /// Which source texels an output texel reads (see the module docs).
+///
+/// ```
+/// use s2l2::envmap::{resample::*, sky::Field, MapSpec, Mapping};
+/// let eq = MapSpec::standard(Mapping::Equirect);
+/// let src = Field::Rayleigh { sun: [0.0, 0.6, 0.8] }.render(eq, 32, 16, &["Y"]).unwrap();
+/// // Nearest onto the same texels reads each texel itself: the identity (f32 rounding apart).
+/// let opts = Options { filter: Filter::Nearest, threads: 1, ..Default::default() };
+/// let same = resample(&src, eq, 32, 16, opts, None).unwrap();
+/// assert!(same.image.data().iter().zip(src.image.data()).all(|(a, b)| (a - b).abs() < 1e-6));
+/// // Box (here n = ⌈√(512 / 16)⌉ = 6 per side) averages a uniform field to itself.
+/// let uni = Field::Uniform { s3: 0.5 }.render(eq, 32, 16, &["Y"]).unwrap();
+/// let opts = Options { filter: Filter::Box, ..opts };
+/// let small = resample(&uni, MapSpec::standard(Mapping::Octahedral), 4, 4, opts, None).unwrap();
+/// let ok = |s: &[f32; 4]| (s[0] - 1.0).abs() < 1e-6 && (s[3] - 0.5).abs() < 1e-6;
+/// assert!(small.image.stokes_vectors().iter().all(ok));
+/// ```
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 #[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
 pub enum Filter {
@@ -80,6 +130,19 @@ pub enum Filter {
 }
 
 /// Resampling options.
+///
+/// ```
+/// use s2l2::envmap::{resample::*, sky::Field, MapSpec, Mapping};
+/// let d = Options::default();
+/// assert_eq!((d.method, d.filter, d.box_n), (Method::S2l2, Filter::Bilinear, None));
+/// assert!(d.threads >= 1);
+/// // The result does not depend on the number of threads, bit for bit.
+/// let sky = Field::Rayleigh { sun: [0.0, 0.6, 0.8] };
+/// let src = sky.render(MapSpec::standard(Mapping::Equirect), 32, 16, &["Y"]).unwrap();
+/// let to = MapSpec::standard(Mapping::Octahedral);
+/// let run = |threads| resample(&src, to, 24, 24, Options { threads, ..d }, None).unwrap();
+/// assert_eq!(run(1), run(3));
+/// ```
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 #[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
 pub struct Options {
@@ -105,6 +168,17 @@ impl Default for Options {
 }
 
 /// Why a map could not be resampled.
+///
+/// ```
+/// use s2l2::envmap::{mapping::MappingError, resample::*, EnvMap, ImageError, MapSpec, Mapping};
+/// let img = s2l2::envmap::StokesImage::zeros(8, 4, &["Y"]).unwrap();
+/// let src = EnvMap::new(img, MapSpec::standard(Mapping::Equirect)).unwrap();
+/// let opts = Options::default();
+/// let cube = resample(&src, MapSpec::standard(Mapping::CubeMap), 10, 2, opts, None);
+/// assert!(matches!(cube, Err(ResampleError::Mapping(MappingError::Size(_))))); // not 6n × n
+/// let huge = resample(&src, src.spec, usize::MAX, 2, opts, None);
+/// assert_eq!(huge, Err(ResampleError::Image(ImageError::TooLarge)));
+/// ```
 #[derive(Clone, Debug, PartialEq)]
 pub enum ResampleError {
     /// The target size does not fit the target mapping.
@@ -494,6 +568,22 @@ fn for_rows<F>(
 
 /// Resamples `src` to a `w × h` map in `to` (see the module docs). `progress`, if given, is
 /// called with the number of output rows finished so far.
+///
+/// ```
+/// use std::sync::atomic::{AtomicUsize, Ordering};
+/// use s2l2::envmap::{resample::*, sky::Field, MapSpec, Mapping};
+/// // Unpolarized plus circular light is the same in every frame: reproduced in every texel,
+/// // across the seam, the poles and the cube's edges.
+/// let eq = MapSpec::standard(Mapping::Equirect);
+/// let src = Field::Uniform { s3: 0.5 }.render(eq, 32, 16, &["R", "G", "B"]).unwrap();
+/// let rows = AtomicUsize::new(0);
+/// let progress = |n| _ = rows.fetch_max(n, Ordering::Relaxed);
+/// let to = MapSpec::standard(Mapping::CubeMap);
+/// let cube = resample(&src, to, 48, 8, Options::default(), Some(&progress)).unwrap();
+/// let ok = |s: &[f32; 4]| (s[0] - 1.0).abs() < 1e-6 && s[1] == 0.0 && s[2] == 0.0;
+/// assert!(cube.image.stokes_vectors().iter().all(|s| ok(s) && (s[3] - 0.5).abs() < 1e-6));
+/// assert_eq!(rows.into_inner(), 8); // every row reported
+/// ```
 pub fn resample(
     src: &EnvMap,
     to: MapSpec,

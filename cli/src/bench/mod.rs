@@ -13,6 +13,7 @@
 
 pub mod cases;
 pub mod oracle;
+pub mod resample;
 
 use std::time::Instant;
 
@@ -22,7 +23,7 @@ use s2l2::batch::{Batch, Level};
 /// `s2l2 bench --help`.
 pub const USAGE: &str = "\
 Usage: s2l2 bench [--json] [--quick] [--sizes N,N,...] [--only KERNEL[:FORM]]
-                  [--threads T]
+                  [--threads T] [--resample]
 
 Times every batch kernel (s2l2::batch) in every form, precision (f32, f64)
 and layout (soa: one slice per component; aos: one slice of arrays) at
@@ -40,6 +41,13 @@ kernel / floor. The error is the max abs error against the oracle vectors
                   frame-field), or only its form F
   --threads T     split each call over T threads (rayon; default 1); the
                   floor's first pass runs the same way
+  --resample      instead of the kernels, time environment-map resampling
+                  (s2l2::envmap::resample::resample, S2L2 and naive,
+                  bilinear, a 1024x512 RGB equirect sky to a 6n x n cube
+                  map with 6n^2 close to each of --sizes output texels, on
+                  T threads); JSON: \"results\" is empty and \"scaling\"
+                  holds {\"op\", \"method\", \"filter\", \"from\", \"to\",
+                  \"texels\", \"threads\", \"samples\", \"ns_per_texel\"}
   -h, --help      print this help
 
 Exit status: 0 on success; 2 on a usage error; 1 on an I/O error.
@@ -47,7 +55,7 @@ Exit status: 0 on success; 2 on a usage error; 1 on an I/O error.
 
 /// The one-line synopsis.
 pub const SYNOPSIS: &str =
-    "Usage: s2l2 bench [--json] [--quick] [--sizes N,N,...] [--only KERNEL[:FORM]] [--threads T]";
+    "Usage: s2l2 bench [--json] [--quick] [--sizes N,N,...] [--only KERNEL[:FORM]] [--threads T] [--resample]";
 
 /// Options of `s2l2 bench`.
 #[derive(Clone, Debug, PartialEq, Eq)]
@@ -62,6 +70,8 @@ pub struct Options {
     pub only: Option<(String, Option<String>)>,
     /// Threads.
     pub threads: usize,
+    /// Time environment-map resampling instead of the kernels.
+    pub resample: bool,
 }
 
 impl Default for Options {
@@ -72,6 +82,7 @@ impl Default for Options {
             sizes: vec![4096, 1_000_000],
             only: None,
             threads: 1,
+            resample: false,
         }
     }
 }
@@ -95,6 +106,7 @@ pub fn parse(args: &[String]) -> Result<Option<Options>, String> {
             "-h" | "--help" => return Ok(None),
             "--json" => o.json = true,
             "--quick" => o.quick = true,
+            "--resample" => o.resample = true,
             "--sizes" => {
                 let v = value(flag)?;
                 o.sizes = v
@@ -171,6 +183,8 @@ pub struct Report {
     pub threads: usize,
     /// Lines.
     pub results: Vec<Result_>,
+    /// Resampling lines (`--resample`).
+    pub scaling: Vec<resample::Line>,
 }
 
 /// A small deterministic generator (SplitMix64).
@@ -499,6 +513,14 @@ fn cpu_name() -> String {
 
 /// Runs the benchmark.
 pub fn run(opts: &Options) -> Result<Report, String> {
+    if opts.resample {
+        return Ok(Report {
+            cpu: cpu_name(),
+            threads: opts.threads,
+            results: Vec::new(),
+            scaling: resample::run(&opts.sizes, opts.threads, opts.quick)?,
+        });
+    }
     let pool = rayon::ThreadPoolBuilder::new()
         .num_threads(opts.threads)
         .build()
@@ -522,6 +544,7 @@ pub fn run(opts: &Options) -> Result<Report, String> {
         cpu: cpu_name(),
         threads: opts.threads,
         results,
+        scaling: Vec::new(),
     })
 }
 
@@ -571,17 +594,41 @@ pub fn json(r: &Report) -> String {
             num(x.max_abs_error)
         ));
     }
-    s.push_str("\n]}\n");
+    s.push_str("\n]");
+    if !r.scaling.is_empty() {
+        s.push_str(", \"scaling\": [");
+        for (i, x) in r.scaling.iter().enumerate() {
+            s.push_str(if i > 0 { ",\n  " } else { "\n  " });
+            s.push_str(&format!(
+                "{{\"op\": \"resample\", \"method\": \"{}\", \"filter\": \"bilinear\", \
+                 \"from\": \"equirect {}x{} RGB\", \"to\": \"cubemap {}x{}\", \"texels\": {}, \
+                 \"threads\": {}, \"samples\": {}, \"ns_per_texel\": {}}}",
+                x.method,
+                resample::SOURCE.0,
+                resample::SOURCE.1,
+                6 * x.face,
+                x.face,
+                x.texels,
+                x.threads,
+                x.samples,
+                num(x.ns_per_texel)
+            ));
+        }
+        s.push_str("\n]");
+    }
+    s.push_str("}\n");
     s
 }
 
 /// The table.
 pub fn table(r: &Report) -> String {
     let mut s = format!("cpu: {}, threads: {}\n", r.cpu, r.threads);
-    s.push_str(&format!(
-        "{:<11} {:<19} {:<4} {:<4} {:>8} {:>10} {:>10} {:>6} {:>10}\n",
-        "kernel", "form", "prec", "lay", "n", "ns/item", "floor", "ratio", "max err"
-    ));
+    if !r.results.is_empty() {
+        s.push_str(&format!(
+            "{:<11} {:<19} {:<4} {:<4} {:>8} {:>10} {:>10} {:>6} {:>10}\n",
+            "kernel", "form", "prec", "lay", "n", "ns/item", "floor", "ratio", "max err"
+        ));
+    }
     for x in &r.results {
         s.push_str(&format!(
             "{:<11} {:<19} {:<4} {:<4} {:>8} {:>10.3} {:>10.3} {:>6.2} {:>10.2e}\n",
@@ -594,6 +641,19 @@ pub fn table(r: &Report) -> String {
             x.floor_ns_per_item,
             x.ns_per_item / x.floor_ns_per_item,
             x.max_abs_error
+        ));
+    }
+    for x in &r.scaling {
+        s.push_str(&format!(
+            "resample {:<6} bilinear, equirect {}x{} RGB -> cubemap {}x{} ({} texels), {} thread(s): {:.2} ns/texel\n",
+            x.method,
+            resample::SOURCE.0,
+            resample::SOURCE.1,
+            6 * x.face,
+            x.face,
+            x.texels,
+            x.threads,
+            x.ns_per_texel
         ));
     }
     s

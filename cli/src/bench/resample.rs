@@ -1,0 +1,143 @@
+//! `s2l2 bench --resample`: how environment-map resampling time grows with the
+//! output size and the thread count.
+//!
+//! Each line times [`s2l2::envmap::resample::resample`] (the public API, so a
+//! faster resampler is picked up when rerun): a 1024 × 512 equirect map of the
+//! analytic Rayleigh sky (channels R, G, B, in its standard θφ field) resampled
+//! bilinearly into a `6n × n` cube-map strip (its cube-map field) with
+//! `6n² ≈ N` output texels, by the S2L2 and the naive method, with the
+//! `--threads` given. The figure is the median over samples of the wall time per
+//! output texel, allocation of the output included (it is part of the call).
+
+use std::time::Instant;
+
+use s2l2::envmap::mapping::{MapSpec, Mapping};
+use s2l2::envmap::resample::{self, Filter, Method};
+use s2l2::envmap::sky::Field;
+use s2l2::envmap::EnvMap;
+
+/// The source map's size.
+pub const SOURCE: (usize, usize) = (1024, 512);
+
+/// One measured resampling line.
+#[derive(Clone, Debug)]
+pub struct Line {
+    /// `s2l2` or `naive`.
+    pub method: &'static str,
+    /// The cube face size n.
+    pub face: usize,
+    /// Output texels, `6n²`.
+    pub texels: usize,
+    /// Worker threads.
+    pub threads: usize,
+    /// Samples taken.
+    pub samples: usize,
+    /// Median ns per output texel.
+    pub ns_per_texel: f64,
+}
+
+/// The source map: the Rayleigh sky, sun at elevation 35°, azimuth 30°.
+fn source() -> Result<EnvMap, String> {
+    let (e, a) = (35f64.to_radians(), 30f64.to_radians());
+    let sun = [e.cos() * a.cos(), e.cos() * a.sin(), e.sin()];
+    Field::Rayleigh { sun }
+        .render(
+            MapSpec::standard(Mapping::Equirect),
+            SOURCE.0,
+            SOURCE.1,
+            &["R", "G", "B"],
+        )
+        .map_err(|e| e.to_string())
+}
+
+/// The cube face size whose strip has the texel count nearest `n` (at least 1).
+#[must_use]
+pub fn face_for(n: usize) -> usize {
+    ((n as f64 / 6.0).sqrt().round() as usize).max(1)
+}
+
+/// Times both methods at every size (`sizes` are target texel counts).
+pub fn run(sizes: &[usize], threads: usize, quick: bool) -> Result<Vec<Line>, String> {
+    let src = source()?;
+    let to = MapSpec::standard(Mapping::CubeMap);
+    let mut out = Vec::new();
+    for &n in sizes {
+        let face = face_for(n);
+        let texels = 6 * face * face;
+        // About 2e7 texels of work per line at most, at least one sample.
+        let base = if quick { 3 } else { 7 };
+        let samples = (2e7 / texels as f64).ceil().clamp(1.0, base as f64) as usize;
+        for (method, name) in [(Method::S2l2, "s2l2"), (Method::Naive, "naive")] {
+            let opts = resample::Options {
+                method,
+                filter: Filter::Bilinear,
+                threads,
+                box_n: None,
+            };
+            let once = || -> Result<f64, String> {
+                let t = Instant::now();
+                let m = resample::resample(&src, to, 6 * face, face, opts, None)
+                    .map_err(|e| e.to_string())?;
+                let dt = t.elapsed().as_secs_f64();
+                std::hint::black_box(&m);
+                Ok(dt)
+            };
+            once()?; // warm-up
+            let mut ts = (0..samples)
+                .map(|_| once())
+                .collect::<Result<Vec<f64>, String>>()?;
+            ts.sort_by(f64::total_cmp);
+            let med = if samples % 2 == 1 {
+                ts[samples / 2]
+            } else {
+                0.5 * (ts[samples / 2 - 1] + ts[samples / 2])
+            };
+            out.push(Line {
+                method: name,
+                face,
+                texels,
+                threads,
+                samples,
+                ns_per_texel: med * 1e9 / texels as f64,
+            });
+        }
+    }
+    Ok(out)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn faces_hit_the_texel_counts() {
+        assert_eq!(face_for(1), 1);
+        assert_eq!(face_for(1000), 13);
+        assert_eq!(6 * face_for(10_000_000).pow(2), 6 * 1291 * 1291);
+    }
+
+    #[test]
+    fn a_small_run_times_both_methods() {
+        let lines = run(&[600], 1, true).unwrap();
+        assert_eq!(lines.len(), 2);
+        assert_eq!((lines[0].method, lines[1].method), ("s2l2", "naive"));
+        assert!(lines
+            .iter()
+            .all(|l| l.texels == 600 && l.ns_per_texel > 0.0 && l.samples == 3));
+    }
+
+    #[test]
+    fn the_json_keeps_results_and_adds_scaling() {
+        let args: Vec<String> = ["--resample", "--sizes", "600", "--quick", "--json"]
+            .iter()
+            .map(|s| s.to_string())
+            .collect();
+        let o = super::super::parse(&args).unwrap().unwrap();
+        assert!(o.resample && o.quick && o.sizes == vec![600]);
+        let text = super::super::json(&super::super::run(&o).unwrap());
+        assert!(text.contains("\"results\": [\n]"), "{text}");
+        let at = text.find("\"scaling\": [").expect("a scaling array");
+        assert_eq!(text[at..].matches("\"op\": \"resample\"").count(), 2);
+        assert!(text.contains("\"to\": \"cubemap 60x10\", \"texels\": 600"));
+    }
+}
