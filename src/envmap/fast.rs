@@ -117,6 +117,55 @@ impl Field {
     }
 }
 
+impl Field {
+    /// `c_m` at each unit travel direction of `ws` into `out` (10 per direction): the same
+    /// numbers as [`Field::coeffs`], with the perspective and cube-map fields computed by a
+    /// branch-free loop (which vectorizes) and a second pass for the directions near the
+    /// singular set.
+    pub(super) fn coeffs_into(&self, ws: &[[f32; 3]], out: &mut [f32]) {
+        let up = |w: [f32; 3]| -> [f32; 3] {
+            match self.kind {
+                Kind::Perspective(u) => u,
+                _ => {
+                    let [x, y, z] = w;
+                    let top = z > 0.0 && z >= x.abs() && z >= y.abs();
+                    let bottom = z < 0.0 && -z >= x.abs() && -z >= y.abs();
+                    let uy = if top {
+                        -1.0
+                    } else if bottom {
+                        1.0
+                    } else {
+                        0.0
+                    };
+                    let uz = if top || bottom { 0.0 } else { 1.0 };
+                    [0.0, uy, uz]
+                }
+            }
+        };
+        match self.kind {
+            Kind::Perspective(_) | Kind::CubeMap => {
+                for (w, c) in ws.iter().zip(out.chunks_exact_mut(10)) {
+                    let r = emitted::encode_matrix(
+                        emitted::frame_perspective(*w, up(*w)),
+                        [0.0, 1.0, 0.0, 0.0],
+                    );
+                    c.copy_from_slice(&r[1..11]);
+                }
+                for (w, c) in ws.iter().zip(out.chunks_exact_mut(10)) {
+                    if perspective(*w, up(*w)).is_none() {
+                        c.copy_from_slice(&self.coeffs(*w));
+                    }
+                }
+            }
+            _ => {
+                for (w, c) in ws.iter().zip(out.chunks_exact_mut(10)) {
+                    c.copy_from_slice(&self.coeffs(*w));
+                }
+            }
+        }
+    }
+}
+
 /// The emitted perspective frame, where `|u × ω|²` is safely away from the singular set.
 #[inline(always)]
 fn perspective(w: [f32; 3], u: [f32; 3]) -> Option<[[f32; 3]; 3]> {
@@ -531,6 +580,19 @@ mod tests {
                 for k in 0..10 {
                     assert!((f64::from(c[k]) - r[k + 1]).abs() < 1e-6, "{field:?} {d:?}");
                 }
+            }
+        }
+    }
+
+    #[test]
+    fn row_coefficients_equal_the_per_texel_ones() {
+        for field in fields() {
+            let f = Field::new(field);
+            let ws: Vec<[f32; 3]> = directions().iter().map(|d| d.map(|c| c as f32)).collect();
+            let mut out = vec![0.0f32; ws.len() * 10];
+            f.coeffs_into(&ws, &mut out);
+            for (w, c) in ws.iter().zip(out.chunks_exact(10)) {
+                assert_eq!(c, f.coeffs(*w), "{field:?} {w:?}");
             }
         }
     }
