@@ -4,6 +4,9 @@
 //! inputs: poles, ±0, NaN, ±∞, subnormals, non-normalized and zero quaternions,
 //! huge angles. NaN outputs must be NaN in both (payloads are not compared).
 
+mod common;
+
+use common::Rng;
 use glam::{DQuat, DVec3, Quat, Vec3};
 use s2l2::batch::{Batch, BatchError, Level};
 use s2l2::{raw, representation as rep, FrameField};
@@ -15,19 +18,6 @@ fn lengths() -> Vec<usize> {
     #[cfg(feature = "rayon")]
     v.push(2 * s2l2::batch::PAR_CHUNK + 3);
     v
-}
-
-/// SplitMix64.
-struct Rng(u64);
-impl Rng {
-    fn next(&mut self) -> f64 {
-        self.0 = self.0.wrapping_add(0x9E37_79B9_7F4A_7C15);
-        let mut z = self.0;
-        z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
-        z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
-        z ^= z >> 31;
-        2.0 * ((z >> 11) as f64 / (1u64 << 53) as f64) - 1.0
-    }
 }
 
 /// Hard values mixed into every input component.

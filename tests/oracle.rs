@@ -116,34 +116,13 @@ fn kernels_match_the_oracle_within_budget() {
     assert!(failures.is_empty(), "over budget:\n{}", failures.join("\n"));
 }
 
-/// Deterministic pseudo-random numbers in [−1, 1) (SplitMix64).
-struct Rng(u64);
-impl Rng {
-    fn next(&mut self) -> f64 {
-        self.0 = self.0.wrapping_add(0x9E37_79B9_7F4A_7C15);
-        let mut z = self.0;
-        z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
-        z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
-        z ^= z >> 31;
-        (z >> 11) as f64 / (1u64 << 52) as f64 - 1.0
-    }
-    fn quat(&mut self) -> glam::DQuat {
-        loop {
-            let q = glam::DQuat::from_xyzw(self.next(), self.next(), self.next(), self.next());
-            if q.length_squared() > 0.01 {
-                return q.normalize();
-            }
-        }
-    }
-}
-
 /// Max absolute errors (f64, f32) of the S2L2 properties on 20 000 random cases:
 /// decode ∘ encode = id, frame independence (the same light in frames F and
 /// F R_z(ψ)), and rotation invariance of d_S2L2.
 fn s2l2_properties() -> Vec<(&'static str, f64, f64)> {
     use glam::DQuat;
     use s2l2::representation::{decode_quaternion, distance, encode_quaternion};
-    let mut rng = Rng(20261213);
+    let mut rng = common::Rng(20261213);
     let (mut inv, mut fi, mut ri) = ([0.0_f64; 2], [0.0_f64; 2], [0.0_f64; 2]);
     for _ in 0..20_000 {
         let (q, p, r) = (rng.quat(), rng.quat(), rng.quat());

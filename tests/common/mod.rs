@@ -1,5 +1,6 @@
 //! Shared helpers of the integration tests: the oracle vectors of `tests/data/`
-//! (written by `tests/reference/oracle.py`) and flat evaluation of the raw kernels.
+//! (written by `tests/reference/oracle.py`), flat evaluation of the raw kernels and a
+//! deterministic random generator.
 #![allow(dead_code)]
 
 use s2l2::raw;
@@ -156,4 +157,29 @@ pub fn max_abs_diff(a: &[f64], b: &[f64]) -> f64 {
         .zip(b)
         .map(|(x, y)| (x - y).abs())
         .fold(0.0, f64::max)
+}
+
+/// Deterministic pseudo-random numbers in [−1, 1) (SplitMix64).
+pub struct Rng(pub u64);
+
+impl Rng {
+    /// The next number, `k / 2⁵² − 1` for a 53-bit `k`.
+    pub fn next(&mut self) -> f64 {
+        self.0 = self.0.wrapping_add(0x9E37_79B9_7F4A_7C15);
+        let mut z = self.0;
+        z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
+        z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
+        z ^= z >> 31;
+        (z >> 11) as f64 / (1u64 << 52) as f64 - 1.0
+    }
+
+    /// A unit quaternion from four numbers, rejecting those of length² ≤ 0.01.
+    pub fn quat(&mut self) -> glam::DQuat {
+        loop {
+            let q = glam::DQuat::from_xyzw(self.next(), self.next(), self.next(), self.next());
+            if q.length_squared() > 0.01 {
+                return q.normalize();
+            }
+        }
+    }
 }
