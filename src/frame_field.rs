@@ -167,16 +167,24 @@ fn perspective<T: Real>(w: V<T>, up: V<T>) -> [V<T>; 3] {
     [xh, cross(w, xh), w]
 }
 
-fn cube_up<T: Real>(w: V<T>) -> V<T> {
-    let [x, y, z] = w.map(|c| c.to_f64());
-    let (ax, ay) = (x.abs(), y.abs());
-    if z > 0.0 && z >= ax && z >= ay {
-        [zero(), -one::<T>(), zero()]
-    } else if z < 0.0 && -z >= ax && -z >= ay {
-        [zero(), one(), zero()]
-    } else {
-        [zero(), zero(), one()]
-    }
+/// The cube-map up vector of Eq. 34 at ω (the face rule of the module docs), written with
+/// selects of computed values so that the batch loops (`batch::fields`) and the resampler's
+/// f32 paths (`envmap::fast`), which call it too, vectorize. `|x|` is `x` or `−x` by its
+/// sign (−0 stays −0, which compares equal to +0); NaN compares false, giving a side face.
+#[inline(always)]
+pub(crate) fn cube_up<T: Real>(w: V<T>) -> V<T> {
+    let sel = |c: bool, a: T, b: T| if c { a } else { b };
+    let [x, y, z] = w;
+    let ax = sel(x < zero(), -x, x);
+    let ay = sel(y < zero(), -y, y);
+    let nz = -z;
+    let top = z > zero() && z >= ax && z >= ay;
+    let bottom = z < zero() && nz >= ax && nz >= ay;
+    [
+        zero(),
+        sel(top, -one::<T>(), sel(bottom, one(), zero())),
+        sel(top || bottom, zero(), one()),
+    ]
 }
 
 impl FrameField {

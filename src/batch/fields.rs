@@ -9,7 +9,7 @@
 //! an input is not finite, or `u × ω` vanishes (ω ∥ u), the item is *rare*
 //! ([`Frames::rare`]) and the loop computes it with `columns` itself.
 
-use crate::frame_field::FrameField;
+use crate::frame_field::{cube_up, FrameField};
 use crate::real::Real;
 
 type V<T> = [T; 3];
@@ -253,23 +253,6 @@ impl<T: Pow2 + Send + Sync> Frames<T> for Perspective<T> {
 /// Cube map (Eq. 34): perspective with the face's up vector.
 #[derive(Clone, Copy)]
 pub(super) struct CubeMap;
-
-/// The cube-map face's up vector (as `frame_field::cube_up`; comparisons in the
-/// input precision, which for f32 inputs equal those made in f64).
-#[inline(always)]
-fn cube_up<T: Real>(w: V<T>) -> V<T> {
-    let [x, y, z] = w;
-    let ax = sel(x < k(0.0), -x, x);
-    let ay = sel(y < k(0.0), -y, y);
-    let nz = -z;
-    let top = z > k(0.0) && z >= ax && z >= ay;
-    let bottom = z < k(0.0) && nz >= ax && nz >= ay;
-    [
-        k(0.0),
-        sel(top, k(-1.0), sel(bottom, k(1.0), k(0.0))),
-        sel(top || bottom, k(0.0), k(1.0)),
-    ]
-}
 
 impl<T: Pow2> Frames<T> for CubeMap {
     const RARE: bool = true;

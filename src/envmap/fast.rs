@@ -14,8 +14,8 @@
 //!   `₂Y₂ₘ(R_z(α) F) = e^{imα} ₂Y₂ₘ(F)` (Goldberg's `₂Y₂ₘ(θ, φ) ∝ e^{imφ}`), so
 //!   `c_m(i, j) = e^{−imα_i} c_m(0, j)` with `α_i = 2πi/w` ([`Separable`]).
 
-use super::mapping::{Mapping, Sampler, FACES};
-use crate::frame_field::FrameField;
+use super::mapping::{cube_face, Mapping, Sampler, FACES};
+use crate::frame_field::{cube_up, FrameField};
 
 #[allow(
     clippy::excessive_precision,
@@ -81,21 +81,12 @@ impl Field {
     /// The frame columns `[x̂, ŷ, ω]` at the unit travel direction `w`.
     #[inline(always)]
     pub(super) fn frame(&self, w: [f32; 3]) -> [[f32; 3]; 3] {
-        let [x, y, z] = w;
+        let [x, y, _] = w;
         match self.kind {
             Kind::ThetaPhi if x * x + y * y > 1e-30 => emitted::frame_theta_phi_field(w),
             Kind::PhiTheta if x * x + y * y > 1e-30 => emitted::frame_phi_theta_field(w),
             Kind::Perspective(u) => perspective(w, u).unwrap_or_else(|| self.field.columns(w)),
-            Kind::CubeMap => {
-                let u = if z > 0.0 && z >= x.abs() && z >= y.abs() {
-                    [0.0, -1.0, 0.0]
-                } else if z < 0.0 && -z >= x.abs() && -z >= y.abs() {
-                    [0.0, 1.0, 0.0]
-                } else {
-                    [0.0, 0.0, 1.0]
-                };
-                perspective(w, u).unwrap_or_else(|| self.field.columns(w))
-            }
+            Kind::CubeMap => perspective(w, cube_up(w)).unwrap_or_else(|| self.field.columns(w)),
             _ => self.field.columns(w),
         }
     }
@@ -123,24 +114,9 @@ impl Field {
     /// branch-free loop (which vectorizes) and a second pass for the directions near the
     /// singular set.
     pub(super) fn coeffs_into(&self, ws: &[[f32; 3]], out: &mut [f32]) {
-        let up = |w: [f32; 3]| -> [f32; 3] {
-            match self.kind {
-                Kind::Perspective(u) => u,
-                _ => {
-                    let [x, y, z] = w;
-                    let top = z > 0.0 && z >= x.abs() && z >= y.abs();
-                    let bottom = z < 0.0 && -z >= x.abs() && -z >= y.abs();
-                    let uy = if top {
-                        -1.0
-                    } else if bottom {
-                        1.0
-                    } else {
-                        0.0
-                    };
-                    let uz = if top || bottom { 0.0 } else { 1.0 };
-                    [0.0, uy, uz]
-                }
-            }
+        let up = |w: [f32; 3]| match self.kind {
+            Kind::Perspective(u) => u,
+            _ => cube_up(w),
         };
         match self.kind {
             Kind::Perspective(_) | Kind::CubeMap => {
@@ -233,25 +209,6 @@ const FACES32: [[[f32; 3]; 3]; 6] = {
     t
 };
 
-/// [`cube_face`] of an `f32` direction (the same rule; the comparisons are exact).
-#[inline(always)]
-fn cube_face32(d: [f32; 3]) -> usize {
-    let (ax, ay, az) = (d[0].abs(), d[1].abs(), d[2].abs());
-    if az >= ax && az >= ay && az > 0.0 {
-        if d[2] > 0.0 {
-            4
-        } else {
-            5
-        }
-    } else if ax >= ay {
-        usize::from(d[0].is_sign_negative())
-    } else if d[1].is_sign_negative() {
-        3
-    } else {
-        2
-    }
-}
-
 /// Pixel ↔ direction of one mapping in `f32`: equirectangular and cube map written out,
 /// the other mappings through their [`Sampler`] (f64).
 #[derive(Clone, Copy, Debug)]
@@ -296,7 +253,7 @@ impl Lookup {
                 Some([px, theta * (self.hf / PI)])
             }
             Mapping::CubeMap => {
-                let k = cube_face32(d);
+                let k = cube_face(d);
                 let [bf, br, bu] = FACES32[k];
                 let dot = |v: [f32; 3]| x * v[0] + y * v[1] + z * v[2];
                 let f = dot(bf);
@@ -594,28 +551,6 @@ mod tests {
             for (w, c) in ws.iter().zip(out.chunks_exact(10)) {
                 assert_eq!(c, f.coeffs(*w), "{field:?} {w:?}");
             }
-        }
-    }
-
-    #[test]
-    fn cube_faces_agree() {
-        let mut v = directions();
-        // Ties: edges and corners of the faces, ±0.
-        for a in [-1.0, -0.0, 0.0, 1.0] {
-            for b in [-1.0, -0.0, 0.0, 1.0] {
-                for c in [-1.0, -0.0, 0.0, 1.0] {
-                    v.push([a, b, c]);
-                }
-            }
-        }
-        for d in v {
-            let f = d.map(|c| c as f32);
-            let back = f.map(f64::from);
-            assert_eq!(
-                cube_face32(f),
-                crate::envmap::mapping::cube_face(back),
-                "{d:?}"
-            );
         }
     }
 

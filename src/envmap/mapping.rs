@@ -285,6 +285,7 @@ pub(super) const FACES: [Basis; 6] = [
 ];
 
 /// The cube face of a direction (0…5 = +x, −x, +y, −y, +z, −z); ties go to ±z, then ±x.
+/// `f32` or `f64` components (compared in f64, exactly).
 ///
 /// ```
 /// use s2l2::envmap::mapping::cube_face;
@@ -295,7 +296,9 @@ pub(super) const FACES: [Basis; 6] = [
 /// assert_eq!(cube_face([-0.5, 0.5, 0.0]), 1); // … then ±x
 /// ```
 #[must_use]
-pub fn cube_face(d: Dir) -> usize {
+#[inline]
+pub fn cube_face<T: crate::real::Real>(d: [T; 3]) -> usize {
+    let d = d.map(|c| c.to_f64());
     let (ax, ay, az) = (d[0].abs(), d[1].abs(), d[2].abs());
     if az >= ax && az >= ay && az > 0.0 {
         if d[2] > 0.0 {
