@@ -229,6 +229,11 @@ impl Lookup {
         }
     }
 
+    /// The f64 sampler of the map (used where a fast path is not worth it).
+    pub(super) fn sampler(&self) -> &Sampler {
+        &self.sampler
+    }
+
     /// The continuous image coordinates of the unit viewing direction `d`
     /// ([`Sampler::pixel`]).
     #[inline(always)]
@@ -410,6 +415,11 @@ impl Texels {
             cols: columns(mapping, w),
             h,
         }
+    }
+
+    /// The map's pixel ↔ direction lookup.
+    pub(super) fn lookup(&self) -> &Lookup {
+        &self.lookup
     }
 
     /// The separable rotation of the coefficients, where the map has one.

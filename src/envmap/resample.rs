@@ -33,7 +33,7 @@
 //!
 //! Directions, pixel lookups, frames and coefficients are evaluated in `f32` by the
 //! generator's emitted kernels and a polynomial `atan2` (the private `fast` module, tested
-//! against the f64 definitions of [`Sampler`] and [`crate::FrameField`]); output texels are
+//! against the f64 definitions of [`Sampler`](super::mapping::Sampler) and [`crate::FrameField`]); output texels are
 //! visited in blocks of 32 columns × 8 rows, whose source footprint is compact; the block
 //! loop is compiled a second time for AVX2 + FMA and chosen at run time (same results: Rust
 //! does not contract `a * b + c`). Figures: `docs/envmaps.md` (`s2l2 envmap report`).
@@ -70,9 +70,9 @@
 use std::sync::atomic::{AtomicUsize, Ordering};
 use std::sync::Mutex;
 
-use super::fast::{neg, Coeffs, Field, Lookup, Separable, Texels};
+use super::fast::{neg, Coeffs, Separable, Texels};
 use super::image::{ImageError, StokesImage};
-use super::mapping::{MapSpec, Mapping, MappingError, Sampler};
+use super::mapping::{MapSpec, Mapping, MappingError};
 use super::EnvMap;
 
 /// How to interpolate (see the module docs).
@@ -239,10 +239,9 @@ struct Ctx<'a> {
     src: &'a EnvMap,
     opts: Options,
     box_n: usize,
-    src_l: Lookup,
-    to_s: Sampler,
-    src_field: Field,
-    to_field: Field,
+    /// The source's and the target's texels (lookups and fields).
+    src_t: Texels,
+    to_t: Texels,
     /// Colour channels.
     nc: usize,
     /// The source's `c_m` (S2L2 method only).
@@ -351,15 +350,15 @@ impl Ctx<'_> {
                 for a in 0..k {
                     let x = i as f64 + (a as f64 + 0.5) / k as f64;
                     let y = j as f64 + (b as f64 + 0.5) / k as f64;
-                    let Some(ds) = self.to_s.direction(x, y) else {
+                    let Some(ds) = self.to_t.lookup().sampler().direction(x, y) else {
                         continue;
                     };
-                    if let Some(p) = self.src_l.pixel(ds.map(|c| c as f32)) {
+                    if let Some(p) = self.src_t.lookup().pixel(ds.map(|c| c as f32)) {
                         self.push_taps(p, scale, taps, &mut n);
                     }
                 }
             }
-        } else if let Some(p) = self.src_l.pixel(d) {
+        } else if let Some(p) = self.src_t.lookup().pixel(d) {
             self.push_taps(p, 1.0, taps, &mut n);
         }
         let total: f32 = taps[..n].iter().map(|t| t.2).sum();
@@ -437,7 +436,7 @@ impl Ctx<'_> {
                     }
                 }
                 let w = neg(d);
-                let (a, b) = (self.src_field.frame(w), self.to_field.frame(w));
+                let (a, b) = (self.src_t.field().frame(w), self.to_t.field().frame(w));
                 let (c2, s2) = crate::stokes::double_angle(a, b);
                 for c in 0..len / 4 {
                     let (s1, s2v) = (out[4 * c + 1], out[4 * c + 2]);
@@ -452,7 +451,6 @@ impl Ctx<'_> {
 /// Output rows `j0…` of the map (`band`) to fill.
 struct Band<'a, 'b> {
     ctx: &'a Ctx<'b>,
-    to: &'a Texels,
     j0: usize,
     w: usize,
     band: &'a mut [f32],
@@ -463,13 +461,8 @@ impl Band<'_, '_> {
     /// compact.
     #[inline(always)]
     fn run(self) {
-        let Band {
-            ctx,
-            to,
-            j0,
-            w,
-            band,
-        } = self;
+        let Band { ctx, j0, w, band } = self;
+        let to = &ctx.to_t;
         let s2l2 = ctx.opts.method == Method::S2l2;
         let texel_len = ctx.nc * 4;
         let mut taps = [(0u32, 0u32, 0.0f32); MAX_TAPS];
@@ -647,15 +640,12 @@ fn resample_with(
         let ratio = ((ws * hs) as f64 / (w * h) as f64).sqrt().ceil();
         ratio as usize
     });
-    let to_t = Texels::new(to.mapping, to.field, w, h);
     let ctx = Ctx {
         src,
         opts,
         box_n: box_n.clamp(1, MAX_BOX),
-        src_l: Lookup::new(src.spec.mapping, ws, hs),
-        to_s: Sampler::new(to.mapping, w, h),
-        src_field: *src_t.field(),
-        to_field: *to_t.field(),
+        src_t,
+        to_t: Texels::new(to.mapping, to.field, w, h),
         nc: names.len(),
         coeffs,
     };
@@ -668,7 +658,6 @@ fn resample_with(
         |j0, band| {
             let job = Band {
                 ctx: &ctx,
-                to: &to_t,
                 j0,
                 w,
                 band,
