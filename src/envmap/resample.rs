@@ -33,9 +33,9 @@
 //!
 //! Directions, pixel lookups, frames and coefficients are evaluated in `f32` by the
 //! generator's emitted kernels and a polynomial `atan2` (the private `fast` module, tested
-//! against the f64 definitions of [`Sampler`](super::mapping::Sampler) and [`crate::FrameField`]); output texels are
-//! visited in blocks of 32 columns × 8 rows, whose source footprint is compact; the block
-//! loop is compiled a second time for AVX2 + FMA and chosen at run time (same results: Rust
+//! against the f64 definitions of [`Sampler`](super::mapping::Sampler) and
+//! [`crate::FrameField`]); output texels are visited in blocks of 32 columns × 8 rows, whose
+//! source footprint is compact; the block loop is compiled a second time for AVX2 + FMA and chosen at run time (same results: Rust
 //! does not contract `a * b + c`). Figures: `docs/envmaps.md` (`s2l2 envmap report`).
 //!
 //! # Filters
