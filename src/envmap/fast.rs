@@ -442,15 +442,11 @@ impl Texels {
 
     /// Row `j`'s constants (`coeffs`: whether [`Texels::coeffs`] will be asked).
     pub(super) fn row(&self, j: usize, coeffs: bool) -> RowStart {
-        let row = Row::new(j, self.h);
-        let base = match &self.sep {
-            Some(_) if coeffs => self
-                .lookup
-                .texel(0, j, &row, &self.cols)
-                .map(|d0| self.field.coeffs(neg(d0))),
-            _ => None,
-        };
-        RowStart { j, row, base }
+        RowStart {
+            j,
+            row: Row::new(j, self.h),
+            base: (coeffs && self.sep.is_some()).then(|| self.row_base(j)),
+        }
     }
 
     /// The viewing direction of texel `i` of the row.

@@ -617,14 +617,15 @@ fn resample_with(
     } else {
         let mut table = vec![0.0f32; ws * hs * 10];
         for_rows(&mut table, ws * 10, threads, None, |j, rows| {
-            let mut dirs = Vec::with_capacity(ws);
+            let (mut dirs, mut travel) = (Vec::with_capacity(ws), Vec::with_capacity(ws));
             for (r, row) in rows.chunks_exact_mut(ws * 10).enumerate() {
                 let start = src_t.row(j + r, false);
                 dirs.clear();
                 dirs.extend((0..ws).map(|i| src_t.direction(&start, i).map(neg)));
                 if dirs.iter().all(Option::is_some) {
-                    let ws: Vec<[f32; 3]> = dirs.iter().flatten().copied().collect();
-                    src_t.field().coeffs_into(&ws, row);
+                    travel.clear();
+                    travel.extend(dirs.iter().flatten());
+                    src_t.field().coeffs_into(&travel, row);
                 } else {
                     for (d, c) in dirs.iter().zip(row.chunks_exact_mut(10)) {
                         if let Some(w) = d {
