@@ -230,18 +230,8 @@ fn draw_a(input: Input, rng: &mut Rng) -> Vec<f64> {
             if input == Input::Quaternion {
                 q.to_vec()
             } else {
-                let [w, x, y, z] = q;
-                vec![
-                    1.0 - 2.0 * (y * y + z * z),
-                    2.0 * (x * y + w * z),
-                    2.0 * (x * z - w * y),
-                    2.0 * (x * y - w * z),
-                    1.0 - 2.0 * (x * x + z * z),
-                    2.0 * (y * z + w * x),
-                    2.0 * (x * z + w * y),
-                    2.0 * (y * z - w * x),
-                    1.0 - 2.0 * (x * x + y * y),
-                ]
+                // The frame's columns, one after another.
+                oracle::quat_columns(q).concat()
             }
         }
         Input::Upper | Input::Lower | Input::Direction => {

@@ -72,7 +72,7 @@ fn to_columns(m: &[f64]) -> Vec<f64> {
 type M3 = [[f64; 3]; 3];
 
 /// Columns of R(q) for a unit quaternion (scalar first).
-fn quat_columns(q: [f64; 4]) -> M3 {
+pub(super) fn quat_columns(q: [f64; 4]) -> M3 {
     let [w, x, y, z] = q;
     [
         [
