@@ -131,3 +131,16 @@ compile_error!("s2l2 needs its math from `std` (default feature) or `libm` (for 
 pub fn sin_cos<T: Float>(x: T) -> (T, T) {
     x.sin_cos_()
 }
+
+/// `√x`, correctly rounded (IEEE 754); NaN for x < −0, `sqrt(−0) = −0`.
+///
+/// ```
+/// assert_eq!(s2l2::math::sqrt(2.0_f64), std::f64::consts::SQRT_2);
+/// assert_eq!(s2l2::math::sqrt(-0.0_f32).to_bits(), (-0.0_f32).to_bits());
+/// assert!(s2l2::math::sqrt(-1.0_f32).is_nan());
+/// ```
+#[inline]
+#[must_use]
+pub fn sqrt<T: Float>(x: T) -> T {
+    x.sqrt_()
+}

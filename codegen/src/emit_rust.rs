@@ -125,18 +125,28 @@ pub enum Inline {
     Always,
 }
 
-/// The function tokens of one kernel, marked `#[inline]`.
-pub fn function(kp: &KernelProgram, p: Precision, math: Option<&TokenStream>) -> TokenStream {
-    function_inline(kp, p, math, Inline::Hint)
+/// How an emitted function is dressed, beyond its body.
+#[derive(Clone, Debug, Default, PartialEq, Eq)]
+pub struct Style {
+    /// The inlining attribute.
+    pub inline: Inline,
+    /// A module path through which the function's doc example calls it
+    /// (see [`crate::examples`]); `None`: no example.
+    pub examples: Option<String>,
 }
 
-/// The function tokens of one kernel with the given inlining attribute; apart
-/// from that attribute the tokens are those of [`function`].
-pub fn function_inline(
+/// The function tokens of one kernel, marked `#[inline]`, without an example.
+pub fn function(kp: &KernelProgram, p: Precision, math: Option<&TokenStream>) -> TokenStream {
+    function_styled(kp, p, math, &Style::default())
+}
+
+/// The function tokens of one kernel in the given [`Style`]; apart from the
+/// inlining attribute and the doc example the tokens are those of [`function`].
+pub fn function_styled(
     kp: &KernelProgram,
     p: Precision,
     math: Option<&TokenStream>,
-    inline: Inline,
+    style: &Style,
 ) -> TokenStream {
     let t = format_ident!("{}", p.name());
     let name = format_ident!("{}", kp.fn_name());
@@ -308,8 +318,11 @@ pub fn function_inline(
             (quote!([[#t; 3]; 3]), quote!([#(#cols),*]))
         }
     };
-    let doc = doc(kp);
-    let inline = match inline {
+    let mut doc = doc(kp);
+    if let Some(path) = &style.examples {
+        doc.push_str(&crate::examples::example(kp, p, path));
+    }
+    let inline = match style.inline {
         Inline::Hint => quote!(#[inline]),
         Inline::Always => quote!(#[inline(always)]),
     };

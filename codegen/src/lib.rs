@@ -15,6 +15,7 @@ pub mod docs;
 pub mod emit;
 pub mod emit_rust;
 pub mod exact;
+pub mod examples;
 pub mod interp;
 pub mod ir;
 pub mod kernel_docs;
@@ -103,8 +104,8 @@ pub struct Request {
     pub precision: Precision,
     /// Kernels and the forms wanted for each.
     pub kernels: Vec<(Kernel, Vec<Form>)>,
-    /// Path of a module with `sin_cos(x) -> (sin, cos)`; `None` uses the inherent
-    /// `f32::sin_cos`/`f64::sin_cos` (std).
+    /// Path of a module with `sin_cos(x) -> (sin, cos)` and `sqrt(x)`; `None` uses
+    /// the inherent `f32`/`f64` methods (std).
     pub math: Option<TokenStream>,
 }
 

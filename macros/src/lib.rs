@@ -18,11 +18,18 @@
 //! | `wigner_d2` | D²_{m′m}, `[[[T; 2]; 5]; 5]` | `euler`, `quaternion`, `matrix` |
 //! | `encode` | S2L2 `[T; 12]` from a frame and `s: [T; 4]` | the four above, and `upper`, `geodesic_lower`, `duff_lower` (a unit direction `w: [T; 3]` with the geodesic/Duff frame field, trig- and sqrt-free) |
 //! | `decode` | Stokes `[T; 4]` from a frame and `r: [T; 12]` | as `encode` |
+//! | `frame` | the frame `[x̂, ŷ, ω̂]`, `[[T; 3]; 3]`, of a unit direction `w` | `upper`, `geodesic_lower`, `duff_lower`, `theta_phi_field`, `phi_theta_field`, `perspective` (also `u: [T; 3]`, the up vector) |
 //!
 //! `math = path` names a module with `fn sin_cos<T>(x: T) -> (T, T)` (used by the
-//! `theta_phi` and `euler` forms) for `no_std` builds. `inline = always` marks
+//! `theta_phi` and `euler` forms) and `fn sqrt<T>(x: T) -> T` (the `*_field` and
+//! `perspective` frames) for `no_std` builds. `inline = always` marks
 //! the functions `#[inline(always)]` instead of `#[inline]` (the runtime's batch
 //! loops use it so that every `#[target_feature]` clone compiles the kernel in).
+//! `examples = path` adds to each function's docs a doctest that calls it as
+//! `path::NAME` and asserts an identity of its kernel (Σ|₂Y₂ₘ|² = 5/(4π),
+//! unitarity of D², norm preservation of encode, decode ∘ encode = id, an
+//! orthonormal right-handed frame); `s2l2::raw` uses it. A `decode` form then
+//! needs the same `encode` form.
 
 mod options;
 
@@ -46,7 +53,7 @@ fn expand(input: proc_macro2::TokenStream) -> proc_macro2::TokenStream {
 
 fn emit(parsed: &options::Parsed) -> Result<proc_macro2::TokenStream, String> {
     let req = &parsed.request;
-    if parsed.inline == s2l2_codegen::emit_rust::Inline::Hint {
+    if parsed.style == s2l2_codegen::emit_rust::Style::default() {
         return s2l2_codegen::emit_rust(req);
     }
     let v = s2l2_codegen::verified()?;
@@ -56,11 +63,11 @@ fn emit(parsed: &options::Parsed) -> Result<proc_macro2::TokenStream, String> {
             let kp = v
                 .kernel(*k, f)
                 .ok_or_else(|| format!("kernel `{}` has no form `{}`", k.name(), f.name()))?;
-            out.extend(s2l2_codegen::emit_rust::function_inline(
+            out.extend(s2l2_codegen::emit_rust::function_styled(
                 kp,
                 req.precision,
                 req.math.as_ref(),
-                parsed.inline,
+                &parsed.style,
             ));
         }
     }
@@ -148,6 +155,32 @@ mod tests {
     }
 
     #[test]
+    fn examples_add_one_doctest_per_function_and_nothing_else() {
+        let plain = expand(quote!(precision = f64, encode(euler), decode(euler))).to_string();
+        let with = expand(quote!(
+            precision = f64,
+            encode(euler),
+            decode(euler),
+            examples = my::kernels
+        ))
+        .to_string();
+        assert_eq!(with.matches("# Example").count(), 2);
+        assert_eq!(with.matches("my::kernels::encode_euler(").count(), 2); // own + decode's
+        assert_eq!(with.matches("my::kernels::decode_euler(").count(), 1);
+        // Only the doc strings differ: the same items once every doc attribute is dropped.
+        let strip = |s: &str| {
+            let mut file: syn::File = syn::parse_str(s).expect("items");
+            for item in &mut file.items {
+                if let syn::Item::Fn(f) = item {
+                    f.attrs.retain(|a| !a.path().is_ident("doc"));
+                }
+            }
+            quote::ToTokens::to_token_stream(&file).to_string()
+        };
+        assert_eq!(strip(&with), strip(&plain));
+    }
+
+    #[test]
     fn only_requested_kernels_are_emitted() {
         let s = expand(quote!(precision = f64, wigner_d2(euler, quaternion))).to_string();
         assert!(s.contains("wigner_d2_euler") && s.contains("wigner_d2_quaternion"));
@@ -193,6 +226,18 @@ mod tests {
             (
                 quote!(precision = f32, sh2(euler), inline = always, inline = hint),
                 "`inline` given twice",
+            ),
+            (
+                quote!(precision = f32, sh2(euler), examples = a, examples = b),
+                "`examples` given twice",
+            ),
+            (
+                quote!(precision = f32, decode(matrix), examples = a::b),
+                "the example of `decode(matrix)` calls `encode_matrix`: add `encode(matrix)`",
+            ),
+            (
+                quote!(precision = f32, encode(euler), decode(matrix), examples = a),
+                "add `encode(matrix)`",
             ),
         ] {
             let err = options::parse(input).expect_err("an error");

@@ -3,10 +3,13 @@
 //! Grammar (comma separated, any order):
 //! `precision = f32 | f64` (required), `KERNEL(FORM, …)` once per kernel
 //! (at least one), `math = path::to::module` (optional), `inline = always`
-//! (optional: `#[inline(always)]` instead of `#[inline]`, for batch loops).
+//! (optional: `#[inline(always)]` instead of `#[inline]`, for batch loops),
+//! `examples = path::to::module` (optional: each function's docs get a
+//! doctest calling it as `path::to::module::NAME`; a `decode` form needs the
+//! same `encode` form, which its example round-trips through).
 
 use proc_macro2::{Span, TokenStream};
-use s2l2_codegen::emit_rust::Inline;
+use s2l2_codegen::emit_rust::{Inline, Style};
 use s2l2_codegen::{Form, Kernel, Precision, Request};
 use syn::parse::{Parse, ParseStream};
 use syn::punctuated::Punctuated;
@@ -16,6 +19,7 @@ enum Item {
     Precision(Ident),
     Math(Path),
     Inline(Ident),
+    Examples(Path),
     Kernel(Ident, Vec<Ident>, Span),
 }
 
@@ -28,10 +32,11 @@ impl Parse for Item {
                 "precision" => Ok(Item::Precision(input.parse()?)),
                 "math" => Ok(Item::Math(input.parse()?)),
                 "inline" => Ok(Item::Inline(input.parse()?)),
+                "examples" => Ok(Item::Examples(input.parse()?)),
                 other => Err(syn::Error::new(
                     key.span(),
                     format!(
-                        "unknown option `{other}`; expected `precision = f32|f64`, `math = path` or `inline = always`"
+                        "unknown option `{other}`; expected `precision = f32|f64`, `math = path`, `inline = always` or `examples = path`"
                     ),
                 )),
             };
@@ -63,8 +68,8 @@ fn names<T: Copy>(all: &[T], f: fn(T) -> &'static str) -> String {
 pub struct Parsed {
     /// What to emit.
     pub request: Request,
-    /// The inlining attribute of the emitted functions.
-    pub inline: Inline,
+    /// The inlining attribute and doc examples of the emitted functions.
+    pub style: Style,
 }
 
 /// Parses the macro input.
@@ -74,6 +79,7 @@ pub fn parse(tokens: TokenStream) -> syn::Result<Parsed> {
     let mut precision = None;
     let mut math = None;
     let mut inline = None;
+    let mut examples: Option<Path> = None;
     let mut kernels: Vec<(Kernel, Vec<Form>)> = Vec::new();
     for item in items {
         match item {
@@ -112,6 +118,12 @@ pub fn parse(tokens: TokenStream) -> syn::Result<Parsed> {
                         ))
                     }
                 });
+            }
+            Item::Examples(p) => {
+                if examples.is_some() {
+                    return Err(syn::Error::new_spanned(p, "`examples` given twice"));
+                }
+                examples = Some(p);
             }
             Item::Kernel(id, forms, span) => {
                 let name = id.to_string();
@@ -180,12 +192,44 @@ pub fn parse(tokens: TokenStream) -> syn::Result<Parsed> {
             ),
         ));
     }
+    if let Some(p) = &examples {
+        for (k, forms) in &kernels {
+            for &f in forms {
+                let Some((k2, f2)) = s2l2_codegen::examples::needs(*k, f) else {
+                    continue;
+                };
+                let has = |(k, fs): &(Kernel, Vec<Form>)| *k == k2 && fs.contains(&f2);
+                if !kernels.iter().any(has) {
+                    return Err(syn::Error::new_spanned(
+                        p,
+                        format!(
+                            "the example of `{}({})` calls `{}_{}`: add `{}({})`",
+                            k.name(),
+                            f.name(),
+                            k2.name(),
+                            f2.name(),
+                            k2.name(),
+                            f2.name()
+                        ),
+                    ));
+                }
+            }
+        }
+    }
     Ok(Parsed {
         request: Request {
             precision,
             kernels,
             math,
         },
-        inline: inline.unwrap_or_default(),
+        style: Style {
+            inline: inline.unwrap_or_default(),
+            // A path's tokens print with spaces around `::`; the doc text has none.
+            examples: examples.map(|p| {
+                quote::ToTokens::to_token_stream(&p)
+                    .to_string()
+                    .replace(' ', "")
+            }),
+        },
     })
 }
