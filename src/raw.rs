@@ -63,12 +63,35 @@ macro_rules! frame_kernels {
 }
 
 /// `f64` kernels.
+///
+/// ```
+/// use s2l2::raw::f64 as raw;
+/// // The same frame in three forms gives the same ₂Y₂ₘ: θφ, Euler (ψ = 0), quaternion.
+/// let (t, p) = (0.9, -2.1);
+/// let a = raw::sh2_theta_phi(t, p);
+/// let b = raw::sh2_euler(p, t, 0.0);
+/// let (h, g) = (t / 2.0, p / 2.0); // q = (cos g, 0, 0, sin g)(cos h, 0, sin h, 0)
+/// let q = [g.cos() * h.cos(), -g.sin() * h.sin(), g.cos() * h.sin(), g.sin() * h.cos()];
+/// let c = raw::sh2_quaternion(q);
+/// for m in 0..5 {
+///     for k in 0..2 {
+///         assert!((a[m][k] - b[m][k]).abs() < 1e-15 && (a[m][k] - c[m][k]).abs() < 1e-15);
+///     }
+/// }
+/// ```
 pub mod f64 {
     all_kernels!(f64, examples = s2l2::raw::f64);
     frame_kernels!(f64, s2l2::raw::f64);
 }
 
-/// `f32` kernels.
+/// `f32` kernels (the same programs as [`crate::raw::f64`], rounded in `f32`).
+///
+/// ```
+/// let q = [0.8f64, -0.1, 0.5, 0.3];
+/// let r32 = s2l2::raw::f32::encode_quaternion(q.map(|x| x as f32), [1.0, 0.5, -0.25, 0.1]);
+/// let r64 = s2l2::raw::f64::encode_quaternion(q, [1.0, 0.5, -0.25, 0.1]);
+/// assert!(r32.iter().zip(r64).all(|(a, b)| (*a as f64 - b).abs() < 1e-6));
+/// ```
 pub mod f32 {
     all_kernels!(f32, examples = s2l2::raw::f32);
     frame_kernels!(f32, s2l2::raw::f32);

@@ -67,6 +67,8 @@ use core::marker::PhantomData;
 
 use crate::frame_field::FrameField;
 
+#[macro_use]
+mod examples;
 mod fields;
 
 /// A code path of the batch loops.
@@ -90,9 +92,19 @@ pub enum Level {
 
 impl Level {
     /// Every level, slowest first.
+    ///
+    /// ```
+    /// use s2l2::batch::Level;
+    /// let names = Level::ALL.map(Level::name);
+    /// assert_eq!(names, ["portable", "avx2+fma", "avx512"]);
+    /// ```
     pub const ALL: [Level; 3] = [Level::Portable, Level::Avx2Fma, Level::Avx512];
 
     /// A short name: `portable`, `avx2+fma`, `avx512`.
+    ///
+    /// ```
+    /// assert_eq!(s2l2::batch::Level::Avx512.name(), "avx512");
+    /// ```
     #[must_use]
     pub fn name(self) -> &'static str {
         match self {
@@ -102,7 +114,15 @@ impl Level {
         }
     }
 
-    /// Whether this build and this CPU can run the level.
+    /// Whether this build and this CPU can run the level (always for
+    /// [`Level::Portable`]; never for the x86 levels without `std`, which detects them).
+    ///
+    /// ```
+    /// use s2l2::batch::Level;
+    /// assert!(Level::Portable.is_supported());
+    /// // AVX-512 implies AVX2+FMA here (the avx512 level uses both).
+    /// assert!(!Level::Avx512.is_supported() || Level::Avx2Fma.is_supported());
+    /// ```
     #[must_use]
     pub fn is_supported(self) -> bool {
         match self {
@@ -113,6 +133,14 @@ impl Level {
     }
 
     /// The fastest supported level.
+    ///
+    /// ```
+    /// use s2l2::batch::Level;
+    /// let best = Level::detect();
+    /// assert!(best.is_supported());
+    /// // No supported level is faster.
+    /// assert!(Level::ALL.iter().skip_while(|&&l| l != best).skip(1).all(|l| !l.is_supported()));
+    /// ```
     #[must_use]
     pub fn detect() -> Level {
         if Level::Avx512.is_supported() {
@@ -150,6 +178,16 @@ fn avx512_supported() -> bool {
 }
 
 /// Why a batch call did nothing.
+///
+/// ```
+/// use s2l2::batch::{Batch, BatchError};
+/// let q = [[1.0f32, 0.0, 0.0, 0.0]; 3];
+/// let mut y = [[[0.0f32; 2]; 5]; 2]; // one item short
+/// let e = Batch::<f32>::new().sh2_quaternion(&q, &mut y).unwrap_err();
+/// assert_eq!(e, BatchError::Length { argument: "y", component: 0, expected: 3, found: 2 });
+/// assert_eq!(e.to_string(), "batch length mismatch: y[0] has 2 items, expected 3");
+/// assert_eq!(y, [[[0.0; 2]; 5]; 2]); // nothing written
+/// ```
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum BatchError {
     /// A slice whose length differs from the first input's.
@@ -190,7 +228,18 @@ impl fmt::Display for BatchError {
 impl std::error::Error for BatchError {}
 
 /// A handle that runs batch kernels of precision `T` (`f32` or `f64`) at one
-/// dispatch [`Level`], sequentially or (feature `rayon`) in parallel.
+/// dispatch [`Level`], sequentially or (feature `rayon`) in parallel. It is
+/// `Copy` and holds no buffers: make one and reuse it.
+///
+/// ```
+/// use s2l2::batch::Batch;
+/// let bt = Batch::<f64>::new();
+/// let tp = [[0.5, 1.0], [2.0, -0.3]]; // (θ, φ)
+/// let mut y = [[[0.0; 2]; 5]; 2];
+/// bt.sh2_theta_phi(&tp, &mut y)?;
+/// assert_eq!(y[1], s2l2::raw::f64::sh2_theta_phi(2.0, -0.3));
+/// # Ok::<(), s2l2::batch::BatchError>(())
+/// ```
 #[derive(Debug)]
 pub struct Batch<T> {
     level: Level,
@@ -214,6 +263,11 @@ impl<T> Default for Batch<T> {
 
 impl<T> Batch<T> {
     /// The fastest level of this CPU ([`Level::detect`]), one thread.
+    ///
+    /// ```
+    /// use s2l2::batch::{Batch, Level};
+    /// assert_eq!(Batch::<f32>::new().level(), Level::detect());
+    /// ```
     #[must_use]
     pub fn new() -> Self {
         Batch {
@@ -248,6 +302,13 @@ impl<T> Batch<T> {
     }
 
     /// The level in use.
+    ///
+    /// ```
+    /// use s2l2::batch::{Batch, Level};
+    /// let b = Batch::<f64>::with_level(Level::Portable)?;
+    /// assert_eq!(b.level(), Level::Portable);
+    /// # Ok::<(), s2l2::batch::BatchError>(())
+    /// ```
     #[must_use]
     pub fn level(&self) -> Level {
         self.level
@@ -255,6 +316,17 @@ impl<T> Batch<T> {
 
     /// Splits calls longer than [`PAR_CHUNK`] items across rayon's thread pool
     /// (results are identical to the sequential ones).
+    ///
+    /// ```
+    /// use s2l2::batch::{Batch, PAR_CHUNK};
+    /// let n = 3 * PAR_CHUNK + 5;
+    /// let q: Vec<[f32; 4]> = (0..n).map(|i| [1.0, i as f32 * 1e-4, 0.5, -0.25]).collect();
+    /// let (mut seq, mut par) = (vec![[[0.0f32; 2]; 5]; n], vec![[[0.0f32; 2]; 5]; n]);
+    /// Batch::<f32>::new().sh2_quaternion(&q, &mut seq)?;
+    /// Batch::<f32>::new().parallel(true).sh2_quaternion(&q, &mut par)?;
+    /// assert_eq!(seq, par);
+    /// # Ok::<(), s2l2::batch::BatchError>(())
+    /// ```
     #[cfg(feature = "rayon")]
     #[must_use]
     pub fn parallel(mut self, on: bool) -> Self {
@@ -273,7 +345,12 @@ impl<T> Batch<T> {
     }
 }
 
-/// Items per rayon task in [`Batch::parallel`] mode.
+/// Items per rayon task in [`Batch::parallel`] mode (calls up to this length
+/// run on the calling thread).
+///
+/// ```
+/// assert!(s2l2::batch::PAR_CHUNK.is_power_of_two());
+/// ```
 #[cfg(feature = "rayon")]
 pub const PAR_CHUNK: usize = 16384;
 
@@ -356,12 +433,30 @@ mod sealed {
 /// An input item read as a flat array: `[T; N]` itself, `[[T; 3]; 3]` frame
 /// columns (column by column), glam quaternions scalar first `[w, x, y, z]`,
 /// glam matrices column by column, glam vectors `[x, y, z]`.
+///
+/// ```
+/// use s2l2::batch::AsArray;
+/// let q = glam::Quat::from_xyzw(0.1, 0.2, 0.3, 0.9);
+/// assert_eq!(q.as_array(), [0.9, 0.1, 0.2, 0.3]); // scalar first
+/// let cols = [[1.0f64, 2.0, 3.0], [4.0, 5.0, 6.0], [7.0, 8.0, 9.0]];
+/// assert_eq!(cols.as_array(), glam::DMat3::from_cols_array_2d(&cols).as_array());
+/// ```
 pub trait AsArray<T, const N: usize>: sealed::Sealed + Copy + Send + Sync {
     /// The flat array.
     fn as_array(self) -> [T; N];
 }
 
 /// An output item built from a flat array (the inverse of the layouts of [`AsArray`]).
+///
+/// ```
+/// use s2l2::batch::{AsArray, FromArray};
+/// let flat: [f32; 9] = core::array::from_fn(|k| k as f32);
+/// let cols = <[[f32; 3]; 3]>::from_array(flat);
+/// assert_eq!(cols[1], [3.0, 4.0, 5.0]); // column by column
+/// assert_eq!(cols.as_array(), flat);
+/// let y = <[[f64; 2]; 5]>::from_array(core::array::from_fn(|k| k as f64));
+/// assert_eq!(y[2], [4.0, 5.0]); // [re, im] pairs
+/// ```
 pub trait FromArray<T, const N: usize>: sealed::Sealed + Copy + Send + Sync {
     /// From the flat array.
     fn from_array(a: [T; N]) -> Self;
@@ -898,6 +993,16 @@ impl<T: crate::Real + Send + Sync> Batch<T> {
     /// the component counts of the batch kernels it runs the same loop as they do
     /// (same slices, same dispatch level, same threads), with this trivial body
     /// instead of the kernel; for other counts, a blocked loop of slice copies.
+    ///
+    /// ```
+    /// use s2l2::batch::Batch;
+    /// let (a0, a1, b0) = ([1.0f32, 2.0], [10.0, 20.0], [100.0, 200.0]);
+    /// let (mut o0, mut o1) = ([0.0f32; 2], [0.0; 2]);
+    /// Batch::<f32>::new().stream_floor(&[&a0, &a1], &[&b0], &mut [&mut o0, &mut o1])?;
+    /// // o0 = a0 + b0 (inputs 0 and 2), o1 = a1 (input 1): every input read once.
+    /// assert_eq!((o0, o1), ([101.0, 202.0], [10.0, 20.0]));
+    /// # Ok::<(), s2l2::batch::BatchError>(())
+    /// ```
     pub fn stream_floor(
         &self,
         a: &[&[T]],
@@ -1215,6 +1320,8 @@ macro_rules! one_input {
     ($t:ident, $soa:ident, $aos:ident, $k:expr, $na:literal, $no:literal, $a:ident, $o:ident: $ot:ty, $doc:literal) => {
         #[doc = concat!($doc, " Struct of arrays: `", stringify!($a), "` is ", stringify!($na),
             " slices, `", stringify!($o), "` ", stringify!($no), " slices (see the module docs).")]
+        #[doc = ""]
+        #[doc = ex_soa!($t, $soa, $aos, $a, $na, [], $o, $no)]
         pub fn $soa(&self, $a: [&[$t]; $na], $o: [&mut [$t]; $no]) -> Result<(), BatchError> {
             let n = first(&lens(&$a));
             check(n, stringify!($a), &lens(&$a))?;
@@ -1224,6 +1331,8 @@ macro_rules! one_input {
         }
 
         #[doc = concat!($doc, " Array of structs.")]
+        #[doc = ""]
+        #[doc = ex_aos!($t, $aos, $a, [])]
         pub fn $aos<A: AsArray<$t, $na>>(&self, $a: &[A], $o: &mut [$ot]) -> Result<(), BatchError> {
             check($a.len(), stringify!($o), &[$o.len()])?;
             self.exec(Aos1 { k: $k, a: $a, o: $o, _t: PhantomData });
@@ -1239,6 +1348,8 @@ macro_rules! two_inputs {
         #[doc = concat!($doc, " Struct of arrays: `", stringify!($a), "` is ", stringify!($na),
             " slices, `", stringify!($b), "` ", stringify!($nb), ", `", stringify!($o), "` ",
             stringify!($no), " (see the module docs).")]
+        #[doc = ""]
+        #[doc = ex_soa!($t, $soa, $aos, $a, $na, [$b $nb], $o, $no)]
         pub fn $soa(
             &self,
             $a: [&[$t]; $na],
@@ -1254,6 +1365,8 @@ macro_rules! two_inputs {
         }
 
         #[doc = concat!($doc, " Array of structs.")]
+        #[doc = ""]
+        #[doc = ex_aos!($t, $aos, $a, [$b])]
         pub fn $aos<A: AsArray<$t, $na>>(
             &self,
             $a: &[A],
@@ -1422,6 +1535,27 @@ macro_rules! batch_methods {
 
             /// S2L2 encode of Stokes vectors given in the frames of `field` at unit
             /// directions (as [`crate::representation::encode_direction`]). Struct of arrays.
+            ///
+            /// ```
+            /// use s2l2::{batch::Batch, FrameField};
+            #[doc = concat!("let (x, y, z) = ([0.36", stringify!($t), ", 0.0], [0.48, 0.6], [0.8, -0.8]);")]
+            #[doc = concat!("let (s0, s1, s2, s3) = ([1.0", stringify!($t), ", 2.0], [0.3, -1.0], [-0.4, 0.5], [0.2, 0.0]);")]
+            #[doc = concat!("let mut r: [Vec<", stringify!($t), ">; 12] = core::array::from_fn(|_| vec![0.0; 2]);")]
+            #[doc = concat!("Batch::<", stringify!($t), ">::new().encode_direction_soa(")]
+            ///     FrameField::Duff,
+            ///     [&x, &y, &z],
+            ///     [&s0, &s1, &s2, &s3],
+            ///     r.each_mut().map(|v| &mut v[..]),
+            /// )?;
+            /// // Item 1 is bit for bit the scalar encode at (0, 0.6, −0.8).
+            /// let want = s2l2::representation::encode_direction(
+            #[doc = concat!("    ", ex_vec!($t), "::new(x[1], y[1], z[1]),")]
+            ///     FrameField::Duff,
+            ///     [s0[1], s1[1], s2[1], s3[1]],
+            /// );
+            /// assert!((0..12).all(|k| r[k][1] == want[k]));
+            /// # Ok::<(), s2l2::batch::BatchError>(())
+            /// ```
             pub fn encode_direction_soa(
                 &self,
                 field: FrameField,
@@ -1465,6 +1599,27 @@ macro_rules! batch_methods {
 
             /// S2L2 decode into the frames of `field` at unit directions (as
             /// [`crate::representation::decode_direction`]). Struct of arrays.
+            ///
+            /// ```
+            /// use s2l2::{batch::Batch, FrameField};
+            #[doc = concat!("let (x, y, z) = ([0.0", stringify!($t), ", 0.6], [0.0, 0.0], [1.0, -0.8]);")]
+            #[doc = concat!("let r: [[", stringify!($t), "; 12]; 2] = [[0.5; 12], core::array::from_fn(|k| k as ", stringify!($t), " / 10.0)];")]
+            #[doc = concat!("let rs: [Vec<", stringify!($t), ">; 12] = core::array::from_fn(|k| vec![r[0][k], r[1][k]]);")]
+            #[doc = concat!("let mut s: [Vec<", stringify!($t), ">; 4] = core::array::from_fn(|_| vec![0.0; 2]);")]
+            #[doc = concat!("Batch::<", stringify!($t), ">::new().decode_direction_soa(")]
+            ///     FrameField::ThetaPhi,
+            ///     [&x, &y, &z],
+            ///     rs.each_ref().map(|v| &v[..]),
+            ///     s.each_mut().map(|v| &mut v[..]),
+            /// )?;
+            /// // Item i is bit for bit the scalar decode (item 0 at the north pole).
+            /// for i in 0..2 {
+            #[doc = concat!("    let w = ", ex_vec!($t), "::new(x[i], y[i], z[i]);")]
+            ///     let want = s2l2::representation::decode_direction(w, FrameField::ThetaPhi, r[i]);
+            ///     assert!((0..4).all(|k| s[k][i] == want[k]));
+            /// }
+            /// # Ok::<(), s2l2::batch::BatchError>(())
+            /// ```
             pub fn decode_direction_soa(
                 &self,
                 field: FrameField,
