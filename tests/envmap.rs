@@ -163,7 +163,10 @@ fn hard_cases_of_the_mappings() {
     assert!(angle(hs.direction(64, 32, 48.0, 16.0).unwrap(), [0.0, 0.0, -1.0]) < 1e-15);
     assert!(angle(hs.direction(64, 32, 16.0, 0.0).unwrap(), [0.0, 1.0, 0.0]) < 1e-7);
     assert!(angle(hs.direction(64, 32, 48.0, 0.0).unwrap(), [0.0, -1.0, 0.0]) < 1e-7);
-    assert!(hs.pixel(64, 32, [0.0, 0.0, -0.0]).unwrap()[0] > 32.0 - 1e-12);
+    // On the horizon the sign of z picks the disc (−0: the right one); d = 0 has no pixel.
+    assert!(hs.pixel(64, 32, [1.0, 0.0, -0.0]).unwrap()[0] > 32.0 - 1e-12);
+    assert!(hs.pixel(64, 32, [1.0, 0.0, 0.0]).unwrap()[0] <= 32.0);
+    assert_eq!(hs.pixel(64, 32, [0.0, 0.0, -0.0]), None);
     // Perspective: behind the camera or outside the frustum is not covered.
     let p = Mapping::Perspective(camera());
     assert_eq!(p.pixel(40, 30, norm([-0.3, 0.8, -0.5])), None);

@@ -421,9 +421,10 @@ impl Mapping {
         self.direction(w, h, i as f64 + 0.5, j as f64 + 0.5)
     }
 
-    /// The continuous image coordinates of a unit viewing direction `d`, or `None` where the
-    /// mapping does not cover `d` (a perspective image outside its frustum) or `d` is not
-    /// finite. Total for the spherical mappings; at their singular points it returns one
+    /// The continuous image coordinates of a viewing direction `d`, or `None` where the
+    /// mapping does not cover `d` (a perspective image outside its frustum) or `d` is zero or
+    /// not finite. A non-unit `d` is taken as `d/|d|` (a unit `d`, to 8 ulp in `|d|²`, is used
+    /// as it is). Total for the spherical mappings; at their singular points it returns one
     /// fixed point: the equirectangular poles `x = 0`, the mirror ball's `d = +ẑ` the top of
     /// the rim.
     ///
@@ -435,6 +436,9 @@ impl Mapping {
     /// assert_eq!(Mapping::Perspective(cam).pixel(4, 4, [1.0, 0.0, 0.0]), Some([2.0, 2.0]));
     /// assert_eq!(Mapping::Perspective(cam).pixel(4, 4, [-1.0, 0.0, 0.0]), None); // behind
     /// assert_eq!(Mapping::Octahedral.pixel(8, 8, [f64::NAN, 0.0, 1.0]), None);
+    /// assert_eq!(Mapping::CubeMap.pixel(12, 2, [0.0; 3]), None);
+    /// // Not unit: the pixel of d/|d|.
+    /// assert_eq!(Mapping::MirrorBall.pixel(8, 8, [0.0, 0.0, -1e-300]), Some([4.0, 4.0]));
     /// ```
     #[must_use]
     pub fn pixel(&self, w: usize, h: usize, d: Dir) -> Option<[f64; 2]> {
@@ -690,6 +694,7 @@ impl Sampler {
         if !(d[0].is_finite() && d[1].is_finite() && d[2].is_finite()) {
             return None;
         }
+        let d = unit(d)?;
         let (wf, hf) = (self.wf, self.hf);
         match self.mapping {
             Mapping::Equirect => {
@@ -766,6 +771,22 @@ impl Sampler {
             }
         }
     }
+}
+
+/// A finite `d` as a unit vector: itself when `|d|²` is within 8 ulp of 1 (so unit inputs
+/// keep their bits), else `d/|d|` (scaled by its largest component first, so that neither
+/// subnormal nor huge components lose it); `None` for `d = 0`.
+fn unit(d: Dir) -> Option<Dir> {
+    if (dot(d, d) - 1.0).abs() <= 8.0 * f64::EPSILON {
+        return Some(d);
+    }
+    let m = d[0].abs().max(d[1].abs()).max(d[2].abs());
+    if m == 0.0 {
+        return None;
+    }
+    let e = d.map(|c| c / m);
+    let n = dot(e, e).sqrt();
+    Some(e.map(|c| c / n))
 }
 
 fn plane(b: Basis, a: f64, v: f64) -> Dir {
