@@ -2,12 +2,18 @@
 //!
 //! The emitted θφ and Euler kernels call [`sin_cos`]; quaternion and matrix
 //! kernels use only `+ − × ÷`. Frame fields and conversions use the other
-//! functions of [`Float`]. With the `std` feature (the default) the standard
-//! library is used (its `sin_cos` is correctly argument-reduced, accurate for
-//! 1e15 rad). Without `std`, the `libm` feature supplies the same functions from
-//! the pure-Rust [`libm`](https://docs.rs/libm) crate (also correctly argument
-//! reduced; `fma` is the correctly rounded software fused multiply-add), so the
-//! crate builds on `no_std` targets:
+//! functions of [`Float`]. For |x| ≤ [`SIN_COS_POLY_LIMIT`] (2²⁰ rad) [`sin_cos`]
+//! is the crate's own branch-free polynomial (`src/math/sincos.rs`: Cody–Waite
+//! reduction by π/2, the FreeBSD msun kernels; max error 0.774 ulp in `f64`,
+//! 0.501 ulp in `f32`), the same bits with and without `std`, so that the
+//! batch loops ([`crate::batch`]) can vectorize it and still give the scalar
+//! kernels' bits. Beyond that (and for ±∞, NaN), and for the other functions,
+//! with the `std` feature (the default) the standard library is used (its
+//! `sin_cos` is correctly argument-reduced, accurate for 1e15 rad). Without
+//! `std`, the `libm` feature supplies the same functions from the pure-Rust
+//! [`libm`](https://docs.rs/libm) crate (also correctly argument reduced; `fma`
+//! is the correctly rounded software fused multiply-add), so the crate builds on
+//! `no_std` targets:
 //! `s2l2 = { default-features = false, features = ["libm"] }`. When both are
 //! enabled, `std` wins. Building with neither is a compile error.
 //!
@@ -15,6 +21,10 @@
 //! let (s, c) = s2l2::math::sin_cos(std::f64::consts::FRAC_PI_6);
 //! assert!((s - 0.5).abs() < 1e-16 && (c - 0.75f64.sqrt()).abs() < 1e-16);
 //! ```
+
+mod sincos;
+pub use sincos::SIN_COS_POLY_LIMIT;
+pub(crate) use sincos::{poly, Poly};
 
 /// The floating-point functions the crate needs, for `f32` and `f64`.
 ///
@@ -28,7 +38,8 @@
 /// assert_eq!(hypot(5.0_f64, 12.0), 13.0);
 /// ```
 pub trait Float: Copy {
-    /// `(sin x, cos x)`.
+    /// `(sin x, cos x)`: the crate's polynomial for |x| ≤ [`SIN_COS_POLY_LIMIT`],
+    /// otherwise the `std` or `libm` function.
     ///
     /// ```
     /// use s2l2::math::Float;
@@ -69,7 +80,11 @@ macro_rules! impl_float {
         impl Float for $t {
             #[inline]
             fn sin_cos_(self) -> ($t, $t) {
-                $t::sin_cos(self)
+                if sincos::Poly::in_range(self) {
+                    sincos::Poly::sin_cos_poly(self)
+                } else {
+                    $t::sin_cos(self)
+                }
             }
             #[inline]
             fn sqrt_(self) -> $t {
@@ -95,7 +110,11 @@ macro_rules! impl_float_libm {
         impl Float for $t {
             #[inline]
             fn sin_cos_(self) -> ($t, $t) {
-                libm::$sincos(self)
+                if sincos::Poly::in_range(self) {
+                    sincos::Poly::sin_cos_poly(self)
+                } else {
+                    libm::$sincos(self)
+                }
             }
             #[inline]
             fn sqrt_(self) -> $t {

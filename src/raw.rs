@@ -6,10 +6,11 @@
 //! [`s2l2_macros::kernels!`] emits into any crate; the typed API
 //! ([`crate::sh2`], [`crate::wigner`], [`crate::representation`]) wraps them.
 
-/// Every kernel in every form, in one precision, with any further `kernels!`
-/// options (`crate::batch` adds `inline = always`).
+/// Every kernel in every form, in one precision, with the math module (default
+/// `crate::math`) and any further `kernels!` options (`crate::batch` gives
+/// `math = crate::math::poly, inline = always`).
 macro_rules! all_kernels {
-    ($precision:ident $(, $opt:ident = $val:ident)*) => {
+    ($precision:ident, math = $($m:ident)::+ $(, $opt:ident = $val:ident)*) => {
         s2l2_macros::kernels!(
             precision = $precision,
             sh2(theta_phi, euler, quaternion, matrix),
@@ -32,9 +33,12 @@ macro_rules! all_kernels {
                 geodesic_lower,
                 duff_lower
             ),
-            math = crate::math
+            math = $($m)::+
             $(, $opt = $val)*
         );
+    };
+    ($precision:ident $(, $opt:ident = $val:ident)*) => {
+        crate::raw::all_kernels!($precision, math = crate::math $(, $opt = $val)*);
     };
 }
 pub(crate) use all_kernels;

@@ -89,11 +89,14 @@ fn handles<T>() -> Vec<Batch<T>> {
 /// Compares one kernel: `scalar(a, b) -> out` per item against the SoA call and the
 /// AoS call on flat buffers, for every handle and length.
 macro_rules! check_kernel {
-    ($t:ident, $name:expr, $na:literal, $nb:literal, $no:literal, $scalar:expr, $soa:expr, $aos:expr) => {{
+    ($t:ident, $name:expr, $na:literal, $nb:literal, $no:literal, $scalar:expr, $soa:expr, $aos:expr) => {
+        check_kernel!(@items items, $t, $name, $na, $nb, $no, $scalar, $soa, $aos)
+    };
+    (@items $items:expr, $t:ident, $name:expr, $na:literal, $nb:literal, $no:literal, $scalar:expr, $soa:expr, $aos:expr) => {{
         let scalar = $scalar;
         for bt in handles::<$t>() {
             for n in lengths() {
-                let a: Vec<Vec<$t>> = items(n, $na, 1 + n as u64)
+                let a: Vec<Vec<$t>> = $items(n, $na, 1 + n as u64)
                     .into_iter()
                     .map(|v| v.into_iter().map(|x| x as $t).collect())
                     .collect();
@@ -231,6 +234,103 @@ fn every_kernel_matches_the_scalar_kernel_f32() {
 #[test]
 fn every_kernel_matches_the_scalar_kernel_f64() {
     all_kernels!(f64, DVec3);
+}
+
+/// Angles where the batch loops' sin_cos polynomial does not apply or is at its
+/// edge: ±0, subnormals, `SIN_COS_POLY_LIMIT` and its neighbours in f64 and f32
+/// (±1 ulp, ±0.125), huge, ±∞, NaN, multiples of π/2.
+fn hard_angles() -> Vec<f64> {
+    let l = s2l2::math::SIN_COS_POLY_LIMIT;
+    let up = f64::from_bits(l.to_bits() + 1);
+    let down = f64::from_bits(l.to_bits() - 1);
+    vec![
+        0.0,
+        -0.0,
+        5e-324,
+        -1e-310,
+        1e-40,
+        l,
+        -l,
+        up,
+        -up,
+        down,
+        l + 0.125,
+        -(l + 0.125),
+        l - 0.0625,
+        1e6,
+        -1e15,
+        1e300,
+        1e39,
+        f64::INFINITY,
+        f64::NEG_INFINITY,
+        f64::NAN,
+        std::f64::consts::FRAC_PI_2,
+        -std::f64::consts::PI,
+        1e5 * std::f64::consts::FRAC_PI_2,
+    ]
+}
+
+/// `n` items of `k` angles: random in [−4, 4], every 3rd item with one hard angle,
+/// every 17th with all of them hard.
+fn angle_items(n: usize, k: usize, seed: u64) -> Vec<Vec<f64>> {
+    let hard = hard_angles();
+    let mut rng = Rng(seed);
+    (0..n)
+        .map(|i| {
+            let mut v: Vec<f64> = (0..k).map(|_| 4.0 * rng.next()).collect();
+            if i % 3 == 1 {
+                v[(i / 3) % k] = hard[(i / 3 / k) % hard.len()];
+            }
+            if i % 17 == 5 {
+                v.iter_mut()
+                    .enumerate()
+                    .for_each(|(c, x)| *x = hard[(i / 17 + 5 * c) % hard.len()]);
+            }
+            v
+        })
+        .collect()
+}
+
+macro_rules! angle_kernels {
+    ($t:ident) => {{
+        use raw::$t as k;
+        check_kernel!(@items angle_items, $t, "sh2_theta_phi", 2, 0, 10,
+            |a: [$t; 2], _: [$t; 0]| flat10(k::sh2_theta_phi(a[0], a[1])),
+            |bt: &Batch<$t>, a, _b: [&[$t]; 0], o| bt.sh2_theta_phi_soa(a, o),
+            |bt: &Batch<$t>, a: &[[$t; 2]], _b: &[[$t; 0]], o: &mut [[$t; 10]]| bt.sh2_theta_phi(a, o.as_flattened_mut().as_chunks_mut::<2>().0.as_chunks_mut::<5>().0));
+        check_kernel!(@items angle_items, $t, "sh2_euler", 3, 0, 10,
+            |a: [$t; 3], _: [$t; 0]| flat10(k::sh2_euler(a[0], a[1], a[2])),
+            |bt: &Batch<$t>, a, _b: [&[$t]; 0], o| bt.sh2_euler_soa(a, o),
+            |bt: &Batch<$t>, a: &[[$t; 3]], _b: &[[$t; 0]], o: &mut [[$t; 10]]| bt.sh2_euler(a, o.as_flattened_mut().as_chunks_mut::<2>().0.as_chunks_mut::<5>().0));
+        check_kernel!(@items angle_items, $t, "wigner_d2_euler", 3, 0, 50,
+            |a: [$t; 3], _: [$t; 0]| flat50(k::wigner_d2_euler(a[0], a[1], a[2])),
+            |bt: &Batch<$t>, a, _b: [&[$t]; 0], o| bt.wigner_d2_euler_soa(a, o),
+            |bt: &Batch<$t>, a: &[[$t; 3]], _b: &[[$t; 0]], o: &mut [[$t; 50]]| bt.wigner_d2_euler(a, o.as_flattened_mut().as_chunks_mut::<2>().0.as_chunks_mut::<5>().0.as_chunks_mut::<5>().0));
+        macro_rules! two {
+            ($name:literal, $na:literal, $nb:literal, $no:literal, $soa:ident, $aos:ident, $sc:expr) => {
+                check_kernel!(@items angle_items, $t, $name, $na, $nb, $no, $sc,
+                    |bt: &Batch<$t>, a, b, o| bt.$soa(a, b, o),
+                    |bt: &Batch<$t>, a: &[[$t; $na]], b: &[[$t; $nb]], o: &mut [[$t; $no]]| bt.$aos(a, b, o));
+            };
+        }
+        two!("encode_theta_phi", 2, 4, 12, encode_theta_phi_soa, encode_theta_phi, |a: [$t; 2], s| k::encode_theta_phi(a[0], a[1], s));
+        two!("encode_euler", 3, 4, 12, encode_euler_soa, encode_euler, |a: [$t; 3], s| k::encode_euler(a[0], a[1], a[2], s));
+        two!("decode_theta_phi", 2, 12, 4, decode_theta_phi_soa, decode_theta_phi, |a: [$t; 2], r| k::decode_theta_phi(a[0], a[1], r));
+        two!("decode_euler", 3, 12, 4, decode_euler_soa, decode_euler, |a: [$t; 3], r| k::decode_euler(a[0], a[1], a[2], r));
+    }};
+}
+
+/// The angle forms (whose batch loops use the sin_cos polynomial and recompute
+/// items with an angle outside its range by the scalar kernel) on hard angles.
+#[test]
+fn hard_angles_match_the_scalar_kernels_f32() {
+    angle_kernels!(f32);
+}
+
+/// See [`hard_angles_match_the_scalar_kernels_f32`].
+#[test]
+fn hard_angles_match_the_scalar_kernels_f64() {
+    angle_kernels!(f64);
 }
 
 #[test]

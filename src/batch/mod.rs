@@ -35,6 +35,14 @@
 //! flagged per item and recomputed by the scalar function in a second pass over
 //! each block of items, so the main pass stays branch-free and vectorizes.
 //!
+//! The θφ and Euler forms are the emitted kernels with `math =
+//! crate::math::poly`: their `sin_cos` is the crate's branch-free polynomial
+//! (`src/math/sincos.rs`) without its range test, which is what
+//! [`crate::math::sin_cos`] computes for |x| ≤ [`crate::math::SIN_COS_POLY_LIMIT`]
+//! (2²⁰ rad). Items with an angle beyond it, ±∞ or NaN (where the scalar
+//! `sin_cos` is the std or libm function) are flagged and recomputed by the
+//! scalar kernel ([`crate::raw`]) in the same second pass.
+//!
 //! ## Layouts
 //!
 //! Each kernel comes in two layouts, both writing into slices the caller owns (no
@@ -1001,6 +1009,34 @@ macro_rules! kern {
             }
         }
     };
+    // An angle form: `$e` in terms of a kernel module `$m`, the batch one
+    // (`emitted`: the sin_cos polynomial only) in the main pass; items with an
+    // angle outside the polynomial's range or not finite are rare and computed
+    // with `crate::raw` (whose sin_cos falls back to std/libm there).
+    ($name:ident, $t:ident, $na:literal, $nb:literal, $no:literal, angles, |$m:ident, $a:pat_param, $b:pat_param| $e:expr) => {
+        #[derive(Clone, Copy)]
+        pub(super) struct $name;
+        impl super::Kern<$t, $na, $nb, $no> for $name {
+            const RARE: bool = true;
+            #[inline(always)]
+            fn eval(&self, $a: [$t; $na], $b: [$t; $nb]) -> [$t; $no] {
+                use self::emitted as $m;
+                $e
+            }
+            #[inline(always)]
+            fn rare(&self, a: [$t; $na]) -> bool {
+                let mut out = false;
+                for x in a {
+                    out |= !crate::math::Poly::in_range(x);
+                }
+                out
+            }
+            fn eval_rare(&self, $a: [$t; $na], $b: [$t; $nb]) -> [$t; $no] {
+                use crate::raw::$t as $m;
+                $e
+            }
+        }
+    };
 }
 
 /// Flattens nested kernel outputs.
@@ -1018,7 +1054,7 @@ macro_rules! precision_kernels {
     ($t:ident, $v:ty) => {
         #[allow(clippy::excessive_precision, clippy::unreadable_literal)]
         mod emitted {
-            crate::raw::all_kernels!($t, inline = always);
+            crate::raw::all_kernels!($t, math = crate::math::poly, inline = always);
         }
         use super::fields::{sel, Frames};
         use crate::frame_field::FrameField;
@@ -1030,16 +1066,8 @@ macro_rules! precision_kernels {
             [[a, b, c], [d, f, g], [h, i, j]]
         }
 
-        kern!(Sh2ThetaPhi, $t, 2, 0, 10, |[t, p], _| flat!(
-            $t,
-            10,
-            e::sh2_theta_phi(t, p)
-        ));
-        kern!(Sh2Euler, $t, 3, 0, 10, |[p, t, s], _| flat!(
-            $t,
-            10,
-            e::sh2_euler(p, t, s)
-        ));
+        kern!(Sh2ThetaPhi, $t, 2, 0, 10, angles, |m, [t, p], _| flat!($t, 10, m::sh2_theta_phi(t, p)));
+        kern!(Sh2Euler, $t, 3, 0, 10, angles, |m, [p, t, s], _| flat!($t, 10, m::sh2_euler(p, t, s)));
         kern!(Sh2Quaternion, $t, 4, 0, 10, |q, _| flat!(
             $t,
             10,
@@ -1050,11 +1078,7 @@ macro_rules! precision_kernels {
             10,
             e::sh2_matrix(cols(m))
         ));
-        kern!(WignerD2Euler, $t, 3, 0, 50, |[p, t, s], _| flat!(
-            $t,
-            50,
-            e::wigner_d2_euler(p, t, s)
-        ));
+        kern!(WignerD2Euler, $t, 3, 0, 50, angles, |m, [p, t, s], _| flat!($t, 50, m::wigner_d2_euler(p, t, s)));
         kern!(WignerD2Quaternion, $t, 4, 0, 50, |q, _| flat!(
             $t,
             50,
@@ -1065,12 +1089,8 @@ macro_rules! precision_kernels {
             50,
             e::wigner_d2_matrix(cols(m))
         ));
-        kern!(EncodeThetaPhi, $t, 2, 4, 12, |[t, p], s| {
-            e::encode_theta_phi(t, p, s)
-        });
-        kern!(EncodeEuler, $t, 3, 4, 12, |[p, t, y], s| e::encode_euler(
-            p, t, y, s
-        ));
+        kern!(EncodeThetaPhi, $t, 2, 4, 12, angles, |m, [t, p], s| m::encode_theta_phi(t, p, s));
+        kern!(EncodeEuler, $t, 3, 4, 12, angles, |m, [p, t, y], s| m::encode_euler(p, t, y, s));
         kern!(EncodeQuaternion, $t, 4, 4, 12, |q, s| e::encode_quaternion(
             q, s
         ));
@@ -1085,12 +1105,8 @@ macro_rules! precision_kernels {
         kern!(EncodeDuffLower, $t, 3, 4, 12, |w, s| e::encode_duff_lower(
             w, s
         ));
-        kern!(DecodeThetaPhi, $t, 2, 12, 4, |[t, p], r| {
-            e::decode_theta_phi(t, p, r)
-        });
-        kern!(DecodeEuler, $t, 3, 12, 4, |[p, t, y], r| e::decode_euler(
-            p, t, y, r
-        ));
+        kern!(DecodeThetaPhi, $t, 2, 12, 4, angles, |m, [t, p], r| m::decode_theta_phi(t, p, r));
+        kern!(DecodeEuler, $t, 3, 12, 4, angles, |m, [p, t, y], r| m::decode_euler(p, t, y, r));
         kern!(DecodeQuaternion, $t, 4, 12, 4, |q, r| e::decode_quaternion(
             q, r
         ));

@@ -1,0 +1,158 @@
+//! Accuracy of the crate's own `sin_cos` (src/math/sincos.rs) for |x| ≤
+//! `SIN_COS_POLY_LIMIT`: f64 against mpmath (tests/data/sincos_f64.tsv, written
+//! by tests/reference/sincos.py), f32 against the standard library's f64
+//! `sin_cos`, plus the identities it must keep exactly.
+
+use s2l2::math::{sin_cos, SIN_COS_POLY_LIMIT};
+
+/// Max error in f64 ulps over the mpmath inputs (measured: 0.7733, see the report
+/// printed by `cargo test --test sincos -- --nocapture`).
+const F64_ULPS: f64 = 0.8;
+/// Max error in f32 ulps (measured: 0.5009 over every f32 of the range).
+const F32_ULPS: f64 = 0.502;
+
+fn ulp64(t: f64) -> f64 {
+    let e = ((t.abs().to_bits() >> 52) as i32).max(1) - 1075;
+    2f64.powi(e)
+}
+
+fn ulp32(t: f64) -> f64 {
+    let t = t.abs();
+    if t < f64::from(f32::MIN_POSITIVE) {
+        2f64.powi(-149)
+    } else {
+        2f64.powi(t.log2().floor() as i32 - 23)
+    }
+}
+
+fn hex(s: &str) -> f64 {
+    f64::from_bits(u64::from_str_radix(s, 16).expect("hex bits"))
+}
+
+#[test]
+fn f64_against_mpmath() {
+    let data = include_str!("data/sincos_f64.tsv");
+    let (mut n, mut worst, mut at) = (0, 0.0f64, 0.0f64);
+    for line in data.lines().filter(|l| !l.starts_with('#')) {
+        let v: Vec<f64> = line.split(' ').map(hex).collect();
+        let [x, sh, sl, ch, cl] = v[..] else {
+            panic!("bad line {line:?}")
+        };
+        let (s, c) = sin_cos(x);
+        for (got, hi, lo) in [(s, sh, sl), (c, ch, cl)] {
+            let err = ((got - hi) - lo).abs() / ulp64(hi);
+            if err > worst {
+                (worst, at) = (err, x);
+            }
+        }
+        if x == 0.0 {
+            assert_eq!(s.to_bits(), x.to_bits(), "sin(±0) = ±0");
+            assert_eq!(c, 1.0);
+        }
+        n += 1;
+    }
+    assert!(n > 5000, "{n} inputs");
+    println!("f64: max error {worst:.4} ulp at x = {at:e} ({n} inputs, mpmath)");
+    assert!(worst <= F64_ULPS, "{worst} ulp at {at:e}");
+}
+
+/// The hard f32 inputs: zeros, subnormals, multiples of π/4 ± ulps, the limit ± ulps.
+fn hard_f32() -> Vec<f32> {
+    let mut v = vec![0.0, -0.0, f32::from_bits(1), f32::MIN_POSITIVE, 1e-30, 1e-4];
+    for k in 1..20_000u32 {
+        let x = (f64::from(k) * core::f64::consts::FRAC_PI_4) as f32;
+        if f64::from(x) <= SIN_COS_POLY_LIMIT {
+            for d in [-2i32, -1, 0, 1, 2] {
+                v.push(f32::from_bits(x.to_bits().wrapping_add_signed(d)));
+            }
+        }
+    }
+    let l = SIN_COS_POLY_LIMIT as f32;
+    v.extend((0..4).map(|d| f32::from_bits(l.to_bits() - d)));
+    v
+}
+
+/// The max f32 error over `xs` (and −xs, checked to be the mirror bits).
+fn f32_error(xs: impl Iterator<Item = f32>) -> (f64, f32) {
+    let (mut worst, mut at) = (0.0f64, 0.0f32);
+    for x in xs {
+        let (s, c) = sin_cos(x);
+        let (sn, cn) = sin_cos(-x);
+        assert_eq!(
+            ((-s).to_bits(), c.to_bits()),
+            (sn.to_bits(), cn.to_bits()),
+            "{x:e}"
+        );
+        let (ts, tc) = f64::sin_cos(f64::from(x));
+        for (got, t) in [(s, ts), (c, tc)] {
+            let err = (f64::from(got) - t).abs() / ulp32(t);
+            if err > worst {
+                (worst, at) = (err, x);
+            }
+        }
+    }
+    (worst, at)
+}
+
+#[test]
+fn f32_against_f64() {
+    let top = (SIN_COS_POLY_LIMIT as f32).to_bits();
+    let stride = (0..=top).step_by(1021).map(f32::from_bits);
+    let (worst, at) = f32_error(stride.chain(hard_f32()));
+    println!("f32: max error {worst:.4} ulp at x = {at:e} (every 1021st f32 and hard cases)");
+    assert!(worst <= F32_ULPS, "{worst} ulp at {at:e}");
+}
+
+/// Every f32 in [0, limit] (~1.2e9; about a minute in release):
+/// `cargo test --release --test sincos -- --ignored --nocapture`.
+#[test]
+#[ignore]
+fn f32_exhaustive() {
+    let top = (SIN_COS_POLY_LIMIT as f32).to_bits();
+    let (worst, at) = f32_error((0..=top).map(f32::from_bits));
+    println!("f32: max error {worst:.4} ulp at x = {at:e} (every f32 of the range)");
+    assert!(worst <= F32_ULPS, "{worst} ulp at {at:e}");
+}
+
+#[test]
+fn tiny_and_zero_keep_the_argument() {
+    // sin x = x and cos x = 1 after rounding for |x| < 2^-27 (f64), 2^-12 (f32).
+    for x in [
+        0.0f64, -0.0, 5e-324, -5e-324, 1e-310, 2.2e-308, -1e-20, 7e-9,
+    ] {
+        assert_eq!(sin_cos(x).0.to_bits(), f64::to_bits(x), "{x:e}");
+        assert_eq!(sin_cos(x).1, 1.0);
+    }
+    for x in [0.0f32, -0.0, 1e-45, -1e-40, 1e-38, 3e-5] {
+        assert_eq!(sin_cos(x).0.to_bits(), f32::to_bits(x), "{x:e}");
+        assert_eq!(sin_cos(x).1, 1.0);
+    }
+}
+
+#[test]
+fn outside_the_range_is_the_platform_function() {
+    let l = SIN_COS_POLY_LIMIT;
+    for x in [
+        f64::from_bits(l.to_bits() + 1),
+        -f64::from_bits(l.to_bits() + 1),
+        1e15,
+        f64::MAX,
+    ] {
+        let (s, c) = sin_cos(x);
+        #[cfg(feature = "std")]
+        assert_eq!((s.to_bits(), c.to_bits()), {
+            let (a, b) = x.sin_cos();
+            (a.to_bits(), b.to_bits())
+        });
+        assert!((s * s + c * c - 1.0).abs() < 1e-15);
+    }
+    for x in [f64::INFINITY, f64::NEG_INFINITY, f64::NAN] {
+        let (s, c) = sin_cos(x);
+        assert!(s.is_nan() && c.is_nan());
+    }
+    for x in [f32::INFINITY, f32::NAN, 1e30] {
+        let (s, c) = sin_cos(x);
+        assert_eq!(s.is_nan(), !x.is_finite());
+        assert_eq!(c.is_nan(), !x.is_finite());
+    }
+}
