@@ -161,16 +161,7 @@ fn perspective(w: [f32; 3], u: [f32; 3]) -> Option<[[f32; 3]; 3]> {
 #[inline(always)]
 #[allow(clippy::excessive_precision)]
 pub fn atan2(y: f32, x: f32) -> f32 {
-    const C: [f32; 8] = [
-        0.999_999_335_638_273_3,
-        -0.333_298_608_716_277_6,
-        0.199_465_658_299_607_25,
-        -0.139_086_280_365_410_35,
-        0.096_421_894_114_426_13,
-        -0.055_912_179_864_153_87,
-        0.021_862_836_200_887_005,
-        -0.004_054_529_371_171_31,
-    ];
+    const C: [f32; 8] = ATAN_C;
     let (ax, ay) = (x.abs(), y.abs());
     let (lo, hi) = if ay > ax { (ax, ay) } else { (ay, ax) };
     let t = if hi > 0.0 { lo / hi } else { 0.0 };
@@ -190,6 +181,130 @@ pub fn atan2(y: f32, x: f32) -> f32 {
         return f32::NAN;
     }
     a.copysign(y)
+}
+
+/// The coefficients of [`atan2`]'s polynomial (`tests/reference/fit_atan.py`).
+#[allow(clippy::excessive_precision)]
+const ATAN_C: [f32; 8] = [
+    0.999_999_335_638_273_3,
+    -0.333_298_608_716_277_6,
+    0.199_465_658_299_607_25,
+    -0.139_086_280_365_410_35,
+    0.096_421_894_114_426_13,
+    -0.055_912_179_864_153_87,
+    0.021_862_836_200_887_005,
+    -0.004_054_529_371_171_31,
+];
+
+/// [`atan2`] for finite `y` and `x`, written with selects instead of branches (so that a
+/// loop of it vectorizes): the same operations, so the same bits.
+#[inline(always)]
+fn atan2_finite(y: f32, x: f32) -> f32 {
+    let (ax, ay) = (x.abs(), y.abs());
+    let swap = ay > ax;
+    let lo = if swap { ax } else { ay };
+    let hi = if swap { ay } else { ax };
+    let q = lo / hi;
+    let t = if hi > 0.0 { q } else { 0.0 };
+    let z = t * t;
+    let mut p = ATAN_C[7];
+    for c in ATAN_C[..7].iter().rev() {
+        p = p * z + c;
+    }
+    let a = p * t;
+    let a = if swap {
+        core::f32::consts::FRAC_PI_2 - a
+    } else {
+        a
+    };
+    let turn = x.is_sign_negative() && !(x == 0.0 && y == 0.0);
+    let a = if turn { core::f32::consts::PI - a } else { a };
+    a.copysign(y)
+}
+
+/// [`cube_face`] of `(x, y, z)` with selects (the same comparisons: `f32 → f64` is exact).
+#[inline(always)]
+fn cube_face32(x: f32, y: f32, z: f32) -> u32 {
+    let (ax, ay, az) = (x.abs(), y.abs(), z.abs());
+    let zk = if z > 0.0 { 4 } else { 5 };
+    let xk = if x.is_sign_negative() { 1 } else { 0 };
+    let yk = if y.is_sign_negative() { 3 } else { 2 };
+    let xy = if ax >= ay { xk } else { yk };
+    if az >= ax && az >= ay && az > 0.0 {
+        zk
+    } else {
+        xy
+    }
+}
+
+/// `FACES32[k]` (`k ≤ 5`) with selects instead of a table read.
+#[inline(always)]
+fn face_basis(k: u32) -> [[f32; 3]; 3] {
+    let pm = |p: bool, m: bool| {
+        if p {
+            1.0
+        } else if m {
+            -1.0
+        } else {
+            0.0
+        }
+    };
+    [
+        [pm(k == 0, k == 1), pm(k == 2, k == 3), pm(k == 4, k == 5)],
+        [pm(k == 2, k >= 3), pm(k == 1, k == 0), 0.0],
+        [0.0, pm(k == 4, k == 5), pm(k < 4, false)],
+    ]
+}
+
+/// Lanes of the resampler's struct-of-arrays pipeline (one row of a block of texels).
+pub(super) const LANES: usize = 32;
+
+/// The unit viewing directions of up to [`LANES`] texels, one array per coordinate, and
+/// whether each texel is mapped.
+#[derive(Clone, Copy, Debug)]
+pub(super) struct Dirs {
+    pub(super) x: [f32; LANES],
+    pub(super) y: [f32; LANES],
+    pub(super) z: [f32; LANES],
+    pub(super) ok: [bool; LANES],
+}
+
+impl Default for Dirs {
+    fn default() -> Self {
+        Self {
+            x: [0.0; LANES],
+            y: [0.0; LANES],
+            z: [1.0; LANES],
+            ok: [false; LANES],
+        }
+    }
+}
+
+impl Dirs {
+    /// Lane `l` as a vector.
+    #[inline(always)]
+    pub(super) fn get(&self, l: usize) -> [f32; 3] {
+        [self.x[l], self.y[l], self.z[l]]
+    }
+}
+
+/// [`Lookup::pixels`]' result: the continuous image coordinates per lane and whether
+/// [`Lookup::pixel`] gave some.
+#[derive(Clone, Copy, Debug)]
+pub(super) struct Pixels {
+    pub(super) x: [f32; LANES],
+    pub(super) y: [f32; LANES],
+    pub(super) ok: [bool; LANES],
+}
+
+impl Default for Pixels {
+    fn default() -> Self {
+        Self {
+            x: [0.0; LANES],
+            y: [0.0; LANES],
+            ok: [false; LANES],
+        }
+    }
 }
 
 /// The cube faces' `(forward, right, up)` in `f32` (exact: the entries are 0, ±1).
@@ -273,6 +388,61 @@ impl Lookup {
                 .sampler
                 .pixel([f64::from(x), f64::from(y), f64::from(z)])
                 .map(|p| [p[0] as f32, p[1] as f32]),
+        }
+    }
+
+    /// [`Lookup::pixel`] of lanes `0..n` of `d` (unmapped lanes give none), bit for bit:
+    /// the equirectangular and cube-map lookups as branch-free lane loops.
+    #[inline(always)]
+    pub(super) fn pixels(&self, d: &Dirs, n: usize, out: &mut Pixels) {
+        let n = n.min(LANES);
+        for l in 0..n {
+            let (x, y, z) = (d.x[l], d.y[l], d.z[l]);
+            out.ok[l] = d.ok[l] && x.is_finite() && y.is_finite() && z.is_finite();
+        }
+        match self.mapping {
+            Mapping::Equirect => {
+                use core::f32::consts::{PI, TAU};
+                let (sx, sy) = (self.wf / TAU, self.hf / PI);
+                for l in 0..n {
+                    let (x, y, z) = (d.x[l], d.y[l], d.z[l]);
+                    let rho = (x * x + y * y).sqrt();
+                    let theta = atan2_finite(rho, z);
+                    let a = atan2_finite(y, x);
+                    let phi = if rho > 0.0 { a } else { 0.0 };
+                    let phi = if phi < 0.0 { phi + TAU } else { phi };
+                    let px = phi * sx;
+                    out.x[l] = if px >= self.wf { 0.0 } else { px };
+                    out.y[l] = theta * sy;
+                }
+            }
+            Mapping::CubeMap => {
+                let nf = self.hf;
+                for l in 0..n {
+                    let (x, y, z) = (d.x[l], d.y[l], d.z[l]);
+                    let k = cube_face32(x, y, z);
+                    let [bf, br, bu] = face_basis(k);
+                    let dot = |v: [f32; 3]| x * v[0] + y * v[1] + z * v[2];
+                    let f = dot(bf);
+                    let a = (dot(br) / f).clamp(-1.0, 1.0);
+                    let v = (dot(bu) / f).clamp(-1.0, 1.0);
+                    let kf = k as f32;
+                    out.x[l] =
+                        ((kf + (a + 1.0) * 0.5) * nf).min((kf + 1.0) * nf * (1.0 - f32::EPSILON));
+                    out.y[l] = (1.0 - v) * 0.5 * nf;
+                }
+            }
+            _ => {
+                for l in 0..n {
+                    let p = if out.ok[l] {
+                        self.pixel(d.get(l))
+                    } else {
+                        None
+                    };
+                    out.ok[l] = p.is_some();
+                    [out.x[l], out.y[l]] = p.unwrap_or([0.0; 2]);
+                }
+            }
         }
     }
 
@@ -455,6 +625,86 @@ impl Texels {
         self.lookup.texel(i, r.j, &r.row, &self.cols)
     }
 
+    /// [`Texels::direction`] of texels `i0 + l` of the row for lanes `l < n` into `out`, bit
+    /// for bit: the equirectangular and cube-map texels as branch-free lane loops.
+    #[inline(always)]
+    #[allow(clippy::needless_range_loop)] // lane loops over parallel arrays
+    pub(super) fn directions(&self, r: &RowStart, i0: usize, n: usize, out: &mut Dirs) {
+        let n = n.min(LANES);
+        match self.lookup.mapping {
+            Mapping::Equirect => {
+                let cols = &self.cols[i0..i0 + n];
+                let (st, ct) = (r.row.st, r.row.ct);
+                for l in 0..n {
+                    let [sp, cp] = cols[l];
+                    out.x[l] = st * cp;
+                    out.y[l] = st * sp;
+                    out.z[l] = ct;
+                    out.ok[l] = true;
+                }
+            }
+            Mapping::CubeMap if i0 + n < 1 << 24 && r.j < 1 << 24 => {
+                let nf = self.lookup.hf;
+                let v = 1.0 - 2.0 * (r.j as f32 + 0.5) / nf;
+                for l in 0..n {
+                    let i = (i0 + l) as i32 as f32;
+                    let k = ((i / nf) as u32).min(5);
+                    let [bf, br, bu] = face_basis(k);
+                    let a = 2.0 * (i + 0.5 - k as f32 * nf) / nf - 1.0;
+                    let p = [
+                        bf[0] + a * br[0] + v * bu[0],
+                        bf[1] + a * br[1] + v * bu[1],
+                        bf[2] + a * br[2] + v * bu[2],
+                    ];
+                    let inv = 1.0 / (p[0] * p[0] + p[1] * p[1] + p[2] * p[2]).sqrt();
+                    out.x[l] = p[0] * inv;
+                    out.y[l] = p[1] * inv;
+                    out.z[l] = p[2] * inv;
+                    out.ok[l] = true;
+                }
+            }
+            _ => {
+                for l in 0..n {
+                    let d = self.direction(r, i0 + l);
+                    out.ok[l] = d.is_some();
+                    [out.x[l], out.y[l], out.z[l]] = d.unwrap_or([0.0, 0.0, 1.0]);
+                }
+            }
+        }
+    }
+
+    /// [`Texels::coeffs`] of texels `i0 + l` of the row for the mapped lanes `l < n` of `d`
+    /// into `out` (`travel`: scratch), bit for bit: rotated row coefficients for a separable
+    /// map, else [`Field::coeffs_into`].
+    #[inline(always)]
+    #[allow(clippy::needless_range_loop)] // lane loops over parallel arrays
+    pub(super) fn coeffs_lanes(
+        &self,
+        r: &RowStart,
+        i0: usize,
+        n: usize,
+        d: &Dirs,
+        out: &mut [Coeffs; LANES],
+        travel: &mut [[f32; 3]; LANES],
+    ) {
+        let n = n.min(LANES);
+        if let (Some(sep), Some(base)) = (&self.sep, &r.base) {
+            for l in 0..n {
+                out[l] = sep.at(i0 + l, base);
+            }
+            return;
+        }
+        for l in 0..n {
+            travel[l] = if d.ok[l] {
+                neg(d.get(l))
+            } else {
+                [0.0, 0.0, -1.0]
+            };
+        }
+        self.field
+            .coeffs_into(&travel[..n], out[..n].as_flattened_mut());
+    }
+
     /// `c_m` of the field at texel `i` of the row, whose viewing direction is `d`.
     #[inline(always)]
     pub(super) fn coeffs(&self, r: &RowStart, i: usize, d: [f32; 3]) -> Coeffs {
@@ -625,6 +875,104 @@ mod tests {
                     "{m:?} {d:?}: {a:?} {b:?}"
                 );
             }
+        }
+    }
+
+    #[test]
+    fn select_forms_give_the_same_bits() {
+        for k in 0..6u32 {
+            let (a, b) = (face_basis(k), FACES32[k as usize]);
+            for v in 0..3 {
+                assert_eq!(a[v].map(f32::to_bits), b[v].map(f32::to_bits), "{k} {v}");
+            }
+        }
+        let mut vals = vec![0.0f32, -0.0, 1.0, -1.0, 1e-30, -1e-30, 3e30, 0.5, -0.25];
+        vals.extend((0..60).map(|k| ((k as f32) * 0.37).sin() * 2.0));
+        for &y in &vals {
+            for &x in &vals {
+                assert_eq!(
+                    atan2_finite(y, x).to_bits(),
+                    atan2(y, x).to_bits(),
+                    "{y} {x}"
+                );
+                for &z in &vals[..12] {
+                    assert_eq!(
+                        cube_face32(x, y, z) as usize,
+                        cube_face([x, y, z]),
+                        "{x} {y} {z}"
+                    );
+                }
+            }
+        }
+    }
+
+    /// The lane loops of the pipeline give the per-texel functions' bits.
+    #[test]
+    #[allow(clippy::needless_range_loop)]
+    fn lanes_equal_the_per_texel_functions() {
+        let maps = [
+            (Mapping::Equirect, FrameField::ThetaPhi, 64, 32),
+            (Mapping::Equirect, FrameField::Duff, 40, 20),
+            (Mapping::CubeMap, FrameField::CubeMap, 96, 16),
+            (Mapping::CubeMap, FrameField::ThetaPhi, 42, 7),
+            (Mapping::Octahedral, FrameField::Geodesic, 20, 20),
+            (Mapping::MirrorBall, FrameField::Geodesic, 20, 20),
+        ];
+        let bits = |v: Option<[f32; 3]>| v.map(|d| d.map(f32::to_bits));
+        for (m, field, w, h) in maps {
+            let t = Texels::new(m, field, w, h);
+            let mut d = Dirs::default();
+            let mut p = Pixels::default();
+            let mut ct = [[0.0; 10]; LANES];
+            let mut travel = [[0.0; 3]; LANES];
+            for j in 0..h {
+                let r = t.row(j, true);
+                for i0 in (0..w).step_by(LANES) {
+                    let n = (w - i0).min(LANES);
+                    t.directions(&r, i0, n, &mut d);
+                    t.coeffs_lanes(&r, i0, n, &d, &mut ct, &mut travel);
+                    for l in 0..n {
+                        let want = t.direction(&r, i0 + l);
+                        assert_eq!(bits(d.ok[l].then(|| d.get(l))), bits(want), "{m:?} {j}");
+                        if let Some(dd) = want {
+                            let c = t.coeffs(&r, i0 + l, dd);
+                            assert_eq!(ct[l].map(f32::to_bits), c.map(f32::to_bits));
+                        }
+                    }
+                    // Source lookups of the same directions, turned so that they fall
+                    // between texels, onto seams and edges.
+                    for (src, sw, sh) in [
+                        (Mapping::Equirect, 50, 25),
+                        (Mapping::CubeMap, 60, 10),
+                        (Mapping::Octahedral, 16, 16),
+                    ] {
+                        let l32 = Lookup::new(src, sw, sh);
+                        let mut e = d;
+                        for l in 0..n {
+                            let [x, y, z] = d.get(l);
+                            [e.x[l], e.y[l], e.z[l]] = [0.8 * x - 0.6 * z, y, 0.6 * x + 0.8 * z];
+                        }
+                        l32.pixels(&e, n, &mut p);
+                        for l in 0..n {
+                            let want = if e.ok[l] { l32.pixel(e.get(l)) } else { None };
+                            let got = p.ok[l].then(|| [p.x[l], p.y[l]]);
+                            let b2 = |v: Option<[f32; 2]>| v.map(|q| q.map(f32::to_bits));
+                            assert_eq!(b2(got), b2(want), "{src:?} {:?}", e.get(l));
+                        }
+                    }
+                }
+            }
+        }
+        // Non-finite directions have no pixel.
+        let mut d = Dirs::default();
+        d.ok[0] = true;
+        d.x[0] = f32::NAN;
+        d.ok[1] = true;
+        d.z[1] = f32::INFINITY;
+        let mut p = Pixels::default();
+        for m in [Mapping::Equirect, Mapping::CubeMap] {
+            Lookup::new(m, 60, 10).pixels(&d, 2, &mut p);
+            assert!(!p.ok[0] && !p.ok[1]);
         }
     }
 

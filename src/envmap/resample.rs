@@ -35,7 +35,11 @@
 //! generator's emitted kernels and a polynomial `atan2` (the private `fast` module, tested
 //! against the f64 definitions of [`Sampler`](super::mapping::Sampler) and
 //! [`crate::FrameField`]); output texels are visited in blocks of 32 columns × 8 rows, whose
-//! source footprint is compact; the block loop is compiled a second time for AVX2 + FMA and chosen at run time (same results: Rust
+//! source footprint is compact. With the bilinear filter each block row runs as a
+//! struct-of-arrays pipeline of branch-free lane loops (directions and target `c_m`, source
+//! pixel coordinates, tap indices and weights), the rare texels whose taps are not four
+//! plain source texels (seams, face edges, folds, disc rims, poles) done per texel in a
+//! second pass, with the same operations, so the same bits; the block loop is compiled a second time for AVX2 + FMA and chosen at run time (same results: Rust
 //! does not contract `a * b + c`). Figures: `docs/envmaps.md` (`s2l2 envmap report`).
 //!
 //! # Filters
@@ -70,7 +74,7 @@
 use std::sync::atomic::{AtomicUsize, Ordering};
 use std::sync::Mutex;
 
-use super::fast::{neg, Coeffs, Separable, Texels};
+use super::fast::{neg, Coeffs, Dirs, Pixels, RowStart, Separable, Texels, LANES};
 use super::image::{ImageError, StokesImage};
 use super::mapping::{MapSpec, Mapping, MappingError};
 use super::EnvMap;
@@ -200,8 +204,8 @@ impl std::error::Error for ResampleError {}
 
 /// Rows per work tile.
 const TILE_ROWS: usize = 8;
-/// Columns per block within a tile.
-const BLOCK: usize = 32;
+/// Columns per block within a tile (one lane array of the pipeline per block row).
+const BLOCK: usize = LANES;
 /// The largest `n` of the box filter.
 const MAX_BOX: usize = 8;
 const MAX_TAPS: usize = 4 * MAX_BOX * MAX_BOX;
@@ -246,6 +250,9 @@ struct Ctx<'a> {
     nc: usize,
     /// The source's `c_m` (S2L2 method only).
     coeffs: SourceCoeffs,
+    /// Whether the bilinear filter runs through [`Ctx::block_row`] (else [`Ctx::texel`]
+    /// per texel: the tests compare the two).
+    pipeline: bool,
 }
 
 impl Ctx<'_> {
@@ -448,6 +455,161 @@ impl Ctx<'_> {
     }
 }
 
+/// The arrays of [`Ctx::block_row`]'s stages, one entry per lane.
+struct Lanes {
+    /// Stage 1: the output texels' viewing directions.
+    d: Dirs,
+    /// Stage 1: the target's `c_m` there (S2L2 method), and scratch for it.
+    ct: [Coeffs; LANES],
+    travel: [[f32; 3]; LANES],
+    /// Stage 2: the source pixel coordinates.
+    p: Pixels,
+    /// Stage 3: the four bilinear taps (column, row, weight) where `fast`, else the lane is
+    /// left to [`Ctx::texel`].
+    ti: [[u32; LANES]; 4],
+    tj: [[u32; LANES]; 4],
+    wt: [[f32; LANES]; 4],
+    fast: [bool; LANES],
+}
+
+impl Lanes {
+    fn new() -> Box<Self> {
+        Box::new(Self {
+            d: Dirs::default(),
+            ct: [[0.0; 10]; LANES],
+            travel: [[0.0; 3]; LANES],
+            p: Pixels::default(),
+            ti: [[0; LANES]; 4],
+            tj: [[0; LANES]; 4],
+            wt: [[0.0; LANES]; 4],
+            fast: [false; LANES],
+        })
+    }
+}
+
+/// `⌊x⌋` as [`floor`] for `|x| < 2³⁰` (in `i32`, which vectorizes).
+#[inline(always)]
+fn floor32(x: f32) -> i32 {
+    let i = x as i32;
+    i - i32::from((i as f32) > x)
+}
+
+impl Ctx<'_> {
+    /// Stage 3 of [`Ctx::block_row`] for lanes `0..n`: the bilinear taps of
+    /// [`Ctx::push_taps`] where [`Ctx::interior`] holds, as a lane loop; `inside(px, i0, j0)`
+    /// is `interior` for the source mapping, as `(holds, first column, second column)`.
+    #[inline(always)]
+    fn lane_taps(
+        &self,
+        s: &mut Lanes,
+        n: usize,
+        inside: impl Fn(f32, i32, i32) -> (bool, i32, i32),
+    ) {
+        let n = n.min(LANES);
+        for l in 0..n {
+            let (px, py) = (s.p.x[l], s.p.y[l]);
+            let (fx, fy) = (px - 0.5, py - 0.5);
+            // Small enough for `floor32` (false for NaN); others go to the scalar path.
+            let small = fx.abs() < 1e9 && fy.abs() < 1e9;
+            let (fx, fy) = if small { (fx, fy) } else { (0.0, 0.0) };
+            let (i0, j0) = (floor32(fx), floor32(fy));
+            let (tx, ty) = (fx - i0 as f32, fy - j0 as f32);
+            s.wt[0][l] = (1.0 - tx) * (1.0 - ty);
+            s.wt[1][l] = tx * (1.0 - ty);
+            s.wt[2][l] = (1.0 - tx) * ty;
+            s.wt[3][l] = tx * ty;
+            let (ok, a, b) = inside(px, i0, j0);
+            let fast = s.p.ok[l] && small && ok;
+            s.fast[l] = fast;
+            // Texel (0, 0) where not fast, so that stage 4 may read every lane.
+            let (a, b, j0) = if fast { (a, b, j0) } else { (0, 0, 0) };
+            let (a, b, j0) = (a as u32, b as u32, j0 as u32);
+            s.ti[0][l] = a;
+            s.ti[1][l] = b;
+            s.ti[2][l] = a;
+            s.ti[3][l] = b;
+            s.tj[0][l] = j0;
+            s.tj[1][l] = j0;
+            s.tj[2][l] = if fast { j0 + 1 } else { 0 };
+            s.tj[3][l] = if fast { j0 + 1 } else { 0 };
+        }
+    }
+
+    /// Output texels `i0 + l`, `l < n`, of row `start` (`row`: the row's values) with the
+    /// bilinear filter, as a struct-of-arrays pipeline whose stages are lane loops: (1)
+    /// directions and target `c_m`, (2) source pixel coordinates, (3) bilinear taps, with
+    /// the lanes whose taps are not four plain texels (seams, face edges, disc rims, poles,
+    /// unmapped or non-finite points) flagged, (4) gather and accumulate; flagged lanes are
+    /// done by [`Ctx::texel`]. The same operations as [`Ctx::texel`], so the same bits.
+    #[inline(always)]
+    fn block_row(&self, start: &RowStart, i0: usize, n: usize, row: &mut [f32], s: &mut Lanes) {
+        let n = n.min(LANES);
+        let s2l2 = self.opts.method == Method::S2l2;
+        self.to_t.directions(start, i0, n, &mut s.d);
+        if s2l2 {
+            self.to_t
+                .coeffs_lanes(start, i0, n, &s.d, &mut s.ct, &mut s.travel);
+        }
+        self.src_t.lookup().pixels(&s.d, n, &mut s.p);
+        let (ws, hs) = (self.src.image.width(), self.src.image.height());
+        let (wi, hi) = (ws as i32, hs as i32);
+        if ws >= 1 << 30 || hs >= 1 << 30 {
+            s.fast = [false; LANES];
+        } else {
+            match self.src.spec.mapping {
+                Mapping::Equirect => self.lane_taps(s, n, |_, i0, j0| {
+                    let ok = j0 >= 0 && j0 + 1 < hi && i0 >= -1 && i0 < wi;
+                    let a = if i0 < 0 { i0 + wi } else { i0 };
+                    let b = if i0 + 1 >= wi { i0 + 1 - wi } else { i0 + 1 };
+                    (ok, a, b)
+                }),
+                Mapping::CubeMap => {
+                    let nf = hi as f32;
+                    self.lane_taps(s, n, |px, i0, j0| {
+                        let face = ((px / nf) as i32).clamp(0, 5);
+                        let ok =
+                            i0 >= face * hi && i0 + 1 < (face + 1) * hi && j0 >= 0 && j0 + 1 < hi;
+                        (ok, i0, i0 + 1)
+                    });
+                }
+                Mapping::Octahedral | Mapping::Perspective(_) => {
+                    self.lane_taps(s, n, |_, i0, j0| {
+                        let ok = i0 >= 0 && i0 + 1 < wi && j0 >= 0 && j0 + 1 < hi;
+                        (ok, i0, i0 + 1)
+                    });
+                }
+                _ => s.fast = [false; LANES],
+            }
+        }
+        let texel_len = self.nc * 4;
+        let mut taps = [(0u32, 0u32, 0.0f32); MAX_TAPS];
+        for l in 0..n {
+            if !s.d.ok[l] {
+                continue;
+            }
+            let i = i0 + l;
+            let out = &mut row[i * texel_len..(i + 1) * texel_len];
+            let d = s.d.get(l);
+            let ct = if s2l2 { s.ct[l] } else { [0.0; 10] };
+            if !s.fast[l] {
+                self.texel(i, start.j, d, &ct, out, &mut taps);
+                continue;
+            }
+            let t: [Tap; 4] = core::array::from_fn(|k| (s.ti[k][l], s.tj[k][l], s.wt[k][l]));
+            let total: f32 = t.iter().map(|t| t.2).sum();
+            if total.is_nan() || total <= 0.0 {
+                continue;
+            }
+            let inv = 1.0 / total;
+            match self.nc {
+                1 => self.accumulate::<1>(d, &ct, &t, inv, out),
+                3 => self.accumulate::<3>(d, &ct, &t, inv, out),
+                _ => self.accumulate::<0>(d, &ct, &t, inv, out),
+            }
+        }
+    }
+}
+
 /// Output rows `j0…` of the map (`band`) to fill.
 struct Band<'a, 'b> {
     ctx: &'a Ctx<'b>,
@@ -469,6 +631,15 @@ impl Band<'_, '_> {
         let starts: Vec<_> = (0..band.len() / (w * texel_len))
             .map(|r| to.row(j0 + r, s2l2))
             .collect();
+        if ctx.pipeline && ctx.opts.filter == Filter::Bilinear {
+            let mut lanes = Lanes::new();
+            for i0 in (0..w).step_by(BLOCK) {
+                for (start, row) in starts.iter().zip(band.chunks_exact_mut(w * texel_len)) {
+                    ctx.block_row(start, i0, (w - i0).min(BLOCK), row, &mut lanes);
+                }
+            }
+            return;
+        }
         for i0 in (0..w).step_by(BLOCK) {
             for (start, row) in starts.iter().zip(band.chunks_exact_mut(w * texel_len)) {
                 for i in i0..(i0 + BLOCK).min(w) {
@@ -586,10 +757,30 @@ pub fn resample(
     progress: Option<&(dyn Fn(usize) + Sync)>,
 ) -> Result<EnvMap, ResampleError> {
     let avx2 = crate::batch::Level::Avx2Fma.is_supported();
-    resample_with(src, to, w, h, opts, progress, avx2)
+    resample_with(
+        src,
+        to,
+        w,
+        h,
+        opts,
+        progress,
+        Build {
+            avx2,
+            pipeline: true,
+        },
+    )
 }
 
-/// [`resample`], with the AVX2 + FMA build of the block loop or the portable one.
+/// Which build of the block loop [`resample_with`] runs.
+#[derive(Clone, Copy, Debug)]
+struct Build {
+    /// The AVX2 + FMA build, else the portable one.
+    avx2: bool,
+    /// The lane pipeline for the bilinear filter ([`Ctx::block_row`]), else per texel.
+    pipeline: bool,
+}
+
+/// [`resample`], with the given build of the block loop.
 fn resample_with(
     src: &EnvMap,
     to: MapSpec,
@@ -597,7 +788,7 @@ fn resample_with(
     h: usize,
     opts: Options,
     progress: Option<&(dyn Fn(usize) + Sync)>,
-    avx2: bool,
+    build: Build,
 ) -> Result<EnvMap, ResampleError> {
     to.mapping
         .check_size(w, h)
@@ -649,6 +840,7 @@ fn resample_with(
         to_t: Texels::new(to.mapping, to.field, w, h),
         nc: names.len(),
         coeffs,
+        pipeline: build.pipeline,
     };
     let texel_len = names.len() * 4;
     for_rows(
@@ -663,7 +855,7 @@ fn resample_with(
                 w,
                 band,
             };
-            if avx2 {
+            if build.avx2 {
                 job.run_avx2();
             } else {
                 job.run();
@@ -703,16 +895,77 @@ mod tests {
                         threads: 1,
                         box_n: None,
                     };
-                    let x = resample_with(src, to, w, h, opts, None, true).unwrap();
-                    let y = resample_with(src, to, w, h, opts, None, false).unwrap();
-                    let bits = |m: &EnvMap| {
-                        m.image
-                            .data()
-                            .iter()
-                            .map(|v| v.to_bits())
-                            .collect::<Vec<_>>()
+                    let run = |avx2| {
+                        let build = Build {
+                            avx2,
+                            pipeline: true,
+                        };
+                        resample_with(src, to, w, h, opts, None, build).unwrap()
                     };
-                    assert_eq!(bits(&x), bits(&y), "{method:?} {filter:?} {to}");
+                    assert_eq!(
+                        bits(&run(true)),
+                        bits(&run(false)),
+                        "{method:?} {filter:?} {to}"
+                    );
+                }
+            }
+        }
+    }
+
+    fn bits(m: &EnvMap) -> Vec<u32> {
+        m.image.data().iter().map(|v| v.to_bits()).collect()
+    }
+
+    /// The lane pipeline of the bilinear filter gives the per-texel path's bits, for every
+    /// pair of mappings (seams, poles, face edges, folds and disc rims included), both
+    /// methods, one to three channels, both builds.
+    #[test]
+    fn pipeline_and_per_texel_agree() {
+        let sky = Sky::Rayleigh {
+            sun: [0.3, -0.5, 0.81],
+        };
+        let specs = [
+            "equirect",
+            "equirect:phi-theta",
+            "equirect:duff",
+            "cube",
+            "cube:theta-phi",
+            "octahedral",
+            "mirrorball",
+            "hemispheres",
+            "perspective/forward=1,0.2,0.1/up=0,0,1/fov=70",
+        ];
+        let size = |s: &str| match s.split(':').next() {
+            Some("cube") => (96, 16),
+            Some("equirect") => (70, 35),
+            Some("hemispheres") => (48, 24),
+            _ => (33, 33),
+        };
+        for a in specs {
+            let sa: MapSpec = a.parse().unwrap();
+            let (ws, hs) = size(a);
+            for ch in [&["Y"][..], &["R", "G", "B"], &["A", "B"]] {
+                let src = sky.render(sa, ws, hs, ch).unwrap();
+                for b in specs {
+                    let sb: MapSpec = b.parse().unwrap();
+                    let (w, h) = size(b);
+                    for method in [Method::S2l2, Method::Naive] {
+                        let opts = Options {
+                            method,
+                            filter: Filter::Bilinear,
+                            threads: 1,
+                            box_n: None,
+                        };
+                        let run = |avx2, pipeline| {
+                            let build = Build { avx2, pipeline };
+                            bits(&resample_with(&src, sb, w, h, opts, None, build).unwrap())
+                        };
+                        let want = run(false, false);
+                        assert_eq!(run(false, true), want, "{a} → {b} {method:?} {ch:?}");
+                        if crate::batch::Level::Avx2Fma.is_supported() {
+                            assert_eq!(run(true, true), want, "{a} → {b} {method:?} {ch:?}");
+                        }
+                    }
                 }
             }
         }
