@@ -1,7 +1,8 @@
 //! The `kernels!` option parser (`macros/src/options.rs`, compiled in here since
 //! a proc-macro crate exports only macros) on arbitrary token streams: never
 //! panics; every accepted request names at least one kernel with at least one
-//! form, each form belongs to its kernel, nothing twice.
+//! form, each form belongs to its kernel, nothing twice, and with `examples = path`
+//! every kernel an example calls is requested.
 #![no_main]
 
 use libfuzzer_sys::fuzz_target;
@@ -27,6 +28,12 @@ fuzz_target!(|data: &[u8]| {
                 assert!(req.kernels[..i].iter().all(|(k2, _)| k2 != k));
                 for (j, f) in forms.iter().enumerate() {
                     assert!(!forms[..j].contains(f));
+                    // With doc examples, each example's dependencies were requested too.
+                    if parsed.style.examples.is_some() {
+                        if let Some((k2, f2)) = s2l2_codegen::examples::needs(*k, *f) {
+                            assert!(req.kernels.iter().any(|(k, fs)| *k == k2 && fs.contains(&f2)));
+                        }
+                    }
                 }
             }
         }
