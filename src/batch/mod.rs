@@ -387,25 +387,29 @@ trait ParJob: Job + Send {
     fn split_at(self, mid: usize) -> (Self, Self);
 }
 
+/// Runs `job` at `level`. The `#[target_feature]` clones exist only with `std`, the
+/// only build where [`Level::is_supported`] can hold for them (run-time detection):
+/// without it they would be dead code, and on soft-float targets (`x86_64-unknown-none`)
+/// LLVM cannot compile their vector float code at all.
 fn dispatch<J: Job>(level: Level, job: J) {
     match level {
-        #[cfg(any(target_arch = "x86", target_arch = "x86_64"))]
+        #[cfg(all(feature = "std", any(target_arch = "x86", target_arch = "x86_64")))]
         // SAFETY: a `Batch` holds `Avx2Fma` only if `is_supported` said so.
         Level::Avx2Fma => unsafe { run_avx2(job) },
-        #[cfg(all(s2l2_avx512, target_arch = "x86_64"))]
+        #[cfg(all(feature = "std", s2l2_avx512, target_arch = "x86_64"))]
         // SAFETY: a `Batch` holds `Avx512` only if `is_supported` said so.
         Level::Avx512 => unsafe { run_avx512(job) },
         _ => job.run(),
     }
 }
 
-#[cfg(any(target_arch = "x86", target_arch = "x86_64"))]
+#[cfg(all(feature = "std", any(target_arch = "x86", target_arch = "x86_64")))]
 #[target_feature(enable = "avx2,fma")]
 unsafe fn run_avx2<J: Job>(job: J) {
     job.run();
 }
 
-#[cfg(all(s2l2_avx512, target_arch = "x86_64"))]
+#[cfg(all(feature = "std", s2l2_avx512, target_arch = "x86_64"))]
 #[target_feature(enable = "avx512f,avx512vl,avx512dq,avx512bw,avx2,fma")]
 unsafe fn run_avx512<J: Job>(job: J) {
     job.run();
