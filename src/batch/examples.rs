@@ -68,8 +68,8 @@ macro_rules! ex_flat {
     };
 }
 
-/// Doc lines, in order, of the array-of-structs example of a kernel method.
-macro_rules! ex_aos {
+/// The opening lines of both examples of method `$m`: the imports and the inputs.
+macro_rules! ex_head {
     ($t:ident, $m:ident, $a:ident, [$($b:ident)?]) => {
         concat!(
             "```\n",
@@ -77,6 +77,15 @@ macro_rules! ex_aos {
             "use s2l2::raw::", stringify!($t), " as raw;\n",
             "let x = ", ex_items!($a, $m), ";\n",
             $("let ", stringify!($b), " = ", ex_second!($b), ";\n",)?
+        )
+    };
+}
+
+/// Doc lines, in order, of the array-of-structs example of a kernel method.
+macro_rules! ex_aos {
+    ($t:ident, $m:ident, $a:ident, [$($b:ident)?]) => {
+        concat!(
+            ex_head!($t, $m, $a, [$($b)?]),
             "let mut out = [Default::default(); 2];\n",
             "Batch::<", stringify!($t), ">::new().", stringify!($m), "(&x, ",
                 $("&", stringify!($b), ", ",)? "&mut out)?;\n",
@@ -94,11 +103,7 @@ macro_rules! ex_aos {
 macro_rules! ex_soa {
     ($t:ident, $soa:ident, $m:ident, $a:ident, $na:literal, [$($b:ident $nb:literal)?], $o:ident, $no:literal) => {
         concat!(
-            "```\n",
-            "use s2l2::batch::Batch;\n",
-            "use s2l2::raw::", stringify!($t), " as raw;\n",
-            "let x = ", ex_items!($a, $m), ";\n",
-            $("let ", stringify!($b), " = ", ex_second!($b), ";\n",)?
+            ex_head!($t, $m, $a, [$($b)?]),
             "// One slice per component of the items (see the module docs).\n",
             "let xs: [Vec<", stringify!($t), ">; ", stringify!($na),
                 "] = core::array::from_fn(|k| x.iter().map(|v| v[k]).collect());\n",
