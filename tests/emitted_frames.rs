@@ -9,22 +9,8 @@ use glam::{DVec3, Vec3};
 use proptest::prelude::*;
 use s2l2::FrameField;
 
-mod f64k {
-    s2l2_macros::kernels!(
-        precision = f64,
-        frame(
-            upper,
-            geodesic_lower,
-            duff_lower,
-            theta_phi_field,
-            phi_theta_field,
-            perspective
-        )
-    );
-}
-mod f32k {
-    s2l2_macros::kernels!(precision = f32, frame(upper, geodesic_lower, duff_lower));
-}
+// The library's own emission of every frame form (`s2l2::raw`, `kernels!(… frame(…))`).
+use s2l2::raw::{f32 as f32k, f64 as f64k};
 
 fn cols64(f: glam::DMat3) -> [[f64; 3]; 3] {
     [f.x_axis.into(), f.y_axis.into(), f.z_axis.into()]
