@@ -9,36 +9,11 @@ use glam::{DMat3, DQuat, DVec3, Mat3, Quat, Vec3};
 use num_complex::Complex;
 use proptest::prelude::*;
 use s2l2::frame::{self, FrameError};
-use s2l2::{math, mueller, representation as rep, sh2, stokes, wigner, FrameField};
+use s2l2::{math, mueller, representation as rep, sh2, stokes, wigner};
 
-/// Any float, weighted towards the hard ones.
-fn any_f64() -> impl Strategy<Value = f64> {
-    prop_oneof![
-        3 => prop::sample::select(vec![
-            f64::NAN,
-            -f64::NAN,
-            f64::INFINITY,
-            f64::NEG_INFINITY,
-            0.0,
-            -0.0,
-            5e-324,
-            -5e-324,
-            f64::MIN_POSITIVE,
-            1e-300,
-            1e300,
-            f64::MAX,
-            f64::MIN,
-            1.0,
-            -1.0,
-            0.5,
-            1e15,
-            -1e77,
-            1e100,
-        ]),
-        3 => any::<f64>(),
-        4 => -4.0..4.0f64,
-    ]
-}
+#[path = "common/strategies.rs"]
+mod strategies;
+use strategies::{any_f64, fields};
 
 /// Any finite float, weighted towards the hard ones.
 fn finite_f64() -> impl Strategy<Value = f64> {
@@ -80,17 +55,6 @@ fn unit_dir() -> impl Strategy<Value = DVec3> {
         3 => prop::array::uniform3(-1.0..1.0f64)
             .prop_filter("non-zero", |a| a.iter().map(|x| x * x).sum::<f64>() > 1e-6)
             .prop_map(|a| DVec3::from_array(a).normalize()),
-    ]
-}
-
-fn fields() -> impl Strategy<Value = FrameField> {
-    prop_oneof![
-        Just(FrameField::ThetaPhi),
-        Just(FrameField::PhiTheta),
-        Just(FrameField::Geodesic),
-        Just(FrameField::Duff),
-        Just(FrameField::CubeMap),
-        prop::array::uniform3(any_f64()).prop_map(|up| FrameField::Perspective { up }),
     ]
 }
 

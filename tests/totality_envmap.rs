@@ -12,30 +12,9 @@ use s2l2::envmap::sky::{channel_weight, Field};
 use s2l2::envmap::{singular, EnvMap, StokesImage};
 use s2l2::FrameField;
 
-/// Any float, weighted towards the hard ones.
-fn any_f64() -> impl Strategy<Value = f64> {
-    prop_oneof![
-        3 => -4.0..4.0f64,
-        1 => prop::sample::select(vec![
-            0.0,
-            -0.0,
-            f64::NAN,
-            f64::INFINITY,
-            f64::NEG_INFINITY,
-            f64::MAX,
-            -f64::MAX,
-            f64::MIN_POSITIVE,
-            5e-324,
-            -5e-324,
-            1e300,
-            -1e300,
-            1e-300,
-            1.0,
-            -1.0,
-        ]),
-        1 => any::<f64>(),
-    ]
-}
+#[path = "common/strategies.rs"]
+mod strategies;
+use strategies::{any_f64, fields};
 
 fn any_dir() -> impl Strategy<Value = Dir> {
     prop::array::uniform3(any_f64())
@@ -86,17 +65,6 @@ fn mapping() -> impl Strategy<Value = Mapping> {
         Just(Mapping::Octahedral),
         Just(Mapping::Hemispheres),
         camera().prop_map(Mapping::Perspective),
-    ]
-}
-
-fn field() -> impl Strategy<Value = FrameField> {
-    prop_oneof![
-        Just(FrameField::ThetaPhi),
-        Just(FrameField::PhiTheta),
-        Just(FrameField::Geodesic),
-        Just(FrameField::Duff),
-        Just(FrameField::CubeMap),
-        any_dir().prop_map(|up| FrameField::Perspective { up }),
     ]
 }
 
@@ -179,7 +147,7 @@ proptest! {
     /// The distance to a field's singular set: in [0, π] for unit directions, NaN only for
     /// a NaN component; no panic on anything.
     #[test]
-    fn singular_distance_total(f in field(), u in unit_dir(), d in any_dir()) {
+    fn singular_distance_total(f in fields(), u in unit_dir(), d in any_dir()) {
         let _ = singular::distance(f, d);
         let v = singular::distance(f, u);
         if let FrameField::Perspective { up } = f {
@@ -194,7 +162,7 @@ proptest! {
     /// directions, unit parameters and any frame field; no panic on anything.
     #[test]
     fn sky_total(sun in unit_dir(), axis in unit_dir(), s3 in -1.0..=1.0f64, d in unit_dir(),
-                 bad in any_dir(), kb in any_f64(), m in mapping(), f in field(), name in ".{0,3}") {
+                 bad in any_dir(), kb in any_f64(), m in mapping(), f in fields(), name in ".{0,3}") {
         let k = channel_weight(&name);
         prop_assert!(k.is_finite() && k > 0.0);
         for sky in [Field::Rayleigh { sun }, Field::Uniform { s3 }, Field::Axial { axis }] {
@@ -232,7 +200,7 @@ proptest! {
 
     /// Images and maps from arbitrary sizes and data: a typed error or a value, never a panic.
     #[test]
-    fn images_total(w in 0usize..6, h in 0usize..6, extra in 0usize..3, v in any_f64(), m in mapping(), f in field()) {
+    fn images_total(w in 0usize..6, h in 0usize..6, extra in 0usize..3, v in any_f64(), m in mapping(), f in fields()) {
         let n = w * h * 4 + extra;
         let data = vec![v as f32; n];
         if let Ok(img) = StokesImage::from_data(w, h, vec!["Y".into()], data) {
@@ -251,7 +219,7 @@ proptest! {
     /// holding NaN, ±∞, huge or subnormal values: no panic; a finite source of moderate
     /// values gives a finite result.
     #[test]
-    fn resample_total(ms in mapping(), fs in field(), mt in mapping(), ft in field(),
+    fn resample_total(ms in mapping(), fs in fields(), mt in mapping(), ft in fields(),
                       n in 1usize..5, nt in 1usize..5, v in any_f64(), hard in prop::bool::ANY,
                       method in prop::sample::select(vec![Method::S2l2, Method::Naive]),
                       filter in prop::sample::select(vec![Filter::Nearest, Filter::Bilinear, Filter::Box]),
