@@ -74,13 +74,17 @@ fn check_sqrt64(w: DVec3, up: DVec3, tol: f64) -> Result<(), TestCaseError> {
         );
         prop_assert!(d <= tol, "φθ at {w}: {d:e}");
     }
-    if up.cross(w).length() > 1e-6 * up.length() {
+    // x̂ ∝ u × ω: its rounding error is relative to |u × ω| = |u| sin∠(u, ω), so
+    // the tolerance grows as 1/sin near the singular set ω ∥ u (a case with
+    // sin = 0.005 differed by 6.8e-15).
+    let sin = up.cross(w).length() / up.length();
+    if sin > 1e-6 {
         let field = FrameField::Perspective { up: up.to_array() };
         let d = max_diff(
             f64k::frame_perspective(a, up.to_array()),
             cols64(field.frame(w)),
         );
-        prop_assert!(d <= tol, "perspective up {up} at {w}: {d:e}");
+        prop_assert!(d <= tol / sin.min(1.0), "perspective up {up} at {w}: {d:e}");
     }
     Ok(())
 }

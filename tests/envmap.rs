@@ -150,6 +150,26 @@ fn hard_cases_of_the_mappings() {
     assert!(angle(rim, [0.0, 0.0, 1.0]) < 1e-7);
     assert_eq!(mb.direction(32, 32, 0.5, 0.5), None);
     assert_eq!(mb.pixel(32, 32, [0.0, 0.0, 1.0]), Some([16.0, 0.0]));
+    // Next to +z the pixel is on the rim in the direction of (−d_x, d_y), even where d_x²
+    // underflows (found by tests/totality_envmap.rs: u was −1 − 1.8e-8, outside the image).
+    for (dx, dy) in [
+        (5e-324, -0.0),
+        (1e-160, 0.0),
+        (0.0, 3e-170),
+        (-2e-300, 2e-300),
+    ] {
+        let q = mb.pixel(1, 1, [dx, dy, 1.0]).unwrap();
+        let (u, v) = (2.0 * q[0] - 1.0, 1.0 - 2.0 * q[1]);
+        let (r, e) = (f64::hypot(dx, dy), 1e-15);
+        assert!(
+            (0.0..=1.0).contains(&q[0]) && (0.0..=1.0).contains(&q[1]),
+            "{q:?}"
+        );
+        assert!(
+            (u + dx / r).abs() < e && (v - dy / r).abs() < e,
+            "({dx}, {dy}) -> {q:?}"
+        );
+    }
     // Octahedral: centre −z, corners +z, the edge midpoints the horizon.
     let o = Mapping::Octahedral;
     assert!(angle(o.direction(32, 32, 16.0, 16.0).unwrap(), [0.0, 0.0, -1.0]) < 1e-15);

@@ -29,14 +29,19 @@ proptest! {
 
     #[test]
     fn decode_inverts_encode_in_every_form(q in quat(), s in stokes_vec()) {
+        // |s_k| < 1. Largest differences seen in 2e7 random cases: 1.33e-15 for the
+        // quaternion round trip; 2.7e-15 (encode) and 2.9e-15 (decode) for the matrix
+        // form, whose input is glam's rounded matrix of q; 3.1e-15 and 3.2e-15 for the
+        // Euler form, whose angles are rounded too. (The quaternion form is within 2 ulp
+        // of mpmath on the case that once reached 2.1e-15 in the matrix form.)
         let f = DMat3::from_quat(q);
         let r = encode_quaternion(q, s);
-        prop_assert!(max_diff(&decode_quaternion(q, r), &s) < 4e-16 * 4.0);
-        prop_assert!(max_diff(&encode_frame(f, s), &r) < 2e-15);
-        prop_assert!(max_diff(&decode_frame(f, r), &s) < 2e-15);
+        prop_assert!(max_diff(&decode_quaternion(q, r), &s) < 2.5e-15);
+        prop_assert!(max_diff(&encode_frame(f, s), &r) < 5e-15);
+        prop_assert!(max_diff(&decode_frame(f, r), &s) < 5e-15);
         let (a, b, c) = s2l2::frame::to_euler(f.to_cols_array_2d());
-        prop_assert!(max_diff(&encode_euler(a, b, c, s), &r) < 4e-15);
-        prop_assert!(max_diff(&decode_euler(a, b, c, r), &s) < 4e-15);
+        prop_assert!(max_diff(&encode_euler(a, b, c, s), &r) < 6e-15);
+        prop_assert!(max_diff(&decode_euler(a, b, c, r), &s) < 6e-15);
     }
 
     #[test]

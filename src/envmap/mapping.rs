@@ -734,18 +734,31 @@ impl Sampler {
                 Some([x, (1.0 - v) * 0.5 * hf])
             }
             Mapping::MirrorBall => {
-                let rho2 = d[0] * d[0] + d[1] * d[1];
-                // s² = (1 − d_z)/2, written without cancellation near d_z = 1.
-                let s2 = if d[2] > 0.0 {
-                    rho2 / (2.0 * (1.0 + d[2]))
+                // s = |d − (0, 0, 1)|/2 = √((1 − d_z)/2) and (u, v) = (−d_x, d_y)/(2s).
+                let (u, v) = if d[2] > 0.0 {
+                    // s² = ρ²/(2(1 + d_z)), without cancellation near d_z = 1. (u, v) depends
+                    // on d_x, d_y only through their ratio to ρ, so a power-of-two scale keeps
+                    // ρ² from underflowing near +z (|d_x|, |d_y| < 2⁻⁵⁰⁰) and leaves every
+                    // other input's bits unchanged.
+                    let (dx, dy) = if d[0].abs().max(d[1].abs()) < TINY {
+                        (d[0] * HUGE, d[1] * HUGE)
+                    } else {
+                        (d[0], d[1])
+                    };
+                    let s = ((dx * dx + dy * dy) / (2.0 * (1.0 + d[2]))).sqrt();
+                    if s > 0.0 {
+                        // Near +z (the rim) |(u, v)| = 1 up to rounding: the clamp keeps
+                        // the pixel inside the image.
+                        (
+                            (-dx / (2.0 * s)).clamp(-1.0, 1.0),
+                            (dy / (2.0 * s)).clamp(-1.0, 1.0),
+                        )
+                    } else {
+                        (0.0, 1.0)
+                    }
                 } else {
-                    (1.0 - d[2]) * 0.5
-                };
-                let s = s2.sqrt();
-                let (u, v) = if s > 0.0 {
+                    let s = ((1.0 - d[2]) * 0.5).sqrt(); // ≥ √½
                     (-d[0] / (2.0 * s), d[1] / (2.0 * s))
-                } else {
-                    (0.0, 1.0)
                 };
                 Some([(u + 1.0) * 0.5 * wf, (1.0 - v) * 0.5 * hf])
             }
@@ -772,6 +785,11 @@ impl Sampler {
         }
     }
 }
+
+/// 2⁻⁵⁰⁰ and 2⁶⁰⁰: below `TINY`, squares of unit-vector components underflow toward
+/// subnormals; `HUGE` brings them back without overflowing their squares.
+const TINY: f64 = 3.054936363499605e-151;
+const HUGE: f64 = 4.149515568880993e180;
 
 /// A finite `d` as a unit vector: itself when `|d|²` is within 8 ulp of 1 (so unit inputs
 /// keep their bits), else `d/|d|` (scaled by its largest component first, so that neither
