@@ -777,11 +777,37 @@ where
 /// Items per block of the array-of-structs loops.
 const BLOCK: usize = 32;
 
-/// The array-of-structs loop: each block of [`BLOCK`] items is transposed into
-/// local component arrays, run through the kernel as a struct-of-arrays loop
-/// (locals do not alias, so it vectorizes like the SoA loop) and transposed back.
+/// The array-of-structs loop: [`aos_direct`] for up to 16 outputs per item (sh2,
+/// encode, decode, frames), [`aos_transposed`] for more (D²); `NO` is a constant, so
+/// the choice is made at compile time. Instructions per item (cachegrind, AVX2 level,
+/// N = 4096, f32): encode-quaternion 81.8 with block transposes → 44.1 direct,
+/// sh2-matrix 76.9 → 33.6; D²-quaternion 266 with block transposes, 382 direct, 253
+/// with [`aos_transposed`]'s direct reads.
 #[inline(always)]
 fn aos_blocks<K, A, B, O, T, const NA: usize, const NB: usize, const NO: usize>(
+    k: &K,
+    a: &[A],
+    b: Option<&[B]>,
+    o: &mut [O],
+) where
+    K: Kern<T, NA, NB, NO>,
+    A: AsArray<T, NA>,
+    B: AsArray<T, NB>,
+    O: FromArray<T, NO>,
+    T: Copy,
+{
+    if NO <= 16 {
+        aos_direct::<K, A, B, O, T, NA, NB, NO>(k, a, b, o);
+    } else {
+        aos_transposed::<K, A, B, O, T, NA, NB, NO>(k, a, b, o);
+    }
+}
+
+/// The array-of-structs loop, item by item: LLVM vectorizes it with interleaved
+/// loads and stores (shuffles), in blocks of [`BLOCK`] items with the rare pass
+/// after each block while its inputs are in L1.
+#[inline(always)]
+fn aos_direct<K, A, B, O, T, const NA: usize, const NB: usize, const NO: usize>(
     k: &K,
     a: &[A],
     b: Option<&[B]>,
@@ -799,54 +825,129 @@ fn aos_blocks<K, A, B, O, T, const NA: usize, const NB: usize, const NO: usize>(
     let mut start = 0;
     while start + BLOCK <= n {
         let ab = &a[start..start + BLOCK];
-        let la: [[T; BLOCK]; NA] =
-            core::array::from_fn(|c| core::array::from_fn(|i| ab[i].as_array()[c]));
-        let lb: [[T; BLOCK]; NB] = match b {
-            Some(b) => {
-                let bb = &b[start..start + BLOCK];
-                core::array::from_fn(|c| core::array::from_fn(|i| bb[i].as_array()[c]))
+        let bb = b.map(|b| &b[start..start + BLOCK]);
+        let ob = &mut o[start..start + BLOCK];
+        match bb {
+            Some(bb) => {
+                for ((x, y), d) in ab.iter().zip(bb).zip(ob.iter_mut()) {
+                    *d = O::from_array(k.eval(x.as_array(), y.as_array()));
+                }
             }
-            None => core::array::from_fn(|_| la[0]),
-        };
-        let mut lo: [[T; BLOCK]; NO] = [la[0]; NO];
+            None => {
+                for (x, d) in ab.iter().zip(ob.iter_mut()) {
+                    let x = x.as_array();
+                    *d = O::from_array(k.eval(x, core::array::from_fn(|_| x[0])));
+                }
+            }
+        }
+        rare_pass(k, ab, bb, ob);
+        start += BLOCK;
+    }
+    aos_tail(k, a, b, o, start);
+}
+
+/// The array-of-structs loop for many outputs: each block of [`BLOCK`] items is read
+/// item by item (interleaved loads), written to local component arrays (which do not
+/// alias, so the loop vectorizes like the SoA loop) and transposed out. For D² (50
+/// outputs) LLVM vectorizes [`aos_direct`]'s 50-way interleaved stores poorly.
+#[inline(always)]
+fn aos_transposed<K, A, B, O, T, const NA: usize, const NB: usize, const NO: usize>(
+    k: &K,
+    a: &[A],
+    b: Option<&[B]>,
+    o: &mut [O],
+) where
+    K: Kern<T, NA, NB, NO>,
+    A: AsArray<T, NA>,
+    B: AsArray<T, NB>,
+    O: FromArray<T, NO>,
+    T: Copy,
+{
+    let n = o.len();
+    let a = &a[..n];
+    let b = b.map(|b| &b[..n]);
+    let mut start = 0;
+    while start + BLOCK <= n {
+        let ab = &a[start..start + BLOCK];
+        let bb = b.map(|b| &b[start..start + BLOCK]);
+        let mut lo: [[T; BLOCK]; NO] = [[ab[0].as_array()[0]; BLOCK]; NO];
         for i in 0..BLOCK {
-            let y = k.eval(
-                core::array::from_fn(|c| la[c][i]),
-                core::array::from_fn(|c| lb[c][i]),
-            );
+            let x = ab[i].as_array();
+            let y = match bb {
+                Some(bb) => k.eval(x, bb[i].as_array()),
+                None => k.eval(x, core::array::from_fn(|_| x[0])),
+            };
             for c in 0..NO {
                 lo[c][i] = y[c];
             }
         }
-        for (i, d) in o[start..start + BLOCK].iter_mut().enumerate() {
+        let ob = &mut o[start..start + BLOCK];
+        for (i, d) in ob.iter_mut().enumerate() {
             *d = O::from_array(core::array::from_fn(|c| lo[c][i]));
         }
-        if K::RARE {
-            let mut any = false;
-            #[allow(clippy::needless_range_loop)] // `i` indexes every component array
-            for i in 0..BLOCK {
-                any |= k.rare(core::array::from_fn(|c| la[c][i]));
-            }
-            if any {
-                for i in 0..BLOCK {
-                    if k.rare(core::array::from_fn(|c| la[c][i])) {
-                        o[start + i] = O::from_array(k.eval_rare(
-                            core::array::from_fn(|c| la[c][i]),
-                            core::array::from_fn(|c| lb[c][i]),
-                        ));
-                    }
-                }
-            }
-        }
+        rare_pass(k, ab, bb, ob);
         start += BLOCK;
     }
-    // The tail, item by item.
-    for i in start..n {
+    aos_tail(k, a, b, o, start);
+}
+
+/// Recomputes, with the kernel's rare path, the items of a block that need it (the
+/// block's inputs are still in L1; most blocks have none).
+#[inline(always)]
+fn rare_pass<K, A, B, O, T, const NA: usize, const NB: usize, const NO: usize>(
+    k: &K,
+    a: &[A],
+    b: Option<&[B]>,
+    o: &mut [O],
+) where
+    K: Kern<T, NA, NB, NO>,
+    A: AsArray<T, NA>,
+    B: AsArray<T, NB>,
+    O: FromArray<T, NO>,
+    T: Copy,
+{
+    if !K::RARE {
+        return;
+    }
+    let mut any = false;
+    for x in a {
+        any |= k.rare(x.as_array());
+    }
+    if any {
+        for (i, d) in o.iter_mut().enumerate() {
+            let x = a[i].as_array();
+            if k.rare(x) {
+                let y = match b {
+                    Some(b) => b[i].as_array(),
+                    None => core::array::from_fn(|_| x[0]),
+                };
+                *d = O::from_array(k.eval_rare(x, y));
+            }
+        }
+    }
+}
+
+/// The items from `start` on, one at a time.
+#[inline(always)]
+fn aos_tail<K, A, B, O, T, const NA: usize, const NB: usize, const NO: usize>(
+    k: &K,
+    a: &[A],
+    b: Option<&[B]>,
+    o: &mut [O],
+    start: usize,
+) where
+    K: Kern<T, NA, NB, NO>,
+    A: AsArray<T, NA>,
+    B: AsArray<T, NB>,
+    O: FromArray<T, NO>,
+    T: Copy,
+{
+    for i in start..o.len() {
+        let ai = a[i].as_array();
         let bi = match b {
             Some(b) => b[i].as_array(),
-            None => core::array::from_fn(|_| a[i].as_array()[0]),
+            None => core::array::from_fn(|_| ai[0]),
         };
-        let ai = a[i].as_array();
         o[i] = O::from_array(if K::RARE && k.rare(ai) {
             k.eval_rare(ai, bi)
         } else {
