@@ -20,7 +20,8 @@ dr.set_thread_count(1)), at the same N (4096 and 1e6):
   - ours: `cargo run --release -- bench --json` (every kernel, form, precision, layout),
     and the scaling of the batch encode with N (1e3 ... 1e7) and threads (1, 2), and of
     environment-map resampling (`bench --json --resample`: S2L2 and naive, bilinear,
-    equirect to cube map, 1e3 ... 1e7 output texels, threads 1 and 2).
+    equirect to cube map, 1e3 ... 1e7 output texels, threads 1 and 2), and three quaternion
+    kernels at each dispatch level the CPU has (`bench --json --level LEVEL`).
 Every time is the median over samples of ns per item.
 """
 
@@ -255,6 +256,10 @@ def best(ours, kernel, form, prec, n):
     return min(rows, key=lambda r: r["ns_per_item"]) if rows else None
 
 
+# Dispatch levels timed side by side, and the kernels timed at each.
+LEVELS = ["portable", "avx2+fma", "avx512"]
+LEVEL_KERNELS = ["encode:quaternion", "sh2:quaternion", "wigner-d2:quaternion"]
+
 # (peer name, peer op) -> (our kernel, form, what differs)
 COMPARE = {
     ("spherical", "sYlm(2, R)"): ("sh2", "quaternion", "same values (5 complex numbers)"),
@@ -358,7 +363,7 @@ def load_average():
         return "?"
 
 
-def write_doc(cpu, ours, peers, scaling, resampling, quick, wall, loads):
+def write_doc(cpu, ours, peers, scaling, levels, resampling, quick, wall, loads):
     os.makedirs(FIGS, exist_ok=True)
     plots = []
     try:
@@ -439,6 +444,25 @@ def write_doc(cpu, ours, peers, scaling, resampling, quick, wall, loads):
     L.append("")
     if plots:
         L.append("![scaling](performance/scaling.png)\n")
+    L.append("## By dispatch level\n")
+    L.append("`s2l2 bench --json --level LEVEL --only K` for K in %s: the same kernels at each level "
+             "this CPU has (a default build picks the fastest at run time; `portable` is what a CPU "
+             "without AVX2+FMA gets). ns/item (ratio to the floor measured beside it).\n"
+             % ", ".join("`%s`" % k for k in LEVEL_KERNELS))
+    present = [lv for lv in LEVELS if any(key[5] == lv for key in levels)]
+    if present:
+        L.append("| kernel | form | prec | layout | N | " + " | ".join(present) + " |")
+        L.append("|---|---|---|---|---|" + "---|" * len(present))
+        rows = sorted({key[:5] for key in levels}, key=lambda k: (k[0], k[1], k[4], k[2], k[3]))
+        for key in rows:
+            cells = []
+            for lv in present:
+                r = levels.get(key + (lv,))
+                cells.append("%s (%.2f×)" % (fmt(r["ns_per_item"]), r["ratio_to_floor"] or 0) if r else "–")
+            L.append("| %s | %s | %s | %s | %d | %s |" % (key + (" | ".join(cells),)))
+        L.append("")
+    else:
+        L.append("(not measured in this run: see the notes above)\n")
     L.append("## Scaling of environment-map resampling\n")
     L.append("`s2l2 bench --json --resample --sizes 1000,...,10000000 --threads T`, T = 1, 2: "
              "`s2l2::envmap::resample::resample` (the public API) of a 1024×512 RGB equirect map of the "
@@ -498,6 +522,17 @@ def main():
                                 "--threads", str(threads)] + (["--quick"] if quick else [])))
         for r in rep["results"]:
             scaling.setdefault((threads, r["precision"], r["layout"]), []).append(r)
+    levels = {}
+    for level in LEVELS:
+        for only in LEVEL_KERNELS:
+            try:
+                rep = json.loads(cargo(["bench", "--json", "--level", level, "--only", only]
+                                       + (["--quick"] if quick else [])))
+            except Exception as e:  # noqa: BLE001
+                note("dispatch level %s skipped: %s" % (level, e))
+                break
+            for r in rep["results"]:
+                levels[(r["kernel"], r["form"], r["precision"], r["layout"], r["n"], level)] = r
     resampling = {}
     for threads in (1, 2):
         try:
@@ -510,7 +545,7 @@ def main():
             resampling.setdefault((r["method"], threads), []).append(r)
     for p in peers:
         print("%-18s %-34s %s N=%-8d %10.3f ns/item" % p)
-    write_doc(cpu, ours, peers, scaling, resampling, quick, time.perf_counter() - t0,
+    write_doc(cpu, ours, peers, scaling, levels, resampling, quick, time.perf_counter() - t0,
               (load0, load_average()))
 
 

@@ -23,7 +23,7 @@ use s2l2::batch::{Batch, Level};
 /// `s2l2 bench --help`.
 pub const USAGE: &str = "\
 Usage: s2l2 bench [--json] [--quick] [--sizes N,N,...] [--only KERNEL[:FORM]]
-                  [--threads T] [--resample]
+                  [--threads T] [--level LEVEL] [--resample]
 
 Times every batch kernel (s2l2::batch) in every form, precision (f32, f64)
 and layout (soa: one slice per component; aos: one slice of arrays) at
@@ -41,6 +41,8 @@ kernel / floor. The error is the max abs error against the oracle vectors
                   frame-field), or only its form F
   --threads T     split each call over T threads (rayon; default 1); the
                   floor's first pass runs the same way
+  --level LEVEL   dispatch level: portable, avx2+fma or avx512 (default:
+                  the fastest this CPU has; a level it lacks is an error)
   --resample      instead of the kernels, time environment-map resampling
                   (s2l2::envmap::resample::resample, S2L2 and naive,
                   bilinear, a 1024x512 RGB equirect sky to a 6n x n cube
@@ -55,7 +57,7 @@ Exit status: 0 on success; 2 on a usage error; 1 on an I/O error.
 
 /// The one-line synopsis.
 pub const SYNOPSIS: &str =
-    "Usage: s2l2 bench [--json] [--quick] [--sizes N,N,...] [--only KERNEL[:FORM]] [--threads T] [--resample]";
+    "Usage: s2l2 bench [--json] [--quick] [--sizes N,N,...] [--only KERNEL[:FORM]] [--threads T] [--level LEVEL] [--resample]";
 
 /// Options of `s2l2 bench`.
 #[derive(Clone, Debug, PartialEq, Eq)]
@@ -70,6 +72,8 @@ pub struct Options {
     pub only: Option<(String, Option<String>)>,
     /// Threads.
     pub threads: usize,
+    /// Dispatch level (`None`: [`Level::detect`]).
+    pub level: Option<Level>,
     /// Time environment-map resampling instead of the kernels.
     pub resample: bool,
 }
@@ -82,6 +86,7 @@ impl Default for Options {
             sizes: vec![4096, 1_000_000],
             only: None,
             threads: 1,
+            level: None,
             resample: false,
         }
     }
@@ -147,8 +152,17 @@ pub fn parse(args: &[String]) -> Result<Option<Options>, String> {
                     .filter(|&t: &usize| (1..=256).contains(&t))
                     .ok_or_else(|| format!("--threads: {v:?} is not a count in 1..256"))?;
             }
+            "--level" => {
+                let v = value(flag)?;
+                o.level = Some(Level::ALL.into_iter().find(|l| l.name() == v).ok_or_else(
+                    || format!("--level: {v:?} is not one of portable, avx2+fma, avx512"),
+                )?);
+            }
             _ => return Err(format!("unknown option {arg:?}")),
         }
+    }
+    if o.resample && o.level.is_some() {
+        return Err("--level times the batch kernels; --resample does not use them".into());
     }
     Ok(Some(o))
 }
@@ -336,10 +350,10 @@ fn call<T: Prec>(case: &Case, bt: &Batch<T>, layout: &str, d: &Data<T>) -> Vec<T
 }
 
 /// Max abs error of one case, precision and layout (see [`oracle`]).
-fn max_error<T: Prec>(case: &Case, layout: &str, rows: &[oracle::Row]) -> f64 {
+fn max_error<T: Prec>(case: &Case, layout: &str, rows: &[oracle::Row], level: Level) -> f64 {
     let items: Vec<(Vec<f64>, Vec<f64>)> =
         rows.iter().map(|r| (r.a.clone(), r.b.clone())).collect();
-    let bt = Batch::<T>::new();
+    let bt = batch::<T>(level);
     let got: Vec<f64> = call(case, &bt, layout, &data::<T>(case, &items))
         .into_iter()
         .map(|x| x.to_f64())
@@ -357,7 +371,7 @@ fn max_error<T: Prec>(case: &Case, layout: &str, rows: &[oracle::Row]) -> f64 {
             .collect();
         call(
             case,
-            &Batch::<f64>::new(),
+            &batch::<f64>(level),
             layout,
             &data::<f64>(case, &rounded),
         )
@@ -434,7 +448,8 @@ fn measure<T: Prec>(
         .collect();
     let d = data::<T>(case, &items);
     drop(items);
-    let bt = Batch::<T>::new().parallel(opts.threads > 1);
+    let level = level(opts)?;
+    let bt = batch::<T>(level).parallel(opts.threads > 1);
     let samples = if opts.quick { 3 } else { 11 };
     let zero = T::from_f64(0.0);
     // Floor inputs: the frame and second inputs as SoA slices; outputs: NO slices.
@@ -482,13 +497,27 @@ fn measure<T: Prec>(
             n,
             ns_per_item: ns,
             floor_ns_per_item: floor,
-            max_abs_error: max_error::<T>(case, layout, &rows),
+            max_abs_error: max_error::<T>(case, layout, &rows, level),
         });
     }
     Ok(())
 }
 
-fn cpu_name() -> String {
+/// The level `--level` names (checked against this CPU), or the fastest it has.
+fn level(opts: &Options) -> Result<Level, String> {
+    match opts.level {
+        None => Ok(Level::detect()),
+        Some(l) if l.is_supported() => Ok(l),
+        Some(l) => Err(format!("--level {}: this CPU or build lacks it", l.name())),
+    }
+}
+
+/// A handle at a supported level.
+fn batch<T: Prec>(level: Level) -> Batch<T> {
+    Batch::<T>::with_level(level).expect("a supported level")
+}
+
+fn cpu_name(level: Level) -> String {
     let model = std::fs::read_to_string("/proc/cpuinfo")
         .ok()
         .and_then(|t| {
@@ -498,14 +527,14 @@ fn cpu_name() -> String {
                 .map(|(_, v)| v.trim().to_string())
         })
         .unwrap_or_else(|| std::env::consts::ARCH.to_string());
-    format!("{model} (dispatch: {})", Level::detect().name())
+    format!("{model} (dispatch: {})", level.name())
 }
 
 /// Runs the benchmark.
 pub fn run(opts: &Options) -> Result<Report, String> {
     if opts.resample {
         return Ok(Report {
-            cpu: cpu_name(),
+            cpu: cpu_name(level(opts)?),
             threads: opts.threads,
             results: Vec::new(),
             scaling: resample::run(&opts.sizes, opts.threads, opts.quick)?,
@@ -531,7 +560,7 @@ pub fn run(opts: &Options) -> Result<Report, String> {
         Ok(())
     })?;
     Ok(Report {
-        cpu: cpu_name(),
+        cpu: cpu_name(level(opts)?),
         threads: opts.threads,
         results,
         scaling: Vec::new(),
@@ -647,4 +676,83 @@ pub fn table(r: &Report) -> String {
         ));
     }
     s
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn opts(args: &[&str]) -> Result<Option<Options>, String> {
+        parse(&args.iter().map(|s| s.to_string()).collect::<Vec<_>>())
+    }
+
+    #[test]
+    fn options_and_their_errors() {
+        let o = opts(&["--json", "--only", "encode:quaternion", "--level=portable"]).unwrap();
+        let o = o.unwrap();
+        assert!(o.json && o.level == Some(Level::Portable));
+        assert_eq!(o.only, Some(("encode".into(), Some("quaternion".into()))));
+        assert_eq!(
+            opts(&["--level", "avx2+fma"]).unwrap().unwrap().level,
+            Some(Level::Avx2Fma)
+        );
+        assert_eq!(opts(&["--help"]).unwrap(), None);
+        for bad in [
+            &["--level", "sse2"][..],
+            &["--level"],
+            &["--level", "avx512", "--resample"],
+            &["--only", "encode:spline"],
+            &["--sizes", "0"],
+            &["--threads", "0"],
+            &["--fast"],
+        ] {
+            assert!(opts(bad).is_err(), "{bad:?}");
+        }
+    }
+
+    /// A small run at the portable level: one line per precision and layout, each with
+    /// positive times, the ratio the JSON prints, and the oracle error of that precision.
+    #[test]
+    fn a_small_run_of_one_kernel() {
+        let o = opts(&[
+            "--only",
+            "encode:quaternion",
+            "--sizes",
+            "64",
+            "--quick",
+            "--level",
+            "portable",
+        ])
+        .unwrap()
+        .unwrap();
+        let r = run(&o).unwrap();
+        assert!(r.cpu.ends_with("(dispatch: portable)"), "{}", r.cpu);
+        let keys: Vec<_> = r.results.iter().map(|x| (x.precision, x.layout)).collect();
+        assert_eq!(
+            keys,
+            [
+                ("f32", "soa"),
+                ("f32", "aos"),
+                ("f64", "soa"),
+                ("f64", "aos")
+            ]
+        );
+        for x in &r.results {
+            assert!((x.kernel, x.form, x.n) == ("encode", "quaternion", 64));
+            assert!(x.ns_per_item > 0.0 && x.floor_ns_per_item > 0.0);
+            let budget = if x.precision == "f32" { 1e-6 } else { 1e-14 };
+            assert!(x.max_abs_error < budget, "{x:?}");
+        }
+        let text = json(&r);
+        let x = &r.results[0];
+        let ratio = format!(
+            "\"ratio_to_floor\": {}",
+            x.ns_per_item / x.floor_ns_per_item
+        );
+        assert!(
+            text.starts_with("{\"cpu\": \"") && text.contains(&ratio),
+            "{text}"
+        );
+        assert_eq!(text.matches("\"kernel\": \"encode\"").count(), 4);
+    }
 }
