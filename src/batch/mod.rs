@@ -777,12 +777,13 @@ where
 /// Items per block of the array-of-structs loops.
 const BLOCK: usize = 32;
 
-/// The array-of-structs loop: [`aos_direct`] for up to 16 outputs per item (sh2,
-/// encode, decode, frames), [`aos_transposed`] for more (D²); `NO` is a constant, so
-/// the choice is made at compile time. Instructions per item (cachegrind, AVX2 level,
-/// N = 4096, f32): encode-quaternion 81.8 with block transposes → 44.1 direct,
-/// sh2-matrix 76.9 → 33.6; D²-quaternion 266 with block transposes, 382 direct, 253
-/// with [`aos_transposed`]'s direct reads.
+/// The array-of-structs loop, in blocks of [`BLOCK`] items: [`aos_direct`] for up to
+/// 16 outputs per item (sh2, encode, decode, frames), [`aos_transposed`] for more
+/// (D²); `NO` is a constant, so the choice is made at compile time. After each block,
+/// the rare pass while its inputs are in L1; the tail item by item. Instructions per
+/// item (cachegrind, AVX2 level, N = 4096, f32): encode-quaternion 81.8 with block
+/// transposes → 44.1 direct, sh2-matrix 76.9 → 33.6; D²-quaternion 266 with block
+/// transposes, 382 direct, 253 with [`aos_transposed`]'s direct reads.
 #[inline(always)]
 fn aos_blocks<K, A, B, O, T, const NA: usize, const NB: usize, const NO: usize>(
     k: &K,
@@ -796,16 +797,35 @@ fn aos_blocks<K, A, B, O, T, const NA: usize, const NB: usize, const NO: usize>(
     O: FromArray<T, NO>,
     T: Copy,
 {
-    if NO <= 16 {
-        aos_direct::<K, A, B, O, T, NA, NB, NO>(k, a, b, o);
-    } else {
-        aos_transposed::<K, A, B, O, T, NA, NB, NO>(k, a, b, o);
+    let n = o.len();
+    let a = &a[..n];
+    let b = b.map(|b| &b[..n]);
+    let mut start = 0;
+    while start + BLOCK <= n {
+        let ab = &a[start..start + BLOCK];
+        let bb = b.map(|b| &b[start..start + BLOCK]);
+        let ob = &mut o[start..start + BLOCK];
+        if NO <= 16 {
+            aos_direct(k, ab, bb, ob);
+        } else {
+            aos_transposed(k, ab, bb, ob);
+        }
+        rare_pass(k, ab, bb, ob);
+        start += BLOCK;
+    }
+    for i in start..n {
+        let x = a[i].as_array();
+        let y = second(b, i, x);
+        o[i] = O::from_array(if K::RARE && k.rare(x) {
+            k.eval_rare(x, y)
+        } else {
+            k.eval(x, y)
+        });
     }
 }
 
-/// The array-of-structs loop, item by item: LLVM vectorizes it with interleaved
-/// loads and stores (shuffles), in blocks of [`BLOCK`] items with the rare pass
-/// after each block while its inputs are in L1.
+/// One block, item by item: LLVM vectorizes it with interleaved loads and stores
+/// (shuffles). The match on `b` is outside the loop.
 #[inline(always)]
 fn aos_direct<K, A, B, O, T, const NA: usize, const NB: usize, const NO: usize>(
     k: &K,
@@ -819,37 +839,25 @@ fn aos_direct<K, A, B, O, T, const NA: usize, const NB: usize, const NO: usize>(
     O: FromArray<T, NO>,
     T: Copy,
 {
-    let n = o.len();
-    let a = &a[..n];
-    let b = b.map(|b| &b[..n]);
-    let mut start = 0;
-    while start + BLOCK <= n {
-        let ab = &a[start..start + BLOCK];
-        let bb = b.map(|b| &b[start..start + BLOCK]);
-        let ob = &mut o[start..start + BLOCK];
-        match bb {
-            Some(bb) => {
-                for ((x, y), d) in ab.iter().zip(bb).zip(ob.iter_mut()) {
-                    *d = O::from_array(k.eval(x.as_array(), y.as_array()));
-                }
-            }
-            None => {
-                for (x, d) in ab.iter().zip(ob.iter_mut()) {
-                    let x = x.as_array();
-                    *d = O::from_array(k.eval(x, core::array::from_fn(|_| x[0])));
-                }
+    match b {
+        Some(b) => {
+            for ((x, y), d) in a.iter().zip(b).zip(o.iter_mut()) {
+                *d = O::from_array(k.eval(x.as_array(), y.as_array()));
             }
         }
-        rare_pass(k, ab, bb, ob);
-        start += BLOCK;
+        None => {
+            for (x, d) in a.iter().zip(o.iter_mut()) {
+                let x = x.as_array();
+                *d = O::from_array(k.eval(x, core::array::from_fn(|_| x[0])));
+            }
+        }
     }
-    aos_tail(k, a, b, o, start);
 }
 
-/// The array-of-structs loop for many outputs: each block of [`BLOCK`] items is read
-/// item by item (interleaved loads), written to local component arrays (which do not
-/// alias, so the loop vectorizes like the SoA loop) and transposed out. For D² (50
-/// outputs) LLVM vectorizes [`aos_direct`]'s 50-way interleaved stores poorly.
+/// One block of [`BLOCK`] items for many outputs: read item by item (interleaved
+/// loads), written to local component arrays (which do not alias, so the loop
+/// vectorizes like the SoA loop) and transposed out. For D² (50 outputs) LLVM
+/// vectorizes [`aos_direct`]'s 50-way interleaved stores poorly.
 #[inline(always)]
 fn aos_transposed<K, A, B, O, T, const NA: usize, const NB: usize, const NO: usize>(
     k: &K,
@@ -863,32 +871,17 @@ fn aos_transposed<K, A, B, O, T, const NA: usize, const NB: usize, const NO: usi
     O: FromArray<T, NO>,
     T: Copy,
 {
-    let n = o.len();
-    let a = &a[..n];
-    let b = b.map(|b| &b[..n]);
-    let mut start = 0;
-    while start + BLOCK <= n {
-        let ab = &a[start..start + BLOCK];
-        let bb = b.map(|b| &b[start..start + BLOCK]);
-        let mut lo: [[T; BLOCK]; NO] = [[ab[0].as_array()[0]; BLOCK]; NO];
-        for i in 0..BLOCK {
-            let x = ab[i].as_array();
-            let y = match bb {
-                Some(bb) => k.eval(x, bb[i].as_array()),
-                None => k.eval(x, core::array::from_fn(|_| x[0])),
-            };
-            for c in 0..NO {
-                lo[c][i] = y[c];
-            }
+    let mut lo: [[T; BLOCK]; NO] = [[a[0].as_array()[0]; BLOCK]; NO];
+    for i in 0..BLOCK {
+        let x = a[i].as_array();
+        let y = k.eval(x, second(b, i, x));
+        for c in 0..NO {
+            lo[c][i] = y[c];
         }
-        let ob = &mut o[start..start + BLOCK];
-        for (i, d) in ob.iter_mut().enumerate() {
-            *d = O::from_array(core::array::from_fn(|c| lo[c][i]));
-        }
-        rare_pass(k, ab, bb, ob);
-        start += BLOCK;
     }
-    aos_tail(k, a, b, o, start);
+    for (i, d) in o.iter_mut().enumerate() {
+        *d = O::from_array(core::array::from_fn(|c| lo[c][i]));
+    }
 }
 
 /// Recomputes, with the kernel's rare path, the items of a block that need it (the
@@ -917,42 +910,22 @@ fn rare_pass<K, A, B, O, T, const NA: usize, const NB: usize, const NO: usize>(
         for (i, d) in o.iter_mut().enumerate() {
             let x = a[i].as_array();
             if k.rare(x) {
-                let y = match b {
-                    Some(b) => b[i].as_array(),
-                    None => core::array::from_fn(|_| x[0]),
-                };
-                *d = O::from_array(k.eval_rare(x, y));
+                *d = O::from_array(k.eval_rare(x, second(b, i, x)));
             }
         }
     }
 }
 
-/// The items from `start` on, one at a time.
+/// Item `i`'s second input, or (one-input kernels, `NB = 0`) a placeholder.
 #[inline(always)]
-fn aos_tail<K, A, B, O, T, const NA: usize, const NB: usize, const NO: usize>(
-    k: &K,
-    a: &[A],
-    b: Option<&[B]>,
-    o: &mut [O],
-    start: usize,
-) where
-    K: Kern<T, NA, NB, NO>,
-    A: AsArray<T, NA>,
+fn second<B, T, const NA: usize, const NB: usize>(b: Option<&[B]>, i: usize, x: [T; NA]) -> [T; NB]
+where
     B: AsArray<T, NB>,
-    O: FromArray<T, NO>,
     T: Copy,
 {
-    for i in start..o.len() {
-        let ai = a[i].as_array();
-        let bi = match b {
-            Some(b) => b[i].as_array(),
-            None => core::array::from_fn(|_| ai[0]),
-        };
-        o[i] = O::from_array(if K::RARE && k.rare(ai) {
-            k.eval_rare(ai, bi)
-        } else {
-            k.eval(ai, bi)
-        });
+    match b {
+        Some(b) => b[i].as_array(),
+        None => core::array::from_fn(|_| x[0]),
     }
 }
 
