@@ -439,6 +439,7 @@ fn measure<T: Prec>(
     case: &Case,
     n: usize,
     opts: &Options,
+    level: Level,
     out: &mut Vec<Result_>,
 ) -> Result<(), String> {
     let rows = oracle::rows(case)?;
@@ -448,7 +449,6 @@ fn measure<T: Prec>(
         .collect();
     let d = data::<T>(case, &items);
     drop(items);
-    let level = level(opts)?;
     let bt = batch::<T>(level).parallel(opts.threads > 1);
     let samples = if opts.quick { 3 } else { 11 };
     let zero = T::from_f64(0.0);
@@ -532,9 +532,10 @@ fn cpu_name(level: Level) -> String {
 
 /// Runs the benchmark.
 pub fn run(opts: &Options) -> Result<Report, String> {
+    let level = level(opts)?;
     if opts.resample {
         return Ok(Report {
-            cpu: cpu_name(level(opts)?),
+            cpu: cpu_name(level),
             threads: opts.threads,
             results: Vec::new(),
             scaling: resample::run(&opts.sizes, opts.threads, opts.quick)?,
@@ -553,14 +554,14 @@ pub fn run(opts: &Options) -> Result<Report, String> {
                 }
             }
             for &n in &opts.sizes {
-                measure::<f32>(&case, n, opts, &mut results)?;
-                measure::<f64>(&case, n, opts, &mut results)?;
+                measure::<f32>(&case, n, opts, level, &mut results)?;
+                measure::<f64>(&case, n, opts, level, &mut results)?;
             }
         }
         Ok(())
     })?;
     Ok(Report {
-        cpu: cpu_name(level(opts)?),
+        cpu: cpu_name(level),
         threads: opts.threads,
         results,
         scaling: Vec::new(),
