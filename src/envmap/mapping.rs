@@ -57,6 +57,7 @@
 use core::fmt;
 
 use crate::frame_field::FrameField;
+use crate::real::rescale_pow2;
 
 /// A unit direction (f64).
 ///
@@ -737,14 +738,10 @@ impl Sampler {
                 // s = |d − (0, 0, 1)|/2 = √((1 − d_z)/2) and (u, v) = (−d_x, d_y)/(2s).
                 let (u, v) = if d[2] > 0.0 {
                     // s² = ρ²/(2(1 + d_z)), without cancellation near d_z = 1. (u, v) depends
-                    // on d_x, d_y only through their ratio to ρ, so a power-of-two scale keeps
-                    // ρ² from underflowing near +z (|d_x|, |d_y| < 2⁻⁵⁰⁰) and leaves every
-                    // other input's bits unchanged.
-                    let (dx, dy) = if d[0].abs().max(d[1].abs()) < TINY {
-                        (d[0] * HUGE, d[1] * HUGE)
-                    } else {
-                        (d[0], d[1])
-                    };
+                    // on d_x, d_y only through their ratio to ρ, so the exact power-of-two
+                    // scale of `rescale_pow2` keeps ρ² from underflowing near +z and gives
+                    // the same bits as no scale wherever ρ² does not underflow.
+                    let [dx, dy] = rescale_pow2([d[0], d[1]]);
                     let s = ((dx * dx + dy * dy) / (2.0 * (1.0 + d[2]))).sqrt();
                     if s > 0.0 {
                         // Near +z (the rim) |(u, v)| = 1 up to rounding: the clamp keeps
@@ -785,11 +782,6 @@ impl Sampler {
         }
     }
 }
-
-/// 2⁻⁵⁰⁰ and 2⁶⁰⁰: below `TINY`, squares of unit-vector components underflow toward
-/// subnormals; `HUGE` brings them back without overflowing their squares.
-const TINY: f64 = 3.054936363499605e-151;
-const HUGE: f64 = 4.149515568880993e180;
 
 /// A finite `d` as a unit vector: itself when `|d|²` is within 8 ulp of 1 (so unit inputs
 /// keep their bits), else `d/|d|` (scaled by its largest component first, so that neither
