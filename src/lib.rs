@@ -39,6 +39,7 @@ mod real;
 pub mod representation;
 pub mod sh2;
 pub mod stokes;
+pub mod table;
 pub mod wigner;
 
 pub use frame_field::FrameField;

@@ -10,33 +10,14 @@
 //! frame-field kernels are the formulas without the typed API's limits: NaN
 //! on the field's singular set (see each function).
 
-/// Every kernel in every form, in one precision, with the math module (default
-/// `crate::math`) and any further `kernels!` options (`crate::batch` gives
-/// `math = crate::math::poly, inline = always`).
+/// Every kernel of the generator's table in every form, in one precision, with
+/// the math module (default `crate::math`) and any further `kernels!` options
+/// (`crate::batch` gives `math = crate::math::poly, inline = always`).
 macro_rules! all_kernels {
     ($precision:ident, math = $($m:ident)::+ $(, $opt:ident = $($val:ident)::+)*) => {
         s2l2_macros::kernels!(
             precision = $precision,
-            sh2(theta_phi, euler, quaternion, matrix),
-            wigner_d2(euler, quaternion, matrix),
-            encode(
-                theta_phi,
-                euler,
-                quaternion,
-                matrix,
-                upper,
-                geodesic_lower,
-                duff_lower
-            ),
-            decode(
-                theta_phi,
-                euler,
-                quaternion,
-                matrix,
-                upper,
-                geodesic_lower,
-                duff_lower
-            ),
+            all,
             math = $($m)::+
             $(, $opt = $($val)::+)*
         );
@@ -46,25 +27,6 @@ macro_rules! all_kernels {
     };
 }
 pub(crate) use all_kernels;
-
-/// The frame fields' kernels, in one precision with doc examples through `$path`.
-macro_rules! frame_kernels {
-    ($precision:ident, $($path:ident)::+) => {
-        s2l2_macros::kernels!(
-            precision = $precision,
-            frame(
-                upper,
-                geodesic_lower,
-                duff_lower,
-                theta_phi_field,
-                phi_theta_field,
-                perspective
-            ),
-            math = crate::math,
-            examples = $($path)::+
-        );
-    };
-}
 
 /// `f64` kernels.
 ///
@@ -85,7 +47,6 @@ macro_rules! frame_kernels {
 /// ```
 pub mod f64 {
     all_kernels!(f64, examples = s2l2::raw::f64);
-    frame_kernels!(f64, s2l2::raw::f64);
 }
 
 /// `f32` kernels (the same programs as [`crate::raw::f64`], rounded in `f32`).
@@ -98,5 +59,4 @@ pub mod f64 {
 /// ```
 pub mod f32 {
     all_kernels!(f32, examples = s2l2::raw::f32);
-    frame_kernels!(f32, s2l2::raw::f32);
 }

@@ -10,6 +10,7 @@
 //! ```
 
 use crate::raw;
+use crate::table::shape;
 
 mod sealed {
     pub trait Sealed {}
@@ -21,6 +22,38 @@ mod sealed {
     impl Sealed for glam::DMat3 {}
     impl Sealed for glam::Vec3 {}
     impl Sealed for glam::DVec3 {}
+}
+
+/// The trait's kernel methods: `fn NAME(params) -> output;` per table entry.
+macro_rules! declare_kernels {
+    ([] $({
+        kernel = $k:ident, form = $f:ident, name = $name:ident, soa = $soa:ident, camel = $c:ident,
+        trig = $trig:ident, frame_name = $fname:ident, frame = [$(($p:ident: $ps:tt))+],
+        second = [$(($q:ident: $qs:tt))?], output_name = $oname:ident, output = $o:tt,
+        lens = [$na:literal $nb:literal $no:literal], summary = $doc:literal,
+    })*) => {
+        $(
+            #[doc(hidden)]
+            fn $name($($p: shape!(Self; $ps)),+ $(, $q: shape!(Self; $qs))?) -> shape!(Self; $o);
+        )*
+    };
+}
+
+/// Their implementations: `crate::raw::$t::NAME`.
+macro_rules! forward_kernels {
+    ([$t:ident] $({
+        kernel = $k:ident, form = $f:ident, name = $name:ident, soa = $soa:ident, camel = $c:ident,
+        trig = $trig:ident, frame_name = $fname:ident, frame = [$(($p:ident: $ps:tt))+],
+        second = [$(($q:ident: $qs:tt))?], output_name = $oname:ident, output = $o:tt,
+        lens = [$na:literal $nb:literal $no:literal], summary = $doc:literal,
+    })*) => {
+        $(
+            #[inline]
+            fn $name($($p: shape!($t; $ps)),+ $(, $q: shape!($t; $qs))?) -> shape!($t; $o) {
+                raw::$t::$name($($p),+ $(, $q)?)
+            }
+        )*
+    };
 }
 
 /// `f32` or `f64`, with the raw kernels of that precision.
@@ -36,6 +69,7 @@ mod sealed {
 pub trait Real:
     crate::math::Float
     + sealed::Sealed
+    + crate::table::Flat<Self>
     + Copy
     + Default
     + core::fmt::Debug
@@ -68,48 +102,8 @@ pub trait Real:
     /// assert!((-0.0_f64).is_sign_negative_() && !0.0_f32.is_sign_negative_());
     /// ```
     fn is_sign_negative_(self) -> bool;
-    #[doc(hidden)]
-    fn sh2_theta_phi(theta: Self, phi: Self) -> [[Self; 2]; 5];
-    #[doc(hidden)]
-    fn sh2_euler(phi: Self, theta: Self, psi: Self) -> [[Self; 2]; 5];
-    #[doc(hidden)]
-    fn sh2_quaternion(q: [Self; 4]) -> [[Self; 2]; 5];
-    #[doc(hidden)]
-    fn sh2_matrix(cols: [[Self; 3]; 3]) -> [[Self; 2]; 5];
-    #[doc(hidden)]
-    fn wigner_d2_euler(phi: Self, theta: Self, psi: Self) -> [[[Self; 2]; 5]; 5];
-    #[doc(hidden)]
-    fn wigner_d2_quaternion(q: [Self; 4]) -> [[[Self; 2]; 5]; 5];
-    #[doc(hidden)]
-    fn wigner_d2_matrix(cols: [[Self; 3]; 3]) -> [[[Self; 2]; 5]; 5];
-    #[doc(hidden)]
-    fn encode_theta_phi(theta: Self, phi: Self, s: [Self; 4]) -> [Self; 12];
-    #[doc(hidden)]
-    fn encode_euler(phi: Self, theta: Self, psi: Self, s: [Self; 4]) -> [Self; 12];
-    #[doc(hidden)]
-    fn encode_quaternion(q: [Self; 4], s: [Self; 4]) -> [Self; 12];
-    #[doc(hidden)]
-    fn encode_matrix(cols: [[Self; 3]; 3], s: [Self; 4]) -> [Self; 12];
-    #[doc(hidden)]
-    fn decode_theta_phi(theta: Self, phi: Self, r: [Self; 12]) -> [Self; 4];
-    #[doc(hidden)]
-    fn decode_euler(phi: Self, theta: Self, psi: Self, r: [Self; 12]) -> [Self; 4];
-    #[doc(hidden)]
-    fn decode_quaternion(q: [Self; 4], r: [Self; 12]) -> [Self; 4];
-    #[doc(hidden)]
-    fn decode_matrix(cols: [[Self; 3]; 3], r: [Self; 12]) -> [Self; 4];
-    #[doc(hidden)]
-    fn encode_upper(w: [Self; 3], s: [Self; 4]) -> [Self; 12];
-    #[doc(hidden)]
-    fn decode_upper(w: [Self; 3], r: [Self; 12]) -> [Self; 4];
-    #[doc(hidden)]
-    fn encode_geodesic_lower(w: [Self; 3], s: [Self; 4]) -> [Self; 12];
-    #[doc(hidden)]
-    fn decode_geodesic_lower(w: [Self; 3], r: [Self; 12]) -> [Self; 4];
-    #[doc(hidden)]
-    fn encode_duff_lower(w: [Self; 3], s: [Self; 4]) -> [Self; 12];
-    #[doc(hidden)]
-    fn decode_duff_lower(w: [Self; 3], r: [Self; 12]) -> [Self; 4];
+    // The raw kernels of this precision, one method per entry of the kernel table.
+    s2l2_macros::for_each_kernel!(declare_kernels);
 }
 
 macro_rules! impl_real {
@@ -127,90 +121,7 @@ macro_rules! impl_real {
             fn is_sign_negative_(self) -> bool {
                 self.is_sign_negative()
             }
-            #[inline]
-            fn sh2_theta_phi(theta: $t, phi: $t) -> [[$t; 2]; 5] {
-                raw::$t::sh2_theta_phi(theta, phi)
-            }
-            #[inline]
-            fn sh2_euler(phi: $t, theta: $t, psi: $t) -> [[$t; 2]; 5] {
-                raw::$t::sh2_euler(phi, theta, psi)
-            }
-            #[inline]
-            fn sh2_quaternion(q: [$t; 4]) -> [[$t; 2]; 5] {
-                raw::$t::sh2_quaternion(q)
-            }
-            #[inline]
-            fn sh2_matrix(cols: [[$t; 3]; 3]) -> [[$t; 2]; 5] {
-                raw::$t::sh2_matrix(cols)
-            }
-            #[inline]
-            fn wigner_d2_euler(phi: $t, theta: $t, psi: $t) -> [[[$t; 2]; 5]; 5] {
-                raw::$t::wigner_d2_euler(phi, theta, psi)
-            }
-            #[inline]
-            fn wigner_d2_quaternion(q: [$t; 4]) -> [[[$t; 2]; 5]; 5] {
-                raw::$t::wigner_d2_quaternion(q)
-            }
-            #[inline]
-            fn wigner_d2_matrix(cols: [[$t; 3]; 3]) -> [[[$t; 2]; 5]; 5] {
-                raw::$t::wigner_d2_matrix(cols)
-            }
-            #[inline]
-            fn encode_theta_phi(theta: $t, phi: $t, s: [$t; 4]) -> [$t; 12] {
-                raw::$t::encode_theta_phi(theta, phi, s)
-            }
-            #[inline]
-            fn encode_euler(phi: $t, theta: $t, psi: $t, s: [$t; 4]) -> [$t; 12] {
-                raw::$t::encode_euler(phi, theta, psi, s)
-            }
-            #[inline]
-            fn encode_quaternion(q: [$t; 4], s: [$t; 4]) -> [$t; 12] {
-                raw::$t::encode_quaternion(q, s)
-            }
-            #[inline]
-            fn encode_matrix(cols: [[$t; 3]; 3], s: [$t; 4]) -> [$t; 12] {
-                raw::$t::encode_matrix(cols, s)
-            }
-            #[inline]
-            fn decode_theta_phi(theta: $t, phi: $t, r: [$t; 12]) -> [$t; 4] {
-                raw::$t::decode_theta_phi(theta, phi, r)
-            }
-            #[inline]
-            fn decode_euler(phi: $t, theta: $t, psi: $t, r: [$t; 12]) -> [$t; 4] {
-                raw::$t::decode_euler(phi, theta, psi, r)
-            }
-            #[inline]
-            fn decode_quaternion(q: [$t; 4], r: [$t; 12]) -> [$t; 4] {
-                raw::$t::decode_quaternion(q, r)
-            }
-            #[inline]
-            fn decode_matrix(cols: [[$t; 3]; 3], r: [$t; 12]) -> [$t; 4] {
-                raw::$t::decode_matrix(cols, r)
-            }
-            #[inline]
-            fn encode_upper(w: [$t; 3], s: [$t; 4]) -> [$t; 12] {
-                raw::$t::encode_upper(w, s)
-            }
-            #[inline]
-            fn decode_upper(w: [$t; 3], r: [$t; 12]) -> [$t; 4] {
-                raw::$t::decode_upper(w, r)
-            }
-            #[inline]
-            fn encode_geodesic_lower(w: [$t; 3], s: [$t; 4]) -> [$t; 12] {
-                raw::$t::encode_geodesic_lower(w, s)
-            }
-            #[inline]
-            fn decode_geodesic_lower(w: [$t; 3], r: [$t; 12]) -> [$t; 4] {
-                raw::$t::decode_geodesic_lower(w, r)
-            }
-            #[inline]
-            fn encode_duff_lower(w: [$t; 3], s: [$t; 4]) -> [$t; 12] {
-                raw::$t::encode_duff_lower(w, s)
-            }
-            #[inline]
-            fn decode_duff_lower(w: [$t; 3], r: [$t; 12]) -> [$t; 4] {
-                raw::$t::decode_duff_lower(w, r)
-            }
+            s2l2_macros::for_each_kernel!(forward_kernels, $t);
         }
     };
 }

@@ -22,6 +22,7 @@ pub mod kernel_docs;
 pub mod kernels;
 mod orders;
 pub mod proofs;
+pub mod table;
 
 pub use derive::Form;
 pub use emit_rust::Precision;

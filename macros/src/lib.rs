@@ -32,6 +32,7 @@
 //! needs the same `encode` form.
 
 mod options;
+mod table;
 
 use proc_macro::TokenStream;
 
@@ -39,6 +40,41 @@ use proc_macro::TokenStream;
 #[proc_macro]
 pub fn kernels(input: TokenStream) -> TokenStream {
     expand(input.into()).into()
+}
+
+/// Calls a `macro_rules!` callback with the generator's kernel table, the one
+/// list of kernels × forms that every consumer enumerates.
+///
+/// `for_each_kernel!(callback)` or `for_each_kernel!(callback, TOKENS…)` expands to
+/// `callback! { [TOKENS…] ENTRY… }`, one `ENTRY` per kernel and form in the
+/// generator's order (`sh2`, `wigner_d2`, `encode`, `decode`, `frame`):
+///
+/// ```text
+/// {
+///     kernel = sh2, form = theta_phi, name = sh2_theta_phi, soa = sh2_theta_phi_soa,
+///     camel = Sh2ThetaPhi,
+///     trig = angles,                      // `angles` (θφ, Euler: sin_cos) or `none`
+///     frame_name = theta_phi,             // one name for all frame parameters
+///     frame = [(theta: [scalar]) (phi: [scalar])], // the frame parameters
+///     second = [],                        // `[(s: [array 4])]`, `[(r: [array 12])]`, `[(u: [array 3])]`
+///     output_name = y,                    // y (₂Y₂ₘ), d (D²), r (S2L2), s (Stokes), f (frame)
+///     output = [complex5],
+///     lens = [2 0 10],                    // scalars of frame, second, output
+///     summary = "₂Y₂ₘ (m = −2…2) of the θφ frames at (θ, φ).",
+/// }
+/// ```
+///
+/// Parameter names and shapes are those of the functions that `kernels!` emits.
+/// Shapes: `[scalar]` is `T`, `[array N]` is `[T; N]`, `[columns]` is `[[T; 3]; 3]`,
+/// `[complex5]` is `[[T; 2]; 5]`, `[complex5x5]` is `[[[T; 2]; 5]; 5]`; every shape is a
+/// contiguous run of scalars. `soa` is the name of the struct-of-arrays variant
+/// (the runtime's batch kernels).
+#[proc_macro]
+pub fn for_each_kernel(input: TokenStream) -> TokenStream {
+    match syn::parse::<table::Input>(input) {
+        Ok(i) => table::expand(i).into(),
+        Err(e) => e.to_compile_error().into(),
+    }
 }
 
 fn expand(input: proc_macro2::TokenStream) -> proc_macro2::TokenStream {
@@ -186,6 +222,48 @@ mod tests {
         assert!(s.contains("wigner_d2_euler") && s.contains("wigner_d2_quaternion"));
         assert!(!s.contains("sh2_") && !s.contains("wigner_d2_matrix"));
         assert!(!s.contains("f32"));
+    }
+
+    #[test]
+    fn bare_kernels_and_all_are_every_form_of_the_table() {
+        let bare = expand(quote!(precision = f32, wigner_d2)).to_string();
+        let listed = expand(quote!(
+            precision = f32,
+            wigner_d2(euler, quaternion, matrix)
+        ))
+        .to_string();
+        assert_eq!(bare, listed);
+        let all = expand(quote!(precision = f64, all)).to_string();
+        for e in s2l2_codegen::table::entries() {
+            assert!(
+                all.contains(&format!("fn {} (", e.fn_name())),
+                "{}",
+                e.fn_name()
+            );
+        }
+        let err = options::parse(quote!(precision = f32, all, sh2)).expect_err("twice");
+        assert!(
+            err.to_string().contains("kernel `sh2` given twice"),
+            "{err}"
+        );
+        let err = options::parse(quote!(precision = f32, sh3)).expect_err("unknown");
+        assert!(err.to_string().contains("unknown kernel `sh3`"), "{err}");
+    }
+
+    #[test]
+    fn for_each_kernel_lists_the_table() {
+        let input: table::Input = syn::parse2(quote!(my_callback, f32)).unwrap();
+        let out = table::expand(input).to_string();
+        assert!(out.starts_with("my_callback ! { [f32]"), "{out}");
+        let n = s2l2_codegen::table::entries().len();
+        assert_eq!(out.matches("kernel =").count(), n);
+        assert!(out.contains(
+            "name = encode_quaternion , soa = encode_quaternion_soa , camel = EncodeQuaternion , \
+             trig = none , frame_name = q , frame = [(q : [array 4])] , second = [(s : [array 4])] , \
+             output_name = r , output = [array 12] , lens = [4 4 12]"
+        ), "{out}");
+        assert!(out.contains("frame = [(theta : [scalar]) (phi : [scalar])]"));
+        assert!(out.contains("second = [(u : [array 3])]"));
     }
 
     #[test]

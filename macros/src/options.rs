@@ -2,7 +2,8 @@
 //!
 //! Grammar (comma separated, any order):
 //! `precision = f32 | f64` (required), `KERNEL(FORM, …)` once per kernel
-//! (at least one), `math = path::to::module` (optional), `inline = always`
+//! (at least one; a bare `KERNEL` is every form of it, and `all` every kernel in
+//! every form of the generator's table), `math = path::to::module` (optional), `inline = always`
 //! (optional: `#[inline(always)]` instead of `#[inline]`, for batch loops),
 //! `examples = path::to::module` (optional: each function's docs get a
 //! doctest calling it as `path::to::module::NAME`; a `decode` form needs the
@@ -21,6 +22,8 @@ enum Item {
     Inline(Ident),
     Examples(Path),
     Kernel(Ident, Vec<Ident>, Span),
+    /// A bare `KERNEL` (every form) or `all` (every kernel).
+    Bare(Ident),
 }
 
 impl Parse for Item {
@@ -51,6 +54,9 @@ impl Parse for Item {
                 forms.into_iter().collect(),
                 paren.span.join(),
             ));
+        }
+        if input.is_empty() || input.peek(Token![,]) {
+            return Ok(Item::Bare(key));
         }
         Err(syn::Error::new(
             key.span(),
@@ -124,6 +130,31 @@ pub fn parse(tokens: TokenStream) -> syn::Result<Parsed> {
                     return Err(syn::Error::new_spanned(p, "`examples` given twice"));
                 }
                 examples = Some(p);
+            }
+            Item::Bare(id) => {
+                let name = id.to_string();
+                let all: Vec<Kernel> = if name == "all" {
+                    Kernel::ALL.to_vec()
+                } else {
+                    vec![Kernel::parse(&name).ok_or_else(|| {
+                        syn::Error::new(
+                            id.span(),
+                            format!(
+                                "unknown kernel `{name}`; expected `all` or one of: {}",
+                                names(&Kernel::ALL, Kernel::name)
+                            ),
+                        )
+                    })?]
+                };
+                for kernel in all {
+                    if kernels.iter().any(|(k, _)| *k == kernel) {
+                        return Err(syn::Error::new(
+                            id.span(),
+                            format!("kernel `{}` given twice", kernel.name()),
+                        ));
+                    }
+                    kernels.push((kernel, kernel.forms().to_vec()));
+                }
             }
             Item::Kernel(id, forms, span) => {
                 let name = id.to_string();

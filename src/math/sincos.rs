@@ -213,7 +213,10 @@ impl Poly for f32 {
 /// The math module of the batch loops' emitted kernels (`kernels!(math = …)`):
 /// `sin_cos` is the polynomial alone, without the range test; the loops
 /// recompute items with an angle outside the range by the scalar kernel.
+/// `sqrt` (the `*_field` and perspective frames) is the correctly rounded one.
 pub(crate) mod poly {
+    pub(crate) use crate::math::sqrt;
+
     /// The polynomial `(sin x, cos x)`, for |x| ≤ `SIN_COS_POLY_LIMIT` only.
     #[inline(always)]
     pub(crate) fn sin_cos<T: super::Poly>(x: T) -> (T, T) {
