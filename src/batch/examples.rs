@@ -1,5 +1,5 @@
 //! The doc examples of the per-kernel batch methods (`one_input!` and
-//! `two_inputs!` in `mod.rs`): each method's example calls it on two items and
+//! `two_inputs!` in `methods.rs`): each method's example calls it on two items and
 //! asserts that item i is bit for bit the scalar kernel of the same name in
 //! [`crate::raw`] at item i. These macros expand to string literals (doc lines).
 

@@ -1,0 +1,460 @@
+//! The loops of a batch call: the [`Kern`] interface they call, the struct-of-arrays
+//! loops (one per arity, on separate slices) and the array-of-structs block loops, each
+//! with its pass that recomputes the rare items.
+
+use core::marker::PhantomData;
+
+use super::dispatch::{Job, ParJob};
+use super::layout::{AsArray, FromArray, Split};
+
+/// A kernel on flattened inputs `a` (frame), `b` (Stokes or S2L2 vector).
+///
+/// A kernel whose fast formula does not hold on a few inputs (`RARE`) flags
+/// them with `rare`; the loops then compute those items with `eval_rare` (the
+/// scalar API) in a second pass over each block, so that the main pass stays
+/// branch-free.
+pub(super) trait Kern<T, const NA: usize, const NB: usize, const NO: usize>:
+    Copy + Send + Sync
+{
+    /// Whether `rare` can ever be true.
+    const RARE: bool = false;
+    fn eval(&self, a: [T; NA], b: [T; NB]) -> [T; NO];
+    #[inline(always)]
+    fn rare(&self, _a: [T; NA]) -> bool {
+        false
+    }
+    #[inline(always)]
+    fn eval_rare(&self, a: [T; NA], b: [T; NB]) -> [T; NO] {
+        self.eval(a, b)
+    }
+}
+
+/// Items per block of the rare-item pass of the struct-of-arrays loops.
+const RARE_BLOCK: usize = 256;
+
+/// Struct-of-arrays call: `NA` + `NB` input slices, `NO` output slices, all of one length.
+pub(super) struct Soa<'a, T, K, const NA: usize, const NB: usize, const NO: usize> {
+    pub(super) k: K,
+    pub(super) a: [&'a [T]; NA],
+    pub(super) b: [&'a [T]; NB],
+    pub(super) o: [&'a mut [T]; NO],
+}
+
+/// Implements [`Job`] for one arity of [`Soa`] with a loop whose slices are separate
+/// parameters, so that the compiler knows they do not alias (`&mut [T]` and `&[T]`
+/// parameters are `noalias`) and vectorizes it without run-time checks.
+macro_rules! soa_arity {
+    ($f:ident, $na:literal, $nb:literal, $no:literal; [$($a:ident)*]; [$($b:ident)*]; [$o0:ident $($o:ident)*]) => {
+        #[inline(always)]
+        #[allow(clippy::too_many_arguments)]
+        fn $f<T: Copy, K: Kern<T, $na, $nb, $no>>(
+            k: &K,
+            $($a: &[T],)*
+            $($b: &[T],)*
+            $o0: &mut [T],
+            $($o: &mut [T],)*
+        ) {
+            let n = $o0.len();
+            $(let $a = &$a[..n];)*
+            $(let $b = &$b[..n];)*
+            $(let $o = &mut $o[..n];)*
+            if !K::RARE {
+                $f::body(k, $($a,)* $($b,)* $o0, $($o,)*);
+                return;
+            }
+            let mut start = 0;
+            while start < n {
+                let end = n.min(start + RARE_BLOCK);
+                $(let $a = &$a[start..end];)*
+                $(let $b = &$b[start..end];)*
+                $(let $o = &mut $o[start..end];)*
+                let $o0 = &mut $o0[start..end];
+                $f::body(k, $($a,)* $($b,)* $o0, $($o,)*);
+                let mut any = false;
+                for i in 0..end - start {
+                    any |= k.rare([$($a[i]),*]);
+                }
+                if any {
+                    for i in 0..end - start {
+                        if k.rare([$($a[i]),*]) {
+                            let y = k.eval_rare([$($a[i]),*], [$($b[i]),*]);
+                            $o0[i] = y[0];
+                            let mut c = 1;
+                            $(
+                                $o[i] = y[c];
+                                c += 1;
+                            )*
+                            let _ = c;
+                        }
+                    }
+                }
+                start = end;
+            }
+        }
+
+        mod $f {
+            /// The branch-free pass over equal-length slices.
+            #[inline(always)]
+            #[allow(clippy::too_many_arguments)]
+            pub(super) fn body<T: Copy, K: super::Kern<T, $na, $nb, $no>>(
+                k: &K,
+                $($a: &[T],)*
+                $($b: &[T],)*
+                $o0: &mut [T],
+                $($o: &mut [T],)*
+            ) {
+                let n = $o0.len();
+                $(let $a = &$a[..n];)*
+                $(let $b = &$b[..n];)*
+                $(let $o = &mut $o[..n];)*
+                for i in 0..n {
+                    let y = k.eval([$($a[i]),*], [$($b[i]),*]);
+                    $o0[i] = y[0];
+                    let mut c = 1;
+                    $(
+                        $o[i] = y[c];
+                        c += 1;
+                    )*
+                    let _ = c;
+                }
+            }
+        }
+
+        impl<T: Copy + Send + Sync, K: Kern<T, $na, $nb, $no>> ParJob for Soa<'_, T, K, $na, $nb, $no> {
+            fn len(&self) -> usize {
+                self.o[0].len()
+            }
+            fn split_at(self, mid: usize) -> (Self, Self) {
+                let (a0, a1) = self.a.split(mid);
+                let (b0, b1) = self.b.split(mid);
+                let (o0, o1) = self.o.split(mid);
+                (
+                    Soa { k: self.k, a: a0, b: b0, o: o0 },
+                    Soa { k: self.k, a: a1, b: b1, o: o1 },
+                )
+            }
+        }
+
+        impl<T: Copy + Send + Sync, K: Kern<T, $na, $nb, $no>> Job for Soa<'_, T, K, $na, $nb, $no> {
+            #[inline(always)]
+            fn run(self) {
+                let [$($a),*] = self.a;
+                let [$($b),*] = self.b;
+                let [$o0, $($o),*] = self.o;
+                $f(&self.k, $($a,)* $($b,)* $o0, $($o,)*)
+            }
+        }
+    };
+}
+
+soa_arity!(soa_2_0_10, 2, 0, 10; [a0 a1]; []; [o0 o1 o2 o3 o4 o5 o6 o7 o8 o9]);
+soa_arity!(soa_3_0_10, 3, 0, 10; [a0 a1 a2]; []; [o0 o1 o2 o3 o4 o5 o6 o7 o8 o9]);
+soa_arity!(soa_4_0_10, 4, 0, 10; [a0 a1 a2 a3]; []; [o0 o1 o2 o3 o4 o5 o6 o7 o8 o9]);
+soa_arity!(soa_9_0_10, 9, 0, 10; [a0 a1 a2 a3 a4 a5 a6 a7 a8]; []; [o0 o1 o2 o3 o4 o5 o6 o7 o8 o9]);
+soa_arity!(soa_3_0_50, 3, 0, 50; [a0 a1 a2]; []; [o0 o1 o2 o3 o4 o5 o6 o7 o8 o9 o10 o11 o12 o13 o14 o15 o16 o17 o18 o19 o20 o21 o22 o23 o24 o25 o26 o27 o28 o29 o30 o31 o32 o33 o34 o35 o36 o37 o38 o39 o40 o41 o42 o43 o44 o45 o46 o47 o48 o49]);
+soa_arity!(soa_4_0_50, 4, 0, 50; [a0 a1 a2 a3]; []; [o0 o1 o2 o3 o4 o5 o6 o7 o8 o9 o10 o11 o12 o13 o14 o15 o16 o17 o18 o19 o20 o21 o22 o23 o24 o25 o26 o27 o28 o29 o30 o31 o32 o33 o34 o35 o36 o37 o38 o39 o40 o41 o42 o43 o44 o45 o46 o47 o48 o49]);
+soa_arity!(soa_9_0_50, 9, 0, 50; [a0 a1 a2 a3 a4 a5 a6 a7 a8]; []; [o0 o1 o2 o3 o4 o5 o6 o7 o8 o9 o10 o11 o12 o13 o14 o15 o16 o17 o18 o19 o20 o21 o22 o23 o24 o25 o26 o27 o28 o29 o30 o31 o32 o33 o34 o35 o36 o37 o38 o39 o40 o41 o42 o43 o44 o45 o46 o47 o48 o49]);
+soa_arity!(soa_3_0_9, 3, 0, 9; [a0 a1 a2]; []; [o0 o1 o2 o3 o4 o5 o6 o7 o8]);
+soa_arity!(soa_2_4_12, 2, 4, 12; [a0 a1]; [b0 b1 b2 b3]; [o0 o1 o2 o3 o4 o5 o6 o7 o8 o9 o10 o11]);
+soa_arity!(soa_3_4_12, 3, 4, 12; [a0 a1 a2]; [b0 b1 b2 b3]; [o0 o1 o2 o3 o4 o5 o6 o7 o8 o9 o10 o11]);
+soa_arity!(soa_4_4_12, 4, 4, 12; [a0 a1 a2 a3]; [b0 b1 b2 b3]; [o0 o1 o2 o3 o4 o5 o6 o7 o8 o9 o10 o11]);
+soa_arity!(soa_9_4_12, 9, 4, 12; [a0 a1 a2 a3 a4 a5 a6 a7 a8]; [b0 b1 b2 b3]; [o0 o1 o2 o3 o4 o5 o6 o7 o8 o9 o10 o11]);
+soa_arity!(soa_2_12_4, 2, 12, 4; [a0 a1]; [b0 b1 b2 b3 b4 b5 b6 b7 b8 b9 b10 b11]; [o0 o1 o2 o3]);
+soa_arity!(soa_3_12_4, 3, 12, 4; [a0 a1 a2]; [b0 b1 b2 b3 b4 b5 b6 b7 b8 b9 b10 b11]; [o0 o1 o2 o3]);
+soa_arity!(soa_4_12_4, 4, 12, 4; [a0 a1 a2 a3]; [b0 b1 b2 b3 b4 b5 b6 b7 b8 b9 b10 b11]; [o0 o1 o2 o3]);
+soa_arity!(soa_9_12_4, 9, 12, 4; [a0 a1 a2 a3 a4 a5 a6 a7 a8]; [b0 b1 b2 b3 b4 b5 b6 b7 b8 b9 b10 b11]; [o0 o1 o2 o3]);
+
+/// Array-of-structs call with one input slice.
+pub(super) struct Aos1<'a, K, A, O, T, const NA: usize, const NO: usize> {
+    pub(super) k: K,
+    pub(super) a: &'a [A],
+    pub(super) o: &'a mut [O],
+    pub(super) _t: PhantomData<fn() -> T>,
+}
+
+impl<K, A, O, T, const NA: usize, const NO: usize> ParJob for Aos1<'_, K, A, O, T, NA, NO>
+where
+    K: Kern<T, NA, 0, NO>,
+    A: AsArray<T, NA>,
+    O: FromArray<T, NO>,
+    T: Copy,
+    [T; 0]: AsArray<T, 0>,
+{
+    fn len(&self) -> usize {
+        self.o.len()
+    }
+    fn split_at(self, mid: usize) -> (Self, Self) {
+        let (a0, a1) = self.a.split_at(mid);
+        let (o0, o1) = self.o.split_at_mut(mid);
+        (
+            Aos1 {
+                k: self.k,
+                a: a0,
+                o: o0,
+                _t: PhantomData,
+            },
+            Aos1 {
+                k: self.k,
+                a: a1,
+                o: o1,
+                _t: PhantomData,
+            },
+        )
+    }
+}
+
+impl<K, A, O, T, const NA: usize, const NO: usize> Job for Aos1<'_, K, A, O, T, NA, NO>
+where
+    K: Kern<T, NA, 0, NO>,
+    A: AsArray<T, NA>,
+    O: FromArray<T, NO>,
+    T: Copy,
+    [T; 0]: AsArray<T, 0>,
+{
+    #[inline(always)]
+    fn run(self) {
+        aos1_loop(&self.k, self.a, self.o);
+    }
+}
+
+#[inline(always)]
+fn aos1_loop<K, A, O, T, const NA: usize, const NO: usize>(k: &K, a: &[A], o: &mut [O])
+where
+    K: Kern<T, NA, 0, NO>,
+    A: AsArray<T, NA>,
+    O: FromArray<T, NO>,
+    T: Copy,
+    [T; 0]: AsArray<T, 0>,
+{
+    aos_blocks::<K, A, [T; 0], O, T, NA, 0, NO>(k, a, None, o);
+}
+
+/// Items per block of the array-of-structs loops.
+const BLOCK: usize = 32;
+
+/// The array-of-structs loop, in blocks of [`BLOCK`] items: [`aos_direct`] for up to
+/// 16 outputs per item (sh2, encode, decode, frames), [`aos_transposed`] for more
+/// (D²); `NO` is a constant, so the choice is made at compile time. After each block,
+/// the rare pass while its inputs are in L1; the tail item by item. Instructions per
+/// item (cachegrind, AVX2 level, N = 4096, f32): encode-quaternion 81.8 with block
+/// transposes → 44.1 direct, sh2-matrix 76.9 → 33.6; D²-quaternion 266 with block
+/// transposes, 382 direct, 253 with [`aos_transposed`]'s direct reads.
+#[inline(always)]
+fn aos_blocks<K, A, B, O, T, const NA: usize, const NB: usize, const NO: usize>(
+    k: &K,
+    a: &[A],
+    b: Option<&[B]>,
+    o: &mut [O],
+) where
+    K: Kern<T, NA, NB, NO>,
+    A: AsArray<T, NA>,
+    B: AsArray<T, NB>,
+    O: FromArray<T, NO>,
+    T: Copy,
+{
+    let n = o.len();
+    let a = &a[..n];
+    let b = b.map(|b| &b[..n]);
+    let mut start = 0;
+    while start + BLOCK <= n {
+        let ab = &a[start..start + BLOCK];
+        let bb = b.map(|b| &b[start..start + BLOCK]);
+        let ob = &mut o[start..start + BLOCK];
+        if NO <= 16 {
+            aos_direct(k, ab, bb, ob);
+        } else {
+            aos_transposed(k, ab, bb, ob);
+        }
+        rare_pass(k, ab, bb, ob);
+        start += BLOCK;
+    }
+    for i in start..n {
+        let x = a[i].as_array();
+        let y = second(b, i, x);
+        o[i] = O::from_array(if K::RARE && k.rare(x) {
+            k.eval_rare(x, y)
+        } else {
+            k.eval(x, y)
+        });
+    }
+}
+
+/// One block, item by item: LLVM vectorizes it with interleaved loads and stores
+/// (shuffles). The match on `b` is outside the loop.
+#[inline(always)]
+fn aos_direct<K, A, B, O, T, const NA: usize, const NB: usize, const NO: usize>(
+    k: &K,
+    a: &[A],
+    b: Option<&[B]>,
+    o: &mut [O],
+) where
+    K: Kern<T, NA, NB, NO>,
+    A: AsArray<T, NA>,
+    B: AsArray<T, NB>,
+    O: FromArray<T, NO>,
+    T: Copy,
+{
+    match b {
+        Some(b) => {
+            for ((x, y), d) in a.iter().zip(b).zip(o.iter_mut()) {
+                *d = O::from_array(k.eval(x.as_array(), y.as_array()));
+            }
+        }
+        None => {
+            for (x, d) in a.iter().zip(o.iter_mut()) {
+                let x = x.as_array();
+                *d = O::from_array(k.eval(x, core::array::from_fn(|_| x[0])));
+            }
+        }
+    }
+}
+
+/// One block of [`BLOCK`] items for many outputs: read item by item (interleaved
+/// loads), written to local component arrays (which do not alias, so the loop
+/// vectorizes like the SoA loop) and transposed out. For D² (50 outputs) LLVM
+/// vectorizes [`aos_direct`]'s 50-way interleaved stores poorly.
+#[inline(always)]
+fn aos_transposed<K, A, B, O, T, const NA: usize, const NB: usize, const NO: usize>(
+    k: &K,
+    a: &[A],
+    b: Option<&[B]>,
+    o: &mut [O],
+) where
+    K: Kern<T, NA, NB, NO>,
+    A: AsArray<T, NA>,
+    B: AsArray<T, NB>,
+    O: FromArray<T, NO>,
+    T: Copy,
+{
+    let mut lo: [[T; BLOCK]; NO] = [[a[0].as_array()[0]; BLOCK]; NO];
+    for i in 0..BLOCK {
+        let x = a[i].as_array();
+        let y = k.eval(x, second(b, i, x));
+        for c in 0..NO {
+            lo[c][i] = y[c];
+        }
+    }
+    for (i, d) in o.iter_mut().enumerate() {
+        *d = O::from_array(core::array::from_fn(|c| lo[c][i]));
+    }
+}
+
+/// Recomputes, with the kernel's rare path, the items of a block that need it (the
+/// block's inputs are still in L1; most blocks have none).
+#[inline(always)]
+fn rare_pass<K, A, B, O, T, const NA: usize, const NB: usize, const NO: usize>(
+    k: &K,
+    a: &[A],
+    b: Option<&[B]>,
+    o: &mut [O],
+) where
+    K: Kern<T, NA, NB, NO>,
+    A: AsArray<T, NA>,
+    B: AsArray<T, NB>,
+    O: FromArray<T, NO>,
+    T: Copy,
+{
+    if !K::RARE {
+        return;
+    }
+    let mut any = false;
+    for x in a {
+        any |= k.rare(x.as_array());
+    }
+    if any {
+        for (i, d) in o.iter_mut().enumerate() {
+            let x = a[i].as_array();
+            if k.rare(x) {
+                *d = O::from_array(k.eval_rare(x, second(b, i, x)));
+            }
+        }
+    }
+}
+
+/// Item `i`'s second input, or (one-input kernels, `NB = 0`) a placeholder.
+#[inline(always)]
+fn second<B, T, const NA: usize, const NB: usize>(b: Option<&[B]>, i: usize, x: [T; NA]) -> [T; NB]
+where
+    B: AsArray<T, NB>,
+    T: Copy,
+{
+    match b {
+        Some(b) => b[i].as_array(),
+        None => core::array::from_fn(|_| x[0]),
+    }
+}
+
+/// Array-of-structs call with two input slices.
+pub(super) struct Aos2<'a, K, A, B, O, T, const NA: usize, const NB: usize, const NO: usize> {
+    pub(super) k: K,
+    pub(super) a: &'a [A],
+    pub(super) b: &'a [B],
+    pub(super) o: &'a mut [O],
+    pub(super) _t: PhantomData<fn() -> T>,
+}
+
+impl<K, A, B, O, T, const NA: usize, const NB: usize, const NO: usize> ParJob
+    for Aos2<'_, K, A, B, O, T, NA, NB, NO>
+where
+    K: Kern<T, NA, NB, NO>,
+    A: AsArray<T, NA>,
+    B: AsArray<T, NB>,
+    O: FromArray<T, NO>,
+    T: Copy,
+{
+    fn len(&self) -> usize {
+        self.o.len()
+    }
+    fn split_at(self, mid: usize) -> (Self, Self) {
+        let (a0, a1) = self.a.split_at(mid);
+        let (b0, b1) = self.b.split_at(mid);
+        let (o0, o1) = self.o.split_at_mut(mid);
+        (
+            Aos2 {
+                k: self.k,
+                a: a0,
+                b: b0,
+                o: o0,
+                _t: PhantomData,
+            },
+            Aos2 {
+                k: self.k,
+                a: a1,
+                b: b1,
+                o: o1,
+                _t: PhantomData,
+            },
+        )
+    }
+}
+
+impl<K, A, B, O, T, const NA: usize, const NB: usize, const NO: usize> Job
+    for Aos2<'_, K, A, B, O, T, NA, NB, NO>
+where
+    K: Kern<T, NA, NB, NO>,
+    A: AsArray<T, NA>,
+    B: AsArray<T, NB>,
+    O: FromArray<T, NO>,
+    T: Copy,
+{
+    #[inline(always)]
+    fn run(self) {
+        aos2_loop(&self.k, self.a, self.b, self.o);
+    }
+}
+
+#[inline(always)]
+fn aos2_loop<K, A, B, O, T, const NA: usize, const NB: usize, const NO: usize>(
+    k: &K,
+    a: &[A],
+    b: &[B],
+    o: &mut [O],
+) where
+    K: Kern<T, NA, NB, NO>,
+    A: AsArray<T, NA>,
+    B: AsArray<T, NB>,
+    O: FromArray<T, NO>,
+    T: Copy,
+{
+    aos_blocks::<K, A, B, O, T, NA, NB, NO>(k, a, Some(b), o);
+}

@@ -1,0 +1,364 @@
+//! The public methods of [`Batch`], two per kernel (struct of arrays, array of
+//! structs): length checks, then the kernel's loop (`Batch::exec`).
+
+use core::marker::PhantomData;
+
+use super::fields;
+use super::kernels::{k32, k64};
+use super::layout::{check, first, lens};
+use super::loops::{Aos1, Aos2, Soa};
+use super::{AsArray, Batch, BatchError};
+use crate::frame_field::FrameField;
+
+/// A single-input kernel's two methods (struct of arrays, array of structs).
+macro_rules! one_input {
+    ($t:ident, $soa:ident, $aos:ident, $k:expr, $na:literal, $no:literal, $a:ident, $o:ident: $ot:ty, $doc:literal) => {
+        #[doc = concat!($doc, " Struct of arrays: `", stringify!($a), "` is ", stringify!($na),
+            " slices, `", stringify!($o), "` ", stringify!($no), " slices (see the module docs).")]
+        #[doc = ""]
+        #[doc = ex_soa!($t, $soa, $aos, $a, $na, [], $o, $no)]
+        pub fn $soa(&self, $a: [&[$t]; $na], $o: [&mut [$t]; $no]) -> Result<(), BatchError> {
+            let n = first(&lens(&$a));
+            check(n, stringify!($a), &lens(&$a))?;
+            check(n, stringify!($o), &$o.each_ref().map(|s| s.len()))?;
+            self.exec(Soa { k: $k, a: $a, b: [], o: $o });
+            Ok(())
+        }
+
+        #[doc = concat!($doc, " Array of structs.")]
+        #[doc = ""]
+        #[doc = ex_aos!($t, $aos, $a, [])]
+        pub fn $aos<A: AsArray<$t, $na>>(&self, $a: &[A], $o: &mut [$ot]) -> Result<(), BatchError> {
+            check($a.len(), stringify!($o), &[$o.len()])?;
+            self.exec(Aos1 { k: $k, a: $a, o: $o, _t: PhantomData });
+            Ok(())
+        }
+    };
+}
+
+/// A two-input kernel's two methods.
+macro_rules! two_inputs {
+    ($t:ident, $soa:ident, $aos:ident, $k:expr, $na:literal, $nb:literal, $no:literal,
+     $a:ident, $b:ident, $o:ident, $doc:literal) => {
+        #[doc = concat!($doc, " Struct of arrays: `", stringify!($a), "` is ", stringify!($na),
+            " slices, `", stringify!($b), "` ", stringify!($nb), ", `", stringify!($o), "` ",
+            stringify!($no), " (see the module docs).")]
+        #[doc = ""]
+        #[doc = ex_soa!($t, $soa, $aos, $a, $na, [$b $nb], $o, $no)]
+        pub fn $soa(
+            &self,
+            $a: [&[$t]; $na],
+            $b: [&[$t]; $nb],
+            $o: [&mut [$t]; $no],
+        ) -> Result<(), BatchError> {
+            let n = first(&lens(&$a));
+            check(n, stringify!($a), &lens(&$a))?;
+            check(n, stringify!($b), &lens(&$b))?;
+            check(n, stringify!($o), &$o.each_ref().map(|s| s.len()))?;
+            self.exec(Soa { k: $k, a: $a, b: $b, o: $o });
+            Ok(())
+        }
+
+        #[doc = concat!($doc, " Array of structs.")]
+        #[doc = ""]
+        #[doc = ex_aos!($t, $aos, $a, [$b])]
+        pub fn $aos<A: AsArray<$t, $na>>(
+            &self,
+            $a: &[A],
+            $b: &[[$t; $nb]],
+            $o: &mut [[$t; $no]],
+        ) -> Result<(), BatchError> {
+            check($a.len(), stringify!($b), &[$b.len()])?;
+            check($a.len(), stringify!($o), &[$o.len()])?;
+            self.exec(Aos2 { k: $k, a: $a, b: $b, o: $o, _t: PhantomData });
+            Ok(())
+        }
+    };
+}
+
+/// Runs `$body` with `$g` bound to the batch formula of `$field` (the match on
+/// the field is made once per call, outside the loop).
+macro_rules! by_field {
+    ($field:expr, $t:ident, |$g:ident| $body:expr) => {
+        match $field {
+            FrameField::ThetaPhi => {
+                let $g = fields::ThetaPhi;
+                $body
+            }
+            FrameField::PhiTheta => {
+                let $g = fields::PhiTheta;
+                $body
+            }
+            FrameField::Geodesic => {
+                let $g = fields::Geodesic;
+                $body
+            }
+            FrameField::Duff => {
+                let $g = fields::Duff;
+                $body
+            }
+            FrameField::Perspective { up } => {
+                let $g = fields::Perspective::<$t>::new(up);
+                $body
+            }
+            FrameField::CubeMap => {
+                let $g = fields::CubeMap;
+                $body
+            }
+        }
+    };
+}
+
+/// Runs `$body` with `$kv` bound to the direction-plus-field kernel of `$field`:
+/// the two emitted hemisphere kernels for the geodesic and Duff fields (as
+/// `representation::encode_direction`), the field's frame and the matrix form otherwise.
+macro_rules! by_direction {
+    ($field:expr, $t:ident, $k:ident, $geo:ident, $duff:ident, $frame:ident, |$kv:ident| $body:expr) => {
+        match $field {
+            FrameField::Geodesic => {
+                let $kv = $k::$geo;
+                $body
+            }
+            FrameField::Duff => {
+                let $kv = $k::$duff;
+                $body
+            }
+            other => by_field!(other, $t, |g| {
+                let $kv = $k::$frame(g);
+                $body
+            }),
+        }
+    };
+}
+
+macro_rules! batch_methods {
+    ($t:ident, $k:ident) => {
+        impl Batch<$t> {
+            one_input!($t, sh2_theta_phi_soa, sh2_theta_phi, $k::Sh2ThetaPhi, 2, 10, theta_phi, y: [[$t; 2]; 5],
+                "₂Y₂ₘ (m = −2…2) of the θφ frames at (θ, φ).");
+            one_input!($t, sh2_euler_soa, sh2_euler, $k::Sh2Euler, 3, 10, euler, y: [[$t; 2]; 5],
+                "₂Y₂ₘ of the frames R_z(φ) R_y(θ) R_z(ψ) given as (φ, θ, ψ).");
+            one_input!($t, sh2_quaternion_soa, sh2_quaternion, $k::Sh2Quaternion, 4, 10, q, y: [[$t; 2]; 5],
+                "₂Y₂ₘ of the frames R(q) (scalar first).");
+            one_input!($t, sh2_matrix_soa, sh2_matrix, $k::Sh2Matrix, 9, 10, f, y: [[$t; 2]; 5],
+                "₂Y₂ₘ of frames given by their columns.");
+            one_input!($t, wigner_d2_euler_soa, wigner_d2_euler, $k::WignerD2Euler, 3, 50, euler, d: [[[$t; 2]; 5]; 5],
+                "D² of the rotations R_z(φ) R_y(θ) R_z(ψ).");
+            one_input!($t, wigner_d2_quaternion_soa, wigner_d2_quaternion, $k::WignerD2Quaternion, 4, 50, q, d: [[[$t; 2]; 5]; 5],
+                "D² of the rotations R(q).");
+            one_input!($t, wigner_d2_matrix_soa, wigner_d2_matrix, $k::WignerD2Matrix, 9, 50, f, d: [[[$t; 2]; 5]; 5],
+                "D² of rotations given by their columns.");
+            two_inputs!($t, encode_theta_phi_soa, encode_theta_phi, $k::EncodeThetaPhi, 2, 4, 12, theta_phi, s, r,
+                "S2L2 encode of Stokes vectors in the θφ frames at (θ, φ).");
+            two_inputs!($t, encode_euler_soa, encode_euler, $k::EncodeEuler, 3, 4, 12, euler, s, r,
+                "S2L2 encode of Stokes vectors in the frames R_z(φ) R_y(θ) R_z(ψ).");
+            two_inputs!($t, encode_quaternion_soa, encode_quaternion, $k::EncodeQuaternion, 4, 4, 12, q, s, r,
+                "S2L2 encode of Stokes vectors in the frames R(q).");
+            two_inputs!($t, encode_matrix_soa, encode_matrix, $k::EncodeMatrix, 9, 4, 12, f, s, r,
+                "S2L2 encode of Stokes vectors in frames given by their columns.");
+            two_inputs!($t, encode_upper_soa, encode_upper, $k::EncodeUpper, 3, 4, 12, w, s, r,
+                "S2L2 encode, upper hemisphere (z ≥ +0) of the geodesic and Duff fields.");
+            two_inputs!($t, encode_geodesic_lower_soa, encode_geodesic_lower, $k::EncodeGeodesicLower, 3, 4, 12, w, s, r,
+                "S2L2 encode, lower hemisphere (z ≤ −0) of the geodesic field (NaN at the south pole).");
+            two_inputs!($t, encode_duff_lower_soa, encode_duff_lower, $k::EncodeDuffLower, 3, 4, 12, w, s, r,
+                "S2L2 encode, lower hemisphere (z ≤ −0) of Duff's field.");
+            two_inputs!($t, decode_theta_phi_soa, decode_theta_phi, $k::DecodeThetaPhi, 2, 12, 4, theta_phi, r, s,
+                "S2L2 decode into the θφ frames at (θ, φ).");
+            two_inputs!($t, decode_euler_soa, decode_euler, $k::DecodeEuler, 3, 12, 4, euler, r, s,
+                "S2L2 decode into the frames R_z(φ) R_y(θ) R_z(ψ).");
+            two_inputs!($t, decode_quaternion_soa, decode_quaternion, $k::DecodeQuaternion, 4, 12, 4, q, r, s,
+                "S2L2 decode into the frames R(q).");
+            two_inputs!($t, decode_matrix_soa, decode_matrix, $k::DecodeMatrix, 9, 12, 4, f, r, s,
+                "S2L2 decode into frames given by their columns.");
+            two_inputs!($t, decode_upper_soa, decode_upper, $k::DecodeUpper, 3, 12, 4, w, r, s,
+                "S2L2 decode, upper hemisphere of the geodesic and Duff fields.");
+            two_inputs!($t, decode_geodesic_lower_soa, decode_geodesic_lower, $k::DecodeGeodesicLower, 3, 12, 4, w, r, s,
+                "S2L2 decode, lower hemisphere of the geodesic field.");
+            two_inputs!($t, decode_duff_lower_soa, decode_duff_lower, $k::DecodeDuffLower, 3, 12, 4, w, r, s,
+                "S2L2 decode, lower hemisphere of Duff's field.");
+
+            /// The frames of `field` at unit directions (as [`FrameField::columns`]).
+            /// Struct of arrays: `w` is 3 slices, `f` 9 (column by column).
+            ///
+            /// ```
+            /// use s2l2::{batch::Batch, FrameField};
+            #[doc = concat!("let (x, y, z) = ([0.0", stringify!($t), ", 0.6], [0.0, 0.0], [1.0, -0.8]);")]
+            #[doc = concat!("let mut f: [Vec<", stringify!($t), ">; 9] = Default::default();")]
+            /// f.iter_mut().for_each(|c| c.resize(2, 0.0));
+            /// let [a, b, c, d, e, g, h, i, j] = &mut f;
+            #[doc = concat!("Batch::<", stringify!($t), ">::new()")]
+            ///     .frame_field_soa(FrameField::Geodesic, [&x, &y, &z], [a, b, c, d, e, g, h, i, j])?;
+            /// // Item 1 is column by column the scalar frame at (0.6, 0, −0.8).
+            /// let want = FrameField::Geodesic.columns([x[1], y[1], z[1]]);
+            /// assert!((0..9).all(|k| f[k][1] == want[k / 3][k % 3]));
+            /// # Ok::<(), s2l2::batch::BatchError>(())
+            /// ```
+            pub fn frame_field_soa(
+                &self,
+                field: FrameField,
+                w: [&[$t]; 3],
+                f: [&mut [$t]; 9],
+            ) -> Result<(), BatchError> {
+                let n = first(&lens(&w));
+                check(n, "w", &lens(&w))?;
+                check(n, "f", &f.each_ref().map(|s| s.len()))?;
+                by_field!(field, $t, |g| self.exec(Soa { k: $k::Field(g), a: w, b: [], o: f }));
+                Ok(())
+            }
+
+            /// The frames of `field` at unit directions. Array of structs.
+            ///
+            /// ```
+            /// use s2l2::{batch::Batch, FrameField};
+            #[doc = concat!("let w = [[0.0", stringify!($t), ", 0.0, -1.0], [0.6, 0.0, 0.8]];")]
+            #[doc = concat!("let mut f = [[[0.0", stringify!($t), "; 3]; 3]; 2];")]
+            #[doc = concat!("Batch::<", stringify!($t), ">::new().frame_field(FrameField::Duff, &w, &mut f)?;")]
+            /// assert_eq!(f[0], FrameField::Duff.columns(w[0])); // the south pole, as Mitsuba
+            /// assert_eq!(f[1][2], w[1]); // the third column is ω
+            /// # Ok::<(), s2l2::batch::BatchError>(())
+            /// ```
+            pub fn frame_field<V: AsArray<$t, 3>>(
+                &self,
+                field: FrameField,
+                w: &[V],
+                f: &mut [[[$t; 3]; 3]],
+            ) -> Result<(), BatchError> {
+                check(w.len(), "f", &[f.len()])?;
+                by_field!(field, $t, |g| self.exec(Aos1 { k: $k::Field(g), a: w, o: f, _t: PhantomData }));
+                Ok(())
+            }
+
+            /// S2L2 encode of Stokes vectors given in the frames of `field` at unit
+            /// directions (as [`crate::representation::encode_direction`]). Struct of arrays.
+            ///
+            /// ```
+            /// use s2l2::{batch::Batch, FrameField};
+            #[doc = concat!("let (x, y, z) = ([0.36", stringify!($t), ", 0.0], [0.48, 0.6], [0.8, -0.8]);")]
+            #[doc = concat!("let (s0, s1, s2, s3) = ([1.0", stringify!($t), ", 2.0], [0.3, -1.0], [-0.4, 0.5], [0.2, 0.0]);")]
+            #[doc = concat!("let mut r: [Vec<", stringify!($t), ">; 12] = core::array::from_fn(|_| vec![0.0; 2]);")]
+            #[doc = concat!("Batch::<", stringify!($t), ">::new().encode_direction_soa(")]
+            ///     FrameField::Duff,
+            ///     [&x, &y, &z],
+            ///     [&s0, &s1, &s2, &s3],
+            ///     r.each_mut().map(|v| &mut v[..]),
+            /// )?;
+            /// // Item 1 is bit for bit the scalar encode at (0, 0.6, −0.8).
+            /// let want = s2l2::representation::encode_direction(
+            #[doc = concat!("    ", ex_vec!($t), "::new(x[1], y[1], z[1]),")]
+            ///     FrameField::Duff,
+            ///     [s0[1], s1[1], s2[1], s3[1]],
+            /// );
+            /// assert!((0..12).all(|k| r[k][1] == want[k]));
+            /// # Ok::<(), s2l2::batch::BatchError>(())
+            /// ```
+            pub fn encode_direction_soa(
+                &self,
+                field: FrameField,
+                w: [&[$t]; 3],
+                s: [&[$t]; 4],
+                r: [&mut [$t]; 12],
+            ) -> Result<(), BatchError> {
+                let n = first(&lens(&w));
+                check(n, "w", &lens(&w))?;
+                check(n, "s", &lens(&s))?;
+                check(n, "r", &r.each_ref().map(|x| x.len()))?;
+                by_direction!(field, $t, $k, EncodeGeodesic, EncodeDuff, EncodeFrame, |k| self.exec(Soa { k, a: w, b: s, o: r }));
+                Ok(())
+            }
+
+            /// S2L2 encode in the frames of `field` at unit directions. Array of structs.
+            ///
+            /// ```
+            /// use s2l2::{batch::Batch, FrameField};
+            #[doc = concat!("let w = [[0.0", stringify!($t), ", 0.0, 1.0], [0.0, 0.0, -1.0]];")]
+            #[doc = concat!("let s = [[1.0", stringify!($t), ", 0.5, 0.0, 0.1]; 2];")]
+            #[doc = concat!("let mut r = [[0.0", stringify!($t), "; 12]; 2];")]
+            #[doc = concat!("Batch::<", stringify!($t), ">::new().encode_direction(FrameField::CubeMap, &w, &s, &mut r)?;")]
+            /// // The cube map's frame, then the matrix form (as `representation::encode_direction`).
+            #[doc = concat!("let want = s2l2::raw::", stringify!($t), "::encode_matrix(FrameField::CubeMap.columns(w[1]), s[1]);")]
+            /// assert_eq!(r[1], want);
+            /// # Ok::<(), s2l2::batch::BatchError>(())
+            /// ```
+            pub fn encode_direction<V: AsArray<$t, 3>>(
+                &self,
+                field: FrameField,
+                w: &[V],
+                s: &[[$t; 4]],
+                r: &mut [[$t; 12]],
+            ) -> Result<(), BatchError> {
+                check(w.len(), "s", &[s.len()])?;
+                check(w.len(), "r", &[r.len()])?;
+                by_direction!(field, $t, $k, EncodeGeodesic, EncodeDuff, EncodeFrame, |k| self.exec(Aos2 { k, a: w, b: s, o: r, _t: PhantomData }));
+                Ok(())
+            }
+
+            /// S2L2 decode into the frames of `field` at unit directions (as
+            /// [`crate::representation::decode_direction`]). Struct of arrays.
+            ///
+            /// ```
+            /// use s2l2::{batch::Batch, FrameField};
+            #[doc = concat!("let (x, y, z) = ([0.0", stringify!($t), ", 0.6], [0.0, 0.0], [1.0, -0.8]);")]
+            #[doc = concat!("let r: [[", stringify!($t), "; 12]; 2] = [[0.5; 12], core::array::from_fn(|k| k as ", stringify!($t), " / 10.0)];")]
+            #[doc = concat!("let rs: [Vec<", stringify!($t), ">; 12] = core::array::from_fn(|k| vec![r[0][k], r[1][k]]);")]
+            #[doc = concat!("let mut s: [Vec<", stringify!($t), ">; 4] = core::array::from_fn(|_| vec![0.0; 2]);")]
+            #[doc = concat!("Batch::<", stringify!($t), ">::new().decode_direction_soa(")]
+            ///     FrameField::ThetaPhi,
+            ///     [&x, &y, &z],
+            ///     rs.each_ref().map(|v| &v[..]),
+            ///     s.each_mut().map(|v| &mut v[..]),
+            /// )?;
+            /// // Item i is bit for bit the scalar decode (item 0 at the north pole).
+            /// for i in 0..2 {
+            #[doc = concat!("    let w = ", ex_vec!($t), "::new(x[i], y[i], z[i]);")]
+            ///     let want = s2l2::representation::decode_direction(w, FrameField::ThetaPhi, r[i]);
+            ///     assert!((0..4).all(|k| s[k][i] == want[k]));
+            /// }
+            /// # Ok::<(), s2l2::batch::BatchError>(())
+            /// ```
+            pub fn decode_direction_soa(
+                &self,
+                field: FrameField,
+                w: [&[$t]; 3],
+                r: [&[$t]; 12],
+                s: [&mut [$t]; 4],
+            ) -> Result<(), BatchError> {
+                let n = first(&lens(&w));
+                check(n, "w", &lens(&w))?;
+                check(n, "r", &lens(&r))?;
+                check(n, "s", &s.each_ref().map(|x| x.len()))?;
+                by_direction!(field, $t, $k, DecodeGeodesic, DecodeDuff, DecodeFrame, |k| self.exec(Soa { k, a: w, b: r, o: s }));
+                Ok(())
+            }
+
+            /// S2L2 decode into the frames of `field` at unit directions. Array of structs.
+            ///
+            /// ```
+            /// use s2l2::{batch::Batch, FrameField};
+            #[doc = concat!("let w = [[0.0", stringify!($t), ", 0.6, -0.8]];")]
+            #[doc = concat!("let s = [[1.0", stringify!($t), ", 0.25, -0.5, 0.1]];")]
+            #[doc = concat!("let (mut r, mut back) = ([[0.0", stringify!($t), "; 12]], [[0.0; 4]]);")]
+            #[doc = concat!("let bt = Batch::<", stringify!($t), ">::new();")]
+            /// bt.encode_direction(FrameField::ThetaPhi, &w, &s, &mut r)?;
+            /// bt.decode_direction(FrameField::ThetaPhi, &w, &r, &mut back)?;
+            /// // Decoding in the same frames inverts the encode (Eq. 18).
+            /// assert!((0..4).all(|k| (back[0][k] - s[0][k]).abs() < 1e-6));
+            /// # Ok::<(), s2l2::batch::BatchError>(())
+            /// ```
+            pub fn decode_direction<V: AsArray<$t, 3>>(
+                &self,
+                field: FrameField,
+                w: &[V],
+                r: &[[$t; 12]],
+                s: &mut [[$t; 4]],
+            ) -> Result<(), BatchError> {
+                check(w.len(), "r", &[r.len()])?;
+                check(w.len(), "s", &[s.len()])?;
+                by_direction!(field, $t, $k, DecodeGeodesic, DecodeDuff, DecodeFrame, |k| self.exec(Aos2 { k, a: w, b: r, o: s, _t: PhantomData }));
+                Ok(())
+            }
+        }
+    };
+}
+
+batch_methods!(f32, k32);
+batch_methods!(f64, k64);
