@@ -258,14 +258,14 @@ def best(ours, kernel, form, prec, n):
 
 # Dispatch levels timed side by side, and the kernels timed at each.
 LEVELS = ["portable", "avx2+fma", "avx512"]
-LEVEL_KERNELS = ["encode:quaternion", "sh2:quaternion", "wigner-d2:quaternion"]
+LEVEL_KERNELS = ["encode:quaternion", "sh2:quaternion", "wigner_d2:quaternion"]
 
 # (peer name, peer op) -> (our kernel, form, what differs)
 COMPARE = {
     ("spherical", "sYlm(2, R)"): ("sh2", "quaternion", "same values (5 complex numbers)"),
-    ("spherical", "D(R) (l <= 2)"): ("wigner-d2", "quaternion", "spherical computes l = 0, 1, 2 (35 entries), we l = 2 (25)"),
-    ("Mitsuba 3", "stokes_basis(w)"): ("frame-field", "duff", "Mitsuba returns x̂ (3 numbers), we the whole frame (9)"),
-    ("Mitsuba 3", "rotate_stokes_basis(w, b1, b2)"): ("encode", "direction-duff", "not the same operation: Mitsuba builds the 4×4 basis-change matrix, we make the Stokes vector frame-free (S2L2 replaces the basis change)"),
+    ("spherical", "D(R) (l <= 2)"): ("wigner_d2", "quaternion", "spherical computes l = 0, 1, 2 (35 entries), we l = 2 (25)"),
+    ("Mitsuba 3", "stokes_basis(w)"): ("frame_field", "duff", "Mitsuba returns x̂ (3 numbers), we the whole frame (9)"),
+    ("Mitsuba 3", "rotate_stokes_basis(w, b1, b2)"): ("encode", "direction_duff", "not the same operation: Mitsuba builds the 4×4 basis-change matrix, we make the Stokes vector frame-free (S2L2 replaces the basis change)"),
     ("sphericart", "real SH l <= 2 (xyz)"): ("sh2", "quaternion", "sphericart: 9 real scalar SH from xyz; we 5 complex spin-2 SH of a frame"),
     ("numpy closed form", "encode quaternion"): ("encode", "quaternion", "the same proved program, emitted for NumPy (`s2l2 emit --lang numpy`), on (N, 4) arrays"),
     ("numpy closed form", "sh2 quaternion"): ("sh2", "quaternion", "the same proved program, emitted for NumPy, on (N, 4) arrays"),

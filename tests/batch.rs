@@ -9,6 +9,7 @@ mod common;
 use common::Rng;
 use glam::{DQuat, DVec3, Quat, Vec3};
 use s2l2::batch::{Batch, BatchError, Level};
+use s2l2::table::Entry;
 use s2l2::{raw, representation as rep, FrameField};
 
 /// Lengths; with rayon also one above 2 × `PAR_CHUNK`, so that calls are split.
@@ -137,91 +138,119 @@ macro_rules! check_kernel {
     }};
 }
 
-fn flat10<T: Copy>(y: [[T; 2]; 5]) -> [T; 10] {
-    y.as_flattened().try_into().unwrap()
-}
-
-fn flat50<T: Copy>(d: [[[T; 2]; 5]; 5]) -> [T; 50] {
-    d.as_flattened().as_flattened().try_into().unwrap()
-}
-
-fn cols<T: Copy>(m: [T; 9]) -> [[T; 3]; 3] {
-    [[m[0], m[1], m[2]], [m[3], m[4], m[5]], [m[6], m[7], m[8]]]
+/// Every entry of the kernel table through `Batch::soa` and `Batch::aos` (which
+/// call the entry's named methods) against `Entry::eval` (the raw kernel), on the
+/// items of `items`.
+macro_rules! check_table {
+    ($t:ident, $items:expr, $entries:expr) => {{
+        for &entry in $entries {
+            let (na, nb, no) = (entry.frame_len(), entry.second_len(), entry.output_len());
+            for bt in handles::<$t>() {
+                for n in lengths() {
+                    let a: Vec<Vec<$t>> = $items(n, na, 1 + n as u64)
+                        .into_iter()
+                        .map(|v| v.into_iter().map(|x| x as $t).collect())
+                        .collect();
+                    let b: Vec<Vec<$t>> = items(n, nb.max(1), 2 + n as u64)
+                        .into_iter()
+                        .map(|v| v.into_iter().take(nb).map(|x| x as $t).collect())
+                        .collect();
+                    let want: Vec<Vec<$t>> = (0..n)
+                        .map(|i| {
+                            let mut o = vec![0.0; no];
+                            entry.eval(&a[i], &b[i], &mut o).unwrap();
+                            o
+                        })
+                        .collect();
+                    // SoA.
+                    let ac: Vec<Vec<$t>> = (0..na).map(|c| a.iter().map(|v| v[c]).collect()).collect();
+                    let bc: Vec<Vec<$t>> = (0..nb).map(|c| b.iter().map(|v| v[c]).collect()).collect();
+                    let mut oc: Vec<Vec<$t>> = (0..no).map(|_| vec![0.0; n]).collect();
+                    {
+                        let ar: Vec<&[$t]> = ac.iter().map(Vec::as_slice).collect();
+                        let br: Vec<&[$t]> = bc.iter().map(Vec::as_slice).collect();
+                        let mut or: Vec<&mut [$t]> = oc.iter_mut().map(Vec::as_mut_slice).collect();
+                        bt.soa(entry, &ar, &br, &mut or).unwrap();
+                    }
+                    // AoS.
+                    let af: Vec<$t> = a.concat();
+                    let bf: Vec<$t> = b.concat();
+                    let mut of: Vec<$t> = vec![0.0; n * no];
+                    bt.aos(entry, &af, &bf, &mut of).unwrap();
+                    for i in 0..n {
+                        for c in 0..no {
+                            assert!(
+                                same(oc[c][i], want[i][c]) && same(of[i * no + c], want[i][c]),
+                                "{entry} {} at {:?}, n = {n}, item {i}, component {c}: soa {:e}, aos {:e}, scalar {:e} (input {:?} {:?})",
+                                stringify!($t), bt.level(), oc[c][i], of[i * no + c], want[i][c], a[i], b[i]
+                            );
+                        }
+                    }
+                }
+            }
+        }
+    }};
 }
 
 macro_rules! all_kernels {
     ($t:ident, $v:ty) => {{
-        use raw::$t as k;
-        // One-input kernels: the AoS output arrays are reshaped views of the flat ones.
-        check_kernel!($t, "sh2_theta_phi", 2, 0, 10,
-            |a: [$t; 2], _: [$t; 0]| flat10(k::sh2_theta_phi(a[0], a[1])),
-            |bt: &Batch<$t>, a, _b: [&[$t]; 0], o| bt.sh2_theta_phi_soa(a, o),
-            |bt: &Batch<$t>, a: &[[$t; 2]], _b: &[[$t; 0]], o: &mut [[$t; 10]]| bt.sh2_theta_phi(a, o.as_flattened_mut().as_chunks_mut::<2>().0.as_chunks_mut::<5>().0));
-        check_kernel!($t, "sh2_euler", 3, 0, 10,
-            |a: [$t; 3], _: [$t; 0]| flat10(k::sh2_euler(a[0], a[1], a[2])),
-            |bt: &Batch<$t>, a, _b: [&[$t]; 0], o| bt.sh2_euler_soa(a, o),
-            |bt: &Batch<$t>, a: &[[$t; 3]], _b: &[[$t; 0]], o: &mut [[$t; 10]]| bt.sh2_euler(a, o.as_flattened_mut().as_chunks_mut::<2>().0.as_chunks_mut::<5>().0));
-        check_kernel!($t, "sh2_quaternion", 4, 0, 10,
-            |a: [$t; 4], _: [$t; 0]| flat10(k::sh2_quaternion(a)),
-            |bt: &Batch<$t>, a, _b: [&[$t]; 0], o| bt.sh2_quaternion_soa(a, o),
-            |bt: &Batch<$t>, a: &[[$t; 4]], _b: &[[$t; 0]], o: &mut [[$t; 10]]| bt.sh2_quaternion(a, o.as_flattened_mut().as_chunks_mut::<2>().0.as_chunks_mut::<5>().0));
-        check_kernel!($t, "sh2_matrix", 9, 0, 10,
-            |a: [$t; 9], _: [$t; 0]| flat10(k::sh2_matrix(cols(a))),
-            |bt: &Batch<$t>, a, _b: [&[$t]; 0], o| bt.sh2_matrix_soa(a, o),
-            |bt: &Batch<$t>, a: &[[$t; 9]], _b: &[[$t; 0]], o: &mut [[$t; 10]]| bt.sh2_matrix(a, o.as_flattened_mut().as_chunks_mut::<2>().0.as_chunks_mut::<5>().0));
-        check_kernel!($t, "wigner_d2_euler", 3, 0, 50,
-            |a: [$t; 3], _: [$t; 0]| flat50(k::wigner_d2_euler(a[0], a[1], a[2])),
-            |bt: &Batch<$t>, a, _b: [&[$t]; 0], o| bt.wigner_d2_euler_soa(a, o),
-            |bt: &Batch<$t>, a: &[[$t; 3]], _b: &[[$t; 0]], o: &mut [[$t; 50]]| bt.wigner_d2_euler(a, o.as_flattened_mut().as_chunks_mut::<2>().0.as_chunks_mut::<5>().0.as_chunks_mut::<5>().0));
-        check_kernel!($t, "wigner_d2_quaternion", 4, 0, 50,
-            |a: [$t; 4], _: [$t; 0]| flat50(k::wigner_d2_quaternion(a)),
-            |bt: &Batch<$t>, a, _b: [&[$t]; 0], o| bt.wigner_d2_quaternion_soa(a, o),
-            |bt: &Batch<$t>, a: &[[$t; 4]], _b: &[[$t; 0]], o: &mut [[$t; 50]]| bt.wigner_d2_quaternion(a, o.as_flattened_mut().as_chunks_mut::<2>().0.as_chunks_mut::<5>().0.as_chunks_mut::<5>().0));
-        check_kernel!($t, "wigner_d2_matrix", 9, 0, 50,
-            |a: [$t; 9], _: [$t; 0]| flat50(k::wigner_d2_matrix(cols(a))),
-            |bt: &Batch<$t>, a, _b: [&[$t]; 0], o| bt.wigner_d2_matrix_soa(a, o),
-            |bt: &Batch<$t>, a: &[[$t; 9]], _b: &[[$t; 0]], o: &mut [[$t; 50]]| bt.wigner_d2_matrix(a, o.as_flattened_mut().as_chunks_mut::<2>().0.as_chunks_mut::<5>().0.as_chunks_mut::<5>().0));
-        macro_rules! two {
-            ($name:literal, $na:literal, $nb:literal, $no:literal, $soa:ident, $aos:ident, $sc:expr) => {
-                check_kernel!($t, $name, $na, $nb, $no, $sc,
-                    |bt: &Batch<$t>, a, b, o| bt.$soa(a, b, o),
-                    |bt: &Batch<$t>, a: &[[$t; $na]], b: &[[$t; $nb]], o: &mut [[$t; $no]]| bt.$aos(a, b, o));
-            };
-        }
-        two!("encode_theta_phi", 2, 4, 12, encode_theta_phi_soa, encode_theta_phi, |a: [$t; 2], s| k::encode_theta_phi(a[0], a[1], s));
-        two!("encode_euler", 3, 4, 12, encode_euler_soa, encode_euler, |a: [$t; 3], s| k::encode_euler(a[0], a[1], a[2], s));
-        two!("encode_quaternion", 4, 4, 12, encode_quaternion_soa, encode_quaternion, |a: [$t; 4], s| k::encode_quaternion(a, s));
-        two!("encode_matrix", 9, 4, 12, encode_matrix_soa, encode_matrix, |a: [$t; 9], s| k::encode_matrix(cols(a), s));
-        two!("encode_upper", 3, 4, 12, encode_upper_soa, encode_upper, |a: [$t; 3], s| k::encode_upper(a, s));
-        two!("encode_geodesic_lower", 3, 4, 12, encode_geodesic_lower_soa, encode_geodesic_lower, |a: [$t; 3], s| k::encode_geodesic_lower(a, s));
-        two!("encode_duff_lower", 3, 4, 12, encode_duff_lower_soa, encode_duff_lower, |a: [$t; 3], s| k::encode_duff_lower(a, s));
-        two!("decode_theta_phi", 2, 12, 4, decode_theta_phi_soa, decode_theta_phi, |a: [$t; 2], r| k::decode_theta_phi(a[0], a[1], r));
-        two!("decode_euler", 3, 12, 4, decode_euler_soa, decode_euler, |a: [$t; 3], r| k::decode_euler(a[0], a[1], a[2], r));
-        two!("decode_quaternion", 4, 12, 4, decode_quaternion_soa, decode_quaternion, |a: [$t; 4], r| k::decode_quaternion(a, r));
-        two!("decode_matrix", 9, 12, 4, decode_matrix_soa, decode_matrix, |a: [$t; 9], r| k::decode_matrix(cols(a), r));
-        two!("decode_upper", 3, 12, 4, decode_upper_soa, decode_upper, |a: [$t; 3], r| k::decode_upper(a, r));
-        two!("decode_geodesic_lower", 3, 12, 4, decode_geodesic_lower_soa, decode_geodesic_lower, |a: [$t; 3], r| k::decode_geodesic_lower(a, r));
-        two!("decode_duff_lower", 3, 12, 4, decode_duff_lower_soa, decode_duff_lower, |a: [$t; 3], r| k::decode_duff_lower(a, r));
+        // Every raw kernel of the table.
+        check_table!($t, items, Entry::ALL);
+        // The typed API's frame fields and direction-plus-field forms.
         for field in [
             FrameField::ThetaPhi,
             FrameField::PhiTheta,
             FrameField::Geodesic,
             FrameField::Duff,
-            FrameField::Perspective { up: [0.3, -1.0, 2.0] },
+            FrameField::Perspective {
+                up: [0.3, -1.0, 2.0],
+            },
             FrameField::CubeMap,
         ] {
-            check_kernel!($t, format!("frame_field {field:?}"), 3, 0, 9,
-                |w: [$t; 3], _: [$t; 0]| { let c = field.columns(w); let f: [$t; 9] = c.as_flattened().try_into().unwrap(); f },
+            check_kernel!(
+                $t,
+                format!("frame_field {field:?}"),
+                3,
+                0,
+                9,
+                |w: [$t; 3], _: [$t; 0]| {
+                    let c = field.columns(w);
+                    let f: [$t; 9] = c.as_flattened().try_into().unwrap();
+                    f
+                },
                 |bt: &Batch<$t>, a, _b: [&[$t]; 0], o| bt.frame_field_soa(field, a, o),
-                |bt: &Batch<$t>, a: &[[$t; 3]], _b: &[[$t; 0]], o: &mut [[$t; 9]]| bt.frame_field(field, a, o.as_flattened_mut().as_chunks_mut::<3>().0.as_chunks_mut::<3>().0));
-            check_kernel!($t, format!("encode_direction {field:?}"), 3, 4, 12,
+                |bt: &Batch<$t>, a: &[[$t; 3]], _b: &[[$t; 0]], o: &mut [[$t; 9]]| bt.frame_field(
+                    field,
+                    a,
+                    o.as_flattened_mut()
+                        .as_chunks_mut::<3>()
+                        .0
+                        .as_chunks_mut::<3>()
+                        .0
+                )
+            );
+            check_kernel!(
+                $t,
+                format!("encode_direction {field:?}"),
+                3,
+                4,
+                12,
                 |w: [$t; 3], s| rep::encode_direction(<$v>::from_array(w), field, s),
                 |bt: &Batch<$t>, a, b, o| bt.encode_direction_soa(field, a, b, o),
-                |bt: &Batch<$t>, a: &[[$t; 3]], b: &[[$t; 4]], o: &mut [[$t; 12]]| bt.encode_direction(field, a, b, o));
-            check_kernel!($t, format!("decode_direction {field:?}"), 3, 12, 4,
+                |bt: &Batch<$t>, a: &[[$t; 3]], b: &[[$t; 4]], o: &mut [[$t; 12]]| bt
+                    .encode_direction(field, a, b, o)
+            );
+            check_kernel!(
+                $t,
+                format!("decode_direction {field:?}"),
+                3,
+                12,
+                4,
                 |w: [$t; 3], r| rep::decode_direction(<$v>::from_array(w), field, r),
                 |bt: &Batch<$t>, a, b, o| bt.decode_direction_soa(field, a, b, o),
-                |bt: &Batch<$t>, a: &[[$t; 3]], b: &[[$t; 12]], o: &mut [[$t; 4]]| bt.decode_direction(field, a, b, o));
+                |bt: &Batch<$t>, a: &[[$t; 3]], b: &[[$t; 12]], o: &mut [[$t; 4]]| bt
+                    .decode_direction(field, a, b, o)
+            );
         }
     }};
 }
@@ -293,30 +322,17 @@ fn angle_items(n: usize, k: usize, seed: u64) -> Vec<Vec<f64>> {
 
 macro_rules! angle_kernels {
     ($t:ident) => {{
-        use raw::$t as k;
-        check_kernel!(@items angle_items, $t, "sh2_theta_phi", 2, 0, 10,
-            |a: [$t; 2], _: [$t; 0]| flat10(k::sh2_theta_phi(a[0], a[1])),
-            |bt: &Batch<$t>, a, _b: [&[$t]; 0], o| bt.sh2_theta_phi_soa(a, o),
-            |bt: &Batch<$t>, a: &[[$t; 2]], _b: &[[$t; 0]], o: &mut [[$t; 10]]| bt.sh2_theta_phi(a, o.as_flattened_mut().as_chunks_mut::<2>().0.as_chunks_mut::<5>().0));
-        check_kernel!(@items angle_items, $t, "sh2_euler", 3, 0, 10,
-            |a: [$t; 3], _: [$t; 0]| flat10(k::sh2_euler(a[0], a[1], a[2])),
-            |bt: &Batch<$t>, a, _b: [&[$t]; 0], o| bt.sh2_euler_soa(a, o),
-            |bt: &Batch<$t>, a: &[[$t; 3]], _b: &[[$t; 0]], o: &mut [[$t; 10]]| bt.sh2_euler(a, o.as_flattened_mut().as_chunks_mut::<2>().0.as_chunks_mut::<5>().0));
-        check_kernel!(@items angle_items, $t, "wigner_d2_euler", 3, 0, 50,
-            |a: [$t; 3], _: [$t; 0]| flat50(k::wigner_d2_euler(a[0], a[1], a[2])),
-            |bt: &Batch<$t>, a, _b: [&[$t]; 0], o| bt.wigner_d2_euler_soa(a, o),
-            |bt: &Batch<$t>, a: &[[$t; 3]], _b: &[[$t; 0]], o: &mut [[$t; 50]]| bt.wigner_d2_euler(a, o.as_flattened_mut().as_chunks_mut::<2>().0.as_chunks_mut::<5>().0.as_chunks_mut::<5>().0));
-        macro_rules! two {
-            ($name:literal, $na:literal, $nb:literal, $no:literal, $soa:ident, $aos:ident, $sc:expr) => {
-                check_kernel!(@items angle_items, $t, $name, $na, $nb, $no, $sc,
-                    |bt: &Batch<$t>, a, b, o| bt.$soa(a, b, o),
-                    |bt: &Batch<$t>, a: &[[$t; $na]], b: &[[$t; $nb]], o: &mut [[$t; $no]]| bt.$aos(a, b, o));
-            };
-        }
-        two!("encode_theta_phi", 2, 4, 12, encode_theta_phi_soa, encode_theta_phi, |a: [$t; 2], s| k::encode_theta_phi(a[0], a[1], s));
-        two!("encode_euler", 3, 4, 12, encode_euler_soa, encode_euler, |a: [$t; 3], s| k::encode_euler(a[0], a[1], a[2], s));
-        two!("decode_theta_phi", 2, 12, 4, decode_theta_phi_soa, decode_theta_phi, |a: [$t; 2], r| k::decode_theta_phi(a[0], a[1], r));
-        two!("decode_euler", 3, 12, 4, decode_euler_soa, decode_euler, |a: [$t; 3], r| k::decode_euler(a[0], a[1], a[2], r));
+        let angles: Vec<Entry> = Entry::ALL
+            .iter()
+            .copied()
+            .filter(|e| e.has_angles())
+            .collect();
+        assert_eq!(
+            angles.len(),
+            7,
+            "θφ and Euler forms of sh2, D², encode, decode"
+        );
+        check_table!($t, angle_items, &angles);
     }};
 }
 

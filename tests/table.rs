@@ -57,14 +57,10 @@ fn eval_is_the_raw_kernel() {
         .unwrap();
     assert_eq!(out[..12], s2l2::raw::f64::encode_quaternion(q, s));
 
-    Entry::DecodeEuler
-        .eval(&x[..3], &out[..12].to_vec(), &mut out[12..16])
-        .unwrap();
-    let r: [f64; 12] = out[..12].try_into().unwrap();
-    assert_eq!(
-        out[12..16],
-        s2l2::raw::f64::decode_euler(x[0], x[1], x[2], r)
-    );
+    let (r, rest) = out.split_at_mut(12);
+    Entry::DecodeEuler.eval(&x[..3], r, &mut rest[..4]).unwrap();
+    let r: [f64; 12] = r.try_into().unwrap();
+    assert_eq!(rest[..4], s2l2::raw::f64::decode_euler(x[0], x[1], x[2], r));
 
     let up = [0.0, 0.0, 1.0];
     Entry::FramePerspective

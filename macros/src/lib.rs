@@ -77,6 +77,19 @@ pub fn for_each_kernel(input: TokenStream) -> TokenStream {
     }
 }
 
+/// Calls a `macro_rules!` callback with the distinct arities of the kernel table:
+/// `for_each_arity!(callback)` expands to `callback! { [] ARITY… }`, one
+/// `{ name = soa_2_4_12, lens = [2 4 12], a = [a0 a1], b = [b0 b1 b2 b3], o = [o0 … o11], }`
+/// per distinct (frame, second, output) scalar count, in table order (the runtime's
+/// batch loops implement one struct-of-arrays loop per arity).
+#[proc_macro]
+pub fn for_each_arity(input: TokenStream) -> TokenStream {
+    match syn::parse::<table::Input>(input) {
+        Ok(i) => table::expand_arities(i).into(),
+        Err(e) => e.to_compile_error().into(),
+    }
+}
+
 fn expand(input: proc_macro2::TokenStream) -> proc_macro2::TokenStream {
     match options::parse(input) {
         Ok(parsed) => match emit(&parsed) {

@@ -80,3 +80,26 @@ pub fn expand(input: Input) -> TokenStream {
     let items = entries().into_iter().map(entry);
     quote!(#callback! { [#prefix] #(#items)* })
 }
+
+/// The expansion of `for_each_arity!`: `CALLBACK! { [TOKENS…] {arity} … }`, one per
+/// distinct `(frame_len, second_len, output_len)` of the table, in table order.
+pub fn expand_arities(input: Input) -> TokenStream {
+    let Input { callback, prefix } = input;
+    let mut seen = Vec::new();
+    for e in entries() {
+        let lens = (e.frame_len(), e.second_len(), e.output().len());
+        if !seen.contains(&lens) {
+            seen.push(lens);
+        }
+    }
+    let items = seen.into_iter().map(|(na, nb, no)| {
+        let name = format_ident!("soa_{na}_{nb}_{no}");
+        let ids = |p: &str, n: usize| (0..n).map(|i| format_ident!("{p}{i}")).collect::<Vec<_>>();
+        let (a, b, o) = (ids("a", na), ids("b", nb), ids("o", no));
+        let [na, nb, no] = [na, nb, no].map(Literal::usize_unsuffixed);
+        quote! {
+            { name = #name, lens = [#na #nb #no], a = [#(#a)*], b = [#(#b)*], o = [#(#o)*], }
+        }
+    });
+    quote!(#callback! { [#prefix] #(#items)* })
+}

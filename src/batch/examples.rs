@@ -15,13 +15,16 @@ macro_rules! ex_items {
     (q, $m:ident) => {
         "[[1.0, 2.0, -0.5, 0.25], [0.0, 0.0, 0.0, -1.0]]"
     };
-    (f, $m:ident) => {
+    (cols, $m:ident) => {
         "[[2.0 / 3.0, 2.0 / 3.0, 1.0 / 3.0, -2.0 / 3.0, 1.0 / 3.0, 2.0 / 3.0, 1.0 / 3.0, -2.0 / 3.0, 2.0 / 3.0], [1.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 1.0]]"
     };
     (w, encode_upper) => {
         "[[0.36, 0.48, 0.8], [0.0, 0.0, 1.0]]"
     };
     (w, decode_upper) => {
+        "[[0.36, 0.48, 0.8], [0.0, 0.0, 1.0]]"
+    };
+    (w, frame_upper) => {
         "[[0.36, 0.48, 0.8], [0.0, 0.0, 1.0]]"
     };
     (w, $m:ident) => {
@@ -37,7 +40,7 @@ macro_rules! ex_args {
     (euler) => {
         "x[0], x[1], x[2]"
     };
-    (f) => {
+    (cols) => {
         "[[x[0], x[1], x[2]], [x[3], x[4], x[5]], [x[6], x[7], x[8]]]"
     };
     ($a:ident) => {
@@ -45,13 +48,17 @@ macro_rules! ex_args {
     };
 }
 
-/// Two items of the second input: Stokes vectors (`s`) or S2L2 vectors (`r`).
+/// Two items of the second input: Stokes vectors (`s`), S2L2 vectors (`r`) or up
+/// vectors (`u`).
 macro_rules! ex_second {
     (s) => {
         "[[1.0, 0.3, -0.4, 0.2], [2.0, -1.0, 0.5, 0.0]]"
     };
     (r) => {
         "[[1.0, 0.1, -0.2, 0.3, 0.4, -0.5, 0.6, 0.7, -0.8, 0.9, 0.25, 0.2], [0.5; 12]]"
+    };
+    (u) => {
+        "[[0.0, 0.0, 1.0], [0.3, -1.0, 2.0]]"
     };
 }
 
@@ -62,6 +69,9 @@ macro_rules! ex_flat {
     };
     (d) => {
         "want.as_flattened().as_flattened()"
+    };
+    (f) => {
+        "want.as_flattened()"
     };
     ($o:ident) => {
         "&want"

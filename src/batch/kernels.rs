@@ -4,31 +4,43 @@
 use super::fields;
 use super::loops::Kern;
 
-/// A `Kern` from an expression in `a`, `b`.
-macro_rules! kern {
-    ($name:ident, $t:ident, $na:literal, $nb:literal, $no:literal, |$a:pat_param, $b:pat_param| $e:expr) => {
+/// The batch [`Kern`] of every entry of the kernel table (`s2l2_macros::for_each_kernel!`):
+/// a unit struct named after the entry (`Sh2ThetaPhi`, `FramePerspective`, …) that
+/// calls the emitted kernel on flattened inputs.
+macro_rules! table_kernels {
+    ([$t:ident] $({
+        kernel = $k:ident, form = $f:ident, name = $name:ident, soa = $soa:ident, camel = $c:ident,
+        trig = $trig:ident, frame_name = $fname:ident, frame = $frame:tt,
+        second = $second:tt, output_name = $oname:ident, output = $o:tt,
+        lens = [$na:literal $nb:literal $no:literal], summary = $doc:literal,
+    })*) => {
+        $(table_kernel!($trig, $t, $c, $name, $frame, $second, $na, $nb, $no);)*
+    };
+}
+
+/// One entry's `Kern`. Forms without angles evaluate the batch kernel (`emitted`).
+/// Angle forms evaluate it with the `sin_cos` polynomial alone in the main pass;
+/// items with an angle outside the polynomial's range or not finite are rare and
+/// computed with `crate::raw` (whose `sin_cos` falls back to std/libm there).
+macro_rules! table_kernel {
+    (none, $t:ident, $c:ident, $name:ident, $frame:tt, $second:tt, $na:literal, $nb:literal, $no:literal) => {
         #[derive(Clone, Copy)]
-        pub(in crate::batch) struct $name;
-        impl super::Kern<$t, $na, $nb, $no> for $name {
+        pub(in crate::batch) struct $c;
+        impl super::Kern<$t, $na, $nb, $no> for $c {
             #[inline(always)]
-            fn eval(&self, $a: [$t; $na], $b: [$t; $nb]) -> [$t; $no] {
-                $e
+            fn eval(&self, a: [$t; $na], b: [$t; $nb]) -> [$t; $no] {
+                call!(emitted, $t, $name, $no, a, b, $frame, $second)
             }
         }
     };
-    // An angle form: `$e` in terms of a kernel module `$m`, the batch one
-    // (`emitted`: the sin_cos polynomial only) in the main pass; items with an
-    // angle outside the polynomial's range or not finite are rare and computed
-    // with `crate::raw` (whose sin_cos falls back to std/libm there).
-    ($name:ident, $t:ident, $na:literal, $nb:literal, $no:literal, angles, |$m:ident, $a:pat_param, $b:pat_param| $e:expr) => {
+    (angles, $t:ident, $c:ident, $name:ident, $frame:tt, $second:tt, $na:literal, $nb:literal, $no:literal) => {
         #[derive(Clone, Copy)]
-        pub(in crate::batch) struct $name;
-        impl super::Kern<$t, $na, $nb, $no> for $name {
+        pub(in crate::batch) struct $c;
+        impl super::Kern<$t, $na, $nb, $no> for $c {
             const RARE: bool = true;
             #[inline(always)]
-            fn eval(&self, $a: [$t; $na], $b: [$t; $nb]) -> [$t; $no] {
-                use self::emitted as $m;
-                $e
+            fn eval(&self, a: [$t; $na], b: [$t; $nb]) -> [$t; $no] {
+                call!(emitted, $t, $name, $no, a, b, $frame, $second)
             }
             #[inline(always)]
             fn rare(&self, a: [$t; $na]) -> bool {
@@ -38,12 +50,34 @@ macro_rules! kern {
                 }
                 out
             }
-            fn eval_rare(&self, $a: [$t; $na], $b: [$t; $nb]) -> [$t; $no] {
-                use crate::raw::$t as $m;
-                $e
+            fn eval_rare(&self, a: [$t; $na], b: [$t; $nb]) -> [$t; $no] {
+                use crate::raw::$t as scalar;
+                call!(scalar, $t, $name, $no, a, b, $frame, $second)
             }
         }
     };
+}
+
+/// `$m::$name` on the flat inputs `$a` (the frame parameters) and `$b` (the second
+/// parameter, if any), its output flattened ([`super::AsArray`]). The parameters are
+/// contiguous runs of `$a`: several scalars (angles) or one array ([`super::FromArray`]).
+macro_rules! call {
+    ($m:ident, $t:ident, $name:ident, $no:literal, $a:ident, $b:ident,
+     [$(($p:ident: [scalar]))+], [$(($q:ident: $qs:tt))?]) => {{
+        let _ = &$b; // unused by one-input kernels
+        let [$($p),+] = $a;
+        $(let $q = $b;)?
+        let out: [$t; $no] = crate::batch::AsArray::as_array($m::$name($($p),+ $(, $q)?));
+        out
+    }};
+    ($m:ident, $t:ident, $name:ident, $no:literal, $a:ident, $b:ident,
+     [($p:ident: $ps:tt)], [$(($q:ident: $qs:tt))?]) => {{
+        let _ = &$b; // unused by one-input kernels
+        let $p: crate::table::shape!($t; $ps) = crate::batch::FromArray::from_array($a);
+        $(let $q = $b;)?
+        let out: [$t; $no] = crate::batch::AsArray::as_array($m::$name($p $(, $q)?));
+        out
+    }};
 }
 
 /// Flattens nested kernel outputs.
@@ -55,8 +89,9 @@ macro_rules! flat {
     }};
 }
 
-/// The kernels of one precision, flattened: the emitted kernels (`inline = always`),
-/// the frame fields and the direction-plus-field encode/decode.
+/// The kernels of one precision, flattened: every entry of the kernel table (the
+/// emitted kernels, `inline = always`), the frame fields and the
+/// direction-plus-field encode/decode.
 macro_rules! precision_kernels {
     ($t:ident, $v:ty) => {
         #[allow(clippy::excessive_precision, clippy::unreadable_literal)]
@@ -67,67 +102,7 @@ macro_rules! precision_kernels {
         use crate::frame_field::FrameField;
         use emitted as e;
 
-        #[inline(always)]
-        fn cols(a: [$t; 9]) -> [[$t; 3]; 3] {
-            let [a, b, c, d, f, g, h, i, j] = a;
-            [[a, b, c], [d, f, g], [h, i, j]]
-        }
-
-        kern!(Sh2ThetaPhi, $t, 2, 0, 10, angles, |m, [t, p], _| flat!($t, 10, m::sh2_theta_phi(t, p)));
-        kern!(Sh2Euler, $t, 3, 0, 10, angles, |m, [p, t, s], _| flat!($t, 10, m::sh2_euler(p, t, s)));
-        kern!(Sh2Quaternion, $t, 4, 0, 10, |q, _| flat!(
-            $t,
-            10,
-            e::sh2_quaternion(q)
-        ));
-        kern!(Sh2Matrix, $t, 9, 0, 10, |m, _| flat!(
-            $t,
-            10,
-            e::sh2_matrix(cols(m))
-        ));
-        kern!(WignerD2Euler, $t, 3, 0, 50, angles, |m, [p, t, s], _| flat!($t, 50, m::wigner_d2_euler(p, t, s)));
-        kern!(WignerD2Quaternion, $t, 4, 0, 50, |q, _| flat!(
-            $t,
-            50,
-            e::wigner_d2_quaternion(q)
-        ));
-        kern!(WignerD2Matrix, $t, 9, 0, 50, |m, _| flat!(
-            $t,
-            50,
-            e::wigner_d2_matrix(cols(m))
-        ));
-        kern!(EncodeThetaPhi, $t, 2, 4, 12, angles, |m, [t, p], s| m::encode_theta_phi(t, p, s));
-        kern!(EncodeEuler, $t, 3, 4, 12, angles, |m, [p, t, y], s| m::encode_euler(p, t, y, s));
-        kern!(EncodeQuaternion, $t, 4, 4, 12, |q, s| e::encode_quaternion(
-            q, s
-        ));
-        kern!(EncodeMatrix, $t, 9, 4, 12, |m, s| e::encode_matrix(
-            cols(m),
-            s
-        ));
-        kern!(EncodeUpper, $t, 3, 4, 12, |w, s| e::encode_upper(w, s));
-        kern!(EncodeGeodesicLower, $t, 3, 4, 12, |w, s| {
-            e::encode_geodesic_lower(w, s)
-        });
-        kern!(EncodeDuffLower, $t, 3, 4, 12, |w, s| e::encode_duff_lower(
-            w, s
-        ));
-        kern!(DecodeThetaPhi, $t, 2, 12, 4, angles, |m, [t, p], r| m::decode_theta_phi(t, p, r));
-        kern!(DecodeEuler, $t, 3, 12, 4, angles, |m, [p, t, y], r| m::decode_euler(p, t, y, r));
-        kern!(DecodeQuaternion, $t, 4, 12, 4, |q, r| e::decode_quaternion(
-            q, r
-        ));
-        kern!(DecodeMatrix, $t, 9, 12, 4, |m, r| e::decode_matrix(
-            cols(m),
-            r
-        ));
-        kern!(DecodeUpper, $t, 3, 12, 4, |w, r| e::decode_upper(w, r));
-        kern!(DecodeGeodesicLower, $t, 3, 12, 4, |w, r| {
-            e::decode_geodesic_lower(w, r)
-        });
-        kern!(DecodeDuffLower, $t, 3, 12, 4, |w, r| e::decode_duff_lower(
-            w, r
-        ));
+        s2l2_macros::for_each_kernel!(table_kernels, $t);
 
         /// The frame of a field (the branch-free formulas of [`super::fields`]).
         #[derive(Clone, Copy)]

@@ -31,6 +31,17 @@ pub enum BatchError {
     },
     /// [`Batch::with_level`](super::Batch::with_level) was asked for a level this CPU or build lacks.
     Unsupported(Level),
+    /// [`Batch::soa`](super::Batch::soa) or [`Batch::aos`](super::Batch::aos): an
+    /// argument with the wrong number of component slices (struct of arrays), or a
+    /// flat buffer whose length is not a multiple of the item size (array of structs).
+    Arity {
+        /// The argument (`"a"`, `"b"`, `"o"`).
+        argument: &'static str,
+        /// The number of slices, or the item size, the kernel needs.
+        expected: usize,
+        /// The number of slices, or the buffer length, given.
+        found: usize,
+    },
 }
 
 impl fmt::Display for BatchError {
@@ -48,6 +59,15 @@ impl fmt::Display for BatchError {
             BatchError::Unsupported(l) => {
                 write!(f, "dispatch level {} is not supported here", l.name())
             }
+            BatchError::Arity {
+                argument,
+                expected,
+                found,
+            } => write!(
+                f,
+                "batch arity mismatch: {argument} has {found} (slices, or scalars not a multiple \
+                 of the item size {expected}); the kernel needs {expected}"
+            ),
         }
     }
 }
@@ -122,6 +142,13 @@ macro_rules! layouts {
             }
         }
         impl sealed::Sealed for [[$t; 2]; 5] {}
+        impl AsArray<$t, 10> for [[$t; 2]; 5] {
+            #[inline(always)]
+            fn as_array(self) -> [$t; 10] {
+                // SAFETY: arrays have no padding; both are 10 contiguous `$t`.
+                unsafe { core::mem::transmute::<[[$t; 2]; 5], [$t; 10]>(self) }
+            }
+        }
         impl FromArray<$t, 10> for [[$t; 2]; 5] {
             #[inline(always)]
             fn from_array(x: [$t; 10]) -> Self {
@@ -130,6 +157,13 @@ macro_rules! layouts {
             }
         }
         impl sealed::Sealed for [[[$t; 2]; 5]; 5] {}
+        impl AsArray<$t, 50> for [[[$t; 2]; 5]; 5] {
+            #[inline(always)]
+            fn as_array(self) -> [$t; 50] {
+                // SAFETY: arrays have no padding; both are 50 contiguous `$t`.
+                unsafe { core::mem::transmute::<[[[$t; 2]; 5]; 5], [$t; 50]>(self) }
+            }
+        }
         impl FromArray<$t, 50> for [[[$t; 2]; 5]; 5] {
             #[inline(always)]
             fn from_array(x: [$t; 50]) -> Self {
@@ -225,6 +259,37 @@ pub(super) fn check(n: usize, argument: &'static str, lens: &[usize]) -> Result<
         }
     }
     Ok(())
+}
+
+/// Checks that a struct-of-arrays argument has `expected` component slices.
+pub(super) fn arity(
+    argument: &'static str,
+    expected: usize,
+    found: usize,
+) -> Result<(), BatchError> {
+    if expected == found {
+        Ok(())
+    } else {
+        Err(BatchError::Arity {
+            argument,
+            expected,
+            found,
+        })
+    }
+}
+
+/// The item count of a flat array-of-structs buffer of `len` scalars in items of
+/// `size` (> 0) scalars.
+pub(super) fn items(argument: &'static str, size: usize, len: usize) -> Result<usize, BatchError> {
+    if len.is_multiple_of(size) {
+        Ok(len / size)
+    } else {
+        Err(BatchError::Arity {
+            argument,
+            expected: size,
+            found: len,
+        })
+    }
 }
 
 pub(super) fn lens<S: AsRef<[T]>, T, const N: usize>(s: &[S; N]) -> [usize; N] {

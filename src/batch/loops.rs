@@ -147,22 +147,13 @@ macro_rules! soa_arity {
     };
 }
 
-soa_arity!(soa_2_0_10, 2, 0, 10; [a0 a1]; []; [o0 o1 o2 o3 o4 o5 o6 o7 o8 o9]);
-soa_arity!(soa_3_0_10, 3, 0, 10; [a0 a1 a2]; []; [o0 o1 o2 o3 o4 o5 o6 o7 o8 o9]);
-soa_arity!(soa_4_0_10, 4, 0, 10; [a0 a1 a2 a3]; []; [o0 o1 o2 o3 o4 o5 o6 o7 o8 o9]);
-soa_arity!(soa_9_0_10, 9, 0, 10; [a0 a1 a2 a3 a4 a5 a6 a7 a8]; []; [o0 o1 o2 o3 o4 o5 o6 o7 o8 o9]);
-soa_arity!(soa_3_0_50, 3, 0, 50; [a0 a1 a2]; []; [o0 o1 o2 o3 o4 o5 o6 o7 o8 o9 o10 o11 o12 o13 o14 o15 o16 o17 o18 o19 o20 o21 o22 o23 o24 o25 o26 o27 o28 o29 o30 o31 o32 o33 o34 o35 o36 o37 o38 o39 o40 o41 o42 o43 o44 o45 o46 o47 o48 o49]);
-soa_arity!(soa_4_0_50, 4, 0, 50; [a0 a1 a2 a3]; []; [o0 o1 o2 o3 o4 o5 o6 o7 o8 o9 o10 o11 o12 o13 o14 o15 o16 o17 o18 o19 o20 o21 o22 o23 o24 o25 o26 o27 o28 o29 o30 o31 o32 o33 o34 o35 o36 o37 o38 o39 o40 o41 o42 o43 o44 o45 o46 o47 o48 o49]);
-soa_arity!(soa_9_0_50, 9, 0, 50; [a0 a1 a2 a3 a4 a5 a6 a7 a8]; []; [o0 o1 o2 o3 o4 o5 o6 o7 o8 o9 o10 o11 o12 o13 o14 o15 o16 o17 o18 o19 o20 o21 o22 o23 o24 o25 o26 o27 o28 o29 o30 o31 o32 o33 o34 o35 o36 o37 o38 o39 o40 o41 o42 o43 o44 o45 o46 o47 o48 o49]);
-soa_arity!(soa_3_0_9, 3, 0, 9; [a0 a1 a2]; []; [o0 o1 o2 o3 o4 o5 o6 o7 o8]);
-soa_arity!(soa_2_4_12, 2, 4, 12; [a0 a1]; [b0 b1 b2 b3]; [o0 o1 o2 o3 o4 o5 o6 o7 o8 o9 o10 o11]);
-soa_arity!(soa_3_4_12, 3, 4, 12; [a0 a1 a2]; [b0 b1 b2 b3]; [o0 o1 o2 o3 o4 o5 o6 o7 o8 o9 o10 o11]);
-soa_arity!(soa_4_4_12, 4, 4, 12; [a0 a1 a2 a3]; [b0 b1 b2 b3]; [o0 o1 o2 o3 o4 o5 o6 o7 o8 o9 o10 o11]);
-soa_arity!(soa_9_4_12, 9, 4, 12; [a0 a1 a2 a3 a4 a5 a6 a7 a8]; [b0 b1 b2 b3]; [o0 o1 o2 o3 o4 o5 o6 o7 o8 o9 o10 o11]);
-soa_arity!(soa_2_12_4, 2, 12, 4; [a0 a1]; [b0 b1 b2 b3 b4 b5 b6 b7 b8 b9 b10 b11]; [o0 o1 o2 o3]);
-soa_arity!(soa_3_12_4, 3, 12, 4; [a0 a1 a2]; [b0 b1 b2 b3 b4 b5 b6 b7 b8 b9 b10 b11]; [o0 o1 o2 o3]);
-soa_arity!(soa_4_12_4, 4, 12, 4; [a0 a1 a2 a3]; [b0 b1 b2 b3 b4 b5 b6 b7 b8 b9 b10 b11]; [o0 o1 o2 o3]);
-soa_arity!(soa_9_12_4, 9, 12, 4; [a0 a1 a2 a3 a4 a5 a6 a7 a8]; [b0 b1 b2 b3 b4 b5 b6 b7 b8 b9 b10 b11]; [o0 o1 o2 o3]);
+/// One loop per distinct arity of the kernel table (generated from it).
+macro_rules! soa_arities {
+    ([] $({ name = $f:ident, lens = [$na:literal $nb:literal $no:literal], a = [$($a:ident)*], b = [$($b:ident)*], o = [$o0:ident $($o:ident)*], })*) => {
+        $(soa_arity!($f, $na, $nb, $no; [$($a)*]; [$($b)*]; [$o0 $($o)*]);)*
+    };
+}
+s2l2_macros::for_each_arity!(soa_arities);
 
 /// Array-of-structs call with one input slice.
 pub(super) struct Aos1<'a, K, A, O, T, const NA: usize, const NO: usize> {

@@ -5,10 +5,11 @@ use core::marker::PhantomData;
 
 use super::fields;
 use super::kernels::{k32, k64};
-use super::layout::{check, first, lens};
+use super::layout::{arity, check, first, items, lens};
 use super::loops::{Aos1, Aos2, Soa};
 use super::{AsArray, Batch, BatchError};
 use crate::frame_field::FrameField;
+use crate::table::Entry;
 
 /// A single-input kernel's two methods (struct of arrays, array of structs).
 macro_rules! one_input {
@@ -39,7 +40,7 @@ macro_rules! one_input {
 /// A two-input kernel's two methods.
 macro_rules! two_inputs {
     ($t:ident, $soa:ident, $aos:ident, $k:expr, $na:literal, $nb:literal, $no:literal,
-     $a:ident, $b:ident, $o:ident, $doc:literal) => {
+     $a:ident, $b:ident, $o:ident: $ot:ty, $doc:literal) => {
         #[doc = concat!($doc, " Struct of arrays: `", stringify!($a), "` is ", stringify!($na),
             " slices, `", stringify!($b), "` ", stringify!($nb), ", `", stringify!($o), "` ",
             stringify!($no), " (see the module docs).")]
@@ -66,7 +67,7 @@ macro_rules! two_inputs {
             &self,
             $a: &[A],
             $b: &[[$t; $nb]],
-            $o: &mut [[$t; $no]],
+            $o: &mut [$ot],
         ) -> Result<(), BatchError> {
             check($a.len(), stringify!($b), &[$b.len()])?;
             check($a.len(), stringify!($o), &[$o.len()])?;
@@ -131,52 +132,128 @@ macro_rules! by_direction {
     };
 }
 
+/// The two methods of every entry of the kernel table (`s2l2_macros::for_each_kernel!`),
+/// named after the raw kernel (`NAME` array of structs, `NAME_soa` struct of arrays),
+/// with the entry's summary as their docs; then [`Batch::soa`] and [`Batch::aos`],
+/// which call them by [`Entry`].
+macro_rules! table_methods {
+    ([$t:ident, $k:ident] $({
+        kernel = $kn:ident, form = $f:ident, name = $name:ident, soa = $soa:ident, camel = $c:ident,
+        trig = $trig:ident, frame_name = $fname:ident, frame = $frame:tt,
+        second = [$(($q:ident: $qs:tt))?], output_name = $oname:ident, output = $o:tt,
+        lens = [$na:literal $nb:literal $no:literal], summary = $doc:literal,
+    })*) => {
+        impl Batch<$t> {
+            $(table_method!($t, $soa, $name, $k::$c, $na, $nb, $no, $fname, [$($q)?],
+                $oname: crate::table::shape!($t; $o), $doc);)*
+
+
+            #[doc = concat!("The batch kernel of `entry` on struct-of-arrays slices: `a` has \
+                [`Entry::frame_len`] component slices, `b` [`Entry::second_len`] and `o` \
+                [`Entry::output_len`], as in the method of the entry's name (`NAME_soa`).")]
+            ///
+            /// # Errors
+            ///
+            /// [`BatchError::Arity`] for a wrong number of slices, [`BatchError::Length`]
+            /// as the named method; nothing is written then.
+            pub fn soa(&self, entry: Entry, a: &[&[$t]], b: &[&[$t]], o: &mut [&mut [$t]]) -> Result<(), BatchError> {
+                arity("a", entry.frame_len(), a.len())?;
+                arity("b", entry.second_len(), b.len())?;
+                arity("o", entry.output_len(), o.len())?;
+                match entry {
+                    $(Entry::$c => {
+                        let a: [&[$t]; $na] = core::array::from_fn(|i| a[i]);
+                        let _b: [&[$t]; $nb] = core::array::from_fn(|i| b[i]);
+                        let mut it = o.iter_mut();
+                        let o: [&mut [$t]; $no] = core::array::from_fn(|_| match it.next() {
+                            Some(s) => &mut **s,
+                            None => unreachable!("checked by arity"),
+                        });
+                        table_call!(soa self, $soa, a, _b, o, $nb, [$($q)?])
+                    })*
+                }
+            }
+
+            #[doc = concat!("The batch kernel of `entry` on array-of-structs buffers: `a` holds \
+                `n` items of [`Entry::frame_len`] scalars, `b` of [`Entry::second_len`], `o` of \
+                [`Entry::output_len`], each item in the raw kernel's array order (as the \
+                method of the entry's name).")]
+            ///
+            /// # Errors
+            ///
+            /// [`BatchError::Arity`] when a buffer's length is not a multiple of its
+            /// item size, [`BatchError::Length`] when the item counts differ; nothing
+            /// is written then.
+            pub fn aos(&self, entry: Entry, a: &[$t], b: &[$t], o: &mut [$t]) -> Result<(), BatchError> {
+                let n = items("a", entry.frame_len(), a.len())?;
+                if entry.second_len() > 0 {
+                    check(n, "b", &[items("b", entry.second_len(), b.len())?])?;
+                } else {
+                    check(0, "b", &[b.len()])?;
+                }
+                check(n, "o", &[items("o", entry.output_len(), o.len())?])?;
+                match entry {
+                    $(Entry::$c => {
+                        let a: &[[$t; $na]] = a.as_chunks::<$na>().0;
+                        let o = items_mut!(o, $o);
+                        table_call!(aos self, $name, a, b, o, $nb, [$($q)?])
+                    })*
+                }
+            }
+        }
+    };
+}
+
+/// One entry's two methods: one input (`[]`) or two (`[second]`).
+macro_rules! table_method {
+    ($t:ident, $soa:ident, $aos:ident, $k:expr, $na:literal, $nb:literal, $no:literal, $a:ident, [],
+     $o:ident: $ot:ty, $doc:literal) => {
+        one_input!($t, $soa, $aos, $k, $na, $no, $a, $o: $ot, $doc);
+    };
+    ($t:ident, $soa:ident, $aos:ident, $k:expr, $na:literal, $nb:literal, $no:literal, $a:ident, [$b:ident],
+     $o:ident: $ot:ty, $doc:literal) => {
+        two_inputs!($t, $soa, $aos, $k, $na, $nb, $no, $a, $b, $o: $ot, $doc);
+    };
+}
+
+/// Calls an entry's method with or without its second input (array of structs:
+/// the flat `$b` as items of `$nb` scalars).
+macro_rules! table_call {
+    ($layout:ident $self:ident, $m:ident, $a:ident, $b:ident, $o:ident, $nb:literal, []) => {
+        $self.$m($a, $o)
+    };
+    (soa $self:ident, $m:ident, $a:ident, $b:ident, $o:ident, $nb:literal, [$q:ident]) => {
+        $self.$m($a, $b, $o)
+    };
+    (aos $self:ident, $m:ident, $a:ident, $b:ident, $o:ident, $nb:literal, [$q:ident]) => {
+        $self.$m($a, $b.as_chunks::<$nb>().0, $o)
+    };
+}
+
+/// A flat output buffer as items of a kernel shape (`n · len` scalars → `n` items).
+macro_rules! items_mut {
+    ($o:ident, [array $n:literal]) => {
+        $o.as_chunks_mut::<$n>().0
+    };
+    ($o:ident, [columns]) => {
+        $o.as_chunks_mut::<3>().0.as_chunks_mut::<3>().0
+    };
+    ($o:ident, [complex5]) => {
+        $o.as_chunks_mut::<2>().0.as_chunks_mut::<5>().0
+    };
+    ($o:ident, [complex5x5]) => {
+        $o.as_chunks_mut::<2>()
+            .0
+            .as_chunks_mut::<5>()
+            .0
+            .as_chunks_mut::<5>()
+            .0
+    };
+}
+
 macro_rules! batch_methods {
     ($t:ident, $k:ident) => {
         impl Batch<$t> {
-            one_input!($t, sh2_theta_phi_soa, sh2_theta_phi, $k::Sh2ThetaPhi, 2, 10, theta_phi, y: [[$t; 2]; 5],
-                "₂Y₂ₘ (m = −2…2) of the θφ frames at (θ, φ).");
-            one_input!($t, sh2_euler_soa, sh2_euler, $k::Sh2Euler, 3, 10, euler, y: [[$t; 2]; 5],
-                "₂Y₂ₘ of the frames R_z(φ) R_y(θ) R_z(ψ) given as (φ, θ, ψ).");
-            one_input!($t, sh2_quaternion_soa, sh2_quaternion, $k::Sh2Quaternion, 4, 10, q, y: [[$t; 2]; 5],
-                "₂Y₂ₘ of the frames R(q) (scalar first).");
-            one_input!($t, sh2_matrix_soa, sh2_matrix, $k::Sh2Matrix, 9, 10, f, y: [[$t; 2]; 5],
-                "₂Y₂ₘ of frames given by their columns.");
-            one_input!($t, wigner_d2_euler_soa, wigner_d2_euler, $k::WignerD2Euler, 3, 50, euler, d: [[[$t; 2]; 5]; 5],
-                "D² of the rotations R_z(φ) R_y(θ) R_z(ψ).");
-            one_input!($t, wigner_d2_quaternion_soa, wigner_d2_quaternion, $k::WignerD2Quaternion, 4, 50, q, d: [[[$t; 2]; 5]; 5],
-                "D² of the rotations R(q).");
-            one_input!($t, wigner_d2_matrix_soa, wigner_d2_matrix, $k::WignerD2Matrix, 9, 50, f, d: [[[$t; 2]; 5]; 5],
-                "D² of rotations given by their columns.");
-            two_inputs!($t, encode_theta_phi_soa, encode_theta_phi, $k::EncodeThetaPhi, 2, 4, 12, theta_phi, s, r,
-                "S2L2 encode of Stokes vectors in the θφ frames at (θ, φ).");
-            two_inputs!($t, encode_euler_soa, encode_euler, $k::EncodeEuler, 3, 4, 12, euler, s, r,
-                "S2L2 encode of Stokes vectors in the frames R_z(φ) R_y(θ) R_z(ψ).");
-            two_inputs!($t, encode_quaternion_soa, encode_quaternion, $k::EncodeQuaternion, 4, 4, 12, q, s, r,
-                "S2L2 encode of Stokes vectors in the frames R(q).");
-            two_inputs!($t, encode_matrix_soa, encode_matrix, $k::EncodeMatrix, 9, 4, 12, f, s, r,
-                "S2L2 encode of Stokes vectors in frames given by their columns.");
-            two_inputs!($t, encode_upper_soa, encode_upper, $k::EncodeUpper, 3, 4, 12, w, s, r,
-                "S2L2 encode, upper hemisphere (z ≥ +0) of the geodesic and Duff fields.");
-            two_inputs!($t, encode_geodesic_lower_soa, encode_geodesic_lower, $k::EncodeGeodesicLower, 3, 4, 12, w, s, r,
-                "S2L2 encode, lower hemisphere (z ≤ −0) of the geodesic field (NaN at the south pole).");
-            two_inputs!($t, encode_duff_lower_soa, encode_duff_lower, $k::EncodeDuffLower, 3, 4, 12, w, s, r,
-                "S2L2 encode, lower hemisphere (z ≤ −0) of Duff's field.");
-            two_inputs!($t, decode_theta_phi_soa, decode_theta_phi, $k::DecodeThetaPhi, 2, 12, 4, theta_phi, r, s,
-                "S2L2 decode into the θφ frames at (θ, φ).");
-            two_inputs!($t, decode_euler_soa, decode_euler, $k::DecodeEuler, 3, 12, 4, euler, r, s,
-                "S2L2 decode into the frames R_z(φ) R_y(θ) R_z(ψ).");
-            two_inputs!($t, decode_quaternion_soa, decode_quaternion, $k::DecodeQuaternion, 4, 12, 4, q, r, s,
-                "S2L2 decode into the frames R(q).");
-            two_inputs!($t, decode_matrix_soa, decode_matrix, $k::DecodeMatrix, 9, 12, 4, f, r, s,
-                "S2L2 decode into frames given by their columns.");
-            two_inputs!($t, decode_upper_soa, decode_upper, $k::DecodeUpper, 3, 12, 4, w, r, s,
-                "S2L2 decode, upper hemisphere of the geodesic and Duff fields.");
-            two_inputs!($t, decode_geodesic_lower_soa, decode_geodesic_lower, $k::DecodeGeodesicLower, 3, 12, 4, w, r, s,
-                "S2L2 decode, lower hemisphere of the geodesic field.");
-            two_inputs!($t, decode_duff_lower_soa, decode_duff_lower, $k::DecodeDuffLower, 3, 12, 4, w, r, s,
-                "S2L2 decode, lower hemisphere of Duff's field.");
-
             /// The frames of `field` at unit directions (as [`FrameField::columns`]).
             /// Struct of arrays: `w` is 3 slices, `f` 9 (column by column).
             ///
@@ -360,5 +437,7 @@ macro_rules! batch_methods {
     };
 }
 
+s2l2_macros::for_each_kernel!(table_methods, f32, k32);
+s2l2_macros::for_each_kernel!(table_methods, f64, k64);
 batch_methods!(f32, k32);
 batch_methods!(f64, k64);

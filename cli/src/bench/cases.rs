@@ -1,5 +1,6 @@
-//! The benchmarked batch calls: every kernel × form of [`s2l2::batch::Batch`] in
-//! both layouts, behind one flat calling convention.
+//! The benchmarked batch calls: every entry of the kernel table
+//! ([`s2l2::table::Entry::ALL`]) and the typed API's frame fields and
+//! direction-plus-field forms, in both layouts, behind one flat calling convention.
 //!
 //! Struct of arrays: `a` (frame) and `b` (Stokes or S2L2) are slices of
 //! component slices, `o` the output component slices. Array of structs: `a`, `b`,
@@ -7,12 +8,8 @@
 //! of arrays (the AoS types of the batch API).
 
 use s2l2::batch::Batch;
+use s2l2::table::Entry;
 use s2l2::FrameField;
-
-/// A struct-of-arrays call.
-pub type Soa<T> = fn(&Batch<T>, &[&[T]], &[&[T]], &mut [&mut [T]]);
-/// An array-of-structs call on flat buffers.
-pub type Aos<T> = fn(&Batch<T>, &[T], &[T], &mut [T]);
 
 /// Which inputs a form takes (and how the benchmark draws them).
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -36,29 +33,52 @@ pub enum Input {
 /// What the second input is.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Second {
-    /// None (sh2, wigner-d2, frame fields).
+    /// None (sh2, wigner_d2, frames).
     None,
     /// A Stokes vector (encode).
     Stokes,
     /// An S2L2 vector (decode).
     S2l2,
+    /// An up vector (the perspective frame kernel).
+    Up,
 }
 
 /// The reference of a case's error measurement (see `oracle.rs`).
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub enum Reference {
-    /// The oracle file of this kernel and form (sh2/wigner-d2) or Eq. 8 applied
+    /// The oracle file of this kernel and form (sh2/wigner_d2) or Eq. 8 applied
     /// to the oracle ₂Y₂ₘ of this form (encode/decode).
     Oracle,
     /// The θφ oracle rows, turned into the frame of a field about ω.
     Field(FrameField),
+    /// No reference yet (the φθ and perspective frame kernels): the error column
+    /// is empty (`null` in JSON).
+    None,
+}
+
+/// What a case calls.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum Call {
+    /// An entry of the kernel table ([`Batch::soa`], [`Batch::aos`]).
+    Table(Entry),
+    /// `Batch::frame_field(_soa)`.
+    Field(FrameField),
+    /// `Batch::encode_direction(_soa)` (`encode`) or `decode_direction(_soa)`.
+    Direction {
+        /// Encode (else decode).
+        encode: bool,
+        /// The frame field.
+        field: FrameField,
+    },
 }
 
 /// One benchmarked kernel and form, in both precisions and layouts.
 pub struct Case {
-    /// `sh2`, `wigner-d2`, `encode`, `decode`, `frame-field`.
+    /// The kernel (the table's names: `sh2`, `wigner_d2`, `encode`, `decode`,
+    /// `frame`; `frame_field` for the typed frame fields).
     pub kernel: &'static str,
-    /// The form (`theta-phi`, `euler`, `quaternion`, `matrix`, `upper`, …).
+    /// The form (the table's: `theta_phi`, `quaternion`, `geodesic_lower`, …;
+    /// `direction_geodesic`, `direction_duff`; a field's name for `frame_field`).
     pub form: &'static str,
     /// Frame input and how to draw it.
     pub input: Input,
@@ -72,16 +92,11 @@ pub struct Case {
     pub no: usize,
     /// Error reference.
     pub reference: Reference,
-    /// The calls.
-    pub soa32: Soa<f32>,
-    /// See `soa32`.
-    pub aos32: Aos<f32>,
-    /// See `soa32`.
-    pub soa64: Soa<f64>,
-    /// See `soa32`.
-    pub aos64: Aos<f64>,
+    /// What it calls.
+    pub call: Call,
 }
 
+/// `s` as `[&[T]; N]` (the counts were checked by the case's construction).
 fn arr<'a, T, const N: usize>(s: &[&'a [T]]) -> [&'a [T]; N] {
     s.try_into().expect("component count")
 }
@@ -91,423 +106,159 @@ fn arr_mut<'a, T, const N: usize>(s: &'a mut [&mut [T]]) -> [&'a mut [T]; N] {
     s.each_mut().map(|x| &mut **x)
 }
 
-fn chunks<T, const N: usize>(s: &[T]) -> &[[T; N]] {
-    s.as_chunks::<N>().0
-}
-
-fn chunks_mut<T, const N: usize>(s: &mut [T]) -> &mut [[T; N]] {
-    s.as_chunks_mut::<N>().0
-}
-
-fn sh2_out<T>(s: &mut [T]) -> &mut [[[T; 2]; 5]] {
-    chunks_mut::<[T; 2], 5>(chunks_mut::<T, 2>(s))
-}
-
-fn d2_out<T>(s: &mut [T]) -> &mut [[[[T; 2]; 5]; 5]] {
-    chunks_mut::<[[T; 2]; 5], 5>(sh2_out(s))
-}
-
 fn frame_out<T>(s: &mut [T]) -> &mut [[[T; 3]; 3]] {
-    chunks_mut::<[T; 3], 3>(chunks_mut::<T, 3>(s))
+    s.as_chunks_mut::<3>().0.as_chunks_mut::<3>().0
 }
 
-/// One-input kernels with nested outputs (`$out` reshapes the flat output).
-macro_rules! one {
-    ($kernel:literal, $form:literal, $input:ident, $na:literal, $no:literal, $soa:ident, $aos:ident, $out:ident) => {
-        Case {
-            kernel: $kernel,
-            form: $form,
-            input: Input::$input,
-            second: Second::None,
-            na: $na,
-            nb: 0,
-            no: $no,
-            reference: Reference::Oracle,
-            soa32: |bt, a, _, o| bt.$soa(arr(a), arr_mut(o)).expect("lengths"),
-            aos32: |bt, a, _, o| bt.$aos(chunks::<_, $na>(a), $out(o)).expect("lengths"),
-            soa64: |bt, a, _, o| bt.$soa(arr(a), arr_mut(o)).expect("lengths"),
-            aos64: |bt, a, _, o| bt.$aos(chunks::<_, $na>(a), $out(o)).expect("lengths"),
+/// The calls of one precision (the batch methods are inherent to `Batch<f32>` and
+/// `Batch<f64>`).
+macro_rules! calls {
+    ($t:ident, $soa:ident, $aos:ident) => {
+        impl Case {
+            /// The struct-of-arrays call: `a`, `b`, `o` are component slices.
+            pub fn $soa(&self, bt: &Batch<$t>, a: &[&[$t]], b: &[&[$t]], o: &mut [&mut [$t]]) {
+                match self.call {
+                    Call::Table(e) => bt.soa(e, a, b, o),
+                    Call::Field(f) => bt.frame_field_soa(f, arr(a), arr_mut(o)),
+                    Call::Direction {
+                        encode: true,
+                        field,
+                    } => bt.encode_direction_soa(field, arr(a), arr(b), arr_mut(o)),
+                    Call::Direction {
+                        encode: false,
+                        field,
+                    } => bt.decode_direction_soa(field, arr(a), arr(b), arr_mut(o)),
+                }
+                .expect("lengths")
+            }
+
+            /// The array-of-structs call on flat buffers of `n · na`, `n · nb`, `n · no` numbers.
+            pub fn $aos(&self, bt: &Batch<$t>, a: &[$t], b: &[$t], o: &mut [$t]) {
+                let w = || a.as_chunks::<3>().0;
+                match self.call {
+                    Call::Table(e) => bt.aos(e, a, b, o),
+                    Call::Field(f) => bt.frame_field(f, w(), frame_out(o)),
+                    Call::Direction {
+                        encode: true,
+                        field,
+                    } => bt.encode_direction(field, w(), b.as_chunks().0, o.as_chunks_mut().0),
+                    Call::Direction {
+                        encode: false,
+                        field,
+                    } => bt.decode_direction(field, w(), b.as_chunks().0, o.as_chunks_mut().0),
+                }
+                .expect("lengths")
+            }
         }
     };
 }
+calls!(f32, soa32, aos32);
+calls!(f64, soa64, aos64);
 
-/// Two-input kernels (encode, decode).
-macro_rules! two {
-    ($kernel:literal, $form:literal, $input:ident, $second:ident, $reference:expr, $na:literal, $nb:literal, $no:literal, $soa:ident, $aos:ident) => {
-        Case {
-            kernel: $kernel,
-            form: $form,
-            input: Input::$input,
-            second: Second::$second,
-            na: $na,
-            nb: $nb,
-            no: $no,
-            reference: $reference,
-            soa32: |bt, a, b, o| bt.$soa(arr(a), arr(b), arr_mut(o)).expect("lengths"),
-            aos32: |bt, a, b, o| {
-                bt.$aos(chunks::<_, $na>(a), chunks(b), chunks_mut(o))
-                    .expect("lengths")
-            },
-            soa64: |bt, a, b, o| bt.$soa(arr(a), arr(b), arr_mut(o)).expect("lengths"),
-            aos64: |bt, a, b, o| {
-                bt.$aos(chunks::<_, $na>(a), chunks(b), chunks_mut(o))
-                    .expect("lengths")
-            },
-        }
+/// The case of a table entry: inputs drawn for its form, the oracle for the
+/// frame forms and the analytic field frames for the direction forms.
+fn table(e: Entry) -> Case {
+    let (input, reference) = match (e.kernel(), e.form()) {
+        (_, "theta_phi") => (Input::ThetaPhi, Reference::Oracle),
+        (_, "euler") => (Input::Euler, Reference::Oracle),
+        (_, "quaternion") => (Input::Quaternion, Reference::Oracle),
+        (_, "matrix") => (Input::Matrix, Reference::Oracle),
+        (_, "upper") => (Input::Upper, GEO),
+        (_, "geodesic_lower") => (Input::Lower, GEO),
+        (_, "duff_lower") => (Input::Lower, DUFF),
+        ("frame", "theta_phi_field") => (Input::Direction, Reference::Field(FrameField::ThetaPhi)),
+        _ => (Input::Direction, Reference::None),
     };
+    let second = match (e.kernel(), e.second_len()) {
+        (_, 0) => Second::None,
+        ("encode", _) => Second::Stokes,
+        ("decode", _) => Second::S2l2,
+        _ => Second::Up,
+    };
+    Case {
+        kernel: e.kernel(),
+        form: e.form(),
+        input,
+        second,
+        na: e.frame_len(),
+        nb: e.second_len(),
+        no: e.output_len(),
+        reference,
+        call: Call::Table(e),
+    }
 }
 
-/// Direction-plus-field encode/decode through a frame field.
-macro_rules! direction {
-    ($kernel:literal, $form:literal, $field:expr, $second:ident, $nb:literal, $no:literal, $soa:ident, $aos:ident) => {
-        Case {
-            kernel: $kernel,
-            form: $form,
-            input: Input::Direction,
-            second: Second::$second,
-            na: 3,
-            nb: $nb,
-            no: $no,
-            reference: Reference::Field($field),
-            soa32: |bt, a, b, o| {
-                bt.$soa($field, arr(a), arr(b), arr_mut(o))
-                    .expect("lengths")
-            },
-            aos32: |bt, a, b, o| {
-                bt.$aos($field, chunks::<_, 3>(a), chunks(b), chunks_mut(o))
-                    .expect("lengths")
-            },
-            soa64: |bt, a, b, o| {
-                bt.$soa($field, arr(a), arr(b), arr_mut(o))
-                    .expect("lengths")
-            },
-            aos64: |bt, a, b, o| {
-                bt.$aos($field, chunks::<_, 3>(a), chunks(b), chunks_mut(o))
-                    .expect("lengths")
-            },
-        }
+fn direction(encode: bool, field: FrameField, form: &'static str) -> Case {
+    let (kernel, second, nb, no) = if encode {
+        ("encode", Second::Stokes, 4, 12)
+    } else {
+        ("decode", Second::S2l2, 12, 4)
     };
+    Case {
+        kernel,
+        form,
+        input: Input::Direction,
+        second,
+        na: 3,
+        nb,
+        no,
+        reference: Reference::Field(field),
+        call: Call::Direction { encode, field },
+    }
 }
 
-/// A frame field's frames.
-macro_rules! field {
-    ($form:literal, $field:expr) => {
-        Case {
-            kernel: "frame-field",
-            form: $form,
-            input: Input::Direction,
-            second: Second::None,
-            na: 3,
-            nb: 0,
-            no: 9,
-            reference: Reference::Field($field),
-            soa32: |bt, a, _, o| {
-                bt.frame_field_soa($field, arr(a), arr_mut(o))
-                    .expect("lengths")
-            },
-            aos32: |bt, a, _, o| {
-                bt.frame_field($field, chunks::<_, 3>(a), frame_out(o))
-                    .expect("lengths")
-            },
-            soa64: |bt, a, _, o| {
-                bt.frame_field_soa($field, arr(a), arr_mut(o))
-                    .expect("lengths")
-            },
-            aos64: |bt, a, _, o| {
-                bt.frame_field($field, chunks::<_, 3>(a), frame_out(o))
-                    .expect("lengths")
-            },
-        }
-    };
+fn field(form: &'static str, field: FrameField) -> Case {
+    Case {
+        kernel: "frame_field",
+        form,
+        input: Input::Direction,
+        second: Second::None,
+        na: 3,
+        nb: 0,
+        no: 9,
+        reference: Reference::Field(field),
+        call: Call::Field(field),
+    }
 }
 
 const GEO: Reference = Reference::Field(FrameField::Geodesic);
 const DUFF: Reference = Reference::Field(FrameField::Duff);
-const ORACLE: Reference = Reference::Oracle;
 
-/// Every case, in report order.
+/// Every case, in report order: the table's entries (the generator's order), then
+/// the typed API's direction-plus-field forms and frame fields.
 pub fn all() -> Vec<Case> {
-    vec![
-        two!(
-            "encode",
-            "quaternion",
-            Quaternion,
-            Stokes,
-            ORACLE,
-            4,
-            4,
-            12,
-            encode_quaternion_soa,
-            encode_quaternion
-        ),
-        two!(
-            "encode",
-            "theta-phi",
-            ThetaPhi,
-            Stokes,
-            ORACLE,
-            2,
-            4,
-            12,
-            encode_theta_phi_soa,
-            encode_theta_phi
-        ),
-        two!(
-            "encode",
-            "euler",
-            Euler,
-            Stokes,
-            ORACLE,
-            3,
-            4,
-            12,
-            encode_euler_soa,
-            encode_euler
-        ),
-        two!(
-            "encode",
-            "matrix",
-            Matrix,
-            Stokes,
-            ORACLE,
-            9,
-            4,
-            12,
-            encode_matrix_soa,
-            encode_matrix
-        ),
-        two!(
-            "encode",
-            "upper",
-            Upper,
-            Stokes,
-            GEO,
-            3,
-            4,
-            12,
-            encode_upper_soa,
-            encode_upper
-        ),
-        two!(
-            "encode",
-            "geodesic-lower",
-            Lower,
-            Stokes,
-            GEO,
-            3,
-            4,
-            12,
-            encode_geodesic_lower_soa,
-            encode_geodesic_lower
-        ),
-        two!(
-            "encode",
-            "duff-lower",
-            Lower,
-            Stokes,
-            DUFF,
-            3,
-            4,
-            12,
-            encode_duff_lower_soa,
-            encode_duff_lower
-        ),
-        direction!(
-            "encode",
-            "direction-geodesic",
+    let mut v: Vec<Case> = Entry::ALL.iter().copied().map(table).collect();
+    for encode in [true, false] {
+        v.push(direction(
+            encode,
             FrameField::Geodesic,
-            Stokes,
-            4,
-            12,
-            encode_direction_soa,
-            encode_direction
-        ),
-        direction!(
-            "encode",
-            "direction-duff",
-            FrameField::Duff,
-            Stokes,
-            4,
-            12,
-            encode_direction_soa,
-            encode_direction
-        ),
-        two!(
-            "decode",
-            "quaternion",
-            Quaternion,
-            S2l2,
-            ORACLE,
-            4,
-            12,
-            4,
-            decode_quaternion_soa,
-            decode_quaternion
-        ),
-        two!(
-            "decode",
-            "theta-phi",
-            ThetaPhi,
-            S2l2,
-            ORACLE,
-            2,
-            12,
-            4,
-            decode_theta_phi_soa,
-            decode_theta_phi
-        ),
-        two!(
-            "decode",
-            "euler",
-            Euler,
-            S2l2,
-            ORACLE,
-            3,
-            12,
-            4,
-            decode_euler_soa,
-            decode_euler
-        ),
-        two!(
-            "decode",
-            "matrix",
-            Matrix,
-            S2l2,
-            ORACLE,
-            9,
-            12,
-            4,
-            decode_matrix_soa,
-            decode_matrix
-        ),
-        two!(
-            "decode",
-            "upper",
-            Upper,
-            S2l2,
-            GEO,
-            3,
-            12,
-            4,
-            decode_upper_soa,
-            decode_upper
-        ),
-        two!(
-            "decode",
-            "geodesic-lower",
-            Lower,
-            S2l2,
-            GEO,
-            3,
-            12,
-            4,
-            decode_geodesic_lower_soa,
-            decode_geodesic_lower
-        ),
-        two!(
-            "decode",
-            "duff-lower",
-            Lower,
-            S2l2,
-            DUFF,
-            3,
-            12,
-            4,
-            decode_duff_lower_soa,
-            decode_duff_lower
-        ),
-        direction!(
-            "decode",
-            "direction-geodesic",
-            FrameField::Geodesic,
-            S2l2,
-            12,
-            4,
-            decode_direction_soa,
-            decode_direction
-        ),
-        direction!(
-            "decode",
-            "direction-duff",
-            FrameField::Duff,
-            S2l2,
-            12,
-            4,
-            decode_direction_soa,
-            decode_direction
-        ),
-        one!(
-            "sh2",
-            "quaternion",
-            Quaternion,
-            4,
-            10,
-            sh2_quaternion_soa,
-            sh2_quaternion,
-            sh2_out
-        ),
-        one!(
-            "sh2",
-            "theta-phi",
-            ThetaPhi,
-            2,
-            10,
-            sh2_theta_phi_soa,
-            sh2_theta_phi,
-            sh2_out
-        ),
-        one!(
-            "sh2",
-            "euler",
-            Euler,
-            3,
-            10,
-            sh2_euler_soa,
-            sh2_euler,
-            sh2_out
-        ),
-        one!(
-            "sh2",
-            "matrix",
-            Matrix,
-            9,
-            10,
-            sh2_matrix_soa,
-            sh2_matrix,
-            sh2_out
-        ),
-        one!(
-            "wigner-d2",
-            "quaternion",
-            Quaternion,
-            4,
-            50,
-            wigner_d2_quaternion_soa,
-            wigner_d2_quaternion,
-            d2_out
-        ),
-        one!(
-            "wigner-d2",
-            "euler",
-            Euler,
-            3,
-            50,
-            wigner_d2_euler_soa,
-            wigner_d2_euler,
-            d2_out
-        ),
-        one!(
-            "wigner-d2",
-            "matrix",
-            Matrix,
-            9,
-            50,
-            wigner_d2_matrix_soa,
-            wigner_d2_matrix,
-            d2_out
-        ),
-        field!("theta-phi", FrameField::ThetaPhi),
-        field!("geodesic", FrameField::Geodesic),
-        field!("duff", FrameField::Duff),
-    ]
+            "direction_geodesic",
+        ));
+        v.push(direction(encode, FrameField::Duff, "direction_duff"));
+    }
+    v.push(field("theta_phi", FrameField::ThetaPhi));
+    v.push(field("geodesic", FrameField::Geodesic));
+    v.push(field("duff", FrameField::Duff));
+    v
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn every_table_entry_is_a_case() {
+        let cases = all();
+        for &e in Entry::ALL {
+            let c = cases
+                .iter()
+                .find(|c| c.call == Call::Table(e))
+                .unwrap_or_else(|| panic!("{e} has no bench case"));
+            assert_eq!((c.kernel, c.form), (e.kernel(), e.form()));
+            assert_eq!(
+                (c.na, c.nb, c.no),
+                (e.frame_len(), e.second_len(), e.output_len())
+            );
+        }
+    }
 }

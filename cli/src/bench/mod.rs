@@ -37,8 +37,8 @@ kernel / floor. The error is the max abs error against the oracle vectors
   --json          print one JSON object {\"cpu\", \"threads\", \"results\": [...]}
   --quick         fewer samples (3 instead of 11)
   --sizes LIST    item counts instead of 4096,1000000
-  --only K[:F]    only kernel K (sh2, wigner-d2, encode, decode,
-                  frame-field), or only its form F
+  --only K[:F]    only kernel K (sh2, wigner_d2, encode, decode, frame,
+                  frame_field), or only its form F (names as printed)
   --threads T     split each call over T threads (rayon; default 1); the
                   floor's first pass runs the same way
   --level LEVEL   dispatch level: portable, avx2+fma or avx512 (default:
@@ -184,8 +184,9 @@ pub struct Result_ {
     pub ns_per_item: f64,
     /// Median ns per item of the floor.
     pub floor_ns_per_item: f64,
-    /// Max abs error against the reference (see [`oracle`]).
-    pub max_abs_error: f64,
+    /// Max abs error against the reference (see [`oracle`]); `None` where the case
+    /// has no reference yet.
+    pub max_abs_error: Option<f64>,
 }
 
 /// The whole run.
@@ -269,33 +270,36 @@ fn draw_b(second: Second, rng: &mut Rng) -> Vec<f64> {
             vec![1.0, d * p[0], d * p[1], d * p[2]]
         }
         Second::S2l2 => (0..12).map(|_| rng.sym()).collect(),
+        Second::Up => rng.unit().to_vec(),
     }
 }
 
 /// The numbers of one precision as the bench needs them.
 trait Prec: s2l2::Real + Send + Sync + 'static {
     const NAME: &'static str;
-    fn soa(c: &Case) -> cases::Soa<Self>;
-    fn aos(c: &Case) -> cases::Aos<Self>;
+    /// [`Case::soa32`] or [`Case::soa64`].
+    fn soa(c: &Case, bt: &Batch<Self>, a: &[&[Self]], b: &[&[Self]], o: &mut [&mut [Self]]);
+    /// [`Case::aos32`] or [`Case::aos64`].
+    fn aos(c: &Case, bt: &Batch<Self>, a: &[Self], b: &[Self], o: &mut [Self]);
 }
 
 impl Prec for f32 {
     const NAME: &'static str = "f32";
-    fn soa(c: &Case) -> cases::Soa<f32> {
-        c.soa32
+    fn soa(c: &Case, bt: &Batch<f32>, a: &[&[f32]], b: &[&[f32]], o: &mut [&mut [f32]]) {
+        c.soa32(bt, a, b, o);
     }
-    fn aos(c: &Case) -> cases::Aos<f32> {
-        c.aos32
+    fn aos(c: &Case, bt: &Batch<f32>, a: &[f32], b: &[f32], o: &mut [f32]) {
+        c.aos32(bt, a, b, o);
     }
 }
 
 impl Prec for f64 {
     const NAME: &'static str = "f64";
-    fn soa(c: &Case) -> cases::Soa<f64> {
-        c.soa64
+    fn soa(c: &Case, bt: &Batch<f64>, a: &[&[f64]], b: &[&[f64]], o: &mut [&mut [f64]]) {
+        c.soa64(bt, a, b, o);
     }
-    fn aos(c: &Case) -> cases::Aos<f64> {
-        c.aos64
+    fn aos(c: &Case, bt: &Batch<f64>, a: &[f64], b: &[f64], o: &mut [f64]) {
+        c.aos64(bt, a, b, o);
     }
 }
 
@@ -338,13 +342,13 @@ fn call<T: Prec>(case: &Case, bt: &Batch<T>, layout: &str, d: &Data<T>) -> Vec<T
         let a: Vec<&[T]> = d.a_soa.iter().map(Vec::as_slice).collect();
         let b: Vec<&[T]> = d.b_soa.iter().map(Vec::as_slice).collect();
         let mut om: Vec<&mut [T]> = o.iter_mut().map(Vec::as_mut_slice).collect();
-        T::soa(case)(bt, &a, &b, &mut om);
+        T::soa(case, bt, &a, &b, &mut om);
         (0..n * case.no)
             .map(|i| o[i % case.no][i / case.no])
             .collect()
     } else {
         let mut o = vec![zero; n * case.no];
-        T::aos(case)(bt, &d.a_aos, &d.b_aos, &mut o);
+        T::aos(case, bt, &d.a_aos, &d.b_aos, &mut o);
         o
     }
 }
@@ -467,23 +471,21 @@ fn measure<T: Prec>(
         };
         let (ns, floor) = if layout == "soa" {
             let mut o: Vec<Vec<T>> = (0..case.no).map(|_| vec![zero; n]).collect();
-            let f = T::soa(case);
             let mut om: Vec<&mut [T]> = o.iter_mut().map(Vec::as_mut_slice).collect();
             let mut fom: Vec<&mut [T]> = fo.iter_mut().map(Vec::as_mut_slice).collect();
             time_three(n, samples, |which| {
                 if which == 0 {
-                    f(&bt, &ka, &kb, &mut om);
+                    T::soa(case, &bt, &ka, &kb, &mut om);
                 } else {
                     floor(&mut fom, which);
                 }
             })
         } else {
             let mut o = vec![zero; n * case.no];
-            let f = T::aos(case);
             let mut fom: Vec<&mut [T]> = fo.iter_mut().map(Vec::as_mut_slice).collect();
             time_three(n, samples, |which| {
                 if which == 0 {
-                    f(&bt, &d.a_aos, &d.b_aos, &mut o);
+                    T::aos(case, &bt, &d.a_aos, &d.b_aos, &mut o);
                 } else {
                     floor(&mut fom, which);
                 }
@@ -497,7 +499,7 @@ fn measure<T: Prec>(
             n,
             ns_per_item: ns,
             floor_ns_per_item: floor,
-            max_abs_error: max_error::<T>(case, layout, &rows, level),
+            max_abs_error: (!rows.is_empty()).then(|| max_error::<T>(case, layout, &rows, level)),
         });
     }
     Ok(())
@@ -611,7 +613,7 @@ pub fn json(r: &Report) -> String {
             num(x.ns_per_item),
             num(x.floor_ns_per_item),
             num(x.ns_per_item / x.floor_ns_per_item),
-            num(x.max_abs_error)
+            x.max_abs_error.map_or("null".into(), num)
         ));
     }
     s.push_str("\n]");
@@ -651,7 +653,7 @@ pub fn table(r: &Report) -> String {
     }
     for x in &r.results {
         s.push_str(&format!(
-            "{:<11} {:<19} {:<4} {:<4} {:>8} {:>10.3} {:>10.3} {:>6.2} {:>10.2e}\n",
+            "{:<11} {:<19} {:<4} {:<4} {:>8} {:>10.3} {:>10.3} {:>6.2} {:>10}\n",
             x.kernel,
             x.form,
             x.precision,
@@ -660,7 +662,7 @@ pub fn table(r: &Report) -> String {
             x.ns_per_item,
             x.floor_ns_per_item,
             x.ns_per_item / x.floor_ns_per_item,
-            x.max_abs_error
+            x.max_abs_error.map_or("—".into(), |e| format!("{e:.2e}"))
         ));
     }
     for x in &r.scaling {
@@ -742,7 +744,7 @@ mod tests {
             assert!((x.kernel, x.form, x.n) == ("encode", "quaternion", 64));
             assert!(x.ns_per_item > 0.0 && x.floor_ns_per_item > 0.0);
             let budget = if x.precision == "f32" { 1e-6 } else { 1e-14 };
-            assert!(x.max_abs_error < budget, "{x:?}");
+            assert!(x.max_abs_error.is_some_and(|e| e < budget), "{x:?}");
         }
         let text = json(&r);
         let x = &r.results[0];

@@ -2,7 +2,7 @@
 //! files in `tests/data` (`tests/reference/oracle.py`: Goldberg's and Wigner's
 //! general sums in mpmath, not the closed forms under test).
 //!
-//! - `sh2`, `wigner-d2` in the four frame forms: the oracle rows themselves.
+//! - `sh2`, `wigner_d2` in the four frame forms: the oracle rows themselves.
 //! - `encode`/`decode` in those forms: Eq. 8 applied to the oracle ₂Y₂ₘ rows of
 //!   the same form (`r = √(4π/5) conj(Y) (s1 + i s2)`, for the fixed Stokes vector
 //!   [`STOKES`]), and decoding that `r` back to [`STOKES`].
@@ -146,7 +146,7 @@ pub fn rows(case: &Case) -> Result<Vec<Row>, String> {
     match case.reference {
         Reference::Oracle => {
             let (form, n_in) = form_file(case.input);
-            let kernel = if case.kernel == "wigner-d2" {
+            let kernel = if case.kernel == "wigner_d2" {
                 "wigner_d2"
             } else {
                 "sh2"
@@ -158,13 +158,14 @@ pub fn rows(case: &Case) -> Result<Vec<Row>, String> {
                     x
                 };
                 let (b, o) = match case.second {
-                    Second::None => (vec![], y),
+                    Second::None | Second::Up => (vec![], y),
                     Second::Stokes => (STOKES.to_vec(), encode_from_y(&y)),
                     Second::S2l2 => (encode_from_y(&y), STOKES.to_vec()),
                 };
                 out.push(Row { a, b, out: o });
             }
         }
+        Reference::None => {}
         Reference::Field(field) => {
             for (x, y) in load("sh2_theta_phi", 2)? {
                 let (theta, phi) = (x[0], x[1]);
@@ -191,7 +192,7 @@ pub fn rows(case: &Case) -> Result<Vec<Row>, String> {
                     })
                     .collect();
                 let (b, o) = match case.second {
-                    Second::None => (vec![], f.iter().flatten().copied().collect()),
+                    Second::None | Second::Up => (vec![], f.iter().flatten().copied().collect()),
                     Second::Stokes => (STOKES.to_vec(), encode_from_y(&yf)),
                     Second::S2l2 => (encode_from_y(&yf), STOKES.to_vec()),
                 };
