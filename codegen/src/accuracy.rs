@@ -191,13 +191,42 @@ fn sqrt_field_cases(data: &Path, f: Form) -> Result<Vec<Case>, String> {
     Ok(out)
 }
 
-/// Max absolute difference.
-pub fn max_abs_diff(a: &[f64], b: &[f64]) -> f64 {
-    assert_eq!(a.len(), b.len(), "s2l2-codegen: output lengths differ");
-    a.iter()
-        .zip(b)
-        .map(|(x, y)| (x - y).abs())
-        .fold(0.0, f64::max)
+/// Error of a computed number against its reference, in units of `unit` (> 0):
+/// `|computed − reference| / unit` where both are finite; 0 where they are the
+/// same non-finite value (both NaN, or the same infinity); `+∞` otherwise (NaN or
+/// ±∞ where the reference is finite, a finite number where the reference is NaN
+/// or ±∞, NaN against ±∞). Never NaN, so a NaN output cannot score as no error.
+pub fn err(computed: f64, reference: f64, unit: f64) -> f64 {
+    if computed.is_finite() && reference.is_finite() {
+        (computed - reference).abs() / unit
+    } else if computed == reference || (computed.is_nan() && reference.is_nan()) {
+        0.0
+    } else {
+        f64::INFINITY
+    }
+}
+
+/// The larger of two errors; NaN if either is NaN (`f64::max` would drop it).
+pub fn worst(a: f64, b: f64) -> f64 {
+    if a.is_nan() || b.is_nan() {
+        f64::NAN
+    } else {
+        a.max(b)
+    }
+}
+
+/// Max [`err`] over the components (0 for none); the lengths must agree.
+pub fn max_err(computed: &[f64], reference: &[f64], unit: f64) -> f64 {
+    assert_eq!(
+        computed.len(),
+        reference.len(),
+        "s2l2-codegen: output lengths differ"
+    );
+    computed
+        .iter()
+        .zip(reference)
+        .map(|(&c, &r)| err(c, r, unit))
+        .fold(0.0, worst)
 }
 
 /// The measured error of one kernel program.
@@ -235,24 +264,46 @@ pub fn f32_underflow_allowed(f: Form) -> bool {
 /// The f32 error of a program on `cases`: `(max ulps, skipped, non-finite)`
 /// (see [`Measured`]).
 pub fn f32_error(kp: &KernelProgram, cases: &[Case]) -> (f64, usize, usize) {
-    let s = scale(kp.kernel);
-    let mut worst: f64 = 0.0;
-    let (mut skipped, mut nonfinite) = (0, 0);
-    for c in cases {
+    let rows = cases.iter().map(|c| {
         let x32: Vec<f64> = c.input.iter().map(|&x| x as f32 as f64).collect();
-        let want = interp::eval_f64(&kp.program, &x32);
+        (
+            interp::eval_f32(&kp.program, &x32),
+            interp::eval_f64(&kp.program, &x32),
+        )
+    });
+    f32_ulps(scale(kp.kernel), rows)
+}
+
+/// The f32 metric of [`f32_error`] on `(f32 output, f64 output at the same
+/// f32-rounded input)` rows of a kernel of output scale `scale`: rows whose f64
+/// output is not finite are skipped, rows whose f32 output is not (with a finite
+/// f64 one) are counted as non-finite, the others give the max [`max_err`] in f32
+/// ulps of `scale`.
+pub fn f32_ulps(
+    scale: f64,
+    rows: impl IntoIterator<Item = (Vec<f64>, Vec<f64>)>,
+) -> (f64, usize, usize) {
+    let mut ulps: f64 = 0.0;
+    let (mut skipped, mut nonfinite) = (0, 0);
+    for (got, want) in rows {
         if !want.iter().all(|x| x.is_finite()) {
             skipped += 1;
-            continue;
-        }
-        let got = interp::eval_f32(&kp.program, &x32);
-        if !got.iter().all(|x| x.is_finite()) {
+        } else if !got.iter().all(|x| x.is_finite()) {
             nonfinite += 1;
-            continue;
+        } else {
+            ulps = worst(ulps, max_err(&got, &want, f32::EPSILON as f64 * scale));
         }
-        worst = worst.max(max_abs_diff(&got, &want) / (f32::EPSILON as f64 * s));
     }
-    (worst, skipped, nonfinite)
+    (ulps, skipped, nonfinite)
+}
+
+/// The f64 metric of [`measure_program`] on `(output, oracle)` rows of a kernel of
+/// output scale `scale`: the max [`max_err`] in ulps of `scale`, `None` without
+/// rows (a form without oracle).
+pub fn f64_ulps(scale: f64, rows: impl IntoIterator<Item = (Vec<f64>, Vec<f64>)>) -> Option<f64> {
+    rows.into_iter()
+        .map(|(got, want)| max_err(&got, &want, f64::EPSILON * scale))
+        .reduce(worst)
 }
 
 /// Measures every kernel program of `v` on the oracle vectors in `data`
@@ -268,16 +319,13 @@ pub fn measure(v: &Verified, data: &Path) -> Result<Vec<Measured>, String> {
 /// oracle vectors in `data`.
 pub fn measure_program(v: &Verified, data: &Path, kp: &KernelProgram) -> Result<Measured, String> {
     let cases = cases(v, data, kp.kernel, kp.form)?;
-    let s = scale(kp.kernel);
-    let mut f64_ulps = None;
-    for c in &cases {
-        if let Some(o) = &c.oracle {
-            let got = interp::eval_f64(&kp.program, &c.input);
-            let e = max_abs_diff(&got, o) / (f64::EPSILON * s);
-            let e = if e.is_nan() { f64::INFINITY } else { e };
-            f64_ulps = Some(f64_ulps.unwrap_or(0.0f64).max(e));
-        }
-    }
+    let f64_ulps = f64_ulps(
+        scale(kp.kernel),
+        cases.iter().filter_map(|c| {
+            let o = c.oracle.clone()?;
+            Some((interp::eval_f64(&kp.program, &c.input), o))
+        }),
+    );
     let (f32_ulps, f32_skipped, f32_nonfinite) = f32_error(kp, &cases);
     Ok(Measured {
         name: kp.fn_name(),
@@ -312,4 +360,88 @@ pub fn over_budget(m: &[Measured]) -> Vec<String> {
             )
         })
         .collect()
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The f64 ₂Y₂ₘ quaternion oracle rows as `(output, oracle)` pairs with the
+    /// output equal to the oracle, so that only the mutation scores.
+    fn exact_rows() -> Vec<(Vec<f64>, Vec<f64>)> {
+        let data = Path::new(env!("CARGO_MANIFEST_DIR")).join("../tests/data");
+        let rows = load(&data, "sh2_quaternion", 4).unwrap();
+        assert!(rows.len() > 10);
+        rows.into_iter().map(|(_, _, y)| (y.clone(), y)).collect()
+    }
+
+    /// Whether the harness (`within_budget` on the f64 and f32 metrics) passes
+    /// rows, used as both the f64 rows against the oracle and the f32 rows
+    /// against f64, one at a time.
+    fn passes(rows: &[(Vec<f64>, Vec<f64>)], f64_rows: bool) -> bool {
+        let s = scale(Kernel::Sh2);
+        let exact = exact_rows();
+        let (r64, r32) = if f64_rows {
+            (rows, &exact[..])
+        } else {
+            (&exact[..], rows)
+        };
+        let (f32_ulps, f32_skipped, f32_nonfinite) = f32_ulps(s, r32.iter().cloned());
+        within_budget(&Measured {
+            name: "sh2_quaternion".into(),
+            kernel: Kernel::Sh2,
+            form: Form::Quaternion,
+            rows: rows.len(),
+            f64_ulps: f64_ulps(s, r64.iter().cloned()),
+            f32_ulps,
+            f32_skipped,
+            f32_nonfinite,
+        })
+    }
+
+    /// `exact_rows` with component 3 of row 5 replaced by `f(oracle, unit)`
+    /// (`unit`: one ulp of the output scale in the precision of the check).
+    fn mutated(f: impl Fn(f64, f64) -> f64, unit: f64) -> Vec<(Vec<f64>, Vec<f64>)> {
+        let mut rows = exact_rows();
+        let y = rows[5].1[3];
+        rows[5].0[3] = f(y, unit * scale(Kernel::Sh2));
+        rows
+    }
+
+    #[test]
+    fn the_budget_check_fails_on_one_nan_or_10_ulps_row() {
+        for (f64_rows, unit) in [(true, f64::EPSILON), (false, f32::EPSILON as f64)] {
+            assert!(passes(&exact_rows(), f64_rows));
+            assert!(passes(&mutated(|y, u| y + 2.0 * u, unit), f64_rows));
+            assert!(!passes(&mutated(|y, u| y + 10.0 * u, unit), f64_rows));
+            assert!(!passes(&mutated(|y, u| y - 10.0 * u, unit), f64_rows));
+            assert!(!passes(&mutated(|_, _| f64::NAN, unit), f64_rows));
+        }
+        // An infinite f64 output is an infinite error.
+        assert!(!passes(&mutated(|_, _| f64::INFINITY, f64::EPSILON), true));
+    }
+
+    #[test]
+    fn err_is_infinite_where_exactly_one_side_is_not_finite() {
+        let (nan, inf) = (f64::NAN, f64::INFINITY);
+        assert_eq!(err(1.5, 1.0, 0.25), 2.0);
+        assert_eq!(err(nan, nan, 1.0), 0.0);
+        assert_eq!(err(inf, inf, 1.0), 0.0);
+        assert_eq!(err(-inf, -inf, 1.0), 0.0);
+        for (c, r) in [
+            (nan, 1.0),
+            (1.0, nan),
+            (inf, 1.0),
+            (1.0, -inf),
+            (inf, -inf),
+            (nan, inf),
+            (-inf, nan),
+        ] {
+            assert_eq!(err(c, r, 1.0), inf, "{c} vs {r}");
+        }
+        assert!(worst(nan, 1.0).is_nan() && worst(1.0, nan).is_nan());
+        assert_eq!(worst(1.0, 2.0), 2.0);
+        assert_eq!(max_err(&[1.0, nan, 1.0], &[1.0, 0.0, 1.0], 1.0), inf);
+        assert_eq!(max_err(&[], &[], 1.0), 0.0);
+    }
 }

@@ -133,12 +133,7 @@ fn parse_driver_output(s: &Suite, text: &str) -> Results {
 }
 
 fn ulps(a: &[f64], b: &[f64], eps: f64, scale: f64) -> f64 {
-    let e = accuracy::max_abs_diff(a, b) / (eps * scale);
-    if e.is_nan() {
-        f64::INFINITY
-    } else {
-        e
-    }
+    accuracy::max_err(a, b, eps * scale)
 }
 
 /// Checks a language's results against the budgets and the interpreter.
@@ -172,13 +167,13 @@ fn assess(
             match &c.oracle {
                 Some(o) => {
                     oracle = true;
-                    w64 = w64.max(ulps(o64, o, f64eps, scale));
+                    w64 = accuracy::worst(w64, ulps(o64, o, f64eps, scale));
                 }
-                None if finite(&i64) => w64 = w64.max(ulps(o64, &i64, f64eps, scale)),
+                None if finite(&i64) => w64 = accuracy::worst(w64, ulps(o64, &i64, f64eps, scale)),
                 None => {}
             }
             if finite(&i64) {
-                d64 = d64.max(ulps(o64, &i64, f64eps, scale));
+                d64 = accuracy::worst(d64, ulps(o64, &i64, f64eps, scale));
             }
             if exact {
                 let same = |a: &[f64], b: &[f64]| {
@@ -197,8 +192,8 @@ fn assess(
                     nonfinite += 1;
                     continue;
                 }
-                w32 = w32.max(ulps(o32, o64r, e32, scale));
-                d32 = d32.max(ulps(o32, &i32v, e32, scale));
+                w32 = accuracy::worst(w32, ulps(o32, o64r, e32, scale));
+                d32 = accuracy::worst(d32, ulps(o32, &i32v, e32, scale));
             }
         }
         println!(
@@ -931,4 +926,50 @@ fn glsl_compiles_with_glslang_where_present() {
         .arg("-o")
         .arg(dir.join("k.spv")));
     std::fs::remove_dir_all(&dir).ok();
+}
+
+/// The interpreter's own results, laid out as a driver's.
+fn interpreter_results(s: &Suite) -> Results {
+    s.kps
+        .iter()
+        .zip(&s.cases)
+        .map(|(kp, cases)| {
+            cases
+                .iter()
+                .map(|c| {
+                    let x32 = round32(&c.input);
+                    [
+                        interp::eval_f64(&kp.program, &c.input),
+                        interp::eval_f64(&kp.program, &x32),
+                        interp::eval_f32(&kp.program, &x32),
+                    ]
+                })
+                .collect()
+        })
+        .collect()
+}
+
+#[test]
+fn assess_fails_on_one_nan_or_10_ulps_row() {
+    let s = suite();
+    let good = interpreter_results(s);
+    assess("interpreter", s, &good, true, &kernel_budget);
+    // A kernel with an oracle (so that the f64 column is against it), row 3, output 1.
+    let i = s.cases.iter().position(|c| c[0].oracle.is_some()).unwrap();
+    let unit = accuracy::scale(s.kps[i].kernel);
+    for (variant, eps) in [(0, f64::EPSILON), (2, f32::EPSILON as f64)] {
+        for nan in [true, false] {
+            let mut r = good.clone();
+            let x = &mut r[i][3][variant][1];
+            *x = if nan {
+                f64::NAN
+            } else {
+                *x + 10.0 * eps * unit
+            };
+            let run = std::panic::catch_unwind(|| {
+                assess("mutated", s, &r, false, &kernel_budget);
+            });
+            assert!(run.is_err(), "variant {variant}, NaN {nan}: passed");
+        }
+    }
 }
