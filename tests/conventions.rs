@@ -6,8 +6,9 @@
 #![allow(clippy::needless_range_loop)] // index notation mirrors the formulas
 
 mod common;
-use common::peer_rows;
+use common::{peer_rows, worst};
 
+use approx::abs_diff_eq;
 use glam::{DMat3, DQuat, DVec3};
 use num_complex::Complex;
 use s2l2::{sh2, wigner};
@@ -66,10 +67,10 @@ fn boyle_spherical_d_is_our_conjugate_and_sylm_is_ours() {
             for j in 0..5 {
                 let k = 4 + 2 * (5 * i + j);
                 let boyle = C::new(v[k], v[k + 1]);
-                max.0 = max.0.max((boyle - d[i][j].conj()).norm());
+                max.0 = worst(max.0, (boyle - d[i][j].conj()).norm());
             }
             let k = 54 + 2 * i;
-            max.1 = max.1.max((C::new(v[k], v[k + 1]) - y[i]).norm());
+            max.1 = worst(max.1, (C::new(v[k], v[k + 1]) - y[i]).norm());
         }
         assert!(max.0 < 3e-15 && max.1 < 3e-15, "{class}: {max:?}");
     }
@@ -101,13 +102,16 @@ fn mitsuba_rotate_stokes_basis_is_our_spin_law() {
         for i in 0..2 {
             for j in 0..2 {
                 assert!(
-                    (m(i + 1, j + 1) - ours[i][j]).abs() < 2e-6,
+                    abs_diff_eq!(m(i + 1, j + 1), ours[i][j], epsilon = 2e-6),
                     "{class}: {:?} vs {ours:?}",
                     m(i + 1, j + 1)
                 );
             }
         }
-        assert!((m(0, 0) - 1.0).abs() < 1e-6 && (m(3, 3) - 1.0).abs() < 1e-6);
+        assert!(
+            abs_diff_eq!(m(0, 0), 1.0, epsilon = 1e-6)
+                && abs_diff_eq!(m(3, 3), 1.0, epsilon = 1e-6)
+        );
     }
 }
 
@@ -123,7 +127,7 @@ fn mitsuba_rotator_is_the_spin_law_matrix() {
         for i in 0..2 {
             for j in 0..2 {
                 assert!(
-                    (m(i + 1, j + 1) - ours[i][j]).abs() < 2e-6,
+                    abs_diff_eq!(m(i + 1, j + 1), ours[i][j], epsilon = 2e-6),
                     "{class} θ = {theta}"
                 );
             }

@@ -8,6 +8,7 @@
 use glam::{DVec3, Vec3};
 use proptest::prelude::*;
 use s2l2::FrameField;
+use s2l2_codegen::accuracy::{err, worst};
 
 // The library's own emission of every frame form (`s2l2::raw`, `kernels!(… frame(…))`).
 use s2l2::raw::{f32 as f32k, f64 as f64k};
@@ -16,11 +17,13 @@ fn cols64(f: glam::DMat3) -> [[f64; 3]; 3] {
     [f.x_axis.into(), f.y_axis.into(), f.z_axis.into()]
 }
 
+/// Max abs difference of a kernel's frame `a` from the field's `b` (NaN-proof: see
+/// `s2l2_codegen::accuracy::err`).
 fn max_diff<const N: usize, T: Into<f64> + Copy>(a: [[T; N]; 3], b: [[T; N]; 3]) -> f64 {
     let mut m = 0.0f64;
     for c in 0..3 {
         for r in 0..N {
-            m = m.max((a[c][r].into() - b[c][r].into()).abs());
+            m = worst(m, err(a[c][r].into(), b[c][r].into(), 1.0));
         }
     }
     m
@@ -181,4 +184,33 @@ fn hard_directions() {
         f32_pole,
         [[1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, -1.0]]
     );
+}
+
+/// The metric of every check above fails on one NaN entry and on one entry off by
+/// twice the tolerance (10 ulps is within these tolerances of 2–4e-15 at |x| ≤ 1).
+#[test]
+fn max_diff_fails_on_one_nan_or_one_entry_off() {
+    // The checks' comparison, `d <= tol` (false for NaN).
+    let within = |d: f64, tol: f64| d <= tol;
+    let w = unit(2.0, 0.7);
+    let want = cols64(FrameField::Duff.frame(w));
+    let got = f64k::frame_duff_lower(w.to_array());
+    assert!(max_diff(got, want) <= 2e-15);
+    for bad in [f64::NAN, f64::INFINITY, got[1][0] + 4e-15] {
+        let mut k = got;
+        k[1][0] = bad;
+        assert!(!within(max_diff(k, want), 2e-15), "{bad}");
+    }
+    let mut f32_got = f32k::frame_duff_lower(w.as_vec3().to_array());
+    let f32_want = {
+        let m = FrameField::Duff.frame(w.as_vec3());
+        [
+            m.x_axis.to_array(),
+            m.y_axis.to_array(),
+            m.z_axis.to_array(),
+        ]
+    };
+    assert!(max_diff(f32_got, f32_want) <= 6e-7);
+    f32_got[2][1] = f32::NAN;
+    assert!(!within(max_diff(f32_got, f32_want), 6e-7));
 }

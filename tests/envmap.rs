@@ -2,6 +2,10 @@
 //! sensor), spec strings, the frame convention, resampling (S2L2 against the literal
 //! encode–interpolate–decode, identity, against the analytic Rayleigh sky, S2L2 vs naive).
 
+mod common;
+use common::{cross, dot, err, worst};
+
+use approx::abs_diff_eq;
 use s2l2::envmap::mapping::{cube_face, travel, Camera, Dir, MapSpec, Mapping};
 use s2l2::envmap::resample::{resample, Filter, Method, Options};
 use s2l2::envmap::sky::Field;
@@ -9,16 +13,8 @@ use s2l2::envmap::EnvMap;
 use s2l2::representation as rep;
 use s2l2::FrameField;
 
-fn dot(a: Dir, b: Dir) -> f64 {
-    a[0] * b[0] + a[1] * b[1] + a[2] * b[2]
-}
-
 fn angle(a: Dir, b: Dir) -> f64 {
-    let c = [
-        a[1] * b[2] - a[2] * b[1],
-        a[2] * b[0] - a[0] * b[2],
-        a[0] * b[1] - a[1] * b[0],
-    ];
+    let c = cross(a, b);
     dot(c, c).sqrt().atan2(dot(a, b))
 }
 
@@ -90,7 +86,10 @@ fn pixel_to_direction_to_pixel() {
                 let Some(d) = m.texel_direction(w, h, i, j) else {
                     continue;
                 };
-                assert!((dot(d, d) - 1.0).abs() < 1e-14, "{m:?}: |d| at ({i}, {j})");
+                assert!(
+                    abs_diff_eq!(dot(d, d), 1.0, epsilon = 1e-14),
+                    "{m:?}: |d| at ({i}, {j})"
+                );
                 let p = m
                     .pixel(w, h, d)
                     .unwrap_or_else(|| panic!("{m:?} ({i},{j}) not covered"));
@@ -166,7 +165,7 @@ fn hard_cases_of_the_mappings() {
             "{q:?}"
         );
         assert!(
-            (u + dx / r).abs() < e && (v - dy / r).abs() < e,
+            abs_diff_eq!(u, -dx / r, epsilon = e) && abs_diff_eq!(v, dy / r, epsilon = e),
             "({dx}, {dy}) -> {q:?}"
         );
     }
@@ -231,7 +230,7 @@ fn cube_faces_edges_and_corners() {
     let ups = [2, 2, 2, 2, 1, 1].map(|i| i);
     for (k, a) in axes.iter().enumerate() {
         let up = s2l2::envmap::mapping::cube_face_up(k);
-        assert!(dot(up, *a).abs() < 1e-15 && up[ups[k]].abs() == 1.0);
+        assert!(abs_diff_eq!(dot(up, *a), 0.0, epsilon = 1e-15) && up[ups[k]].abs() == 1.0);
         let cam = Mapping::Perspective(Camera {
             forward: *a,
             up,
@@ -246,7 +245,10 @@ fn cube_faces_edges_and_corners() {
                 let f_cam = FrameField::Perspective { up }.columns(travel(d_cube));
                 for c in 0..3 {
                     for r in 0..3 {
-                        assert!((f_cube[c][r] - f_cam[c][r]).abs() < 1e-14, "face {k}");
+                        assert!(
+                            abs_diff_eq!(f_cube[c][r], f_cam[c][r], epsilon = 1e-14),
+                            "face {k}"
+                        );
                     }
                 }
             }
@@ -310,7 +312,7 @@ fn spec_strings_parse_and_display() {
     let FrameField::Perspective { up } = p.field else {
         panic!()
     };
-    assert!(dot(up, [1.0, 0.0, 1.0]).abs() < 1e-15 && up[2] > 0.0);
+    assert!(abs_diff_eq!(dot(up, [1.0, 0.0, 1.0]), 0.0, epsilon = 1e-15) && up[2] > 0.0);
     for bad in [
         "",
         "sphere",
@@ -383,15 +385,21 @@ fn rayleigh_sky_is_physical_and_frame_free() {
         ] {
             let frame = field.columns(travel(d));
             let s = f.stokes_in(d, frame, 1.0);
-            assert!((s[0] - (1.0 + cg * cg)).abs() < 1e-12);
+            assert!(abs_diff_eq!(s[0], 1.0 + cg * cg, epsilon = 1e-12));
             let dolp = s[1].hypot(s[2]) / s[0];
             let want = (1.0 - cg * cg) / (1.0 + cg * cg);
-            assert!((dolp - want).abs() < 1e-12, "{d:?}: {dolp} vs {want}");
+            assert!(
+                abs_diff_eq!(dolp, want, epsilon = 1e-12),
+                "{d:?}: {dolp} vs {want}"
+            );
             // The E-field (angle χ with e^{2iχ} = (s1 + i s2)/|·|) is ⟂ the sun and d.
             if dolp > 1e-6 {
                 let chi = 0.5 * s[2].atan2(s[1]);
                 let e: Dir = [0, 1, 2].map(|k| chi.cos() * frame[0][k] + chi.sin() * frame[1][k]);
-                assert!(dot(e, sun).abs() < 1e-9 && dot(e, d).abs() < 1e-12);
+                assert!(
+                    abs_diff_eq!(dot(e, sun), 0.0, epsilon = 1e-9)
+                        && abs_diff_eq!(dot(e, d), 0.0, epsilon = 1e-12)
+                );
             }
             // Frame-free: the same S2L2 vector in every field.
             let r = rep::encode_direction(glam::DVec3::from(travel(d)), field, s);
@@ -412,7 +420,7 @@ fn rayleigh_sky_is_physical_and_frame_free() {
         &MapSpec::standard(Mapping::Equirect),
         1.0,
     );
-    assert!((h[1].hypot(h[2]) - h[0]).abs() < 1e-15);
+    assert!(abs_diff_eq!(h[1].hypot(h[2]), h[0], epsilon = 1e-15));
 }
 
 fn opts(method: Method, filter: Filter) -> Options {
@@ -424,7 +432,9 @@ fn opts(method: Method, filter: Filter) -> Options {
     }
 }
 
-/// Max S2L2-space error (Euclidean in Stokes space, = the S2L2 distance) against `field`.
+/// Max and mean S2L2-space error (Euclidean in Stokes space, = the S2L2 distance; a
+/// non-finite component where the field's is finite, or the converse, is an infinite
+/// error) against `field`, and the number of texels.
 fn errors(map: &EnvMap, field: &Field, mask: impl Fn(Dir) -> bool) -> (f64, f64, usize) {
     let (w, h) = (map.image.width(), map.image.height());
     let (mut max, mut sum, mut n) = (0.0f64, 0.0, 0);
@@ -439,10 +449,10 @@ fn errors(map: &EnvMap, field: &Field, mask: impl Fn(Dir) -> bool) -> (f64, f64,
             let t = field.stokes(d, &map.spec, 1.0);
             let s = map.image.get(i, j, 0);
             let e = (0..4)
-                .map(|k| (f64::from(s[k]) - t[k]).powi(2))
+                .map(|k| err(f64::from(s[k]), t[k], 1.0).powi(2))
                 .sum::<f64>()
                 .sqrt();
-            max = max.max(e);
+            max = worst(max, e);
             sum += e;
             n += 1;
         }
@@ -502,7 +512,7 @@ fn s2l2_resampling_is_encode_interpolate_decode() {
                 let got = out.image.get(i, j, 0);
                 for k in 0..4 {
                     assert!(
-                        (f64::from(got[k]) - want[k]).abs() < 2e-5,
+                        abs_diff_eq!(f64::from(got[k]), want[k], epsilon = 2e-5),
                         "{to}: ({i},{j}) {got:?} vs {want:?}"
                     );
                 }
@@ -527,7 +537,7 @@ fn resampling_to_the_same_mapping_is_the_identity() {
                 let out = resample(&src, spec, w, h, opts(method, filter), None).unwrap();
                 for (a, b) in out.image.data().iter().zip(src.image.data()) {
                     assert!(
-                        (a - b).abs() < 2e-6,
+                        abs_diff_eq!(a, b, epsilon = 2e-6),
                         "{m:?} {method:?} {filter:?}: {a} vs {b}"
                     );
                 }

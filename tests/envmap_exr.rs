@@ -3,7 +3,11 @@
 //! there by Mitsuba's own EXR reader), and on malformed files.
 #![cfg(feature = "exr")]
 
+use approx::abs_diff_eq;
 use std::path::{Path, PathBuf};
+
+mod common;
+use common::{cross, dot};
 
 use exr::prelude::{
     AnyChannel, AnyChannels, AttributeValue, Encoding, FlatSamples, Image, Layer, LayerAttributes,
@@ -108,18 +112,6 @@ fn pixels() -> Vec<Pixel> {
             stokes: std::array::from_fn(|k| std::array::from_fn(|c| v[9 + 3 * k + c] as f32)),
         })
         .collect()
-}
-
-fn cross(a: [f64; 3], b: [f64; 3]) -> [f64; 3] {
-    [
-        a[1] * b[2] - a[2] * b[1],
-        a[2] * b[0] - a[0] * b[2],
-        a[0] * b[1] - a[1] * b[0],
-    ]
-}
-
-fn dot(a: [f64; 3], b: [f64; 3]) -> f64 {
-    a[0] * b[0] + a[1] * b[1] + a[2] * b[2]
 }
 
 /// Angle of the line `e` (perpendicular to the frame's third axis) in the frame's (x̂, ŷ)
@@ -259,7 +251,7 @@ fn polarizer_aolp_matches_in_the_perspective_frame_at_minus_d() {
             assert!(dolp > 0.999 && s[3].abs() < 1e-6 * s[0], "{dolp}");
             let got = aolp_deg(s[1], s[2]);
             let err = angle_diff(got, expected);
-            worst = worst.max(err);
+            worst = common::worst(worst, err);
             assert!(
                 err < TOL_DEG,
                 "{} ({}, {}) c{c}: AoLP {got} vs {expected}",
@@ -687,7 +679,7 @@ fn mitsuba_pixel_rays_are_the_pinhole_formula() {
         let norm = dot(d, d).sqrt();
         for i in 0..3 {
             assert!(
-                (d[i] / norm - p.d[i]).abs() < 1e-6,
+                abs_diff_eq!(d[i] / norm, p.d[i], epsilon = 1e-6),
                 "{} ({}, {}): {:?} vs {:?}",
                 p.view,
                 p.x,
@@ -756,9 +748,9 @@ fn mitsuba_view_a_resampled_into_view_b_matches_the_view_b_render() {
                 let got = out.image.get(p.x, p.y, c).map(f64::from);
                 let want = b.get(p.x, p.y, c).map(f64::from);
                 let err = angle_diff(aolp_deg(got[1], got[2]), aolp_deg(want[1], want[2]));
-                worst_aolp = worst_aolp.max(err);
+                worst_aolp = common::worst(worst_aolp, err);
                 let dolp = got[1].hypot(got[2]) / got[0];
-                worst_dolp = worst_dolp.max((dolp - 1.0).abs());
+                worst_dolp = common::worst(worst_dolp, common::err(dolp, 1.0, 1.0));
             }
             n += 1;
         }

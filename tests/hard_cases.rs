@@ -1,6 +1,7 @@
 //! Hard inputs: non-finite values, zero and non-normalized quaternions,
 //! non-orthonormal matrices, signed zeros, subnormals, huge angles.
 
+use approx::abs_diff_eq;
 use glam::{DMat3, DQuat};
 use s2l2::{sh2, wigner};
 
@@ -129,11 +130,11 @@ fn huge_angles_stay_on_the_sphere() {
     let want = 5.0 / (4.0 * std::f64::consts::PI);
     for x in [1e6, 1e15, -1e15, 1e300] {
         let s: f64 = sh2::euler(x, x, x).iter().map(|y| y.norm_sqr()).sum();
-        assert!((s - want).abs() < 1e-15, "{x}");
+        assert!(abs_diff_eq!(s, want, epsilon = 1e-15), "{x}");
     }
     let s: f32 = sh2::euler(1e15_f32, 3.0, -1e15)
         .iter()
         .map(|y| y.norm_sqr())
         .sum();
-    assert!((s - 0.397_887_36).abs() < 1e-6);
+    assert!(abs_diff_eq!(s, 0.397_887_36, epsilon = 1e-6));
 }

@@ -1,6 +1,7 @@
 //! The identities of Appendix C and of the Wigner representation, numerically
 //! (the generator proves them exactly; these check the emitted f64/f32 code).
 
+use approx::abs_diff_eq;
 use glam::{DMat3, DQuat};
 use num_complex::Complex;
 use proptest::prelude::*;
@@ -86,9 +87,9 @@ proptest! {
     fn sum_of_squares(q in quat(), theta in 0.0..std::f64::consts::PI, phi in -7.0..7.0f64) {
         let want = 5.0 / (4.0 * std::f64::consts::PI);
         let s: f64 = sh2::quaternion(q).iter().map(|y| y.norm_sqr()).sum();
-        prop_assert!((s - want).abs() < 1e-15);
+        prop_assert!(abs_diff_eq!(s, want, epsilon = 1e-15));
         let s: f64 = sh2::theta_phi(theta, phi).iter().map(|y| y.norm_sqr()).sum();
-        prop_assert!((s - want).abs() < 1e-15);
+        prop_assert!(abs_diff_eq!(s, want, epsilon = 1e-15));
     }
 
     #[test]
@@ -103,7 +104,7 @@ proptest! {
             }
         }
         let s: f32 = sh2::quaternion(q).iter().map(|y| y.norm_sqr()).sum();
-        prop_assert!((s - 0.397_887_36).abs() < 1e-6);
+        prop_assert!(abs_diff_eq!(s, 0.397_887_36, epsilon = 1e-6));
     }
 }
 

@@ -5,8 +5,9 @@
 #![allow(clippy::needless_range_loop)] // index notation mirrors the formulas
 
 mod common;
-use common::peer_rows;
+use common::{err, peer_rows, worst};
 
+use approx::abs_diff_eq;
 use glam::DVec3;
 use proptest::prelude::*;
 use s2l2::mueller::{self, Mueller};
@@ -25,11 +26,12 @@ fn matmul12(a: &[[f64; 12]; 12], b: &[[f64; 12]; 12]) -> [[f64; 12]; 12] {
     std::array::from_fn(|i| std::array::from_fn(|j| (0..12).map(|k| a[i][k] * b[k][j]).sum()))
 }
 
+/// Max abs difference (NaN-proof: `common::err`).
 fn max_diff12(a: &[[f64; 12]; 12], b: &[[f64; 12]; 12]) -> f64 {
     let mut m = 0.0_f64;
     for i in 0..12 {
         for j in 0..12 {
-            m = m.max((a[i][j] - b[i][j]).abs());
+            m = worst(m, err(a[i][j], b[i][j], 1.0));
         }
     }
     m
@@ -58,7 +60,7 @@ proptest! {
         let r = s2l2::representation::encode_frame(fi, s);
         let lr: Vec<f64> = (0..12).map(|i| (0..12).map(|k| l1[i][k] * r[k]).sum()).collect();
         let want = s2l2::representation::encode_frame(fo, mueller::apply(&m, s));
-        for i in 0..12 { prop_assert!((lr[i] - want[i]).abs() < 1e-13); }
+        for i in 0..12 { prop_assert!(abs_diff_eq!(lr[i], want[i], epsilon = 1e-13)); }
     }
 
     #[test]
@@ -78,7 +80,7 @@ proptest! {
         let s = [1.0, 0.3, -0.5, 0.2];
         let via = mueller::apply(&mueller::frame_change(f, g), s);
         let direct = stokes::rotate(s, f, g);
-        for i in 0..4 { prop_assert!((via[i] - direct[i]).abs() < 1e-15); }
+        for i in 0..4 { prop_assert!(abs_diff_eq!(via[i], direct[i], epsilon = 1e-15)); }
     }
 }
 
@@ -102,19 +104,25 @@ fn malus_law_and_crossed_polarizers() {
     let theta = 30f64.to_radians();
     let p = mueller::rotated_element(theta, &mueller::linear_polarizer(1.0));
     let out = mueller::apply(&p, [1.0, 1.0, 0.0, 0.0]);
-    assert!((out[0] - theta.cos().powi(2)).abs() < 1e-15);
+    assert!(abs_diff_eq!(out[0], theta.cos().powi(2), epsilon = 1e-15));
     let crossed = mueller::mul(
         &mueller::rotated_element(std::f64::consts::FRAC_PI_2, &mueller::linear_polarizer(1.0)),
         &mueller::linear_polarizer(1.0),
     );
-    assert!(crossed.iter().flatten().all(|x| x.abs() < 1e-16));
+    assert!(abs_diff_eq!(
+        crossed.as_flattened(),
+        &[0.0; 16][..],
+        epsilon = 1e-16
+    ));
     // A quarter-wave plate at 45° turns horizontal into circular light.
     let q = mueller::rotated_element(
         std::f64::consts::FRAC_PI_4,
         &mueller::linear_retarder(std::f64::consts::FRAC_PI_2),
     );
     let c = mueller::apply(&q, [1.0, 1.0, 0.0, 0.0]);
-    assert!((c[3].abs() - 1.0).abs() < 1e-15 && c[1].abs() < 1e-15);
+    assert!(
+        abs_diff_eq!(c[3].abs(), 1.0, epsilon = 1e-15) && abs_diff_eq!(c[1], 0.0, epsilon = 1e-15)
+    );
 }
 
 #[test]
@@ -124,7 +132,10 @@ fn rotate_stokes_basis_matches_mitsuba() {
         let m = mueller::rotate_stokes_basis(w, b1, b2);
         for i in 0..4 {
             for j in 0..4 {
-                assert!((m[i][j] - v[9 + 4 * i + j]).abs() < 2e-6, "{class}: {v:?}");
+                assert!(
+                    abs_diff_eq!(m[i][j], v[9 + 4 * i + j], epsilon = 2e-6),
+                    "{class}: {v:?}"
+                );
             }
         }
     }
@@ -134,7 +145,7 @@ fn assert_mueller_close(m: &Mueller<f64>, want: &[f64], tol: f64, what: &str) {
     for i in 0..4 {
         for j in 0..4 {
             assert!(
-                (m[i][j] - want[4 * i + j]).abs() <= tol,
+                abs_diff_eq!(m[i][j], want[4 * i + j], epsilon = tol),
                 "{what}: M{i}{j} = {} vs Mitsuba {}",
                 m[i][j],
                 want[4 * i + j]
@@ -185,7 +196,7 @@ fn fresnel_matches_mitsuba() {
             mueller::specular_reflection(c, 1.5),
             mueller::specular_transmission(c, 1.5),
         );
-        assert!((r[0][0] + t[0][0] - 1.0).abs() < 1e-15);
+        assert!(abs_diff_eq!(r[0][0] + t[0][0], 1.0, epsilon = 1e-15));
     }
 }
 
@@ -219,13 +230,13 @@ fn fresnel_amplitudes_match_mitsuba() {
         let got = [a_s.re, a_s.im, a_p.re, a_p.im];
         for k in 0..4 {
             assert!(
-                (got[k] - want[k]).abs() < 2e-6,
+                abs_diff_eq!(got[k], want[k], epsilon = 2e-6),
                 "{class} cos {} η {}: {got:?} vs {want:?}",
                 v[0],
                 v[1]
             );
         }
-        assert!((eta_it - v[7]).abs() < 1e-6, "{class}");
+        assert!(abs_diff_eq!(eta_it, v[7], epsilon = 1e-6), "{class}");
     }
 }
 

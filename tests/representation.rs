@@ -2,6 +2,7 @@
 //! ℂ-linearity (23), the global conversion (25) = R_S2L2, orthogonality of R_S2L2
 //! and rotation invariance of d_S2L2, and frame independence, in f64 and f32.
 
+use approx::abs_diff_eq;
 use glam::{DMat3, DQuat, DVec3, Vec3};
 use proptest::prelude::*;
 use s2l2::representation::*;
@@ -17,13 +18,6 @@ fn stokes_vec() -> impl Strategy<Value = [f64; 4]> {
     prop::array::uniform4(-1.0..1.0f64)
 }
 
-fn max_diff<const N: usize>(a: &[f64; N], b: &[f64; N]) -> f64 {
-    a.iter()
-        .zip(b)
-        .map(|(x, y)| (x - y).abs())
-        .fold(0.0, f64::max)
-}
-
 proptest! {
     #![proptest_config(ProptestConfig::with_cases(512))]
 
@@ -36,19 +30,19 @@ proptest! {
         // of mpmath on the case that once reached 2.1e-15 in the matrix form.)
         let f = DMat3::from_quat(q);
         let r = encode_quaternion(q, s);
-        prop_assert!(max_diff(&decode_quaternion(q, r), &s) < 2.5e-15);
-        prop_assert!(max_diff(&encode_frame(f, s), &r) < 5e-15);
-        prop_assert!(max_diff(&decode_frame(f, r), &s) < 5e-15);
+        prop_assert!(abs_diff_eq!(decode_quaternion(q, r)[..], s[..], epsilon = 2.5e-15));
+        prop_assert!(abs_diff_eq!(encode_frame(f, s)[..], r[..], epsilon = 5e-15));
+        prop_assert!(abs_diff_eq!(decode_frame(f, r)[..], s[..], epsilon = 5e-15));
         let (a, b, c) = s2l2::frame::to_euler(f.to_cols_array_2d());
-        prop_assert!(max_diff(&encode_euler(a, b, c, s), &r) < 6e-15);
-        prop_assert!(max_diff(&decode_euler(a, b, c, r), &s) < 6e-15);
+        prop_assert!(abs_diff_eq!(encode_euler(a, b, c, s)[..], r[..], epsilon = 6e-15));
+        prop_assert!(abs_diff_eq!(decode_euler(a, b, c, r)[..], s[..], epsilon = 6e-15));
     }
 
     #[test]
     fn norm_preservation(q in quat(), s in stokes_vec()) {
         let r = encode_quaternion(q, s);
         let n10: f64 = r[1..11].iter().map(|x| x * x).sum();
-        prop_assert!((n10 - (s[1] * s[1] + s[2] * s[2])).abs() < 3e-15);
+        prop_assert!(abs_diff_eq!(n10, s[1] * s[1] + s[2] * s[2], epsilon = 3e-15));
         prop_assert_eq!((r[0], r[11]), (s[0], s[3]));
     }
 
@@ -58,8 +52,8 @@ proptest! {
         let (r, rz) = (encode_quaternion(q, s), encode_quaternion(q, zs));
         for k in 0..5 {
             let (a, b) = (r[1 + 2 * k], r[2 + 2 * k]);
-            prop_assert!((rz[1 + 2 * k] - (z[0] * a - z[1] * b)).abs() < 1e-14);
-            prop_assert!((rz[2 + 2 * k] - (z[0] * b + z[1] * a)).abs() < 1e-14);
+            prop_assert!(abs_diff_eq!(rz[1 + 2 * k], z[0] * a - z[1] * b, epsilon = 1e-14));
+            prop_assert!(abs_diff_eq!(rz[2 + 2 * k], z[0] * b + z[1] * a, epsilon = 1e-14));
         }
     }
 
@@ -68,16 +62,16 @@ proptest! {
         // S2L2(R_S s) = S2L2(s; R F) = R_S2L2(R) S2L2(s; F)   (Eqs. 24, 25, 28)
         let moved = encode_quaternion(rot * q, s);
         let via = rotate(rot, encode_quaternion(q, s));
-        prop_assert!(max_diff(&moved, &via) < 4e-15);
+        prop_assert!(abs_diff_eq!(moved[..], via[..], epsilon = 4e-15));
         let m = rotation(rot);
         let r = encode_quaternion(q, s);
         let mr: Vec<f64> = (0..12).map(|i| (0..12).map(|j| m[i][j] * r[j]).sum()).collect();
-        prop_assert!(max_diff(&moved, &mr.try_into().unwrap()) < 4e-15);
+        prop_assert!(abs_diff_eq!(moved[..], mr[..], epsilon = 4e-15));
         for i in 0..12 {
             for j in 0..12 {
                 let d: f64 = (0..12).map(|k| m[i][k] * m[j][k]).sum();
                 let want = if i == j { 1.0 } else { 0.0 };
-                prop_assert!((d - want).abs() < 2e-15);
+                prop_assert!(abs_diff_eq!(d, want, epsilon = 2e-15));
             }
         }
     }
@@ -86,7 +80,7 @@ proptest! {
     fn distance_is_rotation_invariant(rot in quat(), q1 in quat(), q2 in quat(), s in stokes_vec(), t in stokes_vec()) {
         let d0 = distance(&encode_quaternion(q1, s), &encode_quaternion(q2, t));
         let d1 = distance(&encode_quaternion(rot * q1, s), &encode_quaternion(rot * q2, t));
-        prop_assert!((d0 - d1).abs() < 4e-15);
+        prop_assert!(abs_diff_eq!(d0, d1, epsilon = 4e-15));
     }
 
     #[test]
@@ -100,14 +94,14 @@ proptest! {
                       FrameField::Perspective { up: [0.3, -0.2, 0.9] }] {
             let f = field.frame(w);
             let sf = stokes::rotate(s, base, f);
-            prop_assert!(max_diff(&encode_direction(w, field, sf), &r) < 4e-15, "{field:?}");
-            prop_assert!(max_diff(&decode_direction(w, field, r), &sf) < 4e-15);
+            prop_assert!(abs_diff_eq!(encode_direction(w, field, sf)[..], r[..], epsilon = 4e-15), "{field:?}");
+            prop_assert!(abs_diff_eq!(decode_direction(w, field, r)[..], sf[..], epsilon = 4e-15));
         }
         // The angle form names the same frame except at the poles, where the
         // field uses φ = 0 and the angles carry their own φ.
         if theta.sin() > 1e-12 {
-            prop_assert!(max_diff(&encode_theta_phi(theta, phi, s), &r) < 4e-15);
-            prop_assert!(max_diff(&decode_theta_phi(theta, phi, r), &s) < 4e-15);
+            prop_assert!(abs_diff_eq!(encode_theta_phi(theta, phi, s)[..], r[..], epsilon = 4e-15));
+            prop_assert!(abs_diff_eq!(decode_theta_phi(theta, phi, r)[..], s[..], epsilon = 4e-15));
         }
     }
 
@@ -117,7 +111,7 @@ proptest! {
         let s32 = s.map(|x| x as f32);
         let back = decode_quaternion(q, encode_quaternion(q, s32));
         for i in 0..4 {
-            prop_assert!((back[i] - s32[i]).abs() < 1e-6);
+            prop_assert!(abs_diff_eq!(back[i], s32[i], epsilon = 1e-6));
         }
     }
 }
@@ -138,8 +132,15 @@ fn field_kernels_agree_with_the_frame_path_on_both_hemispheres_and_the_equator()
         for field in [FrameField::Geodesic, FrameField::Duff] {
             let via_frame = encode_frame(field.frame(w), s);
             let direct = encode_direction(w, field, s);
-            assert!(max_diff(&direct, &via_frame) < 4e-15, "{field:?} at {w}");
-            assert!(max_diff(&decode_direction(w, field, direct), &s) < 4e-15);
+            assert!(
+                abs_diff_eq!(direct[..], via_frame[..], epsilon = 4e-15),
+                "{field:?} at {w}"
+            );
+            assert!(abs_diff_eq!(
+                decode_direction(w, field, direct)[..],
+                s[..],
+                epsilon = 4e-15
+            ));
         }
     }
     // Next to the south pole the f32 geodesic kernel would underflow; the
@@ -149,16 +150,15 @@ fn field_kernels_agree_with_the_frame_path_on_both_hemispheres_and_the_equator()
         let r = encode_direction(w, FrameField::Geodesic, [1.0, 0.4, -0.7, 0.2]);
         assert!(r.iter().all(|x| x.is_finite()), "{eps}: {r:?}");
         let via = encode_frame(FrameField::Geodesic.frame(w), [1.0, 0.4, -0.7, 0.2]);
-        assert!(
-            r.iter().zip(&via).all(|(a, b)| (a - b).abs() < 1e-5),
-            "{eps}"
-        );
+        assert!(abs_diff_eq!(r[..], via[..], epsilon = 1e-5), "{eps}");
     }
     // f32 too
     let w = Vec3::new(0.3, -0.4, -0.5).normalize();
     let r = encode_direction(w, FrameField::Duff, [1.0, 0.4, -0.7, 0.2]);
     let back = decode_direction(w, FrameField::Duff, r);
-    assert!((back[1] - 0.4).abs() < 1e-6 && (back[2] + 0.7).abs() < 1e-6);
+    assert!(
+        abs_diff_eq!(back[1], 0.4, epsilon = 1e-6) && abs_diff_eq!(back[2], -0.7, epsilon = 1e-6)
+    );
 }
 
 #[test]
@@ -214,9 +214,26 @@ fn stokes_rotation_matches_the_spin_law() {
     let s = stokes::rotate([1.0, 0.6, -0.2, 0.1], f, g);
     let (c, sn) = ((2.0 * psi).cos(), (2.0 * psi).sin());
     let want = [1.0, c * 0.6 + sn * -0.2, c * -0.2 - sn * 0.6, 0.1];
-    assert!(max_diff(&s, &want) < 1e-15);
+    assert!(abs_diff_eq!(s[..], want[..], epsilon = 1e-15));
     // The double angle is read off the frames without trigonometry, and is
     // insensitive to the scale of the columns.
     let (c2, s2) = stokes::double_angle(f.to_cols_array_2d(), (g * 3.0).to_cols_array_2d());
-    assert!((c2 - c).abs() < 1e-15 && (s2 - sn).abs() < 1e-15);
+    assert!(abs_diff_eq!(c2, c, epsilon = 1e-15) && abs_diff_eq!(s2, sn, epsilon = 1e-15));
+}
+
+/// The comparison of these suites (approx on the 12 or 4 numbers) fails on one
+/// NaN, one ±∞ and one number off by twice the tolerance (10 ulps of 1 is within
+/// the tolerances of 2.5–6e-15).
+#[test]
+fn the_comparison_fails_on_one_nan_or_one_number_off() {
+    let q = DQuat::from_xyzw(0.2, -0.5, 0.4, 0.7).normalize();
+    let s = [0.9, -0.3, 0.5, 0.1];
+    let r = encode_quaternion(q, s);
+    let back = decode_quaternion(q, r);
+    assert!(abs_diff_eq!(back[..], s[..], epsilon = 2.5e-15));
+    for bad in [f64::NAN, f64::INFINITY, back[2] + 5e-15] {
+        let mut b = back;
+        b[2] = bad;
+        assert!(!abs_diff_eq!(b[..], s[..], epsilon = 2.5e-15), "{bad}");
+    }
 }

@@ -3,7 +3,9 @@
 //! by tests/reference/sincos.py), f32 against the standard library's f64
 //! `sin_cos`, plus the identities it must keep exactly.
 
+use approx::abs_diff_eq;
 use s2l2::math::{sin_cos, SIN_COS_POLY_LIMIT};
+use s2l2_codegen::accuracy::err;
 
 /// Max error in f64 ulps over the mpmath inputs (measured: 0.7733, see the report
 /// printed by `cargo test --test sincos -- --nocapture`).
@@ -29,8 +31,10 @@ fn hex(s: &str) -> f64 {
     f64::from_bits(u64::from_str_radix(s, 16).expect("hex bits"))
 }
 
-#[test]
-fn f64_against_mpmath() {
+/// The max error in f64 ulps of `f` (the `sin_cos` under test) over the mpmath
+/// inputs, with its input and the number of inputs. A NaN or ±∞ result is an
+/// infinite error (`s2l2_codegen::accuracy::err`).
+fn f64_error(f: impl Fn(f64) -> (f64, f64)) -> (f64, f64, usize) {
     let data = include_str!("data/sincos_f64.tsv");
     let (mut n, mut worst, mut at) = (0, 0.0f64, 0.0f64);
     for line in data.lines().filter(|l| !l.starts_with('#')) {
@@ -38,9 +42,10 @@ fn f64_against_mpmath() {
         let [x, sh, sl, ch, cl] = v[..] else {
             panic!("bad line {line:?}")
         };
-        let (s, c) = sin_cos(x);
+        let (s, c) = f(x);
         for (got, hi, lo) in [(s, sh, sl), (c, ch, cl)] {
-            let err = ((got - hi) - lo).abs() / ulp64(hi);
+            // |(got − hi) − lo| in ulps of hi.
+            let err = err(got - hi, lo, ulp64(hi));
             if err > worst {
                 (worst, at) = (err, x);
             }
@@ -51,9 +56,20 @@ fn f64_against_mpmath() {
         }
         n += 1;
     }
+    (worst, at, n)
+}
+
+/// The f64 check: the max error within [`F64_ULPS`] over more than 5000 inputs.
+fn check_f64(f: impl Fn(f64) -> (f64, f64)) {
+    let (worst, at, n) = f64_error(f);
     assert!(n > 5000, "{n} inputs");
     println!("f64: max error {worst:.4} ulp at x = {at:e} ({n} inputs, mpmath)");
     assert!(worst <= F64_ULPS, "{worst} ulp at {at:e}");
+}
+
+#[test]
+fn f64_against_mpmath() {
+    check_f64(sin_cos);
 }
 
 /// The hard f32 inputs: zeros, subnormals, multiples of π/4 ± ulps, the limit ± ulps.
@@ -72,12 +88,13 @@ fn hard_f32() -> Vec<f32> {
     v
 }
 
-/// The max f32 error over `xs` (and −xs, checked to be the mirror bits).
-fn f32_error(xs: impl Iterator<Item = f32>) -> (f64, f32) {
+/// The max f32 error of `f` (the `sin_cos` under test) over `xs` (and −xs, checked
+/// to be the mirror bits), with its input; a NaN or ±∞ result is an infinite error.
+fn f32_error(xs: impl Iterator<Item = f32>, f: impl Fn(f32) -> (f32, f32)) -> (f64, f32) {
     let (mut worst, mut at) = (0.0f64, 0.0f32);
     for x in xs {
-        let (s, c) = sin_cos(x);
-        let (sn, cn) = sin_cos(-x);
+        let (s, c) = f(x);
+        let (sn, cn) = f(-x);
         assert_eq!(
             ((-s).to_bits(), c.to_bits()),
             (sn.to_bits(), cn.to_bits()),
@@ -85,7 +102,7 @@ fn f32_error(xs: impl Iterator<Item = f32>) -> (f64, f32) {
         );
         let (ts, tc) = f64::sin_cos(f64::from(x));
         for (got, t) in [(s, ts), (c, tc)] {
-            let err = (f64::from(got) - t).abs() / ulp32(t);
+            let err = err(f64::from(got), t, ulp32(t));
             if err > worst {
                 (worst, at) = (err, x);
             }
@@ -94,13 +111,56 @@ fn f32_error(xs: impl Iterator<Item = f32>) -> (f64, f32) {
     (worst, at)
 }
 
-#[test]
-fn f32_against_f64() {
+/// The f32 check: the max error over every 1021st f32 of the range and the hard
+/// cases within [`F32_ULPS`].
+fn check_f32(f: impl Fn(f32) -> (f32, f32)) {
     let top = (SIN_COS_POLY_LIMIT as f32).to_bits();
     let stride = (0..=top).step_by(1021).map(f32::from_bits);
-    let (worst, at) = f32_error(stride.chain(hard_f32()));
+    let (worst, at) = f32_error(stride.chain(hard_f32()), f);
     println!("f32: max error {worst:.4} ulp at x = {at:e} (every 1021st f32 and hard cases)");
     assert!(worst <= F32_ULPS, "{worst} ulp at {at:e}");
+}
+
+#[test]
+fn f32_against_f64() {
+    check_f32(sin_cos);
+}
+
+/// Both checks fail when one input's cosine (even, so that the mirror check still
+/// holds) is NaN, or 10 ulps off.
+#[test]
+fn the_checks_fail_on_one_nan_or_one_result_10_ulps_off() {
+    // A non-zero mpmath input, and a hard f32 input (both among those checked).
+    let x64 = include_str!("data/sincos_f64.tsv")
+        .lines()
+        .filter(|l| !l.starts_with('#'))
+        .map(|l| hex(l.split(' ').next().unwrap()))
+        .find(|&x| x > 0.5)
+        .unwrap();
+    let x32 = hard_f32()[20];
+    assert!(x32 > 0.5);
+    let nan64 = |x: f64| {
+        let (s, c) = sin_cos(x);
+        (s, if x == x64 { f64::NAN } else { c })
+    };
+    let off64 = |x: f64| {
+        let (s, c) = sin_cos(x);
+        (s, if x == x64 { c + 10.0 * ulp64(c) } else { c })
+    };
+    let nan32 = |x: f32| {
+        let (s, c) = sin_cos(x);
+        (s, if x.abs() == x32 { f32::NAN } else { c })
+    };
+    let off32 = |x: f32| {
+        let (s, c) = sin_cos(x);
+        let d = (10.0 * ulp32(f64::from(c))) as f32;
+        (s, if x.abs() == x32 { c + d } else { c })
+    };
+    assert!(f64_error(nan64).0.is_infinite() && f64_error(off64).0 > 9.0);
+    assert!(std::panic::catch_unwind(|| check_f64(nan64)).is_err());
+    assert!(std::panic::catch_unwind(|| check_f64(off64)).is_err());
+    assert!(std::panic::catch_unwind(|| check_f32(nan32)).is_err());
+    assert!(std::panic::catch_unwind(|| check_f32(off32)).is_err());
 }
 
 /// Every f32 in [0, limit] (~1.2e9; about a minute in release):
@@ -109,7 +169,7 @@ fn f32_against_f64() {
 #[ignore]
 fn f32_exhaustive() {
     let top = (SIN_COS_POLY_LIMIT as f32).to_bits();
-    let (worst, at) = f32_error((0..=top).map(f32::from_bits));
+    let (worst, at) = f32_error((0..=top).map(f32::from_bits), sin_cos);
     println!("f32: max error {worst:.4} ulp at x = {at:e} (every f32 of the range)");
     assert!(worst <= F32_ULPS, "{worst} ulp at {at:e}");
 }
@@ -144,7 +204,7 @@ fn outside_the_range_is_the_platform_function() {
             let (a, b) = x.sin_cos();
             (a.to_bits(), b.to_bits())
         });
-        assert!((s * s + c * c - 1.0).abs() < 1e-15);
+        assert!(abs_diff_eq!(s * s + c * c, 1.0, epsilon = 1e-15));
     }
     for x in [f64::INFINITY, f64::NEG_INFINITY, f64::NAN] {
         let (s, c) = sin_cos(x);

@@ -5,11 +5,13 @@
 //! say so, and the documented postconditions: unit frames, orthogonal/unitary
 //! matrices, norm preservation. The policy is listed in `docs/reliability.md`.
 
+use approx::{abs_diff_eq, relative_eq};
 use glam::{DMat3, DQuat, DVec3, Mat3, Quat, Vec3};
 use num_complex::Complex;
 use proptest::prelude::*;
 use s2l2::frame::{self, FrameError};
 use s2l2::{math, mueller, representation as rep, sh2, stokes, wigner};
+use s2l2_codegen::accuracy::{err, max_err, worst};
 
 #[path = "common/strategies.rs"]
 mod strategies;
@@ -76,36 +78,34 @@ fn sh2_norm(y: &[Complex<f64>; 5]) -> f64 {
 }
 const SH2_NORM: f64 = 5.0 / (4.0 * std::f64::consts::PI);
 
-/// max |D D† − I|.
+/// max |D D† − I| (NaN if an entry is NaN).
 fn unitarity_error(d: &wigner::Matrix<f64>) -> f64 {
     let mut e: f64 = 0.0;
     for i in 0..5 {
         for j in 0..5 {
             let s: Complex<f64> = (0..5).map(|k| d[i][k] * d[j][k].conj()).sum();
             let want = if i == j { 1.0 } else { 0.0 };
-            e = e.max((s - want).norm());
+            e = worst(e, (s - want).norm());
         }
     }
     e
 }
 
-/// max |AᵀA − I| of a square matrix given as rows.
+/// max |AᵀA − I| of a square matrix given as rows (∞ if an entry is not finite).
 fn orthogonality_error<const N: usize>(a: &[[f64; N]; N]) -> f64 {
     let mut e: f64 = 0.0;
     for i in 0..N {
         for j in 0..N {
             let s: f64 = (0..N).map(|k| a[k][i] * a[k][j]).sum();
-            e = e.max((s - if i == j { 1.0 } else { 0.0 }).abs());
+            e = worst(e, err(s, if i == j { 1.0 } else { 0.0 }, 1.0));
         }
     }
     e
 }
 
+/// Max abs difference (NaN-proof: see `s2l2_codegen::accuracy::err`).
 fn max_diff(a: &[f64], b: &[f64]) -> f64 {
-    a.iter()
-        .zip(b)
-        .map(|(x, y)| (x - y).abs())
-        .fold(0.0, f64::max)
+    max_err(a, b, 1.0)
 }
 
 fn quat_parts(q: [f64; 4]) -> DQuat {
@@ -128,7 +128,7 @@ proptest! {
             let v = flat_c(&y);
             if all_finite(&inputs) {
                 prop_assert!(all_finite(&v), "{inputs:?} -> {v:?}");
-                prop_assert!((sh2_norm(&y) - SH2_NORM).abs() < 1e-14, "{inputs:?}");
+                prop_assert!(abs_diff_eq!(sh2_norm(&y), SH2_NORM, epsilon = 1e-14), "{inputs:?}");
             } else {
                 prop_assert!(v.iter().any(|x| x.is_nan()), "{inputs:?} -> {v:?}");
             }
@@ -149,12 +149,12 @@ proptest! {
         let r = rep::encode_quaternion(quat_parts(q), s);
         if quat_ok(q) {
             prop_assert!(all_finite(&flat_c(&y)), "{q:?}");
-            prop_assert!((sh2_norm(&y) - SH2_NORM).abs() < 1e-14, "{q:?}");
+            prop_assert!(abs_diff_eq!(sh2_norm(&y), SH2_NORM, epsilon = 1e-14), "{q:?}");
             prop_assert!(unitarity_error(&d) < 1e-14, "{q:?}");
             prop_assert!(all_finite(&r));
             // norm preservation (Eq. 19) and exact inverse (Eq. 18)
             let n: f64 = r[1..11].iter().map(|x| x * x).sum();
-            prop_assert!((n - 1.0).abs() < 1e-14);
+            prop_assert!(abs_diff_eq!(n, 1.0, epsilon = 1e-14));
             let back = rep::decode_quaternion(quat_parts(q), r);
             prop_assert!(max_diff(&back, &s) < 1e-14);
             // Exact scale invariance, unless 2ᵏ q leaves the float range.
@@ -181,7 +181,7 @@ proptest! {
             prop_assert!(orthogonality_error(&m) < 1e-14);
             prop_assert_eq!(rep::try_rotation(quat_parts(q)), Ok(m));
             let v = rep::rotate(quat_parts(q), r);
-            prop_assert!((rep::distance(&v, &[0.0; 12]) - rep::distance(&r, &[0.0; 12])).abs() < 1e-14);
+            prop_assert!(abs_diff_eq!(rep::distance(&v, &[0.0; 12]), rep::distance(&r, &[0.0; 12]), epsilon = 1e-14));
             prop_assert_eq!(rep::try_rotate(quat_parts(q), r), Ok(v));
         } else {
             prop_assert!(flat_c(&y).iter().all(|x| x.is_nan()), "{q:?} -> {y:?}");
@@ -207,7 +207,7 @@ proptest! {
         prop_assert_eq!(y32.iter().all(|z| z.re.is_finite() && z.im.is_finite()), ok32, "{:?}", q32);
         if ok32 {
             let n: f32 = y32.iter().map(|c| c.norm_sqr()).sum();
-            prop_assert!((n as f64 - SH2_NORM).abs() < 1e-5, "{q32:?}");
+            prop_assert!(abs_diff_eq!(n as f64, SH2_NORM, epsilon = 1e-5), "{q32:?}");
         }
     }
 
@@ -285,7 +285,7 @@ proptest! {
         let f = field.frame(w);
         prop_assert_eq!(frame::check_frame_at(f.to_cols_array_2d(), w.to_array()), Ok(()), "{:?} {:?}", field, w);
         let q = field.quaternion(w);
-        prop_assert!((q.length() - 1.0).abs() < 1e-14);
+        prop_assert!(abs_diff_eq!(q.length(), 1.0, epsilon = 1e-14));
         prop_assert!(DMat3::from_quat(q).abs_diff_eq(f, 1e-14));
         let (a, b, c) = field.euler(w);
         prop_assert!(a.is_finite() && (0.0..=std::f64::consts::PI).contains(&b) && c.is_finite());
@@ -319,7 +319,7 @@ proptest! {
         let f = DMat3::from_quat(q);
         let p = frame::to_quaternion(f.to_cols_array_2d());
         prop_assert!(p[0] >= 0.0);
-        prop_assert!((quat_parts(p).length() - 1.0).abs() < 1e-14);
+        prop_assert!(abs_diff_eq!(quat_parts(p).length(), 1.0, epsilon = 1e-14));
         prop_assert!(DMat3::from_quat(quat_parts(p)).abs_diff_eq(f, 1e-14));
         let (a, b, c) = frame::to_euler(f.to_cols_array_2d());
         let g = DMat3::from_rotation_z(a) * DMat3::from_rotation_y(b) * DMat3::from_rotation_z(c);
@@ -346,10 +346,10 @@ proptest! {
                        raw in prop::array::uniform3(prop::array::uniform3(any_f64()))) {
         let (a, b) = (f1.frame(w), f2.frame(w));
         let (c2, s2) = stokes::double_angle(a.to_cols_array_2d(), b.to_cols_array_2d());
-        prop_assert!((c2 * c2 + s2 * s2 - 1.0).abs() < 1e-14);
+        prop_assert!(abs_diff_eq!(c2 * c2 + s2 * s2, 1.0, epsilon = 1e-14));
         let t = stokes::rotate(s, a, b);
         prop_assert_eq!((t[0], t[3]), (s[0], s[3]));
-        prop_assert!((t[1].hypot(t[2]) - s[1].hypot(s[2])).abs() < 1e-14);
+        prop_assert!(abs_diff_eq!(t[1].hypot(t[2]), s[1].hypot(s[2]), epsilon = 1e-14));
         prop_assert_eq!(stokes::try_rotate(s, a, b), Ok(t));
         prop_assert!(max_diff(&stokes::rotate(t, b, a), &s) < 1e-14);
         // Arbitrary matrices: no panic; rejected unless rotations at one direction.
@@ -361,7 +361,7 @@ proptest! {
         }
         // The scale of the columns cancels (any finite non-zero scale).
         let (c3, s3) = stokes::double_angle((a * 1e200).to_cols_array_2d(), (b * 1e-200).to_cols_array_2d());
-        prop_assert!((c3 - c2).abs() < 1e-14 && (s3 - s2).abs() < 1e-14, "{c3} {s3} vs {c2} {s2}");
+        prop_assert!(abs_diff_eq!(c3, c2, epsilon = 1e-14) && abs_diff_eq!(s3, s2, epsilon = 1e-14), "{c3} {s3} vs {c2} {s2}");
     }
 
     /// Mueller calculus: rotators and frame changes are orthogonal, compositions
@@ -371,12 +371,20 @@ proptest! {
                      m in prop::array::uniform4(prop::array::uniform4(moderate_f64())),
                      b1 in prop::array::uniform3(any_f64()), b2 in prop::array::uniform3(any_f64())) {
         let rot = mueller::rotator(theta);
-        if theta.is_finite() {
+        if theta.is_finite() && (2.0 * theta).is_finite() {
             prop_assert!(orthogonality_error(&rot) < 1e-14);
             let ret = mueller::linear_retarder(theta);
             prop_assert!(orthogonality_error(&ret) < 1e-14);
             let el = mueller::rotated_element(theta, &ret);
             prop_assert!(orthogonality_error(&el) < 1e-13);
+        } else if theta.is_finite() {
+            // KNOWN BUG (src/mueller.rs, outside this suite): `rotator` doubles θ
+            // before `sin_cos`, so a finite |θ| > f64::MAX/2 gives NaN. The old
+            // NaN-dropping error fold scored that NaN as 0; pinned here so that the
+            // fix (cos 2θ = c² − s², sin 2θ = 2sc from sin_cos(θ)) shows, and then
+            // this branch goes.
+            prop_assert!(rot[1][1].is_nan());
+            prop_assert!(orthogonality_error(&mueller::linear_retarder(theta)) < 1e-14);
         } else {
             prop_assert!(rot[1][1].is_nan());
         }
@@ -442,12 +450,12 @@ proptest! {
         prop_assert!(eta_it > 0.0);
         let r = mueller::specular_reflection(ci, eta);
         let (a, b, c, s) = (r[0][0], r[0][1], r[2][2], r[2][3]);
-        prop_assert!((a * a - (b * b + c * c + s * s)).abs() < 1e-14);
+        prop_assert!(abs_diff_eq!(a * a, b * b + c * c + s * s, epsilon = 1e-14));
         let t = mueller::specular_transmission(ci, eta);
         if ci.abs() > 1e-6 {
             let tir = t[0][0] == 0.0;
-            prop_assert!(tir || (r[0][0] + t[0][0] - 1.0).abs() < 1e-12, "{ci} {eta}: {} + {}", r[0][0], t[0][0]);
-            prop_assert!(!tir || (r[0][0] - 1.0).abs() < 1e-12);
+            prop_assert!(tir || abs_diff_eq!(r[0][0] + t[0][0], 1.0, epsilon = 1e-12), "{ci} {eta}: {} + {}", r[0][0], t[0][0]);
+            prop_assert!(!tir || abs_diff_eq!(r[0][0], 1.0, epsilon = 1e-12));
         }
         let _ = (mueller::fresnel_amplitudes(x, y), mueller::specular_reflection(x, y), mueller::specular_transmission(x, y));
     }
@@ -476,7 +484,7 @@ proptest! {
             if ac.iter().zip(&a).all(|(y, x)| y.is_finite() && (*x == 0.0 || y.abs() >= f64::MIN_POSITIVE))
                 && big > 0.0 && d.is_finite() && big * c <= f64::MAX / 4.0 {
                 let dc = rep::distance(&ac, &z);
-                prop_assert!((dc / c - d).abs() <= d * 1e-15, "{d} {dc} {c}");
+                prop_assert!(relative_eq!(dc / c, d, epsilon = 0.0, max_relative = 1e-15), "{d} {dc} {c}");
             }
         }
     }
@@ -486,7 +494,7 @@ proptest! {
     fn sin_cos_total(x in any_f64()) {
         let (s, c) = math::sin_cos(x);
         if x.is_finite() {
-            prop_assert!((s * s + c * c - 1.0).abs() < 1e-15 && s.abs() <= 1.0 && c.abs() <= 1.0);
+            prop_assert!(abs_diff_eq!(s * s + c * c, 1.0, epsilon = 1e-15) && s.abs() <= 1.0 && c.abs() <= 1.0);
         } else {
             prop_assert!(s.is_nan() && c.is_nan());
         }
@@ -537,5 +545,30 @@ fn huge_and_tiny_quaternions_are_the_rotation() {
                 y32[m]
             );
         }
+    }
+}
+
+/// The error measures of these suites fail on one NaN entry and on one entry off
+/// by twice the tolerance (10 ulps of 1 is within the tolerances of 1e-14).
+#[test]
+fn the_error_measures_fail_on_one_nan_or_one_entry_off() {
+    // The suites' comparison, `e < tol` (false for NaN).
+    let below = |e: f64, tol: f64| e < tol;
+    let q = DQuat::from_xyzw(0.2, -0.5, 0.4, 0.7).normalize();
+    let s = [0.9, -0.3, 0.5, 0.1];
+    let back = rep::decode_quaternion(q, rep::encode_quaternion(q, s));
+    let (d, m) = (wigner::quaternion(q), rep::rotation(q));
+    assert!(max_diff(&back, &s) < 1e-14);
+    assert!(unitarity_error(&d) < 1e-14 && orthogonality_error(&m) < 1e-14);
+    for bad in [f64::NAN, f64::INFINITY, 2e-14] {
+        let mut b = back;
+        b[1] += bad;
+        assert!(!below(max_diff(&b, &s), 1e-14), "{bad}");
+        let mut dd = d;
+        dd[1][3].im += bad;
+        assert!(!below(unitarity_error(&dd), 1e-14), "{bad}");
+        let mut mm = m;
+        mm[4][7] += bad;
+        assert!(!below(orthogonality_error(&mm), 1e-14), "{bad}");
     }
 }

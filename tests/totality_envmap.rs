@@ -5,6 +5,7 @@
 //! weighted to NaN, ±∞, ±0, subnormals, huge values, non-unit and zero directions, sizes
 //! 0 and 1, and degenerate cameras.
 
+use approx::abs_diff_eq;
 use proptest::prelude::*;
 use s2l2::envmap::mapping::{cube_face, cube_face_up, Camera, Dir, MapSpec, Mapping, Sampler};
 use s2l2::envmap::resample::{resample, Filter, Method, Options};
@@ -80,7 +81,11 @@ fn size_for(m: Mapping, n: usize, k: usize) -> (usize, usize) {
 
 fn is_unit(d: Dir) -> bool {
     d.iter().all(|c| c.is_finite())
-        && ((d[0] * d[0] + d[1] * d[1] + d[2] * d[2]) - 1.0).abs() < 1e-12
+        && abs_diff_eq!(
+            d[0] * d[0] + d[1] * d[1] + d[2] * d[2],
+            1.0,
+            epsilon = 1e-12
+        )
 }
 
 proptest! {

@@ -1,6 +1,6 @@
 //! Shared helpers of the integration tests: the oracle vectors of `tests/data/`
-//! (written by `tests/reference/oracle.py`), flat evaluation of the raw kernels and a
-//! deterministic random generator.
+//! (written by `tests/reference/oracle.py`), flat evaluation of the raw kernels, the
+//! error metric, 3-vector products and the deterministic random generator of every suite.
 #![allow(dead_code)]
 
 use s2l2::raw;
@@ -150,13 +150,24 @@ pub fn scale(kernel: &str) -> f64 {
     }
 }
 
-/// Max absolute difference.
-pub fn max_abs_diff(a: &[f64], b: &[f64]) -> f64 {
-    assert_eq!(a.len(), b.len());
-    a.iter()
-        .zip(b)
-        .map(|(x, y)| (x - y).abs())
-        .fold(0.0, f64::max)
+// The NaN-proof error metric (a NaN or ±∞ against a finite reference, or a finite
+// number against a non-finite one, is an infinite error), shared with the generator
+// and `s2l2 bench`.
+#[allow(unused_imports)] // each suite uses some of them
+pub use s2l2_codegen::accuracy::{err, max_err, worst};
+
+/// Cross product of 3-vectors.
+pub fn cross(a: [f64; 3], b: [f64; 3]) -> [f64; 3] {
+    [
+        a[1] * b[2] - a[2] * b[1],
+        a[2] * b[0] - a[0] * b[2],
+        a[0] * b[1] - a[1] * b[0],
+    ]
+}
+
+/// Dot product of 3-vectors.
+pub fn dot(a: [f64; 3], b: [f64; 3]) -> f64 {
+    a[0] * b[0] + a[1] * b[1] + a[2] * b[2]
 }
 
 /// Deterministic pseudo-random numbers in [−1, 1) (SplitMix64).
