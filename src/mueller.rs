@@ -99,8 +99,17 @@ fn rotator_cs<T: Real>(c: T, s: T) -> Mueller<T> {
 /// ```
 #[must_use]
 pub fn rotator<T: Real>(theta: T) -> Mueller<T> {
-    let (s, c) = (T::from_f64(2.0) * theta).sin_cos_();
-    rotator_cs(c, s)
+    let two = T::from_f64(2.0);
+    let double = two * theta;
+    if double.to_f64().is_finite() || !theta.to_f64().is_finite() {
+        let (s, c) = double.sin_cos_();
+        rotator_cs(c, s)
+    } else {
+        // |θ| > MAX/2: 2θ overflows, but θ is a finite angle; the double-angle
+        // formulas from sin_cos(θ) (found by tests/totality.rs).
+        let (s, c) = theta.sin_cos_();
+        rotator_cs(c * c - s * s, two * s * c)
+    }
 }
 
 /// An ideal linear polarizer transmitting along x̂, scaled by `value` (Collett,

@@ -371,20 +371,13 @@ proptest! {
                      m in prop::array::uniform4(prop::array::uniform4(moderate_f64())),
                      b1 in prop::array::uniform3(any_f64()), b2 in prop::array::uniform3(any_f64())) {
         let rot = mueller::rotator(theta);
-        if theta.is_finite() && (2.0 * theta).is_finite() {
+        if theta.is_finite() {
+            // Also for |θ| > f64::MAX/2, where 2θ overflows (rotator once gave NaN there).
             prop_assert!(orthogonality_error(&rot) < 1e-14);
             let ret = mueller::linear_retarder(theta);
             prop_assert!(orthogonality_error(&ret) < 1e-14);
             let el = mueller::rotated_element(theta, &ret);
             prop_assert!(orthogonality_error(&el) < 1e-13);
-        } else if theta.is_finite() {
-            // KNOWN BUG (src/mueller.rs, outside this suite): `rotator` doubles θ
-            // before `sin_cos`, so a finite |θ| > f64::MAX/2 gives NaN. The old
-            // NaN-dropping error fold scored that NaN as 0; pinned here so that the
-            // fix (cos 2θ = c² − s², sin 2θ = 2sc from sin_cos(θ)) shows, and then
-            // this branch goes.
-            prop_assert!(rot[1][1].is_nan());
-            prop_assert!(orthogonality_error(&mueller::linear_retarder(theta)) < 1e-14);
         } else {
             prop_assert!(rot[1][1].is_nan());
         }

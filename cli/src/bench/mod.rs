@@ -380,13 +380,8 @@ fn max_error<T: Prec>(case: &Case, layout: &str, rows: &[oracle::Row], level: Le
             &data::<f64>(case, &rounded),
         )
     };
-    got.iter()
-        .zip(&want)
-        .map(|(g, w)| (g - w).abs())
-        .fold(
-            0.0,
-            |m: f64, e| if e.is_nan() { f64::NAN } else { m.max(e) },
-        )
+    // NaN-proof: a NaN or ±∞ against a finite reference is an infinite error.
+    s2l2_codegen::accuracy::max_err(&got, &want, 1.0)
 }
 
 fn median(v: &mut [f64]) -> f64 {
