@@ -68,7 +68,10 @@ pub enum FrameField {
 
 type V<T> = [T; 3];
 
-fn cross<T: Real>(a: V<T>, b: V<T>) -> V<T> {
+/// `a × b`, in this operation order (the crate's one copy: the frame fields, the batch
+/// loops' fields and the environment maps all call it, so they round alike).
+#[inline(always)]
+pub(crate) fn cross<T: Real>(a: V<T>, b: V<T>) -> V<T> {
     [
         a[1] * b[2] - a[2] * b[1],
         a[2] * b[0] - a[0] * b[2],
@@ -76,7 +79,9 @@ fn cross<T: Real>(a: V<T>, b: V<T>) -> V<T> {
     ]
 }
 
-fn dot<T: Real>(a: V<T>, b: V<T>) -> T {
+/// `a · b`, summed left to right (the crate's one copy, as [`cross`]).
+#[inline(always)]
+pub(crate) fn dot<T: Real>(a: V<T>, b: V<T>) -> T {
     a[0] * b[0] + a[1] * b[1] + a[2] * b[2]
 }
 

@@ -9,7 +9,7 @@
 //! an input is not finite, or `u × ω` vanishes (ω ∥ u), the item is *rare*
 //! ([`Frames::rare`]) and the loop computes it with `columns` itself.
 
-use crate::frame_field::{cube_up, FrameField};
+use crate::frame_field::{cross, cube_up, dot, FrameField};
 use crate::real::Real;
 
 type V<T> = [T; 3];
@@ -27,20 +27,6 @@ pub(super) fn sel<T: Copy>(c: bool, a: T, b: T) -> T {
 #[inline(always)]
 fn k<T: Real>(x: f64) -> T {
     T::from_f64(x)
-}
-
-#[inline(always)]
-fn cross<T: Real>(a: V<T>, b: V<T>) -> V<T> {
-    [
-        a[1] * b[2] - a[2] * b[1],
-        a[2] * b[0] - a[0] * b[2],
-        a[0] * b[1] - a[1] * b[0],
-    ]
-}
-
-#[inline(always)]
-fn dot<T: Real>(a: V<T>, b: V<T>) -> T {
-    a[0] * b[0] + a[1] * b[1] + a[2] * b[2]
 }
 
 /// `(ρ, cos φ, sin φ)`, φ = 0 where ρ = 0 (as `frame_field::azimuth`).

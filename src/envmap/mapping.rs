@@ -56,7 +56,7 @@
 
 use core::fmt;
 
-use crate::frame_field::FrameField;
+use crate::frame_field::{cross, dot, FrameField};
 use crate::real::rescale_pow2;
 
 /// A unit direction (f64).
@@ -119,18 +119,6 @@ pub(super) struct Basis {
     pub(super) f: Dir,
     pub(super) r: Dir,
     pub(super) u: Dir,
-}
-
-pub(super) fn cross(a: Dir, b: Dir) -> Dir {
-    [
-        a[1] * b[2] - a[2] * b[1],
-        a[2] * b[0] - a[0] * b[2],
-        a[0] * b[1] - a[1] * b[0],
-    ]
-}
-
-pub(super) fn dot(a: Dir, b: Dir) -> f64 {
-    a[0] * b[0] + a[1] * b[1] + a[2] * b[2]
 }
 
 fn normalize(a: Dir) -> Dir {

@@ -17,19 +17,7 @@
 //! ```
 
 use super::mapping::Dir;
-use crate::frame_field::FrameField;
-
-fn dot(a: Dir, b: Dir) -> f64 {
-    a[0] * b[0] + a[1] * b[1] + a[2] * b[2]
-}
-
-fn cross(a: Dir, b: Dir) -> Dir {
-    [
-        a[1] * b[2] - a[2] * b[1],
-        a[2] * b[0] - a[0] * b[2],
-        a[0] * b[1] - a[1] * b[0],
-    ]
-}
+use crate::frame_field::{cross, dot, FrameField};
 
 fn angle(a: Dir, b: Dir) -> f64 {
     let c = cross(a, b);

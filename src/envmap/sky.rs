@@ -30,8 +30,9 @@
 //! ```
 
 use super::image::{ImageError, StokesImage};
-use super::mapping::{cross, dot, Dir, MapSpec};
+use super::mapping::{Dir, MapSpec};
 use super::EnvMap;
+use crate::frame_field::{cross, dot};
 
 /// An analytic Stokes field (see the module docs).
 ///
