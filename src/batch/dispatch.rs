@@ -108,8 +108,8 @@ fn avx512_supported() -> bool {
 }
 
 /// One batch call, ready to run: the loop is in `run`, always inlined into the
-/// `#[target_feature]` clones below.
-pub(super) trait Job: Sized {
+/// `#[target_feature]` clones below. The environment-map resampler's bands are jobs too.
+pub(crate) trait Job: Sized {
     fn run(self);
 }
 
@@ -125,13 +125,16 @@ pub(super) trait ParJob: Job + Send {
 /// only build where [`Level::is_supported`] can hold for them (run-time detection):
 /// without it they would be dead code, and on soft-float targets (`x86_64-unknown-none`)
 /// LLVM cannot compile their vector float code at all.
-pub(super) fn dispatch<J: Job>(level: Level, job: J) {
+///
+/// Callers pass only a supported `level`: a [`Batch`](super::Batch)'s (checked when it is
+/// made) or one the resampler took from [`Level::detect`] or checked itself.
+pub(crate) fn dispatch<J: Job>(level: Level, job: J) {
     match level {
         #[cfg(all(feature = "std", any(target_arch = "x86", target_arch = "x86_64")))]
-        // SAFETY: a `Batch` holds `Avx2Fma` only if `is_supported` said so.
+        // SAFETY: callers pass `Avx2Fma` only if `is_supported` said so.
         Level::Avx2Fma => unsafe { run_avx2(job) },
         #[cfg(all(feature = "std", s2l2_avx512, target_arch = "x86_64"))]
-        // SAFETY: a `Batch` holds `Avx512` only if `is_supported` said so.
+        // SAFETY: callers pass `Avx512` only if `is_supported` said so.
         Level::Avx512 => unsafe { run_avx512(job) },
         _ => job.run(),
     }

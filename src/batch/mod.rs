@@ -83,6 +83,7 @@ mod loops;
 mod methods;
 
 pub use dispatch::Level;
+pub(crate) use dispatch::{dispatch, Job};
 pub use handle::Batch;
 #[cfg(feature = "rayon")]
 pub use handle::PAR_CHUNK;

@@ -39,8 +39,10 @@
 //! struct-of-arrays pipeline of branch-free lane loops (directions and target `c_m`, source
 //! pixel coordinates, tap indices and weights), the rare texels whose taps are not four
 //! plain source texels (seams, face edges, folds, disc rims, poles) done per texel in a
-//! second pass, with the same operations, so the same bits; the block loop is compiled a second time for AVX2 + FMA and chosen at run time (same results: Rust
-//! does not contract `a * b + c`). Figures: `docs/envmaps.md` (`s2l2 envmap report`).
+//! second pass, with the same operations, so the same bits; the block loop runs through
+//! the batch kernels' dispatch, at the [`Level`] that
+//! [`Level::detect`] picks, in the same `#[target_feature]`
+//! clones (same results at every level: Rust does not contract `a * b + c`). Figures: `docs/envmaps.md` (`s2l2 envmap report`).
 //!
 //! # Filters
 //!
@@ -78,6 +80,7 @@ use super::fast::{neg, Coeffs, Dirs, Pixels, RowStart, Separable, Texels, LANES}
 use super::image::{ImageError, StokesImage};
 use super::mapping::{MapSpec, Mapping, MappingError};
 use super::EnvMap;
+use crate::batch::{dispatch, Job, Level};
 
 /// How to interpolate (see the module docs).
 ///
@@ -618,9 +621,9 @@ struct Band<'a, 'b> {
     band: &'a mut [f32],
 }
 
-impl Band<'_, '_> {
+impl Job for Band<'_, '_> {
     /// Fills the band in blocks of `BLOCK` columns of its rows, whose source footprint is
-    /// compact.
+    /// compact (inlined into each level's `#[target_feature]` clone of the batch dispatch).
     #[inline(always)]
     fn run(self) {
         let Band { ctx, j0, w, band } = self;
@@ -656,23 +659,6 @@ impl Band<'_, '_> {
                 }
             }
         }
-    }
-
-    /// [`Band::run`] compiled for AVX2 + FMA (the same operations: Rust does not contract
-    /// `a * b + c` into FMAs, so the results are bit-identical).
-    #[cfg(any(target_arch = "x86", target_arch = "x86_64"))]
-    fn run_avx2(self) {
-        #[target_feature(enable = "avx2,fma")]
-        unsafe fn go(b: Band<'_, '_>) {
-            b.run();
-        }
-        // SAFETY: called only where `Level::Avx2Fma.is_supported()`.
-        unsafe { go(self) }
-    }
-
-    #[cfg(not(any(target_arch = "x86", target_arch = "x86_64")))]
-    fn run_avx2(self) {
-        self.run();
     }
 }
 
@@ -756,7 +742,6 @@ pub fn resample(
     opts: Options,
     progress: Option<&(dyn Fn(usize) + Sync)>,
 ) -> Result<EnvMap, ResampleError> {
-    let avx2 = crate::batch::Level::Avx2Fma.is_supported();
     resample_with(
         src,
         to,
@@ -765,7 +750,7 @@ pub fn resample(
         opts,
         progress,
         Build {
-            avx2,
+            level: Level::detect(),
             pipeline: true,
         },
     )
@@ -774,8 +759,8 @@ pub fn resample(
 /// Which build of the block loop [`resample_with`] runs.
 #[derive(Clone, Copy, Debug)]
 struct Build {
-    /// The AVX2 + FMA build, else the portable one.
-    avx2: bool,
+    /// The dispatch level (a supported one: [`dispatch`] runs it unchecked).
+    level: Level,
     /// The lane pipeline for the bilinear filter ([`Ctx::block_row`]), else per texel.
     pipeline: bool,
 }
@@ -855,11 +840,7 @@ fn resample_with(
                 w,
                 band,
             };
-            if build.avx2 {
-                job.run_avx2();
-            } else {
-                job.run();
-            }
+            dispatch(build.level, job);
         },
     );
     Ok(EnvMap {
@@ -873,12 +854,17 @@ mod tests {
     use super::*;
     use crate::envmap::sky::Field as Sky;
 
-    /// The AVX2 + FMA build of the block loop gives the portable build's bits.
+    /// The levels this CPU supports besides the portable one.
+    fn other_levels() -> impl Iterator<Item = Level> {
+        Level::ALL
+            .into_iter()
+            .filter(|&l| l != Level::Portable && l.is_supported())
+    }
+
+    /// Every supported level's build of the block loop (AVX2 + FMA, AVX-512) gives the
+    /// portable build's bits.
     #[test]
-    fn avx2_and_portable_agree() {
-        if !crate::batch::Level::Avx2Fma.is_supported() {
-            return;
-        }
+    fn every_level_gives_the_portable_bits() {
         let sky = Sky::Rayleigh {
             sun: [0.3, -0.5, 0.81],
         };
@@ -895,18 +881,22 @@ mod tests {
                         threads: 1,
                         box_n: None,
                     };
-                    let run = |avx2| {
+                    let run = |level| {
                         let build = Build {
-                            avx2,
+                            level,
                             pipeline: true,
                         };
                         resample_with(src, to, w, h, opts, None, build).unwrap()
                     };
-                    assert_eq!(
-                        bits(&run(true)),
-                        bits(&run(false)),
-                        "{method:?} {filter:?} {to}"
-                    );
+                    let want = bits(&run(Level::Portable));
+                    for level in other_levels() {
+                        assert_eq!(
+                            bits(&run(level)),
+                            want,
+                            "{method:?} {filter:?} {to} {}",
+                            level.name()
+                        );
+                    }
                 }
             }
         }
@@ -918,7 +908,7 @@ mod tests {
 
     /// The lane pipeline of the bilinear filter gives the per-texel path's bits, for every
     /// pair of mappings (seams, poles, face edges, folds and disc rims included), both
-    /// methods, one to three channels, both builds.
+    /// methods, one to three channels, every supported level.
     #[test]
     fn pipeline_and_per_texel_agree() {
         let sky = Sky::Rayleigh {
@@ -956,14 +946,19 @@ mod tests {
                             threads: 1,
                             box_n: None,
                         };
-                        let run = |avx2, pipeline| {
-                            let build = Build { avx2, pipeline };
+                        let run = |level, pipeline| {
+                            let build = Build { level, pipeline };
                             bits(&resample_with(&src, sb, w, h, opts, None, build).unwrap())
                         };
-                        let want = run(false, false);
-                        assert_eq!(run(false, true), want, "{a} → {b} {method:?} {ch:?}");
-                        if crate::batch::Level::Avx2Fma.is_supported() {
-                            assert_eq!(run(true, true), want, "{a} → {b} {method:?} {ch:?}");
+                        let want = run(Level::Portable, false);
+                        assert_eq!(
+                            run(Level::Portable, true),
+                            want,
+                            "{a} → {b} {method:?} {ch:?}"
+                        );
+                        for level in other_levels() {
+                            let l = level.name();
+                            assert_eq!(run(level, true), want, "{a} → {b} {method:?} {ch:?} {l}");
                         }
                     }
                 }
