@@ -174,7 +174,7 @@ fn perspective<T: Real>(w: V<T>, up: V<T>) -> [V<T>; 3] {
 
 /// The cube-map up vector of Eq. 34 at ω (the face rule of the module docs), written with
 /// selects of computed values so that the batch loops (`batch::fields`) and the resampler's
-/// f32 paths (`envmap::fast`), which call it too, vectorize. `|x|` is `x` or `−x` by its
+/// f32 paths (`envmap::resample::texels`), which call it too, vectorize. `|x|` is `x` or `−x` by its
 /// sign (−0 stays −0, which compares equal to +0); NaN compares false, giving a side face.
 #[inline(always)]
 pub(crate) fn cube_up<T: Real>(w: V<T>) -> V<T> {

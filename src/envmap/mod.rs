@@ -30,7 +30,6 @@
 
 #[cfg(feature = "exr")]
 pub mod exr;
-mod fast;
 pub mod image;
 pub mod mapping;
 pub mod resample;

@@ -32,7 +32,7 @@
 //! # Speed
 //!
 //! Directions, pixel lookups, frames and coefficients are evaluated in `f32` by the
-//! generator's emitted kernels and a polynomial `atan2` (the private `fast` module, tested
+//! generator's emitted kernels and a polynomial `atan2` (the private `texels` module, tested
 //! against the f64 definitions of [`Sampler`](super::mapping::Sampler) and
 //! [`crate::FrameField`]); output texels are visited in blocks of 32 columns × 8 rows, whose
 //! source footprint is compact. With the bilinear filter each block row runs as a
@@ -40,9 +40,9 @@
 //! pixel coordinates, tap indices and weights), the rare texels whose taps are not four
 //! plain source texels (seams, face edges, folds, disc rims, poles) done per texel in a
 //! second pass, with the same operations, so the same bits; the block loop runs through
-//! the batch kernels' dispatch, at the [`Level`] that
-//! [`Level::detect`] picks, in the same `#[target_feature]`
-//! clones (same results at every level: Rust does not contract `a * b + c`). Figures: `docs/envmaps.md` (`s2l2 envmap report`).
+//! the batch kernels' dispatch, at the [`Level`] that [`Level::detect`] picks, in the same
+//! `#[target_feature]` clones (same results at every level: Rust does not contract
+//! `a * b + c`). Figures: `docs/envmaps.md` (`s2l2 envmap report`).
 //!
 //! # Filters
 //!
@@ -76,11 +76,13 @@
 use std::sync::atomic::{AtomicUsize, Ordering};
 use std::sync::Mutex;
 
-use super::fast::{neg, Coeffs, Dirs, Pixels, RowStart, Separable, Texels, LANES};
 use super::image::{ImageError, StokesImage};
 use super::mapping::{MapSpec, Mapping, MappingError};
 use super::EnvMap;
 use crate::batch::{dispatch, Job, Level};
+
+mod texels;
+use texels::{neg, Coeffs, Dirs, Pixels, RowStart, Separable, Texels, LANES};
 
 /// How to interpolate (see the module docs).
 ///
@@ -223,7 +225,7 @@ enum SourceCoeffs {
     /// 10 per texel, row by row.
     Table(Vec<f32>),
     /// Those of each row's first texel, rotated per column (an equirectangular source in the
-    /// θφ or φθ field; `fast` module docs).
+    /// θφ or φθ field; `texels` module docs).
     Separable { sep: Separable, rows: Vec<Coeffs> },
 }
 

@@ -1,4 +1,4 @@
-"""Fits the polynomial of `s2l2::envmap::fast::atan2` (src/envmap/fast.rs).
+"""Fits the polynomial of `s2l2::envmap::resample::texels::atan2` (src/envmap/resample/texels.rs).
 
 atan(t) ~ t * P(t^2) on [0, 1], P of degree 7: a least-squares fit on Chebyshev nodes,
 reweighted towards the largest errors (a Lawson-style approach to the minimax fit).

@@ -1,4 +1,4 @@
-//! `f32` fast paths of the resampler: the mapping, frame-field and coefficient formulas it
+//! The resampler's texels in `f32`: the mapping, frame-field and coefficient formulas it
 //! evaluates per texel, written for throughput. Each one is a restatement of a reference
 //! definition — [`Sampler`] (f64) for pixel ↔ direction, [`FrameField::columns`] for the
 //! frames — and the tests below check it against that definition, including the singular
@@ -14,7 +14,7 @@
 //!   `₂Y₂ₘ(R_z(α) F) = e^{imα} ₂Y₂ₘ(F)` (Goldberg's `₂Y₂ₘ(θ, φ) ∝ e^{imφ}`), so
 //!   `c_m(i, j) = e^{−imα_i} c_m(0, j)` with `α_i = 2πi/w` ([`Separable`]).
 
-use super::mapping::{cube_face, Mapping, Sampler, FACES};
+use crate::envmap::mapping::{cube_face, Mapping, Sampler, FACES};
 use crate::frame_field::{cube_up, FrameField};
 
 #[allow(
