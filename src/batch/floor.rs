@@ -91,6 +91,10 @@ impl<T: crate::Real + Send + Sync> Batch<T> {
     /// assert_eq!((o0, o1), ([101.0, 202.0], [10.0, 20.0]));
     /// # Ok::<(), s2l2::batch::BatchError>(())
     /// ```
+    ///
+    /// For the `s2l2` CLI (`s2l2 bench`) and the crate's benches: hidden from the docs and
+    /// not part of the library's supported API.
+    #[doc(hidden)]
     pub fn stream_floor(
         &self,
         a: &[&[T]],

@@ -33,6 +33,7 @@ pub mod exr;
 pub mod image;
 pub mod mapping;
 pub mod resample;
+#[doc(hidden)]
 pub mod singular;
 pub mod sky;
 

@@ -7,6 +7,9 @@
 //! cube map the boundaries of the top (`z ≥ |x|, |y|`) and bottom faces (eight arcs of great
 //! circles between the cube's corner directions).
 //!
+//! For the `s2l2` CLI (`s2l2 envmap report`) and the envmap tests: hidden from the docs and
+//! not part of the library's supported API.
+//!
 //! ```
 //! use s2l2::{envmap::singular::distance, FrameField};
 //! use std::f64::consts::FRAC_PI_2;
