@@ -68,7 +68,10 @@ pub enum FrameField {
 
 type V<T> = [T; 3];
 
-fn cross<T: Real>(a: V<T>, b: V<T>) -> V<T> {
+/// `a × b`, in this operation order (the crate's one copy: the frame fields, the batch
+/// loops' fields and the environment maps all call it, so they round alike).
+#[inline(always)]
+pub(crate) fn cross<T: Real>(a: V<T>, b: V<T>) -> V<T> {
     [
         a[1] * b[2] - a[2] * b[1],
         a[2] * b[0] - a[0] * b[2],
@@ -76,7 +79,9 @@ fn cross<T: Real>(a: V<T>, b: V<T>) -> V<T> {
     ]
 }
 
-fn dot<T: Real>(a: V<T>, b: V<T>) -> T {
+/// `a · b`, summed left to right (the crate's one copy, as [`cross`]).
+#[inline(always)]
+pub(crate) fn dot<T: Real>(a: V<T>, b: V<T>) -> T {
     a[0] * b[0] + a[1] * b[1] + a[2] * b[2]
 }
 
@@ -169,7 +174,7 @@ fn perspective<T: Real>(w: V<T>, up: V<T>) -> [V<T>; 3] {
 
 /// The cube-map up vector of Eq. 34 at ω (the face rule of the module docs), written with
 /// selects of computed values so that the batch loops (`batch::fields`) and the resampler's
-/// f32 paths (`envmap::fast`), which call it too, vectorize. `|x|` is `x` or `−x` by its
+/// f32 paths (`envmap::resample::texels`), which call it too, vectorize. `|x|` is `x` or `−x` by its
 /// sign (−0 stays −0, which compares equal to +0); NaN compares false, giving a side face.
 #[inline(always)]
 pub(crate) fn cube_up<T: Real>(w: V<T>) -> V<T> {

@@ -30,10 +30,10 @@
 
 #[cfg(feature = "exr")]
 pub mod exr;
-mod fast;
 pub mod image;
 pub mod mapping;
 pub mod resample;
+#[doc(hidden)]
 pub mod singular;
 pub mod sky;
 

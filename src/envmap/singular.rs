@@ -7,6 +7,9 @@
 //! cube map the boundaries of the top (`z ≥ |x|, |y|`) and bottom faces (eight arcs of great
 //! circles between the cube's corner directions).
 //!
+//! For the `s2l2` CLI (`s2l2 envmap report`) and the envmap tests: hidden from the docs and
+//! not part of the library's supported API.
+//!
 //! ```
 //! use s2l2::{envmap::singular::distance, FrameField};
 //! use std::f64::consts::FRAC_PI_2;
@@ -17,19 +20,7 @@
 //! ```
 
 use super::mapping::Dir;
-use crate::frame_field::FrameField;
-
-fn dot(a: Dir, b: Dir) -> f64 {
-    a[0] * b[0] + a[1] * b[1] + a[2] * b[2]
-}
-
-fn cross(a: Dir, b: Dir) -> Dir {
-    [
-        a[1] * b[2] - a[2] * b[1],
-        a[2] * b[0] - a[0] * b[2],
-        a[0] * b[1] - a[1] * b[0],
-    ]
-}
+use crate::frame_field::{cross, dot, FrameField};
 
 fn angle(a: Dir, b: Dir) -> f64 {
     let c = cross(a, b);
