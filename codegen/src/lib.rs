@@ -20,6 +20,7 @@ pub mod interp;
 pub mod ir;
 pub mod kernel_docs;
 pub mod kernels;
+pub mod order_policy;
 mod orders;
 pub mod proofs;
 
