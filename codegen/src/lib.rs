@@ -19,6 +19,7 @@ pub mod examples;
 pub mod interp;
 pub mod ir;
 pub mod kernel_docs;
+pub mod kernel_proofs;
 pub mod kernels;
 pub mod order_policy;
 mod orders;
@@ -57,7 +58,7 @@ fn run() -> Result<Verified, String> {
     for k in Kernel::ALL {
         for &f in k.forms() {
             let kp = kernels::build(k, f, &forms);
-            proofs.push(kernels::prove(&kp, &forms));
+            proofs.push(kernel_proofs::prove(&kp, &forms));
             programs.push(kp);
         }
     }
