@@ -11,8 +11,8 @@
 //! - `frame`: ω̂ = ω, and x̂, ŷ, ω̂ orthonormal and right-handed at a unit ω.
 
 use crate::derive::Form;
-use crate::emit_rust::Precision;
 use crate::kernels::{Kernel, KernelProgram};
+use crate::Precision;
 
 /// The unit direction of the direction forms (z > 0 or z < 0 as the form needs).
 fn omega(form: Form) -> &'static str {

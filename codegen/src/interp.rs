@@ -8,7 +8,7 @@
 //! platform's `sin`/`cos`), and the instrument with which the f32 error of each
 //! kernel is measured (`docs/kernels/README.md`).
 
-use crate::emit_rust::const_text;
+use crate::emit::rust_tokens::const_text;
 use crate::ir::{Const, Node, Program};
 use std::collections::HashMap;
 use std::sync::{Mutex, OnceLock};

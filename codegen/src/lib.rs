@@ -13,7 +13,6 @@ pub mod accuracy;
 pub mod derive;
 pub mod docs;
 pub mod emit;
-pub mod emit_rust;
 pub mod exact;
 pub mod examples;
 pub mod interp;
@@ -26,11 +25,29 @@ mod orders;
 pub mod proofs;
 
 pub use derive::Form;
-pub use emit_rust::Precision;
 pub use kernels::Kernel;
 
 use proc_macro2::TokenStream;
 use std::sync::OnceLock;
+
+/// Floating-point precision of emitted code.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, PartialOrd, Ord, Hash)]
+pub enum Precision {
+    /// `f32`.
+    F32,
+    /// `f64`.
+    F64,
+}
+
+impl Precision {
+    /// `f32` or `f64`.
+    pub fn name(self) -> &'static str {
+        match self {
+            Precision::F32 => "f32",
+            Precision::F64 => "f64",
+        }
+    }
+}
 
 /// Everything derived, built and proved.
 pub struct Verified {
@@ -120,7 +137,11 @@ pub fn emit_rust(req: &Request) -> Result<TokenStream, String> {
             let kp = v
                 .kernel(*k, f)
                 .ok_or_else(|| format!("kernel `{}` has no form `{}`", k.name(), f.name()))?;
-            out.extend(emit_rust::function(kp, req.precision, req.math.as_ref()));
+            out.extend(emit::rust_tokens::function(
+                kp,
+                req.precision,
+                req.math.as_ref(),
+            ));
         }
     }
     Ok(out)

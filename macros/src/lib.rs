@@ -53,7 +53,7 @@ fn expand(input: proc_macro2::TokenStream) -> proc_macro2::TokenStream {
 
 fn emit(parsed: &options::Parsed) -> Result<proc_macro2::TokenStream, String> {
     let req = &parsed.request;
-    if parsed.style == s2l2_codegen::emit_rust::Style::default() {
+    if parsed.style == s2l2_codegen::emit::rust_tokens::Style::default() {
         return s2l2_codegen::emit_rust(req);
     }
     let v = s2l2_codegen::verified()?;
@@ -63,7 +63,7 @@ fn emit(parsed: &options::Parsed) -> Result<proc_macro2::TokenStream, String> {
             let kp = v
                 .kernel(*k, f)
                 .ok_or_else(|| format!("kernel `{}` has no form `{}`", k.name(), f.name()))?;
-            out.extend(s2l2_codegen::emit_rust::function_styled(
+            out.extend(s2l2_codegen::emit::rust_tokens::function_styled(
                 kp,
                 req.precision,
                 req.math.as_ref(),

@@ -9,7 +9,7 @@
 //! same `encode` form, which its example round-trips through).
 
 use proc_macro2::{Span, TokenStream};
-use s2l2_codegen::emit_rust::{Inline, Style};
+use s2l2_codegen::emit::rust_tokens::{Inline, Style};
 use s2l2_codegen::{Form, Kernel, Precision, Request};
 use syn::parse::{Parse, ParseStream};
 use syn::punctuated::Punctuated;

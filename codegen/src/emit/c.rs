@@ -5,8 +5,8 @@ use super::{
     c_access, exact_decimal, input_access, ops, output_index, output_name, params, CLike, Lang,
     Param,
 };
-use crate::emit_rust::Precision;
 use crate::kernels::{Kernel, KernelProgram};
+use crate::Precision;
 use std::collections::BTreeMap;
 
 /// The template fields of one function: `params`, `body` (statements).

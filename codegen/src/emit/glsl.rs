@@ -3,8 +3,8 @@
 //! through `out` parameters.
 
 use super::{c_access, exact_decimal, input_access, ops, output_name, params, CLike, Param};
-use crate::emit_rust::Precision;
 use crate::kernels::{Kernel, KernelProgram};
+use crate::Precision;
 use std::collections::BTreeMap;
 
 /// The template fields of one function: `params`, `body` (statements).

@@ -9,20 +9,22 @@
 //!
 //! Constants are printed as the *exact* decimal expansion of their correctly
 //! rounded `f32`/`f64` value (Rust: the 40-digit literal of
-//! [`crate::emit_rust::const_text`]), so every conforming parser yields the
+//! [`rust_tokens::const_text`]), so every conforming parser yields the
 //! intended bits, whatever its rounding of inexact literals.
 
 mod c;
 mod glsl;
 mod numpy;
 mod rust;
+pub mod rust_tokens;
 mod wgsl;
 
 use crate::derive::Form;
-use crate::emit_rust::{const_text, Precision};
 use crate::ir::{Const, Node};
 use crate::kernels::{frame_input_names, Kernel, KernelProgram};
+use crate::Precision;
 use crate::Verified;
+use rust_tokens::const_text;
 use std::collections::BTreeMap;
 
 /// A target language.
@@ -285,7 +287,7 @@ fn header_context(
 
 /// A kernel's documentation, word-wrapped, plus its proof id.
 fn doc_lines(kp: &KernelProgram, lang: Lang) -> Vec<String> {
-    let mut text = crate::emit_rust::doc(kp);
+    let mut text = rust_tokens::doc(kp);
     text.push_str(&format!(
         "\n\n Proof: `kernel.{}`. {}",
         kp.fn_name(),

@@ -4,8 +4,8 @@
 //! along new last axes, e.g. `(..., 5, 2)` for ₂Y₂ₘ.
 
 use super::{exact_decimal, input_access, ops, output_shape, params, Access, CLike, Param};
-use crate::emit_rust::Precision;
 use crate::kernels::KernelProgram;
+use crate::Precision;
 use std::collections::BTreeMap;
 
 fn access(a: &Access) -> String {

@@ -1,15 +1,15 @@
-//! Rust: the `s2l2-macros` printer ([`crate::emit_rust::function`]), whose
+//! Rust: the `s2l2-macros` printer ([`super::rust_tokens::function`]), whose
 //! tokens are laid out as source text by a small formatter (one statement per
 //! line, `///` doc comments).
 
-use crate::emit_rust::Precision;
 use crate::kernels::KernelProgram;
+use crate::Precision;
 use proc_macro2::{Delimiter, Spacing, TokenStream, TokenTree};
 use std::collections::BTreeMap;
 
 /// The template fields of one function: `code` (the formatted item).
 pub(crate) fn function(kp: &KernelProgram, p: Precision) -> BTreeMap<&'static str, tera::Value> {
-    let ts = crate::emit_rust::function(kp, p, None);
+    let ts = super::rust_tokens::function(kp, p, None);
     let mut m = BTreeMap::new();
     m.insert("code", format_items(ts).trim_end().to_string().into());
     m

@@ -3,8 +3,8 @@
 //! returned by value.
 
 use super::{c_access, exact_decimal, input_access, ops, params, CLike, Param};
-use crate::emit_rust::Precision;
 use crate::kernels::{Kernel, KernelProgram};
+use crate::Precision;
 use std::collections::BTreeMap;
 
 /// The template fields of one function: `params`, `ret` (the result type),

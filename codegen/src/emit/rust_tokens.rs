@@ -1,31 +1,14 @@
-//! The Rust printer: a [`KernelProgram`] becomes one `#[inline]` function over
-//! plain arrays (no dependency in the emitted code), as `quote` tokens.
+//! The Rust token printer: a [`KernelProgram`] becomes one `#[inline]` function over
+//! plain arrays (no dependency in the emitted code), as `quote` tokens (what the
+//! `s2l2-macros` proc-macro expands to; `emit/rust.rs` lays them out as source text).
 
 use crate::derive::Form;
 use crate::exact::decimal;
 use crate::ir::{Const, Node};
 use crate::kernels::{Kernel, KernelProgram};
+use crate::Precision;
 use proc_macro2::{Literal, TokenStream};
 use quote::{format_ident, quote};
-
-/// Floating-point precision of emitted code.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, PartialOrd, Ord, Hash)]
-pub enum Precision {
-    /// `f32`.
-    F32,
-    /// `f64`.
-    F64,
-}
-
-impl Precision {
-    /// `f32` or `f64`.
-    pub fn name(self) -> &'static str {
-        match self {
-            Precision::F32 => "f32",
-            Precision::F64 => "f64",
-        }
-    }
-}
 
 /// Significant digits of emitted literals (parsed with correct rounding by rustc).
 pub const LITERAL_DIGITS: usize = 40;
