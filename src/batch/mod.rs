@@ -83,6 +83,8 @@ mod loops;
 mod methods;
 
 pub use dispatch::Level;
+/// For the environment-map resampler (std only), which runs its bands through this dispatch.
+#[cfg(feature = "std")]
 pub(crate) use dispatch::{dispatch, Job};
 pub use handle::Batch;
 #[cfg(feature = "rayon")]
