@@ -13,23 +13,42 @@ pub mod accuracy;
 pub mod derive;
 pub mod docs;
 pub mod emit;
-pub mod emit_rust;
 pub mod exact;
 pub mod examples;
 pub mod interp;
 pub mod ir;
 pub mod kernel_docs;
+pub mod kernel_proofs;
 pub mod kernels;
+pub mod order_policy;
 mod orders;
 pub mod proofs;
 pub mod table;
 
 pub use derive::Form;
-pub use emit_rust::Precision;
 pub use kernels::Kernel;
 
 use proc_macro2::TokenStream;
 use std::sync::OnceLock;
+
+/// Floating-point precision of emitted code.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, PartialOrd, Ord, Hash)]
+pub enum Precision {
+    /// `f32`.
+    F32,
+    /// `f64`.
+    F64,
+}
+
+impl Precision {
+    /// `f32` or `f64`.
+    pub fn name(self) -> &'static str {
+        match self {
+            Precision::F32 => "f32",
+            Precision::F64 => "f64",
+        }
+    }
+}
 
 /// Everything derived, built and proved.
 pub struct Verified {
@@ -57,7 +76,7 @@ fn run() -> Result<Verified, String> {
     for k in Kernel::ALL {
         for &f in k.forms() {
             let kp = kernels::build(k, f, &forms);
-            proofs.push(kernels::prove(&kp, &forms));
+            proofs.push(kernel_proofs::prove(&kp, &forms));
             programs.push(kp);
         }
     }
@@ -119,7 +138,11 @@ pub fn emit_rust(req: &Request) -> Result<TokenStream, String> {
             let kp = v
                 .kernel(*k, f)
                 .ok_or_else(|| format!("kernel `{}` has no form `{}`", k.name(), f.name()))?;
-            out.extend(emit_rust::function(kp, req.precision, req.math.as_ref()));
+            out.extend(emit::rust_tokens::function(
+                kp,
+                req.precision,
+                req.math.as_ref(),
+            ));
         }
     }
     Ok(out)
