@@ -269,3 +269,136 @@ impl FrameField {
         crate::frame::to_euler(self.columns(w.components()))
     }
 }
+
+/// The command-line and spec names of the fields, in declaration order: `theta-phi`,
+/// `phi-theta`, `geodesic`, `duff`, `perspective` (written `perspective=X,Y,Z` with its up
+/// vector) and `cubemap`.
+impl FrameField {
+    /// Every name [`FrameField::from_str`](core::str::FromStr::from_str) accepts without a
+    /// value, in declaration order.
+    pub const NAMES: [&'static str; 6] = [
+        "theta-phi",
+        "phi-theta",
+        "geodesic",
+        "duff",
+        "perspective",
+        "cubemap",
+    ];
+
+    /// The name of the field (for [`FrameField::Perspective`], without its up vector).
+    ///
+    /// ```
+    /// use s2l2::FrameField;
+    /// assert_eq!(FrameField::CubeMap.name(), "cubemap");
+    /// assert_eq!(FrameField::Perspective { up: [0.0, 1.0, 0.0] }.name(), "perspective");
+    /// ```
+    #[must_use]
+    pub const fn name(self) -> &'static str {
+        match self {
+            FrameField::ThetaPhi => Self::NAMES[0],
+            FrameField::PhiTheta => Self::NAMES[1],
+            FrameField::Geodesic => Self::NAMES[2],
+            FrameField::Duff => Self::NAMES[3],
+            FrameField::Perspective { .. } => Self::NAMES[4],
+            FrameField::CubeMap => Self::NAMES[5],
+        }
+    }
+}
+
+/// The name; the perspective field as `perspective=X,Y,Z` (each component in shortest
+/// round-trip form), so that parsing the text gives the field back.
+///
+/// ```
+/// use s2l2::FrameField;
+/// let p = FrameField::Perspective { up: [0.0, -1.0, 0.5] };
+/// assert_eq!(p.to_string(), "perspective=0,-1,0.5");
+/// assert_eq!(p.to_string().parse::<FrameField>(), Ok(p));
+/// assert_eq!(FrameField::ThetaPhi.to_string(), "theta-phi");
+/// ```
+impl core::fmt::Display for FrameField {
+    fn fmt(&self, f: &mut core::fmt::Formatter<'_>) -> core::fmt::Result {
+        match self {
+            FrameField::Perspective { up: [x, y, z] } => write!(f, "perspective={x},{y},{z}"),
+            field => f.write_str(field.name()),
+        }
+    }
+}
+
+/// Why a text is not a frame field ([`FrameField`]'s `FromStr`).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum ParseFrameFieldError {
+    /// Not one of [`FrameField::NAMES`] nor `perspective=X,Y,Z`.
+    Unknown,
+    /// `perspective=X,Y,Z` whose value is not three finite numbers, not all zero.
+    BadUp,
+}
+
+impl core::fmt::Display for ParseFrameFieldError {
+    fn fmt(&self, f: &mut core::fmt::Formatter<'_>) -> core::fmt::Result {
+        f.write_str(match self {
+            Self::Unknown => {
+                "unknown frame field (expected theta-phi, phi-theta, geodesic, duff, \
+                 perspective, perspective=X,Y,Z or cubemap)"
+            }
+            Self::BadUp => {
+                "the up vector of perspective=X,Y,Z must be three finite numbers separated \
+                 by commas, not all zero"
+            }
+        })
+    }
+}
+
+impl core::error::Error for ParseFrameFieldError {}
+
+/// Parses a name of [`FrameField::NAMES`] (`perspective` has the up vector `0,0,1`) or
+/// `perspective=X,Y,Z` (an up vector of three finite numbers, not all zero, need not be unit;
+/// white space around each number is allowed).
+///
+/// ```
+/// use s2l2::frame_field::ParseFrameFieldError;
+/// use s2l2::FrameField;
+/// assert_eq!("geodesic".parse(), Ok(FrameField::Geodesic));
+/// assert_eq!("perspective".parse(), Ok(FrameField::Perspective { up: [0.0, 0.0, 1.0] }));
+/// assert_eq!("perspective=1, 0,2".parse(), Ok(FrameField::Perspective { up: [1.0, 0.0, 2.0] }));
+/// assert_eq!("mitsuba".parse::<FrameField>(), Err(ParseFrameFieldError::Unknown));
+/// assert_eq!("perspective=0,0,0".parse::<FrameField>(), Err(ParseFrameFieldError::BadUp));
+/// assert_eq!("perspective=1,2".parse::<FrameField>(), Err(ParseFrameFieldError::BadUp));
+/// ```
+impl core::str::FromStr for FrameField {
+    type Err = ParseFrameFieldError;
+
+    fn from_str(s: &str) -> Result<Self, Self::Err> {
+        if let Some(up) = s.strip_prefix("perspective=") {
+            return parse_up(up).map(|up| FrameField::Perspective { up });
+        }
+        Ok(match s {
+            "theta-phi" => FrameField::ThetaPhi,
+            "phi-theta" => FrameField::PhiTheta,
+            "geodesic" => FrameField::Geodesic,
+            "duff" => FrameField::Duff,
+            "perspective" => FrameField::Perspective {
+                up: [0.0, 0.0, 1.0],
+            },
+            "cubemap" => FrameField::CubeMap,
+            _ => return Err(ParseFrameFieldError::Unknown),
+        })
+    }
+}
+
+/// `X,Y,Z`: three finite numbers, not all zero.
+fn parse_up(s: &str) -> Result<[f64; 3], ParseFrameFieldError> {
+    let mut parts = s.split(',');
+    let mut up = [0.0f64; 3];
+    for c in &mut up {
+        let part = parts.next().ok_or(ParseFrameFieldError::BadUp)?;
+        *c = part
+            .trim()
+            .parse()
+            .map_err(|_| ParseFrameFieldError::BadUp)?;
+    }
+    let finite = up.iter().all(|c| c.is_finite());
+    if parts.next().is_some() || !finite || up == [0.0; 3] {
+        return Err(ParseFrameFieldError::BadUp);
+    }
+    Ok(up)
+}

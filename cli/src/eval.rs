@@ -6,6 +6,7 @@ use std::io::{self, BufRead, BufReader, BufWriter, Read, Write};
 use crate::kernel::{DirectionError, Kernel, Output, MAX_COLUMNS};
 use crate::real::{Precision, Real};
 use crate::rows::{self, RowError};
+use crate::shortest::Shortest;
 
 /// The options of `s2l2 eval`.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -96,13 +97,14 @@ pub fn run<R: Read, W: Write>(options: Options, input: R, output: W) -> Result<(
     }
 }
 
-fn stream<T: Real, R: Read, W: Write>(
+fn stream<T: Real + Shortest, R: Read, W: Write>(
     kernel: Kernel,
     mut input: BufReader<R>,
     mut output: BufWriter<W>,
 ) -> Result<(), Error> {
     let names = kernel.columns();
     let mut line = Vec::new();
+    let mut row = Vec::new();
     let mut x = [T::default(); MAX_COLUMNS];
     let x = &mut x[..names.len()];
     for number in 1.. {
@@ -145,27 +147,34 @@ fn stream<T: Real, R: Read, W: Write>(
                 error,
             });
         }
-        write_row(&mut output, kernel.evaluate(x)).map_err(Error::Write)?;
+        write_row(&mut output, &mut row, kernel.evaluate(x)).map_err(Error::Write)?;
     }
     output.flush().map_err(Error::Write)
 }
 
-/// Writes the numbers of `out` comma-separated, in shortest round-trip form.
-fn write_row<T: Real, W: Write>(w: &mut W, out: Output<T>) -> io::Result<()> {
-    let mut sep = "";
+/// Writes the numbers of `out` comma-separated, in shortest round-trip form (as `{:?}`,
+/// see [`Shortest`]), through the reused buffer `line`.
+fn write_row<T: Real + Shortest, W: Write>(
+    w: &mut W,
+    line: &mut Vec<u8>,
+    out: Output<T>,
+) -> io::Result<()> {
+    line.clear();
     let mut put = |x: &T| {
-        let r = write!(w, "{sep}{x:?}");
-        sep = ",";
-        r
+        if !line.is_empty() {
+            line.push(b',');
+        }
+        x.write_shortest(line);
     };
     match out {
-        Output::Sh2(y) => y.iter().flatten().try_for_each(&mut put)?,
-        Output::WignerD2(d) => d.iter().flatten().flatten().try_for_each(&mut put)?,
-        Output::Frame(f) => f.iter().flatten().try_for_each(&mut put)?,
-        Output::Encode(r) => r.iter().try_for_each(&mut put)?,
-        Output::Decode(s) => s.iter().try_for_each(&mut put)?,
+        Output::Sh2(y) => y.iter().flatten().for_each(&mut put),
+        Output::WignerD2(d) => d.iter().flatten().flatten().for_each(&mut put),
+        Output::Frame(f) => f.iter().flatten().for_each(&mut put),
+        Output::Encode(r) => r.iter().for_each(&mut put),
+        Output::Decode(s) => s.iter().for_each(&mut put),
     }
-    writeln!(w)
+    line.push(b'\n');
+    w.write_all(line)
 }
 
 #[cfg(test)]

@@ -114,25 +114,27 @@ impl fmt::Display for DirectionError {
     }
 }
 
-/// The names of the frame fields, in the order of the help text.
-const FIELDS: &str = "theta-phi, phi-theta, geodesic, duff, perspective or cubemap";
+/// The frame field names of `--field` ([`FrameField::NAMES`]), for messages: "a, b, … or z".
+fn field_names() -> String {
+    let (last, rest) = FrameField::NAMES.split_last().expect("six names");
+    format!("{} or {last}", rest.join(", "))
+}
 
-/// Parses `--field NAME` with the value of `--up`, if given (perspective only;
-/// default 0,0,1).
+/// Parses `--field NAME` (a name of [`FrameField::NAMES`] or `perspective=X,Y,Z`, by
+/// [`FrameField`]'s `FromStr`) with the value of `--up`, if given (perspective only; the
+/// default up vector is 0,0,1).
 pub fn parse_field(name: &str, up: Option<&str>) -> Result<FrameField, String> {
-    let field = match name {
-        "theta-phi" => FrameField::ThetaPhi,
-        "phi-theta" => FrameField::PhiTheta,
-        "geodesic" => FrameField::Geodesic,
-        "duff" => FrameField::Duff,
-        "perspective" => FrameField::Perspective {
-            up: [0.0, 0.0, 1.0],
-        },
-        "cubemap" => FrameField::CubeMap,
-        _ => return Err(format!("unknown field {name:?} (expected {FIELDS})")),
-    };
+    let field: FrameField = name.parse().map_err(|e| match e {
+        s2l2::frame_field::ParseFrameFieldError::Unknown => {
+            format!("unknown field {name:?} (expected {})", field_names())
+        }
+        _ => format!("--field {name:?}: {e}"),
+    })?;
     match (field, up) {
         (_, None) => Ok(field),
+        (FrameField::Perspective { .. }, Some(_)) if name != "perspective" => Err(format!(
+            "--up and --field {name} both give the up vector: give one of them"
+        )),
         (FrameField::Perspective { .. }, Some(up)) => {
             Ok(FrameField::Perspective { up: parse_up(up)? })
         }
@@ -160,18 +162,6 @@ fn parse_up(value: &str) -> Result<[f64; 3], String> {
         return Err("--up must not be the zero vector".into());
     }
     Ok(up)
-}
-
-/// The name of a field on the command line.
-pub fn field_name(field: FrameField) -> &'static str {
-    match field {
-        FrameField::ThetaPhi => "theta-phi",
-        FrameField::PhiTheta => "phi-theta",
-        FrameField::Geodesic => "geodesic",
-        FrameField::Duff => "duff",
-        FrameField::Perspective { .. } => "perspective",
-        FrameField::CubeMap => "cubemap",
-    }
 }
 
 /// `a` followed by `b`.
@@ -322,40 +312,42 @@ impl Kernel {
                     "frame takes no --form (its input is a direction x, y, z), not --form {form}"
                 ));
             }
-            let field = field.ok_or_else(|| format!("missing --field FIELD ({FIELDS})"))?;
+            let field =
+                field.ok_or_else(|| format!("missing --field FIELD ({})", field_names()))?;
             return Ok(Self::Frame(field));
         }
         let form = form.ok_or("missing --form FORM")?;
-        let form = match (kernel, form) {
-            (Name::Encode | Name::Decode, "direction") => Form::Direction(
-                field.ok_or_else(|| format!("--form direction needs --field FIELD ({FIELDS})"))?,
-            ),
-            (Name::Sh2, "direction") => {
-                return Err(
+        let form =
+            match (kernel, form) {
+                (Name::Encode | Name::Decode, "direction") => {
+                    Form::Direction(field.ok_or_else(|| {
+                        format!("--form direction needs --field FIELD ({})", field_names())
+                    })?)
+                }
+                (Name::Sh2, "direction") => return Err(
                     "form direction is not valid for sh2 (expected theta-phi, euler, quaternion \
                      or matrix; direction is a form of encode and decode)"
                         .into(),
-                )
-            }
-            (Name::WignerD2, "direction") => {
-                return Err(
-                    "form direction is not valid for wigner-d2, which takes a rotation \
+                ),
+                (Name::WignerD2, "direction") => {
+                    return Err(
+                        "form direction is not valid for wigner-d2, which takes a rotation \
                      (expected euler, quaternion or matrix)"
-                        .into(),
-                )
-            }
-            (Name::Encode | Name::Decode, _) => {
-                let form = Form::parse(form).map_err(|_| {
-                    format!(
-                        "unknown form {form:?} (expected theta-phi, euler, quaternion, matrix \
-                         or direction)"
+                            .into(),
                     )
-                })?;
-                no_field()?;
-                form
-            }
-            _ => Form::parse(form)?,
-        };
+                }
+                (Name::Encode | Name::Decode, _) => {
+                    let form = Form::parse(form).map_err(|_| {
+                        format!(
+                            "unknown form {form:?} (expected theta-phi, euler, quaternion, matrix \
+                         or direction)"
+                        )
+                    })?;
+                    no_field()?;
+                    form
+                }
+                _ => Form::parse(form)?,
+            };
         match (kernel, form) {
             (Name::Encode, form) => Ok(Self::Encode(form)),
             (Name::Decode, form) => Ok(Self::Decode(form)),
@@ -587,7 +579,7 @@ mod tests {
             "perspective",
             "cubemap",
         ] {
-            assert_eq!(field_name(parse_field(name, None).unwrap()), name);
+            assert_eq!(parse_field(name, None).unwrap().name(), name);
         }
         assert_eq!(
             parse_field("perspective", None),
@@ -601,7 +593,15 @@ mod tests {
                 up: [1.0, -2.0, 3.0]
             })
         );
+        assert_eq!(
+            parse_field("perspective=0,-1,0", None),
+            Ok(FrameField::Perspective {
+                up: [0.0, -1.0, 0.0]
+            })
+        );
         let err = |name, up| parse_field(name, up).unwrap_err();
+        assert!(err("perspective=0,0,0", None).starts_with("--field \"perspective=0,0,0\""));
+        assert!(err("perspective=0,1,0", Some("0,1,0")).starts_with("--up and --field"));
         assert!(err("mitsuba", None).starts_with("unknown field \"mitsuba\""));
         assert_eq!(
             err("duff", Some("0,0,1")),

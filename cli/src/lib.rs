@@ -5,8 +5,10 @@
 //! (`sh2`), D² (`wigner-d2`), the S2L2 vector of a Stokes vector and back
 //! (`encode`, `decode`, also with `--form direction --field FIELD`), and the
 //! frame of a frame field at a direction (`frame --field FIELD`); see
-//! [`usage::EVAL`]. `s2l2 validate` reproduces the paper's numerical
-//! validation (supplement, Appendix D); see [`usage::VALIDATE`] and [`validate`].
+//! `s2l2 eval --help`. `s2l2 validate` reproduces the paper's numerical
+//! validation (supplement, Appendix D); see [`validate`]. The command line is
+//! defined once, in [`args`] (clap): `s2l2 --help`, `s2l2 --version`,
+//! `s2l2 completions SHELL` and `s2l2 manpage` are generated from it.
 
 #![warn(missing_docs)]
 
@@ -16,10 +18,13 @@ pub mod bench;
 pub mod emit;
 pub mod envmap;
 pub mod eval;
+pub mod json;
 pub mod kernel;
 pub mod real;
+pub mod rng;
 pub mod rows;
-pub mod usage;
+pub mod shortest;
+pub mod stats;
 pub mod validate;
 
 use std::ffi::OsString;
@@ -36,7 +41,7 @@ pub const EXIT_USAGE: u8 = 2;
 
 /// Runs the command line `args` (without the program name) and returns the
 /// exit status; messages go to `stderr`.
-pub fn run<I, S, R, W, E>(args: I, stdin: R, mut stdout: W, mut stderr: E) -> u8
+pub fn run<I, S, R, W, E>(args: I, stdin: R, stdout: W, mut stderr: E) -> u8
 where
     I: IntoIterator<Item = S>,
     S: Into<OsString>,
@@ -52,13 +57,19 @@ where
         }
     };
     match command {
-        Command::Help(text) => match stdout
-            .write_all(text.as_bytes())
-            .and_then(|()| stdout.flush())
-        {
-            Ok(()) => EXIT_OK,
-            Err(e) => write_failed(&e, stderr),
-        },
+        Command::Help(text) => write_text(text.as_bytes(), stdout, stderr),
+        Command::Completions(shell) => {
+            let mut text = Vec::new();
+            clap_complete::generate(shell, &mut args::command(), "s2l2", &mut text);
+            write_text(&text, stdout, stderr)
+        }
+        Command::Manpage => {
+            let mut text = Vec::new();
+            match clap_mangen::Man::new(args::command()).render(&mut text) {
+                Ok(()) => write_text(&text, stdout, stderr),
+                Err(e) => write_failed(&e, stderr),
+            }
+        }
         Command::Eval(options) => match eval::run(options, stdin, stdout) {
             Ok(()) => EXIT_OK,
             Err(eval::Error::Write(e)) => write_failed(&e, stderr),
@@ -160,6 +171,14 @@ fn run_bench<W: Write, E: Write>(options: &bench::Options, mut stdout: W, mut st
         .write_all(text.as_bytes())
         .and_then(|()| stdout.flush())
     {
+        Ok(()) => EXIT_OK,
+        Err(e) => write_failed(&e, stderr),
+    }
+}
+
+/// Writes `text` to stdout.
+fn write_text<W: Write, E: Write>(text: &[u8], mut stdout: W, stderr: E) -> u8 {
+    match stdout.write_all(text).and_then(|()| stdout.flush()) {
         Ok(()) => EXIT_OK,
         Err(e) => write_failed(&e, stderr),
     }

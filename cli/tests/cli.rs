@@ -1,39 +1,14 @@
 //! Runs the built `s2l2` binary.
 
+mod common;
+
 use std::io::{BufRead, BufReader, Read, Write};
 use std::process::{Command, Stdio};
 use std::sync::mpsc;
 use std::thread;
+
+use common::run_with_input as s2l2;
 use std::time::Duration;
-
-struct Run {
-    status: i32,
-    stdout: String,
-    stderr: String,
-}
-
-fn s2l2(args: &[&str], stdin: &str) -> Run {
-    let mut child = Command::new(env!("CARGO_BIN_EXE_s2l2"))
-        .args(args)
-        .stdin(Stdio::piped())
-        .stdout(Stdio::piped())
-        .stderr(Stdio::piped())
-        .spawn()
-        .expect("s2l2 starts");
-    let mut input = child.stdin.take().unwrap();
-    let stdin = stdin.to_owned();
-    // The child may stop reading early (bad input): ignore write errors.
-    let writer = thread::spawn(move || {
-        let _ = input.write_all(stdin.as_bytes());
-    });
-    let out = child.wait_with_output().unwrap();
-    writer.join().unwrap();
-    Run {
-        status: out.status.code().expect("exits normally"),
-        stdout: String::from_utf8(out.stdout).unwrap(),
-        stderr: String::from_utf8(out.stderr).unwrap(),
-    }
-}
 
 /// The rows of a successful run, as numbers.
 fn rows(args: &[&str], stdin: &str) -> Vec<Vec<f64>> {
@@ -286,7 +261,7 @@ fn usage_errors_exit_2() {
 fn help_goes_to_stdout() {
     for (args, want) in [
         (&["--help"][..], "Commands:"),
-        (&["eval", "--help"], "Usage: s2l2 eval KERNEL --form FORM"),
+        (&["eval", "--help"], "Usage: s2l2 eval [OPTIONS] [KERNEL]"),
     ] {
         let run = s2l2(args, "");
         assert_eq!(run.status, 0);
@@ -814,8 +789,8 @@ fn help_names_the_new_kernels_forms_and_fields() {
         "encode",
         "decode",
         "direction",
-        "--field FIELD",
-        "--up X,Y,Z",
+        "--field <FIELD>",
+        "--up <X,Y,Z>",
         "r0 .. r11",
         "s0, s1, s2",
     ]
@@ -902,4 +877,57 @@ fn emit_writes_a_c_header_and_rejects_bad_options() {
         );
     }
     std::fs::remove_dir_all(&dir).unwrap();
+}
+
+#[test]
+fn version_completions_and_man_page_go_to_stdout() {
+    let run = s2l2(&["--version"], "");
+    assert_eq!(run.status, 0);
+    assert_eq!(run.stdout, format!("s2l2 {}\n", env!("CARGO_PKG_VERSION")));
+    for shell in ["bash", "zsh", "fish"] {
+        let run = s2l2(&["completions", shell], "");
+        assert_eq!(run.status, 0, "{shell}: {}", run.stderr);
+        assert_eq!(run.stderr, "");
+        for command in ["eval", "validate", "emit", "bench", "envmap", "precision"] {
+            assert!(run.stdout.contains(command), "{shell} lacks {command}");
+        }
+    }
+    let run = s2l2(&["completions", "csh"], "");
+    assert_eq!(run.status, 2);
+    assert!(
+        run.stderr.starts_with("s2l2: unknown SHELL \"csh\""),
+        "{}",
+        run.stderr
+    );
+    for name in ["manpage", "man"] {
+        let run = s2l2(&[name], "");
+        assert_eq!(run.status, 0, "{}", run.stderr);
+        assert!(run.stdout.contains(".TH s2l2"), "{}", run.stdout);
+        assert!(run.stdout.contains("eval") && run.stdout.contains("envmap"));
+    }
+}
+
+#[test]
+fn every_command_takes_flag_equals_value() {
+    let a = rows(
+        &["eval", "sh2", "--form=quaternion", "--precision=f32"],
+        "1,0,0,0\n",
+    );
+    let b = rows(
+        &["eval", "sh2", "--form", "quaternion", "--precision", "f32"],
+        "1,0,0,0\n",
+    );
+    assert_eq!(a, b);
+    let run = s2l2(&["emit", "--lang=c", "--kernels=sh2:matrix"], "");
+    assert_eq!(run.status, 0, "{}", run.stderr);
+    assert!(run.stdout.contains("s2l2_sh2_matrix_f64"));
+    // The up vector in the library's spelling of the field.
+    let w = "0.48,-0.6,0.64\n";
+    assert_eq!(
+        rows(&["eval", "frame", "--field=perspective=0,1,0"], w),
+        rows(
+            &["eval", "frame", "--field", "perspective", "--up", "0,1,0"],
+            w
+        )
+    );
 }

@@ -1,26 +1,11 @@
 //! `s2l2 envmap`: synth → convert → show round trip, the report's files, and bad input
 //! (exit status 2 with a message naming the problem).
 
+mod common;
+
 use std::path::{Path, PathBuf};
-use std::process::Command;
 
-struct Run {
-    status: i32,
-    stdout: String,
-    stderr: String,
-}
-
-fn s2l2(args: &[&str]) -> Run {
-    let out = Command::new(env!("CARGO_BIN_EXE_s2l2"))
-        .args(args)
-        .output()
-        .expect("run s2l2");
-    Run {
-        status: out.status.code().unwrap_or(-1),
-        stdout: String::from_utf8_lossy(&out.stdout).into_owned(),
-        stderr: String::from_utf8_lossy(&out.stderr).into_owned(),
-    }
-}
+use common::run as s2l2;
 
 fn tmp(name: &str) -> PathBuf {
     let d = std::env::temp_dir().join(format!("s2l2-envmap-{}-{name}", std::process::id()));
@@ -452,6 +437,17 @@ fn bad_input_is_exit_status_2_with_a_message() {
         p(&o),
     ]);
     assert_eq!(r.status, 1, "{}", r.stderr);
+    // --flag=value, as everywhere.
+    let r = s2l2(&[
+        "envmap",
+        "convert",
+        p(&good),
+        "--to=cube",
+        "--size=24x4",
+        p(&o),
+    ]);
+    assert_eq!(r.status, 0, "{}", r.stderr);
+    assert!(o.exists());
     // Help.
     for sub in ["synth", "convert", "show", "report"] {
         let r = s2l2(&["envmap", sub, "--help"]);

@@ -1,8 +1,9 @@
 //! `s2l2 validate`: the qualitative results of Appendix D on reduced data sets,
 //! through the library function and through the binary.
 
+mod common;
+
 use std::path::PathBuf;
-use std::process::Command;
 
 use s2l2_cli::real::Precision;
 use s2l2_cli::validate::{self, Config, Method, Report};
@@ -142,23 +143,7 @@ fn every_pair_when_pairs_exceed_them() {
 
 // ---- through the binary ----
 
-struct Run {
-    status: i32,
-    stdout: String,
-    stderr: String,
-}
-
-fn s2l2(args: &[&str]) -> Run {
-    let out = Command::new(env!("CARGO_BIN_EXE_s2l2"))
-        .args(args)
-        .output()
-        .expect("s2l2 runs");
-    Run {
-        status: out.status.code().expect("exits normally"),
-        stdout: String::from_utf8(out.stdout).unwrap(),
-        stderr: String::from_utf8(out.stderr).unwrap(),
-    }
-}
+use common::run as s2l2;
 
 /// A JSON value (enough of JSON for the report: no escapes in strings).
 #[derive(Debug, PartialEq)]

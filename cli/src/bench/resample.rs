@@ -86,12 +86,7 @@ pub fn run(sizes: &[usize], threads: usize, quick: bool) -> Result<Vec<Line>, St
             let mut ts = (0..samples)
                 .map(|_| once())
                 .collect::<Result<Vec<f64>, String>>()?;
-            ts.sort_by(f64::total_cmp);
-            let med = if samples % 2 == 1 {
-                ts[samples / 2]
-            } else {
-                0.5 * (ts[samples / 2 - 1] + ts[samples / 2])
-            };
+            let med = crate::stats::median(&mut ts);
             out.push(Line {
                 method: name,
                 face,
@@ -128,11 +123,9 @@ mod tests {
 
     #[test]
     fn the_json_keeps_results_and_adds_scaling() {
-        let args: Vec<String> = ["--resample", "--sizes", "600", "--quick", "--json"]
-            .iter()
-            .map(|s| s.to_string())
-            .collect();
-        let o = super::super::parse(&args).unwrap().unwrap();
+        let o = super::super::tests::opts(&["--resample", "--sizes", "600", "--quick", "--json"])
+            .unwrap()
+            .unwrap();
         assert!(o.resample && o.quick && o.sizes == vec![600]);
         let text = super::super::json(&super::super::run(&o).unwrap());
         assert!(text.contains("\"results\": [\n]"), "{text}");

@@ -18,7 +18,8 @@ use s2l2::envmap::resample::{self, Filter, Method};
 use s2l2::envmap::sky::Field;
 use s2l2::envmap::{singular, EnvMap};
 
-use super::{parse_size, split_args, Error};
+use super::Error;
+use crate::stats::median;
 
 /// Options of `report`.
 #[derive(Clone, Debug, PartialEq)]
@@ -29,42 +30,6 @@ pub struct Options {
     pub runs: usize,
     /// Output size of the throughput runs.
     pub bench_size: (usize, usize),
-}
-
-/// Parses the arguments after `report`.
-pub fn parse(args: &[String]) -> Result<Option<Options>, String> {
-    let Some((pairs, pos)) = split_args(args, &["out", "runs", "bench-size"])? else {
-        return Ok(None);
-    };
-    if let Some(p) = pos.first() {
-        return Err(format!("unexpected argument {p:?}"));
-    }
-    let mut o = Options {
-        out: PathBuf::from("docs"),
-        runs: 5,
-        bench_size: (1024, 512),
-    };
-    for (k, v) in pairs {
-        match k {
-            "out" => o.out = v.into(),
-            "runs" => {
-                o.runs = v
-                    .parse()
-                    .ok()
-                    .filter(|n| (1..=100).contains(n))
-                    .ok_or_else(|| format!("--runs {v:?} is not an integer in 1..=100"))?
-            }
-            _ => {
-                o.bench_size = parse_size(v)?;
-                if o.bench_size.0 != 2 * o.bench_size.1 {
-                    return Err(format!(
-                        "--bench-size {v}: must be 2n x n (equirectangular)"
-                    ));
-                }
-            }
-        }
-    }
-    Ok(Some(o))
 }
 
 /// The sun of the report: elevation 35°, azimuth 30°.
@@ -283,11 +248,6 @@ fn cpu_seconds() -> Option<f64> {
     let f: Vec<&str> = s.rsplit(')').next()?.split_whitespace().collect();
     let (u, k): (f64, f64) = (f.get(11)?.parse().ok()?, f.get(12)?.parse().ok()?);
     Some((u + k) / 100.0)
-}
-
-fn median(v: &mut [f64]) -> f64 {
-    v.sort_by(f64::total_cmp);
-    v[v.len() / 2]
 }
 
 fn fmt_e(v: f64) -> String {

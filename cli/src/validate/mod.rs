@@ -114,13 +114,7 @@ impl Summary {
     /// The summary of `values` (NaN if empty).
     pub fn of(values: &[f64]) -> Self {
         let mut v = values.to_vec();
-        v.sort_by(f64::total_cmp);
-        let n = v.len();
-        let median = match n {
-            0 => f64::NAN,
-            _ if n % 2 == 1 => v[n / 2],
-            _ => 0.5 * (v[n / 2 - 1] + v[n / 2]),
-        };
+        let median = crate::stats::median(&mut v);
         Self {
             min: v.first().copied().unwrap_or(f64::NAN),
             median,
@@ -516,30 +510,7 @@ fn progress(config: &Config, len: u64, prefix: &'static str) -> ProgressBar {
     bar
 }
 
-/// SplitMix64 (Steele, Lea, Flood 2014): the fixed-seed generator of the pair sample.
-#[derive(Clone, Debug)]
-pub struct SplitMix64(u64);
-
-impl SplitMix64 {
-    /// A generator seeded with `seed`.
-    pub fn new(seed: u64) -> Self {
-        Self(seed)
-    }
-
-    /// The next 64 random bits.
-    pub fn next_u64(&mut self) -> u64 {
-        self.0 = self.0.wrapping_add(0x9E37_79B9_7F4A_7C15);
-        let mut z = self.0;
-        z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
-        z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
-        z ^ (z >> 31)
-    }
-
-    /// A number in `0..n` (`n > 0`), by the multiply-shift map (bias below `n / 2⁶⁴`).
-    pub fn below(&mut self, n: u64) -> u64 {
-        ((u128::from(self.next_u64()) * u128::from(n)) >> 64) as u64
-    }
-}
+pub use crate::rng::SplitMix64;
 
 /// `count` distinct unordered pairs `(s, t)`, `s < t < vectors`, sorted: every
 /// pair when `count` reaches their number (then `true`), else a sample without

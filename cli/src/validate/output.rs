@@ -3,6 +3,7 @@
 use std::fmt::Write as _;
 
 use super::{Method, Report, Summary, DISTANCES, DISTANCE_TITLES, PERTURBATION_ANGLE};
+use crate::json::number as num;
 use crate::real::Precision;
 
 /// The paper's figures (supplement, Appendix D), per distance.
@@ -22,15 +23,6 @@ pub fn precision_name(p: Precision) -> &'static str {
     match p {
         Precision::F64 => "f64",
         Precision::F32 => "f32",
-    }
-}
-
-/// A number in JSON: shortest round-trip form, `null` when not finite.
-fn num(x: f64) -> String {
-    if x.is_finite() {
-        format!("{x:?}")
-    } else {
-        "null".into()
     }
 }
 

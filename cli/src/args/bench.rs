@@ -1,0 +1,136 @@
+//! The arguments of `s2l2 bench`.
+
+use clap::Args;
+use s2l2::batch::Level;
+
+use crate::bench::{cases, Options};
+
+/// Time the batch kernels against the memory floor, with their errors against the oracle
+///
+/// Times every batch kernel (s2l2::batch) in every form, precision (f32, f64)
+/// and layout (soa: one slice per component; aos: one slice of arrays) at
+/// N = 4096 and N = 1000000 items, single thread, against the floor: the faster
+/// of two plain streaming passes that read and write the same bytes (the kernel's
+/// loop with copies instead of the kernel, and memcpy per slice), timed
+/// alternately with the kernel in the same run. Figures are medians of ns per
+/// item; the ratio is kernel / floor. The error is the max abs error against the
+/// oracle vectors (tests/data; f32 against the f64 kernel at the same f32 inputs).
+#[derive(Args, Clone, Debug, Default, PartialEq, Eq)]
+#[command(verbatim_doc_comment, after_long_help = AFTER)]
+pub struct BenchArgs {
+    /// Print one JSON object {"cpu", "threads", "results": [...]}
+    #[arg(long)]
+    pub json: bool,
+    /// Fewer samples (3 instead of 11)
+    #[arg(long)]
+    pub quick: bool,
+    /// Item counts instead of 4096,1000000
+    #[arg(long, value_name = "N,N,...", allow_hyphen_values = true)]
+    pub sizes: Option<String>,
+    /// Only kernel K (sh2, wigner-d2, encode, decode, frame-field), or only its form F
+    #[arg(long, value_name = "K[:F]")]
+    pub only: Option<String>,
+    /// Split each call over T threads (rayon; default 1)
+    ///
+    /// Split each call over T threads (rayon; default 1); the floor's first
+    /// pass runs the same way.
+    #[arg(long, value_name = "T", allow_hyphen_values = true)]
+    pub threads: Option<String>,
+    /// Dispatch level: portable, avx2+fma or avx512 (default: the fastest this CPU has)
+    ///
+    /// Dispatch level: portable, avx2+fma or avx512 (default: the fastest this
+    /// CPU has; a level it lacks is an error).
+    #[arg(long, value_name = "LEVEL")]
+    pub level: Option<String>,
+    /// Instead of the kernels, time environment-map resampling
+    ///
+    /// Instead of the kernels, time environment-map resampling
+    /// (s2l2::envmap::resample::resample, S2L2 and naive, bilinear, a 1024x512
+    /// RGB equirect sky to a 6n x n cube map with 6n^2 close to each of --sizes
+    /// output texels, on T threads); JSON: "results" is empty and "scaling"
+    /// holds {"op", "method", "filter", "from", "to", "texels", "threads",
+    /// "samples", "ns_per_texel"}.
+    #[arg(long, verbatim_doc_comment)]
+    pub resample: bool,
+    /// Instead of the kernels, time `s2l2 eval` on generated rows (rows/s)
+    ///
+    /// Instead of the kernels, time `s2l2 eval` (parsing, the kernel and
+    /// shortest round-trip printing, one thread) on --sizes rows generated in
+    /// memory (default 1000000 rows) for a few kernels and forms; JSON:
+    /// "results" is empty and "eval" holds {"kernel", "form", "precision",
+    /// "rows", "samples", "rows_per_second", "bytes_in", "bytes_out"}.
+    #[arg(long, verbatim_doc_comment, conflicts_with = "resample")]
+    pub eval: bool,
+}
+
+const AFTER: &str = "Exit status: 0 on success; 2 on a usage error; 1 on an I/O error.";
+
+impl BenchArgs {
+    /// The options these arguments name.
+    pub fn options(&self) -> Result<Options, String> {
+        let mut o = Options {
+            json: self.json,
+            quick: self.quick,
+            resample: self.resample,
+            eval: self.eval,
+            ..Options::default()
+        };
+        if self.eval {
+            o.sizes = vec![1_000_000];
+        }
+        if let Some(v) = &self.sizes {
+            o.sizes = v
+                .split(',')
+                .map(|s| {
+                    let s = s.trim().replace('_', "");
+                    let n = s
+                        .parse::<f64>()
+                        .ok()
+                        .filter(|n| n.fract() == 0.0 && *n >= 1.0 && *n <= 1e9);
+                    n.map(|n| n as usize)
+                        .ok_or_else(|| format!("--sizes: {s:?} is not a count in 1..1e9"))
+                })
+                .collect::<Result<_, _>>()?;
+        }
+        if let Some(v) = &self.only {
+            let (k, f) = match v.split_once(':') {
+                Some((k, f)) => (k.to_string(), Some(f.to_string())),
+                None => (v.clone(), None),
+            };
+            if !cases::all()
+                .iter()
+                .any(|c| c.kernel == k && f.as_deref().is_none_or(|f| f == c.form))
+            {
+                return Err(format!(
+                    "--only: no kernel/form {k}{}",
+                    f.map(|f| format!(":{f}")).unwrap_or_default()
+                ));
+            }
+            o.only = Some((k, f));
+        }
+        if let Some(v) = &self.threads {
+            o.threads = v
+                .parse()
+                .ok()
+                .filter(|&t: &usize| (1..=256).contains(&t))
+                .ok_or_else(|| format!("--threads: {v:?} is not a count in 1..256"))?;
+        }
+        if let Some(v) = &self.level {
+            o.level = Some(
+                Level::ALL
+                    .into_iter()
+                    .find(|l| l.name() == v)
+                    .ok_or_else(|| {
+                        format!("--level: {v:?} is not one of portable, avx2+fma, avx512")
+                    })?,
+            );
+        }
+        if (o.resample || o.eval) && o.level.is_some() {
+            return Err(format!(
+                "--level times the batch kernels; --{} does not use them",
+                if o.resample { "resample" } else { "eval" }
+            ));
+        }
+        Ok(o)
+    }
+}

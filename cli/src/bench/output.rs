@@ -1,0 +1,150 @@
+//! The table and the JSON object of a bench run.
+
+use super::{resample, Report};
+use crate::json::number as num;
+
+fn esc(s: &str) -> String {
+    s.chars()
+        .flat_map(|c| match c {
+            '"' => vec!['\\', '"'],
+            '\\' => vec!['\\', '\\'],
+            c if (c as u32) < 0x20 => format!("\\u{:04x}", c as u32).chars().collect(),
+            c => vec![c],
+        })
+        .collect()
+}
+
+/// The JSON object.
+pub fn json(r: &Report) -> String {
+    let mut s = format!(
+        "{{\"cpu\": \"{}\", \"threads\": {}, \"results\": [",
+        esc(&r.cpu),
+        r.threads
+    );
+    for (i, x) in r.results.iter().enumerate() {
+        if i > 0 {
+            s.push_str(",\n  ");
+        } else {
+            s.push_str("\n  ");
+        }
+        s.push_str(&format!(
+            "{{\"kernel\": \"{}\", \"form\": \"{}\", \"precision\": \"{}\", \"layout\": \"{}\", \"n\": {}, \
+             \"ns_per_item\": {}, \"floor_ns_per_item\": {}, \"ratio_to_floor\": {}, \"max_abs_error\": {}}}",
+            x.kernel,
+            x.form,
+            x.precision,
+            x.layout,
+            x.n,
+            num(x.ns_per_item),
+            num(x.floor_ns_per_item),
+            num(x.ns_per_item / x.floor_ns_per_item),
+            num(x.max_abs_error)
+        ));
+    }
+    s.push_str("\n]");
+    if !r.scaling.is_empty() {
+        s.push_str(", \"scaling\": [");
+        for (i, x) in r.scaling.iter().enumerate() {
+            s.push_str(if i > 0 { ",\n  " } else { "\n  " });
+            s.push_str(&format!(
+                "{{\"op\": \"resample\", \"method\": \"{}\", \"filter\": \"bilinear\", \
+                 \"from\": \"equirect {}x{} RGB\", \"to\": \"cubemap {}x{}\", \"texels\": {}, \
+                 \"threads\": {}, \"samples\": {}, \"ns_per_texel\": {}}}",
+                x.method,
+                resample::SOURCE.0,
+                resample::SOURCE.1,
+                6 * x.face,
+                x.face,
+                x.texels,
+                x.threads,
+                x.samples,
+                num(x.ns_per_texel)
+            ));
+        }
+        s.push_str("\n]");
+    }
+    if !r.eval.is_empty() {
+        s.push_str(", \"eval\": [");
+        for (i, x) in r.eval.iter().enumerate() {
+            s.push_str(if i > 0 { ",\n  " } else { "\n  " });
+            s.push_str(&format!(
+                "{{\"kernel\": \"{}\", \"form\": \"{}\", \"precision\": \"{}\", \"rows\": {}, \
+                 \"samples\": {}, \"rows_per_second\": {}, \"bytes_in\": {}, \"bytes_out\": {}}}",
+                x.kernel,
+                x.form,
+                x.precision,
+                x.rows,
+                x.samples,
+                num(x.rows_per_second),
+                x.bytes_in,
+                x.bytes_out
+            ));
+        }
+        s.push_str("\n]");
+    }
+    s.push_str("}\n");
+    for x in &r.eval {
+        s.push_str(&format!(
+            "eval {} --form {} --precision {}: {} rows ({:.1} MB in, {:.1} MB out), {:.3} M rows/s\n",
+            x.kernel,
+            x.form,
+            x.precision,
+            x.rows,
+            x.bytes_in as f64 / 1e6,
+            x.bytes_out as f64 / 1e6,
+            x.rows_per_second / 1e6
+        ));
+    }
+    s
+}
+
+/// The table.
+pub fn table(r: &Report) -> String {
+    let mut s = format!("cpu: {}, threads: {}\n", r.cpu, r.threads);
+    if !r.results.is_empty() {
+        s.push_str(&format!(
+            "{:<11} {:<19} {:<4} {:<4} {:>8} {:>10} {:>10} {:>6} {:>10}\n",
+            "kernel", "form", "prec", "lay", "n", "ns/item", "floor", "ratio", "max err"
+        ));
+    }
+    for x in &r.results {
+        s.push_str(&format!(
+            "{:<11} {:<19} {:<4} {:<4} {:>8} {:>10.3} {:>10.3} {:>6.2} {:>10.2e}\n",
+            x.kernel,
+            x.form,
+            x.precision,
+            x.layout,
+            x.n,
+            x.ns_per_item,
+            x.floor_ns_per_item,
+            x.ns_per_item / x.floor_ns_per_item,
+            x.max_abs_error
+        ));
+    }
+    for x in &r.scaling {
+        s.push_str(&format!(
+            "resample {:<6} bilinear, equirect {}x{} RGB -> cubemap {}x{} ({} texels), {} thread(s): {:.2} ns/texel\n",
+            x.method,
+            resample::SOURCE.0,
+            resample::SOURCE.1,
+            6 * x.face,
+            x.face,
+            x.texels,
+            x.threads,
+            x.ns_per_texel
+        ));
+    }
+    for x in &r.eval {
+        s.push_str(&format!(
+            "eval {} --form {} --precision {}: {} rows ({:.1} MB in, {:.1} MB out), {:.3} M rows/s\n",
+            x.kernel,
+            x.form,
+            x.precision,
+            x.rows,
+            x.bytes_in as f64 / 1e6,
+            x.bytes_out as f64 / 1e6,
+            x.rows_per_second / 1e6
+        ));
+    }
+    s
+}
