@@ -105,7 +105,14 @@ pub fn fields(line: &str) -> Fields<'_> {
         number: 0,
         comma: None,
         done: false,
+        ascii: line.is_ascii(),
     }
+}
+
+/// `char::is_whitespace` of an ASCII byte (it includes the vertical tab, which
+/// `u8::is_ascii_whitespace` does not).
+fn is_ascii_blank(b: u8) -> bool {
+    matches!(b, b' ' | b'\t' | b'\n' | b'\x0b' | b'\x0c' | b'\r')
 }
 
 /// Iterator returned by [`fields`].
@@ -119,11 +126,17 @@ pub struct Fields<'a> {
     /// The column of a comma not yet followed by a field.
     comma: Option<usize>,
     done: bool,
+    /// The line is ASCII: characters are bytes (the fast path of every number row).
+    ascii: bool,
 }
 
 impl<'a> Fields<'a> {
     fn advance(&mut self, bytes: usize) {
-        self.column += self.rest[..bytes].chars().count();
+        self.column += if self.ascii {
+            bytes
+        } else {
+            self.rest[..bytes].chars().count()
+        };
         self.rest = &self.rest[bytes..];
     }
 
@@ -141,7 +154,14 @@ impl<'a> Iterator for Fields<'a> {
 
     fn next(&mut self) -> Option<Self::Item> {
         while !self.done {
-            let blank = self.rest.len() - self.rest.trim_start().len();
+            let blank = if self.ascii {
+                let b = self.rest.as_bytes();
+                b.iter()
+                    .position(|&c| !is_ascii_blank(c))
+                    .unwrap_or(b.len())
+            } else {
+                self.rest.len() - self.rest.trim_start().len()
+            };
             self.advance(blank);
             match self.rest.chars().next() {
                 None => {
@@ -156,10 +176,16 @@ impl<'a> Iterator for Fields<'a> {
                     self.advance(1);
                 }
                 Some(_) => {
-                    let len = self
-                        .rest
-                        .find(|c: char| c == ',' || c.is_whitespace())
-                        .unwrap_or(self.rest.len());
+                    let len = if self.ascii {
+                        let b = self.rest.as_bytes();
+                        b.iter()
+                            .position(|&c| c == b',' || is_ascii_blank(c))
+                            .unwrap_or(b.len())
+                    } else {
+                        self.rest
+                            .find(|c: char| c == ',' || c.is_whitespace())
+                            .unwrap_or(self.rest.len())
+                    };
                     let (text, column) = (&self.rest[..len], self.column);
                     self.advance(len);
                     self.number += 1;
@@ -185,8 +211,10 @@ pub fn column_of(line: &str, number: usize) -> Option<usize> {
 }
 
 /// Parses a row of `form` with the given column `names` into `out`
-/// (`out.len() == names.len()`): first the separators, then the count, then
-/// each number.
+/// (`out.len() == names.len()`). Errors in this order: first the separators,
+/// then the count, then the first field that is not a number. One pass: the
+/// fields are parsed as they are split, and a failed number is reported only
+/// once the separators and the count are known to be right.
 pub fn parse_row<T: FromStr>(
     line: &str,
     form: &'static str,
@@ -195,8 +223,17 @@ pub fn parse_row<T: FromStr>(
 ) -> Result<(), RowError> {
     debug_assert_eq!(out.len(), names.len());
     let mut found = 0;
+    let mut bad: Option<Field<'_>> = None;
     for field in fields(line) {
-        field?;
+        let field = field?;
+        if let Some(slot) = out.get_mut(found) {
+            if bad.is_none() {
+                match field.text.parse() {
+                    Ok(x) => *slot = x,
+                    Err(_) => bad = Some(field),
+                }
+            }
+        }
         found += 1;
     }
     if found != names.len() {
@@ -206,16 +243,16 @@ pub fn parse_row<T: FromStr>(
             found,
         });
     }
-    for ((field, slot), name) in fields(line).flatten().zip(out.iter_mut()).zip(names) {
-        *slot = field.text.parse().map_err(|_| RowError::NotANumber {
+    match bad {
+        None => Ok(()),
+        Some(field) => Err(RowError::NotANumber {
             number: field.number,
             of: found,
-            name,
+            name: names[field.number - 1],
             column: field.column,
             text: field.text.to_owned(),
-        })?;
+        }),
     }
-    Ok(())
 }
 
 #[cfg(test)]
@@ -259,6 +296,28 @@ mod tests {
         assert_eq!(split("1, 2 ,3"), Ok(vec![(1, "1"), (4, "2"), (7, "3")]));
         assert_eq!(split(""), Ok(vec![]));
         assert_eq!(split(" \t "), Ok(vec![]));
+    }
+
+    /// ASCII lines (columns are bytes) split as lines with other characters do: on every
+    /// character `char::is_whitespace` accepts, the vertical tab and form feed included.
+    #[test]
+    fn ascii_and_unicode_lines_split_alike() {
+        for blank in [" ", "\t", "\x0b", "\x0c", "\r"] {
+            let ascii = format!("1{blank}2,{blank}3");
+            assert_eq!(
+                split(&ascii),
+                Ok(vec![(1, "1"), (3, "2"), (6, "3")]),
+                "{blank:?}"
+            );
+            let unicode = format!("θ{blank}2,{blank}3");
+            assert_eq!(
+                split(&unicode),
+                Ok(vec![(1, "θ"), (3, "2"), (6, "3")]),
+                "{blank:?}"
+            );
+        }
+        // A non-ASCII blank (no-break space is white space for `char::is_whitespace`).
+        assert_eq!(split("1\u{a0}2"), Ok(vec![(1, "1"), (3, "2")]));
     }
 
     #[test]

@@ -22,7 +22,16 @@ macro_rules! impl_shortest {
                     out.extend_from_slice(if self > 0.0 { b"inf" } else { b"-inf" });
                 } else {
                     let mut buffer = ryu::Buffer::new();
-                    relayout(buffer.format_finite(self).as_bytes(), out);
+                    let text = buffer.format_finite(self).as_bytes();
+                    // A plain decimal of `ryu` is `{:?}`'s, but for 1e-5 <= |x| < 1e-4
+                    // (`ryu` 0.0000DDD, `{:?}` D.DDe-5); its exponent forms differ in range
+                    // (`ryu` 1e15, `{:?}` 1000000000000000.0): those are laid out again.
+                    let digits = text.strip_prefix(b"-").unwrap_or(text);
+                    if digits.starts_with(b"0.0000") || digits.contains(&b'e') {
+                        relayout(text, out);
+                    } else {
+                        out.extend_from_slice(text);
+                    }
                 }
             }
         }
