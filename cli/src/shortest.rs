@@ -1,5 +1,5 @@
 //! Shortest round-trip printing of `f32` and `f64`, byte for byte as Rust's `{:?}`, with
-//! the digits of `ryu` (several times faster than `core::fmt`).
+//! the digits of `ryu`.
 //!
 //! The layout is `{:?}`'s: `NaN`, `inf`, `-inf`; `0.0` and `-0.0`; plain decimals with at
 //! least one digit after the point for `1e-4 <= |x| < 1e16` (`0.5`, `1.0`, `0.0001`,

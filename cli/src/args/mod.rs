@@ -45,7 +45,7 @@ pub enum Command {
 const HELP_TEMPLATE: &str =
     "{usage-heading} {usage}\n\n{about-with-newline}\n{all-args}{after-help}";
 
-/// s2l2: reference oracle for the spin-2 harmonics 2Y2m and the Wigner matrix D2
+/// Reference oracle for the spin-2 harmonics 2Y2m and the Wigner matrix D2, and the tools around it
 #[derive(Parser, Clone, Debug, PartialEq, Eq)]
 #[command(
     name = "s2l2",
