@@ -151,6 +151,20 @@ mod tests {
             assert!(l.rows_per_second > 0.0 && l.rows == 200, "{l:?}");
             assert!(l.bytes_in > 200 * 8 && l.bytes_out > 200 * 8, "{l:?}");
         }
+        // The JSON holds one object per line and nothing after its closing brace; the
+        // table one line per case.
+        let report = super::super::Report {
+            cpu: String::new(),
+            threads: 1,
+            results: Vec::new(),
+            scaling: Vec::new(),
+            eval: lines,
+        };
+        let json = super::super::json(&report);
+        assert!(json.ends_with("\n]}\n"), "{json}");
+        assert_eq!(json.matches("\"rows_per_second\": ").count(), CASES.len());
+        let table = super::super::table(&report);
+        assert_eq!(table.matches(" M rows/s\n").count(), CASES.len(), "{table}");
         let text = input("matrix", 12, 3, 1);
         let mut out = Vec::new();
         let kernel = Kernel::new("decode", Some("matrix")).unwrap();

@@ -83,18 +83,6 @@ pub fn json(r: &Report) -> String {
         s.push_str("\n]");
     }
     s.push_str("}\n");
-    for x in &r.eval {
-        s.push_str(&format!(
-            "eval {} --form {} --precision {}: {} rows ({:.1} MB in, {:.1} MB out), {:.3} M rows/s\n",
-            x.kernel,
-            x.form,
-            x.precision,
-            x.rows,
-            x.bytes_in as f64 / 1e6,
-            x.bytes_out as f64 / 1e6,
-            x.rows_per_second / 1e6
-        ));
-    }
     s
 }
 
