@@ -155,11 +155,10 @@ proptest! {
     fn singular_distance_total(f in fields(), u in unit_dir(), d in any_dir()) {
         let _ = singular::distance(f, d);
         let v = singular::distance(f, u);
-        if let FrameField::Perspective { up } = f {
-            if up.iter().any(|c| !c.is_finite()) {
+        if let FrameField::Perspective { up } = f
+            && up.iter().any(|c| !c.is_finite()) {
                 return Ok(());
             }
-        }
         prop_assert!((0.0..=core::f64::consts::PI + 1e-12).contains(&v), "{f:?} {u:?} -> {v}");
     }
 
@@ -196,11 +195,10 @@ proptest! {
             spec.push_str(&format!("/{k}={v}"));
         }
         spec.push_str(fld);
-        if let Ok(s) = MapSpec::parse(&spec) {
-            if let Mapping::Perspective(_) = s.mapping {
+        if let Ok(s) = MapSpec::parse(&spec)
+            && let Mapping::Perspective(_) = s.mapping {
                 prop_assert!(s.mapping.check_size(4, 3).is_ok(), "{spec} -> {s:?}");
             }
-        }
     }
 
     /// Images and maps from arbitrary sizes and data: a typed error or a value, never a panic.

@@ -106,8 +106,7 @@ pub fn table(r: &Report) -> String {
             x.ns_per_item,
             x.floor_ns_per_item,
             x.ns_per_item / x.floor_ns_per_item,
-            x.max_abs_error
-                .map_or("—".into(), |e| format!("{e:.2e}"))
+            x.max_abs_error.map_or("—".into(), |e| format!("{e:.2e}"))
         ));
     }
     for x in &r.scaling {
