@@ -3,18 +3,18 @@
 //! `--check` habit); or emits kernels in another language (`--emit LANG`).
 
 use s2l2_codegen::emit::{self, Lang};
-use s2l2_codegen::{Form, Kernel, Precision};
+use s2l2_codegen::{Kernel, Precision};
 use std::path::PathBuf;
 use std::process::ExitCode;
 
 const USAGE: &str = "usage: s2l2-codegen --write | --check
-       s2l2-codegen --emit LANG [--kernels K1,K2,…] [--forms F1,F2,…] [--precision f32|f64] [--out FILE]
+       s2l2-codegen --emit LANG [--kernels LIST] [--precision f32|f64] [--out FILE]
   LANG: rust, c, cuda, glsl, wgsl, numpy (glsl and wgsl: f32 only)
-  K: sh2, wigner_d2, encode, decode, frame (default: all)
-  F: theta_phi, euler, quaternion, matrix, upper, geodesic_lower, duff_lower,
+  LIST: comma-separated KERNEL or KERNEL:FORM[+FORM…], as `s2l2 emit --kernels`
+     KERNEL: sh2, wigner_d2, encode, decode, frame (default: all, every form)
+     FORM: theta_phi, euler, quaternion, matrix, upper, geodesic_lower, duff_lower,
      theta_phi_field, phi_theta_field, perspective (the last three: frame only)
-     (default: every form of each kernel; otherwise the listed forms each kernel has)
-  --precision: default f64";
+  --precision: default f64, f32 for glsl and wgsl";
 
 fn main() -> ExitCode {
     let args: Vec<String> = std::env::args().skip(1).collect();
@@ -39,54 +39,12 @@ fn main() -> ExitCode {
     }
 }
 
-fn list<T>(s: &str, what: &str, parse: impl Fn(&str) -> Option<T>) -> Result<Vec<T>, String> {
-    s.split(',')
-        .filter(|x| !x.is_empty())
-        .map(|x| parse(x.trim()).ok_or_else(|| format!("unknown {what} `{x}`\n{USAGE}")))
-        .collect()
-}
-
-/// The kernels and forms of `--kernels` / `--forms`.
-fn request(kernels: Option<&str>, forms: Option<&str>) -> Result<Vec<(Kernel, Vec<Form>)>, String> {
-    let ks = match kernels {
-        Some(s) => list(s, "kernel", Kernel::parse)?,
-        None => Kernel::ALL.to_vec(),
-    };
-    let fs = forms.map(|s| list(s, "form", Form::parse)).transpose()?;
-    let mut out = Vec::new();
-    for k in ks {
-        let forms: Vec<Form> = match &fs {
-            None => k.forms().to_vec(),
-            Some(fs) => k
-                .forms()
-                .iter()
-                .copied()
-                .filter(|f| fs.contains(f))
-                .collect(),
-        };
-        if forms.is_empty() {
-            return Err(format!(
-                "kernel `{}` has none of the forms {}; it has {}",
-                k.name(),
-                forms_of(fs.as_deref().unwrap_or(&[])),
-                forms_of(k.forms())
-            ));
-        }
-        out.push((k, forms));
-    }
-    Ok(out)
-}
-
-fn forms_of(fs: &[Form]) -> String {
-    fs.iter().map(|f| f.name()).collect::<Vec<_>>().join(", ")
-}
-
 fn emit_cmd(args: &[String]) -> Result<(), String> {
     let lang = args
         .first()
         .and_then(|s| Lang::parse(s))
         .ok_or_else(|| format!("--emit needs a language\n{USAGE}"))?;
-    let (mut kernels, mut forms, mut precision, mut out) = (None, None, Precision::F64, None);
+    let (mut kernels, mut precision, mut out) = (None, None, None);
     let mut it = args[1..].iter();
     while let Some(a) = it.next() {
         let mut value = || {
@@ -95,19 +53,30 @@ fn emit_cmd(args: &[String]) -> Result<(), String> {
         };
         match a.as_str() {
             "--kernels" => kernels = Some(value()?.clone()),
-            "--forms" => forms = Some(value()?.clone()),
             "--precision" => {
-                precision = match value()?.as_str() {
+                precision = Some(match value()?.as_str() {
                     "f32" => Precision::F32,
                     "f64" => Precision::F64,
                     p => return Err(format!("unknown precision `{p}` (f32 or f64)")),
-                }
+                })
             }
             "--out" => out = Some(PathBuf::from(value()?)),
             _ => return Err(format!("unknown option `{a}`\n{USAGE}")),
         }
     }
-    let req = request(kernels.as_deref(), forms.as_deref())?;
+    let req = match kernels {
+        Some(list) => emit::parse_kernels(&list)?,
+        None => Kernel::ALL
+            .iter()
+            .map(|&k| (k, k.forms().to_vec()))
+            .collect(),
+    };
+    // As `s2l2 emit`: f32 by default for the languages without f64.
+    let precision = precision.unwrap_or(if lang.has_f64() {
+        Precision::F64
+    } else {
+        Precision::F32
+    });
     let text = emit::emit(lang, &req, precision)?;
     match out {
         Some(p) => std::fs::write(&p, text).map_err(|e| format!("{}: {e}", p.display())),

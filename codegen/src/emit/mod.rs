@@ -101,6 +101,61 @@ impl Lang {
     }
 }
 
+fn norm(s: &str) -> String {
+    s.replace('-', "_")
+}
+
+/// Parses a kernel list, the grammar of `s2l2 emit --kernels` and `s2l2-codegen
+/// --emit … --kernels`: comma-separated items `KERNEL` (every form) or
+/// `KERNEL:FORM[+FORM…]`; kernel and form names accept `-` or `_`; a kernel given
+/// twice gets the union of its forms, in order.
+pub fn parse_kernels(spec: &str) -> Result<Vec<(Kernel, Vec<Form>)>, String> {
+    let mut out: Vec<(Kernel, Vec<Form>)> = Vec::new();
+    for item in spec.split(',') {
+        let item = item.trim();
+        if item.is_empty() {
+            return Err(format!("empty item in --kernels {spec:?}"));
+        }
+        let (k, forms) = match item.split_once(':') {
+            Some((k, f)) => (k, Some(f)),
+            None => (item, None),
+        };
+        let kernel = Kernel::parse(&norm(k)).ok_or_else(|| {
+            let all: Vec<&str> = Kernel::ALL.iter().map(|k| k.name()).collect();
+            format!("unknown kernel {k:?} (expected one of {})", all.join(", "))
+        })?;
+        let forms = match forms {
+            None => kernel.forms().to_vec(),
+            Some(f) => f
+                .split('+')
+                .map(|f| {
+                    Form::parse(&norm(f))
+                        .filter(|x| kernel.forms().contains(x))
+                        .ok_or_else(|| {
+                            let all: Vec<&str> = kernel.forms().iter().map(|f| f.name()).collect();
+                            format!(
+                                "kernel {} has no form {f:?} (available: {})",
+                                kernel.name(),
+                                all.join(", ")
+                            )
+                        })
+                })
+                .collect::<Result<Vec<_>, _>>()?,
+        };
+        match out.iter_mut().find(|(k, _)| *k == kernel) {
+            Some((_, fs)) => {
+                for f in forms {
+                    if !fs.contains(&f) {
+                        fs.push(f);
+                    }
+                }
+            }
+            None => out.push((kernel, forms)),
+        }
+    }
+    Ok(out)
+}
+
 /// Emits the requested kernels (each in the given forms, in the given order) as
 /// one source file of `lang` in `precision`.
 ///
@@ -665,5 +720,25 @@ mod tests {
         assert_eq!(output_index(Kernel::WignerD2, 13), vec![1, 1, 1]);
         assert_eq!(output_index(Kernel::Sh2, 9), vec![4, 1]);
         assert_eq!(output_index(Kernel::Encode, 11), vec![11]);
+    }
+}
+
+#[cfg(test)]
+mod parse_kernels_tests {
+    use super::*;
+
+    #[test]
+    fn kernel_specs() {
+        let k = parse_kernels("sh2:quaternion+matrix,wigner-d2,encode:duff-lower").unwrap();
+        assert_eq!(k[0], (Kernel::Sh2, vec![Form::Quaternion, Form::Matrix]));
+        assert_eq!(k[1], (Kernel::WignerD2, Kernel::WignerD2.forms().to_vec()));
+        assert_eq!(k[2], (Kernel::Encode, vec![Form::DuffLower]));
+        assert!(parse_kernels("sh3").unwrap_err().contains("unknown kernel"));
+        assert!(parse_kernels("wigner-d2:theta-phi")
+            .unwrap_err()
+            .contains("has no form"));
+        assert!(parse_kernels("sh2,,encode")
+            .unwrap_err()
+            .contains("empty item"));
     }
 }
