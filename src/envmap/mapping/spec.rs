@@ -4,7 +4,7 @@
 use core::fmt;
 
 use super::{travel, Camera, Dir, Mapping, MappingError};
-use crate::frame_field::{dot, FrameField};
+use crate::frame_field::{FrameField, ParseFrameFieldError};
 
 /// A mapping together with the frame field its Stokes vectors are written in; spec string
 /// `MAPPING[/KEY=VALUE…][:FIELD]` (see [`MapSpec::parse`]).
@@ -160,35 +160,15 @@ fn parse_vec(v: &str) -> Result<Dir, MappingError> {
     Ok(out)
 }
 
+/// A spec's FIELD: [`FrameField`]'s names (its `FromStr`), except that a bare
+/// `perspective` on a perspective mapping takes the camera's up′.
 fn parse_field(f: &str, mapping: &Mapping) -> Result<FrameField, MappingError> {
-    Ok(match f {
-        "theta-phi" => FrameField::ThetaPhi,
-        "phi-theta" => FrameField::PhiTheta,
-        "geodesic" => FrameField::Geodesic,
-        "duff" => FrameField::Duff,
-        "cubemap" => FrameField::CubeMap,
-        "perspective" => match mapping {
-            Mapping::Perspective(c) => FrameField::Perspective { up: c.true_up() },
-            _ => FrameField::Perspective {
-                up: [0.0, 0.0, 1.0],
-            },
-        },
-        other => match other.strip_prefix("perspective=") {
-            Some(v) => {
-                let up = parse_vec(v)?;
-                if dot(up, up) == 0.0 {
-                    return Err(MappingError::Spec("perspective up vector is zero".into()));
-                }
-                FrameField::Perspective { up }
-            }
-            None => {
-                return Err(MappingError::Spec(format!(
-                    "unknown frame field {other:?} (expected theta-phi, phi-theta, geodesic, \
-                     duff, cubemap, perspective or perspective=X,Y,Z)"
-                )))
-            }
-        },
-    })
+    match (f, mapping) {
+        ("perspective", Mapping::Perspective(c)) => Ok(FrameField::Perspective { up: c.true_up() }),
+        _ => f
+            .parse()
+            .map_err(|e: ParseFrameFieldError| MappingError::Spec(format!("{f:?}: {e}"))),
+    }
 }
 
 fn fmt_vec(v: Dir) -> String {
@@ -209,14 +189,8 @@ impl fmt::Display for MapSpec {
                 c.fov_deg
             )?;
         }
-        let field = match self.field {
-            FrameField::ThetaPhi => "theta-phi".to_string(),
-            FrameField::PhiTheta => "phi-theta".into(),
-            FrameField::Geodesic => "geodesic".into(),
-            FrameField::Duff => "duff".into(),
-            FrameField::CubeMap => "cubemap".into(),
-            FrameField::Perspective { up } => format!("perspective={}", fmt_vec(up)),
-        };
+        // FrameField's Display (`perspective=X,Y,Z` with its up vector).
+        let field = self.field;
         write!(f, ":{field}")
     }
 }
