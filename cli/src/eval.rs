@@ -4,7 +4,7 @@ use std::fmt;
 use std::io::{self, BufRead, BufReader, BufWriter, Read, Write};
 
 use crate::kernel::{DirectionError, Kernel, Output, MAX_COLUMNS};
-use crate::real::{Precision, Real};
+use crate::precision::{Number, Precision};
 use crate::rows::{self, RowError};
 use crate::shortest::Shortest;
 
@@ -97,7 +97,7 @@ pub fn run<R: Read, W: Write>(options: Options, input: R, output: W) -> Result<(
     }
 }
 
-fn stream<T: Real + Shortest, R: Read, W: Write>(
+fn stream<T: Number + Shortest, R: Read, W: Write>(
     kernel: Kernel,
     mut input: BufReader<R>,
     mut output: BufWriter<W>,
@@ -154,7 +154,7 @@ fn stream<T: Real + Shortest, R: Read, W: Write>(
 
 /// Writes the numbers of `out` comma-separated, in shortest round-trip form (as `{:?}`,
 /// see [`Shortest`]), through the reused buffer `line`.
-fn write_row<T: Real + Shortest, W: Write>(
+fn write_row<T: Number + Shortest, W: Write>(
     w: &mut W,
     line: &mut Vec<u8>,
     out: Output<T>,

@@ -4,7 +4,7 @@ use std::fmt;
 
 use s2l2::FrameField;
 
-use crate::real::Real;
+use crate::precision::Number;
 
 /// A form that gives a rotation (a frame F).
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -79,7 +79,7 @@ pub enum DirectionError {
         direction: String,
         /// Its length (computed in f64).
         length: f64,
-        /// The tolerance ([`Real::UNIT_TOLERANCE`]).
+        /// The tolerance ([`Number::UNIT_TOLERANCE`]).
         tolerance: f64,
     },
 }
@@ -247,7 +247,7 @@ impl Form {
 
     /// The frame columns of `x` (its first `self.columns().len()` numbers)
     /// and the Stokes or S2L2 numbers after them.
-    fn split<T: Real>(self, x: &[T]) -> (&[T], &[T]) {
+    fn split<T: Number>(self, x: &[T]) -> (&[T], &[T]) {
         x.split_at(self.columns().len())
     }
 }
@@ -415,9 +415,9 @@ impl Kernel {
     }
 
     /// Checks the direction of a row (`frame` and form `direction`: its first
-    /// three numbers): finite, and of length 1 within [`Real::UNIT_TOLERANCE`].
+    /// three numbers): finite, and of length 1 within [`Number::UNIT_TOLERANCE`].
     /// It is not normalized.
-    pub fn check<T: Real>(self, x: &[T]) -> Result<(), DirectionError> {
+    pub fn check<T: Number>(self, x: &[T]) -> Result<(), DirectionError> {
         if !matches!(self.form(), Form::Direction(_)) {
             return Ok(());
         }
@@ -443,7 +443,7 @@ impl Kernel {
 
     /// Evaluates the kernel on one row of `self.columns().len()` numbers
     /// (checked with [`Kernel::check`]).
-    pub fn evaluate<T: Real>(self, x: &[T]) -> Output<T> {
+    pub fn evaluate<T: Number>(self, x: &[T]) -> Output<T> {
         match self {
             Self::Sh2(Form::ThetaPhi) => Output::Sh2(T::sh2_theta_phi(x[0], x[1])),
             Self::Sh2(Form::Rotation(Rotation::Euler)) => {
@@ -454,7 +454,7 @@ impl Kernel {
             }
             Self::Sh2(Form::Rotation(Rotation::Matrix)) => Output::Sh2(T::sh2_matrix(columns(x))),
             Self::Sh2(Form::Direction(field)) => {
-                Output::Sh2(T::sh2_matrix(T::frame_columns(field, array(x))))
+                Output::Sh2(T::sh2_matrix(field.columns(array(x))))
             }
             Self::WignerD2(Rotation::Euler) => {
                 Output::WignerD2(T::wigner_d2_euler(x[0], x[1], x[2]))
@@ -464,7 +464,7 @@ impl Kernel {
             }
             Self::WignerD2(Rotation::Matrix) => Output::WignerD2(T::wigner_d2_matrix(columns(x))),
             Self::Frame(field) => {
-                let [c0, c1, c2] = T::frame_columns(field, array(x));
+                let [c0, c1, c2] = field.columns(array(x));
                 Output::Frame([0, 1, 2].map(|r| [c0[r], c1[r], c2[r]]))
             }
             Self::Encode(form) => {
@@ -475,7 +475,9 @@ impl Kernel {
                     Form::Rotation(Rotation::Euler) => T::encode_euler(f[0], f[1], f[2], s),
                     Form::Rotation(Rotation::Quaternion) => T::encode_quaternion(quaternion(f), s),
                     Form::Rotation(Rotation::Matrix) => T::encode_matrix(columns(f), s),
-                    Form::Direction(field) => T::encode_direction(array(f), field, s),
+                    Form::Direction(field) => {
+                        s2l2::representation::encode_direction(T::vec3(array(f)), field, s)
+                    }
                 })
             }
             Self::Decode(form) => {
@@ -486,7 +488,9 @@ impl Kernel {
                     Form::Rotation(Rotation::Euler) => T::decode_euler(f[0], f[1], f[2], r),
                     Form::Rotation(Rotation::Quaternion) => T::decode_quaternion(quaternion(f), r),
                     Form::Rotation(Rotation::Matrix) => T::decode_matrix(columns(f), r),
-                    Form::Direction(field) => T::decode_direction(array(f), field, r),
+                    Form::Direction(field) => {
+                        s2l2::representation::decode_direction(T::vec3(array(f)), field, r)
+                    }
                 })
             }
         }
@@ -494,16 +498,16 @@ impl Kernel {
 }
 
 /// The first `N` numbers of `x`.
-fn array<T: Real, const N: usize>(x: &[T]) -> [T; N] {
+fn array<T: Number, const N: usize>(x: &[T]) -> [T; N] {
     std::array::from_fn(|i| x[i])
 }
 
-fn quaternion<T: Real>(x: &[T]) -> [T; 4] {
+fn quaternion<T: Number>(x: &[T]) -> [T; 4] {
     array(x)
 }
 
 /// The columns of F from its entries row by row: `cols[c][r] = x[3r + c]`.
-fn columns<T: Real>(x: &[T]) -> [[T; 3]; 3] {
+fn columns<T: Number>(x: &[T]) -> [[T; 3]; 3] {
     [[x[0], x[3], x[6]], [x[1], x[4], x[7]], [x[2], x[5], x[8]]]
 }
 

@@ -20,7 +20,7 @@ pub mod envmap;
 pub mod eval;
 pub mod json;
 pub mod kernel;
-pub mod real;
+pub mod precision;
 pub mod rng;
 pub mod rows;
 pub mod shortest;

@@ -5,7 +5,7 @@ mod common;
 
 use std::path::PathBuf;
 
-use s2l2_cli::real::Precision;
+use s2l2_cli::precision::Precision;
 use s2l2_cli::validate::{self, Config, Method, Report};
 
 /// N = 100 directions, 3000 of the 79 800 pairs, K = 4 (3 angles).

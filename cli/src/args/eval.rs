@@ -4,7 +4,7 @@ use clap::Args;
 
 use crate::eval::Options;
 use crate::kernel::Kernel;
-use crate::real::Precision;
+use crate::precision::Precision;
 
 /// Evaluate a kernel on rows of numbers read from stdin
 ///

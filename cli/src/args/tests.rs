@@ -6,7 +6,7 @@ use std::path::PathBuf;
 use super::*;
 use crate::eval;
 use crate::kernel::{Form, Kernel, Rotation};
-use crate::real::Precision;
+use crate::precision::Precision;
 use crate::validate;
 
 fn eval(kernel: Kernel, precision: Precision) -> Result<Command, UsageError> {

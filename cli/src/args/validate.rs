@@ -4,7 +4,7 @@ use std::path::PathBuf;
 
 use clap::Args;
 
-use crate::real::Precision;
+use crate::precision::Precision;
 use crate::validate::{Config, Method, Options};
 
 /// Reproduce the paper's numerical validation (supplement, Appendix D)

@@ -6,7 +6,7 @@ use std::time::Instant;
 
 use crate::eval::{self, Options};
 use crate::kernel::Kernel;
-use crate::real::Precision;
+use crate::precision::Precision;
 use crate::rng::SplitMix64;
 use crate::stats::median;
 

@@ -28,7 +28,7 @@ use std::time::Instant;
 use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
 use s2l2::{representation, stokes, Frame, FrameField, Quaternion, Real};
 
-use crate::real::Precision;
+use crate::precision::Precision;
 use scalar::Scalar;
 
 /// The rotation angle of the continuity experiment (rad).

@@ -4,7 +4,7 @@ use std::fmt::Write as _;
 
 use super::{Method, Report, Summary, DISTANCES, DISTANCE_TITLES, PERTURBATION_ANGLE};
 use crate::json::number as num;
-use crate::real::Precision;
+use crate::precision::Precision;
 
 /// The paper's figures (supplement, Appendix D), per distance.
 const PAPER_CONTINUITY: [&str; 3] = [
