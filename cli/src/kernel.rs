@@ -575,14 +575,7 @@ mod tests {
 
     #[test]
     fn fields_and_up() {
-        for name in [
-            "theta-phi",
-            "phi-theta",
-            "geodesic",
-            "duff",
-            "perspective",
-            "cubemap",
-        ] {
+        for name in FrameField::NAMES {
             assert_eq!(parse_field(name, None).unwrap().name(), name);
         }
         assert_eq!(

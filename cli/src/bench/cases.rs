@@ -167,7 +167,12 @@ fn table(e: Entry) -> Case {
         (_, "geodesic_lower") => (Input::Lower, GEO),
         (_, "duff_lower") => (Input::Lower, DUFF),
         ("frame", "theta_phi_field") => (Input::Direction, Reference::Field(FrameField::ThetaPhi)),
-        _ => (Input::Direction, Reference::None),
+        // A form without a reference here (a new one included): inputs by its arity.
+        _ => match e.frame_len() {
+            4 => (Input::Quaternion, Reference::None),
+            9 => (Input::Matrix, Reference::None),
+            _ => (Input::Direction, Reference::None),
+        },
     };
     let second = match (e.kernel(), e.second_len()) {
         (_, 0) => Second::None,
