@@ -3,6 +3,9 @@
 //! completions and the man page all come from these definitions. Values are checked after
 //! clap has parsed them, by the `options` method of each command's arguments, so that a
 //! bad value is named as before; every usage error has the style of [`UsageError`].
+// The doc comments below are clap's help texts, whose usage syntax has brackets
+// (`[:FIELD]`, `[s]_F`); rustdoc must not read them as links.
+#![allow(rustdoc::broken_intra_doc_links)]
 
 pub mod bench;
 pub mod emit;

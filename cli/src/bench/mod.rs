@@ -9,7 +9,7 @@
 //! [`s2l2::batch::Batch::stream_floor`] (the kernels' own loop at the same
 //! dispatch level, with copies instead of the kernel) and `copy_floor` (libc's
 //! memcpy per slice).
-//! The error column is described in [`oracle`]. [`measure`] times, [`output`] prints;
+//! The error column is described in [`oracle`]. `measure` times, [`output`] prints;
 //! `--resample` and `--eval` time [`resample`] and [`eval`] instead.
 
 pub mod cases;
