@@ -80,15 +80,6 @@ macro_rules! call {
     }};
 }
 
-/// Flattens nested kernel outputs.
-macro_rules! flat {
-    ($t:ident, $n:literal, $x:expr) => {{
-        let x = $x;
-        // SAFETY: arrays have no padding; both sides are `$n` contiguous `$t`.
-        unsafe { core::mem::transmute::<_, [$t; $n]>(x) }
-    }};
-}
-
 /// The kernels of one precision, flattened: every entry of the kernel table (the
 /// emitted kernels, `inline = always`), the frame fields and the
 /// direction-plus-field encode/decode.
@@ -111,14 +102,14 @@ macro_rules! precision_kernels {
             const RARE: bool = F::RARE;
             #[inline(always)]
             fn eval(&self, w: [$t; 3], _: [$t; 0]) -> [$t; 9] {
-                flat!($t, 9, self.0.cols(w))
+                crate::batch::AsArray::as_array(self.0.cols(w))
             }
             #[inline(always)]
             fn rare(&self, w: [$t; 3]) -> bool {
                 self.0.rare(w)
             }
             fn eval_rare(&self, w: [$t; 3], _: [$t; 0]) -> [$t; 9] {
-                flat!($t, 9, self.0.field().columns(w))
+                crate::batch::AsArray::as_array(self.0.field().columns(w))
             }
         }
 

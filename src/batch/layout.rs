@@ -248,17 +248,7 @@ pub(super) fn check_each(
 
 /// Checks that every length equals `n`.
 pub(super) fn check(n: usize, argument: &'static str, lens: &[usize]) -> Result<(), BatchError> {
-    for (component, &found) in lens.iter().enumerate() {
-        if found != n {
-            return Err(BatchError::Length {
-                argument,
-                component,
-                expected: n,
-                found,
-            });
-        }
-    }
-    Ok(())
+    check_each(n, argument, lens.iter().copied())
 }
 
 /// Checks that a struct-of-arrays argument has `expected` component slices.
