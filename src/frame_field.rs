@@ -275,15 +275,15 @@ impl FrameField {
     }
 }
 
-/// The command-line and spec names of the fields, in declaration order: `theta-phi`,
-/// `phi-theta`, `geodesic`, `duff`, `perspective` (written `perspective=X,Y,Z` with its up
+/// The command-line and spec names of the fields, in declaration order: `theta_phi`,
+/// `phi_theta`, `geodesic`, `duff`, `perspective` (written `perspective=X,Y,Z` with its up
 /// vector) and `cubemap`.
 impl FrameField {
     /// Every name [`FrameField::from_str`](core::str::FromStr::from_str) accepts without a
     /// value, in declaration order.
     pub const NAMES: [&'static str; 6] = [
-        "theta-phi",
-        "phi-theta",
+        "theta_phi",
+        "phi_theta",
         "geodesic",
         "duff",
         "perspective",
@@ -318,7 +318,7 @@ impl FrameField {
 /// let p = FrameField::Perspective { up: [0.0, -1.0, 0.5] };
 /// assert_eq!(p.to_string(), "perspective=0,-1,0.5");
 /// assert_eq!(p.to_string().parse::<FrameField>(), Ok(p));
-/// assert_eq!(FrameField::ThetaPhi.to_string(), "theta-phi");
+/// assert_eq!(FrameField::ThetaPhi.to_string(), "theta_phi");
 /// ```
 impl core::fmt::Display for FrameField {
     fn fmt(&self, f: &mut core::fmt::Formatter<'_>) -> core::fmt::Result {
@@ -342,7 +342,7 @@ impl core::fmt::Display for ParseFrameFieldError {
     fn fmt(&self, f: &mut core::fmt::Formatter<'_>) -> core::fmt::Result {
         f.write_str(match self {
             Self::Unknown => {
-                "unknown frame field (expected theta-phi, phi-theta, geodesic, duff, \
+                "unknown frame field (expected theta_phi, phi_theta, geodesic, duff, \
                  perspective, perspective=X,Y,Z or cubemap)"
             }
             Self::BadUp => {
@@ -355,7 +355,8 @@ impl core::fmt::Display for ParseFrameFieldError {
 
 impl core::error::Error for ParseFrameFieldError {}
 
-/// Parses a name of [`FrameField::NAMES`] (`perspective` has the up vector `0,0,1`) or
+/// Parses a name of [`FrameField::NAMES`] or its kebab-case alias (`theta-phi`;
+/// `perspective` has the up vector `0,0,1`) or
 /// `perspective=X,Y,Z` (an up vector of three finite numbers, not all zero, need not be unit;
 /// white space around each number is allowed).
 ///
@@ -363,6 +364,8 @@ impl core::error::Error for ParseFrameFieldError {}
 /// use s2l2::frame_field::ParseFrameFieldError;
 /// use s2l2::FrameField;
 /// assert_eq!("geodesic".parse(), Ok(FrameField::Geodesic));
+/// assert_eq!("theta_phi".parse(), Ok(FrameField::ThetaPhi));
+/// assert_eq!("theta-phi".parse(), Ok(FrameField::ThetaPhi));
 /// assert_eq!("perspective".parse(), Ok(FrameField::Perspective { up: [0.0, 0.0, 1.0] }));
 /// assert_eq!("perspective=1, 0,2".parse(), Ok(FrameField::Perspective { up: [1.0, 0.0, 2.0] }));
 /// assert_eq!("mitsuba".parse::<FrameField>(), Err(ParseFrameFieldError::Unknown));
@@ -377,8 +380,8 @@ impl core::str::FromStr for FrameField {
             return parse_up(up).map(|up| FrameField::Perspective { up });
         }
         Ok(match s {
-            "theta-phi" => FrameField::ThetaPhi,
-            "phi-theta" => FrameField::PhiTheta,
+            "theta_phi" | "theta-phi" => FrameField::ThetaPhi,
+            "phi_theta" | "phi-theta" => FrameField::PhiTheta,
             "geodesic" => FrameField::Geodesic,
             "duff" => FrameField::Duff,
             "perspective" => FrameField::Perspective {

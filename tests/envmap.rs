@@ -291,8 +291,9 @@ fn perspective_matches_mitsuba_sensor() {
 #[test]
 fn spec_strings_parse_and_display() {
     for (s, canon) in [
-        ("equirect", "equirect:theta-phi"),
-        ("equirect:phi-theta", "equirect:phi-theta"),
+        ("equirect", "equirect:theta_phi"),
+        ("equirect:phi-theta", "equirect:phi_theta"), // the kebab alias
+        ("equirect:phi_theta", "equirect:phi_theta"),
         ("cube", "cube:cubemap"),
         ("mirrorball", "mirrorball:geodesic"),
         ("octahedral:duff", "octahedral:duff"),

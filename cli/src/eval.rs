@@ -3,7 +3,7 @@
 use std::fmt;
 use std::io::{self, BufRead, BufReader, BufWriter, Read, Write};
 
-use crate::kernel::{DirectionError, Kernel, Output, MAX_COLUMNS};
+use crate::kernel::{DirectionError, Kernel};
 use crate::precision::{Number, Precision};
 use crate::rows::{self, RowError};
 use crate::shortest::Shortest;
@@ -103,10 +103,11 @@ fn stream<T: Number + Shortest, R: Read, W: Write>(
     mut output: BufWriter<W>,
 ) -> Result<(), Error> {
     let names = kernel.columns();
+    let label = kernel.label();
     let mut line = Vec::new();
     let mut row = Vec::new();
-    let mut x = [T::default(); MAX_COLUMNS];
-    let x = &mut x[..names.len()];
+    let mut x = vec![T::default(); names.len()];
+    let mut out = vec![T::default(); kernel.output_len()];
     for number in 1.. {
         if input.buffer().is_empty() {
             output.flush().map_err(Error::Write)?;
@@ -125,10 +126,10 @@ fn stream<T: Number + Shortest, R: Read, W: Write>(
         let parsed = match std::str::from_utf8(&line) {
             _ if too_long => Err(LineError::TooLong),
             Ok(text) if rows::is_ignored(text) => continue,
-            Ok(text) => rows::parse_row(text, kernel.label(), names, x)
+            Ok(text) => rows::parse_row(text, &label, &names, &mut x)
                 .map_err(LineError::Row)
                 .and_then(|()| {
-                    kernel.check(x).map_err(|error| LineError::Direction {
+                    kernel.check(&x).map_err(|error| LineError::Direction {
                         column: rows::column_of(text, error.field() + 1).unwrap_or(1),
                         error,
                     })
@@ -147,7 +148,8 @@ fn stream<T: Number + Shortest, R: Read, W: Write>(
                 error,
             });
         }
-        write_row(&mut output, &mut row, kernel.evaluate(x)).map_err(Error::Write)?;
+        kernel.evaluate(&x, &mut out);
+        write_row(&mut output, &mut row, &out).map_err(Error::Write)?;
     }
     output.flush().map_err(Error::Write)
 }
@@ -157,21 +159,14 @@ fn stream<T: Number + Shortest, R: Read, W: Write>(
 fn write_row<T: Number + Shortest, W: Write>(
     w: &mut W,
     line: &mut Vec<u8>,
-    out: Output<T>,
+    out: &[T],
 ) -> io::Result<()> {
     line.clear();
-    let mut put = |x: &T| {
-        if !line.is_empty() {
+    for (i, x) in out.iter().enumerate() {
+        if i > 0 {
             line.push(b',');
         }
         x.write_shortest(line);
-    };
-    match out {
-        Output::Sh2(y) => y.iter().flatten().for_each(&mut put),
-        Output::WignerD2(d) => d.iter().flatten().flatten().for_each(&mut put),
-        Output::Frame(f) => f.iter().flatten().for_each(&mut put),
-        Output::Encode(r) => r.iter().for_each(&mut put),
-        Output::Decode(s) => s.iter().for_each(&mut put),
     }
     line.push(b'\n');
     w.write_all(line)
@@ -180,10 +175,10 @@ fn write_row<T: Number + Shortest, W: Write>(
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::kernel::{Form, Rotation};
+    use s2l2::table::Entry;
 
     const SH2_Q: Options = Options {
-        kernel: Kernel::Sh2(Form::Rotation(Rotation::Quaternion)),
+        kernel: Kernel::Table(Entry::Sh2Quaternion),
         precision: Precision::F64,
     };
 
@@ -270,12 +265,12 @@ mod tests {
         for (kernel, input, n) in [
             (Kernel::Frame(field), "0 -0.6 -0.8\n", 9),
             (
-                Kernel::Encode(Form::Direction(field)),
+                Kernel::EncodeDirection(field),
                 "0 -0.6 -0.8 1 0.5 0 0\n",
                 12,
             ),
             (
-                Kernel::Decode(Form::Rotation(Rotation::Euler)),
+                Kernel::Table(Entry::DecodeEuler),
                 "0.1 0.2 0.3 1 0 0 0 0 0 0 0 0 0 0 1\n",
                 4,
             ),
@@ -292,7 +287,7 @@ mod tests {
     #[test]
     fn wigner_rows_have_50_numbers() {
         let options = Options {
-            kernel: Kernel::WignerD2(Rotation::Euler),
+            kernel: Kernel::Table(Entry::WignerD2Euler),
             precision: Precision::F32,
         };
         let (out, r) = eval(options, "0 0 0\n0.1 0.2 0.3\n");

@@ -1,64 +1,30 @@
-//! The kernels and input forms named on the command line, and their evaluation.
+//! What `s2l2 eval` evaluates, named in the library's vocabulary: an entry of the kernel
+//! table ([`s2l2::table::Entry`]: `KERNEL --form FORM` is the raw kernel `KERNEL_FORM`), or a
+//! kernel of a frame field at a direction (`frame --field F`, `encode|decode --form direction
+//! --field F`: [`FrameField::columns`] and [`s2l2::representation`]'s direction functions).
+//!
+//! Names are the table's snake_case (`wigner_d2`, `theta_phi`, `geodesic_lower`); the
+//! kebab-case spellings (`wigner-d2`, `theta-phi`) are accepted as aliases.
 
 use std::fmt;
 
+use s2l2::table::Entry;
 use s2l2::FrameField;
 
 use crate::precision::Number;
 
-/// A form that gives a rotation (a frame F).
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub enum Rotation {
-    /// `euler`: φ, θ, ψ with F = R_z(φ) R_y(θ) R_z(ψ).
-    Euler,
-    /// `quaternion`: q0, q1, q2, q3, scalar first.
-    Quaternion,
-    /// `matrix`: the 9 entries of F, row by row.
-    Matrix,
-}
-
-/// The input form of a row: how its first columns give the frame F.
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub enum Form {
-    /// `theta-phi`: θ, φ.
-    ThetaPhi,
-    /// A rotation.
-    Rotation(Rotation),
-    /// `direction` with `--field`: x, y, z, a unit direction ω, and F the
-    /// frame of the field at ω (the input of `frame`, and a form of `encode`
-    /// and `decode`).
-    Direction(FrameField),
-}
-
-/// A kernel with its input form; D² takes only rotations.
+/// A kernel with its input form.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub enum Kernel {
-    /// `sh2`: ₂Y₂ₘ, m = −2…2. The command line does not offer
-    /// [`Form::Direction`] for it; evaluated, it gives ₂Y₂ₘ of the field's frame.
-    Sh2(Form),
-    /// `wigner-d2`: D²_{m′m}, rows m′ = −2…2, columns m = −2…2.
-    WignerD2(Rotation),
+    /// `KERNEL --form FORM`: the table's entry `KERNEL_FORM`, evaluated by [`Entry::eval`]
+    /// (bit for bit the raw kernel); matrices are read and frames written row by row.
+    Table(Entry),
     /// `frame --field FIELD`: the frame F of the field at a direction.
     Frame(FrameField),
-    /// `encode`: the frame columns of the form, then s0…s3; gives r0…r11.
-    Encode(Form),
-    /// `decode`: the frame columns of the form, then r0…r11; gives s0…s3.
-    Decode(Form),
-}
-
-/// The result of one row.
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub enum Output<T> {
-    /// ₂Y₂ₘ as `[re, im]`.
-    Sh2([[T; 2]; 5]),
-    /// D²_{m′m} as `[re, im]`, indexed `[m′][m]`.
-    WignerD2([[[T; 2]; 5]; 5]),
-    /// F row by row: `[row][column]`.
-    Frame([[T; 3]; 3]),
-    /// The S2L2 vector r0…r11.
-    Encode([T; 12]),
-    /// The Stokes vector s0…s3.
-    Decode([T; 4]),
+    /// `encode --form direction --field FIELD`: the frame of the field at ω, then s0…s3.
+    EncodeDirection(FrameField),
+    /// `decode --form direction --field FIELD`: the frame of the field at ω, then r0…r11.
+    DecodeDirection(FrameField),
 }
 
 /// A direction in the input that is not a finite unit vector.
@@ -116,8 +82,7 @@ impl fmt::Display for DirectionError {
 
 /// The frame field names of `--field` ([`FrameField::NAMES`]), for messages: "a, b, … or z".
 fn field_names() -> String {
-    let (last, rest) = FrameField::NAMES.split_last().expect("six names");
-    format!("{} or {last}", rest.join(", "))
+    list(&FrameField::NAMES)
 }
 
 /// Parses `--field NAME` (a name of [`FrameField::NAMES`] or `perspective=X,Y,Z`, by
@@ -164,23 +129,53 @@ fn parse_up(value: &str) -> Result<[f64; 3], String> {
     Ok(up)
 }
 
-/// `a` followed by `b`.
-const fn concat<const A: usize, const B: usize, const N: usize>(
-    a: [&'static str; A],
-    b: [&'static str; B],
-) -> [&'static str; N] {
-    assert!(A + B == N);
-    let mut out = [""; N];
-    let mut i = 0;
-    while i < A {
-        out[i] = a[i];
-        i += 1;
+/// A kernel name or form name in the table's spelling: `-` read as `_`.
+fn norm(name: &str) -> String {
+    name.replace('-', "_")
+}
+
+/// The kernels of the table, in its order (`sh2`, `wigner_d2`, `encode`, `decode`, `frame`).
+pub fn kernel_names() -> Vec<&'static str> {
+    let mut names: Vec<&'static str> = Vec::new();
+    for e in Entry::ALL {
+        if !names.contains(&e.kernel()) {
+            names.push(e.kernel());
+        }
     }
-    while i < N {
-        out[i] = b[i - A];
-        i += 1;
+    names
+}
+
+/// The forms `--form` offers for `kernel`: the table's, then `direction` for
+/// `encode` and `decode`.
+pub fn form_names(kernel: &str) -> Vec<&'static str> {
+    let mut forms: Vec<&'static str> = Entry::ALL
+        .iter()
+        .filter(|e| e.kernel() == kernel)
+        .map(|e| e.form())
+        .collect();
+    if has_direction_form(kernel) {
+        forms.push("direction");
     }
-    out
+    forms
+}
+
+/// Whether `kernel` has the form `direction` (with `--field`).
+fn has_direction_form(kernel: &str) -> bool {
+    matches!(kernel, "encode" | "decode")
+}
+
+/// "a, b, … or z".
+pub fn list(names: &[&str]) -> String {
+    match names.split_last() {
+        Some((last, rest)) if !rest.is_empty() => format!("{} or {last}", rest.join(", ")),
+        Some((last, _)) => (*last).to_string(),
+        None => String::new(),
+    }
+}
+
+/// Whether the entry's frame input is a direction x, y, z (no angles, three scalars).
+fn takes_direction(e: Entry) -> bool {
+    e.frame_len() == 3 && !e.has_angles()
 }
 
 const THETA_PHI: [&str; 2] = ["theta", "phi"];
@@ -194,72 +189,29 @@ const S: [&str; 4] = ["s0", "s1", "s2", "s3"];
 const R: [&str; 12] = [
     "r0", "r1", "r2", "r3", "r4", "r5", "r6", "r7", "r8", "r9", "r10", "r11",
 ];
-const ENCODE_THETA_PHI: [&str; 6] = concat(THETA_PHI, S);
-const ENCODE_EULER: [&str; 7] = concat(EULER, S);
-const ENCODE_QUATERNION: [&str; 8] = concat(QUATERNION, S);
-const ENCODE_MATRIX: [&str; 13] = concat(MATRIX, S);
-const ENCODE_DIRECTION: [&str; 7] = concat(DIRECTION, S);
-const DECODE_THETA_PHI: [&str; 14] = concat(THETA_PHI, R);
-const DECODE_EULER: [&str; 15] = concat(EULER, R);
-const DECODE_QUATERNION: [&str; 16] = concat(QUATERNION, R);
-const DECODE_MATRIX: [&str; 21] = concat(MATRIX, R);
-const DECODE_DIRECTION: [&str; 15] = concat(DIRECTION, R);
+const UP: [&str; 3] = ["up_x", "up_y", "up_z"];
 
-/// The most input columns of any kernel and form (`decode --form matrix`).
-pub const MAX_COLUMNS: usize = DECODE_MATRIX.len();
-
-impl Form {
-    /// Parses the name given to `--form`: a frame form (`direction`, which
-    /// needs `--field`, is parsed by [`Kernel::parse`]).
-    pub fn parse(name: &str) -> Result<Self, String> {
-        match name {
-            "theta-phi" => Ok(Self::ThetaPhi),
-            "euler" => Ok(Self::Rotation(Rotation::Euler)),
-            "quaternion" => Ok(Self::Rotation(Rotation::Quaternion)),
-            "matrix" => Ok(Self::Rotation(Rotation::Matrix)),
-            _ => Err(format!(
-                "unknown form {name:?} (expected theta-phi, euler, quaternion or matrix)"
-            )),
-        }
-    }
-
-    /// The name on the command line.
-    pub fn name(self) -> &'static str {
-        match self {
-            Self::ThetaPhi => "theta-phi",
-            Self::Rotation(Rotation::Euler) => "euler",
-            Self::Rotation(Rotation::Quaternion) => "quaternion",
-            Self::Rotation(Rotation::Matrix) => "matrix",
-            Self::Direction(_) => "direction",
-        }
-    }
-
-    /// The names of the input columns, in order.
-    pub fn columns(self) -> &'static [&'static str] {
-        match self {
-            Self::ThetaPhi => &THETA_PHI,
-            Self::Rotation(Rotation::Euler) => &EULER,
-            Self::Rotation(Rotation::Quaternion) => &QUATERNION,
-            Self::Rotation(Rotation::Matrix) => &MATRIX,
-            Self::Direction(_) => &DIRECTION,
-        }
-    }
-
-    /// The frame columns of `x` (its first `self.columns().len()` numbers)
-    /// and the Stokes or S2L2 numbers after them.
-    fn split<T: Number>(self, x: &[T]) -> (&[T], &[T]) {
-        x.split_at(self.columns().len())
+/// The names of the frame columns of an entry, by its form.
+fn frame_columns(e: Entry) -> &'static [&'static str] {
+    match e.form() {
+        "theta_phi" => &THETA_PHI,
+        "euler" => &EULER,
+        "quaternion" => &QUATERNION,
+        "matrix" => &MATRIX,
+        _ if takes_direction(e) => &DIRECTION,
+        form => unreachable!("no column names for the form {form} (add them here)"),
     }
 }
 
-/// What a kernel name on the command line asks for.
-#[derive(Clone, Copy, PartialEq, Eq)]
-enum Name {
-    Sh2,
-    WignerD2,
-    Frame,
-    Encode,
-    Decode,
+/// The names of the second input's columns (by its length: Stokes, S2L2 or an up vector).
+fn second_columns(e: Entry) -> &'static [&'static str] {
+    match e.second_len() {
+        0 => &[],
+        4 => &S,
+        12 => &R,
+        3 => &UP,
+        n => unreachable!("no column names for a second input of {n} scalars"),
+    }
 }
 
 impl Kernel {
@@ -276,17 +228,13 @@ impl Kernel {
         field: Option<&str>,
         up: Option<&str>,
     ) -> Result<Self, String> {
-        let kernel = match name {
-            "sh2" => Name::Sh2,
-            "wigner-d2" => Name::WignerD2,
-            "frame" => Name::Frame,
-            "encode" => Name::Encode,
-            "decode" => Name::Decode,
-            _ => {
-                return Err(format!(
-                    "unknown kernel {name:?} (expected sh2, wigner-d2, frame, encode or decode)"
-                ))
-            }
+        let kernel = norm(name);
+        let kernels = kernel_names();
+        let Some(&kernel) = kernels.iter().find(|k| **k == kernel) else {
+            return Err(format!(
+                "unknown kernel {name:?} (expected {})",
+                list(&kernels)
+            ));
         };
         let field = match (field, up) {
             (Some(field), up) => Some(parse_field(field, up)?),
@@ -295,130 +243,103 @@ impl Kernel {
             }
             (None, None) => None,
         };
-        let no_field = || {
-            if field.is_some() {
-                Err(
-                    "--field is only valid with the frame kernel or with --form direction \
-                     (encode and decode)"
-                        .to_string(),
-                )
-            } else {
-                Ok(())
-            }
-        };
-        if kernel == Name::Frame {
-            if let Some(form) = form {
+        let forms = form_names(kernel);
+        let form = match (form.map(norm), field) {
+            (None, Some(field)) if kernel == "frame" => return Ok(Self::Frame(field)),
+            (None, None) if kernel == "frame" => {
                 return Err(format!(
-                    "frame takes no --form (its input is a direction x, y, z), not --form {form}"
+                    "missing --field FIELD ({}), or --form FORM for a raw kernel ({})",
+                    field_names(),
+                    list(&forms)
+                ))
+            }
+            (None, _) => return Err("missing --form FORM".into()),
+            (Some(form), _) => form,
+        };
+        if form == "direction" {
+            if !has_direction_form(kernel) {
+                return Err(format!(
+                    "form direction is not valid for {kernel} (expected {}; direction is a form \
+                     of encode and decode)",
+                    list(&forms)
                 ));
             }
-            let field =
-                field.ok_or_else(|| format!("missing --field FIELD ({})", field_names()))?;
-            return Ok(Self::Frame(field));
+            let field = field.ok_or_else(|| {
+                format!("--form direction needs --field FIELD ({})", field_names())
+            })?;
+            return Ok(match kernel {
+                "encode" => Self::EncodeDirection(field),
+                _ => Self::DecodeDirection(field),
+            });
         }
-        let form = form.ok_or("missing --form FORM")?;
-        let form =
-            match (kernel, form) {
-                (Name::Encode | Name::Decode, "direction") => {
-                    Form::Direction(field.ok_or_else(|| {
-                        format!("--form direction needs --field FIELD ({})", field_names())
-                    })?)
-                }
-                (Name::Sh2, "direction") => return Err(
-                    "form direction is not valid for sh2 (expected theta-phi, euler, quaternion \
-                     or matrix; direction is a form of encode and decode)"
-                        .into(),
-                ),
-                (Name::WignerD2, "direction") => {
-                    return Err(
-                        "form direction is not valid for wigner-d2, which takes a rotation \
-                     (expected euler, quaternion or matrix)"
-                            .into(),
-                    )
-                }
-                (Name::Encode | Name::Decode, _) => {
-                    let form = Form::parse(form).map_err(|_| {
-                        format!(
-                            "unknown form {form:?} (expected theta-phi, euler, quaternion, matrix \
-                         or direction)"
-                        )
-                    })?;
-                    no_field()?;
-                    form
-                }
-                _ => Form::parse(form)?,
-            };
-        match (kernel, form) {
-            (Name::Encode, form) => Ok(Self::Encode(form)),
-            (Name::Decode, form) => Ok(Self::Decode(form)),
-            (Name::Sh2, form) => no_field().map(|()| Self::Sh2(form)),
-            (_, Form::Rotation(r)) => no_field().map(|()| Self::WignerD2(r)),
-            (_, form) => Err(format!(
-                "form {} is not valid for wigner-d2, which takes a rotation (expected euler, quaternion or matrix)",
-                form.name()
-            )),
+        if field.is_some() {
+            return Err(
+                "--field is only valid with the frame kernel (without --form) or with \
+                 --form direction (encode and decode)"
+                    .into(),
+            );
         }
-    }
-
-    /// The input form (for `frame`, [`Form::Direction`]).
-    pub fn form(self) -> Form {
-        match self {
-            Self::Sh2(form) | Self::Encode(form) | Self::Decode(form) => form,
-            Self::WignerD2(r) => Form::Rotation(r),
-            Self::Frame(field) => Form::Direction(field),
+        if let Some(&e) = Entry::ALL
+            .iter()
+            .find(|e| e.kernel() == kernel && e.form() == form)
+        {
+            return Ok(Self::Table(e));
+        }
+        if Entry::ALL.iter().any(|e| e.form() == form) {
+            Err(format!(
+                "form {form} is not valid for {kernel} (expected {})",
+                list(&forms)
+            ))
+        } else {
+            Err(format!("unknown form {form:?} (expected {})", list(&forms)))
         }
     }
 
     /// What the input is called in messages: the form for `sh2` and
-    /// `wigner-d2`, else the kernel (and form).
-    pub fn label(self) -> &'static str {
+    /// `wigner_d2`, else the kernel (and form).
+    pub fn label(self) -> String {
         match self {
-            Self::Sh2(form) => form.name(),
-            Self::WignerD2(r) => Form::Rotation(r).name(),
-            Self::Frame(_) => "frame",
-            Self::Encode(form) => match form {
-                Form::ThetaPhi => "encode --form theta-phi",
-                Form::Rotation(Rotation::Euler) => "encode --form euler",
-                Form::Rotation(Rotation::Quaternion) => "encode --form quaternion",
-                Form::Rotation(Rotation::Matrix) => "encode --form matrix",
-                Form::Direction(_) => "encode --form direction",
-            },
-            Self::Decode(form) => match form {
-                Form::ThetaPhi => "decode --form theta-phi",
-                Form::Rotation(Rotation::Euler) => "decode --form euler",
-                Form::Rotation(Rotation::Quaternion) => "decode --form quaternion",
-                Form::Rotation(Rotation::Matrix) => "decode --form matrix",
-                Form::Direction(_) => "decode --form direction",
-            },
+            Self::Table(e) if matches!(e.kernel(), "sh2" | "wigner_d2") => e.form().into(),
+            Self::Table(e) => format!("{} --form {}", e.kernel(), e.form()),
+            Self::Frame(_) => "frame".into(),
+            Self::EncodeDirection(_) => "encode --form direction".into(),
+            Self::DecodeDirection(_) => "decode --form direction".into(),
         }
     }
 
-    /// The names of the input columns, in order (at most [`MAX_COLUMNS`]).
-    pub fn columns(self) -> &'static [&'static str] {
+    /// The names of the input columns, in order.
+    pub fn columns(self) -> Vec<&'static str> {
         match self {
-            Self::Sh2(_) | Self::WignerD2(_) | Self::Frame(_) => self.form().columns(),
-            Self::Encode(form) => match form {
-                Form::ThetaPhi => &ENCODE_THETA_PHI,
-                Form::Rotation(Rotation::Euler) => &ENCODE_EULER,
-                Form::Rotation(Rotation::Quaternion) => &ENCODE_QUATERNION,
-                Form::Rotation(Rotation::Matrix) => &ENCODE_MATRIX,
-                Form::Direction(_) => &ENCODE_DIRECTION,
-            },
-            Self::Decode(form) => match form {
-                Form::ThetaPhi => &DECODE_THETA_PHI,
-                Form::Rotation(Rotation::Euler) => &DECODE_EULER,
-                Form::Rotation(Rotation::Quaternion) => &DECODE_QUATERNION,
-                Form::Rotation(Rotation::Matrix) => &DECODE_MATRIX,
-                Form::Direction(_) => &DECODE_DIRECTION,
-            },
+            Self::Table(e) => [frame_columns(e), second_columns(e)].concat(),
+            Self::Frame(_) => DIRECTION.to_vec(),
+            Self::EncodeDirection(_) => [&DIRECTION[..], &S].concat(),
+            Self::DecodeDirection(_) => [&DIRECTION[..], &R].concat(),
         }
     }
 
-    /// Checks the direction of a row (`frame` and form `direction`: its first
-    /// three numbers): finite, and of length 1 within [`Number::UNIT_TOLERANCE`].
-    /// It is not normalized.
+    /// The number of output numbers of a row.
+    pub fn output_len(self) -> usize {
+        match self {
+            Self::Table(e) => e.output_len(),
+            Self::Frame(_) => 9,
+            Self::EncodeDirection(_) => 12,
+            Self::DecodeDirection(_) => 4,
+        }
+    }
+
+    /// Whether the first three numbers of a row are a direction.
+    fn takes_direction(self) -> bool {
+        match self {
+            Self::Table(e) => takes_direction(e),
+            _ => true,
+        }
+    }
+
+    /// Checks the direction of a row (`frame`, form `direction` and the raw
+    /// direction forms: its first three numbers): finite, and of length 1 within
+    /// [`Number::UNIT_TOLERANCE`]. It is not normalized.
     pub fn check<T: Number>(self, x: &[T]) -> Result<(), DirectionError> {
-        if !matches!(self.form(), Form::Direction(_)) {
+        if !self.takes_direction() {
             return Ok(());
         }
         let w = [x[0], x[1], x[2]];
@@ -441,58 +362,41 @@ impl Kernel {
         Ok(())
     }
 
-    /// Evaluates the kernel on one row of `self.columns().len()` numbers
-    /// (checked with [`Kernel::check`]).
-    pub fn evaluate<T: Number>(self, x: &[T]) -> Output<T> {
+    /// Evaluates the kernel on one row of `self.columns().len()` numbers (checked
+    /// with [`Kernel::check`]) into `out` ([`Kernel::output_len`] numbers): ₂Y₂ₘ as
+    /// Re, Im for m = −2…2; D² row m′ by row, each entry Re, Im; a frame row by row;
+    /// the S2L2 vector r0…r11; the Stokes vector s0…s3.
+    pub fn evaluate<T: Number>(self, x: &[T], out: &mut [T]) {
+        let field_frame = |field: FrameField| field.columns(array(x));
         match self {
-            Self::Sh2(Form::ThetaPhi) => Output::Sh2(T::sh2_theta_phi(x[0], x[1])),
-            Self::Sh2(Form::Rotation(Rotation::Euler)) => {
-                Output::Sh2(T::sh2_euler(x[0], x[1], x[2]))
+            Self::Table(e) => {
+                let (frame, second) = x.split_at(e.frame_len());
+                let cols;
+                let frame = if e.form() == "matrix" {
+                    cols = transpose(array(frame));
+                    &cols[..]
+                } else {
+                    frame
+                };
+                e.eval(frame, second, out)
+                    .expect("the columns are the entry's arities");
+                if e.kernel() == "frame" {
+                    let rows = transpose(array(out));
+                    out.copy_from_slice(&rows);
+                }
             }
-            Self::Sh2(Form::Rotation(Rotation::Quaternion)) => {
-                Output::Sh2(T::sh2_quaternion(quaternion(x)))
-            }
-            Self::Sh2(Form::Rotation(Rotation::Matrix)) => Output::Sh2(T::sh2_matrix(columns(x))),
-            Self::Sh2(Form::Direction(field)) => {
-                Output::Sh2(T::sh2_matrix(field.columns(array(x))))
-            }
-            Self::WignerD2(Rotation::Euler) => {
-                Output::WignerD2(T::wigner_d2_euler(x[0], x[1], x[2]))
-            }
-            Self::WignerD2(Rotation::Quaternion) => {
-                Output::WignerD2(T::wigner_d2_quaternion(quaternion(x)))
-            }
-            Self::WignerD2(Rotation::Matrix) => Output::WignerD2(T::wigner_d2_matrix(columns(x))),
             Self::Frame(field) => {
-                let [c0, c1, c2] = field.columns(array(x));
-                Output::Frame([0, 1, 2].map(|r| [c0[r], c1[r], c2[r]]))
+                let [c0, c1, c2] = field_frame(field);
+                for (r, row) in out.chunks_exact_mut(3).enumerate() {
+                    row.copy_from_slice(&[c0[r], c1[r], c2[r]]);
+                }
             }
-            Self::Encode(form) => {
-                let (f, s) = form.split(x);
-                let s = array(s);
-                Output::Encode(match form {
-                    Form::ThetaPhi => T::encode_theta_phi(f[0], f[1], s),
-                    Form::Rotation(Rotation::Euler) => T::encode_euler(f[0], f[1], f[2], s),
-                    Form::Rotation(Rotation::Quaternion) => T::encode_quaternion(quaternion(f), s),
-                    Form::Rotation(Rotation::Matrix) => T::encode_matrix(columns(f), s),
-                    Form::Direction(field) => {
-                        s2l2::representation::encode_direction(T::vec3(array(f)), field, s)
-                    }
-                })
-            }
-            Self::Decode(form) => {
-                let (f, r) = form.split(x);
-                let r = array(r);
-                Output::Decode(match form {
-                    Form::ThetaPhi => T::decode_theta_phi(f[0], f[1], r),
-                    Form::Rotation(Rotation::Euler) => T::decode_euler(f[0], f[1], f[2], r),
-                    Form::Rotation(Rotation::Quaternion) => T::decode_quaternion(quaternion(f), r),
-                    Form::Rotation(Rotation::Matrix) => T::decode_matrix(columns(f), r),
-                    Form::Direction(field) => {
-                        s2l2::representation::decode_direction(T::vec3(array(f)), field, r)
-                    }
-                })
-            }
+            Self::EncodeDirection(field) => out.copy_from_slice(
+                &s2l2::representation::encode_direction(T::vec3(array(x)), field, array(&x[3..])),
+            ),
+            Self::DecodeDirection(field) => out.copy_from_slice(
+                &s2l2::representation::decode_direction(T::vec3(array(x)), field, array(&x[3..])),
+            ),
         }
     }
 }
@@ -502,73 +406,91 @@ fn array<T: Number, const N: usize>(x: &[T]) -> [T; N] {
     std::array::from_fn(|i| x[i])
 }
 
-fn quaternion<T: Number>(x: &[T]) -> [T; 4] {
-    array(x)
-}
-
-/// The columns of F from its entries row by row: `cols[c][r] = x[3r + c]`.
-fn columns<T: Number>(x: &[T]) -> [[T; 3]; 3] {
-    [[x[0], x[3], x[6]], [x[1], x[4], x[7]], [x[2], x[5], x[8]]]
+/// A 3×3 matrix's entries in the other order: row by row ↔ column by column.
+fn transpose<T: Number>(x: [T; 9]) -> [T; 9] {
+    std::array::from_fn(|i| x[3 * (i % 3) + i / 3])
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
 
+    fn entry(name: &str) -> Kernel {
+        Kernel::Table(name.parse().unwrap())
+    }
+
     #[test]
-    fn names_round_trip() {
-        for name in ["theta-phi", "euler", "quaternion", "matrix"] {
-            assert_eq!(Form::parse(name).unwrap().name(), name);
+    fn every_table_entry_is_offered_with_named_columns() {
+        for &e in Entry::ALL {
+            let k = Kernel::new(e.kernel(), Some(e.form())).unwrap();
+            assert_eq!(k, Kernel::Table(e));
+            assert_eq!(k.columns().len(), e.frame_len() + e.second_len(), "{e}");
+            assert_eq!(k.output_len(), e.output_len());
+            assert!(form_names(e.kernel()).contains(&e.form()));
         }
-        assert!(Form::parse("quat")
-            .unwrap_err()
-            .contains("unknown form \"quat\""));
+        assert_eq!(
+            kernel_names(),
+            ["sh2", "wigner_d2", "encode", "decode", "frame"]
+        );
     }
 
     #[test]
-    fn kernels_and_forms() {
-        let q = Form::Rotation(Rotation::Quaternion);
-        assert_eq!(
-            Kernel::new("sh2", Some("theta-phi")),
-            Ok(Kernel::Sh2(Form::ThetaPhi))
-        );
-        assert_eq!(
-            Kernel::new("wigner-d2", Some("quaternion")),
-            Ok(Kernel::WignerD2(Rotation::Quaternion))
-        );
-        assert_eq!(Kernel::WignerD2(Rotation::Quaternion).form(), q);
+    fn kernels_and_forms_in_either_spelling() {
+        for (kernel, form, name) in [
+            ("sh2", "theta_phi", "sh2_theta_phi"),
+            ("sh2", "theta-phi", "sh2_theta_phi"),
+            ("wigner-d2", "quaternion", "wigner_d2_quaternion"),
+            ("wigner_d2", "matrix", "wigner_d2_matrix"),
+            ("encode", "duff-lower", "encode_duff_lower"),
+            ("frame", "perspective", "frame_perspective"),
+        ] {
+            assert_eq!(Kernel::new(kernel, Some(form)), Ok(entry(name)));
+        }
         let err = |name, form| Kernel::new(name, form).unwrap_err();
-        assert!(
-            err("wigner-d2", Some("theta-phi")).contains("theta-phi is not valid for wigner-d2")
+        assert_eq!(
+            err("wigner-d2", Some("theta-phi")),
+            "form theta_phi is not valid for wigner_d2 (expected euler, quaternion or matrix)"
         );
-        assert!(err("sh3", None).contains("unknown kernel \"sh3\""));
-        assert!(err("sh2", None).contains("missing --form"));
-        assert!(err("sh2", Some("quat")).contains("unknown form \"quat\""));
+        assert_eq!(
+            err("sh3", None),
+            "unknown kernel \"sh3\" (expected sh2, wigner_d2, encode, decode or frame)"
+        );
+        assert_eq!(err("sh2", None), "missing --form FORM");
+        assert!(err("sh2", Some("quat")).starts_with("unknown form \"quat\" (expected theta_phi"));
     }
 
     #[test]
-    fn matrix_rows_become_columns() {
+    fn matrix_rows_become_columns_and_frames_rows() {
         let x: Vec<f64> = (1..=9).map(f64::from).collect();
         assert_eq!(
-            columns(&x),
-            [[1.0, 4.0, 7.0], [2.0, 5.0, 8.0], [3.0, 6.0, 9.0]]
+            transpose(array(&x)),
+            [1.0, 4.0, 7.0, 2.0, 5.0, 8.0, 3.0, 6.0, 9.0]
         );
+        // The raw frame kernel, printed row by row as `frame --field`.
+        let w = [0.48f64, -0.6, 0.64];
+        let (mut raw, mut field) = ([0.0; 9], [0.0; 9]);
+        entry("frame_upper").evaluate(&w, &mut raw);
+        Kernel::Frame(FrameField::Geodesic).evaluate(&w, &mut field);
+        // The same frame (the upper hemisphere of the geodesic field), in the same layout.
+        for (a, b) in raw.iter().zip(&field) {
+            approx::assert_abs_diff_eq!(a, b, epsilon = 1e-15);
+        }
     }
 
     #[test]
     fn identity_forms_agree() {
-        let by_q =
-            Kernel::Sh2(Form::Rotation(Rotation::Quaternion)).evaluate(&[1.0f64, 0.0, 0.0, 0.0]);
-        let by_m = Kernel::Sh2(Form::Rotation(Rotation::Matrix))
-            .evaluate(&[1.0f64, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 1.0]);
-        let by_e = Kernel::Sh2(Form::Rotation(Rotation::Euler)).evaluate(&[0.0f64; 3]);
-        let by_tp = Kernel::Sh2(Form::ThetaPhi).evaluate(&[0.0f64; 2]);
+        let run = |name: &str, x: &[f64]| {
+            let mut out = [0.0; 10];
+            entry(name).evaluate(x, &mut out);
+            out
+        };
+        let by_q = run("sh2_quaternion", &[1.0, 0.0, 0.0, 0.0]);
+        let by_m = run("sh2_matrix", &[1.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 1.0]);
+        let by_e = run("sh2_euler", &[0.0; 3]);
+        let by_tp = run("sh2_theta_phi", &[0.0; 2]);
         for out in [by_m, by_e, by_tp] {
-            let (Output::Sh2(a), Output::Sh2(b)) = (by_q, out) else {
-                panic!("sh2 gives sh2")
-            };
-            for (a, b) in a.iter().flatten().zip(b.iter().flatten()) {
-                assert!((a - b).abs() < 1e-15);
+            for (a, b) in by_q.iter().zip(&out) {
+                approx::assert_abs_diff_eq!(a, b, epsilon = 1e-15);
             }
         }
     }
@@ -578,6 +500,7 @@ mod tests {
         for name in FrameField::NAMES {
             assert_eq!(parse_field(name, None).unwrap().name(), name);
         }
+        assert_eq!(parse_field("theta-phi", None), Ok(FrameField::ThetaPhi));
         assert_eq!(
             parse_field("perspective", None),
             Ok(FrameField::Perspective {
@@ -599,7 +522,11 @@ mod tests {
         let err = |name, up| parse_field(name, up).unwrap_err();
         assert!(err("perspective=0,0,0", None).starts_with("--field \"perspective=0,0,0\""));
         assert!(err("perspective=0,1,0", Some("0,1,0")).starts_with("--up and --field"));
-        assert!(err("mitsuba", None).starts_with("unknown field \"mitsuba\""));
+        assert_eq!(
+            err("mitsuba", None),
+            "unknown field \"mitsuba\" (expected theta_phi, phi_theta, geodesic, duff, \
+             perspective or cubemap)"
+        );
         assert_eq!(
             err("duff", Some("0,0,1")),
             "--up is only valid with --field perspective, not with --field duff"
@@ -619,7 +546,7 @@ mod tests {
     }
 
     #[test]
-    fn new_kernels_and_their_options() {
+    fn field_kernels_and_their_options() {
         let p = |name, form, field, up| Kernel::parse(name, form, field, up);
         assert_eq!(
             p("frame", None, Some("duff"), None),
@@ -632,77 +559,62 @@ mod tests {
                 Some("perspective"),
                 Some("0,1,0")
             ),
-            Ok(Kernel::Encode(Form::Direction(FrameField::Perspective {
+            Ok(Kernel::EncodeDirection(FrameField::Perspective {
                 up: [0.0, 1.0, 0.0]
-            })))
+            }))
         );
         assert_eq!(
-            p("decode", Some("euler"), None, None),
-            Ok(Kernel::Decode(Form::Rotation(Rotation::Euler)))
-        );
-        assert_eq!(
-            p("encode", Some("theta-phi"), None, None),
-            Ok(Kernel::Encode(Form::ThetaPhi))
+            p("decode", Some("direction"), Some("theta_phi"), None),
+            Ok(Kernel::DecodeDirection(FrameField::ThetaPhi))
         );
         let err = |name, form, field, up| p(name, form, field, up).unwrap_err();
         assert!(err("frame", None, None, None).starts_with("missing --field FIELD"));
-        assert!(
-            err("frame", Some("euler"), Some("duff"), None).starts_with("frame takes no --form")
-        );
+        let field_only = "--field is only valid with the frame kernel (without --form) or with \
+                          --form direction";
+        assert!(err("frame", Some("upper"), Some("duff"), None).starts_with(field_only));
         assert!(err("encode", Some("direction"), None, None)
             .starts_with("--form direction needs --field FIELD"));
         assert!(err("encode", None, Some("duff"), None).starts_with("missing --form"));
-        let field_only = "--field is only valid with the frame kernel or with --form direction";
         assert!(err("encode", Some("matrix"), Some("duff"), None).starts_with(field_only));
         assert!(err("sh2", Some("euler"), Some("duff"), None).starts_with(field_only));
         assert!(err("wigner-d2", Some("euler"), Some("geodesic"), None).starts_with(field_only));
-        assert!(err("wigner-d2", Some("direction"), Some("duff"), None)
-            .starts_with("form direction is not valid for wigner-d2"));
-        assert!(err("wigner-d2", Some("direction"), None, None)
-            .starts_with("form direction is not valid for wigner-d2"));
-        assert!(err("sh2", Some("direction"), Some("duff"), None)
-            .starts_with("form direction is not valid for sh2"));
+        for kernel in ["wigner_d2", "sh2", "frame"] {
+            for field in [Some("duff"), None] {
+                assert!(err(kernel, Some("direction"), field, None)
+                    .starts_with(&format!("form direction is not valid for {kernel}")));
+            }
+        }
         assert_eq!(
             err("decode", Some("euler"), None, Some("0,0,1")),
             "--up is only valid with --field perspective"
         );
         assert!(err("frame", None, Some("geodesic"), Some("0,0,1"))
             .starts_with("--up is only valid with --field perspective"));
-        assert!(err("encode", Some("polar"), None, None).contains("matrix or direction"));
-        assert!(err("sh4", None, None, None).contains("frame, encode or decode"));
+        assert!(err("encode", Some("polar"), None, None).ends_with("duff_lower or direction)"));
     }
 
     #[test]
-    fn columns_of_each_kernel() {
-        let direction = Form::Direction(FrameField::Geodesic);
-        let forms = [
-            (Form::ThetaPhi, 2),
-            (Form::Rotation(Rotation::Euler), 3),
-            (Form::Rotation(Rotation::Quaternion), 4),
-            (Form::Rotation(Rotation::Matrix), 9),
-            (direction, 3),
-        ];
-        for (form, n) in forms {
-            let e = Kernel::Encode(form).columns();
-            assert_eq!(e.len(), n + 4);
-            assert_eq!(&e[..n], form.columns());
-            assert_eq!(&e[n..], ["s0", "s1", "s2", "s3"]);
-            let d = Kernel::Decode(form).columns();
-            assert_eq!(d.len(), n + 12);
-            assert_eq!(&d[..n], form.columns());
-            assert_eq!((d[n], d[n + 11]), ("r0", "r11"));
-            assert!(d.len() <= MAX_COLUMNS);
-            assert!(Kernel::Encode(form).label().ends_with(form.name()));
-        }
+    fn columns_and_labels() {
+        let direction = Kernel::EncodeDirection(FrameField::Geodesic);
+        assert_eq!(direction.columns(), ["x", "y", "z", "s0", "s1", "s2", "s3"]);
+        assert_eq!(direction.label(), "encode --form direction");
+        let d = Kernel::DecodeDirection(FrameField::Duff).columns();
+        assert_eq!((d.len(), d[3], d[14]), (15, "r0", "r11"));
+        assert_eq!(entry("decode_matrix").columns().len(), 21);
+        assert_eq!(entry("decode_matrix").label(), "decode --form matrix");
+        assert_eq!(entry("sh2_euler").label(), "euler");
+        assert_eq!(
+            entry("frame_perspective").columns(),
+            ["x", "y", "z", "up_x", "up_y", "up_z"]
+        );
         assert_eq!(Kernel::Frame(FrameField::Duff).columns(), ["x", "y", "z"]);
         assert_eq!(Kernel::Frame(FrameField::Duff).label(), "frame");
-        assert_eq!(Kernel::Encode(direction).label(), "encode --form direction");
     }
 
     #[test]
     fn directions_are_checked_not_normalized() {
         let frame = Kernel::Frame(FrameField::Geodesic);
-        let encode = Kernel::Encode(Form::Direction(FrameField::Duff));
+        let encode = Kernel::EncodeDirection(FrameField::Duff);
         assert_eq!(frame.check(&[0.6f64, 0.0, 0.8]), Ok(()));
         assert_eq!(frame.check(&[0.0f64, -0.0, -1.0 - 9e-7]), Ok(()));
         assert_eq!(
@@ -712,9 +624,13 @@ mod tests {
         let Err(DirectionError::NotUnit { length, .. }) = frame.check(&[1.0f64, 0.0, 0.5]) else {
             panic!("not unit")
         };
-        assert!((length - 1.25f64.sqrt()).abs() < 1e-15);
+        approx::assert_abs_diff_eq!(length, 1.25f64.sqrt(), epsilon = 1e-15);
         assert!(frame.check(&[0.0f64, 0.0, 1.0 + 2e-6]).is_err());
         assert!(frame.check(&[0.0f64; 3]).is_err());
+        // The raw direction forms are checked too.
+        assert!(entry("encode_upper")
+            .check(&[0.0f64, 0.0, 2.0, 1.0, 0.0, 0.0, 0.0])
+            .is_err());
         // f32: 1e-5.
         assert_eq!(frame.check(&[0.0f32, 0.0, 1.0 + 5e-6]), Ok(()));
         assert!(frame.check(&[0.0f32, 0.0, 1.0 + 2e-5]).is_err());
@@ -729,27 +645,27 @@ mod tests {
         );
         assert_eq!(e.unwrap_err().field(), 1);
         assert!(frame.check(&[f64::INFINITY, 0.0, 0.0]).is_err());
-        // Other kernels take any numbers.
-        let q = Kernel::Encode(Form::Rotation(Rotation::Quaternion));
+        // Other kernels take any numbers (Euler angles are three numbers, not a direction).
+        let q = entry("encode_quaternion");
         assert_eq!(
             q.check(&[2.0f64, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0]),
             Ok(())
         );
+        assert_eq!(entry("sh2_euler").check(&[5.0f64, 0.0, 0.0]), Ok(()));
     }
 
     #[test]
     fn frame_is_written_row_by_row() {
         let w = [0.48f64, -0.6, 0.64];
         let cols = FrameField::ThetaPhi.columns(w);
-        let Output::Frame(rows) = Kernel::Frame(FrameField::ThetaPhi).evaluate(&w) else {
-            panic!("frame gives frame")
-        };
-        for (r, row) in rows.iter().enumerate() {
+        let mut rows = [0.0; 9];
+        Kernel::Frame(FrameField::ThetaPhi).evaluate(&w, &mut rows);
+        for (r, row) in rows.chunks(3).enumerate() {
             for (c, x) in row.iter().enumerate() {
                 assert_eq!(*x, cols[c][r]);
             }
         }
-        assert_eq!([rows[0][2], rows[1][2], rows[2][2]], w);
+        assert_eq!([rows[2], rows[5], rows[8]], w);
     }
 
     #[test]
@@ -758,30 +674,36 @@ mod tests {
         let direction = [0.48f64, -0.6, -0.64];
         let cols = FrameField::Duff.columns(direction);
         let matrix: Vec<f64> = (0..9).map(|i| cols[i % 3][i / 3]).collect();
-        let frames: [(Form, Vec<f64>); 5] = [
-            (Form::ThetaPhi, vec![0.7, -2.0]),
-            (Form::Rotation(Rotation::Euler), vec![0.3, 1.1, -0.7]),
-            (
-                Form::Rotation(Rotation::Quaternion),
-                vec![0.5, -0.5, 0.5, 0.5],
-            ),
-            (Form::Rotation(Rotation::Matrix), matrix),
-            (Form::Direction(FrameField::Duff), direction.to_vec()),
+        let frames: [(&str, Vec<f64>); 4] = [
+            ("theta_phi", vec![0.7, -2.0]),
+            ("euler", vec![0.3, 1.1, -0.7]),
+            ("quaternion", vec![0.5, -0.5, 0.5, 0.5]),
+            ("matrix", matrix),
         ];
+        let field = FrameField::Duff;
+        let by_direction = (
+            Kernel::EncodeDirection(field),
+            Kernel::DecodeDirection(field),
+            direction.to_vec(),
+        );
+        let kernels = frames
+            .into_iter()
+            .map(|(form, f)| {
+                let k = |kernel| Kernel::new(kernel, Some(form)).unwrap();
+                (k("encode"), k("decode"), f)
+            })
+            .chain([by_direction]);
         let mut by_matrix_and_direction = Vec::new();
-        for (form, f) in frames {
-            let Output::Encode(r) = Kernel::Encode(form).evaluate(&[&f[..], &s].concat()) else {
-                panic!("encode gives encode")
-            };
-            assert_eq!(r[0], s[0]);
-            assert_eq!(r[11], s[3]);
-            let Output::Decode(back) = Kernel::Decode(form).evaluate(&[&f[..], &r].concat()) else {
-                panic!("decode gives decode")
-            };
+        for (encode, decode, f) in kernels {
+            let mut r = [0.0; 12];
+            encode.evaluate(&[&f[..], &s].concat(), &mut r);
+            assert_eq!((r[0], r[11]), (s[0], s[3]));
+            let mut back = [0.0; 4];
+            decode.evaluate(&[&f[..], &r].concat(), &mut back);
             for (a, b) in back.iter().zip(&s) {
-                assert!((a - b).abs() < 1e-15, "{form:?}: {back:?}");
+                approx::assert_abs_diff_eq!(a, b, epsilon = 1e-15);
             }
-            if matches!(form, Form::Rotation(Rotation::Matrix) | Form::Direction(_)) {
+            if f.len() == 9 || encode == Kernel::EncodeDirection(field) {
                 by_matrix_and_direction.push(r);
             }
         }
@@ -789,7 +711,7 @@ mod tests {
             .iter()
             .zip(&by_matrix_and_direction[1])
         {
-            assert!((a - b).abs() < 1e-15);
+            approx::assert_abs_diff_eq!(a, b, epsilon = 1e-15);
         }
     }
 }

@@ -2,7 +2,7 @@
 //!
 //! `s2l2 eval KERNEL --form FORM [--precision f64|f32]` reads rows of numbers
 //! from stdin and writes one row of kernel values per row to stdout: ₂Y₂ₘ
-//! (`sh2`), D² (`wigner-d2`), the S2L2 vector of a Stokes vector and back
+//! (`sh2`), D² (`wigner_d2`), the S2L2 vector of a Stokes vector and back
 //! (`encode`, `decode`, also with `--form direction --field FIELD`), and the
 //! frame of a frame field at a direction (`frame --field FIELD`); see
 //! `s2l2 eval --help`. `s2l2 validate` reproduces the paper's numerical

@@ -31,7 +31,7 @@ pub enum RowError {
     /// Not as many fields as the form has columns.
     Count {
         /// The name of the form.
-        form: &'static str,
+        form: String,
         /// Its number of columns.
         expected: usize,
         /// The number of fields.
@@ -217,8 +217,8 @@ pub fn column_of(line: &str, number: usize) -> Option<usize> {
 /// once the separators and the count are known to be right.
 pub fn parse_row<T: FromStr>(
     line: &str,
-    form: &'static str,
-    names: &'static [&'static str],
+    form: &str,
+    names: &[&'static str],
     out: &mut [T],
 ) -> Result<(), RowError> {
     debug_assert_eq!(out.len(), names.len());
@@ -238,7 +238,7 @@ pub fn parse_row<T: FromStr>(
     }
     if found != names.len() {
         return Err(RowError::Count {
-            form,
+            form: form.to_owned(),
             expected: names.len(),
             found,
         });

@@ -143,7 +143,7 @@ fn a_killed_emit_leaves_the_old_file_or_the_new_one() {
         "--lang",
         "c",
         "--kernels",
-        "sh2,wigner-d2,encode,decode",
+        "sh2,wigner_d2,encode,decode",
         "--precision",
         "f64",
     ];

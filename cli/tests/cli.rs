@@ -106,7 +106,9 @@ fn sh2_at_the_identity() {
 
 #[test]
 fn wigner_d2_at_the_identity_is_the_identity() {
-    let d = rows(&["eval", "wigner-d2", "--form", "quaternion"], "1 0 0 0\n");
+    let d = rows(&["eval", "wigner_d2", "--form", "quaternion"], "1 0 0 0\n");
+    let kebab = rows(&["eval", "wigner-d2", "--form", "quaternion"], "1 0 0 0\n");
+    assert_eq!(d, kebab, "wigner-d2 is an alias of wigner_d2");
     assert_eq!(d[0].len(), 50);
     for (i, x) in d[0].iter().enumerate() {
         let (row, col, im) = (i / 10, i % 10 / 2, i % 2);
@@ -123,7 +125,7 @@ fn matrix_form_equals_quaternion_form() {
         .map(|q| format!("{:?}, {:?}, {:?}, {:?}\n", q[0], q[1], q[2], q[3]))
         .collect();
     let by_m: String = qs.iter().map(|&q| matrix_row(rotation(q)) + "\n").collect();
-    for kernel in ["sh2", "wigner-d2"] {
+    for kernel in ["sh2", "wigner_d2"] {
         let a = rows(&["eval", kernel, "--form", "quaternion"], &by_q);
         let b = rows(&["eval", kernel, "--form", "matrix"], &by_m);
         assert_eq!(a[0].len(), if kernel == "sh2" { 10 } else { 50 });
@@ -147,7 +149,7 @@ fn euler_form_equals_matrix_form() {
         .iter()
         .map(|&[a, b, c]| matrix_row(mul(mul(rz(a), ry(b)), rz(c))) + "\n")
         .collect();
-    for kernel in ["sh2", "wigner-d2"] {
+    for kernel in ["sh2", "wigner_d2"] {
         let a = rows(&["eval", kernel, "--form", "euler"], &by_e);
         let b = rows(&["eval", kernel, "--form", "matrix"], &by_m);
         assert_close(&a, &b, 1e-14);
@@ -157,7 +159,7 @@ fn euler_form_equals_matrix_form() {
 #[test]
 fn theta_phi_form_equals_euler_form_with_zero_psi() {
     let a = rows(
-        &["eval", "sh2", "--form", "theta-phi"],
+        &["eval", "sh2", "--form", "theta_phi"],
         "0.4 1.3\n2.0,-0.5\n",
     );
     let b = rows(
@@ -170,7 +172,7 @@ fn theta_phi_form_equals_euler_form_with_zero_psi() {
 #[test]
 fn f32_output_parses_as_f32() {
     let input = "0.3 -0.2 0.7 0.4\n1 0 0 0\n";
-    for kernel in ["sh2", "wigner-d2"] {
+    for kernel in ["sh2", "wigner_d2"] {
         let args = ["eval", kernel, "--form", "quaternion", "--precision", "f32"];
         let run = s2l2(&args, input);
         assert_eq!(run.status, 0, "{}", run.stderr);
@@ -231,7 +233,7 @@ fn bad_rows_name_line_and_column() {
 fn usage_errors_exit_2() {
     let cases: [&[&str]; 9] = [
         &["eval", "sh3", "--form", "quaternion"],
-        &["eval", "wigner-d2", "--form", "theta-phi"],
+        &["eval", "wigner_d2", "--form", "theta_phi"],
         &["eval", "sh2"],
         &["eval", "sh2", "--form", "polar"],
         &["eval", "sh2", "--form", "euler", "--precision", "f16"],
@@ -254,7 +256,7 @@ fn usage_errors_exit_2() {
     let run = s2l2(cases[0], "");
     assert!(run.stderr.contains("unknown kernel \"sh3\""));
     let run = s2l2(cases[1], "");
-    assert!(run.stderr.contains("theta-phi is not valid for wigner-d2"));
+    assert!(run.stderr.contains("theta_phi is not valid for wigner_d2"));
 }
 
 #[test]
@@ -274,7 +276,7 @@ fn help_goes_to_stdout() {
 fn many_rows_stream() {
     let n = 20_000;
     let input = "0.3 -0.2 0.7 0.4\n".repeat(n);
-    let run = s2l2(&["eval", "wigner-d2", "--form", "quaternion"], &input);
+    let run = s2l2(&["eval", "wigner_d2", "--form", "quaternion"], &input);
     assert_eq!(run.status, 0);
     assert_eq!(run.stdout.lines().count(), n);
 }
@@ -283,7 +285,7 @@ fn many_rows_stream() {
 #[test]
 fn answers_each_row_before_the_input_ends() {
     let mut child = Command::new(env!("CARGO_BIN_EXE_s2l2"))
-        .args(["eval", "sh2", "--form", "theta-phi"])
+        .args(["eval", "sh2", "--form", "theta_phi"])
         .stdin(Stdio::piped())
         .stdout(Stdio::piped())
         .spawn()
@@ -317,7 +319,7 @@ fn answers_each_row_before_the_input_ends() {
 #[test]
 fn broken_pipe_ends_quietly() {
     let mut child = Command::new(env!("CARGO_BIN_EXE_s2l2"))
-        .args(["eval", "wigner-d2", "--form", "euler"])
+        .args(["eval", "wigner_d2", "--form", "euler"])
         .stdin(Stdio::piped())
         .stdout(Stdio::piped())
         .stderr(Stdio::piped())
@@ -379,14 +381,7 @@ fn as_matrix(row: &[f64]) -> Mat {
     [0, 1, 2].map(|r| [0, 1, 2].map(|c| row[3 * r + c]))
 }
 
-const FIELDS: [&str; 6] = [
-    "theta-phi",
-    "phi-theta",
-    "geodesic",
-    "duff",
-    "perspective",
-    "cubemap",
-];
+const FIELDS: [&str; 6] = s2l2::FrameField::NAMES;
 
 #[test]
 fn geodesic_frame_at_the_north_pole_is_the_identity() {
@@ -417,7 +412,9 @@ fn perspective_with_up_z_is_phi_theta() {
         &["eval", "frame", "--field", "perspective", "--up", "0,0,1"],
         &input,
     );
-    let b = rows(&["eval", "frame", "--field", "phi-theta"], &input);
+    let b = rows(&["eval", "frame", "--field", "phi_theta"], &input);
+    let kebab = rows(&["eval", "frame", "--field", "phi-theta"], &input);
+    assert_eq!(b, kebab, "phi-theta is an alias of phi_theta");
     assert_close(&a, &b, 1e-15);
     let c = rows(&["eval", "frame", "--field=perspective"], &input);
     assert_eq!(a, c, "--up defaults to 0,0,1");
@@ -496,7 +493,7 @@ fn decode_inverts_encode_in_every_form() {
     let q = unit([0.3, -0.2, 0.7, 0.4]);
     let ws = random_directions(2, 11);
     let frames: Vec<(Vec<&str>, Vec<f64>)> = vec![
-        (vec!["--form", "theta-phi"], vec![0.4, 1.3]),
+        (vec!["--form", "theta_phi"], vec![0.4, 1.3]),
         (vec!["--form", "euler"], vec![0.3, 1.1, -0.7]),
         (vec!["--form", "quaternion"], q.to_vec()),
         (
@@ -584,7 +581,7 @@ fn direction_form_equals_matrix_form_of_the_printed_frame() {
 }
 
 /// Turning the frame by psi about omega multiplies s1 + i s2 by e^{-2 i psi}
-/// and leaves r unchanged (and `theta-phi` is `euler` with psi = 0).
+/// and leaves r unchanged (and `theta_phi` is `euler` with psi = 0).
 #[test]
 fn the_same_light_in_two_frames_has_the_same_s2l2_vector() {
     let (phi, theta) = (0.8, 2.2);
@@ -601,7 +598,7 @@ fn the_same_light_in_two_frames_has_the_same_s2l2_vector() {
     let b = rows(&["eval", "encode", "--form", "euler"], &b_input);
     assert_close(&a, &b, 1e-14);
     let c = rows(
-        &["eval", "encode", "--form", "theta-phi"],
+        &["eval", "encode", "--form", "theta_phi"],
         &format!("{theta:?} {phi:?} {}\n", join(&s)),
     );
     assert_close(&a[..1], &c, 1e-15);
@@ -649,7 +646,7 @@ fn non_unit_direction_on_line_2() {
             "--form",
             "direction",
             "--field",
-            "theta-phi",
+            "theta_phi",
         ],
     ] {
         let n = if args[1] == "frame" {
@@ -719,19 +716,19 @@ fn field_and_up_usage_errors_exit_2() {
             "--up is only valid with --field perspective, not with --field duff",
         ),
         (
-            &["eval", "wigner-d2", "--form", "direction"],
-            "form direction is not valid for wigner-d2",
+            &["eval", "wigner_d2", "--form", "direction"],
+            "form direction is not valid for wigner_d2",
         ),
         (
             &[
                 "eval",
-                "wigner-d2",
+                "wigner_d2",
                 "--form",
                 "direction",
                 "--field",
                 "duff",
             ],
-            "form direction is not valid for wigner-d2",
+            "form direction is not valid for wigner_d2",
         ),
         (
             &["eval", "encode", "--form", "direction"],
@@ -739,11 +736,11 @@ fn field_and_up_usage_errors_exit_2() {
         ),
         (
             &["eval", "sh2", "--form", "euler", "--field", "duff"],
-            "--field is only valid with the frame kernel or with --form direction",
+            "--field is only valid with the frame kernel (without --form) or with --form direction",
         ),
         (
             &["eval", "decode", "--form", "matrix", "--field", "geodesic"],
-            "--field is only valid with the frame kernel or with --form direction",
+            "--field is only valid with the frame kernel (without --form) or with --form direction",
         ),
         (
             &["eval", "encode", "--form", "euler", "--up", "0,0,1"],
@@ -839,7 +836,7 @@ fn emit_writes_a_c_header_and_rejects_bad_options() {
             "--lang",
             "numpy",
             "--kernels",
-            "frame:duff-lower+upper",
+            "frame:duff_lower+upper",
         ])
         .output()
         .unwrap();
@@ -862,7 +859,7 @@ fn emit_writes_a_c_header_and_rejects_bad_options() {
         ],
         vec!["emit", "--lang", "fortran", "--kernels", "sh2"],
         vec!["emit", "--kernels", "sh2"],
-        vec!["emit", "--lang", "c", "--kernels", "wigner-d2:theta-phi"],
+        vec!["emit", "--lang", "c", "--kernels", "wigner_d2:theta_phi"],
         vec!["emit", "--lang", "c", "--kernels", "frame:matrix"],
         vec!["emit", "--lang", "c", "--lang", "c", "--kernels", "sh2"],
     ] {

@@ -36,10 +36,10 @@ fn synth_convert_show() {
         p(&eq),
     ]);
     assert_eq!(r.status, 0, "{}", r.stderr);
-    assert!(r.stdout.contains("equirect:theta-phi"), "{}", r.stdout);
+    assert!(r.stdout.contains("equirect:theta_phi"), "{}", r.stdout);
     // The file carries its mapping: convert needs no --from.
     let (img, attr) = s2l2::envmap::exr::read(&eq).unwrap();
-    assert_eq!(attr.as_deref(), Some("equirect:theta-phi"));
+    assert_eq!(attr.as_deref(), Some("equirect:theta_phi"));
     assert_eq!(
         (img.width(), img.height(), img.channels().len()),
         (64, 32, 3)
@@ -87,7 +87,7 @@ fn synth_convert_show() {
         "convert",
         p(&eq),
         "--from",
-        "equirect:theta-phi",
+        "equirect:theta_phi",
         "--to",
         "octahedral",
         "--size",
@@ -153,7 +153,7 @@ fn report_writes_the_page_and_images() {
         "| experiment",
         "## Throughput",
         "M texels/s",
-        "`cube:cubemap` 768×128 → `equirect:theta-phi` 512×256",
+        "`cube:cubemap` 768×128 → `equirect:theta_phi` 512×256",
     ] {
         assert!(md.contains(needle), "missing {needle}");
     }

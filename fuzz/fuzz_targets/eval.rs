@@ -8,18 +8,18 @@ use s2l2_cli::args::{self, Command};
 
 const COMMANDS: &[&[&str]] = &[
     &["eval", "sh2", "--form", "quaternion"],
-    &["eval", "sh2", "--form", "theta-phi", "--precision", "f32"],
+    &["eval", "sh2", "--form", "theta_phi", "--precision", "f32"],
     &["eval", "sh2", "--form", "euler"],
     &["eval", "sh2", "--form", "matrix"],
     &[
         "eval",
-        "wigner-d2",
+        "wigner_d2",
         "--form",
         "quaternion",
         "--precision",
         "f32",
     ],
-    &["eval", "wigner-d2", "--form", "matrix"],
+    &["eval", "wigner_d2", "--form", "matrix"],
     &[
         "eval",
         "encode",

@@ -31,10 +31,10 @@
 //! let path = dir.join("sky.exr");
 //! let mut img = StokesImage::zeros(4, 2, &["R", "G", "B"]).unwrap();
 //! img.set(3, 1, 1, [1.0, 0.5, -0.25, 0.125]);
-//! exr::write(&path, &img, Some("equirect:theta-phi")).unwrap();
+//! exr::write(&path, &img, Some("equirect:theta_phi")).unwrap();
 //! let (back, mapping) = exr::read(&path).unwrap();
 //! assert_eq!(back, img); // f32 and lossless compression: bit for bit
-//! assert_eq!(mapping.as_deref(), Some("equirect:theta-phi"));
+//! assert_eq!(mapping.as_deref(), Some("equirect:theta_phi"));
 //! std::fs::remove_dir_all(&dir).unwrap();
 //! ```
 

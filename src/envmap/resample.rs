@@ -918,10 +918,10 @@ mod tests {
         };
         let specs = [
             "equirect",
-            "equirect:phi-theta",
+            "equirect:phi_theta",
             "equirect:duff",
             "cube",
-            "cube:theta-phi",
+            "cube:theta_phi",
             "octahedral",
             "mirrorball",
             "hemispheres",

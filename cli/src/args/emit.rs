@@ -23,12 +23,12 @@ pub struct EmitArgs {
     pub lang: Option<String>,
     /// Comma-separated items KERNEL or KERNEL:FORM[+FORM...]
     ///
-    /// Comma-separated items KERNEL or KERNEL:FORM[+FORM...]: sh2 (theta-phi,
-    /// euler, quaternion, matrix), wigner-d2 (euler, quaternion, matrix),
-    /// encode and decode (those four and upper, geodesic-lower, duff-lower: a
+    /// Comma-separated items KERNEL or KERNEL:FORM[+FORM...]: sh2 (theta_phi,
+    /// euler, quaternion, matrix), wigner_d2 (euler, quaternion, matrix),
+    /// encode and decode (those four and upper, geodesic_lower, duff_lower: a
     /// unit direction with the geodesic/Duff frame field), frame (upper,
-    /// geodesic-lower, duff-lower: that field's frame itself; theta-phi-field,
-    /// phi-theta-field, perspective: through one square root; perspective
+    /// geodesic_lower, duff_lower: that field's frame itself; theta_phi_field,
+    /// phi_theta_field, perspective: through one square root; perspective
     /// takes an up vector); a bare KERNEL means all its forms. Names take `-`
     /// or `_`.
     #[arg(long, value_name = "LIST", verbatim_doc_comment)]

@@ -19,9 +19,9 @@ use crate::envmap::{convert, parse_size, parse_spec, report, synth, Options};
 ///             +x -x +y -y +z -z), mirrorball, octahedral, hemispheres (2n x n),
 ///             perspective (keys forward=X,Y,Z up=X,Y,Z fov=DEGREES; defaults
 ///             1,0,0  0,0,1  90; Mitsuba's perspective sensor, fov along x)
-///   FIELD     theta-phi, phi-theta, geodesic, duff, cubemap, perspective,
+///   FIELD     theta_phi, phi_theta, geodesic, duff, cubemap, perspective,
 ///             perspective=X,Y,Z; default: the mapping's standard field
-///             (equirect theta-phi, cube cubemap, mirrorball and octahedral
+///             (equirect theta_phi, cube cubemap, mirrorball and octahedral
 ///             geodesic, hemispheres duff, perspective the camera's up)
 /// Texels are indexed by viewing direction d; their Stokes frames are those of
 /// the field at the direction of travel -d (as Mitsuba's film). See

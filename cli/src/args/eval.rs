@@ -3,7 +3,7 @@
 use clap::Args;
 
 use crate::eval::Options;
-use crate::kernel::Kernel;
+use crate::kernel::{kernel_names, list, Kernel};
 use crate::precision::Precision;
 
 /// Evaluate a kernel on rows of numbers read from stdin
@@ -13,30 +13,31 @@ use crate::precision::Precision;
 #[derive(Args, Clone, Debug, Default, PartialEq, Eq)]
 #[command(after_long_help = AFTER)]
 pub struct EvalArgs {
-    /// The kernel: sh2, wigner-d2, frame, encode or decode
+    /// The kernel: sh2, wigner_d2, encode, decode or frame
     ///
-    /// Kernels (input columns; output columns):
+    /// Kernels (input columns; output columns), as the functions of s2l2::raw
+    /// (KERNEL --form FORM is KERNEL_FORM; wigner-d2 and theta-phi are aliases):
     ///   sh2         the frame columns of FORM; 10 numbers: Re, Im of 2Y2m(F) for
     ///               m = -2..2
-    ///   wigner-d2   the frame columns of FORM (a rotation); 50 numbers:
+    ///   wigner_d2   the frame columns of FORM (a rotation); 50 numbers:
     ///               D2_{m'm}(F) row by row (m' = -2..2), each row m = -2..2, each
     ///               entry Re, Im
-    ///   frame       x, y, z, a unit direction omega; 9 numbers: the frame F of
-    ///               --field at omega row by row, F11 F12 F13 F21 .. F33 (the
-    ///               columns of F are x, y and omega)
     ///   encode      the frame columns of FORM, then the Stokes vector s0, s1, s2,
     ///               s3 in that frame; 12 numbers: its S2L2 vector r0 .. r11,
     ///               r0 = s0, r(2m+5) + i r(2m+6) = sqrt(4 pi/5) conj(2Y2m(F))
     ///               (s1 + i s2) for m = -2..2, r11 = s3
     ///   decode      the frame columns of FORM, then r0 .. r11; 4 numbers: the
     ///               Stokes vector s0 .. s3 in that frame
+    ///   frame       x, y, z, a unit direction omega; 9 numbers: the frame F of
+    ///               --field (or of the raw kernel --form) at omega row by row,
+    ///               F11 F12 F13 F21 .. F33 (the columns of F are x, y and omega)
     #[arg(value_name = "KERNEL", verbatim_doc_comment)]
     pub kernel: Option<String>,
 
-    /// Frame columns (required, except for frame)
+    /// Frame columns (required, except for frame --field)
     ///
     /// Forms (frame columns):
-    ///   theta-phi   theta, phi: the theta-phi frame, F = Rz(phi) Ry(theta) (sh2,
+    ///   theta_phi   theta, phi: the theta-phi frame, F = Rz(phi) Ry(theta) (sh2,
     ///               encode, decode)
     ///   euler       phi, theta, psi: F = Rz(phi) Ry(theta) Rz(psi)
     ///   quaternion  q0, q1, q2, q3: F = R(q), scalar first
@@ -44,14 +45,20 @@ pub struct EvalArgs {
     ///               (the columns of F are x, y and the direction omega)
     ///   direction   x, y, z: a unit direction omega, F the frame of --field at
     ///               omega (encode, decode; needs --field)
+    ///   upper, geodesic_lower, duff_lower (encode, decode, frame) and
+    ///   theta_phi_field, phi_theta_field, perspective (frame)
+    ///               x, y, z: a unit direction omega, the raw kernels of one
+    ///               hemisphere or field (s2l2::raw); frame --form perspective
+    ///               takes up_x, up_y, up_z after x, y, z
     #[arg(long, value_name = "FORM", verbatim_doc_comment)]
     pub form: Option<String>,
 
     /// The frame field (frame and --form direction only)
     ///
-    /// Frame fields (for frame and --form direction):
-    ///   theta-phi   F = Rz(phi) Ry(theta) (Eq. 1a; at the poles phi = 0)
-    ///   phi-theta   F = Rz(phi) Ry(theta) Rz(pi/2) (Eq. 1b; at the poles phi = 0)
+    /// Frame fields (for frame and --form direction; theta-phi and phi-theta
+    /// are aliases):
+    ///   theta_phi   F = Rz(phi) Ry(theta) (Eq. 1a; at the poles phi = 0)
+    ///   phi_theta   F = Rz(phi) Ry(theta) Rz(pi/2) (Eq. 1b; at the poles phi = 0)
     ///   geodesic    F = Rz(phi) Ry(theta) Rz(-phi), parallel transport from +z
     ///               (Eq. 1c; at the south pole Ry(pi))
     ///   duff        Duff et al. 2017, bit for bit Mitsuba 3's coordinate_system
@@ -104,9 +111,10 @@ rows have been written; 1 on an I/O error (quietly on a broken pipe).";
 impl EvalArgs {
     /// The kernel, form and precision these arguments name.
     pub fn options(&self) -> Result<Options, String> {
-        let kernel = self.kernel.as_deref().ok_or_else(|| {
-            "missing KERNEL (sh2, wigner-d2, frame, encode or decode)".to_string()
-        })?;
+        let kernel = self
+            .kernel
+            .as_deref()
+            .ok_or_else(|| format!("missing KERNEL ({})", list(&kernel_names())))?;
         let kernel = Kernel::parse(
             kernel,
             self.form.as_deref(),

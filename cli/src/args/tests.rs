@@ -5,9 +5,10 @@ use std::path::PathBuf;
 
 use super::*;
 use crate::eval;
-use crate::kernel::{Form, Kernel, Rotation};
+use crate::kernel::Kernel;
 use crate::precision::Precision;
 use crate::validate;
+use s2l2::table::Entry;
 
 fn eval(kernel: Kernel, precision: Precision) -> Result<Command, UsageError> {
     Ok(Command::Eval(eval::Options { kernel, precision }))
@@ -19,7 +20,7 @@ fn message(args: &[&str]) -> String {
 
 #[test]
 fn eval_options() {
-    let q = Kernel::Sh2(Form::Rotation(Rotation::Quaternion));
+    let q = Kernel::Table(Entry::Sh2Quaternion);
     assert_eq!(
         parse(["eval", "sh2", "--form", "quaternion"]),
         eval(q, Precision::F64)
@@ -32,7 +33,7 @@ fn eval_options() {
         parse(["eval", "sh2", "--precision", "f32", "--form", "quaternion"]),
         eval(q, Precision::F32)
     );
-    let d = Kernel::WignerD2(Rotation::Matrix);
+    let d = Kernel::Table(Entry::WignerD2Matrix);
     assert_eq!(
         parse(["eval", "wigner-d2", "--form", "matrix", "--precision=f64"]),
         eval(d, Precision::F64)
@@ -74,18 +75,15 @@ fn frame_encode_decode_options() {
             "perspective"
         ]),
         eval(
-            Kernel::Decode(Form::Direction(FrameField::Perspective {
+            Kernel::DecodeDirection(FrameField::Perspective {
                 up: [0.0, 1.0, 0.0]
-            })),
+            }),
             Precision::F64
         )
     );
     assert_eq!(
         parse(["eval", "encode", "--form", "matrix"]),
-        eval(
-            Kernel::Encode(Form::Rotation(Rotation::Matrix)),
-            Precision::F64
-        )
+        eval(Kernel::Table(Entry::EncodeMatrix), Precision::F64)
     );
     assert_eq!(
         message(&["eval", "frame", "--field", "duff", "--field", "duff"]),
@@ -102,10 +100,10 @@ fn frame_encode_decode_options() {
     assert!(message(&["eval", "encode", "--form", "direction"])
         .starts_with("--form direction needs --field"));
     assert!(message(&["eval", "wigner-d2", "--form", "direction"])
-        .starts_with("form direction is not valid for wigner-d2"));
+        .starts_with("form direction is not valid for wigner_d2"));
     assert!(
         message(&["eval", "sh2", "--form", "quaternion", "--field", "duff"])
-            .starts_with("--field is only valid with the frame kernel or with --form direction")
+            .starts_with("--field is only valid with the frame kernel (without --form) or with")
     );
     assert_eq!(
         message(&["eval", "frame", "--field", "perspective", "--up", "0,0,0"]),
@@ -218,11 +216,11 @@ fn usage_errors() {
     assert_eq!(message(&["--form"]), "unknown option \"--form\"");
     assert_eq!(
         message(&["eval"]),
-        "missing KERNEL (sh2, wigner-d2, frame, encode or decode)"
+        "missing KERNEL (sh2, wigner_d2, encode, decode or frame)"
     );
     assert_eq!(
         message(&["eval", "--form", "euler"]),
-        "missing KERNEL (sh2, wigner-d2, frame, encode or decode)"
+        "missing KERNEL (sh2, wigner_d2, encode, decode or frame)"
     );
     assert_eq!(message(&["eval", "sh2"]), "missing --form FORM");
     assert_eq!(message(&["eval", "sh2", "--form"]), "--form needs a value");
@@ -245,7 +243,7 @@ fn usage_errors() {
     assert!(message(&["eval", "sh3", "--form", "euler"]).starts_with("unknown kernel \"sh3\""));
     assert!(message(&["eval", "sh2", "--form", "polar"]).starts_with("unknown form \"polar\""));
     assert!(message(&["eval", "wigner-d2", "--form", "theta-phi"])
-        .contains("theta-phi is not valid for wigner-d2"));
+        .contains("theta_phi is not valid for wigner_d2"));
     assert!(
         message(&["eval", "sh2", "--form", "euler", "--precision", "f16"])
             .starts_with("unknown precision \"f16\"")
@@ -335,4 +333,29 @@ fn field_spelling_of_the_library() {
             Precision::F64
         )
     );
+}
+
+#[test]
+fn eval_help_names_every_kernel_and_form_of_the_table() {
+    let mut cli = command();
+    let help = cli
+        .find_subcommand_mut("eval")
+        .expect("eval")
+        .render_long_help()
+        .to_string();
+    let word = |w: &str| {
+        help.split(|c: char| !(c.is_alphanumeric() || c == '_'))
+            .any(|x| x == w)
+    };
+    for e in Entry::ALL {
+        assert!(
+            word(e.kernel()),
+            "eval --help lacks the kernel {}",
+            e.kernel()
+        );
+        assert!(word(e.form()), "eval --help lacks the form {}", e.form());
+    }
+    for field in s2l2::FrameField::NAMES {
+        assert!(word(field), "eval --help lacks the field {field}");
+    }
 }

@@ -32,11 +32,11 @@ pub struct Line {
 }
 
 /// The cases: the issue's `encode --form quaternion` in both precisions, the widest output
-/// (`wigner-d2`, 50 numbers) and the widest input (`decode --form matrix`, 21 numbers).
+/// (`wigner_d2`, 50 numbers) and the widest input (`decode --form matrix`, 21 numbers).
 const CASES: [(&str, &str, Precision); 4] = [
     ("encode", "quaternion", Precision::F64),
     ("encode", "quaternion", Precision::F32),
-    ("wigner-d2", "quaternion", Precision::F64),
+    ("wigner_d2", "quaternion", Precision::F64),
     ("decode", "matrix", Precision::F64),
 ];
 
@@ -104,7 +104,10 @@ pub fn run(sizes: &[usize], quick: bool) -> Result<Vec<Line>, String> {
     let mut out = Vec::new();
     for (name, form, precision) in CASES {
         let kernel = Kernel::new(name, Some(form))?;
-        let extra = kernel.columns().len() - kernel.form().columns().len();
+        let Kernel::Table(entry) = kernel else {
+            return Err(format!("{name} --form {form} is not a kernel of the table"));
+        };
+        let extra = entry.second_len();
         let options = Options { kernel, precision };
         for &rows in sizes {
             let text = input(form, extra, rows, 0xE7A1 ^ rows as u64);

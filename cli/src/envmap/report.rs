@@ -105,7 +105,7 @@ const EXPERIMENTS: [Experiment; 8] = [
     },
     Experiment {
         name: "cube_thetaphi_to_equirect",
-        from: "cube:theta-phi",
+        from: "cube:theta_phi",
         from_size: (768, 128),
         to: "equirect",
         to_size: (512, 256),
@@ -531,7 +531,7 @@ properties at smaller sizes.
 
 | mapping | size | layout | standard field | its singular set in the image |
 |---|---|---|---|---|
-| `equirect` | any | φ = 2π x/w grows to the right, θ = π y/h, row 0 = +z | θφ (`:phi-theta` for φθ) | top and bottom rows |
+| `equirect` | any | φ = 2π x/w grows to the right, θ = π y/h, row 0 = +z | θφ (`:phi_theta` for φθ) | top and bottom rows |
 | `perspective/forward=…/up=…/fov=…` | any | Mitsuba 3 `perspective` sensor, `look_at`, fov along x, aspect w/h (checked against Mitsuba's `sample_ray`, `tests/data/peer_mitsuba_perspective.csv`) | Mitsuba-perspective, up = the camera's up′ | none (±up′ out of view) |
 | `cube` | 6n × n | faces +x, −x, +y, −y, +z, −z (OpenGL's order); each a 90° Mitsuba perspective camera with up +z for the side faces, +y for +z and −y for −z | cube-map field, Eq. 34 | edges of the ±z faces |
 | `mirrorball` | square | chrome ball seen by an orthographic camera looking along +z, up +y: centre d = −z, rim d = +z | geodesic | the rim |

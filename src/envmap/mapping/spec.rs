@@ -67,14 +67,14 @@ impl MapSpec {
     /// - MAPPING: `equirect`, `perspective`, `cube`, `mirrorball`, `octahedral`,
     ///   `hemispheres`. Perspective keys: `forward=X,Y,Z` (default `1,0,0`), `up=X,Y,Z`
     ///   (default `0,0,1`), `fov=DEGREES` (default 90, horizontal).
-    /// - FIELD (default: the mapping's standard field): `theta-phi`, `phi-theta`,
+    /// - FIELD (default: the mapping's standard field): `theta_phi`, `phi_theta`,
     ///   `geodesic`, `duff`, `cubemap`, `perspective` (up: the camera's up′ for a perspective
-    ///   mapping, else +z) or `perspective=X,Y,Z`.
+    ///   mapping, else +z) or `perspective=X,Y,Z` (kebab-case aliases such as `theta-phi` are accepted).
     ///
     /// ```
     /// use s2l2::envmap::mapping::{MapSpec, Mapping, MappingError};
     /// use s2l2::FrameField;
-    /// let s = MapSpec::parse("equirect:phi-theta").unwrap();
+    /// let s = MapSpec::parse("equirect:phi_theta").unwrap();
     /// assert_eq!((s.mapping, s.field), (Mapping::Equirect, FrameField::PhiTheta));
     /// assert_eq!(MapSpec::parse("cube").unwrap().field, FrameField::CubeMap); // standard
     /// for bad in ["equirect/fov=60", "cube:nope", "perspective/fov=x", "perspective/up=1,0"] {
