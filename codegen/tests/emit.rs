@@ -8,9 +8,12 @@
 //!
 //! C: `cc -std=c99 -Wall -Werror -O2 -lm`. CUDA: `nvcc` where present, and
 //! always as C++ (`c++ -std=c++14 -Wall -Werror`, `__host__`/`__device__`
-//! defined empty). Rust: `rustc -D warnings`. NumPy: `python3` (skipped with a
-//! message where numpy is missing, except under CI). GLSL and WGSL: parsed and
-//! validated by naga.
+//! defined empty). Rust: `rustc -D warnings`. NumPy: `python3`. A missing `cc`,
+//! `c++` or numpy fails the test under CI and skips it with a message elsewhere
+//! (`ci::require`); glslang is optional. GLSL and WGSL: parsed and validated by
+//! naga here, and run on a Vulkan device by `tests/gpu.rs`.
+
+mod ci;
 
 use s2l2_codegen::accuracy::{self, Case, BUDGET_F32, BUDGET_F64};
 use s2l2_codegen::emit::{self, Lang};
@@ -401,8 +404,11 @@ int main(int argc, char **argv) {{
 
 #[test]
 fn c_kernels_match_the_oracle() {
-    if !have("cc") {
-        println!("SKIPPED: no C compiler (`cc`) found; the C kernels are not compiled");
+    if !ci::require(
+        have("cc"),
+        "a C compiler (`cc`)",
+        "the C kernels are not compiled",
+    ) {
         return;
     }
     let s = suite();
@@ -477,10 +483,11 @@ fn cuda_kernels_compile_and_match_the_oracle_as_cpp() {
             "CUDA: no nvcc here; compiled and run as C++ with __host__/__device__ defined empty"
         );
     }
-    if !have("c++") {
-        println!(
-            "SKIPPED: no C++ compiler (`c++`) found; the CUDA kernels are not compiled as C++"
-        );
+    if !ci::require(
+        have("c++"),
+        "a C++ compiler (`c++`)",
+        "the CUDA kernels are not compiled as C++",
+    ) {
         return;
     }
     write(
@@ -639,12 +646,11 @@ fn have_numpy() -> bool {
 
 #[test]
 fn numpy_kernels_match_the_oracle() {
-    if !have_numpy() {
-        assert!(
-            std::env::var_os("CI").is_none(),
-            "numpy is missing under CI: .ci/run installs it (python3 -m pip install numpy)"
-        );
-        println!("SKIPPED: python3 with numpy not found; the NumPy kernels are not run (pip install numpy)");
+    if !ci::require(
+        have_numpy(),
+        "python3 with numpy",
+        "the NumPy kernels are not run (python3 -m pip install numpy)",
+    ) {
         return;
     }
     let s = suite();
@@ -882,9 +888,9 @@ fn statements(src: &str, prefix: &str) -> Vec<String> {
         .collect()
 }
 
-/// GLSL and WGSL cannot be run here: their statements must be those of the C
-/// f32 kernels (run above), one for one, up to the declaration keyword and the
-/// `f` suffix; inputs index `vec4`/`vec3`/`mat3` exactly as C indexes `q[4]`,
+/// GLSL and WGSL statements must be those of the C f32 kernels (run above), one
+/// for one, up to the declaration keyword and the `f` suffix (they also run, on
+/// a Vulkan device, in `tests/gpu.rs`); inputs index `vec4`/`vec3`/`mat3` exactly as C indexes `q[4]`,
 /// `w[3]` and `cols[3][3]` (a `mat3` is column-major: `cols[c][r] = F_rc`).
 #[test]
 fn shading_language_statements_are_the_tested_c_statements() {
