@@ -238,7 +238,7 @@ fn gpu() -> Result<Gpu, String> {
     desc.backends = wgpu::Backends::VULKAN;
     let instance = wgpu::Instance::new(desc);
     let adapter = block_on(instance.request_adapter(&wgpu::RequestAdapterOptions::default()))
-        .map_err(|e| format!("no Vulkan adapter: {e}"))?;
+        .map_err(|e| e.to_string())?;
     let info = adapter.get_info();
     let (device, queue) = block_on(adapter.request_device(&wgpu::DeviceDescriptor::default()))
         .map_err(|e| format!("{}: no device: {e}", info.name))?;
@@ -387,7 +387,7 @@ fn measure(kp: &KernelProgram, cases: &[Case], out: &[Vec<f64>]) -> Measured {
             huge = Some(accuracy::worst(huge.unwrap_or(0.0), e));
             continue;
         }
-        if !(e <= ulps) {
+        if e > ulps || worst_class.is_empty() {
             worst_class.clone_from(&c.class);
         }
         ulps = accuracy::worst(ulps, e);
