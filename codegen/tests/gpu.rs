@@ -11,10 +11,12 @@
 //!
 //! Budget: the f32 budget of every other language (`accuracy::BUDGET_F32` f32
 //! ulps of the output scale) against the f64 program at the same f32-rounded
-//! input (`interp::eval_f64`, bit for bit the C f64 kernel). The shading
-//! languages are f32 only (the emitters refuse f64). An output that is not
-//! finite where the f64 one is counts as an infinite error, except where the
-//! f32 interpreter is not finite either and the form may leave the f32 range
+//! input (`interp::eval_f64`, bit for bit the C f64 kernel), on every row but
+//! those of class [`HUGE_ANGLE`] (reported, and required finite). The shading
+//! languages are f32 only: the emitters refuse f64 (WGSL has no portable `f64`,
+//! and GLSL's `sin`/`cos` take no `double`). An output that is not finite where
+//! the f64 one is counts as an infinite error, except where the f32
+//! interpreter is not finite either and the form may leave the f32 range
 //! (`accuracy::f32_underflow_allowed`).
 //!
 //! Without a Vulkan adapter the test fails under CI and prints SKIPPED elsewhere
@@ -240,13 +242,18 @@ fn gpu() -> Result<Gpu, String> {
     let adapter = block_on(instance.request_adapter(&wgpu::RequestAdapterOptions::default()))
         .map_err(|e| e.to_string())?;
     let info = adapter.get_info();
+    let f64_note = if adapter.features().contains(wgpu::Features::SHADER_F64) {
+        "SHADER_F64 available, unused"
+    } else {
+        "no SHADER_F64"
+    };
     let (device, queue) = block_on(adapter.request_device(&wgpu::DeviceDescriptor::default()))
         .map_err(|e| format!("{}: no device: {e}", info.name))?;
     Ok(Gpu {
         device,
         queue,
         name: format!(
-            "{} ({:?}, {})",
+            "{} ({:?}, {}; {f64_note})",
             info.name, info.device_type, info.driver_info
         ),
     })
