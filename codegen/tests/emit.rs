@@ -11,7 +11,9 @@
 //! defined empty). Rust: `rustc -D warnings`. NumPy: `python3`. A missing `cc`,
 //! `c++` or numpy fails the test under CI and skips it with a message elsewhere
 //! (`ci::require`); glslang is optional. GLSL and WGSL: parsed and validated by
-//! naga here, and run on a Vulkan device by `tests/gpu.rs`.
+//! naga here, and run on a Vulkan device by `tests/gpu.rs`. CUDA on an NVIDIA
+//! GPU: `scripts/cuda-check.sh` (the ignored `cuda_kernels_on_an_nvidia_gpu`);
+//! its GPU driver also runs here as C++ with a CPU shim.
 
 mod ci;
 
