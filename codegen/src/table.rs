@@ -36,6 +36,18 @@ impl Shape {
         }
     }
 
+    /// The array dimensions, outermost first (`[5, 5, 2]` for D²; `[3, 3]` for
+    /// columns, indexed `[c][r]`; `[]` for a scalar).
+    pub fn dims(self) -> Vec<usize> {
+        match self {
+            Shape::Scalar => vec![],
+            Shape::Array(n) => vec![n],
+            Shape::Columns => vec![3, 3],
+            Shape::Complex5 => vec![5, 2],
+            Shape::Complex5x5 => vec![5, 5, 2],
+        }
+    }
+
     /// Never: every shape holds at least one scalar.
     pub fn is_empty(self) -> bool {
         false

@@ -1,11 +1,9 @@
 //! The C99 and CUDA printer: one `const` local per node, outputs written through
 //! array parameters.
 
-use super::{
-    c_access, exact_decimal, input_access, ops, output_index, output_name, params, CLike, Lang,
-    Param,
-};
-use crate::kernels::{Kernel, KernelProgram};
+use super::{c_access, entry, exact_decimal, input_access, ops, output_index, params, CLike, Lang};
+use crate::kernels::KernelProgram;
+use crate::table::{Param, Shape};
 use crate::Precision;
 use std::collections::BTreeMap;
 
@@ -23,26 +21,20 @@ pub(crate) fn function(
         Precision::F64 => "",
         Precision::F32 => "f",
     };
+    // `T name[d0][d1]…`: scalars by value, arrays as `const` inputs, the output written.
+    let declare = |q: Param| {
+        let dims: String = q.shape.dims().iter().map(|d| format!("[{d}]")).collect();
+        format!("{t} {}{dims}", q.name)
+    };
     let mut ps: Vec<String> = params(kp)
         .into_iter()
-        .map(|q| match q {
-            Param::Angle(i) => format!("{t} {}", kp.program.inputs[i]),
-            Param::Quaternion => format!("const {t} q[4]"),
-            Param::Direction => format!("const {t} w[3]"),
-            Param::Up => format!("const {t} u[3]"),
-            Param::Columns => format!("const {t} cols[3][3]"),
-            Param::Stokes => format!("const {t} s[4]"),
-            Param::S2l2 => format!("const {t} r[12]"),
+        .map(|q| match q.shape {
+            Shape::Scalar => declare(q),
+            _ => format!("const {}", declare(q)),
         })
         .collect();
-    let out = output_name(kp.kernel);
-    ps.push(match kp.kernel {
-        Kernel::Sh2 => format!("{t} {out}[5][2]"),
-        Kernel::WignerD2 => format!("{t} {out}[5][5][2]"),
-        Kernel::Encode => format!("{t} {out}[12]"),
-        Kernel::Decode => format!("{t} {out}[4]"),
-        Kernel::Frame => format!("{t} {out}[3][3]"),
-    });
+    let (out, shape) = (entry(kp).output_name(), entry(kp).output());
+    ps.push(declare(Param { name: out, shape }));
     let access = input_access(kp);
     let lit = |x: f64| format!("{}{suffix}", exact_decimal(x));
     let half = format!("0.5{suffix}");
@@ -65,7 +57,7 @@ pub(crate) fn function(
         .map(|(i, op)| format!("const {t} t{i} = {};", printer.expr(op)))
         .collect();
     for (i, &o) in kp.program.outputs.iter().enumerate() {
-        let idx: String = output_index(kp.kernel, i)
+        let idx: String = output_index(shape, i)
             .iter()
             .map(|j| format!("[{j}]"))
             .collect();

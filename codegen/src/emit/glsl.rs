@@ -2,33 +2,34 @@
 //! `mat3 cols`, whose column-major indexing `cols[c][r]` is `F_rc`), outputs
 //! through `out` parameters.
 
-use super::{c_access, exact_decimal, input_access, ops, output_name, params, CLike, Param};
-use crate::kernels::{Kernel, KernelProgram};
+use super::{c_access, entry, exact_decimal, input_access, ops, params, CLike};
+use crate::kernels::KernelProgram;
+use crate::table::Shape;
 use crate::Precision;
 use std::collections::BTreeMap;
+
+/// A GLSL declaration of `name` with the layout `shape`: `float`, `vec3`/`vec4`,
+/// `float name[n]`, `mat3`, `vec2 name[5]` (₂Y₂ₘ), `vec2 name[5][5]` (D²).
+fn declare(shape: Shape, name: &str) -> String {
+    match shape {
+        Shape::Scalar => format!("float {name}"),
+        Shape::Array(n @ 2..=4) => format!("vec{n} {name}"),
+        Shape::Array(n) => format!("float {name}[{n}]"),
+        Shape::Columns => format!("mat3 {name}"),
+        Shape::Complex5 => format!("vec2 {name}[5]"),
+        Shape::Complex5x5 => format!("vec2 {name}[5][5]"),
+    }
+}
 
 /// The template fields of one function: `params`, `body` (statements).
 pub(crate) fn function(kp: &KernelProgram) -> BTreeMap<&'static str, tera::Value> {
     let mut ps: Vec<String> = params(kp)
         .into_iter()
-        .map(|q| match q {
-            Param::Angle(i) => format!("float {}", kp.program.inputs[i]),
-            Param::Quaternion => "vec4 q".into(),
-            Param::Direction => "vec3 w".into(),
-            Param::Up => "vec3 u".into(),
-            Param::Columns => "mat3 cols".into(),
-            Param::Stokes => "vec4 s".into(),
-            Param::S2l2 => "float r[12]".into(),
-        })
+        .map(|q| declare(q.shape, q.name))
         .collect();
-    let out = output_name(kp.kernel);
-    ps.push(match kp.kernel {
-        Kernel::Sh2 => format!("out vec2 {out}[5]"),
-        Kernel::WignerD2 => format!("out vec2 {out}[5][5]"),
-        Kernel::Encode => format!("out float {out}[12]"),
-        Kernel::Decode => format!("out vec4 {out}"),
-        Kernel::Frame => format!("out mat3 {out}"),
-    });
+    let e = entry(kp);
+    let (out, shape) = (e.output_name(), e.output());
+    ps.push(format!("out {}", declare(shape, out)));
     let access = input_access(kp);
     let lit = |x: f64| exact_decimal(x);
     let printer = CLike {
@@ -45,8 +46,9 @@ pub(crate) fn function(kp: &KernelProgram) -> BTreeMap<&'static str, tera::Value
         .map(|(i, op)| format!("float t{i} = {};", printer.expr(op)))
         .collect();
     let o = &kp.program.outputs;
-    match kp.kernel {
-        Kernel::Sh2 => {
+    let t = |k: usize| format!("t{}", o[k]);
+    match shape {
+        Shape::Complex5 => {
             for m in 0..5 {
                 body.push(format!(
                     "{out}[{m}] = vec2(t{}, t{});",
@@ -55,7 +57,7 @@ pub(crate) fn function(kp: &KernelProgram) -> BTreeMap<&'static str, tera::Value
                 ));
             }
         }
-        Kernel::WignerD2 => {
+        Shape::Complex5x5 => {
             for a in 0..5 {
                 for b in 0..5 {
                     let k = 2 * (5 * a + b);
@@ -63,18 +65,17 @@ pub(crate) fn function(kp: &KernelProgram) -> BTreeMap<&'static str, tera::Value
                 }
             }
         }
-        Kernel::Encode => {
+        Shape::Array(n @ 2..=4) => {
+            let parts: Vec<String> = (0..n).map(t).collect();
+            body.push(format!("{out} = vec{n}({});", parts.join(", ")));
+        }
+        Shape::Array(_) => {
             for (k, id) in o.iter().enumerate() {
                 body.push(format!("{out}[{k}] = t{id};"));
             }
         }
-        Kernel::Decode => {
-            body.push(format!(
-                "{out} = vec4(t{}, t{}, t{}, t{});",
-                o[0], o[1], o[2], o[3]
-            ));
-        }
-        Kernel::Frame => {
+        Shape::Scalar => body.push(format!("{out} = {};", t(0))),
+        Shape::Columns => {
             let col =
                 |c: usize| format!("vec3(t{}, t{}, t{})", o[3 * c], o[3 * c + 1], o[3 * c + 2]);
             body.push(format!("{out} = mat3({}, {}, {});", col(0), col(1), col(2)));

@@ -21,7 +21,8 @@ mod wgsl;
 
 use crate::derive::Form;
 use crate::ir::{Const, Node};
-use crate::kernels::{frame_input_names, Kernel, KernelProgram};
+use crate::kernels::{Kernel, KernelProgram};
+use crate::table::{Entry, Param, Shape};
 use crate::Precision;
 use crate::Verified;
 use rust_tokens::const_text;
@@ -264,7 +265,9 @@ pub fn signatures(
                 Lang::Glsl => format!("void {name}({params});"),
                 Lang::Wgsl => format!("fn {name}({params}) -> {}", s(m, "ret")),
                 Lang::Numpy => {
-                    let tail: Vec<String> = output_shape(kp.kernel)
+                    let tail: Vec<String> = entry(kp)
+                        .output()
+                        .dims()
                         .iter()
                         .map(|d| d.to_string())
                         .collect();
@@ -410,108 +413,53 @@ pub(crate) enum Access {
     Elem2(&'static str, usize, usize),
 }
 
-/// The parameter layout of a kernel's inputs: scalar angles by name, `q[4]`,
-/// `w[3]`, `cols[c][r] = F_rc`, then `s[4]` (encode) or `r[12]` (decode).
-pub(crate) fn input_access(kp: &KernelProgram) -> Vec<Access> {
-    let names = &kp.program.inputs;
-    let n_frame = frame_input_names(kp.form).len();
-    (0..names.len())
-        .map(|i| {
-            if i >= n_frame {
-                let arr = if kp.kernel == Kernel::Encode {
-                    "s"
-                } else {
-                    "r"
-                };
-                return Access::Elem(arr, i - n_frame);
-            }
-            match kp.form {
-                Form::ThetaPhi | Form::Euler => Access::Scalar(names[i].clone()),
-                Form::Quaternion => Access::Elem("q", i),
-                Form::Upper
-                | Form::GeodesicLower
-                | Form::DuffLower
-                | Form::ThetaPhiField
-                | Form::PhiThetaField => Access::Elem("w", i),
-                Form::Perspective if i < 3 => Access::Elem("w", i),
-                Form::Perspective => Access::Elem("u", i - 3),
-                Form::Matrix => Access::Elem2("cols", i % 3, i / 3),
-            }
-        })
-        .collect()
+/// The kernel's entry of the table, which gives its parameters and result.
+pub(crate) fn entry(kp: &KernelProgram) -> Entry {
+    Entry {
+        kernel: kp.kernel,
+        form: kp.form,
+    }
 }
 
-/// The parameters of a kernel, in order.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub(crate) enum Param {
-    /// A scalar angle (its input index).
-    Angle(usize),
-    /// `q[4]`.
-    Quaternion,
-    /// `w[3]`.
-    Direction,
-    /// `u[3]` (the perspective field's up vector).
-    Up,
-    /// `cols[3][3]`.
-    Columns,
-    /// `s[4]` (encode input).
-    Stokes,
-    /// `r[12]` (decode input).
-    S2l2,
-}
-
-/// The input parameters of a kernel (the output parameter, if any, follows).
+/// The input parameters of a kernel, in order ([`Entry::params`]; the output
+/// parameter, if any, follows).
 pub(crate) fn params(kp: &KernelProgram) -> Vec<Param> {
-    let mut p = match kp.form {
-        Form::ThetaPhi => vec![Param::Angle(0), Param::Angle(1)],
-        Form::Euler => vec![Param::Angle(0), Param::Angle(1), Param::Angle(2)],
-        Form::Quaternion => vec![Param::Quaternion],
-        Form::Upper
-        | Form::GeodesicLower
-        | Form::DuffLower
-        | Form::ThetaPhiField
-        | Form::PhiThetaField => vec![Param::Direction],
-        Form::Perspective => vec![Param::Direction, Param::Up],
-        Form::Matrix => vec![Param::Columns],
-    };
-    match kp.kernel {
-        Kernel::Encode => p.push(Param::Stokes),
-        Kernel::Decode => p.push(Param::S2l2),
-        _ => {}
-    }
-    p
+    entry(kp).params()
 }
 
-/// The name of the output (array or parameter): `y`, `d`, `r`, `s` or `f`.
-pub(crate) fn output_name(k: Kernel) -> &'static str {
-    match k {
-        Kernel::Sh2 => "y",
-        Kernel::WignerD2 => "d",
-        Kernel::Encode => "r",
-        Kernel::Decode => "s",
-        Kernel::Frame => "f",
+/// How each program input is reached, in input order, from the table's parameters:
+/// a scalar by its name (the program's input name), `array[i]`, and a frame's columns
+/// as `cols[c][r] = F_rc` (input `3r + c`).
+pub(crate) fn input_access(kp: &KernelProgram) -> Vec<Access> {
+    let mut access = Vec::new();
+    for q in params(kp) {
+        match q.shape {
+            Shape::Scalar => {
+                assert_eq!(
+                    kp.program.inputs[access.len()],
+                    q.name,
+                    "{}: the table's scalar parameter is the program's input",
+                    kp.fn_name()
+                );
+                access.push(Access::Scalar(q.name.to_string()));
+            }
+            Shape::Array(n) => access.extend((0..n).map(|i| Access::Elem(q.name, i))),
+            Shape::Columns => access.extend((0..9).map(|i| Access::Elem2(q.name, i % 3, i / 3))),
+            shape => unreachable!("{shape:?} is not an input shape"),
+        }
     }
+    assert_eq!(access.len(), kp.program.inputs.len(), "{}", kp.fn_name());
+    access
 }
 
-/// The shape of a kernel's output: `[5, 2]`, `[5, 5, 2]`, `[12]`, `[4]` or `[3, 3]`.
-pub(crate) fn output_shape(k: Kernel) -> &'static [usize] {
-    match k {
-        Kernel::Sh2 => &[5, 2],
-        Kernel::WignerD2 => &[5, 5, 2],
-        Kernel::Encode => &[12],
-        Kernel::Decode => &[4],
-        Kernel::Frame => &[3, 3],
-    }
-}
-
-/// The multi-index of flat output `i` in [`output_shape`] (row-major).
-pub(crate) fn output_index(k: Kernel, i: usize) -> Vec<usize> {
-    let shape = output_shape(k);
-    let mut idx = vec![0; shape.len()];
+/// The multi-index of flat output `i` in the output's [`Shape::dims`] (row-major).
+pub(crate) fn output_index(shape: Shape, i: usize) -> Vec<usize> {
+    let dims = shape.dims();
+    let mut idx = vec![0; dims.len()];
     let mut r = i;
-    for d in (0..shape.len()).rev() {
-        idx[d] = r % shape[d];
-        r /= shape[d];
+    for d in (0..dims.len()).rev() {
+        idx[d] = r % dims[d];
+        r /= dims[d];
     }
     idx
 }
@@ -716,10 +664,11 @@ mod tests {
 
     #[test]
     fn output_indices() {
-        assert_eq!(output_index(Kernel::WignerD2, 0), vec![0, 0, 0]);
-        assert_eq!(output_index(Kernel::WignerD2, 13), vec![1, 1, 1]);
-        assert_eq!(output_index(Kernel::Sh2, 9), vec![4, 1]);
-        assert_eq!(output_index(Kernel::Encode, 11), vec![11]);
+        assert_eq!(output_index(Shape::Complex5x5, 0), vec![0, 0, 0]);
+        assert_eq!(output_index(Shape::Complex5x5, 13), vec![1, 1, 1]);
+        assert_eq!(output_index(Shape::Complex5, 9), vec![4, 1]);
+        assert_eq!(output_index(Shape::Array(12), 11), vec![11]);
+        assert_eq!(output_index(Shape::Columns, 5), vec![1, 2]);
     }
 }
 

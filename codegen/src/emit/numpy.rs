@@ -3,7 +3,7 @@
 //! `cols[..., c, r] = F_rc`) are the components; the result stacks the outputs
 //! along new last axes, e.g. `(..., 5, 2)` for ₂Y₂ₘ.
 
-use super::{exact_decimal, input_access, ops, output_shape, params, Access, CLike, Param};
+use super::{entry, exact_decimal, input_access, ops, params, Access, CLike};
 use crate::kernels::KernelProgram;
 use crate::Precision;
 use std::collections::BTreeMap;
@@ -23,15 +23,8 @@ pub(crate) fn function(kp: &KernelProgram, p: Precision) -> BTreeMap<&'static st
     let mut body = Vec::new();
     let mut shapes = Vec::new();
     for q in params(kp) {
-        let (n, axes) = match q {
-            Param::Angle(i) => (kp.program.inputs[i].clone(), 0),
-            Param::Quaternion => ("q".into(), 1),
-            Param::Direction => ("w".into(), 1),
-            Param::Up => ("u".into(), 1),
-            Param::Columns => ("cols".into(), 2),
-            Param::Stokes => ("s".into(), 1),
-            Param::S2l2 => ("r".into(), 1),
-        };
+        // The components are the last axes (none for a scalar).
+        let (n, axes) = (q.name.to_string(), q.shape.dims().len());
         body.push(format!("{n} = np.asarray({n}, dtype=_T)"));
         shapes.push(match axes {
             0 => format!("{n}.shape"),
@@ -60,7 +53,9 @@ pub(crate) fn function(kp: &KernelProgram, p: Precision) -> BTreeMap<&'static st
             .map(|(i, op)| format!("t{i} = {}", printer.expr(op))),
     );
     let outs: Vec<String> = kp.program.outputs.iter().map(|o| format!("t{o}")).collect();
-    let tail: Vec<String> = output_shape(kp.kernel)
+    let tail: Vec<String> = entry(kp)
+        .output()
+        .dims()
         .iter()
         .map(|d| d.to_string())
         .collect();

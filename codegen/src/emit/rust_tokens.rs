@@ -6,6 +6,7 @@ use crate::derive::Form;
 use crate::exact::decimal;
 use crate::ir::{Const, Node};
 use crate::kernels::{Kernel, KernelProgram};
+use crate::table::Shape;
 use crate::Precision;
 use proc_macro2::{Literal, TokenStream};
 use quote::{format_ident, quote};
@@ -150,63 +151,36 @@ pub fn function_styled(
             quote!(#n)
         }
     };
-    let (params, destructure) = match kp.form {
-        Form::ThetaPhi => {
-            let (a, b) = (inp(0), inp(1));
-            (quote!(#a: #t, #b: #t), quote!())
+    // The table's parameters: scalars by name, arrays destructured into their
+    // inputs, a frame's columns as `cols[c][r] = F_rc` (input `3r + c`).
+    let mut params = Vec::new();
+    let mut destructure = Vec::new();
+    let mut first = 0;
+    for q in crate::emit::params(kp) {
+        let name = format_ident!("{}", q.name);
+        let ty = rust_type(q.shape, &t);
+        params.push(quote!(#name: #ty));
+        match q.shape {
+            Shape::Scalar => {}
+            Shape::Array(n) => {
+                let xs: Vec<_> = (first..first + n).map(inp).collect();
+                destructure.push(quote!(let [#(#xs),*] = #name;));
+            }
+            Shape::Columns => {
+                let cols: Vec<TokenStream> = (0..3)
+                    .map(|c| {
+                        let rows: Vec<_> = (0..3).map(|r| inp(first + 3 * r + c)).collect();
+                        quote!([#(#rows),*])
+                    })
+                    .collect();
+                destructure.push(quote!(let [#(#cols),*] = #name;));
+            }
+            shape => unreachable!("{shape:?} is not an input shape"),
         }
-        Form::Euler => {
-            let (a, b, c) = (inp(0), inp(1), inp(2));
-            (quote!(#a: #t, #b: #t, #c: #t), quote!())
-        }
-        Form::Quaternion => {
-            let qs: Vec<_> = (0..4).map(inp).collect();
-            (quote!(q: [#t; 4]), quote!(let [#(#qs),*] = q;))
-        }
-        Form::Upper
-        | Form::GeodesicLower
-        | Form::DuffLower
-        | Form::ThetaPhiField
-        | Form::PhiThetaField => {
-            let ws: Vec<_> = (0..3).map(inp).collect();
-            (quote!(w: [#t; 3]), quote!(let [#(#ws),*] = w;))
-        }
-        Form::Perspective => {
-            let ws: Vec<_> = (0..3).map(inp).collect();
-            let us: Vec<_> = (3..6).map(inp).collect();
-            (
-                quote!(w: [#t; 3], u: [#t; 3]),
-                quote!(let [#(#ws),*] = w; let [#(#us),*] = u;),
-            )
-        }
-        Form::Matrix => {
-            // cols[c][r] = F_rc.
-            let cols: Vec<TokenStream> = (0..3)
-                .map(|c| {
-                    let rows: Vec<_> = (0..3).map(|r| inp(3 * r + c)).collect();
-                    quote!([#(#rows),*])
-                })
-                .collect();
-            (quote!(cols: [[#t; 3]; 3]), quote!(let [#(#cols),*] = cols;))
-        }
-    };
-    let n_frame = crate::kernels::frame_input_names(kp.form).len();
-    let (params, destructure) = match kp.kernel {
-        Kernel::Encode | Kernel::Decode => {
-            let n = Literal::usize_unsuffixed(prog.inputs.len() - n_frame);
-            let vars: Vec<_> = (n_frame..prog.inputs.len()).map(inp).collect();
-            let (arg, len) = if kp.kernel == Kernel::Encode {
-                (format_ident!("s"), n)
-            } else {
-                (format_ident!("r"), n)
-            };
-            (
-                quote!(#params, #arg: [#t; #len]),
-                quote!(#destructure let [#(#vars),*] = #arg;),
-            )
-        }
-        _ => (params, destructure),
-    };
+        first += q.shape.len();
+    }
+    let params = quote!(#(#params),*);
+    let destructure = quote!(#(#destructure)*);
     let mut body = Vec::new();
     for (i, (n, l)) in prog.nodes.iter().zip(&live).enumerate() {
         if !*l {
@@ -279,28 +253,8 @@ pub fn function_styled(
             quote!(#v)
         })
         .collect();
-    let pairs: Vec<TokenStream> = outs
-        .chunks_exact(2)
-        .map(|c| {
-            let (a, b) = (&c[0], &c[1]);
-            quote!([#a, #b])
-        })
-        .collect();
-    let (ret, value) = match kp.kernel {
-        Kernel::Sh2 => (quote!([[#t; 2]; 5]), quote!([#(#pairs),*])),
-        Kernel::WignerD2 => {
-            let rows: Vec<TokenStream> = pairs.chunks(5).map(|r| quote!([#(#r),*])).collect();
-            (quote!([[[#t; 2]; 5]; 5]), quote!([#(#rows),*]))
-        }
-        Kernel::Encode | Kernel::Decode => {
-            let n = Literal::usize_unsuffixed(outs.len());
-            (quote!([#t; #n]), quote!([#(#outs),*]))
-        }
-        Kernel::Frame => {
-            let cols: Vec<TokenStream> = outs.chunks(3).map(|c| quote!([#(#c),*])).collect();
-            (quote!([[#t; 3]; 3]), quote!([#(#cols),*]))
-        }
-    };
+    let output = crate::emit::entry(kp).output();
+    let (ret, value) = (rust_type(output, &t), nested(&output.dims(), &outs));
     let mut doc = doc(kp);
     if let Some(path) = &style.examples {
         doc.push_str(&crate::examples::example(kp, p, path));
@@ -318,6 +272,26 @@ pub fn function_styled(
             #destructure
             #(#body)*
             #value
+        }
+    }
+}
+
+/// The Rust type of a layout over the scalar type `t`: `t`, `[t; n]`, `[[t; 3]; 3]`, …
+fn rust_type(shape: Shape, t: &proc_macro2::Ident) -> TokenStream {
+    shape.dims().iter().rev().fold(quote!(#t), |inner, &d| {
+        let d = Literal::usize_unsuffixed(d);
+        quote!([#inner; #d])
+    })
+}
+
+/// The flat values `xs` as nested arrays of dimensions `dims` (row-major).
+fn nested(dims: &[usize], xs: &[TokenStream]) -> TokenStream {
+    match dims.split_first() {
+        None => xs[0].clone(),
+        Some((_, inner)) => {
+            let step = inner.iter().product::<usize>();
+            let parts: Vec<TokenStream> = xs.chunks(step).map(|c| nested(inner, c)).collect();
+            quote!([#(#parts),*])
         }
     }
 }

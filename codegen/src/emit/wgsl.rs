@@ -2,33 +2,33 @@
 //! `w: vec3<f32>`, `cols: mat3x3<f32>` with `cols[c][r] = F_rc`), results
 //! returned by value.
 
-use super::{c_access, exact_decimal, input_access, ops, params, CLike, Param};
-use crate::kernels::{Kernel, KernelProgram};
+use super::{c_access, entry, exact_decimal, input_access, ops, params, CLike};
+use crate::kernels::KernelProgram;
+use crate::table::Shape;
 use crate::Precision;
 use std::collections::BTreeMap;
+
+/// The WGSL type of a layout: `f32`, `vec3<f32>`/`vec4<f32>`, `array<f32, n>`,
+/// `mat3x3<f32>`, `array<vec2<f32>, 5>` (₂Y₂ₘ), `array<array<vec2<f32>, 5>, 5>` (D²).
+fn wgsl_type(shape: Shape) -> String {
+    match shape {
+        Shape::Scalar => "f32".into(),
+        Shape::Array(n @ 2..=4) => format!("vec{n}<f32>"),
+        Shape::Array(n) => format!("array<f32, {n}>"),
+        Shape::Columns => "mat3x3<f32>".into(),
+        Shape::Complex5 => "array<vec2<f32>, 5>".into(),
+        Shape::Complex5x5 => "array<array<vec2<f32>, 5>, 5>".into(),
+    }
+}
 
 /// The template fields of one function: `params`, `ret` (the result type),
 /// `body` (statements, the last one `return`).
 pub(crate) fn function(kp: &KernelProgram) -> BTreeMap<&'static str, tera::Value> {
     let ps: Vec<String> = params(kp)
         .into_iter()
-        .map(|q| match q {
-            Param::Angle(i) => format!("{}: f32", kp.program.inputs[i]),
-            Param::Quaternion => "q: vec4<f32>".into(),
-            Param::Direction => "w: vec3<f32>".into(),
-            Param::Up => "u: vec3<f32>".into(),
-            Param::Columns => "cols: mat3x3<f32>".into(),
-            Param::Stokes => "s: vec4<f32>".into(),
-            Param::S2l2 => "r: array<f32, 12>".into(),
-        })
+        .map(|q| format!("{}: {}", q.name, wgsl_type(q.shape)))
         .collect();
-    let ret = match kp.kernel {
-        Kernel::Sh2 => "array<vec2<f32>, 5>",
-        Kernel::WignerD2 => "array<array<vec2<f32>, 5>, 5>",
-        Kernel::Encode => "array<f32, 12>",
-        Kernel::Decode => "vec4<f32>",
-        Kernel::Frame => "mat3x3<f32>",
-    };
+    let ret = wgsl_type(entry(kp).output());
     let access = input_access(kp);
     let lit = |x: f64| format!("{}f", exact_decimal(x));
     let printer = CLike {
@@ -46,12 +46,12 @@ pub(crate) fn function(kp: &KernelProgram) -> BTreeMap<&'static str, tera::Value
         .collect();
     let o = &kp.program.outputs;
     let pair = |k: usize| format!("vec2<f32>(t{}, t{})", o[k], o[k + 1]);
-    let value = match kp.kernel {
-        Kernel::Sh2 => format!(
+    let value = match entry(kp).output() {
+        Shape::Complex5 => format!(
             "array<vec2<f32>, 5>({})",
             (0..5).map(|m| pair(2 * m)).collect::<Vec<_>>().join(", ")
         ),
-        Kernel::WignerD2 => {
+        Shape::Complex5x5 => {
             let rows: Vec<String> = (0..5)
                 .map(|a| {
                     let r: Vec<String> = (0..5).map(|b| pair(2 * (5 * a + b))).collect();
@@ -60,15 +60,22 @@ pub(crate) fn function(kp: &KernelProgram) -> BTreeMap<&'static str, tera::Value
                 .collect();
             format!("array<array<vec2<f32>, 5>, 5>({})", rows.join(", "))
         }
-        Kernel::Encode => format!(
-            "array<f32, 12>({})",
+        Shape::Scalar => format!("t{}", o[0]),
+        Shape::Array(n @ 2..=4) => format!(
+            "vec{n}<f32>({})",
             o.iter()
                 .map(|i| format!("t{i}"))
                 .collect::<Vec<_>>()
                 .join(", ")
         ),
-        Kernel::Decode => format!("vec4<f32>(t{}, t{}, t{}, t{})", o[0], o[1], o[2], o[3]),
-        Kernel::Frame => {
+        Shape::Array(n) => format!(
+            "array<f32, {n}>({})",
+            o.iter()
+                .map(|i| format!("t{i}"))
+                .collect::<Vec<_>>()
+                .join(", ")
+        ),
+        Shape::Columns => {
             let col = |c: usize| {
                 format!(
                     "vec3<f32>(t{}, t{}, t{})",
