@@ -536,15 +536,19 @@ impl Program {
         c
     }
 
-    /// Symbolic evaluation back to exact polynomials: inputs map to `inputs`,
-    /// `SinCos` nodes to the polynomials returned by `trig(input, half)` as
-    /// `(sin, cos)`, `Recip(x)` to the variable `rho` (its argument is returned
-    /// so that callers can prove what `rho` is the inverse of). Each value carries
-    /// its power of `1/√π`; adding values with different powers is an error.
+    /// Symbolic evaluation back to exact polynomials: input `k` maps to
+    /// `inputs[k]`, or, where that is `None` (an angle), may enter only through
+    /// `SinCos`; `Sin`/`Cos` of a `SinCos` node map to the polynomials returned
+    /// by `trig(input, half)` as `(sin, cos)`; `Recip(x)` to the variable `rho`
+    /// and `Sqrt(x)` to `sq` (their arguments are returned so that callers can
+    /// prove what `rho` and `sq` are). Each value carries its power of `1/√π`.
+    /// Refused: adding values with different powers, a live `Input` node of an
+    /// angle, a `SinCos` that `trig` does not know (`None`), a `SinCos` node used
+    /// other than by `Sin`/`Cos`.
     pub fn eval_symbolic(
         &self,
-        inputs: &[Poly],
-        trig: &dyn Fn(usize, bool) -> (Poly, Poly),
+        inputs: &[Option<Poly>],
+        trig: &dyn Fn(usize, bool) -> Option<(Poly, Poly)>,
     ) -> Result<Evaluated, String> {
         let mut vals: Vec<(Poly, Option<u32>)> = Vec::with_capacity(self.nodes.len());
         let mut recips = Vec::new();
@@ -555,8 +559,33 @@ impl Program {
                 vals.push((Poly::zero(), None));
                 continue;
             }
+            let operands = match *n {
+                Node::Add(a, b) | Node::Sub(a, b) | Node::Mul(a, b) => vec![a, b],
+                Node::Neg(a) | Node::Recip(a) | Node::Sqrt(a) | Node::Sin(a) | Node::Cos(a) => {
+                    vec![a]
+                }
+                _ => vec![],
+            };
+            for a in operands {
+                if a >= i {
+                    return Err(format!("node {i}: operand {a} is not computed before it"));
+                }
+                let trig_use = matches!(n, Node::Sin(_) | Node::Cos(_));
+                if !trig_use && matches!(self.nodes[a], Node::SinCos { .. }) {
+                    return Err(format!("node {i}: the sin/cos pair {a} used as a value"));
+                }
+            }
             let v = match n {
-                Node::Input(k) => (inputs[*k].clone(), Some(0)),
+                Node::Input(k) => match inputs.get(*k) {
+                    Some(Some(p)) => (p.clone(), Some(0)),
+                    Some(None) => {
+                        return Err(format!(
+                            "node {i}: the angle input `{}` is used outside sin/cos",
+                            self.inputs[*k]
+                        ))
+                    }
+                    None => return Err(format!("node {i}: input {k} does not exist")),
+                },
                 Node::Const(c) => {
                     let p = Poly::constant(Num::sqrt_rat(Rational::int(c.b as i128)).scale(c.c));
                     let pw = if c.c.is_zero() {
@@ -609,16 +638,30 @@ impl Program {
                     sqrts.push(vals[*a].0.clone());
                     (Poly::var("sq"), Some(0))
                 }
+                // Its value is never read: `Sin`/`Cos` ask `trig`.
                 Node::SinCos { .. } => (Poly::zero(), Some(0)),
                 Node::Sin(a) | Node::Cos(a) => {
                     let Node::SinCos { input, half } = self.nodes[*a] else {
-                        return Err("Sin/Cos of a non-SinCos node".into());
+                        return Err(format!("node {i}: sin/cos of a non-SinCos node"));
                     };
-                    let (s, c) = trig(input, half);
+                    let name = self.inputs.get(input).map_or("?", String::as_str);
+                    let (s, c) = trig(input, half).ok_or_else(|| {
+                        format!(
+                            "node {i}: sin/cos of `{name}`{} is not an angle of the form",
+                            if half { "/2" } else { "" }
+                        )
+                    })?;
                     (if matches!(n, Node::Sin(_)) { s } else { c }, Some(0))
                 }
             };
             vals.push(v);
+        }
+        if let Some(o) = self
+            .outputs
+            .iter()
+            .find(|&&o| matches!(self.nodes[o], Node::SinCos { .. }))
+        {
+            return Err(format!("output node {o}: a sin/cos pair used as a value"));
         }
         let outputs = self
             .outputs

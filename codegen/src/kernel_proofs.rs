@@ -22,6 +22,11 @@ fn poly_matmul(a: &[[Poly; 3]; 3], b: &[[Poly; 3]; 3]) -> [[Poly; 3]; 3] {
     })
 }
 
+/// Frame kernels take no angle: any sin/cos in one is refused.
+fn no_trig(_: usize, _: bool) -> Option<(Poly, Poly)> {
+    None
+}
+
 /// Proves a square-root frame kernel. θφ, φθ: with ω = (sin θ cos φ, sin θ sin φ,
 /// cos θ) in half-angle variables, `√(x² + y²) = sin θ = 2CS` (θ ∈ [0, π]), every
 /// output times `sin θ` equals `sin θ` times the entry of `R_z(φ) R_y(θ)` (·`R_z(π/2)`
@@ -31,9 +36,10 @@ fn poly_matmul(a: &[[Poly; 3]; 3], b: &[[Poly; 3]; 3]) -> [[Poly; 3]; 3] {
 fn prove_sqrt_frame(kp: &KernelProgram) -> Result<usize, String> {
     let names = frame_input_names(kp.form);
     let inputs: Vec<Poly> = names.iter().map(|n| Poly::var(n)).collect();
-    let ev = kp.program.eval_symbolic(&inputs, &|_, _| {
-        panic!("s2l2-codegen: trig in a frame kernel")
-    })?;
+    let ev = kp.program.eval_symbolic(
+        &inputs.iter().cloned().map(Some).collect::<Vec<_>>(),
+        &no_trig,
+    )?;
     if ev.sqrts.len() != 1 || ev.reciprocals != [Poly::var("sq")] {
         return Err("expected one square root and the reciprocal of it".into());
     }
@@ -130,9 +136,10 @@ fn prove_sqrt_frame(kp: &KernelProgram) -> Result<usize, String> {
 fn prove_frame(kp: &KernelProgram) -> Result<usize, String> {
     let form = kp.form;
     let inputs: Vec<Poly> = ["x", "y", "z"].iter().map(|n| Poly::var(n)).collect();
-    let ev = kp.program.eval_symbolic(&inputs, &|_, _| {
-        panic!("s2l2-codegen: trig in a frame kernel")
-    })?;
+    let ev = kp.program.eval_symbolic(
+        &inputs.iter().cloned().map(Some).collect::<Vec<_>>(),
+        &no_trig,
+    )?;
     let q = derive::field_quaternion(form).ok_or("not a direction form")?;
     let qq = q.iter().fold(Poly::zero(), |acc, c| acc + c.pow(2));
     if ev.reciprocals.len() != 1 || ev.reciprocals[0] != qq {
@@ -170,15 +177,24 @@ fn prove_frame(kp: &KernelProgram) -> Result<usize, String> {
     Ok(terms)
 }
 
-/// Proves that a kernel's program evaluates exactly to the derived form.
-pub fn prove(kp: &KernelProgram, f: &Forms) -> Proof {
-    let result = if kp.kernel == Kernel::Frame && Form::SQRT_FIELDS.contains(&kp.form) {
+/// Checks that a kernel's program evaluates exactly to the derived form: the
+/// number of polynomial terms examined, or why the program is refused (the
+/// first output that differs, a wrong reciprocal or square root, an angle
+/// input used outside sin/cos, …).
+pub fn check(kp: &KernelProgram, f: &Forms) -> Result<usize, String> {
+    if kp.kernel == Kernel::Frame && Form::SQRT_FIELDS.contains(&kp.form) {
         prove_sqrt_frame(kp)
     } else if kp.kernel == Kernel::Frame {
         prove_frame(kp)
     } else {
         prove_inner(kp, f)
-    };
+    }
+}
+
+/// Proves that a kernel's program evaluates exactly to the derived form
+/// ([`check`] as a [`Proof`]).
+pub fn prove(kp: &KernelProgram, f: &Forms) -> Proof {
+    let result = check(kp, f);
     Proof {
         id: format!("kernel.{}", kp.fn_name()),
         equation: String::new(),
@@ -257,14 +273,17 @@ fn targets(kp: &KernelProgram, f: &Forms) -> Vec<(Poly, bool)> {
 fn prove_inner(kp: &KernelProgram, f: &Forms) -> Result<usize, String> {
     let names = input_names(kp.kernel, kp.form);
     let n_frame = frame_input_names(kp.form).len();
-    let inputs: Vec<Poly> = names
+    // Angles (None) enter only through sin/cos: eval_symbolic refuses any other use.
+    let inputs: Vec<Option<Poly>> = names
         .iter()
         .enumerate()
         .map(|(i, n)| match kp.form {
-            _ if i >= n_frame => Poly::var(n),
-            Form::ThetaPhi | Form::Euler => Poly::zero(),
-            Form::Quaternion | Form::Upper | Form::GeodesicLower | Form::DuffLower => Poly::var(n),
-            Form::Matrix => Poly::var_pow(derive::fvar(i / 3, i % 3), 1),
+            _ if i >= n_frame => Some(Poly::var(n)),
+            Form::ThetaPhi | Form::Euler => None,
+            Form::Quaternion | Form::Upper | Form::GeodesicLower | Form::DuffLower => {
+                Some(Poly::var(n))
+            }
+            Form::Matrix => Some(Poly::var_pow(derive::fvar(i / 3, i % 3), 1)),
             Form::ThetaPhiField | Form::PhiThetaField | Form::Perspective => {
                 unreachable!("frame kernels only")
             }
@@ -280,12 +299,14 @@ fn prove_inner(kp: &KernelProgram, f: &Forms) -> Result<usize, String> {
         )
     };
     let form = kp.form;
-    let trig = move |input: usize, halved: bool| -> (Poly, Poly) {
+    let trig = move |input: usize, halved: bool| -> Option<(Poly, Poly)> {
         match (form, input, halved) {
-            (Form::ThetaPhi, 0, true) | (Form::Euler, 1, true) => (Poly::var("S"), Poly::var("C")),
-            (Form::ThetaPhi, 1, false) | (Form::Euler, 0, false) => unit("u"),
-            (Form::Euler, 2, false) => unit("v"),
-            _ => panic!("s2l2-codegen: unexpected trig node"),
+            (Form::ThetaPhi, 0, true) | (Form::Euler, 1, true) => {
+                Some((Poly::var("S"), Poly::var("C")))
+            }
+            (Form::ThetaPhi, 1, false) | (Form::Euler, 0, false) => Some(unit("u")),
+            (Form::Euler, 2, false) => Some(unit("v")),
+            _ => None,
         }
     };
     let ev = kp.program.eval_symbolic(&inputs, &trig)?;
