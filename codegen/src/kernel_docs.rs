@@ -173,7 +173,11 @@ pub fn readme(
         rows.push(r);
     }
     ctx.insert("kernels", &rows);
-    let worst = measured.iter().map(|m| m.f32_ulps).fold(0.0f64, f64::max);
+    // NaN-proof: a NaN measurement shows as NaN, not as the others' maximum.
+    let worst = measured
+        .iter()
+        .map(|m| m.f32_ulps)
+        .fold(0.0, crate::accuracy::worst);
     ctx.insert("worst_f32", &format!("{worst:.2}"));
     ctx.insert(
         "n_proved",

@@ -68,7 +68,10 @@
 //!     let opts = Options { method, threads: 1, ..Default::default() };
 //!     let out = resample(&src, to, 50, 25, opts, None).unwrap();
 //!     let v = out.image.stokes_vectors().iter().zip(truth.image.stokes_vectors());
-//!     v.map(|(a, b)| (a[1] - b[1]).abs().max((a[2] - b[2]).abs())).fold(0.0, f32::max)
+//!     // The largest error, NaN-proof (`f32::max` would drop a NaN).
+//!     let e = |a: f32, b: f32| s2l2_codegen::accuracy::err(a.into(), b.into(), 1.0);
+//!     v.map(|(a, b)| s2l2_codegen::accuracy::worst(e(a[1], b[1]), e(a[2], b[2])))
+//!         .fold(0.0, s2l2_codegen::accuracy::worst)
 //! };
 //! assert!(err(Method::S2l2) < 0.01 && err(Method::Naive) > 0.5);
 //! ```

@@ -812,16 +812,21 @@ mod tests {
 
     #[test]
     fn atan2_is_within_its_bound() {
-        let mut worst = 0.0f64;
+        use s2l2_codegen::accuracy::{err, worst};
+        let mut max = 0.0f64;
         for k in 0..200_001 {
             let a = -3.2 + 6.4 * k as f64 / 200_000.0;
             for r in [1e-30f32, 1e-3, 1.0, 7.5, 3e30] {
                 let (y, x) = ((a.sin() as f32) * r, (a.cos() as f32) * r);
-                let e = (f64::from(atan2(y, x)) - f64::from(y).atan2(f64::from(x))).abs();
-                worst = worst.max(e);
+                let e = err(
+                    f64::from(atan2(y, x)),
+                    f64::from(y).atan2(f64::from(x)),
+                    1.0,
+                );
+                max = worst(max, e);
             }
         }
-        assert!(worst < 3.5e-7, "{worst}");
+        assert!(max < 3.5e-7, "{max}");
         // ±0 / ±0 is ±0 (libm's gives ±π for x = −0); the resampler never asks for it.
         for (y, x) in [(0.0f32, 0.0f32), (-0.0, 0.0), (0.0, -0.0), (-0.0, -0.0)] {
             let a = atan2(y, x);
