@@ -27,23 +27,47 @@
 #![cfg_attr(not(feature = "std"), no_std)]
 #![deny(missing_docs)]
 
+// glam is enabled only by `std` or `libm` (it needs one for its math): with
+// neither, this is the build's one error, and every item below is left out so
+// that nothing else fails.
+#[cfg(not(any(feature = "std", feature = "libm")))]
+compile_error!(
+    "s2l2 needs a math library: enable the `std` feature (the default) or, for no_std, \
+     `libm` (`default-features = false, features = [\"libm\"]`)"
+);
+
+#[cfg(any(feature = "std", feature = "libm"))]
 pub mod batch;
 #[cfg(feature = "std")]
 pub mod envmap;
+#[cfg(any(feature = "std", feature = "libm"))]
 pub mod frame;
+#[cfg(any(feature = "std", feature = "libm"))]
 pub mod frame_field;
+#[cfg(any(feature = "std", feature = "libm"))]
 pub mod math;
+#[cfg(any(feature = "std", feature = "libm"))]
 pub mod mueller;
+#[cfg(any(feature = "std", feature = "libm"))]
 pub mod raw;
+#[cfg(any(feature = "std", feature = "libm"))]
 mod real;
+#[cfg(any(feature = "std", feature = "libm"))]
 pub mod representation;
+#[cfg(any(feature = "std", feature = "libm"))]
 pub mod sh2;
+#[cfg(any(feature = "std", feature = "libm"))]
 pub mod stokes;
+#[cfg(any(feature = "std", feature = "libm"))]
 pub mod table;
+#[cfg(any(feature = "std", feature = "libm"))]
 pub mod wigner;
 
+#[cfg(any(feature = "std", feature = "libm"))]
 pub use frame_field::FrameField;
+#[cfg(any(feature = "std", feature = "libm"))]
 pub use num_complex::Complex;
+#[cfg(any(feature = "std", feature = "libm"))]
 pub use real::{Direction, Frame, Quaternion, Real};
 
 /// The README's examples, run as doctests.

@@ -15,7 +15,7 @@
 //! is the correctly rounded software fused multiply-add), so the crate builds on
 //! `no_std` targets:
 //! `s2l2 = { default-features = false, features = ["libm"] }`. When both are
-//! enabled, `std` wins. Building with neither is a compile error.
+//! enabled, `std` wins. Building with neither is a compile error (`src/lib.rs`).
 //!
 //! ```
 //! let (s, c) = s2l2::math::sin_cos(std::f64::consts::FRAC_PI_6);
@@ -133,9 +133,6 @@ macro_rules! impl_float_libm {
 }
 impl_float_libm!(f32, sincosf, sqrtf, atan2f, fmaf);
 impl_float_libm!(f64, sincos, sqrt, atan2, fma);
-
-#[cfg(not(any(feature = "std", feature = "libm")))]
-compile_error!("s2l2 needs its math from `std` (default feature) or `libm` (for no_std)");
 
 /// `(sin x, cos x)`. NaN or ±∞ in gives NaN out.
 ///
