@@ -9,7 +9,7 @@
 
 use s2l2_codegen::exact::Rational;
 use s2l2_codegen::ir::{Id, Node, Program};
-use s2l2_codegen::kernel_proofs::check;
+use s2l2_codegen::kernel_proofs::{check, prove};
 use s2l2_codegen::kernels::KernelProgram;
 use s2l2_codegen::{Form, Kernel};
 
@@ -292,9 +292,14 @@ fn every_mutant_of_every_kernel_is_refused() {
             if !sites.is_empty() {
                 counts[mi].0 += 1;
             }
-            for id in sites {
+            for (n, id) in sites.into_iter().enumerate() {
                 let (mutant, want) = (mu.apply)(kp, id);
                 counts[mi].1 += 1;
+                // The proof the build runs (`verified()`) fails too: once per kind and program.
+                if n == 0 {
+                    let p = prove(&mutant, &v.forms);
+                    assert!(!p.holds && !p.ok(), "{}: {} proves", kp.fn_name(), mu.name);
+                }
                 match check(&mutant, &v.forms) {
                     Err(e) if want.contains(&e) => {}
                     got => failures.push(format!(
