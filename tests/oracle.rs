@@ -1,109 +1,346 @@
-//! Every kernel, form and precision against the independent 50-digit oracle
-//! (`tests/reference/oracle.py`: Goldberg's and Wigner's general sums with mpmath).
+//! Every entry of the kernel table (`s2l2::table::Entry::ALL`), raw and batch, in
+//! f64 and f32, against the independent 50-digit oracle: `tests/data/ENTRY.csv`,
+//! written by `tests/reference/oracle.py` (₂Y₂ₘ, D²: Goldberg's and Wigner's
+//! general sums) and `tests/reference/oracle_kernels.py` (encode and decode by
+//! Eqs. 8/9, the frame kernels from the field definitions, Eqs. 1a–d, 33–37), both
+//! with mpmath. A missing file for an entry fails the test.
 //!
-//! Error unit: ulps of the output scale (max |₂Y₂ₘ| = √(5/(4π)), max |D| = 1),
-//! i.e. `max |kernel − oracle| / (ε · scale)` with ε = 2⁻⁵² (f64) or 2⁻²³ (f32).
-//! f32 is compared with the f64 kernel evaluated at the same (f32-rounded) input,
-//! so that input rounding — which for a 1e15 rad angle is ~10⁸ rad — is not
-//! counted as kernel error; the f64 kernel is itself within its budget of the oracle.
+//! Error unit: ulps of the output scale (max |₂Y₂ₘ| = √(5/(4π)), 1 otherwise),
+//! `max |kernel − oracle| / (ε · scale)` with ε = 2⁻⁵² (f64) or 2⁻²³ (f32), with the
+//! NaN-proof metric (`common::err`: NaN or ±∞ against a finite reference, or a finite
+//! value against NaN, is an infinite error). f32 is measured twice: against the f64
+//! kernel at the same f32-rounded input (every row; input rounding — ~10⁸ rad for a
+//! 1e15 rad angle — is not kernel error), and directly against the oracle on the
+//! rows whose inputs are exactly f32 values (`f32_exact` rows and any other).
 //!
 //! `S2L2_WRITE_ACCURACY=1 cargo test --release --test oracle` rewrites
-//! `docs/accuracy.md` from the same measurements.
+//! `docs/accuracy.md` from these measurements; without it the test fails when the
+//! committed file differs from what it would write (default features only: the
+//! `libm` build's f32 `sin`/`cos` are another library's).
 
 mod common;
 use common::*;
+use s2l2::batch::{Batch, Level};
+use s2l2::table::Entry;
 use std::collections::BTreeMap;
 
-// The budgets, the encode/decode Stokes vector and Eq. 8 on oracle values are the
-// generator's (`s2l2_codegen::accuracy`), so that docs/kernels and this test agree.
-use s2l2_codegen::accuracy::{encode_from_oracle, BUDGET_F32, BUDGET_F64, STOKES};
+// The budgets are the generator's (`s2l2_codegen::accuracy`), so that docs/kernels,
+// the emitted-kernel test and this test agree.
+use s2l2_codegen::accuracy::{f32_underflow_allowed, BUDGET_F32, BUDGET_F64};
 
-#[derive(Default)]
-struct Measured {
-    rows: usize,
-    f64_ulps: f64,
-    f32_ulps: f64,
-}
+/// How far a direction input may be off unit length and still be measured in
+/// plain ulps: rows with `abs(|ω|² − 1)` above this (the `off_unit` and f32 rows
+/// of the direction forms) get the allowance of [`off_unit_allowance`].
+const ROUNDING_DEFECT: f64 = 4.0 * f64::EPSILON;
 
-impl Measured {
-    /// Adds one row's `(f64, f32)` errors (NaN-propagating max).
-    fn add(&mut self, (e64, e32): (f64, f64)) {
-        self.rows += 1;
-        self.f64_ulps = worst(self.f64_ulps, e64);
-        self.f32_ulps = worst(self.f32_ulps, e32);
+/// The extra error (absolute) allowed for a direction off unit length by `eta =
+/// |ω|² − 1`: the kernels take ω as given (documented: "ω is not normalized"),
+/// the oracle is the field at ω/|ω|, and the two differ by O(η). The constant
+/// bounds the kernels' first-order sensitivity to `|ω|² − 1` (the upper quaternion
+/// (1 + z, −y, x, 0) turns by √((1 − z)/(1 + z)) · δλ ≤ δλ = η/2 under ω → λω, and ₂Y₂ₘ,
+/// D² and the S2L2 vectors of the encode/decode rows change by at most 2·|Stokes|
+/// per radian); `offunit_sensitivity_is_bounded` reports the measured maximum.
+const OFF_UNIT_PER_ETA: f64 = 4.0;
+
+fn off_unit_allowance(eta: f64) -> f64 {
+    if eta.abs() > ROUNDING_DEFECT {
+        OFF_UNIT_PER_ETA * eta.abs()
+    } else {
+        0.0
     }
 }
 
-/// The (kernel, inputs, oracle outputs) cases of one oracle row: the row itself,
-/// and for ₂Y₂ₘ rows also encode (against Eq. 8 applied to the oracle ₂Y₂ₘ) and
-/// decode (of that S2L2 vector, against `STOKES`).
-fn cases(kernel: &'static str, row: &Row) -> Vec<(&'static str, Vec<f64>, Vec<f64>)> {
-    let mut v = vec![(kernel, row.input.clone(), row.output.clone())];
-    if kernel == "sh2" {
-        let r = encode_from_oracle(&row.output);
-        let mut enc_in = row.input.clone();
-        enc_in.extend(STOKES);
-        let mut dec_in = row.input.clone();
-        dec_in.extend(&r);
-        v.push(("encode", enc_in, r));
-        v.push(("decode", dec_in, STOKES.to_vec()));
+/// The known limits of the kernels, listed with their reasons rather than hidden:
+/// rows where a precision's intermediate squares leave its normal range, so that
+/// the kernel loses accuracy or returns NaN where the field is defined. Such a
+/// (row, precision) is counted (`exempt` in docs/accuracy.md), not measured. `x`
+/// is the row's input (ω first), `min` the precision's smallest normal number.
+fn exemption(e: Entry, x: &[f64], min: f64, oracle: &[f64]) -> Option<&'static str> {
+    let direction = e.frame_len() == 3 && !e.has_angles();
+    // Only where the field is defined (the oracle is finite).
+    if !direction || oracle.iter().any(|v| v.is_nan()) {
+        return None;
     }
+    let r2 = x[0] * x[0] + x[1] * x[1];
+    match e.form() {
+        // (q·q)² ≈ 16ρ⁴ (encode, decode) and q·q ≈ 4ρ² (frame) underflow next to
+        // the south pole (`s2l2_codegen::accuracy::f32_underflow_allowed`).
+        "geodesic_lower" if (e.kernel() == "frame" && 4.0 * r2 < min)
+            || (e.kernel() != "frame" && 16.0 * r2 * r2 < min) =>
+        {
+            Some("geodesic lower branch: (q·q)² underflows next to the south pole")
+        }
+        // ρ² = x² + y² is subnormal or 0.
+        "theta_phi_field" | "phi_theta_field" if 2.0 * r2 < min => {
+            Some("θφ/φθ fields: x² + y² below the normal range next to a pole")
+        }
+        "perspective" => {
+            let (w, u) = (&x[..3], &x[3..6]);
+            let c = [
+                u[1] * w[2] - u[2] * w[1],
+                u[2] * w[0] - u[0] * w[2],
+                u[0] * w[1] - u[1] * w[0],
+            ];
+            let n2: f64 = c.iter().map(|v| v * v).sum();
+            (2.0 * n2 < min)
+                .then_some("perspective: |u × ω|² below the normal range (u nearly ∥ ω)")
+        }
+        _ => None,
+    }
+}
+
+/// An implementation of the entries: the raw kernels (`Entry::eval`) or the batch
+/// kernels (`Batch::aos`) at one dispatch level.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, PartialOrd, Ord)]
+enum Impl {
+    Raw,
+    /// An index into `Level::ALL`.
+    Batch(usize),
+}
+
+impl Impl {
+    fn name(self) -> String {
+        match self {
+            Impl::Raw => "raw".into(),
+            Impl::Batch(l) => format!("batch {}", Level::ALL[l].name()),
+        }
+    }
+
+    /// Every implementation this CPU runs.
+    fn all() -> Vec<Impl> {
+        let mut v = vec![Impl::Raw];
+        v.extend(
+            (0..Level::ALL.len())
+                .filter(|&l| Batch::<f64>::with_level(Level::ALL[l]).is_ok())
+                .map(Impl::Batch),
+        );
+        v
+    }
+}
+
+/// A row's frame input in the kernel's order: the data files hold matrices row by
+/// row (as the oracle), `Entry::eval` and the batch kernels take columns.
+fn kernel_order(e: Entry, x: &[f64]) -> Vec<f64> {
+    let (frame, second) = x.split_at(e.frame_len());
+    let mut v = if e.form() == "matrix" {
+        let c = cols(frame);
+        c.as_flattened().to_vec()
+    } else {
+        frame.to_vec()
+    };
+    v.extend(second);
     v
 }
 
-/// A kernel's outputs on one input: f64 at the input, f32 at the f32-rounded
-/// input, and f64 at that rounded input (the f32 reference).
+/// One implementation's outputs on every row, in f64 from inputs in f64 (`Real =
+/// f64`) or in f32 (inputs rounded to f32).
+fn eval_rows(e: Entry, imp: Impl, inputs: &[Vec<f64>], f32_: bool) -> Vec<Vec<f64>> {
+    let (na, nb, no) = (e.frame_len(), e.second_len(), e.output_len());
+    let x: Vec<Vec<f64>> = inputs.iter().map(|x| kernel_order(e, x)).collect();
+    macro_rules! go {
+        ($t:ty) => {{
+            let x: Vec<Vec<$t>> = x
+                .iter()
+                .map(|r| r.iter().map(|&v| v as $t).collect())
+                .collect();
+            let out: Vec<Vec<$t>> = match imp {
+                Impl::Raw => x
+                    .iter()
+                    .map(|r| {
+                        let mut o = vec![0.0 as $t; no];
+                        e.eval(&r[..na], &r[na..], &mut o).unwrap();
+                        o
+                    })
+                    .collect(),
+                Impl::Batch(level) => {
+                    let a: Vec<$t> = x.iter().flat_map(|r| r[..na].to_vec()).collect();
+                    let b: Vec<$t> = x.iter().flat_map(|r| r[na..na + nb].to_vec()).collect();
+                    let mut o = vec![0.0 as $t; no * x.len()];
+                    Batch::<$t>::with_level(Level::ALL[level])
+                        .unwrap()
+                        .aos(e, &a, &b, &mut o)
+                        .unwrap();
+                    o.chunks(no).map(|c| c.to_vec()).collect()
+                }
+            };
+            out.into_iter()
+                .map(|o| o.into_iter().map(|v| v as f64).collect())
+                .collect()
+        }};
+    }
+    if f32_ {
+        go!(f32)
+    } else {
+        go!(f64)
+    }
+}
+
+/// The measurements of one (entry, implementation, class).
+#[derive(Clone, Copy, Debug, Default)]
+struct Measured {
+    rows: usize,
+    /// f64 vs the oracle, ulps (NaN-propagating max), beyond the off-unit allowance.
+    f64_ulps: f64,
+    /// f32 vs f64 at the f32-rounded input.
+    f32_ulps: f64,
+    /// f32 vs the oracle, on the rows with exactly-f32 inputs (beyond the allowance).
+    f32_oracle_ulps: f64,
+    f32_oracle_rows: usize,
+    /// Rows where f32 left the f32 range inside the domain (only allowed where
+    /// `f32_underflow_allowed`, the geodesic field's lower branch; not in f32_ulps).
+    f32_nonfinite: usize,
+    /// Max of (|kernel − oracle| in f64) / |η| over the off-unit rows (0 for none).
+    off_unit_per_eta: f64,
+    /// (row, precision) pairs not measured: [`exemption`].
+    exempt: usize,
+}
+
+impl Measured {
+    fn merge(&mut self, o: &Measured) {
+        self.rows += o.rows;
+        self.f64_ulps = worst(self.f64_ulps, o.f64_ulps);
+        self.f32_ulps = worst(self.f32_ulps, o.f32_ulps);
+        self.f32_oracle_ulps = worst(self.f32_oracle_ulps, o.f32_oracle_ulps);
+        self.f32_oracle_rows += o.f32_oracle_rows;
+        self.f32_nonfinite += o.f32_nonfinite;
+        self.off_unit_per_eta = worst(self.off_unit_per_eta, o.off_unit_per_eta);
+        self.exempt += o.exempt;
+    }
+
+    /// f32: the worse of the two f32 measurements.
+    fn f32_worst(&self) -> f64 {
+        worst(self.f32_ulps, self.f32_oracle_ulps)
+    }
+
+    fn within_budget(&self, e: Entry) -> bool {
+        // Written so that a NaN error is over budget.
+        let ok = self.f64_ulps <= BUDGET_F64 && self.f32_worst() <= BUDGET_F32;
+        ok && (self.f32_nonfinite == 0 || underflow_allowed(e))
+    }
+}
+
+fn underflow_allowed(e: Entry) -> bool {
+    s2l2_codegen::Form::parse(e.form()).is_some_and(f32_underflow_allowed)
+}
+
+/// `|ω|² − 1` of a direction form's row (0 for the other forms), with the squares
+/// split exactly (`fma`), so that a defect of one ulp is seen.
+fn unit_defect(e: Entry, x: &[f64]) -> f64 {
+    let direction = e.frame_len() == 3 && !e.has_angles();
+    if !direction {
+        return 0.0;
+    }
+    let (mut hi, mut lo) = (-1.0_f64, 0.0_f64);
+    for &c in &x[..3] {
+        let p = c * c;
+        lo += c.mul_add(c, -p);
+        let s = hi + p;
+        lo += (hi - s) + p; // exact when |hi| ≥ |p|; here hi is −1 or near 0 and p ≤ 1
+        hi = s;
+    }
+    hi + lo
+}
+
+/// The outputs of one (implementation, row): f64, f32, f64 at the f32-rounded input.
 struct Outputs {
     f64: Vec<f64>,
     f32: Vec<f64>,
     f64_at_f32: Vec<f64>,
 }
 
-fn evaluate(kernel: &str, form: &str, input: &[f64]) -> Outputs {
-    let x32: Vec<f32> = input.iter().map(|&x| x as f32).collect();
-    Outputs {
-        f64: eval_f64(kernel, form, input),
-        f32: eval_f32(kernel, form, &x32)
-            .into_iter()
-            .map(f64::from)
-            .collect(),
-        f64_at_f32: eval_f64(
-            kernel,
-            form,
-            &x32.iter().map(|&x| f64::from(x)).collect::<Vec<_>>(),
-        ),
+/// One row's measurement (`rows` = 1) from its outputs, the oracle and `eta`.
+fn measure_row(e: Entry, oracle: &[f64], input: &[f64], eta: f64, o: &Outputs) -> Measured {
+    let s = scale(e.kernel());
+    let allow = off_unit_allowance(eta);
+    let (u64_, u32_) = (f64::EPSILON * s, f32::EPSILON as f64 * s);
+    // Beyond the allowance, in ulps (NaN-proof: err is never NaN).
+    let beyond = |got: &[f64], unit: f64| -> f64 {
+        got.iter()
+            .zip(oracle)
+            .map(|(&g, &r)| {
+                let d = err(g, r, 1.0);
+                ((d - allow).max(0.0)) / unit
+            })
+            .fold(0.0, worst)
+    };
+    let mut m = Measured {
+        rows: 1,
+        ..Measured::default()
+    };
+    let finite = |v: &[f64]| v.iter().all(|x| x.is_finite());
+    if exemption(e, input, f64::MIN_POSITIVE, oracle).is_some() {
+        m.exempt += 1;
+    } else {
+        m.f64_ulps = beyond(&o.f64, u64_);
+        if allow > 0.0 {
+            m.off_unit_per_eta = max_err(&o.f64, oracle, eta.abs());
+        }
+    }
+    let x32: Vec<f64> = input.iter().map(|&v| v as f32 as f64).collect();
+    if exemption(e, &x32, f32::MIN_POSITIVE as f64, oracle).is_some() {
+        m.exempt += 1;
+        return m;
+    }
+    if !finite(&o.f32) && finite(&o.f64_at_f32) && underflow_allowed(e) {
+        m.f32_nonfinite = 1;
+        return m;
+    }
+    m.f32_ulps = max_err(&o.f32, &o.f64_at_f32, u32_);
+    if input.iter().all(|&x| (x as f32) as f64 == x || x.is_nan()) {
+        m.f32_oracle_rows = 1;
+        m.f32_oracle_ulps = beyond(&o.f32, u32_);
+    }
+    m
+}
+
+/// (entry, implementation, class) → measurements.
+type Measurements = BTreeMap<(Entry, Impl, String), Measured>;
+
+/// An entry's oracle rows; fails when the file is missing or malformed.
+fn rows_of(e: Entry) -> Vec<Row> {
+    let rows = load_entry(e);
+    assert!(!rows.is_empty(), "{e}: no oracle rows");
+    for r in &rows {
+        assert_eq!(r.output.len(), e.output_len(), "{e}: output columns");
+    }
+    rows
+}
+
+fn outputs(e: Entry, imp: Impl, inputs: &[Vec<f64>]) -> Vec<Outputs> {
+    let rounded: Vec<Vec<f64>> = inputs
+        .iter()
+        .map(|x| x.iter().map(|&v| v as f32 as f64).collect())
+        .collect();
+    let a = eval_rows(e, imp, inputs, false);
+    let b = eval_rows(e, imp, &rounded, true);
+    let c = eval_rows(e, imp, &rounded, false);
+    a.into_iter()
+        .zip(b)
+        .zip(c)
+        .map(|((f64, f32), f64_at_f32)| Outputs {
+            f64,
+            f32,
+            f64_at_f32,
+        })
+        .collect()
+}
+
+fn measure_entry(e: Entry, imp: Impl, out: &mut Measurements) {
+    let rows = rows_of(e);
+    let inputs: Vec<Vec<f64>> = rows.iter().map(|r| r.input.clone()).collect();
+    for (r, o) in rows.iter().zip(outputs(e, imp, &inputs)) {
+        let m = measure_row(e, &r.output, &r.input, unit_defect(e, &r.input), &o);
+        out.entry((e, imp, r.class.clone()))
+            .or_default()
+            .merge(&m);
     }
 }
 
-/// The `(f64, f32)` errors of one case in ulps of the output scale: f64 against
-/// the oracle, f32 against f64 at the f32-rounded input. Where that reference is
-/// not finite (the rounded input left the domain, e.g. a subnormal quaternion
-/// rounded to 0) f32 must give the same non-finite values (`common::err`).
-fn errors(kernel: &str, oracle: &[f64], o: &Outputs) -> (f64, f64) {
-    let s = scale(kernel);
-    (
-        max_err(&o.f64, oracle, f64::EPSILON * s),
-        max_err(&o.f32, &o.f64_at_f32, f32::EPSILON as f64 * s),
-    )
-}
-
-type Measurements = BTreeMap<(String, String, String), Measured>;
-
 fn measure() -> Measurements {
     let mut out = Measurements::new();
-    for (file, file_kernel, form) in FILES {
-        for row in load(file) {
-            for (kernel, input, oracle) in cases(file_kernel, &row) {
-                let e = errors(kernel, &oracle, &evaluate(kernel, form, &input));
-                assert!(
-                    e.0.is_finite(),
-                    "{file} {}: non-finite f64 error for {input:?}",
-                    row.class,
-                );
-                out.entry((kernel.to_string(), form.to_string(), row.class.clone()))
-                    .or_default()
-                    .add(e);
-            }
+    for &e in Entry::ALL {
+        for imp in Impl::all() {
+            measure_entry(e, imp, &mut out);
         }
     }
     out
@@ -112,23 +349,34 @@ fn measure() -> Measurements {
 /// The classes over budget, as messages.
 fn over_budget(m: &Measurements) -> Vec<String> {
     m.iter()
-        // Written so that a NaN error is over budget.
-        .filter(|(_, v)| {
-            let within = v.f64_ulps <= BUDGET_F64 && v.f32_ulps <= BUDGET_F32;
-            !within
-        })
-        .map(|((k, f, c), v)| {
+        .filter(|((e, _, _), v)| !v.within_budget(*e))
+        .map(|((e, imp, c), v)| {
             format!(
-                "{k}/{f}/{c}: f64 {:.2} ulps, f32 {:.2} ulps",
-                v.f64_ulps, v.f32_ulps
+                "{e} ({}) {c}: f64 {:.2} ulps, f32 {:.2} (vs f64) / {:.2} (vs oracle, {} rows) ulps, {} f32 non-finite",
+                imp.name(),
+                v.f64_ulps,
+                v.f32_ulps,
+                v.f32_oracle_ulps,
+                v.f32_oracle_rows,
+                v.f32_nonfinite
             )
         })
         .collect()
 }
 
 #[test]
-fn kernels_match_the_oracle_within_budget() {
+fn every_entry_has_an_oracle_file_and_matches_it_within_budget() {
     let m = measure();
+    // Every entry was measured by every implementation.
+    for &e in Entry::ALL {
+        for imp in Impl::all() {
+            assert!(
+                m.keys().any(|(k, i, _)| *k == e && *i == imp),
+                "{e} ({}) not measured",
+                imp.name()
+            );
+        }
+    }
     let failures = over_budget(&m);
     let props = s2l2_properties();
     for (name, e64, e32) in &props {
@@ -137,22 +385,50 @@ fn kernels_match_the_oracle_within_budget() {
             "{name}: f64 {e64:e}, f32 {e32:e}"
         );
     }
+    let doc = accuracy_md(&m, &props);
+    let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("docs/accuracy.md");
     if std::env::var_os("S2L2_WRITE_ACCURACY").is_some() {
-        write_accuracy(&m, &props);
+        std::fs::write(&path, &doc).unwrap();
+    } else if cfg!(all(feature = "std", not(feature = "libm"))) {
+        let committed = std::fs::read_to_string(&path).unwrap_or_default();
+        assert!(
+            committed == doc,
+            "docs/accuracy.md is stale: run `S2L2_WRITE_ACCURACY=1 cargo test --release --test oracle`"
+        );
     }
     assert!(failures.is_empty(), "over budget:\n{}", failures.join("\n"));
+}
+
+/// The off-unit allowance is not slack: the measured sensitivity to |ω|² − 1 stays
+/// below the constant it is given.
+#[test]
+fn offunit_sensitivity_is_bounded() {
+    let mut worst_ratio: f64 = 0.0;
+    let mut n = 0;
+    for &e in Entry::ALL {
+        let mut m = Measurements::new();
+        measure_entry(e, Impl::Raw, &mut m);
+        for v in m.values() {
+            worst_ratio = worst(worst_ratio, v.off_unit_per_eta);
+            n += (v.off_unit_per_eta > 0.0) as usize;
+        }
+    }
+    assert!(n > 0, "no off-unit rows");
+    assert!(
+        worst_ratio <= OFF_UNIT_PER_ETA,
+        "sensitivity {worst_ratio} > {OFF_UNIT_PER_ETA}"
+    );
 }
 
 /// A named change of one row's outputs.
 type Mutation = (&'static str, fn(&mut Outputs));
 
-/// The budget check fails when one row of one class has a NaN or ±∞ output, or
-/// one output 10 ulps (of the output scale) off, in f64 or in f32; and when the
-/// f32 kernel is finite where its f64 reference is not.
+/// The budget check fails when one row of one entry has a NaN or ±∞ output, or one
+/// output 10 ulps (of the output scale) off, in f64 or in f32; when the f32 kernel is
+/// finite where its f64 reference is not; and when a NaN row of the oracle (a
+/// singular set) gets a finite value.
 #[test]
 fn the_budget_check_fails_on_one_nan_or_one_row_10_ulps_off() {
-    let (kernel, form) = ("wigner_d2", "quaternion");
-    let rows = load("wigner_d2_quaternion");
     let mutations: [Mutation; 7] = [
         ("none", |_| {}),
         ("f64 NaN", |o| o.f64[7] = f64::NAN),
@@ -162,19 +438,37 @@ fn the_budget_check_fails_on_one_nan_or_one_row_10_ulps_off() {
         ("f32 10 ulps", |o| o.f32[7] += 10.0 * f32::EPSILON as f64),
         ("f32 finite, f64 NaN", |o| o.f64_at_f32[7] = f64::NAN),
     ];
-    for (name, mutate) in mutations {
-        let mut m = Measurements::new();
-        for (i, row) in rows.iter().enumerate() {
-            let mut o = evaluate(kernel, form, &row.input);
-            if i == 3 {
-                mutate(&mut o);
+    for (entry, row) in [(Entry::WignerD2Quaternion, 3), (Entry::FramePerspective, 5)] {
+        let rows = rows_of(entry);
+        let inputs: Vec<Vec<f64>> = rows.iter().map(|r| r.input.clone()).collect();
+        for (name, mutate) in mutations {
+            let mut m = Measurements::new();
+            for (i, (r, mut o)) in rows.iter().zip(outputs(entry, Impl::Raw, &inputs)).enumerate() {
+                if i == row {
+                    mutate(&mut o);
+                }
+                let v = measure_row(entry, &r.output, &r.input, unit_defect(entry, &r.input), &o);
+                m.entry((entry, Impl::Raw, r.class.clone()))
+                    .or_default()
+                    .merge(&v);
             }
-            m.entry((kernel.into(), form.into(), row.class.clone()))
-                .or_default()
-                .add(errors(kernel, &row.output, &o));
+            assert_eq!(over_budget(&m).is_empty(), name == "none", "{entry} {name}");
         }
-        assert_eq!(over_budget(&m).is_empty(), name == "none", "{name}");
     }
+    // A finite value on a documented NaN row (u ∥ ω) is an infinite error.
+    let rows = rows_of(Entry::FramePerspective);
+    let r = rows
+        .iter()
+        .find(|r| r.class == "up_parallel")
+        .expect("an up_parallel row");
+    assert!(r.output[..6].iter().all(|x| x.is_nan()));
+    let o = Outputs {
+        f64: vec![0.0; 9],
+        f32: vec![f64::NAN; 9],
+        f64_at_f32: vec![f64::NAN; 9],
+    };
+    let v = measure_row(Entry::FramePerspective, &r.output, &r.input, 0.0, &o);
+    assert!(!v.within_budget(Entry::FramePerspective));
 }
 
 /// Max absolute errors (f64, f32) of the S2L2 properties on 20 000 random cases:
@@ -248,33 +542,87 @@ fn s2l2_properties() -> Vec<(&'static str, f64, f64)> {
     ]
 }
 
-fn write_accuracy(m: &Measurements, props: &[(&str, f64, f64)]) {
-    let mut s = String::from(
+/// `docs/accuracy.md` from the measurements.
+fn accuracy_md(m: &Measurements, props: &[(&str, f64, f64)]) -> String {
+    let mut s = format!(
         "# Accuracy\n\n\
-         Generated by `S2L2_WRITE_ACCURACY=1 cargo test --release --test oracle` (do not edit by hand).\n\n\
-         Each kernel and form against the independent oracle of `tests/reference/oracle.py` (Goldberg's and \
-         Wigner's general sums evaluated with mpmath at 50 digits, vectors in `tests/data/`). Errors are the \
-         maximum absolute error over the class, in ulps of the output scale: `max |error| / (ε · scale)` with \
-         scale = √(5/(4π)) for ₂Y₂ₘ and 1 for D² and for S2L2 vectors (encode, decode), ε = 2⁻⁵² (f64) or 2⁻²³ (f32). \
-         Encode is compared with Eq. (8) applied (in f64) to the oracle's ₂Y₂ₘ for the Stokes vector \
-         (0.5, 0.6, −0.8, 0.25), and decode of that S2L2 vector with the Stokes vector itself. The f32 column compares the \
-         f32 kernel with the f64 kernel at the same f32-rounded input, so input rounding is not counted.\n\n\
-         Budgets (enforced by the test): f64 ≤ 4 ulps, f32 ≤ 4 ulps.\n\n",
+         Generated by `S2L2_WRITE_ACCURACY=1 cargo test --release --test oracle` (do not edit by hand; \
+         the same test fails when this file is stale).\n\n\
+         Every entry of the kernel table against the independent 50-digit oracle of `tests/data/ENTRY.csv`: \
+         `tests/reference/oracle.py` (₂Y₂ₘ and D² from Goldberg's and Wigner's general sums) and \
+         `tests/reference/oracle_kernels.py` (encode and decode by Eqs. 8/9, frames from the field \
+         definitions, Eqs. 1a–d, 33–37), both with mpmath; see `tests/reference/README.md` for the \
+         formulas, the row classes and the self-checks. Errors are the maximum absolute error, in ulps of the \
+         output scale: `max |error| / (ε · scale)` with scale = √(5/(4π)) for ₂Y₂ₘ and 1 otherwise, \
+         ε = 2⁻⁵² (f64) or 2⁻²³ (f32); a NaN or ±∞ where the oracle is finite (or a finite value where it is \
+         NaN, on a field's singular set) is an infinite error.\n\n\
+         * **f64**: the f64 kernel against the oracle.\n\
+         * **f32**: the worse of the f32 kernel against the f64 kernel at the same f32-rounded input (all rows) \
+         and the f32 kernel against the oracle (the rows whose inputs are exactly f32 values: the `f32_exact` \
+         rows and others; their count is the `f32 rows` column).\n\
+         * Direction inputs more than {} off unit length (`off_unit` rows, f32 directions) are measured beyond an \
+         allowance of {} · abs(|ω|² − 1) (absolute): the kernels do not normalize ω, the oracle is the field at ω/|ω|.\n\
+         * The batch kernels (`Batch::aos`, every dispatch level this CPU runs) are measured the same way; \
+         the batch columns are the worst over the levels.\n\n\
+         Enforced budgets (`s2l2_codegen::accuracy`): f64 ≤ {BUDGET_F64} ulps, f32 ≤ {BUDGET_F32} ulps, for every \
+         entry, implementation and row class.\n\n",
+        "4 ulps (4ε)", OFF_UNIT_PER_ETA
     );
-    s.push_str("| kernel | form | class | rows | f64 (ulps) | f32 (ulps) |\n|---|---|---|---:|---:|---:|\n");
-    let mut worst: BTreeMap<(String, String), (f64, f64)> = BTreeMap::new();
-    for ((k, f, c), v) in m {
-        s.push_str(&format!(
-            "| {k} | {f} | {c} | {} | {:.2} | {:.2} |\n",
-            v.rows, v.f64_ulps, v.f32_ulps
-        ));
-        let w = worst.entry((k.clone(), f.clone())).or_insert((0.0, 0.0));
-        w.0 = common::worst(w.0, v.f64_ulps);
-        w.1 = common::worst(w.1, v.f32_ulps);
+    // Worst per entry over classes, raw and batch.
+    let mut per: BTreeMap<Entry, (Measured, Measured)> = BTreeMap::new();
+    for ((e, imp, _), v) in m {
+        let w = per.entry(*e).or_default();
+        if *imp == Impl::Raw {
+            w.0.merge(v);
+        } else {
+            w.1.merge(v);
+        }
     }
-    s.push_str("\n## Worst case per kernel and form\n\n| kernel | form | f64 (ulps) | f32 (ulps) |\n|---|---|---:|---:|\n");
-    for ((k, f), (a, b)) in worst {
-        s.push_str(&format!("| {k} | {f} | {a:.2} | {b:.2} |\n"));
+    s.push_str(
+        "## Budget and measured maximum per kernel, form and precision\n\n\
+         | kernel | form | rows | f64 budget | f64 raw | f64 batch | f32 budget | f32 raw | f32 batch | f32 rows | exempt |\n\
+         |---|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n",
+    );
+    for (e, (r, b)) in &per {
+        s.push_str(&format!(
+            "| {} | {} | {} | {BUDGET_F64} | {:.2} | {:.2} | {BUDGET_F32} | {:.2} | {:.2} | {} | {} |\n",
+            e.kernel(),
+            e.form(),
+            r.rows,
+            r.f64_ulps,
+            b.f64_ulps,
+            r.f32_worst(),
+            b.f32_worst(),
+            r.f32_oracle_rows,
+            r.exempt
+        ));
+    }
+    let nonfinite: usize = per.values().map(|(r, _)| r.f32_nonfinite).sum();
+    let sens = per.values().map(|(r, _)| r.off_unit_per_eta).fold(0.0, worst);
+    s.push_str(&format!(
+        "\n`exempt`: (row, precision) pairs not measured because an intermediate square leaves the \
+         precision's normal range where the field is defined (the kernels' known limits, `exemption` in \
+         `tests/oracle.rs`): the geodesic lower branch within ρ ≲ 1e-77 (f64 encode/decode), 1e-154 (f64 \
+         frame), 1e-10 / 1e-19 (f32) of the south pole; the θφ and φθ fields where x² + y² is subnormal; the \
+         perspective field where |u × ω|² is. f32 rows out of the f32 range (allowed only for the geodesic \
+         field's lower branch; not counted above): {nonfinite}. Measured sensitivity to abs(|ω|² − 1) on the \
+         off-unit rows: {sens:.2} (allowance {OFF_UNIT_PER_ETA}).\n"
+    ));
+    s.push_str(
+        "\n## Raw kernels per row class\n\n\
+         | kernel | form | class | rows | f64 (ulps) | f32 (ulps) |\n|---|---|---|---:|---:|---:|\n",
+    );
+    for ((e, imp, c), v) in m {
+        if *imp == Impl::Raw {
+            s.push_str(&format!(
+                "| {} | {} | {c} | {} | {:.2} | {:.2} |\n",
+                e.kernel(),
+                e.form(),
+                v.rows,
+                v.f64_ulps,
+                v.f32_worst()
+            ));
+        }
     }
     s.push_str(
         "\n## S2L2 properties\n\nMaximum absolute error over 20 000 random cases (unit quaternions, Stokes components \
@@ -286,6 +634,5 @@ fn write_accuracy(m: &Measurements, props: &[(&str, f64, f64)]) {
     for (name, a, b) in props {
         s.push_str(&format!("| {name} | {a:.2e} | {b:.2e} |\n"));
     }
-    let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("docs/accuracy.md");
-    std::fs::write(path, s).unwrap();
+    s
 }

@@ -31,6 +31,22 @@ pub fn load(name: &str) -> Vec<Row> {
         .collect()
 }
 
+/// Rows of `tests/data/ENTRY.csv`, the oracle file of a kernel-table entry (named by
+/// [`s2l2::table::Entry::name`]; inputs: the frame, matrices row by row, then the
+/// second input). Panics when the file is missing or malformed.
+pub fn load_entry(e: s2l2::table::Entry) -> Vec<Row> {
+    let data = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("tests/data");
+    s2l2_codegen::accuracy::load(&data, e.name(), e.frame_len() + e.second_len())
+        .unwrap_or_else(|err| panic!("{e}: {err}"))
+        .into_iter()
+        .map(|(class, input, output)| Row {
+            class,
+            input,
+            output,
+        })
+        .collect()
+}
+
 /// Rows of a peer file `tests/data/NAME` (`kind,numbers…` after one `#` header
 /// line), as `(kind, numbers)`.
 pub fn peer_rows(name: &str) -> Vec<(String, Vec<f64>)> {
