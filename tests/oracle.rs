@@ -26,67 +26,25 @@ use std::collections::BTreeMap;
 
 // The budgets are the generator's (`s2l2_codegen::accuracy`), so that docs/kernels,
 // the emitted-kernel test and this test agree.
-use s2l2_codegen::accuracy::{f32_underflow_allowed, BUDGET_F32, BUDGET_F64};
+use s2l2_codegen::accuracy::{
+    self, f32_underflow_allowed, off_unit_allowance, BUDGET_F32, BUDGET_F64, OFF_UNIT_PER_ETA,
+};
 
-/// How far a direction input may be off unit length and still be measured in
-/// plain ulps: rows with `abs(|ω|² − 1)` above this (the `off_unit` and f32 rows
-/// of the direction forms) get the allowance of [`off_unit_allowance`].
-const ROUNDING_DEFECT: f64 = 4.0 * f64::EPSILON;
-
-/// The extra error (absolute) allowed for a direction off unit length by `eta =
-/// |ω|² − 1`: the kernels take ω as given (documented: "ω is not normalized"),
-/// the oracle is the field at ω/|ω|, and the two differ by O(η). The constant
-/// bounds the kernels' first-order sensitivity to `|ω|² − 1` (the upper quaternion
-/// (1 + z, −y, x, 0) turns by √((1 − z)/(1 + z)) · δλ ≤ δλ = η/2 under ω → λω, and ₂Y₂ₘ,
-/// D² and the S2L2 vectors of the encode/decode rows change by at most 2·|Stokes|
-/// per radian); `offunit_sensitivity_is_bounded` reports the measured maximum.
-const OFF_UNIT_PER_ETA: f64 = 4.0;
-
-fn off_unit_allowance(eta: f64) -> f64 {
-    if eta.abs() > ROUNDING_DEFECT {
-        OFF_UNIT_PER_ETA * eta.abs()
-    } else {
-        0.0
-    }
+/// The generator's form and kernel of an entry.
+fn codegen_of(e: Entry) -> (s2l2_codegen::Kernel, s2l2_codegen::Form) {
+    let k = s2l2_codegen::Kernel::ALL
+        .into_iter()
+        .find(|k| k.name() == e.kernel())
+        .expect("a generator kernel");
+    (
+        k,
+        s2l2_codegen::Form::parse(e.form()).expect("a generator form"),
+    )
 }
 
-/// The known limits of the kernels, listed with their reasons rather than hidden:
-/// rows where a precision's intermediate squares leave its normal range, so that
-/// the kernel loses accuracy or returns NaN where the field is defined. Such a
-/// (row, precision) is counted (`exempt` in docs/accuracy.md), not measured. `x`
-/// is the row's input (ω first), `min` the precision's smallest normal number.
 fn exemption(e: Entry, x: &[f64], min: f64, oracle: &[f64]) -> Option<&'static str> {
-    let direction = e.frame_len() == 3 && !e.has_angles();
-    // Only where the field is defined (the oracle is finite).
-    if !direction || oracle.iter().any(|v| v.is_nan()) {
-        return None;
-    }
-    let r2 = x[0] * x[0] + x[1] * x[1];
-    match e.form() {
-        // (q·q)² ≈ 16ρ⁴ (encode, decode) and q·q ≈ 4ρ² (frame) underflow next to
-        // the south pole (`s2l2_codegen::accuracy::f32_underflow_allowed`).
-        "geodesic_lower" if (e.kernel() == "frame" && 4.0 * r2 < min)
-            || (e.kernel() != "frame" && 16.0 * r2 * r2 < min) =>
-        {
-            Some("geodesic lower branch: (q·q)² underflows next to the south pole")
-        }
-        // ρ² = x² + y² is subnormal or 0.
-        "theta_phi_field" | "phi_theta_field" if 2.0 * r2 < min => {
-            Some("θφ/φθ fields: x² + y² below the normal range next to a pole")
-        }
-        "perspective" => {
-            let (w, u) = (&x[..3], &x[3..6]);
-            let c = [
-                u[1] * w[2] - u[2] * w[1],
-                u[2] * w[0] - u[0] * w[2],
-                u[0] * w[1] - u[1] * w[0],
-            ];
-            let n2: f64 = c.iter().map(|v| v * v).sum();
-            (2.0 * n2 < min)
-                .then_some("perspective: |u × ω|² below the normal range (u nearly ∥ ω)")
-        }
-        _ => None,
-    }
+    let (k, f) = codegen_of(e);
+    accuracy::exemption(k, f, x, min, oracle)
 }
 
 /// An implementation of the entries: the raw kernels (`Entry::eval`) or the batch
@@ -220,25 +178,16 @@ impl Measured {
 }
 
 fn underflow_allowed(e: Entry) -> bool {
-    s2l2_codegen::Form::parse(e.form()).is_some_and(f32_underflow_allowed)
+    f32_underflow_allowed(codegen_of(e).1)
 }
 
-/// `|ω|² − 1` of a direction form's row (0 for the other forms), with the squares
-/// split exactly (`fma`), so that a defect of one ulp is seen.
+/// `|ω|² − 1` of a direction form's row (0 for the other forms).
 fn unit_defect(e: Entry, x: &[f64]) -> f64 {
-    let direction = e.frame_len() == 3 && !e.has_angles();
-    if !direction {
-        return 0.0;
+    if accuracy::is_direction(codegen_of(e).1) {
+        accuracy::unit_defect(x)
+    } else {
+        0.0
     }
-    let (mut hi, mut lo) = (-1.0_f64, 0.0_f64);
-    for &c in &x[..3] {
-        let p = c * c;
-        lo += c.mul_add(c, -p);
-        let s = hi + p;
-        lo += (hi - s) + p; // exact when |hi| ≥ |p|; here hi is −1 or near 0 and p ≤ 1
-        hi = s;
-    }
-    hi + lo
 }
 
 /// The outputs of one (implementation, row): f64, f32, f64 at the f32-rounded input.
@@ -330,9 +279,7 @@ fn measure_entry(e: Entry, imp: Impl, out: &mut Measurements) {
     let inputs: Vec<Vec<f64>> = rows.iter().map(|r| r.input.clone()).collect();
     for (r, o) in rows.iter().zip(outputs(e, imp, &inputs)) {
         let m = measure_row(e, &r.output, &r.input, unit_defect(e, &r.input), &o);
-        out.entry((e, imp, r.class.clone()))
-            .or_default()
-            .merge(&m);
+        out.entry((e, imp, r.class.clone())).or_default().merge(&m);
     }
 }
 
@@ -385,6 +332,7 @@ fn every_entry_has_an_oracle_file_and_matches_it_within_budget() {
             "{name}: f64 {e64:e}, f32 {e32:e}"
         );
     }
+    assert!(failures.is_empty(), "over budget:\n{}", failures.join("\n"));
     let doc = accuracy_md(&m, &props);
     let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("docs/accuracy.md");
     if std::env::var_os("S2L2_WRITE_ACCURACY").is_some() {
@@ -396,7 +344,6 @@ fn every_entry_has_an_oracle_file_and_matches_it_within_budget() {
             "docs/accuracy.md is stale: run `S2L2_WRITE_ACCURACY=1 cargo test --release --test oracle`"
         );
     }
-    assert!(failures.is_empty(), "over budget:\n{}", failures.join("\n"));
 }
 
 /// The off-unit allowance is not slack: the measured sensitivity to |ω|² − 1 stays
@@ -443,7 +390,11 @@ fn the_budget_check_fails_on_one_nan_or_one_row_10_ulps_off() {
         let inputs: Vec<Vec<f64>> = rows.iter().map(|r| r.input.clone()).collect();
         for (name, mutate) in mutations {
             let mut m = Measurements::new();
-            for (i, (r, mut o)) in rows.iter().zip(outputs(entry, Impl::Raw, &inputs)).enumerate() {
+            for (i, (r, mut o)) in rows
+                .iter()
+                .zip(outputs(entry, Impl::Raw, &inputs))
+                .enumerate()
+            {
                 if i == row {
                     mutate(&mut o);
                 }
@@ -598,7 +549,10 @@ fn accuracy_md(m: &Measurements, props: &[(&str, f64, f64)]) -> String {
         ));
     }
     let nonfinite: usize = per.values().map(|(r, _)| r.f32_nonfinite).sum();
-    let sens = per.values().map(|(r, _)| r.off_unit_per_eta).fold(0.0, worst);
+    let sens = per
+        .values()
+        .map(|(r, _)| r.off_unit_per_eta)
+        .fold(0.0, worst);
     s.push_str(&format!(
         "\n`exempt`: (row, precision) pairs not measured because an intermediate square leaves the \
          precision's normal range where the field is defined (the kernels' known limits, `exemption` in \

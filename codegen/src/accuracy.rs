@@ -155,6 +155,102 @@ pub fn cases(v: &Verified, data: &Path, k: Kernel, f: Form) -> Result<Vec<Case>,
         .collect())
 }
 
+/// The cases of a kernel in a form from its own 50-digit oracle file,
+/// `tests/data/KERNEL_FORM.csv` (`tests/reference/oracle.py` for ₂Y₂ₘ and D²,
+/// `oracle_kernels.py` for encode, decode and the frame kernels): inputs in the
+/// program's order (matrices row by row, then the second input), the oracle's
+/// outputs in the program's output order. An error when the file is missing.
+pub fn oracle_cases(data: &Path, k: Kernel, f: Form) -> Result<Vec<Case>, String> {
+    let n_in = crate::kernels::input_names(k, f).len();
+    let rows = load(data, &format!("{}_{}", k.name(), f.name()), n_in)?;
+    Ok(rows
+        .into_iter()
+        .map(|(class, input, y)| Case {
+            class,
+            input,
+            oracle: Some(y),
+        })
+        .collect())
+}
+
+/// Whether a form's frame input is a direction ω (taken as given, not normalized).
+pub fn is_direction(f: Form) -> bool {
+    Form::FIELDS.contains(&f) || Form::SQRT_FIELDS.contains(&f)
+}
+
+/// `|ω|² − 1` of a direction input (the first three of `x`), with the squares
+/// split exactly (`fma`), so that a defect of one ulp is seen.
+pub fn unit_defect(x: &[f64]) -> f64 {
+    let (mut hi, mut lo) = (-1.0_f64, 0.0_f64);
+    for &c in &x[..3] {
+        let p = c * c;
+        lo += c.mul_add(c, -p);
+        let s = hi + p;
+        // Two-sum: the rounding error of hi + p, exactly.
+        let bp = s - hi;
+        lo += (hi - (s - bp)) + (p - bp);
+        hi = s;
+    }
+    hi + lo
+}
+
+/// Directions whose `abs(|ω|² − 1)` is above this are measured beyond
+/// [`off_unit_allowance`]; below it (the rounding of a unit vector) in plain ulps.
+pub const ROUNDING_DEFECT: f64 = 4.0 * f64::EPSILON;
+
+/// The allowance per unit of `abs(|ω|² − 1)`: the kernels take ω as given
+/// (documented: "ω is not normalized") and the oracle is the field at ω/|ω|, so the
+/// two differ by O(η). Under ω → λω the upper quaternion (1 + z, −y, x, 0) turns by
+/// √((1 − z)/(1 + z)) δλ ≤ δλ = η/2 rad, and ₂Y₂ₘ, D² and the S2L2 vectors of unit
+/// Stokes inputs change by at most 2 per radian, so 4 bounds the first order with room;
+/// `tests/oracle.rs` checks the measured sensitivity against it.
+pub const OFF_UNIT_PER_ETA: f64 = 4.0;
+
+/// The absolute error allowed beyond the budget for a direction with defect `eta`.
+pub fn off_unit_allowance(eta: f64) -> f64 {
+    if eta.abs() > ROUNDING_DEFECT {
+        OFF_UNIT_PER_ETA * eta.abs()
+    } else {
+        0.0
+    }
+}
+
+/// The kernels' known limits, listed with their reasons rather than hidden: where
+/// an intermediate square of a direction-form kernel leaves the normal range of a
+/// precision (`min`: its smallest normal number) while the field is defined (the
+/// `oracle` row is not NaN), so that the kernel loses accuracy or returns NaN. `x`
+/// is the case's input (ω first, in the precision's values). `None` elsewhere.
+pub fn exemption(k: Kernel, f: Form, x: &[f64], min: f64, oracle: &[f64]) -> Option<&'static str> {
+    if !is_direction(f) || oracle.iter().any(|v| v.is_nan()) {
+        return None;
+    }
+    let r2 = x[0] * x[0] + x[1] * x[1];
+    match f {
+        // (q·q)² ≈ 16ρ⁴ (₂Y₂ₘ-based kernels) and q·q ≈ 4ρ² (frame) next to the south pole.
+        Form::GeodesicLower
+            if (k == Kernel::Frame && 4.0 * r2 < min)
+                || (k != Kernel::Frame && 16.0 * r2 * r2 < min) =>
+        {
+            Some("geodesic lower branch: q·q or (q·q)² underflows next to the south pole")
+        }
+        Form::ThetaPhiField | Form::PhiThetaField if 2.0 * r2 < min => {
+            Some("θφ/φθ fields: x² + y² below the normal range next to a pole")
+        }
+        Form::Perspective => {
+            let (w, u) = (&x[..3], &x[3..6]);
+            let c = [
+                u[1] * w[2] - u[2] * w[1],
+                u[2] * w[0] - u[0] * w[2],
+                u[0] * w[1] - u[1] * w[0],
+            ];
+            let n2: f64 = c.iter().map(|v| v * v).sum();
+            (2.0 * n2 < min)
+                .then_some("perspective: |u × ω|² below the normal range (u nearly ∥ ω)")
+        }
+        _ => None,
+    }
+}
+
 /// The cases of the square-root frame kernels: every direction ω̂ of the ₂Y₂ₘ
 /// matrix rows (both hemispheres) except the field's singular set (the poles;
 /// ω ∥ u), with the up vectors ẑ, ŷ and (0.3, −0.5, 0.8) in turn for the

@@ -48,7 +48,8 @@ fn suite() -> &'static Suite {
         for (k, forms) in all_kernels() {
             for f in forms {
                 let kp = v.kernel(k, f).unwrap();
-                cases.push(accuracy::cases(v, &data, k, f).unwrap());
+                // The entry's own 50-digit oracle (a missing file fails the test).
+                cases.push(accuracy::oracle_cases(&data, k, f).unwrap());
                 kps.push(kp);
             }
         }
@@ -164,10 +165,28 @@ fn assess(
             let i64r = interp::eval_f64(&kp.program, &x32);
             let i32v = interp::eval_f32(&kp.program, &x32);
             let finite = |v: &[f64]| v.iter().all(|x| x.is_finite());
+            let exempt = |x: &[f64], min: f64| {
+                c.oracle
+                    .as_ref()
+                    .is_some_and(|o| accuracy::exemption(kp.kernel, kp.form, x, min, o).is_some())
+            };
             match &c.oracle {
+                // The kernels' known limits (`accuracy::exemption`) are not measured.
+                Some(_) if exempt(&c.input, f64::MIN_POSITIVE) => {}
                 Some(o) => {
                     oracle = true;
-                    w64 = accuracy::worst(w64, ulps(o64, o, f64eps, scale));
+                    // Directions off unit length: beyond `accuracy::off_unit_allowance`.
+                    let allow = if accuracy::is_direction(kp.form) {
+                        accuracy::off_unit_allowance(accuracy::unit_defect(&c.input))
+                    } else {
+                        0.0
+                    };
+                    let e = o64
+                        .iter()
+                        .zip(o)
+                        .map(|(&g, &r)| (accuracy::err(g, r, 1.0) - allow).max(0.0))
+                        .fold(0.0, accuracy::worst);
+                    w64 = accuracy::worst(w64, e / (f64eps * scale));
                 }
                 None if finite(&i64) => w64 = accuracy::worst(w64, ulps(o64, &i64, f64eps, scale)),
                 None => {}
@@ -184,6 +203,9 @@ fn assess(
                 if !same(o64, &i64) || !same(o32, &i32v) {
                     mismatches += 1;
                 }
+            }
+            if exempt(&x32, f32::MIN_POSITIVE as f64) {
+                continue;
             }
             if finite(&i64r) && finite(o64r) {
                 if !finite(o32) && finite(&i32v) == finite(o32) {
