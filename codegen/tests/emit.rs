@@ -137,6 +137,21 @@ fn ulps(a: &[f64], b: &[f64], eps: f64, scale: f64) -> f64 {
     accuracy::max_err(a, b, eps * scale)
 }
 
+/// The max absolute error of `got` against the oracle row `want` beyond the
+/// off-unit allowance of a direction input (`accuracy::off_unit_allowance`;
+/// NaN-proof: never NaN, infinite where exactly one side is not finite).
+fn beyond_allowance(kp: &KernelProgram, input: &[f64], got: &[f64], want: &[f64]) -> f64 {
+    let allow = if accuracy::is_direction(kp.form) {
+        accuracy::off_unit_allowance(accuracy::unit_defect(input))
+    } else {
+        0.0
+    };
+    got.iter()
+        .zip(want)
+        .map(|(&g, &r)| (accuracy::err(g, r, 1.0) - allow).max(0.0))
+        .fold(0.0, accuracy::worst)
+}
+
 /// Checks a language's results against the budgets and the interpreter.
 /// `f32_budget` may be larger than the kernels' budget only where a language's
 /// own `sin`/`cos` (NumPy's SIMD f32 ones) are not those of the interpreter.
@@ -176,16 +191,7 @@ fn assess(
                 Some(o) => {
                     oracle = true;
                     // Directions off unit length: beyond `accuracy::off_unit_allowance`.
-                    let allow = if accuracy::is_direction(kp.form) {
-                        accuracy::off_unit_allowance(accuracy::unit_defect(&c.input))
-                    } else {
-                        0.0
-                    };
-                    let e = o64
-                        .iter()
-                        .zip(o)
-                        .map(|(&g, &r)| (accuracy::err(g, r, 1.0) - allow).max(0.0))
-                        .fold(0.0, accuracy::worst);
+                    let e = beyond_allowance(kp, &c.input, o64, o);
                     w64 = accuracy::worst(w64, e / (f64eps * scale));
                 }
                 None if finite(&i64) => w64 = accuracy::worst(w64, ulps(o64, &i64, f64eps, scale)),
@@ -216,6 +222,11 @@ fn assess(
                 }
                 w32 = accuracy::worst(w32, ulps(o32, o64r, e32, scale));
                 d32 = accuracy::worst(d32, ulps(o32, &i32v, e32, scale));
+            }
+            // Rows whose inputs are f32 values: f32 also against the oracle directly.
+            if let (Some(o), true) = (&c.oracle, x32 == c.input) {
+                let e = beyond_allowance(kp, &c.input, o32, o);
+                w32 = accuracy::worst(w32, e / (e32 * scale));
             }
         }
         println!(
