@@ -512,7 +512,7 @@ fn accuracy_md(m: &Measurements, props: &[(&str, f64, f64)]) -> String {
          and the f32 kernel against the oracle (the rows whose inputs are exactly f32 values: the `f32_exact` \
          rows and others; their count is the `f32 rows` column).\n\
          * Direction inputs more than {} off unit length (`off_unit` rows, f32 directions) are measured beyond an \
-         allowance of {} · abs(|ω|² − 1) (absolute): the kernels do not normalize ω, the oracle is the field at ω/|ω|.\n\
+         allowance of {} · (abs(|ω|² − 1) − 4ε) (absolute): the kernels do not normalize ω, the oracle is the field at ω/|ω|.\n\
          * The batch kernels (`Batch::aos`, every dispatch level this CPU runs) are measured the same way; \
          the batch columns are the worst over the levels.\n\n\
          Enforced budgets (`s2l2_codegen::accuracy`): f64 ≤ {BUDGET_F64} ulps, f32 ≤ {BUDGET_F32} ulps, for every \

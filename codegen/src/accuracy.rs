@@ -206,13 +206,11 @@ pub const ROUNDING_DEFECT: f64 = 4.0 * f64::EPSILON;
 /// `tests/oracle.rs` checks the measured sensitivity against it.
 pub const OFF_UNIT_PER_ETA: f64 = 4.0;
 
-/// The absolute error allowed beyond the budget for a direction with defect `eta`.
+/// The absolute error allowed beyond the budget for a direction with defect `eta`:
+/// [`OFF_UNIT_PER_ETA`] times the part of `abs(eta)` above [`ROUNDING_DEFECT`] (0 for
+/// a unit vector rounded to f64, and continuous in `eta`).
 pub fn off_unit_allowance(eta: f64) -> f64 {
-    if eta.abs() > ROUNDING_DEFECT {
-        OFF_UNIT_PER_ETA * eta.abs()
-    } else {
-        0.0
-    }
+    OFF_UNIT_PER_ETA * (eta.abs() - ROUNDING_DEFECT).max(0.0)
 }
 
 /// The kernels' known limits, listed with their reasons rather than hidden: where
