@@ -346,6 +346,48 @@ fn every_entry_has_an_oracle_file_and_matches_it_within_budget() {
     }
 }
 
+/// Every entry's oracle file holds the hard cases of its form: the frame forms'
+/// poles, signed zeros and subnormals (and gimbal lock, R_a = 0, R_b = 0, huge
+/// angles where they apply), the direction forms' poles, Duff's equator, the
+/// neighbourhood of the poles (the geodesic singular point on the lower
+/// hemisphere), off-unit and f32 directions, and the perspective field's u ∥ ω and
+/// cube-face edges.
+#[test]
+fn every_oracle_file_has_the_hard_cases_of_its_form() {
+    for &e in Entry::ALL {
+        let classes: std::collections::BTreeSet<String> =
+            rows_of(e).into_iter().map(|r| r.class).collect();
+        let mut want = vec!["random", "signed_zero", "subnormal"];
+        match e.form() {
+            "theta_phi" => want.extend(["pole", "huge_angle"]),
+            "euler" => want.extend(["pole", "gimbal", "huge_angle"]),
+            "quaternion" | "matrix" => want.extend(["pole", "ra_zero", "rb_zero", "unit_grid"]),
+            "perspective" => {
+                want.extend(["pole", "up_parallel", "cube_edge", "off_unit", "f32_exact"])
+            }
+            "upper" => want.extend(["pole", "near_pole", "equator", "off_unit", "f32_exact"]),
+            "theta_phi_field" | "phi_theta_field" => want.extend([
+                "pole",
+                "near_pole",
+                "near_south_pole",
+                "equator",
+                "off_unit",
+                "f32_exact",
+            ]),
+            _ => want.extend([
+                "pole",
+                "near_south_pole",
+                "equator",
+                "off_unit",
+                "f32_exact",
+            ]),
+        }
+        for c in want {
+            assert!(classes.contains(c), "{e}: no `{c}` rows");
+        }
+    }
+}
+
 /// The off-unit allowance is not slack: the measured sensitivity to |ω|² − 1 stays
 /// below the constant it is given.
 #[test]
