@@ -597,8 +597,8 @@ fn accuracy_md(m: &Measurements, props: &[(&str, f64, f64)]) -> String {
         .fold(0.0, worst);
     s.push_str(&format!(
         "\n`exempt`: (row, precision) pairs not measured because an intermediate square leaves the \
-         precision's normal range where the field is defined (the kernels' known limits, `exemption` in \
-         `tests/oracle.rs`): the geodesic lower branch within ρ ≲ 1e-77 (f64 encode/decode), 1e-154 (f64 \
+         precision's normal range where the field is defined (the kernels' known limits, `s2l2_codegen::accuracy::exemption`, \
+         also applied to the emitted kernels): the geodesic lower branch within ρ ≲ 1e-77 (f64 encode/decode), 1e-154 (f64 \
          frame), 1e-10 / 1e-19 (f32) of the south pole; the θφ and φθ fields where x² + y² is subnormal; the \
          perspective field where |u × ω|² is. f32 rows out of the f32 range (allowed only for the geodesic \
          field's lower branch; not counted above): {nonfinite}. Measured sensitivity to abs(|ω|² − 1) on the \
