@@ -53,7 +53,8 @@ fn suite() -> &'static Suite {
         for (k, forms) in all_kernels() {
             for f in forms {
                 let kp = v.kernel(k, f).unwrap();
-                cases.push(accuracy::cases(v, &data, k, f).unwrap());
+                // The entry's own 50-digit oracle (a missing file fails the test).
+                cases.push(accuracy::oracle_cases(&data, k, f).unwrap());
                 kps.push(kp);
             }
         }
@@ -141,6 +142,21 @@ fn ulps(a: &[f64], b: &[f64], eps: f64, scale: f64) -> f64 {
     accuracy::max_err(a, b, eps * scale)
 }
 
+/// The max absolute error of `got` against the oracle row `want` beyond the
+/// off-unit allowance of a direction input (`accuracy::off_unit_allowance`;
+/// NaN-proof: never NaN, infinite where exactly one side is not finite).
+fn beyond_allowance(kp: &KernelProgram, input: &[f64], got: &[f64], want: &[f64]) -> f64 {
+    let allow = if accuracy::is_direction(kp.form) {
+        accuracy::off_unit_allowance(accuracy::unit_defect(input))
+    } else {
+        0.0
+    };
+    got.iter()
+        .zip(want)
+        .map(|(&g, &r)| (accuracy::err(g, r, 1.0) - allow).max(0.0))
+        .fold(0.0, accuracy::worst)
+}
+
 /// Checks a language's results against the budgets and the interpreter.
 /// `f32_budget` may be larger than the kernels' budget only where a language's
 /// own `sin`/`cos` (NumPy's SIMD f32 ones) are not those of the interpreter.
@@ -169,10 +185,19 @@ fn assess(
             let i64r = interp::eval_f64(&kp.program, &x32);
             let i32v = interp::eval_f32(&kp.program, &x32);
             let finite = |v: &[f64]| v.iter().all(|x| x.is_finite());
+            let exempt = |x: &[f64], min: f64| {
+                c.oracle
+                    .as_ref()
+                    .is_some_and(|o| accuracy::exemption(kp.kernel, kp.form, x, min, o).is_some())
+            };
             match &c.oracle {
+                // The kernels' known limits (`accuracy::exemption`) are not measured.
+                Some(_) if exempt(&c.input, f64::MIN_POSITIVE) => {}
                 Some(o) => {
                     oracle = true;
-                    w64 = accuracy::worst(w64, ulps(o64, o, f64eps, scale));
+                    // Directions off unit length: beyond `accuracy::off_unit_allowance`.
+                    let e = beyond_allowance(kp, &c.input, o64, o);
+                    w64 = accuracy::worst(w64, e / (f64eps * scale));
                 }
                 None if finite(&i64) => w64 = accuracy::worst(w64, ulps(o64, &i64, f64eps, scale)),
                 None => {}
@@ -190,6 +215,9 @@ fn assess(
                     mismatches += 1;
                 }
             }
+            if exempt(&x32, f32::MIN_POSITIVE as f64) {
+                continue;
+            }
             if finite(&i64r) && finite(o64r) {
                 if !finite(o32) && finite(&i32v) == finite(o32) {
                     // Out of the f32 range (the interpreter agrees): see
@@ -199,6 +227,11 @@ fn assess(
                 }
                 w32 = accuracy::worst(w32, ulps(o32, o64r, e32, scale));
                 d32 = accuracy::worst(d32, ulps(o32, &i32v, e32, scale));
+            }
+            // Rows whose inputs are f32 values: f32 also against the oracle directly.
+            if let (Some(o), true) = (&c.oracle, x32 == c.input) {
+                let e = beyond_allowance(kp, &c.input, o32, o);
+                w32 = accuracy::worst(w32, e / (e32 * scale));
             }
         }
         println!(
