@@ -334,16 +334,48 @@ fn every_entry_has_an_oracle_file_and_matches_it_within_budget() {
     }
     assert!(failures.is_empty(), "over budget:\n{}", failures.join("\n"));
     let doc = accuracy_md(&m, &props);
-    let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("docs/accuracy.md");
+    let root = std::path::Path::new(env!("CARGO_MANIFEST_DIR"));
+    let path = root.join("docs/accuracy.md");
+    let readme_path = root.join("README.md");
+    let readme = std::fs::read_to_string(&readme_path).unwrap();
+    let claimed = with_headline(&readme, &headline(&m));
     if std::env::var_os("S2L2_WRITE_ACCURACY").is_some() {
         std::fs::write(&path, &doc).unwrap();
+        std::fs::write(&readme_path, &claimed).unwrap();
     } else if cfg!(all(feature = "std", not(feature = "libm"))) {
         let committed = std::fs::read_to_string(&path).unwrap_or_default();
+        let stale = "run `S2L2_WRITE_ACCURACY=1 cargo test --release --test oracle`";
+        assert!(committed == doc, "docs/accuracy.md is stale: {stale}");
         assert!(
-            committed == doc,
-            "docs/accuracy.md is stale: run `S2L2_WRITE_ACCURACY=1 cargo test --release --test oracle`"
+            readme == claimed,
+            "the README's accuracy claim is stale: {stale}"
         );
     }
+}
+
+/// The README's claim: the enforced budgets beside the measured maxima over every
+/// entry, implementation and row class.
+fn headline(m: &Measurements) -> String {
+    let (f64_max, f32_max) = m.values().fold((0.0, 0.0), |(a, b), v| {
+        (worst(a, v.f64_ulps), worst(b, v.f32_worst()))
+    });
+    format!(
+        "Enforced budget: {BUDGET_F64} ulps of the output scale in f64 and {BUDGET_F32} in f32; \
+         measured maximum over every kernel, form and implementation: {f64_max:.2} ulps (f64) and \
+         {f32_max:.2} ulps (f32)"
+    )
+}
+
+/// `readme` with the text between `<!-- accuracy -->` and `<!-- /accuracy -->` replaced by
+/// `claim`; fails when the markers are missing.
+fn with_headline(readme: &str, claim: &str) -> String {
+    let (open, close) = ("<!-- accuracy -->", "<!-- /accuracy -->");
+    let start = readme.find(open).expect("README.md has <!-- accuracy -->") + open.len();
+    let end = start
+        + readme[start..]
+            .find(close)
+            .expect("README.md has <!-- /accuracy -->");
+    format!("{}{claim}{}", &readme[..start], &readme[end..])
 }
 
 /// Every entry's oracle file holds the hard cases of its form: the frame forms'
