@@ -108,10 +108,24 @@ fn stream<T: Number + Shortest, R: Read, W: Write>(
     let mut row = Vec::new();
     let mut x = vec![T::default(); names.len()];
     let mut out = vec![T::default(); kernel.output_len()];
-    for number in 1.. {
+    let mut number = 0;
+    loop {
+        number += 1;
         if input.buffer().is_empty() {
             output.flush().map_err(Error::Write)?;
         }
+        // The fast path: a whole, well-formed ASCII row in the buffer, parsed in place.
+        let buf = input.fill_buf().map_err(Error::Read)?;
+        if let Some(n) = rows::parse_row_bytes(buf, &mut x) {
+            if kernel.check(&x).is_ok() {
+                input.consume(n);
+                kernel.evaluate(&x, &mut out);
+                write_row(&mut output, &mut row, &out).map_err(Error::Write)?;
+                continue;
+            }
+        }
+        // Any other line (ignored, malformed, or at the end of the buffer) goes through
+        // the full parser, which reports errors with their columns.
         line.clear();
         let limit = (MAX_LINE + 1) as u64;
         let n = (&mut input)

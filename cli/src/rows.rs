@@ -255,8 +255,93 @@ pub fn parse_row<T: FromStr>(
     }
 }
 
+/// The fast path of [`parse_row`] on raw input bytes: parses the line at the start of
+/// `buf` into `out` when it is complete (its `\n` is in `buf`), ASCII, and a well-formed
+/// row of exactly `out.len()` numbers, and returns its length with the newline. Any other
+/// line (blank, comment, malformed, not ASCII, not yet whole) gives `None` and is left for
+/// [`parse_row`], which reports its error; on every row this accepts, the two agree.
+pub fn parse_row_bytes<T: FromStr>(buf: &[u8], out: &mut [T]) -> Option<usize> {
+    // The whole line, if its newline is in `buf` and it is ASCII (so valid UTF-8).
+    let end = buf.iter().position(|&b| b == b'\n' || !b.is_ascii())?;
+    if buf[end] != b'\n' {
+        return None;
+    }
+    let line = std::str::from_utf8(&buf[..end]).ok()?;
+    let bytes = line.as_bytes();
+    let (mut i, mut found, mut comma) = (0, 0, false);
+    while i < bytes.len() {
+        match bytes[i] {
+            b if is_ascii_blank(b) => i += 1,
+            b',' if found == 0 || comma => return None,
+            b',' => {
+                comma = true;
+                i += 1;
+            }
+            b'#' if found == 0 => return None,
+            _ => {
+                let start = i;
+                while i < bytes.len() && bytes[i] != b',' && !is_ascii_blank(bytes[i]) {
+                    i += 1;
+                }
+                *out.get_mut(found)? = line[start..i].parse().ok()?;
+                found += 1;
+                comma = false;
+            }
+        }
+    }
+    (!comma && found == out.len()).then_some(end + 1)
+}
+
 #[cfg(test)]
 mod tests {
+
+    /// The byte fast path accepts exactly the well-formed ASCII rows, with the values
+    /// `parse_row` gives, and leaves every other line to it.
+    #[test]
+    fn byte_fast_path_agrees_with_parse_row() {
+        let names = ["a", "b", "c"];
+        let lines = [
+            "1,2,3\n",
+            "1 2 3\n",
+            " 1 ,\t2 , 3 \r\n",
+            "-0 1e-300 inf\n",
+            "NaN,+5,.5\n",
+            "1,2\n",
+            "1,2,3,4\n",
+            ",1,2,3\n",
+            "1,2,3,\n",
+            "1,,2,3\n",
+            "# 1 2 3\n",
+            "\n",
+            "1,2,x\n",
+            "1,2,3",
+            "1,θ,3\n",
+            "1\x0b2\x0c3\n",
+            "1 2 3\u{a0}\n",
+        ];
+        for line in lines {
+            let mut fast = [0.0f64; 3];
+            let got = parse_row_bytes(line.as_bytes(), &mut fast);
+            let text = line.strip_suffix('\n');
+            let mut slow = [0.0f64; 3];
+            let ok = text.is_some_and(|t| parse_row(t, "f", &names, &mut slow).is_ok());
+            match got {
+                Some(n) => {
+                    assert_eq!(n, line.len(), "{line:?}");
+                    assert!(ok, "{line:?}: accepted by the fast path only");
+                    assert_eq!(fast.map(f64::to_bits), slow.map(f64::to_bits), "{line:?}");
+                }
+                // Non-ASCII white space and incomplete lines are left to the slow path.
+                None => assert!(
+                    !ok || !line.is_ascii() || !line.ends_with('\n'),
+                    "{line:?}: a well-formed ASCII row the fast path refused"
+                ),
+            }
+        }
+        // A line whose end is not in the buffer yet is left whole.
+        assert_eq!(parse_row_bytes(b"1,2,3", &mut [0.0f64; 3]), None);
+        assert_eq!(parse_row_bytes(b"1,2,3\n4", &mut [0.0f64; 3]), Some(6));
+    }
     use super::*;
 
     /// `(column, text)` of each field, or the error message with its column.

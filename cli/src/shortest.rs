@@ -27,7 +27,9 @@ macro_rules! impl_shortest {
                     // (`ryu` 0.0000DDD, `{:?}` D.DDe-5); its exponent forms differ in range
                     // (`ryu` 1e15, `{:?}` 1000000000000000.0): those are laid out again.
                     let digits = text.strip_prefix(b"-").unwrap_or(text);
-                    if digits.starts_with(b"0.0000") || digits.contains(&b'e') {
+                    // An exponent (`e-308` at the longest) is in the last five bytes.
+                    let exponent = digits.iter().rev().take(5).any(|&b| b == b'e');
+                    if digits.starts_with(b"0.0000") || exponent {
                         relayout(text, out);
                     } else {
                         out.extend_from_slice(text);
