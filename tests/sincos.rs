@@ -163,15 +163,153 @@ fn the_checks_fail_on_one_nan_or_one_result_10_ulps_off() {
     assert!(std::panic::catch_unwind(|| check_f32(off32)).is_err());
 }
 
-/// Every f32 in [0, limit] (~1.2e9; about a minute in release):
+/// Max error in f32 ulps beyond the polynomial's range, where `sin_cos` is the
+/// platform's `f32::sin_cos` (or libm's `sincosf`), against the f64 platform
+/// function (measured on every f32: 0.5607 at 4.4961822e15).
+const F32_BEYOND_ULPS: f64 = 1.0;
+/// Every `STRIDE`th f32 beyond the range is measured against f64 (the f64
+/// reference of a large argument costs 150 ns; the whole set is 7 times the
+/// polynomial range's time).
+const BEYOND_STRIDE: usize = 61;
+/// Max `|s² + c² − 1|` (computed in f64) in units of ε₃₂ = 2⁻²³ for every finite
+/// f32 beyond the range: on the unit circle to rounding (docs/reliability.md;
+/// within the range the error bound [`F32_ULPS`] implies it).
+const F32_CIRCLE_EPS: f64 = 1.0;
+
+/// The exhaustive f32 result: the max errors (ulps) with their inputs within the
+/// polynomial's range (every input) and beyond it (every [`BEYOND_STRIDE`]th
+/// finite input), the max distance from the unit circle (ε₃₂) with its input over
+/// every finite input beyond the range, and how many NaN or ±∞ inputs gave two NaNs.
+#[derive(Clone, Copy, Debug, PartialEq)]
+struct Exhaustive {
+    poly: (f64, f32),
+    beyond: (f64, f32),
+    circle: (f64, f32),
+    nan_inputs: u64,
+}
+
+/// The larger error of two `(error, input)`, the smaller |input| on a tie (so the
+/// result does not depend on how the inputs were split among threads).
+fn larger(a: (f64, f32), b: (f64, f32)) -> (f64, f32) {
+    if b.0 > a.0 || (b.0 == a.0 && b.1.abs() < a.1.abs()) {
+        b
+    } else {
+        a
+    }
+}
+
+/// The max distance of `f(x)` and `f(−x)` from the unit circle, in ε₃₂ (infinite
+/// for a NaN or ±∞ result), with its input, over `xs`; `−x` must give the mirror
+/// bits of `x`.
+fn circle_error(xs: impl Iterator<Item = f32>, f: impl Fn(f32) -> (f32, f32)) -> (f64, f32) {
+    let mut r = (0.0, 0.0);
+    for x in xs {
+        let (s, c) = f(x);
+        let (sn, cn) = f(-x);
+        assert_eq!(
+            ((-s).to_bits(), c.to_bits()),
+            (sn.to_bits(), cn.to_bits()),
+            "{x:e}"
+        );
+        let (s, c) = (f64::from(s), f64::from(c));
+        let e = err(s.mul_add(s, c * c), 1.0, f64::from(f32::EPSILON));
+        let e = if s.abs() > 1.0 || c.abs() > 1.0 { f64::INFINITY } else { e };
+        r = larger(r, (e, x));
+    }
+    r
+}
+
+/// Every one of the 2³² f32 bit patterns through `f` (the `sin_cos` under test),
+/// split across `std::thread::available_parallelism()` threads: each non-negative
+/// pattern `x` (from +0 to the NaNs) checks `x` and `−x` (the mirror bits; within
+/// the range the error against f64, beyond it the distance from the unit circle),
+/// so both signs are covered. A NaN or ±∞ input must give NaN for both.
+fn f32_exhaustive_error(f: impl Fn(f32) -> (f32, f32) + Sync) -> Exhaustive {
+    use std::sync::atomic::{AtomicU32, Ordering};
+    const CHUNK: u32 = 1 << 22;
+    let top = (SIN_COS_POLY_LIMIT as f32).to_bits();
+    let inf = f32::INFINITY.to_bits();
+    let next = AtomicU32::new(0); // the next chunk of CHUNK patterns
+    let threads = std::thread::available_parallelism().map_or(1, |n| n.get());
+    let worker = || {
+        let mut r = Exhaustive {
+            poly: (0.0, 0.0),
+            beyond: (0.0, 0.0),
+            circle: (0.0, 0.0),
+            nan_inputs: 0,
+        };
+        loop {
+            let c = next.fetch_add(1, Ordering::Relaxed);
+            if c >= (1u32 << 31) / CHUNK {
+                return r;
+            }
+            let bits = c * CHUNK..(c + 1) * CHUNK;
+            let finite = bits.start.min(inf)..bits.end.min(inf);
+            let poly = bits.start.min(top + 1)..bits.end.min(top + 1);
+            let beyond = finite.start.max(top + 1)..finite.end.max(top + 1);
+            let sample = beyond.clone().step_by(BEYOND_STRIDE).map(f32::from_bits);
+            r.poly = larger(r.poly, f32_error(poly.map(f32::from_bits), &f));
+            r.beyond = larger(r.beyond, f32_error(sample, &f));
+            r.circle = larger(r.circle, circle_error(beyond.map(f32::from_bits), &f));
+            for x in (bits.start.max(inf)..bits.end.max(inf)).map(f32::from_bits) {
+                for x in [x, -x] {
+                    let (s, c) = f(x);
+                    assert!(s.is_nan() && c.is_nan(), "{x:?}: ({s:?}, {c:?})");
+                }
+                r.nan_inputs += 2;
+            }
+        }
+    };
+    std::thread::scope(|scope| {
+        let workers: Vec<_> = (0..threads).map(|_| scope.spawn(worker)).collect();
+        workers
+            .into_iter()
+            .map(|w| w.join().expect("worker"))
+            .reduce(|a, b| Exhaustive {
+                poly: larger(a.poly, b.poly),
+                beyond: larger(a.beyond, b.beyond),
+                circle: larger(a.circle, b.circle),
+                nan_inputs: a.nan_inputs + b.nan_inputs,
+            })
+            .expect("one worker")
+    })
+}
+
+/// The exhaustive check: within [`F32_ULPS`] for |x| ≤ the limit, within
+/// [`F32_BEYOND_ULPS`] beyond it and on the unit circle, NaN for
+/// NaN and ±∞.
+fn check_f32_exhaustive(f: impl Fn(f32) -> (f32, f32) + Sync) {
+    let start = std::time::Instant::now();
+    let r = f32_exhaustive_error(f);
+    println!(
+        "f32, all 2^32 inputs ({:.1} s, {} threads): max error {:.4} ulp at x = {:e} \
+         (|x| <= 2^20); beyond (the platform function, every {BEYOND_STRIDE}th) {:.4} ulp \
+         at x = {:e}; max |s^2 + c^2 - 1| {:.4} eps32 at x = {:e}; {} NaN/inf inputs give NaN",
+        start.elapsed().as_secs_f64(),
+        std::thread::available_parallelism().map_or(1, |n| n.get()),
+        r.poly.0,
+        r.poly.1,
+        r.beyond.0,
+        r.beyond.1,
+        r.circle.0,
+        r.circle.1,
+        r.nan_inputs
+    );
+    let non_finite = (1u64 << 31) - u64::from(f32::INFINITY.to_bits());
+    assert_eq!(r.nan_inputs, 2 * non_finite);
+    assert!(r.poly.0 <= F32_ULPS, "{} ulp at {:e}", r.poly.0, r.poly.1);
+    let (e, x) = r.beyond;
+    assert!(e <= F32_BEYOND_ULPS, "beyond the range: {e} ulp at {x:e}");
+    let (e, x) = r.circle;
+    assert!(e <= F32_CIRCLE_EPS, "|s^2 + c^2 - 1| = {e} eps32 at {x:e}");
+}
+
+/// Every f32, all 2³² bit patterns (in CI, `.ci/run`; a minute or more in release):
 /// `cargo test --release --test sincos -- --ignored --nocapture`.
 #[test]
 #[ignore]
 fn f32_exhaustive() {
-    let top = (SIN_COS_POLY_LIMIT as f32).to_bits();
-    let (worst, at) = f32_error((0..=top).map(f32::from_bits), sin_cos);
-    println!("f32: max error {worst:.4} ulp at x = {at:e} (every f32 of the range)");
-    assert!(worst <= F32_ULPS, "{worst} ulp at {at:e}");
+    check_f32_exhaustive(sin_cos);
 }
 
 #[test]
