@@ -213,7 +213,11 @@ fn circle_error(xs: impl Iterator<Item = f32>, f: impl Fn(f32) -> (f32, f32)) ->
         );
         let (s, c) = (f64::from(s), f64::from(c));
         let e = err(s.mul_add(s, c * c), 1.0, f64::from(f32::EPSILON));
-        let e = if s.abs() > 1.0 || c.abs() > 1.0 { f64::INFINITY } else { e };
+        let e = if s.abs() > 1.0 || c.abs() > 1.0 {
+            f64::INFINITY
+        } else {
+            e
+        };
         r = larger(r, (e, x));
     }
     r
