@@ -123,6 +123,17 @@ fn run_validate<W: Write, E: Write>(
     mut stdout: W,
     mut stderr: E,
 ) -> u8 {
+    if let Some(target) = &options.docs {
+        let c = &options.config;
+        let generate = || validate::docs::generate(c.threads, c.progress);
+        return match validate::docs::write_or_check(target, generate) {
+            Ok(message) => write_text(message.as_bytes(), stdout, stderr),
+            Err(e) => {
+                let _ = writeln!(stderr, "s2l2: {e}");
+                EXIT_IO
+            }
+        };
+    }
     let report = validate::run(&options.config);
     let mut status = EXIT_OK;
     let mut written = Vec::new();

@@ -195,17 +195,44 @@ fn data_dir() -> PathBuf {
     Path::new(env!("CARGO_MANIFEST_DIR")).join("../tests/data")
 }
 
-/// The number of comma-separated columns that the `columns:` part of a file's
-/// header names, if it has one.
-fn header_columns(path: &Path) -> Option<usize> {
+/// The column names that the `columns:` part of a file's header gives, if it
+/// has one.
+fn header_names(path: &Path) -> Option<Vec<String>> {
     let text = std::fs::read_to_string(path).ok()?;
     let header = text.lines().next()?;
     let (_, columns) = header.split_once("columns:")?;
-    Some(columns.trim().split(',').count())
+    Some(
+        columns
+            .trim()
+            .split(',')
+            .map(|c| c.trim().to_string())
+            .collect(),
+    )
+}
+
+/// For each number of eval's output row, its index among a file's output columns
+/// `names`: the identity, except for `frame`, which eval prints row by row
+/// (F00 F01 F02 F10 …) and a file may store in another order of the same names.
+fn output_order(kernel: Kernel, names: Option<&[String]>, stem: &str) -> Vec<usize> {
+    let n = kernel.outputs();
+    match (kernel, names) {
+        (Kernel::Frame, Some(names)) => (0..n)
+            .map(|i| {
+                let want = format!("F{}{}", i / 3, i % 3);
+                names
+                    .iter()
+                    .position(|c| *c == want)
+                    .unwrap_or_else(|| panic!("{stem}: no output column {want} in {names:?}"))
+            })
+            .collect(),
+        _ => (0..n).collect(),
+    }
 }
 
 /// One kernel case: inputs (as in the file, up vector included) and the oracle.
 struct Case {
+    /// The row's case class (`random`, `pole`, …).
+    class: String,
     input: Vec<f64>,
     oracle: Vec<f64>,
 }
@@ -302,9 +329,9 @@ fn run(inv: &Invocation, args: &[String], cases: &[&Case]) -> Outputs {
     }
 }
 
-/// The `(f64, f32)` max errors of eval's outputs (ulps of the output scale, see
+/// The `(f64, f32)` errors of eval's output rows (ulps of the output scale, see
 /// the module docs); `Err` when an output is not a row of `kernel`.
-fn errors(kernel: Kernel, cases: &[&Case], o: &Outputs) -> Result<(f64, f64), String> {
+fn errors(kernel: Kernel, cases: &[&Case], o: &Outputs) -> Result<Vec<(f64, f64)>, String> {
     let (rows, n) = (cases.len(), kernel.outputs());
     let f64 = parse_output(&o.f64, rows, n, false)?;
     let f32 = parse_output(&o.f32, rows, n, true)?;
@@ -313,12 +340,27 @@ fn errors(kernel: Kernel, cases: &[&Case], o: &Outputs) -> Result<(f64, f64), St
         f64::EPSILON * kernel.scale(),
         f64::from(f32::EPSILON) * kernel.scale(),
     );
-    let mut e = (0.0_f64, 0.0_f64);
-    for (i, c) in cases.iter().enumerate() {
-        e.0 = worst(e.0, max_err(&f64[i], &c.oracle, u64));
-        e.1 = worst(e.1, max_err(&f32[i], &f64_at_f32[i], u32));
-    }
-    Ok(e)
+    Ok(cases
+        .iter()
+        .enumerate()
+        .map(|(i, c)| {
+            (
+                max_err(&f64[i], &c.oracle, u64),
+                max_err(&f32[i], &f64_at_f32[i], u32),
+            )
+        })
+        .collect())
+}
+
+/// The worst of `(f64, f32)` errors (NaN-propagating).
+fn worst_of(rows: impl IntoIterator<Item = (f64, f64)>) -> (f64, f64) {
+    rows.into_iter()
+        .fold((0.0, 0.0), |a, b| (worst(a.0, b.0), worst(a.1, b.1)))
+}
+
+/// Whether `(f64, f32)` errors are within the budgets (written so that NaN is not).
+fn within_budget(e: (f64, f64)) -> bool {
+    e.0 <= BUDGET_F64 && e.1 <= BUDGET_F32
 }
 
 /// The kernel cases of a file for one invocation: the rows, or for a ₂Y₂ₘ file
@@ -333,17 +375,37 @@ fn cases_of(stem: &str, inv: &Invocation, file_kernel: Kernel) -> Vec<Case> {
             0
         };
     let rows = load(&data_dir(), stem, file_inputs).unwrap_or_else(|e| panic!("{e}"));
+    let names = header_names(&data_dir().join(format!("{stem}.csv")));
+    let order = output_order(
+        file_kernel,
+        names.as_ref().map(|n| &n[1 + file_inputs..]),
+        stem,
+    );
     rows.into_iter()
-        .map(|(_, input, oracle)| match inv.kernel {
+        .map(|(class, input, oracle)| {
+            let oracle = if oracle.len() == order.len() {
+                order.iter().map(|&j| oracle[j]).collect()
+            } else {
+                oracle // the length is checked by the caller
+            };
+            (class, input, oracle)
+        })
+        .map(|(class, input, oracle)| match inv.kernel {
             Kernel::Encode if derived => Case {
+                class,
                 input: [input, STOKES.to_vec()].concat(),
                 oracle: encode_from_oracle(&oracle),
             },
             Kernel::Decode if derived => Case {
+                class,
                 input: [input, encode_from_oracle(&oracle)].concat(),
                 oracle: STOKES.to_vec(),
             },
-            _ => Case { input, oracle },
+            _ => Case {
+                class,
+                input,
+                oracle,
+            },
         })
         .collect()
 }
@@ -352,7 +414,14 @@ fn cases_of(stem: &str, inv: &Invocation, file_kernel: Kernel) -> Vec<Case> {
 struct Measured {
     what: String,
     rows: usize,
-    errors: (f64, f64),
+    /// Per case class, `(f64, f32)` max errors.
+    classes: std::collections::BTreeMap<String, (f64, f64)>,
+}
+
+impl Measured {
+    fn errors(&self) -> (f64, f64) {
+        worst_of(self.classes.values().copied())
+    }
 }
 
 /// Runs one file through every invocation (and, for ₂Y₂ₘ, encode and decode).
@@ -367,7 +436,7 @@ fn measure_file(path: &Path) -> Vec<Measured> {
             all.extend(invocations(&format!("{}_{form}", k.name())).unwrap());
         }
     }
-    if let Some(n) = header_columns(path) {
+    if let Some(n) = header_names(path).map(|n| n.len()) {
         let want = 1 + invs[0].inputs + file_kernel.outputs();
         assert_eq!(
             n,
@@ -406,16 +475,19 @@ fn measure_file(path: &Path) -> Vec<Measured> {
                 None => groups.push((args, vec![c])),
             }
         }
-        let mut e = (0.0, 0.0);
+        let mut classes = std::collections::BTreeMap::<String, (f64, f64)>::new();
         for (args, group) in &groups {
             let g = errors(inv.kernel, group, &run(inv, args, group))
                 .unwrap_or_else(|m| panic!("s2l2 eval {}: {m}", args.join(" ")));
-            e = (worst(e.0, g.0), worst(e.1, g.1));
+            for (c, e) in group.iter().zip(g) {
+                let w = classes.entry(c.class.clone()).or_insert((0.0, 0.0));
+                *w = worst_of([*w, e]);
+            }
         }
         out.push(Measured {
             what: format!("{stem}.csv: eval {}", inv.args.join(" ")),
             rows: cases.len(),
-            errors: e,
+            classes,
         });
     }
     out
@@ -462,17 +534,18 @@ fn eval_matches_the_oracle_files_in_f64_and_f32() {
     let mut failures = Vec::new();
     for path in &files {
         for m in measure_file(path) {
+            let e = m.errors();
             println!(
                 "{}: {} rows, f64 {:.3} ulps, f32 {:.3} ulps",
-                m.what, m.rows, m.errors.0, m.errors.1
+                m.what, m.rows, e.0, e.1
             );
-            // Written so that a NaN error is over budget.
-            let within = m.errors.0 <= BUDGET_F64 && m.errors.1 <= BUDGET_F32;
-            if !within {
-                failures.push(format!(
-                    "{}: f64 {} ulps, f32 {} ulps",
-                    m.what, m.errors.0, m.errors.1
-                ));
+            for (class, e) in &m.classes {
+                if !within_budget(*e) {
+                    failures.push(format!(
+                        "{} ({class}): f64 {} ulps, f32 {} ulps",
+                        m.what, e.0, e.1
+                    ));
+                }
             }
         }
     }
@@ -490,9 +563,8 @@ fn the_check_fails_on_one_corrupted_output() {
     let cases = cases_of(stem, inv, Kernel::WignerD2);
     let cases: Vec<&Case> = cases.iter().collect();
     let clean = run(inv, &inv.args, &cases);
-    let within = |o: &Outputs| {
-        errors(inv.kernel, &cases, o).is_ok_and(|(a, b)| a <= BUDGET_F64 && b <= BUDGET_F32)
-    };
+    let within =
+        |o: &Outputs| errors(inv.kernel, &cases, o).is_ok_and(|e| within_budget(worst_of(e)));
     assert!(within(&clean));
     // The 8th number of row 4 becomes `f(number)` (`None`: removed).
     let corrupt = |text: &str, f: &dyn Fn(&str) -> Option<String>| {

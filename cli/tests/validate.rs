@@ -433,6 +433,22 @@ fn usage_errors() {
         (&["validate", "--seed=1", "--seed=2"], "--seed given twice"),
         (&["validate", "--fast"], "unknown option \"--fast\""),
         (&["validate", "extra"], "unexpected argument \"extra\""),
+        (
+            &[
+                "validate",
+                "--docs",
+                "docs/validation.md",
+                "--directions",
+                "5",
+            ],
+            "--docs runs the configurations of the file: it takes only",
+        ),
+        (
+            &["validate", "--docs", "x.md", "--json"],
+            "--docs runs the configurations of the file",
+        ),
+        (&["validate", "--check"], "--docs"),
+        (&["validate", "--docs="], "--docs needs a file"),
     ] {
         let run = s2l2(args);
         assert_eq!(run.status, 2, "{args:?}");
@@ -440,4 +456,35 @@ fn usage_errors() {
         assert!(run.stderr.contains("s2l2 validate --help"));
         assert_eq!(run.stdout, "");
     }
+}
+
+/// `--docs` checks the file's markers before running anything: a missing file or
+/// one without the generated blocks is an error at once (exit status 1).
+#[test]
+fn docs_refuses_a_file_without_its_blocks() {
+    let dir = std::env::temp_dir().join(format!("s2l2-validate-docs-test-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let missing = dir.join("missing.md");
+    let run = s2l2(&["validate", "--docs", missing.to_str().unwrap(), "--check"]);
+    assert_eq!(run.status, 1, "{}", run.stderr);
+    assert!(run.stderr.contains("missing.md"), "{}", run.stderr);
+    let plain = dir.join("plain.md");
+    let text = format!("# x\n\n{}\n\nno end\n", validate::docs::begin("results"));
+    std::fs::write(&plain, &text).unwrap();
+    for check in [true, false] {
+        let mut args = vec!["validate", "--docs", plain.to_str().unwrap()];
+        if check {
+            args.push("--check");
+        }
+        let run = s2l2(&args);
+        assert_eq!(run.status, 1, "{}", run.stderr);
+        assert!(
+            run.stderr.contains("block results: no end marker"),
+            "{}",
+            run.stderr
+        );
+        // Nothing was written.
+        assert_eq!(std::fs::read_to_string(&plain).unwrap(), text);
+    }
+    std::fs::remove_dir_all(&dir).unwrap();
 }

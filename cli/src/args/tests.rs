@@ -122,6 +122,7 @@ fn validate_options() {
         },
         json: false,
         out: Some(PathBuf::from("validation")),
+        docs: None,
     };
     assert_eq!(parse(["validate"]), Ok(Command::Validate(default.clone())));
     let mut custom = default;

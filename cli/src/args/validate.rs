@@ -76,6 +76,22 @@ pub struct ValidateArgs {
     /// No progress bar (it is shown only when stderr is a terminal)
     #[arg(short, long)]
     pub quiet: bool,
+    /// Rewrite the generated blocks of FILE (docs/validation.md) and its figures
+    ///
+    /// Rewrite the generated blocks of FILE (docs/validation.md: every figure
+    /// in it) from the runs they document: the defaults in f64 and f32 with
+    /// each --method, and D.1 at N = 100 and 200; and the histograms of the
+    /// default f64 run in FILE without its extension (docs/validation/).
+    /// Takes only --threads, --quiet and --check.
+    #[arg(long, value_name = "FILE")]
+    pub docs: Option<String>,
+    /// With --docs: compare instead of writing; exit 1 if FILE is stale
+    ///
+    /// With --docs: compare FILE's generated blocks (all but the wall times)
+    /// and its figures with a fresh run instead of writing them; exit status 1
+    /// if they differ.
+    #[arg(long, requires = "docs")]
+    pub check: bool,
 }
 
 const AFTER: &str = "\
@@ -85,7 +101,8 @@ distance theta_phi, duff, s2l2: min, median, max, count_ge_1_9),
 rotation_invariance (pairs, rotations, and per distance max, median),
 precision, seconds. An experiment not run is null.
 
-Exit status: 0 on success; 2 on a usage error; 1 on an I/O error.";
+Exit status: 0 on success; 2 on a usage error; 1 on an I/O error or, with
+--docs --check, a stale file.";
 
 /// `value` as a whole number of at least `min` (`flag` names it in the message).
 fn count(flag: &str, value: &str, min: u64) -> Result<u64, String> {
@@ -156,6 +173,28 @@ impl ValidateArgs {
             (config.continuity, config.invariance) = experiments(list)?;
         }
         config.progress = !self.quiet;
+        let docs = match self.docs.as_deref() {
+            None => None,
+            Some("") => return Err("--docs needs a file".into()),
+            Some(path) => {
+                let other = ValidateArgs {
+                    threads: None,
+                    quiet: false,
+                    docs: None,
+                    check: false,
+                    ..self.clone()
+                };
+                if other != ValidateArgs::default() {
+                    return Err("--docs runs the configurations of the file: it takes only \
+                                --threads, --quiet and --check"
+                        .into());
+                }
+                Some(crate::validate::docs::Target {
+                    path: PathBuf::from(path),
+                    check: self.check,
+                })
+            }
+        };
         let out = match self.out.as_deref() {
             Some("") => return Err("--out needs a folder".into()),
             Some(dir) => PathBuf::from(dir),
@@ -165,6 +204,7 @@ impl ValidateArgs {
             config,
             json: self.json,
             out: (!self.no_plots).then_some(out),
+            docs,
         })
     }
 }

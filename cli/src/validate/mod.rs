@@ -14,6 +14,7 @@
 //! [`run`] is the whole experiment as a library function; [`output`] prints a
 //! [`Report`] and [`plot`] draws its histograms.
 
+pub mod docs;
 pub mod output;
 pub mod plot;
 mod scalar;
@@ -95,6 +96,9 @@ pub struct Options {
     pub json: bool,
     /// Where the histograms go (`None`: `--no-plots`).
     pub out: Option<PathBuf>,
+    /// `--docs FILE [--check]`: instead of `config`, the runs of the generated
+    /// parts of `docs/validation.md` ([`docs`]).
+    pub docs: Option<docs::Target>,
 }
 
 /// Minimum, median, maximum and the count at least [`FLIP_THRESHOLD`].
