@@ -599,7 +599,8 @@ fn the_check_fails_on_one_corrupted_output() {
         Some(format!("{y:?}"))
     };
     type Field = fn(&mut Outputs) -> &mut String;
-    let runs: [(&str, Field, &dyn Fn(&str) -> Option<String>); 3] = [
+    type Corrupt<'a> = &'a dyn Fn(&str) -> Option<String>;
+    let runs: [(&str, Field, Corrupt); 3] = [
         ("f64", |o| &mut o.f64, &off64),
         ("f32", |o| &mut o.f32, &off32),
         (
@@ -609,7 +610,7 @@ fn the_check_fails_on_one_corrupted_output() {
         ),
     ];
     for (name, field, ulps) in runs {
-        let corruptions: [(&str, &dyn Fn(&str) -> Option<String>); 5] = [
+        let corruptions: [(&str, Corrupt); 5] = [
             ("one digit", &digit),
             ("10 ulps", ulps),
             ("NaN", &|_| Some("NaN".into())),
