@@ -8,9 +8,14 @@
 //!
 //! C: `cc -std=c99 -Wall -Werror -O2 -lm`. CUDA: `nvcc` where present, and
 //! always as C++ (`c++ -std=c++14 -Wall -Werror`, `__host__`/`__device__`
-//! defined empty). Rust: `rustc -D warnings`. NumPy: `python3` (skipped with a
-//! message where numpy is missing, except under CI). GLSL and WGSL: parsed and
-//! validated by naga.
+//! defined empty). Rust: `rustc -D warnings`. NumPy: `python3`. A missing `cc`,
+//! `c++` or numpy fails the test under CI and skips it with a message elsewhere
+//! (`ci::require`); glslang is optional. GLSL and WGSL: parsed and validated by
+//! naga here, and run on a Vulkan device by `tests/gpu.rs`. CUDA on an NVIDIA
+//! GPU: `scripts/cuda-check.sh` (the ignored `cuda_kernels_on_an_nvidia_gpu`);
+//! its GPU driver also runs here as C++ with a CPU shim.
+
+mod ci;
 
 use s2l2_codegen::accuracy::{self, Case, BUDGET_F32, BUDGET_F64};
 use s2l2_codegen::emit::{self, Lang};
@@ -48,7 +53,8 @@ fn suite() -> &'static Suite {
         for (k, forms) in all_kernels() {
             for f in forms {
                 let kp = v.kernel(k, f).unwrap();
-                cases.push(accuracy::cases(v, &data, k, f).unwrap());
+                // The entry's own 50-digit oracle (a missing file fails the test).
+                cases.push(accuracy::oracle_cases(&data, k, f).unwrap());
                 kps.push(kp);
             }
         }
@@ -136,6 +142,21 @@ fn ulps(a: &[f64], b: &[f64], eps: f64, scale: f64) -> f64 {
     accuracy::max_err(a, b, eps * scale)
 }
 
+/// The max absolute error of `got` against the oracle row `want` beyond the
+/// off-unit allowance of a direction input (`accuracy::off_unit_allowance`;
+/// NaN-proof: never NaN, infinite where exactly one side is not finite).
+fn beyond_allowance(kp: &KernelProgram, input: &[f64], got: &[f64], want: &[f64]) -> f64 {
+    let allow = if accuracy::is_direction(kp.form) {
+        accuracy::off_unit_allowance(accuracy::unit_defect(input))
+    } else {
+        0.0
+    };
+    got.iter()
+        .zip(want)
+        .map(|(&g, &r)| (accuracy::err(g, r, 1.0) - allow).max(0.0))
+        .fold(0.0, accuracy::worst)
+}
+
 /// Checks a language's results against the budgets and the interpreter.
 /// `f32_budget` may be larger than the kernels' budget only where a language's
 /// own `sin`/`cos` (NumPy's SIMD f32 ones) are not those of the interpreter.
@@ -164,10 +185,19 @@ fn assess(
             let i64r = interp::eval_f64(&kp.program, &x32);
             let i32v = interp::eval_f32(&kp.program, &x32);
             let finite = |v: &[f64]| v.iter().all(|x| x.is_finite());
+            let exempt = |x: &[f64], min: f64| {
+                c.oracle
+                    .as_ref()
+                    .is_some_and(|o| accuracy::exemption(kp.kernel, kp.form, x, min, o).is_some())
+            };
             match &c.oracle {
+                // The kernels' known limits (`accuracy::exemption`) are not measured.
+                Some(_) if exempt(&c.input, f64::MIN_POSITIVE) => {}
                 Some(o) => {
                     oracle = true;
-                    w64 = accuracy::worst(w64, ulps(o64, o, f64eps, scale));
+                    // Directions off unit length: beyond `accuracy::off_unit_allowance`.
+                    let e = beyond_allowance(kp, &c.input, o64, o);
+                    w64 = accuracy::worst(w64, e / (f64eps * scale));
                 }
                 None if finite(&i64) => w64 = accuracy::worst(w64, ulps(o64, &i64, f64eps, scale)),
                 None => {}
@@ -185,6 +215,9 @@ fn assess(
                     mismatches += 1;
                 }
             }
+            if exempt(&x32, f32::MIN_POSITIVE as f64) {
+                continue;
+            }
             if finite(&i64r) && finite(o64r) {
                 if !finite(o32) && finite(&i32v) == finite(o32) {
                     // Out of the f32 range (the interpreter agrees): see
@@ -194,6 +227,11 @@ fn assess(
                 }
                 w32 = accuracy::worst(w32, ulps(o32, o64r, e32, scale));
                 d32 = accuracy::worst(d32, ulps(o32, &i32v, e32, scale));
+            }
+            // Rows whose inputs are f32 values: f32 also against the oracle directly.
+            if let (Some(o), true) = (&c.oracle, x32 == c.input) {
+                let e = beyond_allowance(kp, &c.input, o32, o);
+                w32 = accuracy::worst(w32, e / (e32 * scale));
             }
         }
         println!(
@@ -401,8 +439,11 @@ int main(int argc, char **argv) {{
 
 #[test]
 fn c_kernels_match_the_oracle() {
-    if !have("cc") {
-        println!("SKIPPED: no C compiler (`cc`) found; the C kernels are not compiled");
+    if !ci::require(
+        have("cc"),
+        "a C compiler (`cc`)",
+        "the C kernels are not compiled",
+    ) {
         return;
     }
     let s = suite();
@@ -477,10 +518,11 @@ fn cuda_kernels_compile_and_match_the_oracle_as_cpp() {
             "CUDA: no nvcc here; compiled and run as C++ with __host__/__device__ defined empty"
         );
     }
-    if !have("c++") {
-        println!(
-            "SKIPPED: no C++ compiler (`c++`) found; the CUDA kernels are not compiled as C++"
-        );
+    if !ci::require(
+        have("c++"),
+        "a C++ compiler (`c++`)",
+        "the CUDA kernels are not compiled as C++",
+    ) {
         return;
     }
     write(
@@ -507,6 +549,273 @@ fn cuda_kernels_compile_and_match_the_oracle_as_cpp() {
         &kernel_budget,
     );
     std::fs::remove_dir_all(&dir).ok();
+}
+
+/// Rows per block of the CUDA driver's kernels.
+const CUDA_THREADS: usize = 128;
+
+/// A CUDA-free stand-in for the CUDA runtime calls of [`cuda_gpu_driver`]:
+/// with `-DS2L2_CUDA_SHIM` the driver is plain C++, and each launch runs its
+/// grid serially on the CPU (`scripts/cuda-check.sh shim`).
+const CUDA_SHIM: &str = r#"// CUDA-free stand-in for the CUDA runtime calls of driver.cu (written by
+// codegen/tests/emit.rs): with -DS2L2_CUDA_SHIM, driver.cu is plain C++ and each
+// launch runs its grid serially on the CPU. Checks the host code without a GPU.
+#include <stdlib.h>
+#include <string.h>
+#define __global__
+#define __host__
+#define __device__
+struct s2l2_dim3 { unsigned x; };
+static s2l2_dim3 threadIdx, blockIdx, blockDim;
+typedef int cudaError_t;
+enum { cudaSuccess = 0, cudaErrorMemoryAllocation = 2 };
+enum cudaMemcpyKind { cudaMemcpyHostToDevice, cudaMemcpyDeviceToHost };
+static cudaError_t cudaMalloc(void **p, size_t n) { *p = malloc(n); return *p ? cudaSuccess : cudaErrorMemoryAllocation; }
+static cudaError_t cudaMemcpy(void *d, const void *s, size_t n, cudaMemcpyKind) { memcpy(d, s, n); return cudaSuccess; }
+static cudaError_t cudaFree(void *p) { free(p); return cudaSuccess; }
+static cudaError_t cudaDeviceSynchronize() { return cudaSuccess; }
+static cudaError_t cudaGetLastError() { return cudaSuccess; }
+static const char *cudaGetErrorString(cudaError_t) { return "shim: allocation failed"; }
+#define S2L2_LAUNCH(k, blocks, threads, ...) \
+    do { \
+        blockDim.x = (threads); \
+        for (blockIdx.x = 0; blockIdx.x < (unsigned)(blocks); blockIdx.x++) \
+            for (threadIdx.x = 0; threadIdx.x < (unsigned)(threads); threadIdx.x++) \
+                k(__VA_ARGS__); \
+    } while (0)
+"#;
+
+/// A CUDA driver that runs every kernel, f64 and f32, on the GPU: it reads
+/// [`driver_input`]'s lines, launches one `__global__` function per line id
+/// (one thread per row) and prints one output line per input line, as
+/// [`c_driver`] does on the host, so that [`parse_driver_output`] and
+/// [`assess`] read it.
+fn cuda_gpu_driver(s: &Suite) -> String {
+    let mut kernels = String::new();
+    let mut cases = String::new();
+    let mut n_out = Vec::new();
+    for (i, kp) in s.kps.iter().enumerate() {
+        for (j, p) in [Precision::F64, Precision::F32].into_iter().enumerate() {
+            let id = 2 * i + j;
+            // The host driver's statement, writing to this row's outputs `y`.
+            let call = c_case(kp, Lang::Cuda, p)
+                .replace("put_f64(", "put_f64(y, ")
+                .replace("put_f32(", "put_f32(y, ");
+            writeln!(
+                kernels,
+                "__global__ void run_{id}(const double *xs, double *ys, int n) {{\n\
+                 \x20   int row = (int)(blockIdx.x * blockDim.x + threadIdx.x);\n\
+                 \x20   if (row >= n) return;\n\
+                 \x20   const double *x = xs + (size_t)row * MAX_IN;\n\
+                 \x20   double *y = ys + (size_t)row * MAX_OUT;\n\
+                 \x20   {call}\n}}\n"
+            )
+            .unwrap();
+            writeln!(
+                cases,
+                "        case {id}: S2L2_LAUNCH(run_{id}, blocks, {CUDA_THREADS}, dx, dy, n); break;"
+            )
+            .unwrap();
+            n_out.push(out_len(kp.kernel).to_string());
+        }
+    }
+    let n_ids = n_out.len();
+    let n_out = n_out.join(", ");
+    format!(
+        r#"// Generated by codegen/tests/emit.rs (scripts/cuda-check.sh): every emitted
+// CUDA kernel, f64 (id even) and f32 (id odd), run on the GPU, one thread per row.
+// Input lines `id n x1 ... xn`; one output line per input line, in input order.
+#include <stdio.h>
+#include <stdlib.h>
+#ifdef S2L2_CUDA_SHIM
+#include "cuda_shim.h"
+#else
+#include <cuda_runtime.h>
+#define S2L2_LAUNCH(k, blocks, threads, ...) k<<<(blocks), (threads)>>>(__VA_ARGS__)
+#endif
+#include "s2l2_kernels_f64.cuh"
+#include "s2l2_kernels_f32.cuh"
+
+#define MAX_IN 32
+#define MAX_OUT 50
+#define N_IDS {n_ids}
+
+static const int n_out[N_IDS] = {{{n_out}}};
+
+#define CHECK(call) \
+    do {{ \
+        cudaError_t e_ = (call); \
+        if (e_ != cudaSuccess) {{ \
+            fprintf(stderr, "%s:%d: %s: %s\n", __FILE__, __LINE__, #call, cudaGetErrorString(e_)); \
+            exit(4); \
+        }} \
+    }} while (0)
+
+static __device__ void put_f64(double *y, const double *o, int n) {{
+    for (int i = 0; i < n; i++) y[i] = o[i];
+}}
+
+static __device__ void put_f32(double *y, const float *o, int n) {{
+    for (int i = 0; i < n; i++) y[i] = (double)o[i];
+}}
+
+{kernels}
+static void launch(int id, int n, const double *dx, double *dy) {{
+    int blocks = (n + {CUDA_THREADS} - 1) / {CUDA_THREADS};
+    switch (id) {{
+{cases}        default: exit(3);
+    }}
+}}
+
+int main(int argc, char **argv) {{
+    if (argc != 2) return 2;
+    FILE *f = fopen(argv[1], "r");
+    if (!f) return 2;
+    size_t rows = 0, cap = 1024;
+    int *ids = (int *)malloc(cap * sizeof(int));
+    double *xs = (double *)calloc(cap * MAX_IN, sizeof(double));
+    int id, n;
+    while (fscanf(f, "%d %d", &id, &n) == 2) {{
+        if (n > MAX_IN || id < 0 || id >= N_IDS) return 2;
+        if (rows == cap) {{
+            cap *= 2;
+            ids = (int *)realloc(ids, cap * sizeof(int));
+            xs = (double *)realloc(xs, cap * MAX_IN * sizeof(double));
+        }}
+        ids[rows] = id;
+        for (int i = 0; i < n; i++)
+            if (fscanf(f, "%lf", &xs[rows * MAX_IN + i]) != 1) return 2;
+        rows++;
+    }}
+    fclose(f);
+    double *ys = (double *)calloc(rows * MAX_OUT + 1, sizeof(double));
+    double *hx = (double *)calloc(rows * MAX_IN + 1, sizeof(double));
+    double *hy = (double *)calloc(rows * MAX_OUT + 1, sizeof(double));
+    size_t *where = (size_t *)malloc((rows + 1) * sizeof(size_t));
+    for (int k = 0; k < N_IDS; k++) {{
+        int m = 0;
+        for (size_t r = 0; r < rows; r++)
+            if (ids[r] == k) {{
+                for (int i = 0; i < MAX_IN; i++) hx[(size_t)m * MAX_IN + i] = xs[r * MAX_IN + i];
+                where[m++] = r;
+            }}
+        if (m == 0) continue;
+        double *dx, *dy;
+        CHECK(cudaMalloc((void **)&dx, (size_t)m * MAX_IN * sizeof(double)));
+        CHECK(cudaMalloc((void **)&dy, (size_t)m * MAX_OUT * sizeof(double)));
+        CHECK(cudaMemcpy(dx, hx, (size_t)m * MAX_IN * sizeof(double), cudaMemcpyHostToDevice));
+        launch(k, m, dx, dy);
+        CHECK(cudaGetLastError());
+        CHECK(cudaDeviceSynchronize());
+        CHECK(cudaMemcpy(hy, dy, (size_t)m * MAX_OUT * sizeof(double), cudaMemcpyDeviceToHost));
+        CHECK(cudaFree(dx));
+        CHECK(cudaFree(dy));
+        for (int j = 0; j < m; j++)
+            for (int i = 0; i < MAX_OUT; i++) ys[where[j] * MAX_OUT + i] = hy[(size_t)j * MAX_OUT + i];
+    }}
+    for (size_t r = 0; r < rows; r++) {{
+        const double *y = ys + r * MAX_OUT;
+        for (int i = 0; i < n_out[ids[r]]; i++) {{
+            if (ids[r] % 2) printf("%s%.9g", i ? " " : "", (double)(float)y[i]);
+            else printf("%s%.17g", i ? " " : "", y[i]);
+        }}
+        printf("\n");
+    }}
+    return 0;
+}}
+"#
+    )
+}
+
+/// The GPU driver of `scripts/cuda-check.sh` compiled as C++ with the CUDA shim
+/// (each launch run serially on the CPU): bit for bit the interpreter, so that
+/// its launches, row indexing and output order are those of the host driver.
+#[test]
+fn cuda_gpu_driver_runs_as_cpp_with_the_shim() {
+    if !ci::require(
+        have("c++"),
+        "a C++ compiler (`c++`)",
+        "the CUDA GPU driver is not checked",
+    ) {
+        return;
+    }
+    let s = suite();
+    let dir = tmp("cuda-shim");
+    for p in [Precision::F64, Precision::F32] {
+        write(
+            &dir.join(format!("s2l2_kernels_{}.cuh", p.name())),
+            &all(Lang::Cuda, p),
+        );
+    }
+    write(&dir.join("driver.cu"), &cuda_gpu_driver(s));
+    write(&dir.join("cuda_shim.h"), CUDA_SHIM);
+    write(&dir.join("input.txt"), &driver_input(s));
+    // The flags of `scripts/cuda-check.sh shim`.
+    run(Command::new("c++")
+        .args(["-std=c++14", "-Wall", "-Werror", "-O1", "-DS2L2_CUDA_SHIM"])
+        .args(["-x", "c++", "-o"])
+        .arg(dir.join("driver_shim"))
+        .arg(dir.join("driver.cu")));
+    let out = run(Command::new(dir.join("driver_shim")).arg(dir.join("input.txt")));
+    assess(
+        "CUDA GPU driver (as C++, CPU shim)",
+        s,
+        &parse_driver_output(s, &out),
+        true,
+        &kernel_budget,
+    );
+    std::fs::remove_dir_all(&dir).ok();
+}
+
+/// `scripts/cuda-check.sh` (ignored here: it needs `S2L2_CUDA_DIR` and
+/// `S2L2_CUDA_STEP`): `prepare` writes the CUDA headers (f64, f32), the GPU
+/// driver, the CUDA shim and the driver input to the directory; `assess` reads
+/// the driver's `output.txt` there (written on the GPU by the script) and
+/// checks it with [`assess`] (f64 vs the oracle, f32 vs the driver's f64 at the
+/// f32-rounded input, both ≤ 4 ulps; not bit for bit the interpreter: nvcc
+/// contracts `a * b + c` into FMA by default).
+#[test]
+#[ignore = "run by scripts/cuda-check.sh"]
+fn cuda_kernels_on_an_nvidia_gpu() {
+    let (Some(dir), Ok(step)) = (
+        std::env::var_os("S2L2_CUDA_DIR"),
+        std::env::var("S2L2_CUDA_STEP"),
+    ) else {
+        println!(
+            "not run: S2L2_CUDA_DIR and S2L2_CUDA_STEP unset (scripts/cuda-check.sh sets them)"
+        );
+        return;
+    };
+    let dir = PathBuf::from(dir);
+    let s = suite();
+    match step.as_str() {
+        "prepare" => {
+            std::fs::create_dir_all(&dir).unwrap();
+            for p in [Precision::F64, Precision::F32] {
+                write(
+                    &dir.join(format!("s2l2_kernels_{}.cuh", p.name())),
+                    &all(Lang::Cuda, p),
+                );
+            }
+            write(&dir.join("driver.cu"), &cuda_gpu_driver(s));
+            write(&dir.join("cuda_shim.h"), CUDA_SHIM);
+            write(&dir.join("input.txt"), &driver_input(s));
+            println!("prepared {}", dir.display());
+        }
+        "assess" => {
+            let out = std::fs::read_to_string(dir.join("output.txt"))
+                .unwrap_or_else(|e| panic!("{}/output.txt: {e}", dir.display()));
+            let lang = std::env::var("S2L2_CUDA_LABEL").unwrap_or_else(|_| "CUDA".into());
+            assess(
+                &lang,
+                s,
+                &parse_driver_output(s, &out),
+                false,
+                &kernel_budget,
+            );
+        }
+        _ => panic!("S2L2_CUDA_STEP is {step}: prepare or assess"),
+    }
 }
 
 /// The Rust arguments of a kernel call on `x: &[f64]` (cast to `t`).
@@ -639,12 +948,11 @@ fn have_numpy() -> bool {
 
 #[test]
 fn numpy_kernels_match_the_oracle() {
-    if !have_numpy() {
-        assert!(
-            std::env::var_os("CI").is_none(),
-            "numpy is missing under CI: .ci/run installs it (python3 -m pip install numpy)"
-        );
-        println!("SKIPPED: python3 with numpy not found; the NumPy kernels are not run (pip install numpy)");
+    if !ci::require(
+        have_numpy(),
+        "python3 with numpy",
+        "the NumPy kernels are not run (python3 -m pip install numpy)",
+    ) {
         return;
     }
     let s = suite();
@@ -882,9 +1190,9 @@ fn statements(src: &str, prefix: &str) -> Vec<String> {
         .collect()
 }
 
-/// GLSL and WGSL cannot be run here: their statements must be those of the C
-/// f32 kernels (run above), one for one, up to the declaration keyword and the
-/// `f` suffix; inputs index `vec4`/`vec3`/`mat3` exactly as C indexes `q[4]`,
+/// GLSL and WGSL statements must be those of the C f32 kernels (run above), one
+/// for one, up to the declaration keyword and the `f` suffix (they also run, on
+/// a Vulkan device, in `tests/gpu.rs`); inputs index `vec4`/`vec3`/`mat3` exactly as C indexes `q[4]`,
 /// `w[3]` and `cols[3][3]` (a `mat3` is column-major: `cols[c][r] = F_rc`).
 #[test]
 fn shading_language_statements_are_the_tested_c_statements() {
