@@ -9,20 +9,30 @@
 //!   --precision f64` at the same rounded inputs, in f32 ulps of the scale ≤
 //!   `BUDGET_F32` (as `tests/oracle.rs`: input rounding, ~10⁸ rad for a 1e15 rad
 //!   angle, is not kernel error; a non-finite f64 value must be matched).
+//! - Direction forms follow `tests/oracle.rs`'s rules, shared in
+//!   `s2l2_codegen::accuracy`: f64 errors count beyond `off_unit_allowance` (the
+//!   oracle is the field at ω/|ω|, eval takes ω as given), and the kernels' listed
+//!   limits (`exemption`, `f32_underflow_allowed`) are not measured.
 //! - Each ₂Y₂ₘ file also gives encode and decode in its form, as in
 //!   `tests/oracle.rs`: encode of `STOKES` against Eq. 8 of the oracle's ₂Y₂ₘ,
 //!   decode of that S2L2 vector against `STOKES`.
 //!
-//! The directory is walked: a `.csv` file that is neither a kernel oracle nor a
-//! listed peer file fails the test, so that a new data file is run or flagged.
+//! The directory is walked: a `.csv` file that is neither an entry of the kernel
+//! table (`s2l2::table::Entry`, run as `eval KERNEL --form FORM`) nor a peer file
+//! fails the test, so that a new data file is run or flagged; every entry must
+//! have its file.
 
 mod common;
 
 use std::path::{Path, PathBuf};
 
+use s2l2::table::Entry;
 use s2l2_codegen::accuracy::{
-    encode_from_oracle, load, max_err, worst, BUDGET_F32, BUDGET_F64, STOKES,
+    self, encode_from_oracle, err, load, max_err, off_unit_allowance, worst, BUDGET_F32,
+    BUDGET_F64, STOKES,
 };
+use s2l2_codegen::derive::Form;
+use s2l2_codegen::kernels::Kernel as CodegenKernel;
 
 /// Files of `tests/data` that are not oracles of one kernel: the peer comparisons
 /// (Mitsuba 3, `spherical`) of `tests/conventions.rs`, `tests/mueller.rs`,
@@ -30,9 +40,9 @@ use s2l2_codegen::accuracy::{
 const NOT_KERNEL_ORACLES: &str = "peer_";
 
 /// The spelling of a table name (`wigner_d2`, `theta_phi`) on `s2l2 eval`'s
-/// command line today: kebab-case (`wigner-d2`, `theta-phi`).
+/// command line: the same (snake_case; kebab-case is an alias).
 fn cli_name(table_name: &str) -> String {
-    table_name.replace('_', "-")
+    table_name.to_string()
 }
 
 /// A kernel as `s2l2 eval` names it, with its output length and scale.
@@ -93,102 +103,46 @@ impl Kernel {
     }
 }
 
-/// The rotation forms (frame columns as inputs) and their column counts.
-const ROTATION_FORMS: [(&str, usize); 4] = [
-    ("theta_phi", 2),
-    ("euler", 3),
-    ("quaternion", 4),
-    ("matrix", 9),
-];
-
-/// The direction forms of the kernel table (x, y, z as inputs, then the up vector
-/// ux, uy, uz for `perspective`) and the frame fields of `--field` that evaluate
-/// them: the upper hemisphere's kernel is both the geodesic and Duff's field there.
-const TABLE_DIRECTION_FORMS: [(&str, &[&str]); 6] = [
-    ("upper", &["geodesic", "duff"]),
-    ("geodesic_lower", &["geodesic"]),
-    ("duff_lower", &["duff"]),
-    ("theta_phi_field", &["theta_phi"]),
-    ("phi_theta_field", &["phi_theta"]),
-    ("perspective", &["perspective"]),
-];
-
-/// The frame fields of `--field` (`frame_<field>`, and `encode_<field>`,
-/// `decode_<field>` where the name is not a rotation form).
-const FIELDS: [&str; 6] = [
-    "theta_phi",
-    "phi_theta",
-    "geodesic",
-    "duff",
-    "perspective",
-    "cubemap",
-];
-
 /// One way to run a data file's rows through `s2l2 eval`.
 #[derive(Clone, Debug, PartialEq)]
 struct Invocation {
     kernel: Kernel,
-    /// The arguments after `eval` and before `--precision` (and `--up`).
+    /// The table's entry (`s2l2::table::Entry`) that eval evaluates.
+    entry: Entry,
+    /// The arguments after `eval` and before `--precision`.
     args: Vec<String>,
-    /// Input columns of a row of this kernel (frame columns, then the Stokes or
-    /// S2L2 vector).
+    /// Input columns of a row (frame columns, then the second input).
     inputs: usize,
-    /// Whether the last three input columns are the up vector of `perspective`,
-    /// passed as `--up X,Y,Z` (rows grouped by it) rather than as columns.
-    up_columns: bool,
 }
 
-/// How to run `tests/data/<stem>.csv`, or why it cannot be run.
+/// How to run `tests/data/<stem>.csv`: the table's entry of that name, as
+/// `eval KERNEL --form FORM`; an error for any other name.
 fn invocations(stem: &str) -> Result<Vec<Invocation>, String> {
+    let entry = *Entry::ALL
+        .iter()
+        .find(|e| e.name() == stem)
+        .ok_or_else(|| format!("{stem}: not an entry of the kernel table (s2l2::table::Entry)"))?;
     let kernel = Kernel::ALL
         .into_iter()
-        .filter(|k| stem.starts_with(&format!("{}_", k.name())))
-        .max_by_key(|k| k.name().len())
-        .ok_or_else(|| format!("{stem}: no kernel of s2l2 eval starts the name"))?;
-    let form = &stem[kernel.name().len() + 1..];
-    let extra = kernel.extra_inputs();
-    let eval = |args: &[&str], inputs: usize, up_columns| Invocation {
+        .find(|k| k.name() == entry.kernel())
+        .ok_or_else(|| format!("{stem}: unknown kernel {}", entry.kernel()))?;
+    Ok(vec![Invocation {
         kernel,
-        args: std::iter::once(&kernel.name())
-            .chain(args)
-            .map(|a| cli_name(a))
-            .collect(),
-        inputs: inputs + extra,
-        up_columns,
-    };
-    let rotation = ROTATION_FORMS.iter().find(|(f, _)| *f == form);
-    let fields: Option<&[&str]> = TABLE_DIRECTION_FORMS
-        .iter()
-        .find(|(f, _)| *f == form)
-        .map(|(_, fields)| *fields)
-        .or_else(|| {
-            FIELDS
-                .iter()
-                .find(|f| **f == form)
-                .map(std::slice::from_ref)
-        });
-    let per_field = |fields: &[&str], form_args: &[&str]| {
-        fields
-            .iter()
-            .map(|field| {
-                let up = *field == "perspective";
-                let args = [form_args, &["--field", field]].concat();
-                eval(&args, if up { 6 } else { 3 }, up)
-            })
-            .collect()
-    };
-    match (kernel, rotation, fields) {
-        (Kernel::Frame, _, Some(fields)) => Ok(per_field(fields, &[])),
-        (Kernel::Frame, ..) => Err(format!("{stem}: frame takes a frame field, not {form:?}")),
-        (_, Some(&(form, n)), _) => Ok(vec![eval(&["--form", form], n, false)]),
-        (Kernel::Encode | Kernel::Decode, None, Some(fields)) => {
-            Ok(per_field(fields, &["--form", "direction"]))
-        }
-        _ => Err(format!(
-            "{stem}: s2l2 eval has no form {form:?} for {}",
-            kernel.name()
-        )),
-    }
+        entry,
+        args: [entry.kernel(), "--form", entry.form()]
+            .map(cli_name)
+            .to_vec(),
+        inputs: entry.frame_len() + entry.second_len(),
+    }])
+}
+
+/// The generator's kernel and form of an entry (for the shared exemptions and the
+/// off-unit allowance of `s2l2_codegen::accuracy`).
+fn codegen_of(e: Entry) -> (CodegenKernel, Form) {
+    (
+        CodegenKernel::parse(e.kernel()).expect("a table kernel"),
+        Form::parse(e.form()).expect("a table form"),
+    )
 }
 
 fn data_dir() -> PathBuf {
@@ -309,11 +263,10 @@ struct Outputs {
     f64_at_f32: String,
 }
 
-/// Runs the cases (of one `--up` group) through eval in f64, in f32 at the
-/// f32-rounded inputs, and in f64 at those rounded inputs.
-fn run(inv: &Invocation, args: &[String], cases: &[&Case]) -> Outputs {
-    let n = inv.inputs - if inv.up_columns { 3 } else { 0 };
-    let x64: Vec<Vec<f64>> = cases.iter().map(|c| c.input[..n].to_vec()).collect();
+/// Runs the cases through eval in f64, in f32 at the f32-rounded inputs, and in
+/// f64 at those rounded inputs.
+fn run(args: &[String], cases: &[&Case]) -> Outputs {
+    let x64: Vec<Vec<f64>> = cases.iter().map(|c| c.input.clone()).collect();
     let x32: Vec<Vec<f32>> = x64
         .iter()
         .map(|r| r.iter().map(|&x| x as f32).collect())
@@ -330,8 +283,14 @@ fn run(inv: &Invocation, args: &[String], cases: &[&Case]) -> Outputs {
 }
 
 /// The `(f64, f32)` errors of eval's output rows (ulps of the output scale, see
-/// the module docs); `Err` when an output is not a row of `kernel`.
-fn errors(kernel: Kernel, cases: &[&Case], o: &Outputs) -> Result<Vec<(f64, f64)>, String> {
+/// the module docs), with `tests/oracle.rs`'s rules from `s2l2_codegen::accuracy`:
+/// for a direction form, f64 errors beyond `off_unit_allowance(|ω|² − 1)` (the
+/// oracle is the field at ω/|ω|, eval takes ω as given); rows of the kernels'
+/// listed limits (`exemption`, and f32 underflow where `f32_underflow_allowed`)
+/// score 0 in that precision. `Err` when an output is not a row of the entry.
+fn errors(inv: &Invocation, cases: &[&Case], o: &Outputs) -> Result<Vec<(f64, f64)>, String> {
+    let kernel = inv.kernel;
+    let (k, f) = codegen_of(inv.entry);
     let (rows, n) = (cases.len(), kernel.outputs());
     let f64 = parse_output(&o.f64, rows, n, false)?;
     let f32 = parse_output(&o.f32, rows, n, true)?;
@@ -340,14 +299,39 @@ fn errors(kernel: Kernel, cases: &[&Case], o: &Outputs) -> Result<Vec<(f64, f64)
         f64::EPSILON * kernel.scale(),
         f64::from(f32::EPSILON) * kernel.scale(),
     );
+    let finite = |v: &[f64]| v.iter().all(|x| x.is_finite());
     Ok(cases
         .iter()
         .enumerate()
         .map(|(i, c)| {
-            (
-                max_err(&f64[i], &c.oracle, u64),
-                max_err(&f32[i], &f64_at_f32[i], u32),
-            )
+            let (x, oracle) = (&c.input, &c.oracle);
+            let eta = if accuracy::is_direction(f) {
+                accuracy::unit_defect(x)
+            } else {
+                0.0
+            };
+            let allow = off_unit_allowance(eta);
+            let e64 = if accuracy::exemption(k, f, x, f64::MIN_POSITIVE, oracle).is_some() {
+                0.0
+            } else {
+                f64[i]
+                    .iter()
+                    .zip(oracle)
+                    .map(|(&g, &r)| (err(g, r, 1.0) - allow).max(0.0) / u64)
+                    .fold(0.0, worst)
+            };
+            let x32: Vec<f64> = x.iter().map(|&v| f64::from(v as f32)).collect();
+            let min32 = f64::from(f32::MIN_POSITIVE);
+            let e32 = if accuracy::exemption(k, f, &x32, min32, oracle).is_some()
+                || (!finite(&f32[i])
+                    && finite(&f64_at_f32[i])
+                    && accuracy::f32_underflow_allowed(f))
+            {
+                0.0
+            } else {
+                max_err(&f32[i], &f64_at_f32[i], u32)
+            };
+            (e64, e32)
         })
         .collect())
 }
@@ -459,30 +443,13 @@ fn measure_file(path: &Path) -> Vec<Measured> {
                 "{stem}: outputs per row"
             );
         }
-        // Rows grouped by the up vector when it is a column (`--up`), else one group.
-        let mut groups: Vec<(Vec<String>, Vec<&Case>)> = Vec::new();
-        for c in &cases {
-            let mut args = inv.args.clone();
-            if inv.up_columns {
-                let up: Vec<String> = c.input[inv.inputs - 3..inv.inputs]
-                    .iter()
-                    .map(|x| format!("{x:?}"))
-                    .collect();
-                args.extend(["--up".to_string(), up.join(",")]);
-            }
-            match groups.iter_mut().find(|(a, _)| *a == args) {
-                Some((_, g)) => g.push(c),
-                None => groups.push((args, vec![c])),
-            }
-        }
+        let group: Vec<&Case> = cases.iter().collect();
         let mut classes = std::collections::BTreeMap::<String, (f64, f64)>::new();
-        for (args, group) in &groups {
-            let g = errors(inv.kernel, group, &run(inv, args, group))
-                .unwrap_or_else(|m| panic!("s2l2 eval {}: {m}", args.join(" ")));
-            for (c, e) in group.iter().zip(g) {
-                let w = classes.entry(c.class.clone()).or_insert((0.0, 0.0));
-                *w = worst_of([*w, e]);
-            }
+        let g = errors(inv, &group, &run(&inv.args, &group))
+            .unwrap_or_else(|m| panic!("s2l2 eval {}: {m}", inv.args.join(" ")));
+        for (c, e) in group.iter().zip(g) {
+            let w = classes.entry(c.class.clone()).or_insert((0.0, 0.0));
+            *w = worst_of([*w, e]);
         }
         out.push(Measured {
             what: format!("{stem}.csv: eval {}", inv.args.join(" ")),
@@ -527,6 +494,14 @@ fn eval_matches_the_oracle_files_in_f64_and_f32() {
     ] {
         assert!(stems.contains(&stem), "tests/data/{stem}.csv is missing");
     }
+    // Every entry of the kernel table has its oracle file.
+    for e in Entry::ALL {
+        assert!(
+            stems.contains(&e.name()),
+            "tests/data/{}.csv is missing",
+            e.name()
+        );
+    }
     // Unknown files fail here, before any is run.
     for stem in &stems {
         invocations(stem).unwrap_or_else(|e| panic!("tests/data/{stem}.csv: {e}"));
@@ -562,9 +537,8 @@ fn the_check_fails_on_one_corrupted_output() {
     let inv = &invocations(stem).unwrap()[0];
     let cases = cases_of(stem, inv, Kernel::WignerD2);
     let cases: Vec<&Case> = cases.iter().collect();
-    let clean = run(inv, &inv.args, &cases);
-    let within =
-        |o: &Outputs| errors(inv.kernel, &cases, o).is_ok_and(|e| within_budget(worst_of(e)));
+    let clean = run(&inv.args, &cases);
+    let within = |o: &Outputs| errors(inv, &cases, o).is_ok_and(|e| within_budget(worst_of(e)));
     assert!(within(&clean));
     // The 8th number of row 4 becomes `f(number)` (`None`: removed).
     let corrupt = |text: &str, f: &dyn Fn(&str) -> Option<String>| {
@@ -638,58 +612,34 @@ fn file_names_map_to_eval_arguments() {
         invocations(stem)
             .unwrap()
             .into_iter()
-            .map(|i| {
-                format!(
-                    "{} ({} inputs{})",
-                    i.args.join(" "),
-                    i.inputs,
-                    if i.up_columns { ", up" } else { "" }
-                )
-            })
+            .map(|i| format!("{} ({} inputs)", i.args.join(" "), i.inputs))
             .collect()
     };
-    assert_eq!(args("sh2_theta_phi"), ["sh2 --form theta-phi (2 inputs)"]);
+    assert_eq!(args("sh2_theta_phi"), ["sh2 --form theta_phi (2 inputs)"]);
     assert_eq!(
         args("wigner_d2_matrix"),
-        ["wigner-d2 --form matrix (9 inputs)"]
+        ["wigner_d2 --form matrix (9 inputs)"]
     );
     assert_eq!(
         args("encode_quaternion"),
         ["encode --form quaternion (8 inputs)"]
     );
     assert_eq!(args("decode_euler"), ["decode --form euler (15 inputs)"]);
-    assert_eq!(
-        args("encode_upper"),
-        [
-            "encode --form direction --field geodesic (7 inputs)",
-            "encode --form direction --field duff (7 inputs)"
-        ]
-    );
-    assert_eq!(
-        args("decode_perspective"),
-        ["decode --form direction --field perspective (18 inputs, up)"]
-    );
-    assert_eq!(args("frame_duff_lower"), ["frame --field duff (3 inputs)"]);
-    assert_eq!(args("frame_cubemap"), ["frame --field cubemap (3 inputs)"]);
-    assert_eq!(
-        args("decode_geodesic"),
-        ["decode --form direction --field geodesic (15 inputs)"]
-    );
-    assert_eq!(
-        args("frame_theta_phi"),
-        ["frame --field theta-phi (3 inputs)"]
-    );
+    assert_eq!(args("encode_upper"), ["encode --form upper (7 inputs)"]);
     assert_eq!(
         args("frame_perspective"),
-        ["frame --field perspective (6 inputs, up)"]
+        ["frame --form perspective (6 inputs)"]
     );
+    for e in Entry::ALL {
+        let inv = &invocations(e.name()).unwrap()[0];
+        assert_eq!(inv.entry, *e);
+        assert_eq!(inv.kernel.outputs(), e.output_len(), "{e:?}");
+    }
     for bad in [
         "sh2_direction",
-        "sh2_duff",
-        "wigner_d2_theta_phi_field",
+        "wigner_d2_theta_phi",
         "frame_euler",
         "foo_euler",
-        "encode_spherical",
         "sincos",
     ] {
         assert!(invocations(bad).is_err(), "{bad}");
