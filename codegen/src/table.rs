@@ -170,15 +170,9 @@ impl Entry {
         v
     }
 
-    /// The result's layout.
+    /// The result's layout ([`Kernel::output`]).
     pub fn output(self) -> Shape {
-        match self.kernel {
-            Kernel::Sh2 => Shape::Complex5,
-            Kernel::WignerD2 => Shape::Complex5x5,
-            Kernel::Encode => Shape::Array(12),
-            Kernel::Decode => Shape::Array(4),
-            Kernel::Frame => Shape::Columns,
-        }
+        self.kernel.output()
     }
 
     /// Scalars of the frame parameters.
@@ -223,6 +217,19 @@ impl Entry {
             _ => "of",
         };
         format!("{what} {join} {frame}.")
+    }
+}
+
+impl Kernel {
+    /// The layout of the kernel's result, the same in every form.
+    pub fn output(self) -> Shape {
+        match self {
+            Kernel::Sh2 => Shape::Complex5,
+            Kernel::WignerD2 => Shape::Complex5x5,
+            Kernel::Encode => Shape::Array(12),
+            Kernel::Decode => Shape::Array(4),
+            Kernel::Frame => Shape::Columns,
+        }
     }
 }
 

@@ -308,16 +308,6 @@ fn all(lang: Lang, p: Precision) -> String {
     emit::emit(lang, &all_kernels(), p).unwrap_or_else(|e| panic!("{e}"))
 }
 
-fn out_len(k: Kernel) -> usize {
-    match k {
-        Kernel::Sh2 => 10,
-        Kernel::WignerD2 => 50,
-        Kernel::Encode => 12,
-        Kernel::Decode => 4,
-        Kernel::Frame => 9,
-    }
-}
-
 /// The C (or C++) statement of one `case` of the driver.
 fn c_case(kp: &KernelProgram, lang: Lang, p: Precision) -> String {
     let t = if p == Precision::F64 {
@@ -382,7 +372,7 @@ fn c_case(kp: &KernelProgram, lang: Lang, p: Precision) -> String {
         lang.fn_name(kp, p),
         args.join(", "),
         p.name(),
-        out_len(kp.kernel)
+        kp.kernel.output().len()
     )
 }
 
@@ -616,7 +606,7 @@ fn cuda_gpu_driver(s: &Suite) -> String {
                 "        case {id}: S2L2_LAUNCH(run_{id}, blocks, {CUDA_THREADS}, dx, dy, n); break;"
             )
             .unwrap();
-            n_out.push(out_len(kp.kernel).to_string());
+            n_out.push(kp.kernel.output().len().to_string());
         }
     }
     let n_ids = n_out.len();

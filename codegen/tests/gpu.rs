@@ -57,16 +57,10 @@ fn round32(x: &[f64]) -> Vec<f64> {
     x.iter().map(|&x| x as f32 as f64).collect()
 }
 
-/// Number of flat outputs and the index expression `[i][j]…` of flat output `k`
-/// (row-major in C's output shape; a `mat3`'s `f[c][r]` is C's `f[c][r]`).
+/// The index expression `[i][j]…` of flat output `i` (row-major in the table's output
+/// shape, [`Kernel::output`]; a `mat3`'s `f[c][r]` is C's `f[c][r]`).
 fn output_index(k: Kernel, i: usize) -> String {
-    let shape: &[usize] = match k {
-        Kernel::Sh2 => &[5, 2],
-        Kernel::WignerD2 => &[5, 5, 2],
-        Kernel::Encode => &[12],
-        Kernel::Decode => &[4],
-        Kernel::Frame => &[3, 3],
-    };
+    let shape = k.output().dims();
     let mut idx = Vec::new();
     let mut r = i;
     for d in shape.iter().rev() {
@@ -74,16 +68,6 @@ fn output_index(k: Kernel, i: usize) -> String {
         r /= d;
     }
     idx.iter().rev().map(|j| format!("[{j}]")).collect()
-}
-
-fn out_len(k: Kernel) -> usize {
-    match k {
-        Kernel::Sh2 => 10,
-        Kernel::WignerD2 => 50,
-        Kernel::Encode => 12,
-        Kernel::Decode => 4,
-        Kernel::Frame => 9,
-    }
 }
 
 /// The shading language's spelling of the argument types.
@@ -147,7 +131,7 @@ fn kernel_source(lang: Lang, kp: &KernelProgram) -> String {
 
 /// A WGSL compute shader running kernel `kp` on `n` cases of `n_in` inputs.
 fn wgsl_shader(kp: &KernelProgram, kernel: &str, n: usize, n_in: usize) -> String {
-    let no = out_len(kp.kernel);
+    let no = kp.kernel.output().len();
     let mut body = format!(
         "    let v = {}({});\n",
         Lang::Wgsl.fn_name(kp, Precision::F32),
@@ -177,7 +161,7 @@ fn wgsl_shader(kp: &KernelProgram, kernel: &str, n: usize, n_in: usize) -> Strin
 
 /// A GLSL 4.50 compute shader running kernel `kp` on `n` cases of `n_in` inputs.
 fn glsl_shader(kp: &KernelProgram, kernel: &str, n: usize, n_in: usize) -> String {
-    let no = out_len(kp.kernel);
+    let no = kp.kernel.output().len();
     let decl = match kp.kernel {
         Kernel::Sh2 => "vec2 v[5]",
         Kernel::WignerD2 => "vec2 v[5][5]",
@@ -458,7 +442,7 @@ fn run_language(gpu: &Gpu, lang: Lang, suite: &[(&KernelProgram, Vec<Case>)]) ->
             }
             _ => unreachable!("not a shading language"),
         };
-        let no = out_len(kp.kernel);
+        let no = kp.kernel.output().len();
         let flat = dispatch(gpu, source, &input, n, no)
             .unwrap_or_else(|e| panic!("{} {}: {e}\n{shader}", lang.name(), kp.fn_name()));
         let rows: Vec<Vec<f64>> = flat
