@@ -106,6 +106,7 @@ pub fn readme(
                 Lang::Glsl => "glsl",
                 Lang::Wgsl => "wgsl",
                 Lang::Numpy => "python",
+                Lang::Gappa => "gappa",
             }),
         );
         m.insert(

@@ -1,4 +1,5 @@
-//! Multi-language kernel emission: Rust, C99, CUDA, GLSL 450, WGSL and NumPy.
+//! Multi-language kernel emission: Rust, C99, CUDA, GLSL 450, WGSL and NumPy, and
+//! Gappa scripts that certify each kernel's rounding-error bound ([`gappa`]).
 //!
 //! Every language has one expression printer here (a submodule: each node of a
 //! kernel's straight-line [`Program`](crate::ir::Program) becomes one statement)
@@ -13,6 +14,7 @@
 //! intended bits, whatever its rounding of inexact literals.
 
 mod c;
+pub mod gappa;
 mod glsl;
 mod numpy;
 mod rust;
@@ -43,20 +45,23 @@ pub enum Lang {
     Wgsl,
     /// A NumPy module of vectorized functions.
     Numpy,
+    /// A Gappa script certifying the rounding-error bound of each kernel ([`gappa`]).
+    Gappa,
 }
 
 impl Lang {
     /// Every language.
-    pub const ALL: [Lang; 6] = [
+    pub const ALL: [Lang; 7] = [
         Lang::Rust,
         Lang::C,
         Lang::Cuda,
         Lang::Glsl,
         Lang::Wgsl,
         Lang::Numpy,
+        Lang::Gappa,
     ];
 
-    /// Option/CLI name: `rust`, `c`, `cuda`, `glsl`, `wgsl`, `numpy`.
+    /// Option/CLI name: `rust`, `c`, `cuda`, `glsl`, `wgsl`, `numpy`, `gappa`.
     pub fn name(self) -> &'static str {
         match self {
             Lang::Rust => "rust",
@@ -65,6 +70,7 @@ impl Lang {
             Lang::Glsl => "glsl",
             Lang::Wgsl => "wgsl",
             Lang::Numpy => "numpy",
+            Lang::Gappa => "gappa",
         }
     }
 
@@ -82,6 +88,7 @@ impl Lang {
             Lang::Glsl => "glsl",
             Lang::Wgsl => "wgsl",
             Lang::Numpy => "py",
+            Lang::Gappa => "g",
         }
     }
 
@@ -95,7 +102,7 @@ impl Lang {
     /// precisions can be included together), `s2l2_sh2_quaternion` (GLSL, WGSL).
     pub fn fn_name(self, kp: &KernelProgram, p: Precision) -> String {
         match self {
-            Lang::Rust | Lang::Numpy => kp.fn_name(),
+            Lang::Rust | Lang::Numpy | Lang::Gappa => kp.fn_name(),
             Lang::C | Lang::Cuda => format!("s2l2_{}_{}", kp.fn_name(), p.name()),
             Lang::Glsl | Lang::Wgsl => format!("s2l2_{}", kp.fn_name()),
         }
@@ -187,6 +194,22 @@ pub fn emit(
         return Err("s2l2 emit: no kernel requested".into());
     }
     let mut ctx = header_context(v, &kps, lang, precision)?;
+    if lang == Lang::Gappa {
+        let header: Vec<String> = ctx
+            .get("header")
+            .and_then(|h| tera::from_value(h.clone()).ok())
+            .unwrap_or_default();
+        let claims = kps
+            .iter()
+            .map(|kp| {
+                if !gappa::supported(kp.kernel, kp.form) {
+                    return Ok(gappa::Claim::Find);
+                }
+                gappa::committed(kp, precision).map(gappa::Claim::Bounds)
+            })
+            .collect::<Result<Vec<_>, String>>()?;
+        return gappa::script(&header, &kps, precision, &claims);
+    }
     let printed = printed(lang, &kps, precision);
     ctx.insert("kernels", &printed);
     let template = match lang {
@@ -196,6 +219,7 @@ pub fn emit(
         Lang::Glsl => include_str!("../../templates/kernels/glsl.tera"),
         Lang::Wgsl => include_str!("../../templates/kernels/wgsl.tera"),
         Lang::Numpy => include_str!("../../templates/kernels/numpy.tera"),
+        Lang::Gappa => unreachable!("gappa scripts are printed above"),
     };
     render(template, &ctx)
 }
@@ -215,6 +239,7 @@ fn printed(
                 Lang::Glsl => glsl::function(kp),
                 Lang::Wgsl => wgsl::function(kp),
                 Lang::Numpy => numpy::function(kp, precision),
+                Lang::Gappa => unreachable!("gappa scripts have no functions"),
             };
             m.insert("name", lang.fn_name(kp, precision).into());
             m.insert("doc", tera::to_value(doc_lines(kp, lang)).expect("doc"));
@@ -230,6 +255,9 @@ pub fn signatures(
     kernels: &[(Kernel, Vec<Form>)],
     precision: Precision,
 ) -> Result<Vec<String>, String> {
+    if lang == Lang::Gappa {
+        return Err("gappa scripts have no function signatures".into());
+    }
     let v = crate::verified()?;
     let mut kps = Vec::new();
     for (k, forms) in kernels {
@@ -263,6 +291,7 @@ pub fn signatures(
                 Lang::C => format!("void {name}({params});"),
                 Lang::Cuda => format!("__host__ __device__ void {name}({params});"),
                 Lang::Glsl => format!("void {name}({params});"),
+                Lang::Gappa => unreachable!("returned above"),
                 Lang::Wgsl => format!("fn {name}({params}) -> {}", s(m, "ret")),
                 Lang::Numpy => {
                     let tail: Vec<String> = entry(kp)

@@ -1,0 +1,431 @@
+//! The Gappa printer: a kernel as a Gappa script that states, over a stated input
+//! domain, `|y − Y| ≤ B` per output, where `y` is the emitted program with every
+//! `+ − × ÷ √` rounded to nearest-even in the precision (`float<ieee_64,ne>` /
+//! `float<ieee_32,ne>`, no FMA, negation exact, constants as their rounded values
+//! as emitted) and `Y` is the same program in exact arithmetic on the exact
+//! constants (each enclosed in a 36-digit interval: `1/√π` has no Gappa literal).
+//!
+//! Domains ([`domain`]): quaternion components in [−1, 1] with the exact q·q in
+//! [1 − 2⁻¹⁰, 1 + 2⁻¹⁰]; frame-matrix entries, Stokes and S2L2 components in
+//! [−1, 1]; directions in the box [−1, 1]² × [0, 1] (upper) or × [−1, 0] (Duff's
+//! lower branch), a superset of the unit half-sphere. Angle forms (`sin_cos`) and
+//! the fields through a square root or singular in the domain (geodesic lower
+//! branch: south pole) have no script yet ([`supported`]).
+//!
+//! The claimed bounds `B` are the committed `codegen/gappa/bounds.txt`: Gappa's own
+//! best bound (`in ?`) rounded up to a 12-bit mantissa, re-proved by CI.
+
+use super::{live_nodes, Access};
+use crate::derive::Form;
+use crate::exact::decimal;
+use crate::ir::{Const, Node};
+use crate::kernels::{Kernel, KernelProgram};
+use crate::Precision;
+use std::collections::{BTreeMap, BTreeSet};
+
+/// The committed bounds: `kernel form precision output bound` per line (`#` comments).
+pub const BOUNDS: &str = include_str!("../../gappa/bounds.txt");
+
+/// Whether a kernel form has a Gappa script (trig-free, no singular denominator
+/// in its domain).
+pub fn supported(kernel: Kernel, form: Form) -> bool {
+    let _ = kernel;
+    matches!(
+        form,
+        Form::Quaternion | Form::Matrix | Form::Upper | Form::DuffLower
+    )
+}
+
+/// What the script's goal claims about each output's error.
+#[derive(Clone, Debug, PartialEq)]
+pub enum Claim {
+    /// `|y − Y| in ?`: Gappa finds (and prints) its best bound.
+    Find,
+    /// `|y − Y| <= B` with `B` the given Gappa numbers (`3b-54`), one per output.
+    Bounds(Vec<String>),
+}
+
+/// The committed claimed bounds of an entry, one per output, in output order.
+pub fn committed(kp: &KernelProgram, p: Precision) -> Result<Vec<String>, String> {
+    let mut out = Vec::new();
+    for line in BOUNDS.lines() {
+        let line = line.trim();
+        if line.is_empty() || line.starts_with('#') {
+            continue;
+        }
+        let f: Vec<&str> = line.split_whitespace().collect();
+        if f.len() != 5 {
+            return Err(format!("gappa/bounds.txt: bad line {line:?}"));
+        }
+        if f[0] == kp.kernel.name() && f[1] == kp.form.name() && f[2] == p.name() {
+            let i: usize = f[3].parse().map_err(|_| format!("bad index in {line:?}"))?;
+            if i != out.len() {
+                return Err(format!("gappa/bounds.txt: outputs out of order at {line:?}"));
+            }
+            out.push(f[4].to_string());
+        }
+    }
+    if out.len() != kp.program.outputs.len() {
+        return Err(format!(
+            "gappa/bounds.txt has {} bounds for {} {} (expected {}): regenerate with \
+             S2L2_WRITE_GAPPA=1 cargo test --release -p s2l2-codegen --test gappa",
+            out.len(),
+            kp.fn_name(),
+            p.name(),
+            kp.program.outputs.len()
+        ));
+    }
+    Ok(out)
+}
+
+/// The Gappa name of an input: `q0`, `cols1_2`, `theta`.
+fn input_name(a: &Access) -> String {
+    match a {
+        Access::Scalar(n) => n.clone(),
+        Access::Elem(n, i) => format!("{n}{i}"),
+        Access::Elem2(n, i, j) => format!("{n}{i}_{j}"),
+    }
+}
+
+/// A finite `f64` as an exact Gappa number `m b e` (`m · 2^e`).
+pub fn dyadic(x: f64) -> String {
+    if x == 0.0 {
+        return "0".into();
+    }
+    let bits = x.abs().to_bits();
+    let (exp, frac) = ((bits >> 52) as i64, bits & ((1u64 << 52) - 1));
+    let (mut m, mut e) = if exp == 0 {
+        (frac, -1074i64)
+    } else {
+        (frac | (1u64 << 52), exp - 1075)
+    };
+    while m % 2 == 0 {
+        m /= 2;
+        e += 1;
+    }
+    format!("{}{m}b{e}", if x < 0.0 { "-" } else { "" })
+}
+
+/// A rigorous 36-digit enclosure `[lo, hi]` of a constant's exact value: the
+/// literal is truncated (`decimal::literal`), so the value lies within two units of
+/// its last digit.
+fn enclosure(c: &Const) -> (String, String) {
+    let lit = decimal::literal(c.c, c.b, c.inv_sqrt_pi as u32, 36);
+    if lit == "0.0" {
+        return ("0".into(), "0".into());
+    }
+    let (mant, exp) = lit.split_once('e').expect("scientific literal");
+    let exp: i64 = exp.parse().expect("exponent");
+    let neg = mant.starts_with('-');
+    let digits: String = mant.chars().filter(|c| c.is_ascii_digit()).collect();
+    let unit_exp = exp - (digits.len() as i64 - 1);
+    // |value| ∈ [digits − 2, digits + 2] · 10^unit_exp.
+    let n: u128 = digits.parse().expect("digits");
+    let (a, b) = (n - 2, n + 2);
+    let t = |v: u128, s: &str| format!("{s}{v}e{unit_exp}");
+    if neg {
+        (t(b, "-"), t(a, "-"))
+    } else {
+        (t(a, ""), t(b, ""))
+    }
+}
+
+/// The set of inputs `i` such that node `id` is exactly `Σ_i x_i²` (sums of
+/// squares of distinct inputs), if it is.
+fn square_sum(kp: &KernelProgram, id: usize) -> Option<BTreeSet<usize>> {
+    match kp.program.nodes[id] {
+        Node::Mul(a, b) if a == b => match kp.program.nodes[a] {
+            Node::Input(i) => Some([i].into()),
+            _ => None,
+        },
+        Node::Add(a, b) => {
+            let (x, y) = (square_sum(kp, a)?, square_sum(kp, b)?);
+            x.is_disjoint(&y).then(|| x.union(&y).copied().collect())
+        }
+        _ => None,
+    }
+}
+
+/// The domain hypotheses of a kernel (over the inputs and the exact nodes `e…`),
+/// with a one-line description.
+pub(crate) fn domain(kp: &KernelProgram, access: &[Access], prefix: &str) -> (Vec<String>, String) {
+    let mut hyps = Vec::new();
+    let mut what = Vec::new();
+    for a in access {
+        let n = input_name(a);
+        let (lo, hi) = match (kp.form, a) {
+            (Form::Upper, Access::Elem("w", 2)) => ("0", "1"),
+            (Form::DuffLower | Form::GeodesicLower, Access::Elem("w", 2)) => ("-1", "0"),
+            _ => ("-1", "1"),
+        };
+        hyps.push(format!("{prefix}{n} in [{lo}, {hi}]"));
+    }
+    match kp.form {
+        Form::Quaternion => what.push("q0..q3 in [-1, 1], q.q in [1 - 2^-10, 1 + 2^-10]"),
+        Form::Matrix => what.push("frame entries in [-1, 1]"),
+        Form::Upper => what.push("w in [-1, 1]^2 x [0, 1] (contains the upper unit half-sphere)"),
+        Form::DuffLower | Form::GeodesicLower => {
+            what.push("w in [-1, 1]^2 x [-1, 0] (contains the lower unit half-sphere)")
+        }
+        _ => {}
+    }
+    match kp.kernel {
+        Kernel::Encode => what.push("s in [-1, 1]^4"),
+        Kernel::Decode => what.push("r in [-1, 1]^12"),
+        _ => {}
+    }
+    if kp.form == Form::Quaternion {
+        // The program's own exact q·q node carries the norm hypothesis.
+        let q: BTreeSet<usize> = (0..4).collect();
+        let live = kp.program.live();
+        let node = (0..kp.program.nodes.len())
+            .find(|&i| live[i] && square_sum(kp, i).as_ref() == Some(&q))
+            .expect("quaternion kernels compute q.q");
+        hyps.push(format!("{prefix}e{node} in [1023b-10, 1025b-10]"));
+    }
+    (hyps, what.join("; "))
+}
+
+/// The rounded and exact names of the nodes: inputs by name, constants `c…`
+/// (rounded) and `k…` (exact), others `r…` and `e…` (no aliases).
+fn names(kp: &KernelProgram, access: &[Access], prefix: &str) -> (Vec<String>, Vec<String>) {
+    let mut rn = vec![String::new(); kp.program.nodes.len()];
+    let mut en = rn.clone();
+    for (i, n) in live_nodes(kp) {
+        (rn[i], en[i]) = match n {
+            Node::Input(k) => {
+                let x = format!("{prefix}{}", input_name(&access[*k]));
+                (x.clone(), x)
+            }
+            Node::Const(_) => (format!("{prefix}c{i}"), format!("{prefix}k{i}")),
+            _ => (format!("{prefix}r{i}"), format!("{prefix}e{i}")),
+        };
+    }
+    (rn, en)
+}
+
+/// One kernel's definitions, hypotheses and goals (names prefixed by `prefix`).
+fn kernel_parts(
+    kp: &KernelProgram,
+    p: Precision,
+    claim: &Claim,
+    prefix: &str,
+) -> (Vec<String>, Vec<String>, Vec<String>, String) {
+    let access = super::input_access(kp);
+    let (mut hyps, what) = domain(kp, &access, prefix);
+    let mut defs = Vec::new();
+    let mut exact = Vec::new();
+    let live = live_nodes(kp);
+    let (rn, en) = names(kp, &access, prefix);
+    let (r, e) = (|i: usize| rn[i].clone(), |i: usize| en[i].clone());
+    for (i, n) in live {
+        let (rounded, ex) = match *n {
+            Node::Input(_) => continue,
+            Node::Const(ref c) => {
+                let (lo, hi) = enclosure(c);
+                hyps.push(format!("{} in [{lo}, {hi}]", e(i)));
+                defs.push(format!("{} = {};", r(i), dyadic(super::const_value(c, p))));
+                continue;
+            }
+            Node::Add(a, b) => (
+                format!("{} rnd= {} + {};", r(i), r(a), r(b)),
+                format!("{} = {} + {};", e(i), e(a), e(b)),
+            ),
+            Node::Sub(a, b) => (
+                format!("{} rnd= {} - {};", r(i), r(a), r(b)),
+                format!("{} = {} - {};", e(i), e(a), e(b)),
+            ),
+            Node::Mul(a, b) => (
+                format!("{} rnd= {} * {};", r(i), r(a), r(b)),
+                format!("{} = {} * {};", e(i), e(a), e(b)),
+            ),
+            Node::Neg(a) => (
+                format!("{} = -{};", r(i), r(a)),
+                format!("{} = -{};", e(i), e(a)),
+            ),
+            Node::Recip(a) => (
+                format!("{} rnd= 1 / {};", r(i), r(a)),
+                format!("{} = 1 / {};", e(i), e(a)),
+            ),
+            Node::Sqrt(a) => (
+                format!("{} rnd= sqrt({});", r(i), r(a)),
+                format!("{} = sqrt({});", e(i), e(a)),
+            ),
+            Node::SinCos { .. } | Node::Sin(_) | Node::Cos(_) => {
+                unreachable!("{}: no sin_cos model (see supported)", kp.fn_name())
+            }
+        };
+        defs.push(rounded);
+        exact.push(ex);
+    }
+    defs.push(String::new());
+    defs.extend(exact);
+    let goals = kp
+        .program
+        .outputs
+        .iter()
+        .enumerate()
+        .map(|(j, &o)| {
+            let bound = match claim {
+                Claim::Find => "in ?".to_string(),
+                Claim::Bounds(b) => format!("<= {}", b[j]),
+            };
+            format!("|{} - {}| {bound}", r(o), e(o))
+        })
+        .collect();
+    (defs, hyps, goals, what)
+}
+
+/// The Gappa script of the given kernels (one proposition; with several kernels
+/// their names are prefixed `f0_`, `f1_`, …).
+pub fn script(
+    header: &[String],
+    kps: &[&KernelProgram],
+    p: Precision,
+    claims: &[Claim],
+) -> Result<String, String> {
+    for kp in kps {
+        if !supported(kp.kernel, kp.form) {
+            return Err(format!(
+                "s2l2 emit --lang gappa: {} has no Gappa model yet (supported: the quaternion, \
+                 matrix, upper and duff_lower forms)",
+                kp.fn_name()
+            ));
+        }
+    }
+    let fmt = match p {
+        Precision::F64 => "ieee_64",
+        Precision::F32 => "ieee_32",
+    };
+    let mut out = String::new();
+    for l in header {
+        out.push_str(if l.is_empty() { "#" } else { "# " });
+        out.push_str(l);
+        out.push('\n');
+    }
+    out.push_str(&format!(
+        "#\n# Gappa script: r* is the emitted program, every + - * / sqrt rounded to nearest-even in \
+         {} (no FMA,\n# negation exact, constants the emitted rounded values); e* is the same program \
+         in exact arithmetic on\n# the exact constants k* (36-digit enclosures). Check: `gappa FILE` \
+         (exit 0: every claim proved).\n\n@rnd = float<{fmt}, ne>;\n",
+        p.name()
+    ));
+    let (mut hyps, mut goals) = (Vec::new(), Vec::new());
+    for (j, kp) in kps.iter().enumerate() {
+        let prefix = if kps.len() == 1 {
+            String::new()
+        } else {
+            format!("f{j}_")
+        };
+        let (defs, h, g, what) = kernel_parts(kp, p, &claims[j], &prefix);
+        out.push_str(&format!(
+            "\n# {} ({}). Domain: {what}.\n",
+            kp.fn_name(),
+            p.name()
+        ));
+        for d in defs {
+            out.push_str(&d);
+            out.push('\n');
+        }
+        hyps.extend(h);
+        goals.extend(g);
+    }
+    out.push_str("\n{\n  ");
+    out.push_str(&hyps.join("\n  /\\ "));
+    out.push_str("\n  ->\n  ");
+    out.push_str(&goals.join("\n  /\\ "));
+    out.push_str("\n}\n");
+    Ok(out)
+}
+
+/// Parses Gappa's `Results:` lines (`|r1 - e1| in [0, 3b-54 {…}]`) as the goal's
+/// left side (`|r1 - e1|`) and its upper end rounded up to a 12-bit mantissa,
+/// `(text, value)`. Gappa prints a goal shared by several outputs once.
+pub fn parse_found(stdout: &str) -> Result<BTreeMap<String, (String, f64)>, String> {
+    let mut out = BTreeMap::new();
+    for line in stdout.lines() {
+        let line = line.trim();
+        if !line.starts_with('|') {
+            continue;
+        }
+        let (lhs, rest) = line
+            .split_once(" in [")
+            .ok_or_else(|| format!("gappa: unexpected result {line:?}"))?;
+        let inner = rest
+            .split_once(',')
+            .map(|(_, r)| r.trim())
+            .ok_or_else(|| format!("gappa: unexpected result {line:?}"))?;
+        let hi = inner.split([' ', ']']).next().unwrap_or_default();
+        out.insert(lhs.to_string(), round_up(hi)?);
+    }
+    Ok(out)
+}
+
+/// The goal's left side of each output, `|r7 - e7|`, in output order (as
+/// [`script`] prints them for a single kernel).
+pub fn goal_lhs(kp: &KernelProgram) -> Vec<String> {
+    let (rn, en) = names(kp, &super::input_access(kp), "");
+    kp.program
+        .outputs
+        .iter()
+        .map(|&o| format!("|{} - {}|", rn[o], en[o]))
+        .collect()
+}
+
+/// `m b e` (or an integer) rounded up to a 12-bit mantissa.
+fn round_up(text: &str) -> Result<(String, f64), String> {
+    let (m, e) = match text.split_once('b') {
+        Some((m, e)) => (m, e),
+        None => (text, "0"),
+    };
+    let bad = || format!("gappa: unexpected bound {text:?}");
+    let mut m: u128 = m.parse().map_err(|_| bad())?;
+    let mut e: i64 = e.parse().map_err(|_| bad())?;
+    if m == 0 {
+        return Ok(("0".into(), 0.0));
+    }
+    while m >= 1 << 12 {
+        m = m.div_ceil(2);
+        e += 1;
+    }
+    while m % 2 == 0 {
+        m /= 2;
+        e += 1;
+    }
+    Ok((format!("{m}b{e}"), m as f64 * 2f64.powi(e as i32)))
+}
+
+/// The value of a Gappa number `m b e`.
+pub fn value(text: &str) -> Result<f64, String> {
+    round_up(text).map(|(_, v)| v)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn numbers() {
+        assert_eq!(dyadic(0.5), "1b-1");
+        assert_eq!(dyadic(-3.0), "-3b0");
+        assert_eq!(dyadic(0.0), "0");
+        assert_eq!(round_up("8191b-60").unwrap().0, "1b-47");
+        assert_eq!(round_up("4097b-60").unwrap().0, "2049b-59");
+        assert_eq!(value("3b-54").unwrap(), 3.0 * 2f64.powi(-54));
+        let r = parse_found("Results:\n  |r1 - e1| in [0, 3b-54 {1.66533e-16, 2^(-52.415)}]\n")
+            .unwrap();
+        assert_eq!(r["|r1 - e1|"].0, "3b-54");
+    }
+
+    #[test]
+    fn enclosures() {
+        let c = Const {
+            c: crate::exact::Rational::new(1, 2),
+            b: 5,
+            inv_sqrt_pi: true,
+        };
+        let (lo, hi) = enclosure(&c);
+        let v = (5.0f64 / (4.0 * std::f64::consts::PI)).sqrt();
+        assert!(lo.parse::<f64>().unwrap() <= v && v <= hi.parse::<f64>().unwrap());
+    }
+}
