@@ -193,9 +193,15 @@ fn write_bounds() {
     let items = entries();
     let found = parallel(&items, |(kp, p)| {
         let script = gappa::script(&[], &[kp], *p, &[Claim::Find]).unwrap();
-        let (ok, out, secs) = run_gappa(&script);
-        assert!(ok, "{} {}: gappa failed:\n{out}", kp.fn_name(), p.name());
-        let found = gappa::parse_found(&out).unwrap();
+        let (mut found, mut secs) = (std::collections::BTreeMap::new(), 0.0);
+        let mut out = String::new();
+        for part in gappa::split(&script) {
+            let (ok, o, t) = run_gappa(&part);
+            assert!(ok, "{} {}: gappa failed:\n{o}", kp.fn_name(), p.name());
+            found.extend(gappa::parse_found(&o).unwrap());
+            secs += t;
+            out.push_str(&o);
+        }
         println!("{} {}: found in {secs:.1} s", kp.fn_name(), p.name());
         gappa::goal_lhs(kp)
             .iter()
@@ -226,25 +232,39 @@ fn gappa_proves_every_committed_bound() {
     if std::env::var_os("S2L2_WRITE_GAPPA").is_some() {
         assert!(have_gappa(), "S2L2_WRITE_GAPPA needs gappa");
         write_bounds();
-        println!("rewrote codegen/gappa/bounds.txt: rerun without S2L2_WRITE_GAPPA to write the page");
+        println!(
+            "rewrote codegen/gappa/bounds.txt: rerun without S2L2_WRITE_GAPPA to write the page"
+        );
         return;
     }
     if !have_gappa() {
         return;
     }
-    let items = entries();
     let t = Instant::now();
-    let results = parallel(&items, |(kp, p)| run_gappa(&emitted(kp, *p)));
+    // Every emitted script, split into one script per goal (gappa::split).
+    let mut parts = Vec::new();
+    for (kp, p) in entries() {
+        let script = emitted(kp, p);
+        for part in gappa::split(&script) {
+            parts.push((kp, p, part));
+        }
+    }
+    let results = parallel(&parts, |(_, _, part)| run_gappa(part));
     let mut failed = Vec::new();
-    for ((kp, p), (ok, out, secs)) in items.iter().zip(&results) {
-        println!("{} {}: {secs:.1} s", kp.fn_name(), p.name());
+    let mut secs = std::collections::BTreeMap::new();
+    for ((kp, p, _), (ok, out, s)) in parts.iter().zip(&results) {
+        *secs.entry((kp.fn_name(), p.name())).or_insert(0.0) += s;
         if !ok {
             failed.push(format!("{} {}:\n{out}", kp.fn_name(), p.name()));
         }
     }
+    for ((name, p), s) in &secs {
+        println!("{name} {p}: {s:.1} s");
+    }
     println!(
-        "{} scripts proved in {:.1} s (2 threads)",
-        items.len(),
+        "{} goals of {} scripts proved in {:.1} s (2 threads)",
+        parts.len(),
+        secs.len(),
         t.elapsed().as_secs_f64()
     );
     assert!(failed.is_empty(), "Gappa refused:\n{}", failed.join("\n"));
@@ -266,13 +286,20 @@ fn gappa_refuses_a_bound_below_the_measured_error() {
         assert!(half > 0.0);
         let b = vec![gappa::dyadic(half); kp.program.outputs.len()];
         let script = gappa::script(&[], &[kp], p, &[Claim::Bounds(b)]).unwrap();
-        let (ok, out, _) = run_gappa(&script);
-        assert!(
-            !ok,
-            "{} {}: Gappa proved a bound of half the measured error",
-            kp.fn_name(),
-            p.name()
-        );
+        // The claim is false for the output that attains the measured maximum: some
+        // part must be refused (the first refusal ends the search).
+        let refused = gappa::split(&script)
+            .iter()
+            .map(|part| run_gappa(part))
+            .find(|(ok, _, _)| !ok)
+            .map(|(_, out, _)| out);
+        let out = refused.unwrap_or_else(|| {
+            panic!(
+                "{} {}: Gappa proved a bound of half the measured error for every output",
+                kp.fn_name(),
+                p.name()
+            )
+        });
         assert!(out.contains("not satisfied"), "{out}");
     }
 }

@@ -51,7 +51,9 @@ impl EmitArgs {
     pub fn options(&self) -> Result<Options, String> {
         let lang = self.lang.as_deref().ok_or("missing --lang")?;
         let lang = Lang::parse(lang).ok_or_else(|| {
-            format!("unknown language {lang:?} (expected rust, c, cuda, glsl, wgsl, numpy or gappa)")
+            format!(
+                "unknown language {lang:?} (expected rust, c, cuda, glsl, wgsl, numpy or gappa)"
+            )
         })?;
         let kernels = parse_kernels(self.kernels.as_deref().ok_or("missing --kernels")?)?;
         let precision = match self.precision.as_deref() {

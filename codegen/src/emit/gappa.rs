@@ -60,7 +60,9 @@ pub fn committed(kp: &KernelProgram, p: Precision) -> Result<Vec<String>, String
         if f[0] == kp.kernel.name() && f[1] == kp.form.name() && f[2] == p.name() {
             let i: usize = f[3].parse().map_err(|_| format!("bad index in {line:?}"))?;
             if i != out.len() {
-                return Err(format!("gappa/bounds.txt: outputs out of order at {line:?}"));
+                return Err(format!(
+                    "gappa/bounds.txt: outputs out of order at {line:?}"
+                ));
             }
             out.push(f[4].to_string());
         }
@@ -372,6 +374,59 @@ pub fn goal_lhs(kp: &KernelProgram) -> Vec<String> {
         .collect()
 }
 
+/// Splits a script of [`script`] into one script per goal, each with only the
+/// definitions its goal and the hypotheses need (all hypotheses are kept). Sound:
+/// the conjunction holds when every part holds, and an unused definition changes
+/// nothing; Gappa is much faster on the parts (it bounds every defined term).
+pub fn split(script: &str) -> Vec<String> {
+    let (head, prop) = script.split_once("\n{\n").expect("a proposition");
+    let (hyps, goals) = prop.split_once("\n  ->\n").expect("hypotheses -> goals");
+    let goals: Vec<&str> = goals
+        .trim_end()
+        .trim_end_matches('}')
+        .lines()
+        .map(|l| l.trim().trim_start_matches("/\\").trim())
+        .filter(|l| !l.is_empty())
+        .collect();
+    let mut defs: BTreeMap<&str, &str> = BTreeMap::new();
+    for l in head.lines() {
+        if let Some((name, rhs)) = l.split_once(" rnd= ").or_else(|| l.split_once(" = ")) {
+            if !name.starts_with('@') && !name.contains(' ') {
+                defs.insert(name, rhs);
+            }
+        }
+    }
+    let idents = |t: &str| -> Vec<String> {
+        t.split(|c: char| !(c.is_ascii_alphanumeric() || c == '_'))
+            .filter(|w| w.starts_with(|c: char| c.is_ascii_alphabetic()))
+            .map(str::to_string)
+            .collect()
+    };
+    goals
+        .iter()
+        .map(|g| {
+            let mut need = BTreeSet::new();
+            let mut stack = idents(g);
+            stack.extend(idents(hyps));
+            while let Some(v) = stack.pop() {
+                if let Some(rhs) = defs.get(v.as_str()) {
+                    if need.insert(v) {
+                        stack.extend(idents(rhs));
+                    }
+                }
+            }
+            let kept: Vec<&str> = head
+                .lines()
+                .filter(|l| {
+                    let name = l.split(' ').next().unwrap_or_default();
+                    !defs.contains_key(name) || need.contains(name)
+                })
+                .collect();
+            format!("{}\n{{\n{hyps}\n  ->\n  {g}\n}}\n", kept.join("\n"))
+        })
+        .collect()
+}
+
 /// `m b e` (or an integer) rounded up to a 12-bit mantissa.
 fn round_up(text: &str) -> Result<(String, f64), String> {
     let (m, e) = match text.split_once('b') {
@@ -418,14 +473,28 @@ mod tests {
     }
 
     #[test]
+    fn splits() {
+        let s = "@rnd = float<ieee_64, ne>;\nr1 rnd= x * x;\nr2 rnd= y * y;\ne1 = x * x;\ne2 = y * y;\n\n{\n  x in [0, 1]\n  /\\ y in [0, 1]\n  ->\n  |r1 - e1| <= 1\n  /\\ |r2 - e2| <= 1\n}\n";
+        let parts = split(s);
+        assert_eq!(parts.len(), 2);
+        assert!(parts[0].contains("r1 rnd=") && !parts[0].contains("r2 rnd="));
+        assert!(
+            parts[1].ends_with("->\n  |r2 - e2| <= 1\n}\n"),
+            "{}",
+            parts[1]
+        );
+    }
+
+    #[test]
     fn enclosures() {
         let c = Const {
             c: crate::exact::Rational::new(1, 2),
             b: 5,
             inv_sqrt_pi: true,
         };
+        // √(5/(4π)) = 0.63078313050504001206178738059142098664849… (mpmath, 50 digits)
         let (lo, hi) = enclosure(&c);
-        let v = (5.0f64 / (4.0 * std::f64::consts::PI)).sqrt();
-        assert!(lo.parse::<f64>().unwrap() <= v && v <= hi.parse::<f64>().unwrap());
+        assert_eq!(lo, "630783130505040012061787380591420984e-36");
+        assert_eq!(hi, "630783130505040012061787380591420988e-36");
     }
 }
