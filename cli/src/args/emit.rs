@@ -15,10 +15,12 @@ use crate::emit::{parse_kernels, Options};
 #[derive(Args, Clone, Debug, Default, PartialEq, Eq)]
 #[command(after_long_help = AFTER)]
 pub struct EmitArgs {
-    /// rust, c, cuda, glsl, wgsl or numpy
+    /// rust, c, cuda, glsl, wgsl, numpy or gappa
     ///
     /// rust, c (C99 header, static inline), cuda (__host__ __device__), glsl
-    /// (450, f32 only), wgsl (f32 only), numpy (vectorized functions on arrays)
+    /// (450, f32 only), wgsl (f32 only), numpy (vectorized functions on arrays),
+    /// gappa (a Gappa script certifying each kernel's rounding-error bound;
+    /// quaternion, matrix, upper and duff_lower forms; see docs/gappa.md)
     #[arg(long, value_name = "LANG", verbatim_doc_comment)]
     pub lang: Option<String>,
     /// Comma-separated items KERNEL or KERNEL:FORM[+FORM...]

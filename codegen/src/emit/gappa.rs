@@ -101,7 +101,7 @@ pub fn dyadic(x: f64) -> String {
     } else {
         (frac | (1u64 << 52), exp - 1075)
     };
-    while m % 2 == 0 {
+    while m.is_multiple_of(2) {
         m /= 2;
         e += 1;
     }
@@ -443,7 +443,7 @@ fn round_up(text: &str) -> Result<(String, f64), String> {
         m = m.div_ceil(2);
         e += 1;
     }
-    while m % 2 == 0 {
+    while m.is_multiple_of(2) {
         m /= 2;
         e += 1;
     }
