@@ -5,7 +5,7 @@
 //! as emitted) and `Y` is the same program in exact arithmetic on the exact
 //! constants (each enclosed in a 36-digit interval: `1/√π` has no Gappa literal).
 //!
-//! Domains ([`domain`]): quaternion components in [−1, 1] with the exact q·q in
+//! Domains: quaternion components in [−1, 1] with the exact q·q in
 //! [1 − 2⁻¹⁰, 1 + 2⁻¹⁰]; frame-matrix entries, Stokes and S2L2 components in
 //! [−1, 1]; directions in the box [−1, 1]² × [0, 1] (upper) or × [−1, 0] (Duff's
 //! lower branch), a superset of the unit half-sphere. Angle forms (`sin_cos`) and
