@@ -765,3 +765,200 @@ fn mitsuba_view_a_resampled_into_view_b_matches_the_view_b_render() {
         }
     }
 }
+
+/// Values across the whole half range and its edges (subnormal, flush to zero, the largest
+/// finite half and the largest f32 that rounds to it), ±0, ±∞ and deterministic pseudo-random
+/// magnitudes 2⁻³⁰ … 2¹⁵.
+fn half_range_values(n: usize) -> Vec<f32> {
+    let mut v = vec![
+        0.0,
+        -0.0,
+        1.0,
+        -1.0 / 3.0,
+        f32::INFINITY,
+        f32::NEG_INFINITY,
+        65504.0,
+        -65519.996,
+        2f32.powi(-14),        // smallest normal half
+        2f32.powi(-24),        // smallest subnormal half
+        2f32.powi(-25),        // a tie: rounds to even, 0
+        1.5 * 2f32.powi(-25),  // rounds up to 2⁻²⁴
+        -3.0 * 2f32.powi(-20), // subnormal half, exact
+    ];
+    let mut state = 0x9e37_79b9_7f4a_7c15u64;
+    while v.len() < n {
+        state ^= state << 13;
+        state ^= state >> 7;
+        state ^= state << 17;
+        let u = (state >> 11) as f64 / (1u64 << 53) as f64; // [0, 1)
+        let e = -30.0 + 44.9 * u;
+        let sign = if state & 1 == 0 { 1.0 } else { -1.0 };
+        v.push((sign * e.exp2() * (1.0 + 0.7 * ((state >> 3) & 0xff) as f64 / 255.0)) as f32);
+    }
+    v.truncate(n);
+    v
+}
+
+fn write_opts(
+    compression: sexr::Compression,
+    sample: sexr::Sample,
+    threads: usize,
+) -> sexr::WriteOptions {
+    sexr::WriteOptions {
+        compression,
+        sample,
+        threads,
+    }
+}
+
+#[test]
+fn every_lossless_compression_round_trips_f32_bit_for_bit() {
+    let vals = special_values();
+    let img = StokesImage::from_data(7, 5, vec!["R".into(), "G".into(), "B".into()], vals).unwrap();
+    let bits = |i: &StokesImage| i.data().iter().map(|x| x.to_bits()).collect::<Vec<_>>();
+    let mut lossless = 0;
+    for c in sexr::Compression::ALL {
+        let path = scratch(&format!("f32_{c}.exr"));
+        sexr::write_with(
+            &path,
+            &img,
+            Some("cube"),
+            &write_opts(c, sexr::Sample::F32, 1),
+        )
+        .unwrap();
+        let (back, m) = sexr::read(&path).unwrap();
+        assert_eq!(
+            (m.as_deref(), back.channels()),
+            (Some("cube"), img.channels())
+        );
+        if c.is_lossless_for(sexr::Sample::F32) {
+            assert_eq!(bits(&back), bits(&img), "{c}");
+            lossless += 1;
+        } else {
+            // PXR24 keeps 15 of f32's 23 fraction bits (rounded): relative error ≤ 2⁻¹⁶
+            // for normal values far from overflow.
+            assert_eq!(c, sexr::Compression::Pxr24);
+            for (b, a) in back.data().iter().zip(img.data()) {
+                if a.is_normal() && a.abs() < 1e38 {
+                    assert!((b - a).abs() <= a.abs() * 2f32.powi(-16), "{c}: {a} -> {b}");
+                }
+            }
+        }
+    }
+    assert_eq!(
+        lossless, 7,
+        "none, rle, zips, zip, piz, b44, b44a store f32 exactly"
+    );
+}
+
+#[test]
+fn half_is_round_to_nearest_within_2_pow_minus_11() {
+    let vals = half_range_values(9 * 4 * 4 * 3);
+    let img = StokesImage::from_data(9, 4, vec!["R".into(), "G".into(), "B".into()], vals).unwrap();
+    for c in sexr::Compression::ALL {
+        if !c.is_lossless_for(sexr::Sample::F16) {
+            continue;
+        }
+        let path = scratch(&format!("f16_{c}.exr"));
+        sexr::write_with(&path, &img, None, &write_opts(c, sexr::Sample::F16, 1)).unwrap();
+        let (back, _) = sexr::read(&path).unwrap();
+        for (b, a) in back.data().iter().zip(img.data()) {
+            // Exactly Mitsuba's / OpenEXR's rounding (the fixture test above checks that
+            // this conversion matches Mitsuba's f16 film) ...
+            assert_eq!(
+                b.to_bits(),
+                exr::prelude::f16::from_f32(*a).to_f32().to_bits(),
+                "{c}: {a}"
+            );
+            // ... and within the stated bound: 2⁻¹¹ relative in the normal range, 2⁻²⁵
+            // absolute below it; ±∞ stays ±∞.
+            if a.is_infinite() {
+                assert_eq!(b, a);
+            } else {
+                let bound = (a.abs() * 2f32.powi(-11)).max(2f32.powi(-25));
+                assert!((b - a).abs() <= bound, "{c}: {a} -> {b}");
+            }
+        }
+        let at = |i: usize| back.data()[i];
+        assert_eq!((at(6), at(7)), (65504.0, -65504.0), "{c}");
+        assert_eq!(
+            (at(9), at(10), at(11)),
+            (2f32.powi(-24), 0.0, 2f32.powi(-24)),
+            "{c}"
+        );
+    }
+}
+
+#[test]
+fn half_overflow_is_refused_and_leaves_the_old_file() {
+    let path = scratch("half_overflow.exr");
+    let mut img = StokesImage::zeros(3, 2, &["R", "G"]).unwrap();
+    img.set(0, 0, 0, [f32::INFINITY, 0.0, 0.0, 0.0]); // ∞ is kept, not refused
+    img.set(1, 1, 0, [65519.0, 65519.0, 0.0, 0.0]); // rounds to 65504
+    let o = write_opts(sexr::Compression::Zip, sexr::Sample::F16, 1);
+    sexr::write_with(&path, &img, None, &o).unwrap();
+    let old = std::fs::read(&path).unwrap();
+    assert_eq!(
+        sexr::read(&path).unwrap().0.get(1, 1, 0)[..2],
+        [65504.0, 65504.0]
+    );
+    img.set(2, 1, 1, [1.0e5, 0.0, -65520.0, 0.0]);
+    match sexr::write_with(&path, &img, None, &o) {
+        Err(ExrError::HalfOverflow {
+            channel,
+            x: 2,
+            y: 1,
+            value,
+        }) => {
+            // The first offender, in the order channels are converted (S0.c … S3.c).
+            assert_eq!((channel.as_str(), value), ("S0.G", 1.0e5));
+        }
+        other => panic!("{other:?}"),
+    }
+    assert_eq!(std::fs::read(&path).unwrap(), old);
+    // f32 holds it.
+    let f32_opts = write_opts(sexr::Compression::Zip, sexr::Sample::F32, 1);
+    sexr::write_with(&path, &img, None, &f32_opts).unwrap();
+    assert_eq!(
+        sexr::read(&path).unwrap().0.get(2, 1, 1),
+        [1.0e5, 0.0, -65520.0, 0.0]
+    );
+}
+
+#[cfg(feature = "rayon")]
+#[test]
+fn parallel_compression_writes_the_same_bytes() {
+    // 70 rows: 70 blocks (none, rle, zips), 5 (zip, pxr24), 3 (piz, b44, b44a).
+    let vals = half_range_values(5 * 70 * 4 * 3);
+    let img =
+        StokesImage::from_data(5, 70, vec!["R".into(), "G".into(), "B".into()], vals).unwrap();
+    for sample in [sexr::Sample::F32, sexr::Sample::F16] {
+        for c in sexr::Compression::ALL {
+            let path = scratch(&format!("par_{c}_{sample:?}.exr"));
+            let bytes = |threads| {
+                sexr::write_with(
+                    &path,
+                    &img,
+                    Some("octahedral"),
+                    &write_opts(c, sample, threads),
+                )
+                .unwrap();
+                std::fs::read(&path).unwrap()
+            };
+            let one = bytes(1);
+            assert_eq!(bytes(3), one, "{c} {sample:?}");
+            assert_eq!(bytes(2), one, "{c} {sample:?}");
+        }
+    }
+}
+
+#[cfg(not(feature = "rayon"))]
+#[test]
+fn parallel_compression_needs_the_rayon_feature() {
+    let img = StokesImage::zeros(2, 2, &["Y"]).unwrap();
+    let o = write_opts(sexr::Compression::Zip, sexr::Sample::F32, 2);
+    assert!(matches!(
+        sexr::write_with(&scratch("norayon.exr"), &img, None, &o),
+        Err(ExrError::NoParallelism { threads: 2 })
+    ));
+}

@@ -20,7 +20,10 @@
 //! colour channel (so that ordinary EXR viewers show the intensity), ZIP-compressed (lossless),
 //! and the mapping spec, if any, in the string attribute [`MAPPING_ATTRIBUTE`]. The file is
 //! written to a temporary file in the target folder, synced, and renamed over the target
-//! (then the folder is synced, best effort).
+//! (then the folder is synced, best effort). [`write_with()`] chooses the compression
+//! ([`Compression`]), the sample type ([`Sample::F16`], Mitsuba's default film format) and the
+//! number of compression threads ([`WriteOptions`]); the file's bytes do not depend on the
+//! thread count (blocks are written in increasing line order).
 //!
 //! Rows run from the top of the image (OpenEXR's smallest `y`), as in [`StokesImage`].
 //!
@@ -43,8 +46,8 @@ use std::io::{BufReader, BufWriter, Seek, SeekFrom, Write};
 use std::path::{Path, PathBuf};
 
 use exr::prelude::{
-    AnyChannel, AnyChannels, AttributeValue, Encoding, FlatSamples, Image, Layer, LayerAttributes,
-    MetaData, ReadChannels, ReadLayers, SmallVec, Text, Vec2, WritableImage,
+    f16, AnyChannel, AnyChannels, AttributeValue, Encoding, FlatSamples, Image, Layer,
+    LayerAttributes, LineOrder, MetaData, ReadChannels, ReadLayers, SmallVec, Text, Vec2,
 };
 
 use super::image::{ImageError, StokesImage};
@@ -156,6 +159,26 @@ pub enum ExrError {
         /// The offending name.
         name: String,
     },
+    /// On write with [`Sample::F16`]: a finite value whose magnitude rounds above the largest
+    /// half float (65504; from 65520 on, rounding gives ±∞). Refused rather than written as ∞
+    /// or clamped: either would change the Stokes vector (and an ∞ radiance in a Mitsuba
+    /// emitter). Write `f32` instead.
+    HalfOverflow {
+        /// The Stokes channel, e.g. `S0.R`.
+        channel: String,
+        /// Column.
+        x: usize,
+        /// Row (from the top).
+        y: usize,
+        /// The value.
+        value: f32,
+    },
+    /// On write: more than one compression thread was asked for, but the crate was built
+    /// without its `rayon` feature.
+    NoParallelism {
+        /// The threads asked for.
+        threads: usize,
+    },
     /// The pixel data does not form a [`StokesImage`].
     Image(ImageError),
 }
@@ -217,6 +240,20 @@ impl core::fmt::Display for ExrError {
             ExrError::ChannelName { name } => {
                 write!(f, "channel name {name:?} is empty or contains '.'")
             }
+            ExrError::HalfOverflow {
+                channel,
+                x,
+                y,
+                value,
+            } => write!(
+                f,
+                "{channel} at ({x}, {y}) is {value}, beyond the half-float range (|v| < 65520); \
+                 write f32 instead"
+            ),
+            ExrError::NoParallelism { threads } => write!(
+                f,
+                "{threads} compression threads need the rayon feature of s2l2"
+            ),
             ExrError::Image(e) => write!(f, "{e}"),
         }
     }
@@ -426,10 +463,163 @@ pub fn read(path: &Path) -> Result<(StokesImage, Option<String>), ExrError> {
     Ok((img, mapping))
 }
 
+/// The compression of a written file (OpenEXR's methods that the `exr` crate encodes).
+///
+/// Lossless for every sample type: [`None`](Self::None), [`Rle`](Self::Rle),
+/// [`Zips`](Self::Zips), [`Zip`](Self::Zip), [`Piz`](Self::Piz). Lossy:
+/// [`Pxr24`](Self::Pxr24) rounds `f32` to 24 bits (lossless for `f16`); [`B44`](Self::B44) and
+/// [`B44a`](Self::B44a) are lossy for `f16` and store `f32` uncompressed.
+///
+/// ```
+/// use s2l2::envmap::exr::{Compression, Sample};
+/// assert_eq!("piz".parse::<Compression>(), Ok(Compression::Piz));
+/// assert_eq!(Compression::default(), Compression::Zip);
+/// assert!(Compression::Zips.is_lossless_for(Sample::F16));
+/// assert!(!Compression::Pxr24.is_lossless_for(Sample::F32));
+/// assert!(Compression::Pxr24.is_lossless_for(Sample::F16));
+/// ```
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash)]
+pub enum Compression {
+    /// No compression.
+    None,
+    /// Run-length encoding, one scan line per block.
+    Rle,
+    /// zlib, one scan line per block (OpenEXR's `ZIPS`).
+    Zips,
+    /// zlib, 16 scan lines per block (OpenEXR's `ZIP`; the default).
+    #[default]
+    Zip,
+    /// Wavelet + Huffman, 32 scan lines per block.
+    Piz,
+    /// `f32` rounded to 24 bits, then zlib, 16 scan lines per block.
+    Pxr24,
+    /// 4 × 4 blocks of `f16` packed to 14 bytes, 32 scan lines per block.
+    B44,
+    /// [`B44`](Self::B44), and uniform blocks packed to 3 bytes.
+    B44a,
+}
+
+impl Compression {
+    /// Every method, in the order above.
+    pub const ALL: [Compression; 8] = [
+        Self::None,
+        Self::Rle,
+        Self::Zips,
+        Self::Zip,
+        Self::Piz,
+        Self::Pxr24,
+        Self::B44,
+        Self::B44a,
+    ];
+
+    /// The lower-case name (`none`, `rle`, `zips`, `zip`, `piz`, `pxr24`, `b44`, `b44a`).
+    #[must_use]
+    pub fn name(self) -> &'static str {
+        match self {
+            Self::None => "none",
+            Self::Rle => "rle",
+            Self::Zips => "zips",
+            Self::Zip => "zip",
+            Self::Piz => "piz",
+            Self::Pxr24 => "pxr24",
+            Self::B44 => "b44",
+            Self::B44a => "b44a",
+        }
+    }
+
+    /// Whether reading back gives the written samples of type `sample` bit for bit.
+    #[must_use]
+    pub fn is_lossless_for(self, sample: Sample) -> bool {
+        match self {
+            Self::Pxr24 => sample == Sample::F16,
+            Self::B44 | Self::B44a => sample == Sample::F32,
+            _ => true,
+        }
+    }
+
+    fn to_exr(self) -> exr::compression::Compression {
+        use exr::compression::Compression as C;
+        match self {
+            Self::None => C::Uncompressed,
+            Self::Rle => C::RLE,
+            Self::Zips => C::ZIP1,
+            Self::Zip => C::ZIP16,
+            Self::Piz => C::PIZ,
+            Self::Pxr24 => C::PXR24,
+            Self::B44 => C::B44,
+            Self::B44a => C::B44A,
+        }
+    }
+}
+
+impl core::fmt::Display for Compression {
+    fn fmt(&self, f: &mut core::fmt::Formatter<'_>) -> core::fmt::Result {
+        f.write_str(self.name())
+    }
+}
+
+impl core::str::FromStr for Compression {
+    type Err = String;
+    fn from_str(s: &str) -> Result<Self, String> {
+        Self::ALL
+            .into_iter()
+            .find(|c| c.name() == s)
+            .ok_or_else(|| {
+                let names: Vec<_> = Self::ALL.iter().map(|c| c.name()).collect();
+                format!("unknown compression {s:?} (expected {})", names.join(", "))
+            })
+    }
+}
+
+/// The sample type of the written channels.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash)]
+pub enum Sample {
+    /// 32-bit floats: every value exactly.
+    #[default]
+    F32,
+    /// 16-bit half floats (Mitsuba 3's `hdrfilm` default), each value rounded to nearest
+    /// (ties to even), as Mitsuba and OpenEXR round. Half has an 11-bit significand: for
+    /// |v| in the normal range [2⁻¹⁴, 65504] the relative error is at most 2⁻¹¹; below 2⁻¹⁴
+    /// values become subnormal halves with absolute error at most 2⁻²⁵ (|v| ≤ 2⁻²⁵ becomes
+    /// ±0). ±∞ and NaN stay ±∞ and NaN; a finite value with |v| ≥ 65520 (which would round
+    /// to ±∞) is refused ([`ExrError::HalfOverflow`]).
+    F16,
+}
+
+/// How [`write_with()`] writes: compression, sample type, threads.
+///
+/// ```
+/// use s2l2::envmap::exr::{Compression, Sample, WriteOptions};
+/// let o = WriteOptions::default();
+/// assert_eq!((o.compression, o.sample, o.threads), (Compression::Zip, Sample::F32, 1));
+/// ```
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub struct WriteOptions {
+    /// The compression (default [`Compression::Zip`]).
+    pub compression: Compression,
+    /// The sample type of every channel (default [`Sample::F32`]).
+    pub sample: Sample,
+    /// Threads that compress blocks (default 1: on the calling thread). More than one needs
+    /// the crate's `rayon` feature (else [`ExrError::NoParallelism`]); they run on a pool of
+    /// exactly this size, built for the call. The file's bytes are the same for every count.
+    pub threads: usize,
+}
+
+impl Default for WriteOptions {
+    fn default() -> Self {
+        Self {
+            compression: Compression::Zip,
+            sample: Sample::F32,
+            threads: 1,
+        }
+    }
+}
+
 /// Writes `img` (channels `S{k}.{c}` in `f32`, plus `c` = `s0`), with `mapping` in the
 /// [`MAPPING_ATTRIBUTE`] string attribute, atomically: a temporary file in `path`'s folder is
 /// written, synced and renamed over `path`. On error the temporary file is removed and `path`
-/// is untouched.
+/// is untouched. The same as [`write_with()`] with [`WriteOptions::default()`] (ZIP, `f32`,
+/// one thread).
 ///
 /// ```
 /// use s2l2::envmap::{exr, StokesImage};
@@ -446,21 +636,68 @@ pub fn read(path: &Path) -> Result<(StokesImage, Option<String>), ExrError> {
 /// std::fs::remove_dir_all(&dir).unwrap();
 /// ```
 pub fn write(path: &Path, img: &StokesImage, mapping: Option<&str>) -> Result<(), ExrError> {
+    write_with(path, img, mapping, &WriteOptions::default())
+}
+
+/// [`write()`] with a chosen compression, sample type and number of compression threads.
+///
+/// ```
+/// use s2l2::envmap::{exr::{self, Compression, ExrError, Sample, WriteOptions}, StokesImage};
+/// let dir = std::env::temp_dir().join(format!("s2l2-doc-exrwith-{}", std::process::id()));
+/// std::fs::create_dir_all(&dir).unwrap();
+/// let path = dir.join("half.exr");
+/// let mut img = StokesImage::zeros(3, 1, &["Y"]).unwrap();
+/// img.set(0, 0, 0, [1.0 / 3.0, 0.25, -0.125, 0.0]);
+/// let o = WriteOptions { compression: Compression::Piz, sample: Sample::F16, threads: 1 };
+/// exr::write_with(&path, &img, None, &o).unwrap();
+/// let s0 = exr::read(&path).unwrap().0.get(0, 0, 0)[0];
+/// assert!((s0 - 1.0 / 3.0).abs() <= (1.0 / 3.0) * 2f32.powi(-11));
+/// img.set(2, 0, 0, [7.0e4, 0.0, 0.0, 0.0]); // beyond 65504
+/// assert!(matches!(
+///     exr::write_with(&path, &img, None, &o),
+///     Err(ExrError::HalfOverflow { x: 2, y: 0, .. })
+/// ));
+/// std::fs::remove_dir_all(&dir).unwrap();
+/// ```
+pub fn write_with(
+    path: &Path,
+    img: &StokesImage,
+    mapping: Option<&str>,
+    options: &WriteOptions,
+) -> Result<(), ExrError> {
     for name in img.channels() {
         if name.is_empty() || name.contains('.') {
             return Err(ExrError::ChannelName { name: name.clone() });
         }
     }
+    let threads = options.threads.max(1);
+    if threads > 1 && cfg!(not(feature = "rayon")) {
+        return Err(ExrError::NoParallelism { threads });
+    }
     let (w, h, nc) = (img.width(), img.height(), img.channels().len());
     let text = |s: &str| Text::new_or_none(s).ok_or(ExrError::MappingNotLatin1);
 
-    let plane = |ci: usize, k: usize| -> Vec<f32> {
-        img.data()
-            .iter()
-            .skip(ci * 4 + k)
-            .step_by(nc * 4)
-            .copied()
-            .collect()
+    let plane = |ci: usize, k: usize| -> Result<FlatSamples, ExrError> {
+        let values = img.data().iter().skip(ci * 4 + k).step_by(nc * 4).copied();
+        Ok(match options.sample {
+            Sample::F32 => FlatSamples::F32(values.collect()),
+            Sample::F16 => {
+                let mut out = Vec::with_capacity(w * h);
+                for (i, v) in values.enumerate() {
+                    let half = f16::from_f32(v);
+                    if half.is_infinite() && v.is_finite() {
+                        return Err(ExrError::HalfOverflow {
+                            channel: format!("S{k}.{}", img.channels()[ci]),
+                            x: i % w,
+                            y: i / w,
+                            value: v,
+                        });
+                    }
+                    out.push(half);
+                }
+                FlatSamples::F16(out)
+            }
+        })
     };
     let mut list: SmallVec<[AnyChannel<FlatSamples>; 4]> = SmallVec::new();
     for (ci, c) in img.channels().iter().enumerate() {
@@ -469,15 +706,12 @@ pub fn write(path: &Path, img: &StokesImage, mapping: Option<&str>) -> Result<()
                 name: c.to_string(),
             })
         };
-        list.push(AnyChannel::new(
-            name(c.clone())?,
-            FlatSamples::F32(plane(ci, 0)),
-        ));
-        for k in 0..4 {
-            list.push(AnyChannel::new(
-                name(format!("S{k}.{c}"))?,
-                FlatSamples::F32(plane(ci, k)),
-            ));
+        let planes = (0..4)
+            .map(|k| plane(ci, k))
+            .collect::<Result<Vec<_>, _>>()?;
+        list.push(AnyChannel::new(name(c.clone())?, planes[0].clone()));
+        for (k, samples) in planes.into_iter().enumerate() {
+            list.push(AnyChannel::new(name(format!("S{k}.{c}"))?, samples));
         }
     }
     let channels = AnyChannels::sort(list);
@@ -488,17 +722,61 @@ pub fn write(path: &Path, img: &StokesImage, mapping: Option<&str>) -> Result<()
             .other
             .insert(text(MAPPING_ATTRIBUTE)?, AttributeValue::Text(text(m)?));
     }
-    let layer = Layer::new(Vec2(w, h), attributes, Encoding::SMALL_LOSSLESS, channels);
+    // Increasing line order: the blocks are written in order whatever the thread count.
+    let encoding = Encoding {
+        compression: options.compression.to_exr(),
+        line_order: LineOrder::Increasing,
+        ..Encoding::SMALL_LOSSLESS
+    };
+    let layer = Layer::new(Vec2(w, h), attributes, encoding, channels);
     let image = Image::from_layer(layer);
 
     write_atomic(path, |file| {
         let mut buf = BufWriter::new(file);
-        image
-            .write()
-            .non_parallel()
-            .to_buffered(&mut buf)
-            .map_err(|e| format_err(path, e))?;
+        encode(&image, &mut buf, threads).map_err(|e| format_err(path, e))?;
         buf.flush().map_err(io_err(path))
+    })
+}
+
+/// `exr`'s `image.write().to_buffered(..)`, with the compression pool's size chosen here
+/// (exr's own parallel path sizes its pool by the machine, not by the caller).
+fn encode(
+    image: &Image<Layer<AnyChannels<FlatSamples>>>,
+    out: &mut (impl Write + Seek),
+    threads: usize,
+) -> exr::error::UnitResult {
+    use exr::block::writer::ChunksWriter;
+    use exr::image::write::layers::{LayersWriter, WritableLayers};
+    let headers = image.layer_data.infer_headers(&image.attributes);
+    let layers = image.layer_data.create_writer(&headers);
+    exr::block::write(out, headers, true, move |meta, chunk_writer| {
+        let blocks = meta.collect_ordered_block_data(|block_index| {
+            layers.extract_uncompressed_block(&meta.headers, block_index)
+        });
+        #[cfg(feature = "rayon")]
+        if threads > 1 {
+            let pool = || rayon::ThreadPoolBuilder::new().num_threads(threads).build();
+            if let Some(mut parallel) =
+                exr::block::writer::ParallelBlocksCompressor::new_with_thread_pool(
+                    &meta,
+                    &mut *chunk_writer,
+                    pool,
+                )
+            {
+                for (index, block) in blocks {
+                    parallel.add_block_to_compression_queue(index, block)?;
+                }
+                return Ok(());
+            }
+            // exr declines uncompressed files (nothing to do in parallel): sequential.
+        }
+        #[cfg(not(feature = "rayon"))]
+        let _ = threads;
+        let mut sequential = chunk_writer.sequential_blocks_compressor(&meta);
+        for (index, block) in blocks {
+            sequential.compress_block(index, block)?;
+        }
+        Ok(())
     })
 }
 

@@ -3,6 +3,7 @@
 use std::path::PathBuf;
 
 use clap::{Args, Subcommand};
+use s2l2::envmap::exr::{Compression, Sample, WriteOptions};
 use s2l2::envmap::resample::{self, Filter, Method};
 use s2l2::envmap::sky::Field;
 
@@ -72,6 +73,12 @@ pub struct SynthArgs {
     /// rgb (default) or y (one channel)
     #[arg(long, value_name = "C")]
     pub channels: Option<String>,
+    /// Threads that compress the output (default: all cores)
+    #[arg(long, value_name = "N", allow_hyphen_values = true)]
+    pub threads: Option<String>,
+    /// Compression and sample type of the output.
+    #[command(flatten)]
+    pub write: WriteArgs,
     /// The output file
     #[arg(value_name = "OUT.exr")]
     pub out: Option<PathBuf>,
@@ -109,15 +116,67 @@ pub struct ConvertArgs {
     /// output texels)), at most 8)
     #[arg(long, value_name = "F", verbatim_doc_comment)]
     pub filter: Option<String>,
-    /// Worker threads (default: all cores)
+    /// Worker threads of the resampling and of the output's compression (default: all cores)
     #[arg(long, value_name = "N", allow_hyphen_values = true)]
     pub threads: Option<String>,
+    /// Compression and sample type of the output.
+    #[command(flatten)]
+    pub write: WriteArgs,
     /// The input file
     #[arg(value_name = "IN.exr")]
     pub input: Option<PathBuf>,
     /// The output file
     #[arg(value_name = "OUT.exr")]
     pub out: Option<PathBuf>,
+}
+
+/// How an EXR output is written (`synth`, `convert`).
+#[derive(Args, Clone, Debug, Default, PartialEq, Eq)]
+pub struct WriteArgs {
+    /// zip (default), zips, piz, rle, none; lossy: pxr24, b44, b44a
+    ///
+    /// The output's compression: lossless zip (default; zlib, 16 rows per
+    /// block), zips (zlib, 1 row), piz (wavelet, 32 rows), rle, none; lossy:
+    /// pxr24 (f32 rounded to 24 bits; lossless with --half), b44 and b44a
+    /// (lossy for --half, f32 stored uncompressed). Size/time trade-off:
+    /// docs/envmaps.md
+    #[arg(long, value_name = "C", verbatim_doc_comment)]
+    pub compression: Option<String>,
+    /// Write half floats (Mitsuba's default film format) instead of f32
+    ///
+    /// Write half floats (Mitsuba's default film format) instead of f32:
+    /// each value rounded to nearest, relative error <= 2^-11 in the normal
+    /// range; a finite value of magnitude >= 65520 (which would become inf)
+    /// is an error
+    #[arg(long, verbatim_doc_comment)]
+    pub half: bool,
+}
+
+impl WriteArgs {
+    /// The write options, with `threads` compression threads.
+    fn options(&self, threads: usize) -> Result<WriteOptions, String> {
+        let compression = match &self.compression {
+            None => Compression::default(),
+            Some(c) => c.parse().map_err(|e| format!("--compression: {e}"))?,
+        };
+        Ok(WriteOptions {
+            compression,
+            sample: if self.half { Sample::F16 } else { Sample::F32 },
+            threads,
+        })
+    }
+}
+
+/// `--threads N` (1..=1024), default all cores.
+fn parse_threads(t: Option<&str>) -> Result<usize, String> {
+    match t {
+        None => Ok(std::thread::available_parallelism().map_or(1, |n| n.get())),
+        Some(t) => t
+            .parse()
+            .ok()
+            .filter(|&n: &usize| (1..=1024).contains(&n))
+            .ok_or_else(|| format!("--threads {t:?} is not an integer in 1..=1024")),
+    }
 }
 
 /// Write PNG panels s0, s1, s2, s3, DoLP, AoLP
@@ -224,11 +283,15 @@ impl SynthArgs {
         spec.mapping
             .check_size(size.0, size.1)
             .map_err(|e| format!("--size {}x{}: {e}", size.0, size.1))?;
+        let write = self
+            .write
+            .options(parse_threads(self.threads.as_deref())?)?;
         Ok(synth::Options {
             field,
             spec,
             size,
             channels,
+            write,
             out,
         })
     }
@@ -271,24 +334,20 @@ impl ConvertArgs {
                 ))
             }
         };
-        let mut opts = resample::Options {
+        let threads = parse_threads(self.threads.as_deref())?;
+        let opts = resample::Options {
             method,
             filter,
+            threads,
             ..Default::default()
         };
-        if let Some(t) = &self.threads {
-            opts.threads = t
-                .parse()
-                .ok()
-                .filter(|&n: &usize| (1..=1024).contains(&n))
-                .ok_or_else(|| format!("--threads {t:?} is not an integer in 1..=1024"))?;
-        }
         Ok(convert::Options {
             input: input.clone(),
             from,
             to,
             size,
             resample: opts,
+            write: self.write.options(threads)?,
             out: out.clone(),
         })
     }

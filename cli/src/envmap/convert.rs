@@ -21,6 +21,8 @@ pub struct Options {
     pub size: (usize, usize),
     /// Resampling options.
     pub resample: resample::Options,
+    /// How the output is written (compression, sample type, threads).
+    pub write: s2l2::envmap::exr::WriteOptions,
     /// Output file.
     pub out: PathBuf,
 }
@@ -33,7 +35,7 @@ pub fn run(o: &Options) -> Result<String, Error> {
     let out = resample::resample(&src, o.to, o.size.0, o.size.1, o.resample, Some(&cb))
         .map_err(|e| Error::Input(e.to_string()))?;
     bar.finish_and_clear();
-    write_map(&o.out, &out)?;
+    write_map(&o.out, &out, &o.write)?;
     Ok(format!(
         "{}: {}x{} {} from {} ({:?}, {:?})\n",
         o.out.display(),

@@ -81,9 +81,17 @@ pub(crate) fn read_map(path: &Path, from: Option<MapSpec>) -> Result<EnvMap, Err
     EnvMap::new(image, spec).map_err(|e| Error::Input(format!("{}: {e}", path.display())))
 }
 
-/// Writes a map with its spec attribute (atomically).
-pub(crate) fn write_map(path: &Path, map: &EnvMap) -> Result<(), Error> {
-    exr::write(path, &map.image, Some(&map.spec.to_string())).map_err(|e| Error::Io(e.to_string()))
+/// Writes a map with its spec attribute (atomically). A value beyond the half-float range
+/// is bad input (exit status 2), any other failure I/O (1).
+pub(crate) fn write_map(
+    path: &Path,
+    map: &EnvMap,
+    options: &exr::WriteOptions,
+) -> Result<(), Error> {
+    exr::write_with(path, &map.image, Some(&map.spec.to_string()), options).map_err(|e| match e {
+        exr::ExrError::HalfOverflow { .. } => Error::Input(format!("{}: {e}", path.display())),
+        _ => Error::Io(e.to_string()),
+    })
 }
 
 /// A progress bar on stderr over `len` rows (hidden unless stderr is a terminal).

@@ -18,6 +18,8 @@ pub struct Options {
     pub size: (usize, usize),
     /// Channel names.
     pub channels: Vec<&'static str>,
+    /// How the output is written (compression, sample type, threads).
+    pub write: s2l2::envmap::exr::WriteOptions,
     /// Output file.
     pub out: PathBuf,
 }
@@ -44,7 +46,7 @@ pub fn run(o: &Options) -> Result<String, Error> {
         .field
         .render(o.spec, o.size.0, o.size.1, &o.channels)
         .map_err(|e| Error::Input(e.to_string()))?;
-    write_map(&o.out, &map)?;
+    write_map(&o.out, &map, &o.write)?;
     Ok(format!(
         "{}: {}x{} {} ({})\n",
         o.out.display(),
