@@ -460,3 +460,52 @@ fn bad_input_is_exit_status_2_with_a_message() {
     }
     let _ = std::fs::remove_dir_all(&d);
 }
+
+#[test]
+fn compression_and_half_flags() {
+    let d = tmp("flags");
+    let synth = |out: &Path, extra: &[&str]| {
+        let mut args = vec![
+            "envmap",
+            "synth",
+            "--mapping",
+            "octahedral",
+            "--size",
+            "16x16",
+            "--threads",
+            "2",
+        ];
+        args.extend_from_slice(extra);
+        args.push(p(out));
+        s2l2(&args)
+    };
+    let f32_path = d.join("f32.exr");
+    let r = synth(&f32_path, &[]);
+    assert_eq!(r.status, 0, "{}", r.stderr);
+    let (f32_img, _) = s2l2::envmap::exr::read(&f32_path).unwrap();
+    // Every lossless method gives the default file's values bit for bit; --half gives each
+    // value rounded to nearest f16.
+    for c in ["none", "rle", "zips", "zip", "piz"] {
+        let path = d.join(format!("{c}.exr"));
+        let r = synth(&path, &["--compression", c]);
+        assert_eq!(r.status, 0, "{c}: {}", r.stderr);
+        assert_eq!(s2l2::envmap::exr::read(&path).unwrap().0, f32_img, "{c}");
+        let half = d.join(format!("{c}_half.exr"));
+        let r = synth(&half, &["--compression", c, "--half"]);
+        assert_eq!(r.status, 0, "{c}: {}", r.stderr);
+        let (h, attr) = s2l2::envmap::exr::read(&half).unwrap();
+        assert_eq!(attr.as_deref(), Some("octahedral:geodesic"));
+        for (b, a) in h.data().iter().zip(f32_img.data()) {
+            let bound = (a.abs() * 2f32.powi(-11)).max(2f32.powi(-25));
+            assert!((b - a).abs() <= bound, "{c}: {a} -> {b}");
+        }
+        assert_ne!(h.data(), f32_img.data(), "{c}: --half rounds");
+    }
+    let r = synth(&d.join("bad.exr"), &["--compression", "lzw"]);
+    assert_eq!(r.status, 2);
+    assert!(
+        r.stderr.contains("unknown compression \"lzw\""),
+        "{}",
+        r.stderr
+    );
+}

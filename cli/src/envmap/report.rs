@@ -425,6 +425,16 @@ pub fn run(o: &Options) -> Result<String, Error> {
     );
     bar.finish_and_clear();
     let md_path = o.out.join("envmaps.md");
+    // The "Writing EXR" section is bench/exr_write.sh's (minutes of runs): kept as it was.
+    if let Ok(old) = std::fs::read_to_string(&md_path) {
+        if let (Some(a), Some(b)) = (old.find(EXR_BEGIN), old.find(EXR_END)) {
+            if a < b {
+                md.push('\n');
+                md.push_str(&old[a..b + EXR_END.len()]);
+                md.push('\n');
+            }
+        }
+    }
     crate::atomic::write_atomic(&md_path, md.as_bytes())
         .map_err(|e| Error::Io(format!("{}: {e}", md_path.display())))?;
     let mut text = format!("{}\n", md_path.display());
@@ -433,6 +443,10 @@ pub fn run(o: &Options) -> Result<String, Error> {
     }
     Ok(text)
 }
+
+/// The markers of the section that `bench/exr_write.sh` writes into `envmaps.md`.
+const EXR_BEGIN: &str = "<!-- begin bench/exr_write.sh -->";
+const EXR_END: &str = "<!-- end bench/exr_write.sh -->";
 
 /// The images of one experiment, at half its width and height (to keep the files small).
 fn figure(
