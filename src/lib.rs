@@ -36,39 +36,34 @@ compile_error!(
      `libm` (`default-features = false, features = [\"libm\"]`)"
 );
 
-#[cfg(any(feature = "std", feature = "libm"))]
-pub mod batch;
+/// Each item only where a math library is (`std` or `libm`).
+macro_rules! with_math {
+    ($($item:item)*) => {
+        $(#[cfg(any(feature = "std", feature = "libm"))] $item)*
+    };
+}
+
+with_math! {
+    pub mod batch;
+    pub mod frame;
+    pub mod frame_field;
+    pub mod math;
+    pub mod mueller;
+    pub mod raw;
+    mod real;
+    pub mod representation;
+    pub mod sh2;
+    pub mod stokes;
+    pub mod table;
+    pub mod wigner;
+
+    pub use frame_field::FrameField;
+    pub use num_complex::Complex;
+    pub use real::{Direction, Frame, Quaternion, Real};
+}
+
 #[cfg(feature = "std")]
 pub mod envmap;
-#[cfg(any(feature = "std", feature = "libm"))]
-pub mod frame;
-#[cfg(any(feature = "std", feature = "libm"))]
-pub mod frame_field;
-#[cfg(any(feature = "std", feature = "libm"))]
-pub mod math;
-#[cfg(any(feature = "std", feature = "libm"))]
-pub mod mueller;
-#[cfg(any(feature = "std", feature = "libm"))]
-pub mod raw;
-#[cfg(any(feature = "std", feature = "libm"))]
-mod real;
-#[cfg(any(feature = "std", feature = "libm"))]
-pub mod representation;
-#[cfg(any(feature = "std", feature = "libm"))]
-pub mod sh2;
-#[cfg(any(feature = "std", feature = "libm"))]
-pub mod stokes;
-#[cfg(any(feature = "std", feature = "libm"))]
-pub mod table;
-#[cfg(any(feature = "std", feature = "libm"))]
-pub mod wigner;
-
-#[cfg(any(feature = "std", feature = "libm"))]
-pub use frame_field::FrameField;
-#[cfg(any(feature = "std", feature = "libm"))]
-pub use num_complex::Complex;
-#[cfg(any(feature = "std", feature = "libm"))]
-pub use real::{Direction, Frame, Quaternion, Real};
 
 /// The README's examples, run as doctests.
 #[cfg(doctest)]

@@ -88,18 +88,24 @@ fn hard_f32() -> Vec<f32> {
     v
 }
 
+/// `f(x)`, checked to be the mirror bits of `f(−x)`: `sin` odd, `cos` even.
+fn mirrored(f: &impl Fn(f32) -> (f32, f32), x: f32) -> (f32, f32) {
+    let (s, c) = f(x);
+    let (sn, cn) = f(-x);
+    assert_eq!(
+        ((-s).to_bits(), c.to_bits()),
+        (sn.to_bits(), cn.to_bits()),
+        "{x:e}"
+    );
+    (s, c)
+}
+
 /// The max f32 error of `f` (the `sin_cos` under test) over `xs` (and −xs, checked
 /// to be the mirror bits), with its input; a NaN or ±∞ result is an infinite error.
 fn f32_error(xs: impl Iterator<Item = f32>, f: impl Fn(f32) -> (f32, f32)) -> (f64, f32) {
     let (mut worst, mut at) = (0.0f64, 0.0f32);
     for x in xs {
-        let (s, c) = f(x);
-        let (sn, cn) = f(-x);
-        assert_eq!(
-            ((-s).to_bits(), c.to_bits()),
-            (sn.to_bits(), cn.to_bits()),
-            "{x:e}"
-        );
+        let (s, c) = mirrored(&f, x);
         let (ts, tc) = f64::sin_cos(f64::from(x));
         for (got, t) in [(s, ts), (c, tc)] {
             let err = err(f64::from(got), t, ulp32(t));
@@ -204,13 +210,7 @@ fn larger(a: (f64, f32), b: (f64, f32)) -> (f64, f32) {
 fn circle_error(xs: impl Iterator<Item = f32>, f: impl Fn(f32) -> (f32, f32)) -> (f64, f32) {
     let mut r = (0.0, 0.0);
     for x in xs {
-        let (s, c) = f(x);
-        let (sn, cn) = f(-x);
-        assert_eq!(
-            ((-s).to_bits(), c.to_bits()),
-            (sn.to_bits(), cn.to_bits()),
-            "{x:e}"
-        );
+        let (s, c) = mirrored(&f, x);
         let (s, c) = (f64::from(s), f64::from(c));
         let e = err(s.mul_add(s, c * c), 1.0, f64::from(f32::EPSILON));
         let e = if s.abs() > 1.0 || c.abs() > 1.0 {

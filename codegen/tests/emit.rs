@@ -308,6 +308,17 @@ fn all(lang: Lang, p: Precision) -> String {
     emit::emit(lang, &all_kernels(), p).unwrap_or_else(|e| panic!("{e}"))
 }
 
+/// Writes every kernel in `lang` as `dir/s2l2_kernels_f64.EXT` and `…_f32.EXT` (`h` for C,
+/// `cuh` for CUDA) and returns the two file names, f64 first.
+fn write_headers(dir: &Path, lang: Lang) -> [String; 2] {
+    let ext = if lang == Lang::Cuda { "cuh" } else { "h" };
+    [Precision::F64, Precision::F32].map(|p| {
+        let name = format!("s2l2_kernels_{}.{ext}", p.name());
+        write(&dir.join(&name), &all(lang, p));
+        name
+    })
+}
+
 /// The C (or C++) statement of one `case` of the driver.
 fn c_case(kp: &KernelProgram, lang: Lang, p: Precision) -> String {
     let t = if p == Precision::F64 {
@@ -438,17 +449,10 @@ fn c_kernels_match_the_oracle() {
     }
     let s = suite();
     let dir = tmp("c");
-    write(
-        &dir.join("s2l2_kernels_f64.h"),
-        &all(Lang::C, Precision::F64),
-    );
-    write(
-        &dir.join("s2l2_kernels_f32.h"),
-        &all(Lang::C, Precision::F32),
-    );
+    let [h64, h32] = write_headers(&dir, Lang::C);
     write(
         &dir.join("driver.c"),
-        &c_driver(s, Lang::C, ["s2l2_kernels_f64.h", "s2l2_kernels_f32.h"]),
+        &c_driver(s, Lang::C, [h64.as_str(), h32.as_str()]),
     );
     write(&dir.join("input.txt"), &driver_input(s));
     run(Command::new("cc")
@@ -460,7 +464,7 @@ fn c_kernels_match_the_oracle() {
     let r = parse_driver_output(s, &out);
     assess("C", s, &r, true, &kernel_budget);
     // The f32 and f64 headers together, and a header alone with -Wpedantic.
-    for h in ["s2l2_kernels_f64.h", "s2l2_kernels_f32.h"] {
+    for h in [&h64, &h32] {
         write(
             &dir.join("one.c"),
             &format!("#include \"{h}\"\n#include \"{h}\"\nint main(void) {{ return 0; }}\n"),
@@ -483,19 +487,8 @@ fn c_kernels_match_the_oracle() {
 fn cuda_kernels_compile_and_match_the_oracle_as_cpp() {
     let s = suite();
     let dir = tmp("cuda");
-    write(
-        &dir.join("s2l2_kernels_f64.cuh"),
-        &all(Lang::Cuda, Precision::F64),
-    );
-    write(
-        &dir.join("s2l2_kernels_f32.cuh"),
-        &all(Lang::Cuda, Precision::F32),
-    );
-    let driver = c_driver(
-        s,
-        Lang::Cuda,
-        ["s2l2_kernels_f64.cuh", "s2l2_kernels_f32.cuh"],
-    );
+    let [h64, h32] = write_headers(&dir, Lang::Cuda);
+    let driver = c_driver(s, Lang::Cuda, [h64.as_str(), h32.as_str()]);
     if have("nvcc") {
         write(&dir.join("driver.cu"), &driver);
         run(Command::new("nvcc")
@@ -519,7 +512,7 @@ fn cuda_kernels_compile_and_match_the_oracle_as_cpp() {
         &dir.join("driver.cpp"),
         &format!("#define __host__\n#define __device__\n{driver}"),
     );
-    for h in ["s2l2_kernels_f64.cuh", "s2l2_kernels_f32.cuh"] {
+    for h in [&h64, &h32] {
         run(Command::new("c++")
             .args(["-std=c++14", "-Wall", "-Werror", "-fsyntax-only"])
             .args(["-D__host__=", "-D__device__=", "-x", "c++"])
@@ -731,12 +724,7 @@ fn cuda_gpu_driver_runs_as_cpp_with_the_shim() {
     }
     let s = suite();
     let dir = tmp("cuda-shim");
-    for p in [Precision::F64, Precision::F32] {
-        write(
-            &dir.join(format!("s2l2_kernels_{}.cuh", p.name())),
-            &all(Lang::Cuda, p),
-        );
-    }
+    write_headers(&dir, Lang::Cuda);
     write(&dir.join("driver.cu"), &cuda_gpu_driver(s));
     write(&dir.join("cuda_shim.h"), CUDA_SHIM);
     write(&dir.join("input.txt"), &driver_input(s));
@@ -781,12 +769,7 @@ fn cuda_kernels_on_an_nvidia_gpu() {
     match step.as_str() {
         "prepare" => {
             std::fs::create_dir_all(&dir).unwrap();
-            for p in [Precision::F64, Precision::F32] {
-                write(
-                    &dir.join(format!("s2l2_kernels_{}.cuh", p.name())),
-                    &all(Lang::Cuda, p),
-                );
-            }
+            write_headers(&dir, Lang::Cuda);
             write(&dir.join("driver.cu"), &cuda_gpu_driver(s));
             write(&dir.join("cuda_shim.h"), CUDA_SHIM);
             write(&dir.join("input.txt"), &driver_input(s));

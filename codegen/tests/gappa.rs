@@ -14,7 +14,7 @@ mod ci;
 use s2l2_codegen::emit::gappa::{self, Claim};
 use s2l2_codegen::emit::{self, Lang};
 use s2l2_codegen::kernels::KernelProgram;
-use s2l2_codegen::{Kernel, Precision};
+use s2l2_codegen::{accuracy, Kernel, Precision};
 use std::io::Write as _;
 use std::path::PathBuf;
 use std::process::{Command, Stdio};
@@ -162,7 +162,7 @@ fn page() -> Result<String, String> {
         let proved = bounds
             .iter()
             .map(|b| gappa::value(b).unwrap())
-            .fold(0.0, f64::max)
+            .fold(0.0, accuracy::worst)
             / ulp(kp, p);
         let m = measured(&accuracy, kp, p);
         let ratio = if m > 0.0 {

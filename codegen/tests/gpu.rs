@@ -129,6 +129,19 @@ fn kernel_source(lang: Lang, kp: &KernelProgram) -> String {
         .unwrap_or_else(|e| panic!("{e}"))
 }
 
+/// Appends the statements that copy the result `v` to `s2l2_out[o + k]`, one per flat
+/// output `k` (the same in WGSL and GLSL).
+fn store_outputs(kp: &KernelProgram, body: &mut String) {
+    for k in 0..kp.kernel.output().len() {
+        writeln!(
+            body,
+            "    s2l2_out[o + {k}u] = v{};",
+            output_index(kp.kernel, k)
+        )
+        .unwrap();
+    }
+}
+
 /// A WGSL compute shader running kernel `kp` on `n` cases of `n_in` inputs.
 fn wgsl_shader(kp: &KernelProgram, kernel: &str, n: usize, n_in: usize) -> String {
     let no = kp.kernel.output().len();
@@ -137,14 +150,7 @@ fn wgsl_shader(kp: &KernelProgram, kernel: &str, n: usize, n_in: usize) -> Strin
         Lang::Wgsl.fn_name(kp, Precision::F32),
         args(kp, &WGSL, "u").join(", ")
     );
-    for k in 0..no {
-        writeln!(
-            body,
-            "    s2l2_out[o + {k}u] = v{};",
-            output_index(kp.kernel, k)
-        )
-        .unwrap();
-    }
+    store_outputs(kp, &mut body);
     format!(
         "{kernel}\n\
          @group(0) @binding(0) var<storage, read> s2l2_in: array<f32>;\n\
@@ -176,14 +182,7 @@ fn glsl_shader(kp: &KernelProgram, kernel: &str, n: usize, n_in: usize) -> Strin
         Lang::Glsl.fn_name(kp, Precision::F32),
         a.join(", ")
     );
-    for k in 0..no {
-        writeln!(
-            body,
-            "    s2l2_out[o + {k}u] = v{};",
-            output_index(kp.kernel, k)
-        )
-        .unwrap();
-    }
+    store_outputs(kp, &mut body);
     format!(
         "#version 450\n\
          layout(local_size_x = {WORKGROUP}) in;\n\

@@ -19,9 +19,15 @@ pub struct Row {
 /// Loads `tests/data/{name}.csv` with the generator's reader
 /// (`s2l2_codegen::accuracy::load`, the one that `docs/kernels` and `s2l2 bench` use).
 pub fn load(name: &str) -> Vec<Row> {
+    load_rows(name, n_inputs(name))
+}
+
+/// Rows of `tests/data/NAME.csv` with `n` inputs; panics, naming the file, when it is
+/// missing or malformed.
+fn load_rows(name: &str, n: usize) -> Vec<Row> {
     let data = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("tests/data");
-    s2l2_codegen::accuracy::load(&data, name, n_inputs(name))
-        .unwrap_or_else(|e| panic!("{e}"))
+    s2l2_codegen::accuracy::load(&data, name, n)
+        .unwrap_or_else(|e| panic!("{name}: {e}"))
         .into_iter()
         .map(|(class, input, output)| Row {
             class,
@@ -35,16 +41,7 @@ pub fn load(name: &str) -> Vec<Row> {
 /// [`s2l2::table::Entry::name`]; inputs: the frame, matrices row by row, then the
 /// second input). Panics when the file is missing or malformed.
 pub fn load_entry(e: s2l2::table::Entry) -> Vec<Row> {
-    let data = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("tests/data");
-    s2l2_codegen::accuracy::load(&data, e.name(), e.frame_len() + e.second_len())
-        .unwrap_or_else(|err| panic!("{e}: {err}"))
-        .into_iter()
-        .map(|(class, input, output)| Row {
-            class,
-            input,
-            output,
-        })
-        .collect()
+    load_rows(e.name(), e.frame_len() + e.second_len())
 }
 
 /// Rows of a peer file `tests/data/NAME` (`kind,numbers…` after one `#` header
