@@ -111,7 +111,7 @@ pub fn fields(line: &str) -> Fields<'_> {
 
 /// `char::is_whitespace` of an ASCII byte (it includes the vertical tab, which
 /// `u8::is_ascii_whitespace` does not).
-fn is_ascii_blank(b: u8) -> bool {
+const fn is_ascii_blank(b: u8) -> bool {
     matches!(b, b' ' | b'\t' | b'\n' | b'\x0b' | b'\x0c' | b'\r')
 }
 
@@ -255,42 +255,84 @@ pub fn parse_row<T: FromStr>(
     }
 }
 
+/// How [`parse_row_bytes`] reads each byte.
+#[derive(Clone, Copy, PartialEq, Eq)]
+enum Byte {
+    /// Part of a field: any ASCII byte but the others below.
+    Text,
+    /// ASCII white space but the newline (as [`is_ascii_blank`]).
+    Blank,
+    Comma,
+    Newline,
+    /// Not ASCII, or `#`: a line for [`parse_row`] (a comment, or a field no number
+    /// parser accepts).
+    Other,
+}
+
+/// [`Byte`] of every byte value: one lookup per byte in the fast path.
+const BYTES: [Byte; 256] = {
+    let mut table = [Byte::Other; 256];
+    let mut b = 0;
+    while b < 128 {
+        table[b] = match b as u8 {
+            b'\n' => Byte::Newline,
+            b',' => Byte::Comma,
+            b'#' => Byte::Other,
+            c if is_ascii_blank(c) => Byte::Blank,
+            _ => Byte::Text,
+        };
+        b += 1;
+    }
+    table
+};
+
 /// The fast path of [`parse_row`] on raw input bytes: parses the line at the start of
 /// `buf` into `out` when it is complete (its `\n` is in `buf`), ASCII, and a well-formed
 /// row of exactly `out.len()` numbers, and returns its length with the newline. Any other
 /// line (blank, comment, malformed, not ASCII, not yet whole) gives `None` and is left for
 /// [`parse_row`], which reports its error; on every row this accepts, the two agree.
+/// One pass over the bytes (one table lookup each) finds the fields, then the line is
+/// checked as UTF-8 once and the fields parsed. Rows of more than [`MAX_FAST_FIELDS`]
+/// fields are left to [`parse_row`].
 pub fn parse_row_bytes<T: FromStr>(buf: &[u8], out: &mut [T]) -> Option<usize> {
-    // The whole line, if its newline is in `buf` and it is ASCII (so valid UTF-8).
-    let end = buf.iter().position(|&b| b == b'\n' || !b.is_ascii())?;
-    if buf[end] != b'\n' {
-        return None;
-    }
-    let line = std::str::from_utf8(&buf[..end]).ok()?;
-    let bytes = line.as_bytes();
+    let class = |i: usize| buf.get(i).map(|&b| BYTES[usize::from(b)]);
+    let mut spans = [(0, 0); MAX_FAST_FIELDS];
     let (mut i, mut found, mut comma) = (0, 0, false);
-    while i < bytes.len() {
-        match bytes[i] {
-            b if is_ascii_blank(b) => i += 1,
-            b',' if found == 0 || comma => return None,
-            b',' => {
+    loop {
+        match class(i)? {
+            Byte::Blank => i += 1,
+            Byte::Newline => break,
+            Byte::Comma if found == 0 || comma => return None,
+            Byte::Comma => {
                 comma = true;
                 i += 1;
             }
-            b'#' if found == 0 => return None,
-            _ => {
+            Byte::Other => return None,
+            Byte::Text => {
                 let start = i;
-                while i < bytes.len() && bytes[i] != b',' && !is_ascii_blank(bytes[i]) {
+                while class(i)? == Byte::Text {
                     i += 1;
                 }
-                *out.get_mut(found)? = line[start..i].parse().ok()?;
+                *spans.get_mut(found)? = (start, i);
                 found += 1;
                 comma = false;
             }
         }
     }
-    (!comma && found == out.len()).then_some(end + 1)
+    if comma || found != out.len() {
+        return None;
+    }
+    // Every byte before the newline is ASCII: this cannot fail, and checks the line once.
+    let line = std::str::from_utf8(&buf[..i]).ok()?;
+    for (slot, &(start, end)) in out.iter_mut().zip(&spans) {
+        *slot = line.get(start..end)?.parse().ok()?;
+    }
+    Some(i + 1)
 }
+
+/// The most fields a row of [`parse_row_bytes`] has (the longest row, `decode --form
+/// matrix`, has 21).
+pub const MAX_FAST_FIELDS: usize = 32;
 
 #[cfg(test)]
 mod tests {
@@ -299,7 +341,6 @@ mod tests {
     /// `parse_row` gives, and leaves every other line to it.
     #[test]
     fn byte_fast_path_agrees_with_parse_row() {
-        let names = ["a", "b", "c"];
         let lines = [
             "1,2,3\n",
             "1 2 3\n",
@@ -320,27 +361,94 @@ mod tests {
             "1 2 3\u{a0}\n",
         ];
         for line in lines {
-            let mut fast = [0.0f64; 3];
-            let got = parse_row_bytes(line.as_bytes(), &mut fast);
-            let text = line.strip_suffix('\n');
-            let mut slow = [0.0f64; 3];
-            let ok = text.is_some_and(|t| parse_row(t, "f", &names, &mut slow).is_ok());
-            match got {
-                Some(n) => {
-                    assert_eq!(n, line.len(), "{line:?}");
-                    assert!(ok, "{line:?}: accepted by the fast path only");
-                    assert_eq!(fast.map(f64::to_bits), slow.map(f64::to_bits), "{line:?}");
-                }
-                // Non-ASCII white space and incomplete lines are left to the slow path.
-                None => assert!(
-                    !ok || !line.is_ascii() || !line.ends_with('\n'),
-                    "{line:?}: a well-formed ASCII row the fast path refused"
-                ),
-            }
+            fast_agrees_with_slow(line);
         }
         // A line whose end is not in the buffer yet is left whole.
         assert_eq!(parse_row_bytes(b"1,2,3", &mut [0.0f64; 3]), None);
         assert_eq!(parse_row_bytes(b"1,2,3\n4", &mut [0.0f64; 3]), Some(6));
+    }
+
+    /// Asserts that the fast path accepts `line` exactly when it is a whole,
+    /// well-formed ASCII row of 3 numbers, with `parse_row`'s values.
+    fn fast_agrees_with_slow(line: &str) {
+        let names = ["a", "b", "c"];
+        let mut fast = [0.0f64; 3];
+        let got = parse_row_bytes(line.as_bytes(), &mut fast);
+        let text = line.split_once('\n').map(|(t, _)| t);
+        let mut slow = [0.0f64; 3];
+        let ok = text.is_some_and(|t| parse_row(t, "f", &names, &mut slow).is_ok());
+        match got {
+            Some(n) => {
+                assert_eq!(Some(n), line.find('\n').map(|at| at + 1), "{line:?}");
+                assert!(ok, "{line:?}: accepted by the fast path only");
+                assert_eq!(fast.map(f64::to_bits), slow.map(f64::to_bits), "{line:?}");
+            }
+            // Non-ASCII white space and incomplete lines are left to the slow path.
+            None => assert!(
+                !ok || !text.is_some_and(str::is_ascii),
+                "{line:?}: a well-formed ASCII row the fast path refused"
+            ),
+        }
+    }
+
+    /// Random rows (numbers and separators of every kind), half of them with a random
+    /// piece inserted or replaced (signs, exponents, commas, blanks, `#`, letters,
+    /// non-ASCII, newlines): the fast path and `parse_row` agree on every one.
+    #[test]
+    fn byte_fast_path_agrees_on_random_lines() {
+        const NUMBERS: [&str; 10] = [
+            "0",
+            "-0.5",
+            "1e-300",
+            "+7",
+            ".25",
+            "5E3",
+            "inf",
+            "-NaN",
+            "0.6176912787777149",
+            "1e400",
+        ];
+        const SEPARATORS: [&str; 8] = [" ", ",", " , ", "\t", ",\t", "  ", "\x0c", "\x0b,"];
+        const PIECES: [&str; 16] = [
+            "-", "+", ".", "e", ",", " ", "\r", "#", "x", "\u{a0}", "θ", "\n", "0", "", ",,",
+            "\r\n",
+        ];
+        let mut rng = crate::rng::SplitMix64::new(0x5eed);
+        let mut pick = |n: usize| rng.below(n as u64) as usize;
+        let mut accepted = 0;
+        for _ in 0..100_000 {
+            let count = 2 + pick(3);
+            let mut parts: Vec<&str> = Vec::new();
+            if pick(4) == 0 {
+                parts.push(SEPARATORS[pick(8)]);
+            }
+            for k in 0..count {
+                if k > 0 {
+                    parts.push(SEPARATORS[pick(8)]);
+                }
+                parts.push(NUMBERS[pick(10)]);
+            }
+            if pick(4) == 0 {
+                parts.push(SEPARATORS[pick(8)]);
+            }
+            if pick(2) == 0 {
+                let at = pick(parts.len() + 1);
+                let piece = PIECES[pick(16)];
+                if pick(2) == 0 && at < parts.len() {
+                    parts[at] = piece;
+                } else {
+                    parts.insert(at, piece);
+                }
+            }
+            let mut line = parts.concat();
+            if pick(8) > 0 {
+                line.push_str(if pick(4) == 0 { "\r\n" } else { "\n" });
+            }
+            fast_agrees_with_slow(&line);
+            accepted += usize::from(parse_row_bytes(line.as_bytes(), &mut [0.0f64; 3]).is_some());
+        }
+        // Not all refused: the agreement holds on accepted rows too.
+        assert!(accepted > 10_000, "{accepted} rows accepted");
     }
     use super::*;
 

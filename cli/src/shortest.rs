@@ -1,10 +1,11 @@
 //! Shortest round-trip printing of `f32` and `f64`, byte for byte as Rust's `{:?}`, with
-//! the digits of `ryu`.
+//! the digits of `zmij`.
 //!
 //! The layout is `{:?}`'s: `NaN`, `inf`, `-inf`; `0.0` and `-0.0`; plain decimals with at
 //! least one digit after the point for `1e-4 <= |x| < 1e16` (`0.5`, `1.0`, `0.0001`,
-//! `123456.0`); otherwise `D[.DDD]eK` (`1e-5`, `1.5e-7`, `1e16`, `-2.5e300`). `ryu` gives
-//! the same shortest digits, in its own layout; they are read back and laid out here.
+//! `123456.0`); otherwise `D[.DDD]eK` (`1e-5`, `1.5e-7`, `1e16`, `-2.5e300`). `zmij` gives
+//! the same shortest digits, in its own layout (plain for `1e-5 <= |x| < 1e16` in f64 and
+//! `1e-6 <= |x| < 1e13` in f32, else `D[.DDD]e±K`); the others are read back and laid out here.
 
 /// A float printed in shortest round-trip form.
 pub trait Shortest: Copy {
@@ -13,7 +14,7 @@ pub trait Shortest: Copy {
 }
 
 macro_rules! impl_shortest {
-    ($t:ty) => {
+    ($t:ty, $plain_below:expr) => {
         impl Shortest for $t {
             fn write_shortest(self, out: &mut Vec<u8>) {
                 if self.is_nan() {
@@ -21,18 +22,18 @@ macro_rules! impl_shortest {
                 } else if self.is_infinite() {
                     out.extend_from_slice(if self > 0.0 { b"inf" } else { b"-inf" });
                 } else {
-                    let mut buffer = ryu::Buffer::new();
+                    let mut buffer = zmij::Buffer::new();
                     let text = buffer.format_finite(self).as_bytes();
-                    // A plain decimal of `ryu` is `{:?}`'s, but for 1e-5 <= |x| < 1e-4
-                    // (`ryu` 0.0000DDD, `{:?}` D.DDe-5); its exponent forms differ in range
-                    // (`ryu` 1e15, `{:?}` 1000000000000000.0): those are laid out again.
-                    let digits = text.strip_prefix(b"-").unwrap_or(text);
-                    // An exponent (`e-308` at the longest) is in the last five bytes.
-                    let exponent = digits.iter().rev().take(5).any(|&b| b == b'e');
-                    if digits.starts_with(b"0.0000") || exponent {
-                        relayout(text, out);
-                    } else {
+                    // Where `{:?}` is plain (1e-4 <= |x| < 1e16; zero) `zmij` is plain too,
+                    // and the same, up to `$plain_below` (f64 1e16, f32 1e13). Elsewhere the
+                    // forms differ (`zmij` 0.00001, 1e+13; `{:?}` 1e-5, 10000000000000.0)
+                    // and are laid out again. The shortest digits of a float below 1e-4
+                    // (or 1e16) never round up to it: they would read back as another float.
+                    let magnitude = self.abs();
+                    if magnitude == 0.0 || (1e-4..$plain_below).contains(&magnitude) {
                         out.extend_from_slice(text);
+                    } else {
+                        relayout(text, out);
                     }
                 }
             }
@@ -40,10 +41,10 @@ macro_rules! impl_shortest {
     };
 }
 
-impl_shortest!(f32);
-impl_shortest!(f64);
+impl_shortest!(f32, 1e13);
+impl_shortest!(f64, 1e16);
 
-/// Lays out a finite number printed by `ryu` (`-`, digits with at most one `.`, then
+/// Lays out a finite number printed by `zmij` (`-`, digits with at most one `.`, then
 /// optionally `e` and a signed exponent) as `{:?}` does.
 fn relayout(text: &[u8], out: &mut Vec<u8>) {
     let (negative, text) = match text.split_first() {
@@ -115,10 +116,11 @@ fn relayout(text: &[u8], out: &mut Vec<u8>) {
     }
 }
 
-/// The exponent after `e` (`-7`, `16`).
+/// The exponent after `e` (`-7`, `+16`, `16`).
 fn parse_exponent(text: &[u8]) -> i32 {
     let (sign, digits) = match text.split_first() {
         Some((b'-', rest)) => (-1, rest),
+        Some((b'+', rest)) => (1, rest),
         _ => (1, text),
     };
     sign * digits
@@ -219,6 +221,24 @@ mod tests {
             && ours.parse::<T>().ok() == Some(x);
         assert!(tie, "{ours} is not {debug}");
         true
+    }
+
+    /// Floats next to every threshold of a layout (ours, `{:?}`'s and `zmij`'s), both signs.
+    #[test]
+    fn identical_to_debug_next_to_the_thresholds() {
+        for t in [1e-6f64, 1e-5, 1e-4, 1e13, 1e15, 1e16, 1e17] {
+            for sign in [1.0f64, -1.0] {
+                let (mut x, mut y) = ((sign * t).next_down(), (sign as f32 * t as f32).next_down());
+                for _ in 0..6 {
+                    (x, y) = (x.next_down(), y.next_down());
+                }
+                for _ in 0..13 {
+                    check(x);
+                    check(y);
+                    (x, y) = (x.next_up(), y.next_up());
+                }
+            }
+        }
     }
 
     /// Random bit patterns (every exponent and sign) and random values of every decade.
