@@ -1,0 +1,342 @@
+"""s2l2: frame-free polarized spherical harmonics (S2L2) on NumPy arrays.
+
+The verified batch kernels of the Rust crate s2l2 (degree-2 spin-2 spherical harmonics
+₂Y₂ₘ, the Wigner matrix D², the S2L2 encode and decode of Stokes vectors, frame fields),
+run in place on NumPy arrays with the GIL released.
+
+Conventions (docs/conventions.md):
+
+- A frame F is a rotation whose columns are (x̂, ŷ, ω̂): the Stokes reference axes and
+  the propagation direction. ZYZ Euler angles (φ, θ, ψ) mean F = R_z(φ) R_y(θ) R_z(ψ);
+  (θ, φ) means ψ = 0. A quaternion is scalar first (q0 + q1 i + q2 j + q3 k), acts
+  actively, F = R(q/|q|); q and −q are the same frame.
+- Matrix arrays hold the columns: ``cols[..., j, :]`` is column j of F (x̂, ŷ, ω̂), as
+  the raw Rust kernels' ``[[T; 3]; 3]`` and the emitted NumPy kernels; ``F = cols.swapaxes(-1, -2)``.
+- ₂Y₂ₘ(F) := ₂Y₂ₘ(θ, φ) e^{−2iψ} with Goldberg's ₂Y₂ₘ(θ, φ) (Condon–Shortley phase),
+  m = −2…2 at index m + 2.
+- D²_{m′m}(R) is the Wikipedia/Sakurai matrix, rows m′ = −2…2, columns m = −2…2, for
+  which ₂Y₂ₘ(R F) = Σ_{m′} conj(D²_{mm′}(R)) ₂Y₂ₘ′(F) (Eq. 26).
+- Stokes vectors (s0, s1, s2, s3) are numbers with respect to a frame; under
+  F → F R_z(ψ), s1 + i s2 becomes e^{−2iψ}(s1 + i s2) (Eq. 2, also Mitsuba 3's).
+- S2L2 vectors r = (r0 … r11) as Eq. (8): r0 = s0,
+  r_{2m+5} + i r_{2m+6} = √(4π/5) conj(₂Y₂ₘ(F)) (s1 + i s2), r11 = s3; decode is Eq. (9).
+
+Arrays: the inputs are any array-likes; the precision is float32 when every float input is
+float32, float64 otherwise (integers are taken as float64); other dtypes raise TypeError.
+Leading dimensions are kept, and those of two inputs broadcast against each other. A
+C-contiguous input of the call's dtype (and of the broadcast shape) is read in place;
+anything else is copied once. ``threads=1`` runs on the calling thread, ``threads=0`` on
+one thread per core, ``threads=n`` on n threads (bit for bit the same results).
+
+The kernels and their forms are those of the Rust kernel table (``s2l2.table``):
+``FORMS[kernel]`` lists the forms of each kernel, ``FIELDS`` the frame fields.
+"""
+
+from __future__ import annotations
+
+from typing import NamedTuple, Optional, Tuple
+
+import numpy as np
+
+from . import _s2l2
+
+__all__ = [
+    "sh2",
+    "wigner_d2",
+    "encode",
+    "decode",
+    "frame",
+    "distance",
+    "Entry",
+    "TABLE",
+    "KERNELS",
+    "FORMS",
+    "FIELDS",
+    "level",
+]
+
+
+class Entry(NamedTuple):
+    """A kernel in one form, as the Rust kernel table's ``s2l2::table::Entry``."""
+
+    name: str
+    kernel: str
+    form: str
+    frame_len: int
+    second_len: int
+    output_len: int
+    has_angles: bool
+    summary: str
+
+
+#: Every entry of the Rust kernel table, in the generator's order.
+TABLE: Tuple[Entry, ...] = tuple(Entry(*row) for row in _s2l2.entries())
+#: The kernels, in the table's order.
+KERNELS: Tuple[str, ...] = tuple(dict.fromkeys(e.kernel for e in TABLE))
+#: The forms of each kernel, in the table's order.
+FORMS = {k: tuple(e.form for e in TABLE if e.kernel == k) for k in KERNELS}
+#: The frame-field names (``field=``; also ``perspective=X,Y,Z``).
+FIELDS: Tuple[str, ...] = tuple(_s2l2.field_names())
+_BY_NAME = {(e.kernel, e.form): e for e in TABLE}
+
+# Item shapes by scalar count: a frame given by its columns (9), ₂Y₂ₘ (10 = 5 complex),
+# D² (50 = 5 × 5 complex); every other item is a vector.
+_COMPLEX = {10: (5,), 50: (5, 5)}
+
+
+def level() -> str:
+    """The dispatch level the kernels run at on this CPU (portable, avx2+fma, avx512)."""
+    return _s2l2.level()
+
+
+def _item_shape(n: int) -> Tuple[int, ...]:
+    return (3, 3) if n == 9 else (n,)
+
+
+def _asarray(fn: str, name: str, x) -> np.ndarray:
+    a = np.asarray(x)
+    if a.dtype.kind not in "fiu" or (a.dtype.kind == "f" and a.dtype.itemsize not in (4, 8)):
+        raise TypeError(
+            f"s2l2.{fn}: `{name}` has dtype {a.dtype}; expected float32 or float64 "
+            "(integers are taken as float64)"
+        )
+    return a
+
+
+def _precision(arrays) -> np.dtype:
+    floats = [a.dtype for a in arrays if a.dtype.kind == "f"]
+    if floats and all(d == np.float32 for d in floats):
+        return np.dtype(np.float32)
+    return np.dtype(np.float64)
+
+
+def _check_item(fn: str, name: str, a: np.ndarray, item: Tuple[int, ...], what: str) -> None:
+    k = len(item)
+    if a.ndim < k or a.shape[a.ndim - k :] != item:
+        shape = ", ".join(map(str, item))
+        raise ValueError(
+            f"s2l2.{fn}: `{name}` must have shape (..., {shape}) ({what}), got {a.shape}"
+        )
+
+
+def _flat(a: np.ndarray, lead: Tuple[int, ...], item: Tuple[int, ...], dtype) -> np.ndarray:
+    """`a` as one flat C-contiguous buffer of `lead + item`: a view when it already is."""
+    if a.shape[: a.ndim - len(item)] != lead:
+        a = np.broadcast_to(a, lead + item)
+    return np.ascontiguousarray(a, dtype=dtype).reshape(-1)
+
+
+def _entry(fn: str, kernel: str, form: str) -> Entry:
+    e = _BY_NAME.get((kernel, form))
+    if e is None:
+        raise ValueError(
+            f"s2l2.{fn}: unknown form {form!r}; expected one of: {', '.join(FORMS[kernel])}"
+        )
+    return e
+
+
+def _frame_what(e: Entry) -> str:
+    if e.frame_len == 9:
+        return "frame columns"
+    if e.has_angles:
+        return "angles (θ, φ)" if e.frame_len == 2 else "angles (φ, θ, ψ)"
+    if e.frame_len == 4:
+        return "quaternions, scalar first"
+    return "directions"
+
+
+def _run(fn: str, e: Entry, x, second, threads: int) -> np.ndarray:
+    a = _asarray(fn, "x", x)
+    _check_item(fn, "x", a, _item_shape(e.frame_len), f"{_frame_what(e)}, form {e.form!r}")
+    arrays = [a]
+    item_a = _item_shape(e.frame_len)
+    lead = a.shape[: a.ndim - len(item_a)]
+    if e.second_len:
+        if second is None:
+            raise TypeError(f"s2l2.{fn}(form={e.form!r}) takes a second input")
+        b = _asarray(fn, "second input", second)
+        _check_item(fn, "second input", b, (e.second_len,), f"form {e.form!r}")
+        arrays.append(b)
+        try:
+            lead = np.broadcast_shapes(lead, b.shape[:-1])
+        except ValueError:
+            raise ValueError(
+                f"s2l2.{fn}: leading dimensions {a.shape[: a.ndim - len(item_a)]} and "
+                f"{b.shape[:-1]} do not broadcast"
+            ) from None
+    elif second is not None:
+        raise TypeError(f"s2l2.{fn}(form={e.form!r}) takes no second input")
+    dtype = _precision(arrays)
+    fa = _flat(a, lead, item_a, dtype)
+    fb = _flat(arrays[1], lead, (e.second_len,), dtype) if e.second_len else None
+    return _call(e.output_len, lead, dtype, lambda out: _s2l2.run_entry(e.name, fa, fb, out, threads))
+
+
+def _call(output_len: int, lead, dtype, run) -> np.ndarray:
+    """Allocates the output of `lead` items, lets `run` fill its flat buffer, returns it."""
+    if output_len in _COMPLEX:
+        out = np.empty(lead + _COMPLEX[output_len], dtype=np.result_type(dtype, np.complex64))
+        run(out.reshape(-1).view(dtype))
+    else:
+        out = np.empty(lead + _item_shape(output_len), dtype=dtype)
+        run(out.reshape(-1))
+    return out
+
+
+def _run_field(fn: str, kernel: str, field: str, w, second, check: bool, threads: int):
+    canonical = _s2l2.parse_field(field)
+    a = _asarray(fn, "w", w)
+    _check_item(fn, "w", a, (3,), "unit directions")
+    arrays = [a]
+    lead = a.shape[:-1]
+    n2 = {"encode": 4, "decode": 12}.get(kernel, 0)
+    if n2:
+        b = _asarray(fn, "second input", second)
+        _check_item(fn, "second input", b, (n2,), "Stokes vectors" if n2 == 4 else "S2L2 vectors")
+        arrays.append(b)
+        try:
+            lead = np.broadcast_shapes(lead, b.shape[:-1])
+        except ValueError:
+            raise ValueError(
+                f"s2l2.{fn}: leading dimensions {a.shape[:-1]} and {b.shape[:-1]} do not broadcast"
+            ) from None
+    dtype = _precision(arrays)
+    fw = _flat(a, lead, (3,), dtype)
+    fb = _flat(arrays[1], lead, (n2,), dtype) if n2 else None
+    n_out = {"frame": 9, "encode": 12, "decode": 4}[kernel]
+    return _call(
+        n_out, lead, dtype, lambda out: _s2l2.run_field(kernel, canonical, fw, fb, out, check, threads)
+    )
+
+
+def _kernel(fn: str, x, second, form: Optional[str], field: Optional[str], check: bool, threads: int):
+    if not isinstance(threads, (int, np.integer)) or threads < 0:
+        raise ValueError(f"s2l2.{fn}: threads must be an integer >= 0, got {threads!r}")
+    if field is not None:
+        if form is not None:
+            raise TypeError(f"s2l2.{fn}: give form= or field=, not both")
+        return _run_field(fn, fn, field, x, second, check, int(threads))
+    if form is None:
+        raise TypeError(f"s2l2.{fn}: give form= (one of: {', '.join(FORMS[fn])}) or field=")
+    return _run(fn, _entry(fn, fn, form), x, second, int(threads))
+
+
+def sh2(x, *, form: str = "quaternion", threads: int = 1) -> np.ndarray:
+    """₂Y₂ₘ(F), m = −2…2, of the frames ``x`` in the form ``form``: shape (..., 5) complex.
+
+    ``x``: (..., 2) (θ, φ) for ``theta_phi``; (..., 3) (φ, θ, ψ) for ``euler``;
+    (..., 4) quaternions, scalar first, any non-zero length, for ``quaternion``;
+    (..., 3, 3) frame columns (``x[..., j, :]`` is column j) for ``matrix``.
+    Entry ``m + 2`` of the last axis is ₂Y₂ₘ(F) = ₂Y₂ₘ(θ, φ) e^{−2iψ} (Goldberg, Condon–Shortley).
+    """
+    return _kernel("sh2", x, None, form, None, True, threads)
+
+
+def wigner_d2(x, *, form: str = "quaternion", threads: int = 1) -> np.ndarray:
+    """D²_{m′m}(R) (Wikipedia/Sakurai) of the rotations ``x``: shape (..., 5, 5) complex.
+
+    ``x`` as in :func:`sh2` (forms ``euler``, ``quaternion``, ``matrix``). Row m′ + 2,
+    column m + 2: D_{m′m}(α, β, γ) = e^{−im′α} d²_{m′m}(β) e^{−imγ} for R = R_z(α) R_y(β) R_z(γ).
+    """
+    return _kernel("wigner_d2", x, None, form, None, True, threads)
+
+
+def encode(
+    x,
+    s,
+    *,
+    form: Optional[str] = None,
+    field: Optional[str] = None,
+    check: bool = True,
+    threads: int = 1,
+) -> np.ndarray:
+    """S2L2 encode (Eq. 8) of the Stokes vectors ``s`` (..., 4) given in the frames ``x``: (..., 12).
+
+    Give the frames as ``form=`` (``x`` as in :func:`sh2`, or a direction form:
+    ``upper``, ``geodesic_lower``, ``duff_lower`` take unit directions (..., 3) on their
+    hemisphere, as given, not normalized), or as ``field=`` (a frame field of ``FIELDS``, or
+    ``perspective=X,Y,Z``): then ``x`` holds unit directions, checked unless ``check=False``
+    (ValueError "direction is not a unit vector" / "frame or direction is not finite").
+    Without either, ``form="quaternion"``.
+    """
+    if form is None and field is None:
+        form = "quaternion"
+    return _kernel("encode", x, s, form, field, check, threads)
+
+
+def decode(
+    x,
+    r,
+    *,
+    form: Optional[str] = None,
+    field: Optional[str] = None,
+    check: bool = True,
+    threads: int = 1,
+) -> np.ndarray:
+    """S2L2 decode (Eq. 9) of the S2L2 vectors ``r`` (..., 12) into Stokes vectors (..., 4) in the frames ``x``.
+
+    Frames as in :func:`encode` (default ``form="quaternion"``). Decoding in the frames of
+    the encode gives the Stokes vectors back (Eq. 18).
+    """
+    if form is None and field is None:
+        form = "quaternion"
+    return _kernel("decode", x, r, form, field, check, threads)
+
+
+def frame(
+    w,
+    up=None,
+    *,
+    form: Optional[str] = None,
+    field: Optional[str] = None,
+    check: bool = True,
+    threads: int = 1,
+) -> np.ndarray:
+    """The frames (..., 3, 3), as columns (``f[..., j, :]`` is x̂, ŷ, ω̂ for j = 0, 1, 2), at directions ``w`` (..., 3).
+
+    ``field=``: a frame field of ``FIELDS`` (``theta_phi``, ``phi_theta``, ``geodesic``,
+    ``duff``, ``perspective`` (up ẑ), ``perspective=X,Y,Z``, ``cubemap``) at unit
+    directions, checked unless ``check=False``; the value on each field's singular set is
+    its documented limit (s2l2::frame_field), never NaN for finite input.
+    ``form=``: the raw table kernels, w taken as given (NaN on the singular set):
+    ``upper``, ``geodesic_lower``, ``duff_lower``, ``theta_phi_field``, ``phi_theta_field``,
+    and ``perspective`` with the up vectors ``up`` (..., 3).
+    """
+    if field is not None and up is not None:
+        raise TypeError("s2l2.frame: with field=, give the up vector as field='perspective=X,Y,Z'")
+    return _kernel("frame", w, up, form, field, check, threads)
+
+
+def distance(a, b) -> np.ndarray:
+    """d_S2L2(a, b) = ‖a − b‖₂ of S2L2 vectors (..., 12), leading dimensions broadcast: shape (...).
+
+    The rotation-invariant metric; total: finite for finite input of any magnitude,
+    +∞ when a difference is infinite, NaN when an entry is NaN.
+    """
+    x, y = _asarray("distance", "a", a), _asarray("distance", "b", b)
+    _check_item("distance", "a", x, (12,), "S2L2 vectors")
+    _check_item("distance", "b", y, (12,), "S2L2 vectors")
+    try:
+        lead = np.broadcast_shapes(x.shape[:-1], y.shape[:-1])
+    except ValueError:
+        raise ValueError(
+            f"s2l2.distance: leading dimensions {x.shape[:-1]} and {y.shape[:-1]} do not broadcast"
+        ) from None
+    dtype = _precision([x, y])
+    fa, fb = _flat(x, lead, (12,), dtype), _flat(y, lead, (12,), dtype)
+    out = np.empty(lead, dtype=dtype)
+    _s2l2.run_distance(fa, fb, out.reshape(-1))
+    return out
+
+
+def _forms_doc() -> None:
+    """Appends each kernel's forms, with the table's one-sentence summaries, to its docstring."""
+    for k in KERNELS:
+        f = globals().get(k)
+        if f is None or f.__doc__ is None:
+            continue
+        lines = [f"- ``{e.form}``: {e.summary}" for e in TABLE if e.kernel == k]
+        f.__doc__ += "\n    Forms (the kernel table):\n\n    " + "\n    ".join(lines) + "\n"
+
+
+_forms_doc()
