@@ -4,7 +4,7 @@
     python bench/python_encode.py [--s2l2 target/release/s2l2] [--n 1000000] [--samples 11]
 
 Times ``s2l2.encode(q, s)`` (form quaternion, f32 and f64, C-contiguous (N, 4) inputs, one
-thread) as the median of --samples calls, and runs ``s2l2 bench --json --only
+thread; a new output array, and ``out=`` a preallocated one) as the median of --samples calls, and runs ``s2l2 bench --json --only
 encode:quaternion --sizes N`` (the Rust batch kernel, array of structs, one thread, median
 of 11) in the same run; prints ns per item of both and their ratio. Also the call overhead
 at N = 1, 64, 4096. Needs the package installed (pip install ./python) and the CLI built
@@ -43,7 +43,11 @@ def main():
     for dtype in (np.float32, np.float64):
         q = rng.standard_normal((a.n, 4)).astype(dtype)
         s = rng.standard_normal((a.n, 4)).astype(dtype)
-        py[np.dtype(dtype).name] = median_ns_per_item(lambda: s2l2.encode(q, s), a.n, a.samples)
+        r = np.empty((a.n, 12), dtype=dtype)
+        py[np.dtype(dtype).name] = (
+            median_ns_per_item(lambda: s2l2.encode(q, s), a.n, a.samples),
+            median_ns_per_item(lambda: s2l2.encode(q, s, out=r), a.n, a.samples),
+        )
     out = subprocess.run(
         [a.s2l2, "bench", "--json", "--only", "encode:quaternion", "--sizes", str(a.n)],
         check=True, capture_output=True, text=True,
@@ -53,9 +57,9 @@ def main():
         for r in json.loads(out)["results"]
         if r["layout"] == "aos" and r["n"] == a.n
     }
-    print(f"{'dtype':8} {'python ns/item':>15} {'rust ns/item':>13} {'ratio':>6}")
-    for k, v in py.items():
-        print(f"{k:8} {v:15.3f} {rust[k]:13.3f} {v / rust[k]:6.2f}")
+    print(f"{'dtype':8} {'python':>8} {'ratio':>6} {'out=':>8} {'ratio':>6} {'rust':>8}  (ns/item)")
+    for k, (v, w) in py.items():
+        print(f"{k:8} {v:8.3f} {v / rust[k]:6.2f} {w:8.3f} {w / rust[k]:6.2f} {rust[k]:8.3f}")
     print("call overhead, float32 (median ns per call):")
     for n in (1, 64, 4096):
         q = rng.standard_normal((n, 4)).astype(np.float32)

@@ -27,6 +27,8 @@ Leading dimensions are kept, and those of two inputs broadcast against each othe
 C-contiguous input of the call's dtype (and of the broadcast shape) is read in place;
 anything else is copied once. ``threads=1`` runs on the calling thread, ``threads=0`` on
 one thread per core, ``threads=n`` on n threads (bit for bit the same results).
+``out=`` (every function) is written instead of a new output array: a C-contiguous, writeable
+array of the output's shape and dtype that does not overlap the inputs; it is returned.
 
 The kernels and their forms are those of the Rust kernel table (``s2l2.table``):
 ``FORMS[kernel]`` lists the forms of each kernel, ``FIELDS`` the frame fields.
@@ -145,7 +147,7 @@ def _frame_what(e: Entry) -> str:
     return "directions"
 
 
-def _run(fn: str, e: Entry, x, second, threads: int) -> np.ndarray:
+def _run(fn: str, e: Entry, x, second, threads: int, out) -> np.ndarray:
     a = _asarray(fn, "x", x)
     _check_item(fn, "x", a, _item_shape(e.frame_len), f"{_frame_what(e)}, form {e.form!r}")
     arrays = [a]
@@ -169,21 +171,40 @@ def _run(fn: str, e: Entry, x, second, threads: int) -> np.ndarray:
     dtype = _precision(arrays)
     fa = _flat(a, lead, item_a, dtype)
     fb = _flat(arrays[1], lead, (e.second_len,), dtype) if e.second_len else None
-    return _call(e.output_len, lead, dtype, lambda out: _s2l2.run_entry(e.name, fa, fb, out, threads))
+    return _call(
+        fn, e.output_len, lead, dtype, lambda o: _s2l2.run_entry(e.name, fa, fb, o, threads), out
+    )
 
 
-def _call(output_len: int, lead, dtype, run) -> np.ndarray:
-    """Allocates the output of `lead` items, lets `run` fill its flat buffer, returns it."""
+def _output(fn: str, out, shape, dtype) -> np.ndarray:
+    """`out` checked for the call (or a new array when it is None)."""
+    dtype = np.dtype(dtype)
+    if out is None:
+        return np.empty(shape, dtype=dtype)
+    if not isinstance(out, np.ndarray):
+        raise TypeError(f"s2l2.{fn}: `out` must be a NumPy array, got {type(out).__name__}")
+    if out.shape != tuple(shape) or out.dtype != dtype:
+        raise ValueError(
+            f"s2l2.{fn}: `out` must have shape {tuple(shape)} and dtype {dtype}, "
+            f"got {out.shape} and {out.dtype}"
+        )
+    if not (out.flags.c_contiguous and out.flags.writeable):
+        raise ValueError(f"s2l2.{fn}: `out` must be C-contiguous and writeable")
+    return out
+
+
+def _call(fn: str, output_len: int, lead, dtype, run, out=None) -> np.ndarray:
+    """The output of `lead` items (`out`, or a new array), filled by `run` through its flat buffer."""
     if output_len in _COMPLEX:
-        out = np.empty(lead + _COMPLEX[output_len], dtype=np.result_type(dtype, np.complex64))
+        out = _output(fn, out, lead + _COMPLEX[output_len], np.result_type(dtype, np.complex64))
         run(out.reshape(-1).view(dtype))
     else:
-        out = np.empty(lead + _item_shape(output_len), dtype=dtype)
+        out = _output(fn, out, lead + _item_shape(output_len), dtype)
         run(out.reshape(-1))
     return out
 
 
-def _run_field(fn: str, kernel: str, field: str, w, second, check: bool, threads: int):
+def _run_field(fn: str, kernel: str, field: str, w, second, check: bool, threads: int, out):
     canonical = _s2l2.parse_field(field)
     a = _asarray(fn, "w", w)
     _check_item(fn, "w", a, (3,), "unit directions")
@@ -205,23 +226,23 @@ def _run_field(fn: str, kernel: str, field: str, w, second, check: bool, threads
     fb = _flat(arrays[1], lead, (n2,), dtype) if n2 else None
     n_out = {"frame": 9, "encode": 12, "decode": 4}[kernel]
     return _call(
-        n_out, lead, dtype, lambda out: _s2l2.run_field(kernel, canonical, fw, fb, out, check, threads)
+        fn, n_out, lead, dtype, lambda o: _s2l2.run_field(kernel, canonical, fw, fb, o, check, threads), out
     )
 
 
-def _kernel(fn: str, x, second, form: Optional[str], field: Optional[str], check: bool, threads: int):
+def _kernel(fn: str, x, second, form: Optional[str], field: Optional[str], check: bool, threads: int, out):
     if not isinstance(threads, (int, np.integer)) or threads < 0:
         raise ValueError(f"s2l2.{fn}: threads must be an integer >= 0, got {threads!r}")
     if field is not None:
         if form is not None:
             raise TypeError(f"s2l2.{fn}: give form= or field=, not both")
-        return _run_field(fn, fn, field, x, second, check, int(threads))
+        return _run_field(fn, fn, field, x, second, check, int(threads), out)
     if form is None:
         raise TypeError(f"s2l2.{fn}: give form= (one of: {', '.join(FORMS[fn])}) or field=")
-    return _run(fn, _entry(fn, fn, form), x, second, int(threads))
+    return _run(fn, _entry(fn, fn, form), x, second, int(threads), out)
 
 
-def sh2(x, *, form: str = "quaternion", threads: int = 1) -> np.ndarray:
+def sh2(x, *, form: str = "quaternion", threads: int = 1, out=None) -> np.ndarray:
     """₂Y₂ₘ(F), m = −2…2, of the frames ``x`` in the form ``form``: shape (..., 5) complex.
 
     ``x``: (..., 2) (θ, φ) for ``theta_phi``; (..., 3) (φ, θ, ψ) for ``euler``;
@@ -229,16 +250,16 @@ def sh2(x, *, form: str = "quaternion", threads: int = 1) -> np.ndarray:
     (..., 3, 3) frame columns (``x[..., j, :]`` is column j) for ``matrix``.
     Entry ``m + 2`` of the last axis is ₂Y₂ₘ(F) = ₂Y₂ₘ(θ, φ) e^{−2iψ} (Goldberg, Condon–Shortley).
     """
-    return _kernel("sh2", x, None, form, None, True, threads)
+    return _kernel("sh2", x, None, form, None, True, threads, out)
 
 
-def wigner_d2(x, *, form: str = "quaternion", threads: int = 1) -> np.ndarray:
+def wigner_d2(x, *, form: str = "quaternion", threads: int = 1, out=None) -> np.ndarray:
     """D²_{m′m}(R) (Wikipedia/Sakurai) of the rotations ``x``: shape (..., 5, 5) complex.
 
     ``x`` as in :func:`sh2` (forms ``euler``, ``quaternion``, ``matrix``). Row m′ + 2,
     column m + 2: D_{m′m}(α, β, γ) = e^{−im′α} d²_{m′m}(β) e^{−imγ} for R = R_z(α) R_y(β) R_z(γ).
     """
-    return _kernel("wigner_d2", x, None, form, None, True, threads)
+    return _kernel("wigner_d2", x, None, form, None, True, threads, out)
 
 
 def encode(
@@ -249,6 +270,7 @@ def encode(
     field: Optional[str] = None,
     check: bool = True,
     threads: int = 1,
+    out=None,
 ) -> np.ndarray:
     """S2L2 encode (Eq. 8) of the Stokes vectors ``s`` (..., 4) given in the frames ``x``: (..., 12).
 
@@ -261,7 +283,7 @@ def encode(
     """
     if form is None and field is None:
         form = "quaternion"
-    return _kernel("encode", x, s, form, field, check, threads)
+    return _kernel("encode", x, s, form, field, check, threads, out)
 
 
 def decode(
@@ -272,6 +294,7 @@ def decode(
     field: Optional[str] = None,
     check: bool = True,
     threads: int = 1,
+    out=None,
 ) -> np.ndarray:
     """S2L2 decode (Eq. 9) of the S2L2 vectors ``r`` (..., 12) into Stokes vectors (..., 4) in the frames ``x``.
 
@@ -280,7 +303,7 @@ def decode(
     """
     if form is None and field is None:
         form = "quaternion"
-    return _kernel("decode", x, r, form, field, check, threads)
+    return _kernel("decode", x, r, form, field, check, threads, out)
 
 
 def frame(
@@ -291,6 +314,7 @@ def frame(
     field: Optional[str] = None,
     check: bool = True,
     threads: int = 1,
+    out=None,
 ) -> np.ndarray:
     """The frames (..., 3, 3), as columns (``f[..., j, :]`` is x̂, ŷ, ω̂ for j = 0, 1, 2), at directions ``w`` (..., 3).
 
@@ -304,10 +328,10 @@ def frame(
     """
     if field is not None and up is not None:
         raise TypeError("s2l2.frame: with field=, give the up vector as field='perspective=X,Y,Z'")
-    return _kernel("frame", w, up, form, field, check, threads)
+    return _kernel("frame", w, up, form, field, check, threads, out)
 
 
-def distance(a, b) -> np.ndarray:
+def distance(a, b, *, out=None) -> np.ndarray:
     """d_S2L2(a, b) = ‖a − b‖₂ of S2L2 vectors (..., 12), leading dimensions broadcast: shape (...).
 
     The rotation-invariant metric; total: finite for finite input of any magnitude,
@@ -324,7 +348,7 @@ def distance(a, b) -> np.ndarray:
         ) from None
     dtype = _precision([x, y])
     fa, fb = _flat(x, lead, (12,), dtype), _flat(y, lead, (12,), dtype)
-    out = np.empty(lead, dtype=dtype)
+    out = _output("distance", out, lead, dtype)
     _s2l2.run_distance(fa, fb, out.reshape(-1))
     return out
 

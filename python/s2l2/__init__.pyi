@@ -35,9 +35,13 @@ FORMS: Dict[str, Tuple[str, ...]]
 FIELDS: Tuple[str, ...]
 
 def level() -> str: ...
-def sh2(x: ArrayLike, *, form: Sh2Form = "quaternion", threads: int = 1) -> NDArray[np.complexfloating]: ...
+def sh2(x: ArrayLike, *, form: Sh2Form = "quaternion", threads: int = 1, out: Optional[NDArray[np.complexfloating]] = None) -> NDArray[np.complexfloating]: ...
 def wigner_d2(
-    x: ArrayLike, *, form: WignerD2Form = "quaternion", threads: int = 1
+    x: ArrayLike,
+    *,
+    form: WignerD2Form = "quaternion",
+    threads: int = 1,
+    out: Optional[NDArray[np.complexfloating]] = None,
 ) -> NDArray[np.complexfloating]: ...
 def encode(
     x: ArrayLike,
@@ -47,6 +51,7 @@ def encode(
     field: Optional[Field | str] = None,
     check: bool = True,
     threads: int = 1,
+    out: Optional[NDArray[np.floating]] = None,
 ) -> NDArray[np.floating]: ...
 def decode(
     x: ArrayLike,
@@ -56,6 +61,7 @@ def decode(
     field: Optional[Field | str] = None,
     check: bool = True,
     threads: int = 1,
+    out: Optional[NDArray[np.floating]] = None,
 ) -> NDArray[np.floating]: ...
 def frame(
     w: ArrayLike,
@@ -65,5 +71,8 @@ def frame(
     field: Optional[Field | str] = None,
     check: bool = True,
     threads: int = 1,
+    out: Optional[NDArray[np.floating]] = None,
 ) -> NDArray[np.floating]: ...
-def distance(a: ArrayLike, b: ArrayLike) -> NDArray[np.floating]: ...
+def distance(
+    a: ArrayLike, b: ArrayLike, *, out: Optional[NDArray[np.floating]] = None
+) -> NDArray[np.floating]: ...

@@ -400,3 +400,44 @@ def test_the_readme_python_example_runs():
     section = text.split("## Python", 1)[1]
     code = section.split("```python\n", 1)[1].split("```", 1)[0]
     exec(compile(code, "README.md", "exec"), {})
+
+
+def test_out_is_written_in_place_and_returned():
+    q, s = quaternions(6, 2), stokes(6, 2)
+    r = np.empty((6, 2, 12))
+    assert s2l2.encode(q, s, out=r) is r
+    np.testing.assert_array_equal(r, s2l2.encode(q, s))
+    y = np.empty((6, 2, 5), dtype=np.complex64)
+    assert s2l2.sh2(q.astype(np.float32), out=y) is y
+    np.testing.assert_array_equal(y, s2l2.sh2(q.astype(np.float32)))
+    d = np.empty((6, 2))
+    assert s2l2.distance(r, np.zeros(12), out=d) is d
+    f = np.empty((6, 3, 3))
+    w = directions(6)
+    np.testing.assert_array_equal(s2l2.frame(w, field="duff", out=f), s2l2.frame(w, field="duff"))
+    # No allocation of the output: the call's peak is a small fraction of it.
+    n = 200_000
+    q, s, r = quaternions(n), stokes(n), np.empty((n, 12))
+    s2l2.encode(q, s, out=r)
+    tracemalloc.start()
+    s2l2.encode(q, s, out=r)
+    peak = tracemalloc.get_traced_memory()[1]
+    tracemalloc.stop()
+    assert peak < r.nbytes // 100, (peak, r.nbytes)
+
+
+def test_a_wrong_out_is_an_error():
+    q, s = quaternions(3), stokes(3)
+    with pytest.raises(ValueError, match=r"`out` must have shape \(3, 12\) and dtype float64, got \(3, 4\)"):
+        s2l2.encode(q, s, out=np.empty((3, 4)))
+    with pytest.raises(ValueError, match="and dtype complex128, got"):
+        s2l2.sh2(q, out=np.empty((3, 5), dtype=np.complex64))
+    with pytest.raises(ValueError, match="C-contiguous and writeable"):
+        s2l2.encode(q, s, out=np.empty((12, 3)).T)
+    with pytest.raises(TypeError, match="`out` must be a NumPy array"):
+        s2l2.encode(q, s, out=[0.0] * 36)
+    # An out that overlaps an input is refused by the borrow check, not written.
+    r = np.zeros((3, 12))
+    with pytest.raises(TypeError, match="already borrowed"):
+        s2l2.decode(q, r, out=r.reshape(-1)[:12].reshape(3, 4))
+    assert not r.any()
