@@ -7,9 +7,12 @@
 //! `s2l2-macros` proc-macro and tera-rendered documentation.
 //!
 //! No floating-point arithmetic is used in any derivation or proof; see
-//! [`exact`]. [`verified`] runs everything once per process.
+//! [`exact`]. [`verified`] runs everything once per process. The rounding-error
+//! bounds of the emitted programs ([`bound`]) are computed in outward-rounded
+//! `f64`.
 
 pub mod accuracy;
+pub mod bound;
 pub mod derive;
 pub mod docs;
 pub mod emit;

@@ -5,15 +5,19 @@
 //! as emitted) and `Y` is the same program in exact arithmetic on the exact
 //! constants (each enclosed in a 36-digit interval: `1/√π` has no Gappa literal).
 //!
-//! Domains: quaternion components in [−1, 1] with the exact q·q in
+//! Domains: those of [`crate::bound::domain`] (the generator's bounds hold on the
+//! same sets): quaternion components in [−1, 1] with the exact q·q in
 //! [1 − 2⁻¹⁰, 1 + 2⁻¹⁰]; frame-matrix entries, Stokes and S2L2 components in
 //! [−1, 1]; directions in the box [−1, 1]² × [0, 1] (upper) or × [−1, 0] (Duff's
-//! lower branch), a superset of the unit half-sphere. Angle forms (`sin_cos`) and
+//! lower branch) with ω·ω in [1 − 2⁻¹⁰, 1 + 2⁻¹⁰]. Angle forms (`sin_cos`) and
 //! the fields through a square root or singular in the domain (geodesic lower
 //! branch: south pole) have no script yet ([`supported`]).
 //!
-//! The claimed bounds `B` are the committed `codegen/gappa/bounds.txt`: Gappa's own
-//! best bound (`in ?`) rounded up to a 12-bit mantissa, re-proved by CI.
+//! The claimed bound `B` of each output is the generator's ([`crate::bound`],
+//! rounded up to a 12-bit mantissa) where Gappa's own best bound (`in ?`, the
+//! committed `codegen/gappa/bounds.txt`) is not larger; where Gappa's own analysis
+//! is looser than the generator's, Gappa cannot prove the generator's bound and
+//! the script claims Gappa's ([`Claimed`]; both are shown in `docs/gappa.md`).
 
 use super::{live_nodes, Access};
 use crate::derive::Form;
@@ -26,14 +30,10 @@ use std::collections::{BTreeMap, BTreeSet};
 /// The committed bounds: `kernel form precision output bound` per line (`#` comments).
 pub const BOUNDS: &str = include_str!("../../gappa/bounds.txt");
 
-/// Whether a kernel form has a Gappa script (trig-free, no singular denominator
-/// in its domain).
+/// Whether a kernel form has a Gappa script (those with a domain in
+/// [`crate::bound::domain`]: trig-free, no singular denominator in it).
 pub fn supported(kernel: Kernel, form: Form) -> bool {
-    let _ = kernel;
-    matches!(
-        form,
-        Form::Quaternion | Form::Matrix | Form::Upper | Form::DuffLower
-    )
+    crate::bound::supported(kernel, form)
 }
 
 /// What the script's goal claims about each output's error.
@@ -45,7 +45,8 @@ pub enum Claim {
     Bounds(Vec<String>),
 }
 
-/// The committed claimed bounds of an entry, one per output, in output order.
+/// Gappa's own committed bounds of an entry (`in ?`, `codegen/gappa/bounds.txt`),
+/// one per output, in output order.
 pub fn committed(kp: &KernelProgram, p: Precision) -> Result<Vec<String>, String> {
     let mut out = Vec::new();
     for line in BOUNDS.lines() {
@@ -78,6 +79,48 @@ pub fn committed(kp: &KernelProgram, p: Precision) -> Result<Vec<String>, String
         ));
     }
     Ok(out)
+}
+
+/// The claim of one output: the generator's bound and Gappa's own.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Claimed {
+    /// The generator's bound ([`crate::bound`]) rounded up to a 12-bit mantissa.
+    pub generator: (String, f64),
+    /// Gappa's own best bound, committed (`codegen/gappa/bounds.txt`).
+    pub gappa: (String, f64),
+}
+
+impl Claimed {
+    /// Whether the script claims the generator's bound (Gappa's own is not larger).
+    pub fn claims_generator(&self) -> bool {
+        self.generator.1 >= self.gappa.1
+    }
+
+    /// The claimed bound: the generator's, or Gappa's where Gappa cannot prove it.
+    pub fn claim(&self) -> &(String, f64) {
+        if self.claims_generator() {
+            &self.generator
+        } else {
+            &self.gappa
+        }
+    }
+}
+
+/// The claims of an entry, one per output: the generator's bounds
+/// ([`crate::bound::cached`]) against the committed Gappa bounds.
+pub fn claimed(kp: &KernelProgram, p: Precision) -> Result<Vec<Claimed>, String> {
+    let ours = crate::bound::cached(kp, p)?;
+    let found = committed(kp, p)?;
+    ours.abs
+        .iter()
+        .zip(found)
+        .map(|(&g, f)| -> Result<Claimed, String> {
+            Ok(Claimed {
+                generator: round_up(&dyadic(g))?,
+                gappa: (f.clone(), value(&f)?),
+            })
+        })
+        .collect()
 }
 
 /// The Gappa name of an input: `q0`, `cols1_2`, `theta`.
@@ -132,60 +175,47 @@ fn enclosure(c: &Const) -> (String, String) {
     }
 }
 
-/// The set of inputs `i` such that node `id` is exactly `Σ_i x_i²` (sums of
-/// squares of distinct inputs), if it is.
-fn square_sum(kp: &KernelProgram, id: usize) -> Option<BTreeSet<usize>> {
-    match kp.program.nodes[id] {
-        Node::Mul(a, b) if a == b => match kp.program.nodes[a] {
-            Node::Input(i) => Some([i].into()),
-            _ => None,
-        },
-        Node::Add(a, b) => {
-            let (x, y) = (square_sum(kp, a)?, square_sum(kp, b)?);
-            x.is_disjoint(&y).then(|| x.union(&y).copied().collect())
-        }
-        _ => None,
+/// A dyadic interval end as a Gappa number (`-1`, `0`, `1023b-10`).
+fn end_text(x: f64) -> String {
+    if x == x.trunc() && x.abs() < 1e15 {
+        format!("{}", x as i64)
+    } else {
+        dyadic(x)
     }
 }
 
 /// The domain hypotheses of a kernel (over the inputs and the exact nodes `e…`),
-/// with a one-line description.
+/// with a one-line description: [`crate::bound::domain::of`], its norm
+/// constraint on the program's own exact `Σ xᵢ²` node where it has one (q·q),
+/// else on the expression.
 pub(crate) fn domain(kp: &KernelProgram, access: &[Access], prefix: &str) -> (Vec<String>, String) {
+    let d = crate::bound::domain::of(kp).expect("supported");
     let mut hyps = Vec::new();
-    let mut what = Vec::new();
-    for a in access {
-        let n = input_name(a);
-        let (lo, hi) = match (kp.form, a) {
-            (Form::Upper, Access::Elem("w", 2)) => ("0", "1"),
-            (Form::DuffLower | Form::GeodesicLower, Access::Elem("w", 2)) => ("-1", "0"),
-            _ => ("-1", "1"),
-        };
-        hyps.push(format!("{prefix}{n} in [{lo}, {hi}]"));
+    for (a, x) in access.iter().zip(&d.inputs) {
+        hyps.push(format!(
+            "{prefix}{} in [{}, {}]",
+            input_name(a),
+            end_text(x.lo),
+            end_text(x.hi)
+        ));
     }
-    match kp.form {
-        Form::Quaternion => what.push("q0..q3 in [-1, 1], q.q in [1 - 2^-10, 1 + 2^-10]"),
-        Form::Matrix => what.push("frame entries in [-1, 1]"),
-        Form::Upper => what.push("w in [-1, 1]^2 x [0, 1] (contains the upper unit half-sphere)"),
-        Form::DuffLower | Form::GeodesicLower => {
-            what.push("w in [-1, 1]^2 x [-1, 0] (contains the lower unit half-sphere)")
+    if let Some((vars, shell)) = &d.norm {
+        let range = format!("[{}, {}]", end_text(shell.lo), end_text(shell.hi));
+        match crate::bound::domain::norm_node(kp, &d) {
+            Some(node) => hyps.push(format!("{prefix}e{node} in {range}")),
+            None => {
+                let sum: Vec<String> = vars
+                    .iter()
+                    .map(|&i| {
+                        let n = format!("{prefix}{}", input_name(&access[i]));
+                        format!("{n} * {n}")
+                    })
+                    .collect();
+                hyps.push(format!("{} in {range}", sum.join(" + ")));
+            }
         }
-        _ => {}
     }
-    match kp.kernel {
-        Kernel::Encode => what.push("s in [-1, 1]^4"),
-        Kernel::Decode => what.push("r in [-1, 1]^12"),
-        _ => {}
-    }
-    if kp.form == Form::Quaternion {
-        // The program's own exact q·q node carries the norm hypothesis.
-        let q: BTreeSet<usize> = (0..4).collect();
-        let live = kp.program.live();
-        let node = (0..kp.program.nodes.len())
-            .find(|&i| live[i] && square_sum(kp, i).as_ref() == Some(&q))
-            .expect("quaternion kernels compute q.q");
-        hyps.push(format!("{prefix}e{node} in [1023b-10, 1025b-10]"));
-    }
-    (hyps, what.join("; "))
+    (hyps, d.text)
 }
 
 /// The rounded and exact names of the nodes: inputs by name, constants `c…`

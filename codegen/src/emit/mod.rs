@@ -195,19 +195,41 @@ pub fn emit(
     }
     let mut ctx = header_context(v, &kps, lang, precision)?;
     if lang == Lang::Gappa {
-        let header: Vec<String> = ctx
+        let mut header: Vec<String> = ctx
             .get("header")
             .and_then(|h| tera::from_value(h.clone()).ok())
             .unwrap_or_default();
-        let claims = kps
-            .iter()
-            .map(|kp| {
-                if !gappa::supported(kp.kernel, kp.form) {
-                    return Ok(gappa::Claim::Find);
+        header.push(String::new());
+        header.push(
+            "Claimed bounds: the generator's (s2l2_codegen::bound) where Gappa's own best bound is \
+             not larger, else Gappa's"
+                .into(),
+        );
+        header.push("(codegen/gappa/bounds.txt; docs/gappa.md shows both):".into());
+        let mut claims = Vec::new();
+        for kp in &kps {
+            if !gappa::supported(kp.kernel, kp.form) {
+                claims.push(gappa::Claim::Find);
+                continue;
+            }
+            let c = gappa::claimed(kp, precision)?;
+            let gappa_own: Vec<String> = (0..c.len())
+                .filter(|&j| !c[j].claims_generator())
+                .map(|j| j.to_string())
+                .collect();
+            header.push(format!(
+                "  {}: {}",
+                kp.fn_name(),
+                if gappa_own.is_empty() {
+                    "every output claims the generator's bound".to_string()
+                } else {
+                    format!("outputs {} claim Gappa's bound", gappa_own.join(", "))
                 }
-                gappa::committed(kp, precision).map(gappa::Claim::Bounds)
-            })
-            .collect::<Result<Vec<_>, String>>()?;
+            ));
+            claims.push(gappa::Claim::Bounds(
+                c.iter().map(|x| x.claim().0.clone()).collect(),
+            ));
+        }
         return gappa::script(&header, &kps, precision, &claims);
     }
     let printed = printed(lang, &kps, precision);

@@ -1,0 +1,230 @@
+//! The input domain of each supported kernel form, stated once: the Gappa scripts
+//! print it (`emit::gappa`) and the generator's analysis covers it
+//! ([`super::compute`]). Every input lies in an interval; the frame inputs of the
+//! quaternion and direction forms also satisfy `Σ xᵢ² ∈ [1 − 2⁻¹⁰, 1 + 2⁻¹⁰]`
+//! (q·q, resp. ω·ω; the runtime accepts directions within 1e-12 (f64) or 1e-6
+//! (f32) of unit length, inside this tolerance).
+//!
+//! * quaternion: q ∈ [−1, 1]⁴ with the norm constraint;
+//! * matrix: every entry in [−1, 1] (orthonormality is not assumed);
+//! * upper / duff_lower: ω ∈ [−1, 1]² × [0, 1] / × [−1, 0] with the norm constraint;
+//! * encode: s ∈ [−1, 1]⁴; decode: r ∈ [−1, 1]¹².
+//!
+//! For the analysis, the constrained inputs are split into a grid of boxes; boxes
+//! that miss the norm shell are dropped and the others are contracted to it.
+
+use super::interval::{sqrt_down, sqrt_up, Interval};
+use crate::derive::Form;
+use crate::ir::Node;
+use crate::kernels::{frame_input_names, Kernel, KernelProgram};
+use std::collections::BTreeSet;
+
+/// The tolerance of the norm constraint: `Σ xᵢ² ∈ [1 − 2⁻¹⁰, 1 + 2⁻¹⁰]`.
+pub const NORM_TOL: f64 = 1.0 / 1024.0;
+
+/// A kernel form's input domain.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Domain {
+    /// Each input's interval (dyadic ends), in the program's input order.
+    pub inputs: Vec<Interval>,
+    /// `Σ xᵢ²` over these inputs lies in the interval.
+    pub norm: Option<(Vec<usize>, Interval)>,
+    /// How many equal parts the analysis's initial grid splits each input into
+    /// (inputs with more than one are the ones [`super::refine`] bisects).
+    pub parts: Vec<usize>,
+    /// One-line description.
+    pub text: String,
+}
+
+/// Whether a kernel form has a domain here (trig-free, no square root, no
+/// singular denominator inside it).
+pub fn supported(kernel: Kernel, form: Form) -> bool {
+    let _ = kernel;
+    matches!(
+        form,
+        Form::Quaternion | Form::Matrix | Form::Upper | Form::DuffLower
+    )
+}
+
+/// The domain of a supported kernel form.
+pub fn of(kp: &KernelProgram) -> Option<Domain> {
+    if !supported(kp.kernel, kp.form) {
+        return None;
+    }
+    let n_frame = frame_input_names(kp.form).len();
+    let n = kp.program.inputs.len();
+    let unit = Interval::new(-1.0, 1.0);
+    let mut inputs = vec![unit; n];
+    let mut parts = vec![1; n];
+    let shell = Interval::new(1.0 - NORM_TOL, 1.0 + NORM_TOL);
+    let (norm, mut text): (Option<(Vec<usize>, Interval)>, String) = match kp.form {
+        Form::Quaternion => {
+            parts[..4].fill(4);
+            (
+                Some(((0..4).collect(), shell)),
+                "q0..q3 in [-1, 1], q.q in [1 - 2^-10, 1 + 2^-10]".to_string(),
+            )
+        }
+        Form::Matrix => (None, "frame entries in [-1, 1]".to_string()),
+        Form::Upper | Form::DuffLower => {
+            let upper = kp.form == Form::Upper;
+            inputs[2] = if upper {
+                Interval::new(0.0, 1.0)
+            } else {
+                Interval::new(-1.0, 0.0)
+            };
+            parts[..3].copy_from_slice(&[8, 8, 4]);
+            (
+                Some(((0..3).collect(), shell)),
+                format!(
+                    "w in [-1, 1]^2 x {}, w.w in [1 - 2^-10, 1 + 2^-10] (the {} unit half-sphere, \
+                     within the tolerance)",
+                    if upper { "[0, 1]" } else { "[-1, 0]" },
+                    if upper { "upper" } else { "lower" }
+                ),
+            )
+        }
+        _ => unreachable!("supported"),
+    };
+    debug_assert!(norm.as_ref().is_none_or(|(v, _)| v.len() <= n_frame));
+    match kp.kernel {
+        Kernel::Encode => text.push_str("; s in [-1, 1]^4"),
+        Kernel::Decode => text.push_str("; r in [-1, 1]^12"),
+        _ => {}
+    }
+    Some(Domain {
+        inputs,
+        norm,
+        parts,
+        text,
+    })
+}
+
+/// The set of inputs `i` such that node `id` is exactly `Σ_i x_i²` (sums of
+/// squares of distinct inputs), if it is.
+pub fn square_sum(kp: &KernelProgram, id: usize) -> Option<BTreeSet<usize>> {
+    match kp.program.nodes[id] {
+        Node::Mul(a, b) if a == b => match kp.program.nodes[a] {
+            Node::Input(i) => Some([i].into()),
+            _ => None,
+        },
+        Node::Add(a, b) => {
+            let (x, y) = (square_sum(kp, a)?, square_sum(kp, b)?);
+            x.is_disjoint(&y).then(|| x.union(&y).copied().collect())
+        }
+        _ => None,
+    }
+}
+
+/// The live node of the program that is exactly the norm's `Σ xᵢ²`, if any (the
+/// quaternion forms compute q·q).
+pub fn norm_node(kp: &KernelProgram, d: &Domain) -> Option<usize> {
+    let (vars, _) = d.norm.as_ref()?;
+    let want: BTreeSet<usize> = vars.iter().copied().collect();
+    let live = kp.program.live();
+    (0..kp.program.nodes.len()).find(|&i| live[i] && square_sum(kp, i).as_ref() == Some(&want))
+}
+
+/// Contracts a box to the norm shell: each constrained side is cut to the `x`
+/// with `x² ∈ [lo − Σ_{j≠i} max x_j², hi − Σ_{j≠i} min x_j²]` (one pass).
+/// `None` when the box misses the shell.
+pub fn contract(b: &mut [Interval], vars: &[usize], shell: Interval) -> Option<()> {
+    let sq: Vec<Interval> = vars.iter().map(|&i| b[i].sqr()).collect();
+    let total = sq.iter().fold(Interval::point(0.0), |a, &s| a.add(s));
+    total.intersect(shell)?;
+    for (k, &i) in vars.iter().enumerate() {
+        let others = sq
+            .iter()
+            .enumerate()
+            .filter(|(j, _)| *j != k)
+            .fold(Interval::point(0.0), |a, (_, &s)| a.add(s));
+        // x_i² ≤ hi − Σ min, x_i² ≥ lo − Σ max (outward rounded).
+        let room = shell.sub(others);
+        if room.hi < 0.0 {
+            return None;
+        }
+        let (rmin, rmax) = (sqrt_down(room.lo.max(0.0)), sqrt_up(room.hi));
+        let x = b[i];
+        // |x| ≤ rmax, and |x| ≥ rmin.
+        let cut = x.intersect(Interval::new(-rmax, rmax))?;
+        b[i] = if rmin > 0.0 && cut.lo >= 0.0 {
+            cut.intersect(Interval::new(rmin, rmax))?
+        } else if rmin > 0.0 && cut.hi <= 0.0 {
+            cut.intersect(Interval::new(-rmax, -rmin))?
+        } else {
+            cut
+        };
+    }
+    Some(())
+}
+
+/// The boxes of the analysis: the grid of [`Domain::parts`], each box contracted
+/// to the norm shell (dropped when it misses it). Their union contains the domain.
+pub fn boxes(d: &Domain) -> Vec<Vec<Interval>> {
+    let n = d.inputs.len();
+    let total: usize = d.parts.iter().product();
+    let mut out = Vec::new();
+    let mut idx = vec![0usize; n];
+    for _ in 0..total {
+        let mut b: Vec<Interval> = (0..n)
+            .map(|i| {
+                let (x, k) = (d.inputs[i], d.parts[i]);
+                if k == 1 {
+                    return x;
+                }
+                // Ends lo + (hi − lo)·j/k: exact for the dyadic domains here
+                // (k a power of two).
+                let w = (x.hi - x.lo) / k as f64;
+                Interval::new(x.lo + w * idx[i] as f64, x.lo + w * (idx[i] + 1) as f64)
+            })
+            .collect();
+        let keep = match &d.norm {
+            Some((vars, shell)) => contract(&mut b, vars, *shell).is_some(),
+            None => true,
+        };
+        if keep {
+            out.push(b);
+        }
+        // Next grid index (odometer).
+        for i in 0..n {
+            idx[i] += 1;
+            if idx[i] < d.parts[i] {
+                break;
+            }
+            idx[i] = 0;
+        }
+    }
+    out
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn contraction_keeps_the_shell_and_drops_what_misses_it() {
+        let shell = Interval::new(1.0 - NORM_TOL, 1.0 + NORM_TOL);
+        // A box far inside the unit ball misses the shell.
+        let mut b = vec![Interval::new(0.0, 0.25); 3];
+        assert!(contract(&mut b, &[0, 1, 2], shell).is_none());
+        // [0.9, 1] × [0, 0.5]: the second side is cut to |y| ≤ √(1 + tol − 0.81).
+        let mut b = vec![Interval::new(0.9, 1.0), Interval::new(0.0, 0.5)];
+        contract(&mut b, &[0, 1], shell).unwrap();
+        assert!(b[1].hi < 0.44 && b[1].hi >= (1.0 + NORM_TOL - 0.81f64).sqrt());
+        // Every unit vector of the grid's boxes is kept: points on the sphere.
+        for t in 0..50 {
+            let a = t as f64 * 0.1;
+            let p = [a.cos() * 0.6, a.sin() * 0.6, 0.8];
+            let d = Domain {
+                inputs: vec![Interval::new(-1.0, 1.0); 3],
+                norm: Some((vec![0, 1, 2], shell)),
+                parts: vec![8, 8, 8],
+                text: String::new(),
+            };
+            let found = boxes(&d)
+                .iter()
+                .any(|b| (0..3).all(|i| b[i].lo <= p[i] && p[i] <= b[i].hi));
+            assert!(found, "{p:?}");
+        }
+    }
+}

@@ -1,0 +1,182 @@
+//! Rounding-error bounds computed by the generator: for a kernel program in a
+//! precision, an upper bound `B_j` of `|y_j − Y_j|` per output `j` over the
+//! form's input domain ([`domain`]), where `y` is the emitted program (every
+//! `+ − × ÷ √` rounded to nearest-even, relative error `≤ u`, `u = 2⁻⁵³` or
+//! `2⁻²⁴`, plus an absolute `η` for a product or quotient below the normal range;
+//! no FMA; constants as emitted, each with its own rounding error) and `Y` the
+//! same program in real arithmetic on the exact constants — which the kernel
+//! proofs show equal to the exact kernel.
+//!
+//! Method: forward error analysis ([`forward`]) with interval enclosures of the
+//! exact values, on a grid of boxes that covers the domain, contracted to its
+//! norm constraint (q·q or ω·ω within 2⁻¹⁰ of 1) and subdivided adaptively
+//! ([`refine`]); the bound is the largest over the final boxes. The bound arithmetic is outward-rounded `f64` (every endpoint and
+//! every bound moved one ulp outward/upward after each operation), not exact
+//! rationals: the `i128` rationals of [`crate::exact`] overflow within a few
+//! products of 53-bit numbers. The Gappa scripts (`emit::gappa`) state the same
+//! domain and claim these bounds where Gappa can prove them.
+
+pub mod constant;
+pub mod domain;
+pub mod forward;
+pub mod interval;
+pub mod model;
+pub mod refine;
+
+pub use domain::{supported, Domain};
+
+use crate::kernels::KernelProgram;
+use crate::Precision;
+use forward::{Fail, Forward};
+
+/// The subdivision's limits ([`refine`]): within 5% of the point target, at most
+/// 30 bisections of an initial box and 8 000 box evaluations per entry (about
+/// 0.1–0.8 s per entry in release; the bounds tighten slowly beyond).
+pub const LIMITS: refine::Limits = refine::Limits {
+    tol: 0.05,
+    depth: 30,
+    evals: 8_000,
+};
+use std::collections::HashMap;
+use std::sync::{Mutex, OnceLock};
+
+/// The generator's bound of one kernel program in one precision.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Bound {
+    /// `≥ |y_j − Y_j|` over the domain, per output, absolute.
+    pub abs: Vec<f64>,
+    /// The boxes evaluated (initial grid and subdivision).
+    pub boxes: usize,
+}
+
+impl Bound {
+    /// The largest bound over the outputs, in ulps of the output scale
+    /// (`ε · scale`, ε = 2u: the unit of `docs/accuracy.md`).
+    pub fn max_ulps(&self, kp: &KernelProgram, p: Precision) -> f64 {
+        let unit = model::Model::of(p).eps * crate::accuracy::scale(kp.kernel);
+        self.abs
+            .iter()
+            .fold(0.0, |m, &b| crate::accuracy::worst(m, b / unit))
+    }
+}
+
+/// Computes the bound of a supported kernel program (see the module docs).
+pub fn compute(kp: &KernelProgram, p: Precision) -> Result<Bound, String> {
+    compute_with(kp, p, LIMITS)
+}
+
+/// [`compute`] with other subdivision limits.
+pub fn compute_with(
+    kp: &KernelProgram,
+    p: Precision,
+    limits: refine::Limits,
+) -> Result<Bound, String> {
+    let d = domain::of(kp).ok_or_else(|| {
+        format!(
+            "{}: no error-bound domain yet (supported: the quaternion, matrix, upper and \
+             duff_lower forms)",
+            kp.fn_name()
+        )
+    })?;
+    let known = domain::norm_node(kp, &d).map(|id| (id, d.norm.as_ref().expect("norm").1));
+    let fwd = Forward::new(&kp.program, p, known);
+    let r = refine::refine(&fwd, &d, &kp.program.outputs, domain::boxes(&d), limits).map_err(
+        |(f, b)| {
+            let (what, id) = match f {
+                Fail::Overflow(i) => ("may overflow", i),
+                Fail::ZeroDivisor(i) => ("divides by an enclosure of 0", i),
+                Fail::NegativeSqrt(i) => ("takes the square root of a negative enclosure", i),
+                Fail::Trig(i) => ("has sin_cos (no model)", i),
+            };
+            format!(
+                "{} {}: node {id} {what} on the box {b:?}",
+                kp.fn_name(),
+                p.name()
+            )
+        },
+    )?;
+    Ok(Bound {
+        abs: r.abs,
+        boxes: r.evals,
+    })
+}
+
+/// [`compute`], once per kernel program and precision in a process.
+pub fn cached(kp: &KernelProgram, p: Precision) -> Result<Bound, String> {
+    type Cache = Mutex<HashMap<(String, Precision), Result<Bound, String>>>;
+    static CACHE: OnceLock<Cache> = OnceLock::new();
+    let key = (kp.fn_name(), p);
+    if let Some(b) = CACHE
+        .get_or_init(Default::default)
+        .lock()
+        .unwrap_or_else(|e| e.into_inner())
+        .get(&key)
+    {
+        return b.clone();
+    }
+    let b = compute(kp, p);
+    CACHE
+        .get()
+        .expect("initialized")
+        .lock()
+        .unwrap_or_else(|e| e.into_inner())
+        .insert(key, b.clone());
+    b
+}
+
+#[cfg(test)]
+mod tests {
+    use super::interval::Interval;
+    use super::*;
+    use crate::exact::Rational;
+    use crate::ir::{Const, Program};
+
+    /// `x·y + c` with `x, y ∈ [0.5, 1]` and `c = 1/3`: the bound is
+    /// `ρ(x·y) + |c − k| + ρ(x·y + c)` = `2⁻⁵⁴ + 2⁻⁵⁴/3 + 2⁻⁵³` (binades [0.5, 1) and [1, 2)).
+    #[test]
+    fn a_small_program_by_hand() {
+        let mut p = Program::new(&["x", "y"]);
+        let (x, y) = (p.input(0), p.input(1));
+        let xy = p.mul(x, y);
+        let c = p.constant(Const {
+            c: Rational::new(1, 3),
+            b: 1,
+            inv_sqrt_pi: false,
+        });
+        let s = p.add(xy, c);
+        p.outputs.push(s);
+        let f = Forward::new(&p, Precision::F64, None);
+        let mut st = Vec::new();
+        let b = [Interval::new(0.5, 1.0), Interval::new(0.5, 1.0)];
+        f.run(&b, &mut st).unwrap();
+        let want = 2f64.powi(-54) + 2f64.powi(-54) / 3.0 + 2f64.powi(-53);
+        let got = st[s].e;
+        assert!(
+            got >= want && got < want * (1.0 + 1e-12),
+            "{got:e} vs {want:e}"
+        );
+        // Doubling is exact: x + x has no rounding error of its own.
+        let d = p.add(x, x);
+        p.outputs.push(d);
+        let f = Forward::new(&p, Precision::F64, None);
+        f.run(&b, &mut st).unwrap();
+        assert_eq!(st[d].e, 0.0);
+    }
+
+    #[test]
+    fn a_reciprocal_of_an_enclosure_of_zero_fails() {
+        let mut p = Program::new(&["x"]);
+        let x = p.input(0);
+        let r = p.node(crate::ir::Node::Recip(x));
+        p.outputs.push(r);
+        let f = Forward::new(&p, Precision::F32, None);
+        let mut st = Vec::new();
+        assert_eq!(
+            f.run(&[Interval::new(-1.0, 1.0)], &mut st),
+            Err(Fail::ZeroDivisor(r))
+        );
+        f.run(&[Interval::new(1.0, 2.0)], &mut st).unwrap();
+        // 1/x on [1, 2]: only the rounding of a result in [0.5, 1] (1 exact), ≤ 2⁻²⁵.
+        assert_eq!(st[r].e, 2f64.powi(-25));
+    }
+}

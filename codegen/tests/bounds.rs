@@ -1,0 +1,235 @@
+//! Measured ≤ proved: on every oracle row of every bounded kernel × form
+//! (`accuracy::oracle_cases`, the kernel's own 50-digit oracle file, with its
+//! hard classes: poles, signed zeros, subnormals, Boyle's unit grid, off-unit
+//! directions, f32-exact inputs; and the shared ₂Y₂ₘ rows of `accuracy::cases`)
+//! and on 1000 pseudo-random points of the domain, the error of the f64 and of the
+//! f32 evaluation of the program (`interp`, no FMA) against the exact program at
+//! the same input (double-double, `dd`) is at most the generator's bound
+//! (`s2l2_codegen::bound`), per kernel × form × precision × output. Rows outside
+//! the bound's domain (unnormalized quaternions) are skipped and counted.
+//!
+//! Also: the double-double reference agrees with the oracle within its f64
+//! rounding where the oracle is the exact program's value (the quaternion forms,
+//! which normalize exactly), and the check refuses a tenth of the bound.
+
+mod dd;
+
+use s2l2_codegen::bound::{self, Domain};
+use s2l2_codegen::kernels::KernelProgram;
+use s2l2_codegen::{accuracy, interp, Form, Kernel, Precision};
+use std::path::PathBuf;
+
+fn data() -> PathBuf {
+    PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../tests/data")
+}
+
+/// Whether an input lies in the domain (with a margin of 1e-12 on the norm).
+fn inside(d: &Domain, x: &[f64]) -> bool {
+    let boxed = d.inputs.iter().zip(x).all(|(i, &v)| i.lo <= v && v <= i.hi);
+    boxed
+        && d.norm.as_ref().is_none_or(|(vars, shell)| {
+            let n: f64 = vars.iter().map(|&i| x[i] * x[i]).sum();
+            shell.lo + 1e-12 <= n && n <= shell.hi - 1e-12
+        })
+}
+
+/// A deterministic pseudo-random number in [−1, 1) (xorshift64*).
+fn next(state: &mut u64) -> f64 {
+    *state ^= *state >> 12;
+    *state ^= *state << 25;
+    *state ^= *state >> 27;
+    let r = state.wrapping_mul(0x2545_f491_4f6c_dd1d);
+    (r >> 11) as f64 / (1u64 << 52) as f64 - 1.0
+}
+
+/// `n` points of the domain: the box's inputs uniform, the norm's inputs scaled
+/// onto the unit sphere (then rounded to f64).
+fn random_points(d: &Domain, n: usize, seed: u64) -> Vec<Vec<f64>> {
+    let mut s = seed | 1;
+    let mut out = Vec::new();
+    while out.len() < n {
+        let mut x: Vec<f64> = d
+            .inputs
+            .iter()
+            .map(|i| i.lo + (next(&mut s) + 1.0) / 2.0 * (i.hi - i.lo))
+            .collect();
+        if let Some((vars, _)) = &d.norm {
+            let r: f64 = vars.iter().map(|&i| x[i] * x[i]).sum::<f64>().sqrt();
+            if r < 0.1 {
+                continue;
+            }
+            for &i in vars {
+                x[i] /= r;
+            }
+        }
+        if inside(d, &x) {
+            out.push(x);
+        }
+    }
+    out
+}
+
+/// The bounded entries, in table order, each in f64 then f32.
+fn entries() -> Vec<(&'static KernelProgram, Precision)> {
+    let v = s2l2_codegen::verified().unwrap();
+    let mut out = Vec::new();
+    for k in Kernel::ALL {
+        for &f in k.forms() {
+            if bound::supported(k, f) {
+                let kp = v.kernel(k, f).unwrap();
+                out.push((kp, Precision::F64));
+                out.push((kp, Precision::F32));
+            }
+        }
+    }
+    out
+}
+
+/// One entry's measurement: per output the largest error (absolute) against
+/// the exact program, and the inputs measured and skipped.
+struct Measured {
+    err: Vec<f64>,
+    rows: usize,
+    skipped: usize,
+}
+
+fn measure(kp: &KernelProgram, p: Precision) -> Measured {
+    let v = s2l2_codegen::verified().unwrap();
+    let d = bound::domain::of(kp).unwrap();
+    let mut inputs: Vec<Vec<f64>> = accuracy::oracle_cases(&data(), kp.kernel, kp.form)
+        .unwrap()
+        .into_iter()
+        .chain(accuracy::cases(v, &data(), kp.kernel, kp.form).unwrap())
+        .map(|c| c.input)
+        .collect();
+    inputs.extend(random_points(
+        &d,
+        1000,
+        0x5eed ^ kp.program.nodes.len() as u64,
+    ));
+    let exact = dd::Exact::new(&kp.program);
+    let mut err = vec![0.0f64; kp.program.outputs.len()];
+    let (mut rows, mut skipped) = (0, 0);
+    for x in inputs {
+        let x = match p {
+            Precision::F64 => x,
+            Precision::F32 => x.iter().map(|&v| v as f32 as f64).collect(),
+        };
+        if !inside(&d, &x) {
+            skipped += 1;
+            continue;
+        }
+        rows += 1;
+        let got = match p {
+            Precision::F64 => interp::eval_f64(&kp.program, &x),
+            Precision::F32 => interp::eval_f32(&kp.program, &x),
+        };
+        let want = exact.eval(&x);
+        for (j, e) in err.iter_mut().enumerate() {
+            *e = accuracy::worst(*e, dd::error(got[j], want[j], 1.0));
+        }
+    }
+    Measured { err, rows, skipped }
+}
+
+/// Every entry's bound and measurement.
+fn measured_all() -> Vec<(&'static KernelProgram, Precision, bound::Bound, Measured)> {
+    entries()
+        .into_iter()
+        .map(|(kp, p)| (kp, p, bound::cached(kp, p).unwrap(), measure(kp, p)))
+        .collect()
+}
+
+/// The violations of `measured ≤ bound · factor`, as messages.
+fn violations(
+    all: &[(&KernelProgram, Precision, bound::Bound, Measured)],
+    factor: f64,
+) -> Vec<String> {
+    let mut bad = Vec::new();
+    for (kp, p, b, m) in all {
+        for (j, (&e, &bj)) in m.err.iter().zip(&b.abs).enumerate() {
+            if e.is_nan() || e > bj * factor {
+                bad.push(format!(
+                    "{} {} output {j}: measured {e:e} > bound {:e}",
+                    kp.fn_name(),
+                    p.name(),
+                    bj * factor
+                ));
+            }
+        }
+    }
+    bad
+}
+
+#[test]
+fn measured_errors_are_within_the_generator_bounds() {
+    let t = std::time::Instant::now();
+    let all = measured_all();
+    for (kp, p, b, m) in &all {
+        let unit = match p {
+            Precision::F64 => f64::EPSILON,
+            Precision::F32 => f32::EPSILON as f64,
+        } * accuracy::scale(kp.kernel);
+        let me = m.err.iter().copied().fold(0.0, accuracy::worst) / unit;
+        let bu = b.max_ulps(kp, *p);
+        println!(
+            "{:>22} {}: bound {bu:6.2} ulps, measured {me:4.2} ulps (vs the exact program), \
+             ratio {:5.1}; {} rows, {} outside the domain; {} boxes",
+            kp.fn_name(),
+            p.name(),
+            bu / me,
+            m.rows,
+            m.skipped,
+            b.boxes
+        );
+    }
+    println!(
+        "bounds and measurements in {:.1} s",
+        t.elapsed().as_secs_f64()
+    );
+    let bad = violations(&all, 1.0);
+    assert!(
+        bad.is_empty(),
+        "measured above the bound:\n{}",
+        bad.join("\n")
+    );
+    // The check is not vacuous: a tenth of the bounds is exceeded.
+    let bad = violations(&all, 0.1);
+    println!("with a tenth of the bounds: {} outputs over", bad.len());
+    assert!(
+        !bad.is_empty(),
+        "no output measured above a tenth of its bound"
+    );
+}
+
+#[test]
+fn the_reference_agrees_with_the_oracle_where_both_are_the_exact_program() {
+    let v = s2l2_codegen::verified().unwrap();
+    for k in Kernel::ALL {
+        let Some(kp) = v.kernel(k, Form::Quaternion) else {
+            continue;
+        };
+        let d = bound::domain::of(kp).unwrap();
+        let exact = dd::Exact::new(&kp.program);
+        let mut n = 0;
+        for c in accuracy::oracle_cases(&data(), k, Form::Quaternion).unwrap() {
+            if !inside(&d, &c.input) {
+                continue;
+            }
+            let want = exact.eval(&c.input);
+            let oracle = c.oracle.unwrap();
+            for (j, (&o, &r)) in oracle.iter().zip(&want).enumerate() {
+                // The oracle is the exact value rounded to f64: within half an ulp.
+                let e = dd::error(o, r, 1.0);
+                assert!(
+                    e <= o.abs() * 2f64.powi(-53) * (1.0 + 1e-9) + 1e-300,
+                    "{} row {:?} output {j}: oracle {o:e} vs reference, {e:e} apart",
+                    kp.fn_name(),
+                    c.input
+                );
+            }
+            n += 1;
+        }
+        assert!(n > 100, "{}: {n} rows", kp.fn_name());
+    }
+}

@@ -1,0 +1,162 @@
+//! A reference evaluation of a program in double-double arithmetic (~106-bit
+//! significands, error-free transforms with `fma`) on the exact constants (their
+//! 36-digit expansions, `exact::decimal::literal`): the exact program's value at
+//! a floating-point input to about 1e-30 relative, far below the rounding errors
+//! it measures. Not rigorous (a reference, as the 50-digit oracle is); independent
+//! of `s2l2_codegen::bound`.
+
+use s2l2_codegen::emit::exact_decimal;
+use s2l2_codegen::exact::decimal;
+use s2l2_codegen::ir::{Const, Node, Program};
+
+/// `hi + lo` with `|lo| ≤ ulp(hi)/2`.
+#[derive(Clone, Copy, Debug)]
+pub struct Dd {
+    hi: f64,
+    lo: f64,
+}
+
+fn two_sum(a: f64, b: f64) -> (f64, f64) {
+    let s = a + b;
+    let bp = s - a;
+    (s, (a - (s - bp)) + (b - bp))
+}
+
+fn norm(hi: f64, lo: f64) -> Dd {
+    let (h, l) = two_sum(hi, lo);
+    Dd { hi: h, lo: l }
+}
+
+impl Dd {
+    fn of(x: f64) -> Dd {
+        Dd { hi: x, lo: 0.0 }
+    }
+
+    /// The nearest `f64`.
+    pub fn value(self) -> f64 {
+        self.hi + self.lo
+    }
+
+    fn add(self, o: Dd) -> Dd {
+        let (s, e) = two_sum(self.hi, o.hi);
+        norm(s, e + self.lo + o.lo)
+    }
+
+    fn neg(self) -> Dd {
+        Dd {
+            hi: -self.hi,
+            lo: -self.lo,
+        }
+    }
+
+    fn mul(self, o: Dd) -> Dd {
+        let p = self.hi * o.hi;
+        let e = self.hi.mul_add(o.hi, -p);
+        norm(p, e + self.hi * o.lo + self.lo * o.hi)
+    }
+
+    fn recip(self) -> Dd {
+        // One Newton step from the f64 reciprocal: y + y(1 − x·y).
+        let y = Dd::of(1.0 / self.hi);
+        let r = Dd::of(1.0).add(self.mul(y).neg());
+        y.add(y.mul(r))
+    }
+
+    fn sqrt(self) -> Dd {
+        if self.hi <= 0.0 {
+            return Dd::of(self.hi.sqrt());
+        }
+        let s = Dd::of(self.hi.sqrt());
+        let r = self.add(s.mul(s).neg());
+        s.add(Dd::of(r.hi / (2.0 * s.hi)))
+    }
+}
+
+/// `⌊|x| · 10^n⌋` of an exact positional decimal.
+fn floor_scaled(x: &str, n: usize) -> i128 {
+    let x = x.trim_start_matches('-');
+    let (int, frac) = x.split_once('.').unwrap_or((x, ""));
+    let mut digits = int.to_string();
+    digits.extend(frac.chars().chain(std::iter::repeat('0')).take(n));
+    let digits = digits.trim_start_matches('0');
+    if digits.is_empty() {
+        0
+    } else {
+        digits.parse().unwrap()
+    }
+}
+
+/// The exact constant `c·√b/√π^j` in double-double.
+pub fn constant(c: &Const) -> Dd {
+    let lit = decimal::literal(c.c, c.b, c.inv_sqrt_pi as u32, 36);
+    if lit == "0.0" {
+        return Dd::of(0.0);
+    }
+    let hi: f64 = lit.parse().unwrap();
+    let (mant, exp) = lit.split_once('e').unwrap();
+    let exp: i64 = exp.parse().unwrap();
+    let digits: String = mant.chars().filter(|c| c.is_ascii_digit()).collect();
+    let t = exp - (digits.len() as i64 - 1);
+    let d: i128 = digits.parse().unwrap();
+    // |k| − |hi| ≈ (d − ⌊|hi|/10^t⌋) · 10^t (to one unit: ~1e-35 relative).
+    let n = floor_scaled(&exact_decimal(hi), (-t) as usize);
+    let res = (d - n) as f64 * 10f64.powi(t as i32);
+    let sign = if hi < 0.0 { -1.0 } else { 1.0 };
+    norm(hi, sign * res)
+}
+
+/// A program ready for evaluation: its live nodes and its constants in
+/// double-double (computed once: the decimal expansions are slow).
+pub struct Exact<'a> {
+    p: &'a Program,
+    live: Vec<bool>,
+    consts: Vec<Dd>,
+}
+
+impl<'a> Exact<'a> {
+    /// Prepares `p`.
+    pub fn new(p: &'a Program) -> Exact<'a> {
+        let live = p.live();
+        let consts = p
+            .nodes
+            .iter()
+            .zip(&live)
+            .map(|(n, &l)| match n {
+                Node::Const(c) if l => constant(c),
+                _ => Dd::of(0.0),
+            })
+            .collect();
+        Exact { p, live, consts }
+    }
+
+    /// The exact program's outputs at `inputs`, in double-double.
+    pub fn eval(&self, inputs: &[f64]) -> Vec<Dd> {
+        let mut v = vec![Dd::of(0.0); self.p.nodes.len()];
+        for (i, n) in self.p.nodes.iter().enumerate() {
+            if !self.live[i] {
+                continue;
+            }
+            v[i] = match *n {
+                Node::Input(k) => Dd::of(inputs[k]),
+                Node::Const(_) => self.consts[i],
+                Node::Add(a, b) => v[a].add(v[b]),
+                Node::Sub(a, b) => v[a].add(v[b].neg()),
+                Node::Mul(a, b) => v[a].mul(v[b]),
+                Node::Neg(a) => v[a].neg(),
+                Node::Recip(a) => v[a].recip(),
+                Node::Sqrt(a) => v[a].sqrt(),
+                Node::SinCos { .. } | Node::Sin(_) | Node::Cos(_) => {
+                    panic!("no double-double sin_cos")
+                }
+            };
+        }
+        self.p.outputs.iter().map(|&o| v[o]).collect()
+    }
+}
+
+/// `|computed − reference| / unit` through `accuracy::err` (NaN-proof: a NaN or
+/// an infinity computed is an infinite error), the difference in double-double.
+pub fn error(computed: f64, reference: Dd, unit: f64) -> f64 {
+    let d = Dd::of(computed).add(reference.neg()).value();
+    s2l2_codegen::accuracy::err(d, 0.0, unit)
+}
