@@ -123,7 +123,7 @@ mod tests {
         assert!(third.exact.lo < third.value && third.exact.hi > third.value);
         // √(5/(4π)) in f32: within half an f32 ulp, and within the f32 error.
         let y = analyze(&c(Rational::new(1, 2), 5, true), Precision::F32);
-        let k = 0.630_783_130_505_040_012_061_787_380_591_420_986_6_f64;
+        let k = 0.630_783_130_505_04_f64;
         // (k is within 6e-17 of the exact value; the bound is exact to ~1e-35.)
         assert!(((y.value - k).abs() - y.error).abs() < 1e-16);
         assert!(y.error <= 2f64.powi(-25) && y.error > 1e-10);

@@ -130,16 +130,16 @@ pub fn norm_node(kp: &KernelProgram, d: &Domain) -> Option<usize> {
 /// `None` when the box misses the shell.
 pub fn contract(b: &mut [Interval], vars: &[usize], shell: Interval) -> Option<()> {
     let sq: Vec<Interval> = vars.iter().map(|&i| b[i].sqr()).collect();
-    let total = sq.iter().fold(Interval::point(0.0), |a, &s| a.add(s));
+    let total = sq.iter().fold(Interval::point(0.0), |a, &s| a.plus(s));
     total.intersect(shell)?;
     for (k, &i) in vars.iter().enumerate() {
         let others = sq
             .iter()
             .enumerate()
             .filter(|(j, _)| *j != k)
-            .fold(Interval::point(0.0), |a, (_, &s)| a.add(s));
+            .fold(Interval::point(0.0), |a, (_, &s)| a.plus(s));
         // x_i² ≤ hi − Σ min, x_i² ≥ lo − Σ max (outward rounded).
-        let room = shell.sub(others);
+        let room = shell.minus(others);
         if room.hi < 0.0 {
             return None;
         }
@@ -186,12 +186,12 @@ pub fn boxes(d: &Domain) -> Vec<Vec<Interval>> {
             out.push(b);
         }
         // Next grid index (odometer).
-        for i in 0..n {
-            idx[i] += 1;
-            if idx[i] < d.parts[i] {
+        for (j, parts) in idx.iter_mut().zip(&d.parts) {
+            *j += 1;
+            if *j < *parts {
                 break;
             }
-            idx[i] = 0;
+            *j = 0;
         }
     }
     out

@@ -160,17 +160,18 @@ impl<'a> Forward<'a> {
                     let (sa, sb) = (states[a], states[b]);
                     let (ra, rb) = (sa.r, sb.r);
                     let (v, x) = if add {
-                        (sa.v.add(sb.v), ra.add(rb))
+                        (sa.v.plus(sb.v), ra.plus(rb))
                     } else {
-                        (sa.v.sub(sb.v), ra.sub(rb))
+                        (sa.v.minus(sb.v), ra.minus(rb))
                     };
                     // Sterbenz: y/2 ≤ x ≤ 2y (same sign) makes x − y exact.
-                    let other = if add { rb.neg() } else { rb };
+                    let other = if add { rb.negate() } else { rb };
                     let sterbenz = |p: Interval, q: Interval| {
                         p.lo > 0.0 && q.lo > 0.0 && q.hi <= 2.0 * p.lo && p.hi <= 2.0 * q.lo
                     };
-                    let exact =
-                        (add && a == b) || sterbenz(ra, other) || sterbenz(ra.neg(), other.neg());
+                    let exact = (add && a == b)
+                        || sterbenz(ra, other)
+                        || sterbenz(ra.negate(), other.negate());
                     let rho = if exact {
                         self.model
                             .rounding(x.mag(), Op::Sum)
@@ -183,8 +184,8 @@ impl<'a> Forward<'a> {
                 }
                 Node::Mul(a, b) => {
                     let (sa, sb) = (states[a], states[b]);
-                    let v = if a == b { sa.v.sqr() } else { sa.v.mul(sb.v) };
-                    let x = if a == b { sa.r.sqr() } else { sa.r.mul(sb.r) };
+                    let v = if a == b { sa.v.sqr() } else { sa.v.times(sb.v) };
+                    let x = if a == b { sa.r.sqr() } else { sa.r.times(sb.r) };
                     let prop = add_up(
                         add_up(mul_up(sa.v.mag(), sb.e), mul_up(sb.v.mag(), sa.e)),
                         mul_up(sa.e, sb.e),
@@ -205,9 +206,9 @@ impl<'a> Forward<'a> {
                     self.state(v, add_up(prop, rho), x)
                 }
                 Node::Neg(a) => State {
-                    v: states[a].v.neg(),
+                    v: states[a].v.negate(),
                     e: states[a].e,
-                    r: states[a].r.neg(),
+                    r: states[a].r.negate(),
                 },
                 Node::Recip(a) => {
                     let sa = states[a];

@@ -162,17 +162,17 @@ impl Interval {
     }
 
     /// `{x + y}`.
-    pub fn add(self, o: Interval) -> Interval {
+    pub fn plus(self, o: Interval) -> Interval {
         Interval::new(add_dir(self.lo, o.lo).0, add_dir(self.hi, o.hi).1)
     }
 
     /// `{x − y}`.
-    pub fn sub(self, o: Interval) -> Interval {
+    pub fn minus(self, o: Interval) -> Interval {
         Interval::new(add_dir(self.lo, -o.hi).0, add_dir(self.hi, -o.lo).1)
     }
 
     /// `{−x}` (exact).
-    pub fn neg(self) -> Interval {
+    pub fn negate(self) -> Interval {
         Interval {
             lo: -self.hi,
             hi: -self.lo,
@@ -180,7 +180,7 @@ impl Interval {
     }
 
     /// `{x · y}`.
-    pub fn mul(self, o: Interval) -> Interval {
+    pub fn times(self, o: Interval) -> Interval {
         let p = [
             mul_dir(self.lo, o.lo),
             mul_dir(self.lo, o.hi),
@@ -234,10 +234,10 @@ mod tests {
         // 0.1 + 0.2 is not exact in f64: the exact sum of the two f64 numbers,
         // 0.3000000000000000166…, rounds up to 0.30000000000000004, so the ends
         // are that and the f64 below it.
-        let s = Interval::point(0.1).add(Interval::point(0.2));
+        let s = Interval::point(0.1).plus(Interval::point(0.2));
         assert_eq!(s.hi, 0.30000000000000004);
         assert_eq!(s.lo, 0.30000000000000004f64.next_down());
-        let p = Interval::new(-1.0, 2.0).mul(Interval::new(-3.0, 0.5));
+        let p = Interval::new(-1.0, 2.0).times(Interval::new(-3.0, 0.5));
         assert!(p.lo <= -6.0 && p.hi >= 3.0 && p.lo > -6.01 && p.hi < 3.01);
         assert_eq!(Interval::new(-1.0, 2.0).sqr().lo, 0.0);
         assert!(Interval::new(-2.0, -1.0).sqr().lo <= 1.0);
@@ -252,7 +252,10 @@ mod tests {
         assert_eq!(mul_down(1.0 / 3.0, 3.0), 1.0f64.next_down());
         // Exact ends stay exact.
         assert_eq!(Interval::new(-1.0, 1.0).sqr(), Interval::new(0.0, 1.0));
-        assert_eq!(Interval::new(0.5, 1.0).mul(Interval::new(0.5, 1.0)).hi, 1.0);
+        assert_eq!(
+            Interval::new(0.5, 1.0).times(Interval::new(0.5, 1.0)).hi,
+            1.0
+        );
         assert!(div_up(1.0, 3.0) > 1.0 / 3.0 && div_up(1.0, 3.0) == (1.0f64 / 3.0).next_up());
         assert_eq!(div_up(1.0, 4.0), 0.25);
         assert_eq!(add_up(0.1, 0.2), 0.30000000000000004);
