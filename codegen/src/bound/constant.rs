@@ -6,7 +6,7 @@
 //! as in the Gappa scripts); 0 when `k` is a dyadic rational equal to `c`.
 
 use super::interval::{mul_up, Interval};
-use crate::emit::{const_value, exact_decimal};
+use crate::emit::{const_value, exact_decimal, odd_dyadic};
 use crate::exact::{decimal, Rational};
 use crate::ir::Const;
 use crate::Precision;
@@ -27,17 +27,7 @@ fn dyadic(x: f64) -> Option<Rational> {
     if x == 0.0 {
         return Some(Rational::ZERO);
     }
-    let bits = x.abs().to_bits();
-    let (exp, frac) = ((bits >> 52) as i64, bits & ((1u64 << 52) - 1));
-    let (mut m, mut e) = if exp == 0 {
-        (frac, -1074i64)
-    } else {
-        (frac | (1u64 << 52), exp - 1075)
-    };
-    while m.is_multiple_of(2) {
-        m /= 2;
-        e += 1;
-    }
+    let (m, e) = odd_dyadic(x);
     let m = if x < 0.0 { -(m as i128) } else { m as i128 };
     if e >= 0 {
         (e < 64).then(|| Rational::int(m << e))
@@ -47,7 +37,7 @@ fn dyadic(x: f64) -> Option<Rational> {
 }
 
 /// `⌊|x| · 10^n⌋` of an exact positional decimal `x` (`emit::exact_decimal`).
-fn floor_scaled(x: &str, n: usize) -> u128 {
+pub fn floor_scaled(x: &str, n: usize) -> u128 {
     let x = x.trim_start_matches('-');
     let (int, frac) = x.split_once('.').unwrap_or((x, ""));
     let mut digits = int.to_string();

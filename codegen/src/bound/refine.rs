@@ -89,7 +89,7 @@ pub fn refine(
                     x / p.max(f64::MIN_POSITIVE)
                 }
             })
-            .fold(0.0, f64::max)
+            .fold(0.0, crate::accuracy::worst)
     };
     let mut heap = BinaryHeap::new();
     let mut first = Vec::new();

@@ -137,17 +137,7 @@ pub fn dyadic(x: f64) -> String {
     if x == 0.0 {
         return "0".into();
     }
-    let bits = x.abs().to_bits();
-    let (exp, frac) = ((bits >> 52) as i64, bits & ((1u64 << 52) - 1));
-    let (mut m, mut e) = if exp == 0 {
-        (frac, -1074i64)
-    } else {
-        (frac | (1u64 << 52), exp - 1075)
-    };
-    while m.is_multiple_of(2) {
-        m /= 2;
-        e += 1;
-    }
+    let (m, e) = super::odd_dyadic(x);
     format!("{}{m}b{e}", if x < 0.0 { "-" } else { "" })
 }
 

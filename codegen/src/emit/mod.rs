@@ -524,25 +524,31 @@ pub(crate) fn const_value(c: &Const, p: Precision) -> f64 {
     }
 }
 
+/// `(m, e)` with `|x| = m · 2^e` and `m` odd, of a finite non-zero `x`.
+pub fn odd_dyadic(x: f64) -> (u64, i64) {
+    assert!(
+        x.is_finite() && x != 0.0,
+        "s2l2-codegen: {x} is not finite and non-zero"
+    );
+    let bits = x.abs().to_bits();
+    let (exp, frac) = ((bits >> 52) as i64, bits & ((1u64 << 52) - 1));
+    let (m, e) = if exp == 0 {
+        (frac, -1074i64)
+    } else {
+        (frac | (1u64 << 52), exp - 1075)
+    };
+    (m >> m.trailing_zeros(), e + i64::from(m.trailing_zeros()))
+}
+
 /// The exact decimal expansion of a finite `f64`, positional, with at least
 /// one digit after the point (`0.5`, `1.0`, `-0.630783130505040…`).
 pub fn exact_decimal(x: f64) -> String {
     assert!(x.is_finite(), "s2l2-codegen: non-finite constant");
     let sign = if x.is_sign_negative() { "-" } else { "" };
-    let bits = x.abs().to_bits();
-    let (exp, frac) = ((bits >> 52) as i64, bits & ((1u64 << 52) - 1));
-    if exp == 0 && frac == 0 {
+    if x == 0.0 {
         return format!("{sign}0.0");
     }
-    let (mut m, mut e) = if exp == 0 {
-        (frac, -1074i64)
-    } else {
-        (frac | (1u64 << 52), exp - 1075)
-    };
-    while m % 2 == 0 && e < 0 {
-        m /= 2;
-        e += 1;
-    }
+    let (m, e) = odd_dyadic(x);
     // x = m · 2^e. Base-10⁹ digits of m · 2^e (e ≥ 0) or m · 5^(−e) (e < 0).
     let mut big: Vec<u64> = vec![m % 1_000_000_000, m / 1_000_000_000];
     let (factor, times) = if e >= 0 { (2u64, e) } else { (5u64, -e) };

@@ -5,6 +5,7 @@
 //! it measures. Not rigorous (a reference, as the 50-digit oracle is); independent
 //! of `s2l2_codegen::bound`.
 
+use s2l2_codegen::bound::constant::floor_scaled;
 use s2l2_codegen::emit::exact_decimal;
 use s2l2_codegen::exact::decimal;
 use s2l2_codegen::ir::{Const, Node, Program};
@@ -72,20 +73,6 @@ impl Dd {
     }
 }
 
-/// `⌊|x| · 10^n⌋` of an exact positional decimal.
-fn floor_scaled(x: &str, n: usize) -> i128 {
-    let x = x.trim_start_matches('-');
-    let (int, frac) = x.split_once('.').unwrap_or((x, ""));
-    let mut digits = int.to_string();
-    digits.extend(frac.chars().chain(std::iter::repeat('0')).take(n));
-    let digits = digits.trim_start_matches('0');
-    if digits.is_empty() {
-        0
-    } else {
-        digits.parse().unwrap()
-    }
-}
-
 /// The exact constant `c·√b/√π^j` in double-double.
 pub fn constant(c: &Const) -> Dd {
     let lit = decimal::literal(c.c, c.b, c.inv_sqrt_pi as u32, 36);
@@ -99,7 +86,7 @@ pub fn constant(c: &Const) -> Dd {
     let t = exp - (digits.len() as i64 - 1);
     let d: i128 = digits.parse().unwrap();
     // |k| − |hi| ≈ (d − ⌊|hi|/10^t⌋) · 10^t (to one unit: ~1e-35 relative).
-    let n = floor_scaled(&exact_decimal(hi), (-t) as usize);
+    let n = floor_scaled(&exact_decimal(hi), (-t) as usize) as i128;
     let res = (d - n) as f64 * 10f64.powi(t as i32);
     let sign = if hi < 0.0 { -1.0 } else { 1.0 };
     norm(hi, sign * res)
