@@ -95,6 +95,25 @@ pub fn run_entry(
     })
 }
 
+/// Without the GIL: checks the directions `w` (where `check`, [`check_units`]), then
+/// runs `work` on `threads` threads ([`with_threads`]); errors as their messages.
+fn on_directions<T: Real + Sync, E: std::fmt::Display + Send>(
+    py: Python<'_>,
+    w: &[[T; 3]],
+    check: bool,
+    threads: usize,
+    work: impl FnOnce(bool) -> Result<(), E> + Send,
+) -> Result<(), String> {
+    py.detach(|| {
+        if check {
+            check_units(w)?;
+        }
+        with_threads(threads, work)
+            .map_err(|e| e.to_string())?
+            .map_err(|e| e.to_string())
+    })
+}
+
 /// The first direction that is not finite or not unit (`|w|² − 1` beyond
 /// `s2l2::frame::tolerance`, the rule of `s2l2::frame::check_frame_at`), as a message
 /// that starts with the `FrameError`'s.
@@ -169,37 +188,22 @@ pub fn run_field(
                     .0
                     .as_chunks_mut::<3>()
                     .0;
-                py.detach(|| {
-                    if check {
-                        check_units(w3)?;
-                    }
-                    with_threads(threads, |par| batch::<T>(par).frame_field(f, w3, o))
-                        .map_err(|e| e.to_string())?
-                        .map_err(|e| e.to_string())
+                on_directions(py, w3, check, threads, |par| {
+                    batch::<T>(par).frame_field(f, w3, o)
                 })
             }
             "encode" => {
                 let s = items::<T, 4>("s", sb)?;
                 let r = items_mut::<T, 12>("out", so)?;
-                py.detach(|| {
-                    if check {
-                        check_units(w3)?;
-                    }
-                    with_threads(threads, |par| batch::<T>(par).encode_direction(f, w3, s, r))
-                        .map_err(|e| e.to_string())?
-                        .map_err(|e| e.to_string())
+                on_directions(py, w3, check, threads, |par| {
+                    batch::<T>(par).encode_direction(f, w3, s, r)
                 })
             }
             _ => {
                 let r = items::<T, 12>("r", sb)?;
                 let s = items_mut::<T, 4>("out", so)?;
-                py.detach(|| {
-                    if check {
-                        check_units(w3)?;
-                    }
-                    with_threads(threads, |par| batch::<T>(par).decode_direction(f, w3, r, s))
-                        .map_err(|e| e.to_string())?
-                        .map_err(|e| e.to_string())
+                on_directions(py, w3, check, threads, |par| {
+                    batch::<T>(par).decode_direction(f, w3, r, s)
                 })
             }
         };
