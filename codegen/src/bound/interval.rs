@@ -17,6 +17,18 @@ pub struct Interval {
 /// the exactness tests below are not trusted (the result is widened).
 const TINY: f64 = 1e-290;
 
+/// `(lo, hi)` bounds of an exact value `x + r` from its rounding `x` and the sign of
+/// the exact residual `r`: the ulp beside `x` on the side of `r`, or `x` when `r = 0`.
+fn beside(x: f64, r: f64) -> (f64, f64) {
+    if r > 0.0 {
+        (x, x.next_up())
+    } else if r < 0.0 {
+        (x.next_down(), x)
+    } else {
+        (x, x)
+    }
+}
+
 /// `(lo, hi)` bounds of `a · b` (equal when the product is exact).
 fn mul_dir(a: f64, b: f64) -> (f64, f64) {
     let p = a * b;
@@ -28,13 +40,7 @@ fn mul_dir(a: f64, b: f64) -> (f64, f64) {
         };
     }
     let r = a.mul_add(b, -p);
-    if r > 0.0 {
-        (p, p.next_up())
-    } else if r < 0.0 {
-        (p.next_down(), p)
-    } else {
-        (p, p)
-    }
+    beside(p, r)
 }
 
 /// `(lo, hi)` bounds of `a + b` (two-sum: exact residual).
@@ -45,13 +51,7 @@ fn add_dir(a: f64, b: f64) -> (f64, f64) {
     }
     let bp = s - a;
     let r = (a - (s - bp)) + (b - bp);
-    if r > 0.0 {
-        (s, s.next_up())
-    } else if r < 0.0 {
-        (s.next_down(), s)
-    } else {
-        (s, s)
-    }
+    beside(s, r)
 }
 
 /// `(lo, hi)` bounds of `a / b` (`b ≠ 0`).
@@ -67,13 +67,7 @@ fn div_dir(a: f64, b: f64) -> (f64, f64) {
     // a − q·b, exact: its sign (with b's) says on which side a/b lies.
     let r = (-q).mul_add(b, a);
     let r = if b < 0.0 { -r } else { r };
-    if r > 0.0 {
-        (q, q.next_up())
-    } else if r < 0.0 {
-        (q.next_down(), q)
-    } else {
-        (q, q)
-    }
+    beside(q, r)
 }
 
 /// `(lo, hi)` bounds of `√a` (`a ≥ 0`).
@@ -86,13 +80,7 @@ fn sqrt_dir(a: f64) -> (f64, f64) {
         return (s.next_down().max(0.0), s.next_up());
     }
     let r = (-s).mul_add(s, a);
-    if r > 0.0 {
-        (s, s.next_up())
-    } else if r < 0.0 {
-        (s.next_down(), s)
-    } else {
-        (s, s)
-    }
+    beside(s, r)
 }
 
 /// `a + b` rounded up.
