@@ -71,18 +71,7 @@ fn random_points(d: &Domain, n: usize, seed: u64) -> Vec<Vec<f64>> {
 
 /// The bounded entries, in table order, each in f64 then f32.
 fn entries() -> Vec<(&'static KernelProgram, Precision)> {
-    let v = s2l2_codegen::verified().unwrap();
-    let mut out = Vec::new();
-    for k in Kernel::ALL {
-        for &f in k.forms() {
-            if bound::supported(k, f) {
-                let kp = v.kernel(k, f).unwrap();
-                out.push((kp, Precision::F64));
-                out.push((kp, Precision::F32));
-            }
-        }
-    }
-    out
+    s2l2_codegen::bound::entries().unwrap()
 }
 
 /// One entry's measurement: per output the largest error (absolute) against

@@ -36,18 +36,7 @@ fn have_gappa() -> bool {
 
 /// The supported entries, in table order, each in f64 then f32.
 fn entries() -> Vec<(&'static KernelProgram, Precision)> {
-    let v = s2l2_codegen::verified().unwrap();
-    let mut out = Vec::new();
-    for k in Kernel::ALL {
-        for &f in k.forms() {
-            if gappa::supported(k, f) {
-                let kp = v.kernel(k, f).unwrap();
-                out.push((kp, Precision::F64));
-                out.push((kp, Precision::F32));
-            }
-        }
-    }
-    out
+    s2l2_codegen::bound::entries().unwrap()
 }
 
 /// Runs Gappa on a script: (exit success, stdout + stderr, seconds).

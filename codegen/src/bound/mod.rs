@@ -40,6 +40,25 @@ pub const LIMITS: refine::Limits = refine::Limits {
 use std::collections::HashMap;
 use std::sync::{Mutex, OnceLock};
 
+/// The bounded entries ([`supported`]), in table order, each in f64 then f32: the
+/// list that the bound tests and the Gappa certification walk.
+pub fn entries() -> Result<Vec<(&'static KernelProgram, Precision)>, String> {
+    let v = crate::verified()?;
+    let mut out = Vec::new();
+    for k in crate::Kernel::ALL {
+        for &f in k.forms() {
+            if supported(k, f) {
+                let kp = v
+                    .kernel(k, f)
+                    .ok_or_else(|| format!("no kernel program {k:?} {f:?}"))?;
+                out.push((kp, Precision::F64));
+                out.push((kp, Precision::F32));
+            }
+        }
+    }
+    Ok(out)
+}
+
 /// The generator's bound of one kernel program in one precision.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Bound {
