@@ -26,7 +26,7 @@ impl Precision {
 /// `f32` or `f64` as the CLI reads it: parsed with `str::parse`, evaluated with the
 /// library's kernels of that precision ([`s2l2::Real`]'s methods, generated from the
 /// kernel table) and, for directions, its frame fields and `encode_direction`.
-pub trait Number: s2l2::Real + FromStr {
+pub trait Number: s2l2::Real + FromStr + fast_float2::FastFloat {
     /// How far from 1 the length of an input direction may be: `1e-6` for
     /// `f64`, `1e-5` for `f32` (about 80 ulps of 1, so that directions
     /// printed to 7 digits pass).

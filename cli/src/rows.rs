@@ -7,6 +7,8 @@
 use std::fmt;
 use std::str::FromStr;
 
+use fast_float2::FastFloat;
+
 /// One field of a line.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub struct Field<'a> {
@@ -291,12 +293,12 @@ const BYTES: [Byte; 256] = {
 /// row of exactly `out.len()` numbers, and returns its length with the newline. Any other
 /// line (blank, comment, malformed, not ASCII, not yet whole) gives `None` and is left for
 /// [`parse_row`], which reports its error; on every row this accepts, the two agree.
-/// One pass over the bytes (one table lookup each) finds the fields, then the line is
-/// checked as UTF-8 once and the fields parsed. Rows of more than [`MAX_FAST_FIELDS`]
-/// fields are left to [`parse_row`].
-pub fn parse_row_bytes<T: FromStr>(buf: &[u8], out: &mut [T]) -> Option<usize> {
+/// One pass: separators by a table lookup per byte, each field parsed where it starts by
+/// `fast_float2` (the algorithm of std's `from_str`, correctly rounded), which must end
+/// at a separator: a field it reads only a prefix of (`1e`, `1.5.3`, `0x1`) is refused
+/// here, so only fields that both parsers read whole are accepted.
+pub fn parse_row_bytes<T: FastFloat>(buf: &[u8], out: &mut [T]) -> Option<usize> {
     let class = |i: usize| buf.get(i).map(|&b| BYTES[usize::from(b)]);
-    let mut spans = [(0, 0); MAX_FAST_FIELDS];
     let (mut i, mut found, mut comma) = (0, 0, false);
     loop {
         match class(i)? {
@@ -309,30 +311,19 @@ pub fn parse_row_bytes<T: FromStr>(buf: &[u8], out: &mut [T]) -> Option<usize> {
             }
             Byte::Other => return None,
             Byte::Text => {
-                let start = i;
-                while class(i)? == Byte::Text {
-                    i += 1;
+                let (value, length) = T::parse_float_partial(&buf[i..]).ok()?;
+                i += length;
+                if class(i)? == Byte::Text {
+                    return None;
                 }
-                *spans.get_mut(found)? = (start, i);
+                *out.get_mut(found)? = value;
                 found += 1;
                 comma = false;
             }
         }
     }
-    if comma || found != out.len() {
-        return None;
-    }
-    // Every byte before the newline is ASCII: this cannot fail, and checks the line once.
-    let line = std::str::from_utf8(&buf[..i]).ok()?;
-    for (slot, &(start, end)) in out.iter_mut().zip(&spans) {
-        *slot = line.get(start..end)?.parse().ok()?;
-    }
-    Some(i + 1)
+    (!comma && found == out.len()).then_some(i + 1)
 }
-
-/// The most fields a row of [`parse_row_bytes`] has (the longest row, `decode --form
-/// matrix`, has 21).
-pub const MAX_FAST_FIELDS: usize = 32;
 
 #[cfg(test)]
 mod tests {
@@ -359,6 +350,21 @@ mod tests {
             "1,θ,3\n",
             "1\x0b2\x0c3\n",
             "1 2 3\u{a0}\n",
+            // Fields the number parser reads only a prefix of.
+            "1e 2 3\n",
+            "1.5.3 2 3\n",
+            "infinit 2 3\n",
+            "nanx 2 3\n",
+            "0x1 2 3\n",
+            "1_0 2 3\n",
+            "1e+ 2 3\n",
+            "+ 2 3\n",
+            ". 2 3\n",
+            "-.e1 2 3\n",
+            // Fields read whole.
+            "1. -.5e+3 +infinity\n",
+            "INF -nan 1E-2\n",
+            "0.10000000000000000555111512312578270211815834 2 3\n",
         ];
         for line in lines {
             fast_agrees_with_slow(line);
@@ -449,6 +455,42 @@ mod tests {
         }
         // Not all refused: the agreement holds on accepted rows too.
         assert!(accepted > 10_000, "{accepted} rows accepted");
+    }
+
+    /// Random bit patterns of both precisions, printed shortest, to 25 significant digits
+    /// (more than the fast path's 19-digit mantissa) and with many zeros: the fast path
+    /// reads the bits that std's `from_str` reads.
+    #[test]
+    fn byte_fast_path_rounds_as_std() {
+        fn agree<T: FastFloat + FromStr + Copy + Default + fmt::Debug>(text: &str) {
+            let line = format!("{text},{text}\n");
+            let mut fast = [T::default(); 2];
+            assert!(
+                parse_row_bytes(line.as_bytes(), &mut fast).is_some(),
+                "{line:?}"
+            );
+            let slow = text.parse::<T>().ok().unwrap();
+            // `{:?}` is exact (shortest round trip, signed zero); no NaN is printed here.
+            assert_eq!(format!("{fast:?}"), format!("{:?}", [slow; 2]), "{line:?}");
+        }
+        let mut rng = crate::rng::SplitMix64::new(0xf10a7);
+        for _ in 0..20_000 {
+            let bits = rng.next_u64();
+            let x = f64::from_bits(bits);
+            let y = f32::from_bits(bits as u32);
+            if x.is_finite() {
+                for text in [format!("{x:?}"), format!("{x:.24e}"), format!("{x:.3e}")] {
+                    agree::<f64>(&text);
+                    agree::<f32>(&text);
+                }
+            }
+            if y.is_finite() {
+                for text in [format!("{y:?}"), format!("{y:.24e}"), format!("{:.30}", y)] {
+                    agree::<f32>(&text);
+                    agree::<f64>(&text);
+                }
+            }
+        }
     }
     use super::*;
 
