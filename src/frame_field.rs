@@ -119,17 +119,22 @@ fn theta_phi<T: Real>(w: V<T>) -> [V<T>; 3] {
 /// Geodesic frame: the minimal rotation taking ẑ to ω, `I + [k]× + [k]×²/(1 + z)`
 /// with `k = ẑ × ω`. Written with `x²/(1 + z) = (1 − z) cos²φ` (exact on the unit
 /// sphere), so that the rounding of ω is not amplified near the south pole; at the
-/// poles (`ρ = 0`) φ = 0 is used, which gives `R_y(π)` at the south pole.
+/// poles (`ρ = 0`) φ = 0 is used, which gives `R_y(π)` at the south pole. The diagonal
+/// is `1 − (1 − z) cos²φ` where z's sign bit is clear and `sin²φ + z cos²φ` (equal on
+/// the unit sphere) where it is set: there `1 − z` is near 2 and would double the
+/// rounding of `cos²φ` (f32 frames off orthonormal by up to 1.3e−6 otherwise).
 fn geodesic<T: Real>(w: V<T>) -> [V<T>; 3] {
     let [x, y, z] = w;
     let (_, c, s) = azimuth(x, y);
     let t = one::<T>() - z;
     let xy = -(t * c * s);
-    [
-        [one::<T>() - t * c * c, xy, -x],
-        [xy, one::<T>() - t * s * s, -y],
-        w,
-    ]
+    let (cc, ss) = (c * c, s * s);
+    let (xx, yy) = if z.is_sign_negative_() {
+        (ss + z * cc, cc + z * ss)
+    } else {
+        (one::<T>() - t * cc, one::<T>() - t * ss)
+    };
+    [[xx, xy, -x], [xy, yy, -y], w]
 }
 
 /// Duff et al. / Mitsuba 3 `coordinate_system(ω)`, operation for operation:

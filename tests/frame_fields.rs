@@ -79,6 +79,40 @@ proptest! {
     }
 }
 
+/// In f32 every field's frame passes the library's own f32 rotation check
+/// (`check_rotation`, tolerance 1e−6) on a dense spiral of 400 000 directions, half of
+/// them within 0.2 rad of the south pole, where the geodesic field's `1 − z` is near 2.
+#[test]
+fn f32_frames_pass_the_f32_rotation_check() {
+    let n = 200_000;
+    let fields = [
+        FrameField::ThetaPhi,
+        FrameField::PhiTheta,
+        FrameField::Geodesic,
+        FrameField::Duff,
+        FrameField::Perspective {
+            up: [0.3, -0.2, 0.9],
+        },
+        FrameField::CubeMap,
+    ];
+    let golden = PI * (3.0 - 5f64.sqrt());
+    let mut failures = Vec::new();
+    for i in 0..2 * n {
+        let k = (i % n) as f64 + 0.5;
+        // cos θ uniform on [−1, 1], then on [−1, cos(π − 0.2)].
+        let top = if i < n { 1.0 } else { (PI - 0.2).cos() };
+        let z = -1.0 + (top + 1.0) * k / n as f64;
+        let w = dir(z.acos(), golden * k).as_vec3().normalize();
+        for field in fields {
+            let f = field.frame(w).to_cols_array_2d();
+            if s2l2::frame::check_rotation(f).is_err() && failures.len() < 5 {
+                failures.push((field, w));
+            }
+        }
+    }
+    assert!(failures.is_empty(), "not rotations in f32: {failures:?}");
+}
+
 #[test]
 fn singular_directions_have_defined_frames() {
     let s = DVec3::NEG_Z;

@@ -157,7 +157,8 @@ impl<T: Pow2> Frames<T> for PhiTheta {
     }
 }
 
-/// Geodesic (Eq. 1c), `x²/(1 + z)` written as `(1 − z) cos²φ`; poles: φ = 0.
+/// Geodesic (Eq. 1c), `x²/(1 + z)` written as `(1 − z) cos²φ`; poles: φ = 0. The
+/// diagonal as the scalar function's: `sin²φ + z cos²φ` where z's sign bit is set.
 #[derive(Clone, Copy)]
 pub(super) struct Geodesic;
 
@@ -169,11 +170,11 @@ impl<T: Pow2> Frames<T> for Geodesic {
         let (_, c, s) = azimuth(x, y);
         let t = k::<T>(1.0) - z;
         let xy = -(t * c * s);
-        [
-            [k::<T>(1.0) - t * c * c, xy, -x],
-            [xy, k::<T>(1.0) - t * s * s, -y],
-            w,
-        ]
+        let (cc, ss) = (c * c, s * s);
+        let neg = z.is_sign_negative_();
+        let xx = sel(neg, ss + z * cc, k::<T>(1.0) - t * cc);
+        let yy = sel(neg, cc + z * ss, k::<T>(1.0) - t * ss);
+        [[xx, xy, -x], [xy, yy, -y], w]
     }
     fn field(&self) -> FrameField {
         FrameField::Geodesic
