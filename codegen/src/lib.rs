@@ -23,6 +23,7 @@ pub mod ir;
 pub mod kernel_docs;
 pub mod kernel_proofs;
 pub mod kernels;
+pub mod latex;
 pub mod order_policy;
 mod orders;
 pub mod proofs;

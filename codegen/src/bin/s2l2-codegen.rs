@@ -90,7 +90,7 @@ fn emit_cmd(args: &[String]) -> Result<(), String> {
 fn docs(write: bool) -> Result<(), String> {
     let v = s2l2_codegen::verified()?;
     let root = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("..");
-    let mut files: Vec<(String, String)> = s2l2_codegen::docs::generated_files(v)?
+    let mut files: Vec<(String, String)> = s2l2_codegen::docs::generated_files(v, &root)?
         .into_iter()
         .map(|(p, t)| (p.to_string(), t))
         .collect();

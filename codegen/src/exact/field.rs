@@ -99,6 +99,12 @@ impl Num {
         self.terms.is_empty()
     }
 
+    /// The canonical terms `(b, x, y)` of `Σ_b (x + i y) √b`, by increasing
+    /// square-free radicand `b` (`b = 1`: no radical); `x` or `y` may be zero, not both.
+    pub fn terms(&self) -> impl Iterator<Item = (u64, Rational, Rational)> + '_ {
+        self.terms.iter().map(|(&b, &(x, y))| (b, x, y))
+    }
+
     /// Complex conjugate.
     pub fn conj(&self) -> Num {
         let mut out = self.clone();
