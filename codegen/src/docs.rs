@@ -57,7 +57,7 @@ fn cell<'a>(
 }
 
 fn sh2_lhs(m: i32) -> String {
-    format!("\\sqrt{{\\pi}}\\,{{}}_2Y_{{2,{m}}}")
+    format!("\\sqrt{{\\pi}}{{}}_ 2Y_{{2,{m}}}")
 }
 
 /// The ₂Y₂ₘ polynomials of a frame form, times √π.
@@ -85,7 +85,7 @@ fn wigner_euler_blocks(v: &Verified) -> String {
         let rows: Vec<(String, Vec<latex::Term>)> = ms()
             .map(|m| {
                 let p = &d[derive::idx(mp)][derive::idx(m)];
-                (format!("D^{{2}}_{{{mp},{m}}}"), latex::poly_terms(p))
+                (format!("D^2_{{{mp},{m}}}"), latex::poly_terms(p))
             })
             .collect();
         latex::display(&latex::aligned(&rows, 4))
@@ -108,15 +108,15 @@ fn wigner_quaternion_blocks() -> String {
                         let f = [
                             k,
                             latex::power("R_a", *p as i64),
-                            latex::power("\\bar{R}_a", *q as i64),
+                            latex::power("\\bar R_a", *q as i64),
                             latex::power("R_b", *r as i64),
-                            latex::power("\\bar{R}_b", *t as i64),
+                            latex::power("\\bar R_b", *t as i64),
                         ];
                         (c.num() < 0, latex::product(&f))
                     })
                     .collect();
                 let body = format!("{} \\left({}\\right)", latex::num(&root), latex::join(&t));
-                (format!("D^{{2}}_{{{mp},{m}}}"), vec![(false, body)])
+                (format!("D^2_{{{mp},{m}}}"), vec![(false, body)])
             })
             .collect();
         latex::display(&latex::aligned(&rows, 1))
@@ -131,7 +131,7 @@ fn field_quaternion_block(f: Form) -> Option<String> {
     let c: Vec<String> = q.iter().map(latex::poly).collect();
     Some(latex::display(&format!(
         "q(\\omega) = \\left({}\\right), \\qquad \\omega = (x, y, z)",
-        c.join(",\\ ")
+        c.join(", \\quad ")
     )))
 }
 
@@ -185,7 +185,7 @@ fn domain_math(kp: &KernelProgram) -> Option<String> {
             tol(shell.hi)
         ));
     }
-    Some(format!("${}$", parts.join(",\\ ")))
+    Some(format!("${}$", parts.join(", \\quad ")))
 }
 
 /// Why a form has no proved bound (the forms outside `bound::supported`).
@@ -210,13 +210,13 @@ fn derivation(v: &Verified, kp: &KernelProgram) -> String {
     let sh2_of = |f: Form| {
         if Form::ALL.contains(&f) {
             format!(
-                "${{}}_2Y_{{2m}}(F)$ is the {} form of [`sh2_{}`](#sh2_{})",
+                "${{}}_ 2Y_{{2m}}(F)$ is the {} form of [`sh2_{}`](#sh2_{})",
                 f.name(),
                 f.name(),
                 f.name()
             )
         } else {
-            "${}_2Y_{2m}$ is the quaternion form of [`sh2_quaternion`](#sh2_quaternion) at \
+            "${}_ 2Y_{2m}$ is the quaternion form of [`sh2_quaternion`](#sh2_quaternion) at \
              $q(\\omega)$ below, divided by $(q \\cdot q)^2$ (any non-zero $q$ means the rotation \
              $q/\\lvert q\\rvert$)"
                 .to_string()
@@ -236,7 +236,7 @@ fn derivation(v: &Verified, kp: &KernelProgram) -> String {
             if f == Form::Matrix {
                 s.push_str("\n\nwith $w_j = F_{j0} + i F_{j1}$ and ");
                 s.push_str(
-                    "$\\sqrt{\\pi}\\,{}_2Y_{2m} = \\sum_{jk} A^{(m)}_{jk} w_j w_k$, the tensors \
+                    "$\\sqrt{\\pi}{}_ 2Y_{2m} = \\sum_{jk} A_{jk}^{(m)} w_j w_k$, the tensors \
                      (rows $j$, columns $k$):\n\n",
                 );
                 s.push_str(&tensor_block(v));
@@ -245,14 +245,14 @@ fn derivation(v: &Verified, kp: &KernelProgram) -> String {
         }
         Kernel::WignerD2 => match f {
             Form::Euler => format!(
-                "In $C, S, u, v$ ($D = u^{{-m'}} d^2_{{m'm}}(\\theta)\\, v^{{-m}}$), one block \
+                "In $C, S, u, v$ ($D = u^{{-m'}} d^2_{{m'm}}(\\theta) v^{{-m}}$), one block \
                  per $m'$:\n\n{}",
                 wigner_euler_blocks(v)
             ),
             Form::Quaternion => format!(
                 "Wigner's sum in $R_a = q_0 + i q_3$, $R_b = q_2 + i q_1$: \
-                 $D^2_{{m'm}} = \\sqrt{{N}} \\sum_k c_k R_a^{{p}} \\bar{{R}}_a^{{q}} R_b^{{r}} \
-                 \\bar{{R}}_b^{{t}}$, one block per $m'$ (the emitted program divides by \
+                 $D^2_{{m'm}} = \\sqrt{{N}} \\sum_k c_k R_a^{{p}} \\bar R_a^{{q}} R_b^{{r}} \
+                 \\bar R_b^{{t}}$, one block per $m'$ (the emitted program divides by \
                  $(q \\cdot q)^2$):\n\n{}",
                 wigner_quaternion_blocks()
             ),
@@ -268,8 +268,8 @@ fn derivation(v: &Verified, kp: &KernelProgram) -> String {
                     "From the tensors $A^{{(m)}}$ of [`sh2_matrix`](#sh2_matrix):\n\n{}\n\n\
                      which expands to {mt} terms over the 25 entries, quadratic in the $F_{{rc}}$.",
                     latex::display(
-                        "D^{2}_{m'm}(R) = \\langle T_{m'}, R\\, T_m R^{\\top} \\rangle = \
-                         \\sum_{ijab} \\overline{(T_{m'})_{ij}}\\, (T_m)_{ab}\\, R_{ia} R_{jb}, \
+                        "D^2_{m'm}(R) = \\langle T_{m'}, R T_m R^{\\top} \\rangle = \
+                         \\sum_{ijab} \\overline{(T_{m'})_ {ij}} (T_m)_ {ab} R_{ia} R_{jb}, \
                          \\qquad T_m = \\frac{4}{\\sqrt{5}} A^{(m)}"
                     )
                 )
@@ -278,8 +278,8 @@ fn derivation(v: &Verified, kp: &KernelProgram) -> String {
         Kernel::Encode => format!(
             "Eq. (8), $m = -2, \\dots, 2$:\n\n{}\n\nwhere {}.{field}",
             latex::display(
-                "r_0 = s_0, \\qquad r_{2m+5} + i\\, r_{2m+6} = \\sqrt{\\frac{4\\pi}{5}}\\, \
-                 \\overline{{}_2Y_{2m}(F)}\\, (s_1 + i s_2), \\qquad r_{11} = s_3"
+                "r_0 = s_0, \\qquad r_{2m+5} + i r_{2m+6} = \\sqrt{\\frac{4\\pi}{5}} \
+                 \\overline{{}_ 2Y_{2m}(F)} (s_1 + i s_2), \\qquad r_{11} = s_3"
             ),
             sh2_of(f)
         ),
@@ -287,7 +287,7 @@ fn derivation(v: &Verified, kp: &KernelProgram) -> String {
             "Eq. (9):\n\n{}\n\nwhere {}.{field}",
             latex::display(
                 "s_0 = r_0, \\qquad s_1 + i s_2 = \\sqrt{\\frac{4\\pi}{5}} \\sum_{m=-2}^{2} \
-                 {}_2Y_{2m}(F)\\, (r_{2m+5} + i\\, r_{2m+6}), \\qquad s_3 = r_{11}"
+                 {}_ 2Y_{2m}(F) (r_{2m+5} + i r_{2m+6}), \\qquad s_3 = r_{11}"
             ),
             sh2_of(f)
         ),
@@ -307,7 +307,7 @@ fn derivation(v: &Verified, kp: &KernelProgram) -> String {
                      the field's definition (Eqs. 1c, 36), cleared of its denominator $d = {}$:\n\n{}{field}",
                     latex::poly(&d),
                     latex::display(&format!(
-                        "d\\, F(\\omega) = \\begin{{pmatrix}} {} \\end{{pmatrix}}",
+                        "d F(\\omega) = \\begin{{pmatrix}} {} \\end{{pmatrix}}",
                         rows.join(" \\\\ ")
                     ))
                 )
@@ -320,7 +320,7 @@ fn derivation(v: &Verified, kp: &KernelProgram) -> String {
                          \\left(-\\frac{y}{\\rho}, \\frac{x}{\\rho}, 0\\right)"
                     }
                     Form::PhiThetaField => {
-                        "(\\hat{x}, \\hat{y})_{\\varphi\\theta} = (\\hat{y}, -\\hat{x})_{\\theta\\varphi}"
+                        "(\\hat{x}, \\hat{y})_ {\\varphi\\theta} = (\\hat{y}, -\\hat{x})_ {\\theta\\varphi}"
                     }
                     _ => {
                         "c = u \\times \\omega, \\qquad \\hat{x} = \\frac{c}{\\sqrt{c \\cdot c}}, \

@@ -7,9 +7,11 @@
 //! sums are broken over the lines of an `aligned` environment ([`aligned`]).
 //!
 //! [`check_markdown`] checks a page's math structurally: balanced `$`, braces
-//! and environments, only the commands of [`COMMANDS`], and display blocks that
+//! and environments, only the commands of [`COMMANDS`], display blocks that
 //! Markdown leaves alone (no blank line, no line that Markdown would read as a
-//! list, quote, heading or table).
+//! list, quote, heading or table), inline math not glued to a word, and the
+//! guards of [`check_math`] against GitHub's Markdown-before-math bugs (no `\,`,
+//! no `}_a`: the printers write thin-space-free math and `}_ a`).
 
 use crate::exact::poly::VARS;
 use crate::exact::{Num, Poly, Rational};
@@ -62,7 +64,7 @@ pub const COMMANDS: &[&str] = &[
 ];
 
 /// Environments allowed by [`check_markdown`].
-const ENVIRONMENTS: &[&str] = &["aligned", "pmatrix"];
+pub const ENVIRONMENTS: &[&str] = &["aligned", "pmatrix"];
 
 /// Joins signed terms: `a + b - c`, `-a`; `0` for none.
 pub fn join(terms: &[Term]) -> String {
@@ -254,12 +256,21 @@ pub fn display(math: &str) -> String {
 }
 
 /// Checks one formula: balanced braces, matching `\begin`/`\end` of
-/// [`ENVIRONMENTS`], every command in [`COMMANDS`].
+/// [`ENVIRONMENTS`], every command in [`COMMANDS`]; and two guards against
+/// Markdown processing the math as text (GitHub's known bugs): no backslash
+/// before ASCII punctuation (Markdown reads `\,` as `,`) except the `\\` of an
+/// environment's line break, and no `_` after a non-alphanumeric character
+/// unless a space follows (`}_a` could open emphasis; write `}_ a`).
 pub fn check_math(s: &str) -> Result<(), String> {
     let chars: Vec<char> = s.chars().collect();
     let (mut depth, mut envs, mut i) = (0i32, Vec::<String>::new(), 0);
     while i < chars.len() {
         match chars[i] {
+            '_' if (i == 0 || !chars[i - 1].is_alphanumeric())
+                && chars.get(i + 1) != Some(&' ') =>
+            {
+                return Err(format!("`_` after a non-alphanumeric character in `{s}`"));
+            }
             '\\' => {
                 let start = i + 1;
                 let mut j = start;
@@ -267,7 +278,11 @@ pub fn check_math(s: &str) -> Result<(), String> {
                     j += 1;
                 }
                 if j == start {
-                    // An escaped character: `\\`, `\,`, `\{`, … (not a brace of the group).
+                    // A backslash before a non-letter: only `\\` inside an environment.
+                    if chars.get(start) != Some(&'\\') || envs.is_empty() {
+                        let c: String = chars[i..(i + 2).min(chars.len())].iter().collect();
+                        return Err(format!("`{c}` (Markdown may eat the backslash) in `{s}`"));
+                    }
                     i += 2;
                     continue;
                 }
@@ -365,7 +380,15 @@ pub fn check_markdown(md: &str) -> Result<(), String> {
             if parts.len().is_multiple_of(2) {
                 return Err(at(format!("unbalanced $ in `{line}`")));
             }
-            for m in parts.iter().skip(1).step_by(2) {
+            for (k, m) in parts.iter().enumerate().skip(1).step_by(2) {
+                // GitHub does not render `a$x$` or `$x$a`: math next to a word.
+                let before = parts[k - 1].chars().last();
+                let after = parts[k + 1].chars().next();
+                if before.is_some_and(|c| !(c.is_whitespace() || "([".contains(c)))
+                    || after.is_some_and(|c| !(c.is_whitespace() || ",.;:)]!?".contains(c)))
+                {
+                    return Err(at(format!("inline math `${m}$` next to a word")));
+                }
                 if m.is_empty() || m.starts_with(' ') || m.ends_with(' ') {
                     return Err(at(format!("inline math `${m}$` empty or space-padded")));
                 }
@@ -477,7 +500,7 @@ mod tests {
 
     #[test]
     fn the_markdown_check_refuses_broken_math() {
-        let good = "text $x^{2}$ and `$ not math` here\n\n$$\n\\frac{1}{2}\n$$\n";
+        let good = "text $x^{2}$, ${}_ 2Y_{2m}$ and `$ not math` here\n\n$$\n\\begin{aligned} a \\\\ b \\end{aligned}\n$$\n";
         check_markdown(good).unwrap();
         for (bad, why) in [
             ("$\\frac{1}{2$\n", "unbalanced {"),
@@ -495,6 +518,11 @@ mod tests {
                 "environment align",
             ),
             ("$$\nx\n", "$$ block not closed"),
+            ("$a\\,b$\n", "Markdown may eat"),
+            ("$a \\\\ b$\n", "Markdown may eat"),
+            ("${}_2Y$\n", "`_` after a non-alphanumeric"),
+            ("a$x$ b\n", "next to a word"),
+            ("a $x$b\n", "next to a word"),
         ] {
             let e = check_markdown(bad).expect_err(bad);
             assert!(e.contains(why), "{bad:?}: {e}");
