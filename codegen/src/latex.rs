@@ -136,10 +136,14 @@ pub fn num(n: &Num) -> String {
     join(&num_terms(n))
 }
 
-/// A variable's name: `q_0`, `F_{01}`, `u_x`, `\rho`, `C`.
+/// A variable's (or program input's) name: `q_0`, `F_{01}`, `u_x`, `\rho`,
+/// `\varphi` (input `phi`), `C`.
 pub fn var_name(name: &str) -> String {
     match name {
         "rho" => return "\\rho".into(),
+        "theta" => return "\\theta".into(),
+        "phi" => return "\\varphi".into(),
+        "psi" => return "\\psi".into(),
         "sq" => return "\\mathrm{sq}".into(),
         _ => {}
     }
@@ -448,6 +452,7 @@ mod tests {
         assert_eq!(var_name("r10"), "r_{10}");
         assert_eq!(var_name("ux"), "u_x");
         assert_eq!(var_name("rho"), "\\rho");
+        assert_eq!(var_name("phi"), "\\varphi");
         assert_eq!(var_name("C"), "C");
         // (q0 + i q3)² = q0² + 2i q0 q3 − q3²; Display order: the larger q0 power first.
         let ra = &Poly::var("q0") + &Poly::var("q3").scale(&Num::i());
