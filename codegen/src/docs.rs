@@ -413,33 +413,27 @@ pub fn derivations(v: &Verified, root: &Path) -> Result<String, String> {
                     .map(str::to_string)
                     .ok_or_else(|| format!("docs/accuracy.md: no {col} of {name}"))
             };
-            let bound_of = |p: Precision| -> Result<String, String> {
+            // (generator, certified) of a precision, from docs/gappa.md.
+            let lookup = |p: Precision| {
                 let keys = [keys[0], keys[1], ("precision", p.name())];
-                let (g, c) = (
-                    cell(&bounds, &keys, gen_col),
-                    cell(&bounds, &keys, cert_col),
-                );
-                match (bound::supported(k, f), g, c) {
-                    (true, Some(g), Some(c)) => Ok(format!(
-                        "{} {g} ulps (generator), {c} ulps certified by Gappa",
-                        p.name()
-                    )),
-                    (false, None, None) => Ok(String::new()),
-                    _ => Err(format!(
-                        "docs/gappa.md and bound::supported disagree on {name} {}",
-                        p.name()
-                    )),
-                }
+                Some((
+                    cell(&bounds, &keys, gen_col)?,
+                    cell(&bounds, &keys, cert_col)?,
+                ))
+            };
+            let bound_of = |p: Precision| match (bound::supported(k, f), lookup(p)) {
+                (true, Some((g, c))) => Ok(format!(
+                    "{} {g} ulps (generator), {c} ulps certified by Gappa",
+                    p.name()
+                )),
+                (false, None) => Ok(String::new()),
+                _ => Err(format!(
+                    "docs/gappa.md and bound::supported disagree on {name} {}",
+                    p.name()
+                )),
             };
             let short = |p: Precision| {
-                let keys = [keys[0], keys[1], ("precision", p.name())];
-                match (
-                    cell(&bounds, &keys, gen_col),
-                    cell(&bounds, &keys, cert_col),
-                ) {
-                    (Some(g), Some(c)) => format!("{g} ({c})"),
-                    _ => "not bounded".to_string(),
-                }
+                lookup(p).map_or("not bounded".to_string(), |(g, c)| format!("{g} ({c})"))
             };
             let c = kp.program.op_counts();
             sections.push(row(&[
