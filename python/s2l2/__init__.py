@@ -1,8 +1,9 @@
 """s2l2: frame-free polarized spherical harmonics (S2L2) on NumPy arrays.
 
 The verified batch kernels of the Rust crate s2l2 (degree-2 spin-2 spherical harmonics
-₂Y₂ₘ, the Wigner matrix D², the S2L2 encode and decode of Stokes vectors, frame fields),
-run in place on NumPy arrays with the GIL released.
+₂Y₂ₘ, the Wigner matrix D², the S2L2 encode and decode of Stokes vectors, frame fields)
+and its Stokes and Mueller calculus (frame changes, the 12×12 S2L2 operators), run in
+place on NumPy arrays with the GIL released.
 
 Conventions (docs/conventions.md):
 
@@ -18,6 +19,8 @@ Conventions (docs/conventions.md):
   which ₂Y₂ₘ(R F) = Σ_{m′} conj(D²_{mm′}(R)) ₂Y₂ₘ′(F) (Eq. 26).
 - Stokes vectors (s0, s1, s2, s3) are numbers with respect to a frame; under
   F → F R_z(ψ), s1 + i s2 becomes e^{−2iψ}(s1 + i s2) (Eq. 2, also Mitsuba 3's).
+- Mueller matrices (..., 4, 4) act on Stokes column vectors, ``m[..., i, j]`` multiplying
+  s_j into s'_i; the 12×12 operators (..., 12, 12) act on S2L2 vectors the same way.
 - S2L2 vectors r = (r0 … r11) as Eq. (8): r0 = s0,
   r_{2m+5} + i r_{2m+6} = √(4π/5) conj(₂Y₂ₘ(F)) (s1 + i s2), r11 = s3; decode is Eq. (9).
 
@@ -49,6 +52,10 @@ __all__ = [
     "decode",
     "frame",
     "distance",
+    "rotate_stokes",
+    "rotate_mueller",
+    "lift",
+    "rotate_stokes_basis",
     "Entry",
     "TABLE",
     "KERNELS",
@@ -351,6 +358,94 @@ def distance(a, b, *, out=None) -> np.ndarray:
     out = _output("distance", out, lead, dtype)
     _s2l2.run_distance(fa, fb, out.reshape(-1))
     return out
+
+
+def _calculus(fn: str, call: str, inputs, out_item: Tuple[int, ...], check: bool, out) -> np.ndarray:
+    """Runs the calculus call `call` on `inputs` (name, array-like, item shape, what), leading
+    dimensions broadcast, into `out` (or a new array of shape lead + `out_item`)."""
+    arrays = []
+    for name, x, item, what in inputs:
+        a = _asarray(fn, name, x)
+        _check_item(fn, name, a, item, what)
+        arrays.append((a, item))
+    leads = [a.shape[: a.ndim - len(item)] for a, item in arrays]
+    try:
+        lead = np.broadcast_shapes(*leads)
+    except ValueError:
+        raise ValueError(
+            f"s2l2.{fn}: leading dimensions {', '.join(map(str, leads))} do not broadcast"
+        ) from None
+    dtype = _precision([a for a, _ in arrays])
+    flats = [_flat(a, lead, item, dtype) for a, item in arrays]
+    out = _output(fn, out, lead + out_item, dtype)
+    _s2l2.run_calculus(call, flats, out.reshape(-1), bool(check))
+    return out
+
+
+_FRAME = ((3, 3), "frame columns")
+_MUELLER = ((4, 4), "Mueller matrices")
+
+
+def rotate_stokes(s, from_frame, to_frame, *, check: bool = True, out=None) -> np.ndarray:
+    """The Stokes vectors ``s`` (..., 4), given in the frames ``from_frame``, expressed in ``to_frame``.
+
+    Frames (..., 3, 3) as columns (x̂, ŷ, ω̂), both at the same direction ω̂: with
+    ``to = from R_z(ψ)``, s1 + i s2 becomes e^{−2iψ}(s1 + i s2); s0 and s3 are kept.
+    Trig-free (the double angle from the frames' dot products). With ``check``, frames that
+    are not rotations or do not share ω̂ raise ValueError ("frame is not a rotation …",
+    "the frame's third column is not the direction"), naming the first such item.
+    """
+    return _calculus(
+        "rotate_stokes",
+        "rotate_stokes",
+        [("s", s, (4,), "Stokes vectors"), ("from_frame", from_frame, *_FRAME), ("to_frame", to_frame, *_FRAME)],
+        (4,),
+        check,
+        out,
+    )
+
+
+def rotate_mueller(m, in_old, in_new, out_old, out_new, *, check: bool = True, out=None) -> np.ndarray:
+    """Mueller matrices ``m`` (..., 4, 4) re-expressed for new incoming and outgoing frames: (..., 4, 4).
+
+    ``m`` takes Stokes vectors in ``in_old`` to Stokes vectors in ``out_old``; the result
+    takes them from ``in_new`` to ``out_new``: change(out_old → out_new) · m ·
+    change(in_new → in_old), as Mitsuba 3's ``rotate_mueller_basis`` with frames instead of
+    reference vectors. Each old/new pair shares its direction (checked with ``check``).
+    """
+    frames = [(n, f, *_FRAME) for n, f in (("in_old", in_old), ("in_new", in_new), ("out_old", out_old), ("out_new", out_new))]
+    return _calculus("rotate_mueller", "rotate_mueller", [("m", m, *_MUELLER)] + frames, (4, 4), check, out)
+
+
+def lift(m, f_in, f_out, *, check: bool = True, out=None) -> np.ndarray:
+    """The 12×12 S2L2 operators (..., 12, 12) of Mueller matrices ``m`` (..., 4, 4) from frame ``f_in`` to ``f_out``.
+
+    ``L @ encode(f_in, s, form="matrix") == encode(f_out, m @ s, form="matrix")``: the operator
+    acts on S2L2 vectors and is frame-free (the same element written for other frames, by
+    :func:`rotate_mueller`, lifts to the same operator). With ``check``, frames that are not
+    rotations raise ValueError.
+    """
+    return _calculus(
+        "lift",
+        "lift",
+        [("m", m, *_MUELLER), ("f_in", f_in, *_FRAME), ("f_out", f_out, *_FRAME)],
+        (12, 12),
+        check,
+        out,
+    )
+
+
+def rotate_stokes_basis(forward, current, target, *, check: bool = True, out=None) -> np.ndarray:
+    """Mitsuba 3's ``mueller.rotate_stokes_basis(forward, basis_current, basis_target)``: (..., 4, 4).
+
+    The Mueller rotator taking Stokes vectors with reference vector ``current`` to reference
+    vector ``target``, about the unit direction ``forward`` (all (..., 3)); the frames are
+    (b, ω × b, ω) with b made orthogonal to ω and normalized first (any finite non-zero
+    scale). With ``check``: a non-unit ``forward`` or a reference vector within √tolerance
+    rad of ±ω raises ValueError ("the reference vector is parallel to the direction").
+    """
+    vectors = [(n, v, (3,), "vectors") for n, v in (("forward", forward), ("current", current), ("target", target))]
+    return _calculus("rotate_stokes_basis", "rotate_stokes_basis", vectors, (4, 4), check, out)
 
 
 def _forms_doc() -> None:

@@ -76,3 +76,37 @@ def frame(
 def distance(
     a: ArrayLike, b: ArrayLike, *, out: Optional[NDArray[np.floating]] = None
 ) -> NDArray[np.floating]: ...
+def rotate_stokes(
+    s: ArrayLike,
+    from_frame: ArrayLike,
+    to_frame: ArrayLike,
+    *,
+    check: bool = True,
+    out: Optional[NDArray[np.floating]] = None,
+) -> NDArray[np.floating]: ...
+def rotate_mueller(
+    m: ArrayLike,
+    in_old: ArrayLike,
+    in_new: ArrayLike,
+    out_old: ArrayLike,
+    out_new: ArrayLike,
+    *,
+    check: bool = True,
+    out: Optional[NDArray[np.floating]] = None,
+) -> NDArray[np.floating]: ...
+def lift(
+    m: ArrayLike,
+    f_in: ArrayLike,
+    f_out: ArrayLike,
+    *,
+    check: bool = True,
+    out: Optional[NDArray[np.floating]] = None,
+) -> NDArray[np.floating]: ...
+def rotate_stokes_basis(
+    forward: ArrayLike,
+    current: ArrayLike,
+    target: ArrayLike,
+    *,
+    check: bool = True,
+    out: Optional[NDArray[np.floating]] = None,
+) -> NDArray[np.floating]: ...

@@ -28,3 +28,9 @@ def run_field(
 def run_distance(
     a: NDArray[np.floating], b: NDArray[np.floating], out: NDArray[np.floating]
 ) -> None: ...
+def run_calculus(
+    call: str,
+    inputs: List[NDArray[np.floating]],
+    out: NDArray[np.floating],
+    check: bool = True,
+) -> None: ...

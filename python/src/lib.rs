@@ -2,6 +2,9 @@
 //! kernels of the s2l2 crate ([`s2l2::batch::Batch`]) on flat, C-contiguous NumPy
 //! buffers, with the GIL released during the work.
 //!
+//! The Stokes and Mueller calculus (`calculus`) runs the library's per-item functions
+//! over the items the same way.
+//!
 //! The Python package (`python/s2l2/__init__.py`) checks dtypes and shapes, broadcasts
 //! and allocates the outputs; this module reads the buffers in place (no copy), runs
 //! the kernel and turns every Rust error into a Python exception carrying the error's
@@ -10,6 +13,7 @@
 //! [`s2l2::FrameField::NAMES`].
 
 mod buffers;
+mod calculus;
 mod run;
 mod threads;
 
@@ -77,5 +81,6 @@ fn _s2l2(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(run::run_entry, m)?)?;
     m.add_function(wrap_pyfunction!(run::run_field, m)?)?;
     m.add_function(wrap_pyfunction!(run::run_distance, m)?)?;
+    m.add_function(wrap_pyfunction!(calculus::run_calculus, m)?)?;
     Ok(())
 }

@@ -402,6 +402,14 @@ def test_the_readme_python_example_runs():
     exec(compile(code, "README.md", "exec"), {})
 
 
+def test_the_python_md_examples_run():
+    text = (Path(__file__).resolve().parents[2] / "docs" / "python.md").read_text(encoding="utf-8")
+    blocks = [b.split("```", 1)[0] for b in text.split("```python\n")[1:]]
+    assert blocks, "docs/python.md has no python example"
+    for code in blocks:
+        exec(compile(code, "docs/python.md", "exec"), {})
+
+
 def test_out_is_written_in_place_and_returned():
     q, s = quaternions(6, 2), stokes(6, 2)
     r = np.empty((6, 2, 12))
