@@ -1,9 +1,11 @@
 //! `docs/kernels/`: a generated sample of every language (all kernels and
-//! forms) and its `README.md` (usage, operation counts and the measured f32
-//! error of every kernel), written by `cargo run -p s2l2-codegen -- --write`
-//! and checked by `--check`.
+//! forms) and its `README.md` (usage, operation counts, the measured errors and
+//! the proved bounds of every kernel), and the committed table of the generator's
+//! bounds ([`crate::bound::table`]), written by `cargo run -p s2l2-codegen --
+//! --write` and checked by `--check`.
 
 use crate::accuracy::{self, Measured, BUDGET_F32, BUDGET_F64};
+use crate::bound::table::{up_fixed, up_sci, Shown};
 use crate::derive::Form;
 use crate::emit::{self, Lang};
 use crate::ir::Order;
@@ -117,6 +119,7 @@ pub fn readme(
     }
     ctx.insert("signatures", &sigs);
     let mut rows = Vec::new();
+    let mut bound_rows = Vec::new();
     for m in measured {
         let kp = v
             .kernel(m.kernel, m.form)
@@ -153,10 +156,12 @@ pub fn readme(
                 .filter(|c| c.order != *chosen)
                 .map(|c| {
                     format!(
-                        "{}: {} ops, {:.2}{}",
+                        "{}: {} ops, {:.2}{}{}",
                         c.order.name(),
                         c.ops,
                         c.measured.f32_ulps,
+                        c.bound
+                            .map_or(String::new(), |b| format!(", bound {}", up_fixed(b))),
                         if accuracy::within_budget(&c.measured) {
                             ""
                         } else {
@@ -171,9 +176,50 @@ pub fn readme(
             "f64",
             s(m.f64_ulps.map_or("–".to_string(), |e| format!("{e:.2}"))),
         );
+        if let Some(c) = orders
+            .iter()
+            .find(|(k, _, _)| k.fn_name() == m.name)
+            .and_then(|(_, cands, chosen)| cands.iter().find(|c| c.order == *chosen))
+        {
+            r.insert("bound", s(c.bound.map_or("–".to_string(), up_fixed)));
+        }
         rows.push(r);
+        for p in [Precision::F64, Precision::F32] {
+            let mut b = BTreeMap::new();
+            b.insert("name", s(&m.name));
+            b.insert("precision", s(p.name()));
+            b.insert("ops", s(c.add + c.mul + c.neg + c.div + c.sqrt + c.sincos));
+            let measured = match p {
+                Precision::F64 => m.f64_ulps.map_or("–".to_string(), |e| format!("{e:.2}")),
+                Precision::F32 => format!("{:.2}", m.f32_ulps),
+            };
+            b.insert("measured", s(measured));
+            // A stale table (a new program, before `--write` reran) shows as such;
+            // `--check` fails on it.
+            match Shown::of(kp.kernel, kp.form, p).unwrap_or_else(|e| {
+                b.insert("proved", s(format!("stale table: {e}")));
+                None
+            }) {
+                Some(x) => {
+                    b.insert("proved", s(up_fixed(x.generator_ulps())));
+                    b.insert("proved_abs", s(up_sci(x.generator)));
+                    b.insert("certified", s(up_fixed(x.certified_ulps())));
+                    b.insert("certified_abs", s(up_sci(x.certified)));
+                }
+                None => {
+                    if let Some(why) = crate::bound::unbounded_reason(kp.kernel, kp.form) {
+                        b.insert("proved", s(format!("not bounded ({why})")));
+                    }
+                    for k in ["proved_abs", "certified", "certified_abs"] {
+                        b.insert(k, s("–"));
+                    }
+                }
+            }
+            bound_rows.push(b);
+        }
     }
     ctx.insert("kernels", &rows);
+    ctx.insert("bounds", &bound_rows);
     // NaN-proof: a NaN measurement shows as NaN, not as the others' maximum.
     let worst = measured
         .iter()
@@ -187,28 +233,36 @@ pub fn readme(
     emit::render(include_str!("../templates/kernels/README.md.tera"), &ctx)
 }
 
-/// The files of `docs/kernels/` (relative to the workspace root), measuring the
-/// kernels on the oracle vectors of `root/tests/data`. Fails when a kernel is
-/// over its error budget.
+/// The files of `docs/kernels/` and the bound table (relative to the workspace
+/// root), measuring the kernels on the oracle vectors of `root/tests/data` and
+/// computing their bounds (on two more threads, beside the measurements). Fails
+/// when a kernel is over its error budget.
 pub fn generated_files(v: &Verified, root: &Path) -> Result<Vec<(String, String)>, String> {
-    let measured = accuracy::measure(v, &root.join("tests/data"))?;
-    let over = accuracy::over_budget(&measured);
-    if !over.is_empty() {
-        return Err(format!(
-            "s2l2-codegen: kernels over their error budget:\n  {}",
-            over.join("\n  ")
+    std::thread::scope(|scope| {
+        let table = scope.spawn(crate::bound::table::computed);
+        let measured = accuracy::measure(v, &root.join("tests/data"))?;
+        let over = accuracy::over_budget(&measured);
+        if !over.is_empty() {
+            return Err(format!(
+                "s2l2-codegen: kernels over their error budget:\n  {}",
+                over.join("\n  ")
+            ));
+        }
+        let all = all_kernels();
+        let mut out = Vec::new();
+        for (path, lang, p) in SAMPLES {
+            out.push((path.to_string(), emit::emit(lang, &all, p)?));
+        }
+        let orders = choose_orders(v, root)?;
+        out.push((
+            "docs/kernels/README.md".to_string(),
+            readme(v, &measured, &orders)?,
         ));
-    }
-    let all = all_kernels();
-    let mut out = Vec::new();
-    for (path, lang, p) in SAMPLES {
-        out.push((path.to_string(), emit::emit(lang, &all, p)?));
-    }
-    let orders = choose_orders(v, root)?;
-    out.push((
-        "docs/kernels/README.md".to_string(),
-        readme(v, &measured, &orders)?,
-    ));
-    out.push(("codegen/src/orders.rs".to_string(), orders_rs(&orders)));
-    Ok(out)
+        out.push(("codegen/src/orders.rs".to_string(), orders_rs(&orders)));
+        let table = table
+            .join()
+            .map_err(|_| "the bound computation panicked".to_string())??;
+        out.push((crate::bound::table::PATH.to_string(), table));
+        Ok(out)
+    })
 }

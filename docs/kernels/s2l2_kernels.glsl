@@ -23,8 +23,9 @@
 // kernel.decode_geodesic_lower, kernel.decode_duff_lower, kernel.frame_upper,
 // kernel.frame_geodesic_lower, kernel.frame_duff_lower, kernel.frame_theta_phi_field,
 // kernel.frame_phi_theta_field, kernel.frame_perspective.
-// Derivations, proofs and operation counts: docs/derivations.md; usage and measured f32 errors:
-// docs/kernels/README.md. Every operation is unfused (no FMA); constants are the exact decimal
+// Derivations, proofs and operation counts: docs/derivations.md; usage, measured errors and
+// proved rounding-error bounds: docs/kernels/README.md. Each function's documentation states its
+// proved bound and domain, or that it has none (docs/bounds.md: model, assumptions, limits). Every operation is unfused (no FMA); constants are the exact decimal
 // values of the correctly rounded f32 constants.
 
 // Spin-2 spherical harmonics ₂Y₂ₘ(F), m = −2…2, as `[re, im]` pairs.
@@ -33,6 +34,9 @@
 //
 // Emitted by s2l2-codegen from the derivation in docs/derivations.md; the program was
 // proved equal to it exactly. Live operations: 3 add/sub, 27 mul, 2 neg, 0 div, 2 sin_cos.
+//
+// Rounding error: no proved bound (an angle form: sin_cos has no error model yet);
+// measured errors: docs/accuracy.md.
 //
 // Proof: `kernel.sh2_theta_phi`. Output: `y[m + 2] = (re, im)` of ₂Y₂ₘ.
 void s2l2_sh2_theta_phi(float theta, float phi, out vec2 y[5])
@@ -93,6 +97,9 @@ void s2l2_sh2_theta_phi(float theta, float phi, out vec2 y[5])
 // Emitted by s2l2-codegen from the derivation in docs/derivations.md; the program was
 // proved equal to it exactly. Live operations: 21 add/sub, 58 mul, 3 neg, 0 div, 3
 // sin_cos.
+//
+// Rounding error: no proved bound (an angle form: sin_cos has no error model yet);
+// measured errors: docs/accuracy.md.
 //
 // Proof: `kernel.sh2_euler`. Output: `y[m + 2] = (re, im)` of ₂Y₂ₘ.
 void s2l2_sh2_euler(float phi, float theta, float psi, out vec2 y[5])
@@ -206,6 +213,12 @@ void s2l2_sh2_euler(float phi, float theta, float psi, out vec2 y[5])
 // Emitted by s2l2-codegen from the derivation in docs/derivations.md; the program was
 // proved equal to it exactly. Live operations: 25 add/sub, 61 mul, 3 neg, 1 div, 0
 // sin_cos.
+//
+// Rounding error (proved, docs/bounds.md): for `q0..q3 in [-1, 1], q.q in [1 - 2^-10, 1 +
+// 2^-10]`, inputs taken as exact f32 numbers and every operation rounded to nearest, each
+// output is within 7.97e-7 (10.60 ulps of the output scale) of the exact value (the
+// generator's bound); Gappa certifies 1.02e-5 (135.20 ulps), docs/gappa.md. No bound
+// outside this domain.
 //
 // Proof: `kernel.sh2_quaternion`. Output: `y[m + 2] = (re, im)` of ₂Y₂ₘ.
 void s2l2_sh2_quaternion(vec4 q, out vec2 y[5])
@@ -323,6 +336,11 @@ void s2l2_sh2_quaternion(vec4 q, out vec2 y[5])
 // proved equal to it exactly. Live operations: 28 add/sub, 41 mul, 0 neg, 0 div, 0
 // sin_cos.
 //
+// Rounding error (proved, docs/bounds.md): for `frame entries in [-1, 1]`, inputs taken as
+// exact f32 numbers and every operation rounded to nearest, each output is within 2.26e-7
+// (3.01 ulps of the output scale) of the exact value (the generator's bound); Gappa
+// certifies 2.55e-7 (3.39 ulps), docs/gappa.md. No bound outside this domain.
+//
 // Proof: `kernel.sh2_matrix`. Output: `y[m + 2] = (re, im)` of ₂Y₂ₘ.
 void s2l2_sh2_matrix(mat3 cols, out vec2 y[5])
 {
@@ -422,6 +440,9 @@ void s2l2_sh2_matrix(mat3 cols, out vec2 y[5])
 // Emitted by s2l2-codegen from the derivation in docs/derivations.md; the program was
 // proved equal to it exactly. Live operations: 42 add/sub, 111 mul, 5 neg, 0 div, 3
 // sin_cos.
+//
+// Rounding error: no proved bound (an angle form: sin_cos has no error model yet);
+// measured errors: docs/accuracy.md.
 //
 // Proof: `kernel.wigner_d2_euler`. Output: `d[m′ + 2][m + 2] = (re, im)` of D²_{m′m}.
 void s2l2_wigner_d2_euler(float phi, float theta, float psi, out vec2 d[5][5])
@@ -637,6 +658,12 @@ void s2l2_wigner_d2_euler(float phi, float theta, float psi, out vec2 d[5][5])
 // Emitted by s2l2-codegen from the derivation in docs/derivations.md; the program was
 // proved equal to it exactly. Live operations: 75 add/sub, 179 mul, 3 neg, 1 div, 0
 // sin_cos.
+//
+// Rounding error (proved, docs/bounds.md): for `q0..q3 in [-1, 1], q.q in [1 - 2^-10, 1 +
+// 2^-10]`, inputs taken as exact f32 numbers and every operation rounded to nearest, each
+// output is within 1.47e-6 (12.31 ulps of the output scale) of the exact value (the
+// generator's bound); Gappa certifies 1.67e-5 (139.38 ulps), docs/gappa.md. No bound
+// outside this domain.
 //
 // Proof: `kernel.wigner_d2_quaternion`. Output: `d[m′ + 2][m + 2] = (re, im)` of D²_{m′m}.
 void s2l2_wigner_d2_quaternion(vec4 q, out vec2 d[5][5])
@@ -948,6 +975,11 @@ void s2l2_wigner_d2_quaternion(vec4 q, out vec2 d[5][5])
 // proved equal to it exactly. Live operations: 87 add/sub, 145 mul, 0 neg, 0 div, 0
 // sin_cos.
 //
+// Rounding error (proved, docs/bounds.md): for `frame entries in [-1, 1]`, inputs taken as
+// exact f32 numbers and every operation rounded to nearest, each output is within 6.66e-7
+// (5.59 ulps of the output scale) of the exact value (the generator's bound); Gappa
+// certifies 6.66e-7 (5.59 ulps), docs/gappa.md. No bound outside this domain.
+//
 // Proof: `kernel.wigner_d2_matrix`. Output: `d[m′ + 2][m + 2] = (re, im)` of D²_{m′m}.
 void s2l2_wigner_d2_matrix(mat3 cols, out vec2 d[5][5])
 {
@@ -1243,6 +1275,9 @@ void s2l2_wigner_d2_matrix(mat3 cols, out vec2 d[5][5])
 // proved equal to it exactly. Live operations: 11 add/sub, 37 mul, 1 neg, 0 div, 2
 // sin_cos.
 //
+// Rounding error: no proved bound (an angle form: sin_cos has no error model yet);
+// measured errors: docs/accuracy.md.
+//
 // Proof: `kernel.encode_theta_phi`. Output: the S2L2 vector `r[0..12]`.
 void s2l2_encode_theta_phi(float theta, float phi, vec4 s, out float r[12])
 {
@@ -1330,6 +1365,9 @@ void s2l2_encode_theta_phi(float theta, float phi, vec4 s, out float r[12])
 // Emitted by s2l2-codegen from the derivation in docs/derivations.md; the program was
 // proved equal to it exactly. Live operations: 31 add/sub, 76 mul, 1 neg, 0 div, 3
 // sin_cos.
+//
+// Rounding error: no proved bound (an angle form: sin_cos has no error model yet);
+// measured errors: docs/accuracy.md.
 //
 // Proof: `kernel.encode_euler`. Output: the S2L2 vector `r[0..12]`.
 void s2l2_encode_euler(float phi, float theta, float psi, vec4 s, out float r[12])
@@ -1482,6 +1520,12 @@ void s2l2_encode_euler(float phi, float theta, float psi, vec4 s, out float r[12
 // proved equal to it exactly. Live operations: 35 add/sub, 77 mul, 0 neg, 1 div, 0
 // sin_cos.
 //
+// Rounding error (proved, docs/bounds.md): for `q0..q3 in [-1, 1], q.q in [1 - 2^-10, 1 +
+// 2^-10]; s in [-1, 1]^4`, inputs taken as exact f32 numbers and every operation rounded
+// to nearest, each output is within 2.29e-6 (19.16 ulps of the output scale) of the exact
+// value (the generator's bound); Gappa certifies 3.29e-5 (275.50 ulps), docs/gappa.md. No
+// bound outside this domain.
+//
 // Proof: `kernel.encode_quaternion`. Output: the S2L2 vector `r[0..12]`.
 void s2l2_encode_quaternion(vec4 q, vec4 s, out float r[12])
 {
@@ -1632,6 +1676,12 @@ void s2l2_encode_quaternion(vec4 q, vec4 s, out float r[12])
 // Emitted by s2l2-codegen from the derivation in docs/derivations.md; the program was
 // proved equal to it exactly. Live operations: 40 add/sub, 65 mul, 6 neg, 0 div, 0
 // sin_cos.
+//
+// Rounding error (proved, docs/bounds.md): for `frame entries in [-1, 1]; s in [-1, 1]^4`,
+// inputs taken as exact f32 numbers and every operation rounded to nearest, each output is
+// within 7.28e-7 (6.11 ulps of the output scale) of the exact value (the generator's
+// bound); Gappa certifies 8.05e-7 (6.76 ulps), docs/gappa.md. No bound outside this
+// domain.
 //
 // Proof: `kernel.encode_matrix`. Output: the S2L2 vector `r[0..12]`.
 void s2l2_encode_matrix(mat3 cols, vec4 s, out float r[12])
@@ -1789,6 +1839,13 @@ void s2l2_encode_matrix(mat3 cols, vec4 s, out float r[12])
 // proved equal to it exactly. Live operations: 17 add/sub, 51 mul, 1 neg, 1 div, 0
 // sin_cos.
 //
+// Rounding error (proved, docs/bounds.md): for `w in [-1, 1]^2 x [0, 1], w.w in [1 -
+// 2^-10, 1 + 2^-10] (the upper unit half-sphere, within the tolerance); s in [-1, 1]^4`,
+// inputs taken as exact f32 numbers and every operation rounded to nearest, each output is
+// within 1.11e-6 (9.26 ulps of the output scale) of the exact value (the generator's
+// bound); Gappa certifies 5.73e-5 (480.13 ulps), docs/gappa.md. No bound outside this
+// domain.
+//
 // Proof: `kernel.encode_upper`. Output: the S2L2 vector `r[0..12]`.
 void s2l2_encode_upper(vec3 w, vec4 s, out float r[12])
 {
@@ -1897,6 +1954,9 @@ void s2l2_encode_upper(vec3 w, vec4 s, out float r[12])
 // Emitted by s2l2-codegen from the derivation in docs/derivations.md; the program was
 // proved equal to it exactly. Live operations: 19 add/sub, 55 mul, 0 neg, 1 div, 0
 // sin_cos.
+//
+// Rounding error: no proved bound (the geodesic lower branch is singular at the south
+// pole, inside its direction domain); measured errors: docs/accuracy.md.
 //
 // Proof: `kernel.encode_geodesic_lower`. Output: the S2L2 vector `r[0..12]`.
 void s2l2_encode_geodesic_lower(vec3 w, vec4 s, out float r[12])
@@ -2011,6 +2071,13 @@ void s2l2_encode_geodesic_lower(vec3 w, vec4 s, out float r[12])
 // Emitted by s2l2-codegen from the derivation in docs/derivations.md; the program was
 // proved equal to it exactly. Live operations: 17 add/sub, 59 mul, 4 neg, 1 div, 0
 // sin_cos.
+//
+// Rounding error (proved, docs/bounds.md): for `w in [-1, 1]^2 x [-1, 0], w.w in [1 -
+// 2^-10, 1 + 2^-10] (the lower unit half-sphere, within the tolerance); s in [-1, 1]^4`,
+// inputs taken as exact f32 numbers and every operation rounded to nearest, each output is
+// within 1.08e-6 (9.03 ulps of the output scale) of the exact value (the generator's
+// bound); Gappa certifies 5.73e-5 (480.13 ulps), docs/gappa.md. No bound outside this
+// domain.
 //
 // Proof: `kernel.encode_duff_lower`. Output: the S2L2 vector `r[0..12]`.
 void s2l2_encode_duff_lower(vec3 w, vec4 s, out float r[12])
@@ -2129,6 +2196,9 @@ void s2l2_encode_duff_lower(vec3 w, vec4 s, out float r[12])
 // proved equal to it exactly. Live operations: 19 add/sub, 43 mul, 1 neg, 0 div, 2
 // sin_cos.
 //
+// Rounding error: no proved bound (an angle form: sin_cos has no error model yet);
+// measured errors: docs/accuracy.md.
+//
 // Proof: `kernel.decode_theta_phi`. Output: the Stokes vector `s[0..4]`.
 void s2l2_decode_theta_phi(float theta, float phi, float r[12], out vec4 s)
 {
@@ -2226,6 +2296,9 @@ void s2l2_decode_theta_phi(float theta, float phi, float r[12], out vec4 s)
 // Emitted by s2l2-codegen from the derivation in docs/derivations.md; the program was
 // proved equal to it exactly. Live operations: 39 add/sub, 76 mul, 3 neg, 0 div, 3
 // sin_cos.
+//
+// Rounding error: no proved bound (an angle form: sin_cos has no error model yet);
+// measured errors: docs/accuracy.md.
 //
 // Proof: `kernel.decode_euler`. Output: the Stokes vector `s[0..4]`.
 void s2l2_decode_euler(float phi, float theta, float psi, float r[12], out vec4 s)
@@ -2384,6 +2457,12 @@ void s2l2_decode_euler(float phi, float theta, float psi, float r[12], out vec4 
 // proved equal to it exactly. Live operations: 43 add/sub, 69 mul, 3 neg, 1 div, 0
 // sin_cos.
 //
+// Rounding error (proved, docs/bounds.md): for `q0..q3 in [-1, 1], q.q in [1 - 2^-10, 1 +
+// 2^-10]; r in [-1, 1]^12`, inputs taken as exact f32 numbers and every operation rounded
+// to nearest, each output is within 7.67e-6 (64.28 ulps of the output scale) of the exact
+// value (the generator's bound); Gappa certifies 1.21e-4 (1008.00 ulps), docs/gappa.md. No
+// bound outside this domain.
+//
 // Proof: `kernel.decode_quaternion`. Output: the Stokes vector `s[0..4]`.
 void s2l2_decode_quaternion(vec4 q, float r[12], out vec4 s)
 {
@@ -2533,6 +2612,12 @@ void s2l2_decode_quaternion(vec4 q, float r[12], out vec4 s)
 // Emitted by s2l2-codegen from the derivation in docs/derivations.md; the program was
 // proved equal to it exactly. Live operations: 62 add/sub, 99 mul, 1 neg, 0 div, 0
 // sin_cos.
+//
+// Rounding error (proved, docs/bounds.md): for `frame entries in [-1, 1]; r in [-1,
+// 1]^12`, inputs taken as exact f32 numbers and every operation rounded to nearest, each
+// output is within 8.13e-6 (68.20 ulps of the output scale) of the exact value (the
+// generator's bound); Gappa certifies 8.72e-6 (73.13 ulps), docs/gappa.md. No bound
+// outside this domain.
 //
 // Proof: `kernel.decode_matrix`. Output: the Stokes vector `s[0..4]`.
 void s2l2_decode_matrix(mat3 cols, float r[12], out vec4 s)
@@ -2737,6 +2822,13 @@ void s2l2_decode_matrix(mat3 cols, float r[12], out vec4 s)
 // proved equal to it exactly. Live operations: 25 add/sub, 43 mul, 0 neg, 1 div, 0
 // sin_cos.
 //
+// Rounding error (proved, docs/bounds.md): for `w in [-1, 1]^2 x [0, 1], w.w in [1 -
+// 2^-10, 1 + 2^-10] (the upper unit half-sphere, within the tolerance); r in [-1, 1]^12`,
+// inputs taken as exact f32 numbers and every operation rounded to nearest, each output is
+// within 3.24e-6 (27.14 ulps of the output scale) of the exact value (the generator's
+// bound); Gappa certifies 3.69e-5 (308.75 ulps), docs/gappa.md. No bound outside this
+// domain.
+//
 // Proof: `kernel.decode_upper`. Output: the Stokes vector `s[0..4]`.
 void s2l2_decode_upper(vec3 w, float r[12], out vec4 s)
 {
@@ -2840,6 +2932,9 @@ void s2l2_decode_upper(vec3 w, float r[12], out vec4 s)
 // Emitted by s2l2-codegen from the derivation in docs/derivations.md; the program was
 // proved equal to it exactly. Live operations: 27 add/sub, 47 mul, 1 neg, 1 div, 0
 // sin_cos.
+//
+// Rounding error: no proved bound (the geodesic lower branch is singular at the south
+// pole, inside its direction domain); measured errors: docs/accuracy.md.
 //
 // Proof: `kernel.decode_geodesic_lower`. Output: the Stokes vector `s[0..4]`.
 void s2l2_decode_geodesic_lower(vec3 w, float r[12], out vec4 s)
@@ -2949,6 +3044,13 @@ void s2l2_decode_geodesic_lower(vec3 w, float r[12], out vec4 s)
 // Emitted by s2l2-codegen from the derivation in docs/derivations.md; the program was
 // proved equal to it exactly. Live operations: 25 add/sub, 51 mul, 2 neg, 1 div, 0
 // sin_cos.
+//
+// Rounding error (proved, docs/bounds.md): for `w in [-1, 1]^2 x [-1, 0], w.w in [1 -
+// 2^-10, 1 + 2^-10] (the lower unit half-sphere, within the tolerance); r in [-1, 1]^12`,
+// inputs taken as exact f32 numbers and every operation rounded to nearest, each output is
+// within 3.23e-6 (27.02 ulps of the output scale) of the exact value (the generator's
+// bound); Gappa certifies 3.77e-5 (315.75 ulps), docs/gappa.md. No bound outside this
+// domain.
 //
 // Proof: `kernel.decode_duff_lower`. Output: the Stokes vector `s[0..4]`.
 void s2l2_decode_duff_lower(vec3 w, float r[12], out vec4 s)
@@ -3064,6 +3166,12 @@ void s2l2_decode_duff_lower(vec3 w, float r[12], out vec4 s)
 // Emitted by s2l2-codegen from the derivation in docs/derivations.md; the program was
 // proved equal to it exactly. Live operations: 7 add/sub, 14 mul, 2 neg, 1 div, 0 sin_cos.
 //
+// Rounding error (proved, docs/bounds.md): for `w in [-1, 1]^2 x [0, 1], w.w in [1 -
+// 2^-10, 1 + 2^-10] (the upper unit half-sphere, within the tolerance)`, inputs taken as
+// exact f32 numbers and every operation rounded to nearest, each output is within 5.33e-7
+// (4.47 ulps of the output scale) of the exact value (the generator's bound); Gappa
+// certifies 4.66e-6 (39.02 ulps), docs/gappa.md. No bound outside this domain.
+//
 // Proof: `kernel.frame_upper`. Output: the frame as a 3×3 matrix with columns `(x̂, ŷ,
 // ω̂)`: `f[c][r] = F_rc`.
 void s2l2_frame_upper(vec3 w, out mat3 f)
@@ -3111,6 +3219,9 @@ void s2l2_frame_upper(vec3 w, out mat3 f)
 //
 // Emitted by s2l2-codegen from the derivation in docs/derivations.md; the program was
 // proved equal to it exactly. Live operations: 9 add/sub, 18 mul, 0 neg, 1 div, 0 sin_cos.
+//
+// Rounding error: no proved bound (the geodesic lower branch is singular at the south
+// pole, inside its direction domain); measured errors: docs/accuracy.md.
 //
 // Proof: `kernel.frame_geodesic_lower`. Output: the frame as a 3×3 matrix with columns
 // `(x̂, ŷ, ω̂)`: `f[c][r] = F_rc`.
@@ -3161,6 +3272,12 @@ void s2l2_frame_geodesic_lower(vec3 w, out mat3 f)
 //
 // Emitted by s2l2-codegen from the derivation in docs/derivations.md; the program was
 // proved equal to it exactly. Live operations: 7 add/sub, 16 mul, 4 neg, 1 div, 0 sin_cos.
+//
+// Rounding error (proved, docs/bounds.md): for `w in [-1, 1]^2 x [-1, 0], w.w in [1 -
+// 2^-10, 1 + 2^-10] (the lower unit half-sphere, within the tolerance)`, inputs taken as
+// exact f32 numbers and every operation rounded to nearest, each output is within 5.52e-7
+// (4.63 ulps of the output scale) of the exact value (the generator's bound); Gappa
+// certifies 4.86e-6 (40.77 ulps), docs/gappa.md. No bound outside this domain.
 //
 // Proof: `kernel.frame_duff_lower`. Output: the frame as a 3×3 matrix with columns `(x̂,
 // ŷ, ω̂)`: `f[c][r] = F_rc`.
@@ -3213,6 +3330,9 @@ void s2l2_frame_duff_lower(vec3 w, out mat3 f)
 // Emitted by s2l2-codegen from the derivation in docs/derivations.md; the program was
 // proved equal to it exactly. Live operations: 1 add/sub, 8 mul, 2 neg, 1 div, 0 sin_cos.
 //
+// Rounding error: no proved bound (the frame goes through a square root, singular on the
+// field's singular set); measured errors: docs/accuracy.md.
+//
 // Proof: `kernel.frame_theta_phi_field`. Output: the frame as a 3×3 matrix with columns
 // `(x̂, ŷ, ω̂)`: `f[c][r] = F_rc`.
 void s2l2_frame_theta_phi_field(vec3 w, out mat3 f)
@@ -3245,6 +3365,9 @@ void s2l2_frame_theta_phi_field(vec3 w, out mat3 f)
 //
 // Emitted by s2l2-codegen from the derivation in docs/derivations.md; the program was
 // proved equal to it exactly. Live operations: 1 add/sub, 8 mul, 3 neg, 1 div, 0 sin_cos.
+//
+// Rounding error: no proved bound (the frame goes through a square root, singular on the
+// field's singular set); measured errors: docs/accuracy.md.
 //
 // Proof: `kernel.frame_phi_theta_field`. Output: the frame as a 3×3 matrix with columns
 // `(x̂, ŷ, ω̂)`: `f[c][r] = F_rc`.
@@ -3281,6 +3404,9 @@ void s2l2_frame_phi_theta_field(vec3 w, out mat3 f)
 //
 // Emitted by s2l2-codegen from the derivation in docs/derivations.md; the program was
 // proved equal to it exactly. Live operations: 8 add/sub, 18 mul, 0 neg, 1 div, 0 sin_cos.
+//
+// Rounding error: no proved bound (the frame goes through a square root, singular on the
+// field's singular set); measured errors: docs/accuracy.md.
 //
 // Proof: `kernel.frame_perspective`. Output: the frame as a 3×3 matrix with columns `(x̂,
 // ŷ, ω̂)`: `f[c][r] = F_rc`.

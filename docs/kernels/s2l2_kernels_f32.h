@@ -23,8 +23,9 @@
  * kernel.decode_geodesic_lower, kernel.decode_duff_lower, kernel.frame_upper,
  * kernel.frame_geodesic_lower, kernel.frame_duff_lower, kernel.frame_theta_phi_field,
  * kernel.frame_phi_theta_field, kernel.frame_perspective.
- * Derivations, proofs and operation counts: docs/derivations.md; usage and measured f32 errors:
- * docs/kernels/README.md. Every operation is unfused (no FMA); constants are the exact decimal
+ * Derivations, proofs and operation counts: docs/derivations.md; usage, measured errors and
+ * proved rounding-error bounds: docs/kernels/README.md. Each function's documentation states its
+ * proved bound and domain, or that it has none (docs/bounds.md: model, assumptions, limits). Every operation is unfused (no FMA); constants are the exact decimal
  * values of the correctly rounded f32 constants.
  */
 #ifndef S2L2_KERNELS_F32_H
@@ -39,6 +40,9 @@
  *
  * Emitted by s2l2-codegen from the derivation in docs/derivations.md; the program was
  * proved equal to it exactly. Live operations: 3 add/sub, 27 mul, 2 neg, 0 div, 2 sin_cos.
+ *
+ * Rounding error: no proved bound (an angle form: sin_cos has no error model yet);
+ * measured errors: docs/accuracy.md.
  *
  * Proof: `kernel.sh2_theta_phi`. Output: `y[m + 2, 0..2] = (re, im)` of ₂Y₂ₘ.
  */
@@ -106,6 +110,9 @@ static inline void s2l2_sh2_theta_phi_f32(float theta, float phi, float y[5][2])
  * Emitted by s2l2-codegen from the derivation in docs/derivations.md; the program was
  * proved equal to it exactly. Live operations: 21 add/sub, 58 mul, 3 neg, 0 div, 3
  * sin_cos.
+ *
+ * Rounding error: no proved bound (an angle form: sin_cos has no error model yet);
+ * measured errors: docs/accuracy.md.
  *
  * Proof: `kernel.sh2_euler`. Output: `y[m + 2, 0..2] = (re, im)` of ₂Y₂ₘ.
  */
@@ -226,6 +233,12 @@ static inline void s2l2_sh2_euler_f32(float phi, float theta, float psi, float y
  * Emitted by s2l2-codegen from the derivation in docs/derivations.md; the program was
  * proved equal to it exactly. Live operations: 25 add/sub, 61 mul, 3 neg, 1 div, 0
  * sin_cos.
+ *
+ * Rounding error (proved, docs/bounds.md): for `q0..q3 in [-1, 1], q.q in [1 - 2^-10, 1 +
+ * 2^-10]`, inputs taken as exact f32 numbers and every operation rounded to nearest, each
+ * output is within 7.97e-7 (10.60 ulps of the output scale) of the exact value (the
+ * generator's bound); Gappa certifies 1.02e-5 (135.20 ulps), docs/gappa.md. No bound
+ * outside this domain.
  *
  * Proof: `kernel.sh2_quaternion`. Output: `y[m + 2, 0..2] = (re, im)` of ₂Y₂ₘ.
  */
@@ -350,6 +363,11 @@ static inline void s2l2_sh2_quaternion_f32(const float q[4], float y[5][2])
  * proved equal to it exactly. Live operations: 28 add/sub, 41 mul, 0 neg, 0 div, 0
  * sin_cos.
  *
+ * Rounding error (proved, docs/bounds.md): for `frame entries in [-1, 1]`, inputs taken as
+ * exact f32 numbers and every operation rounded to nearest, each output is within 2.26e-7
+ * (3.01 ulps of the output scale) of the exact value (the generator's bound); Gappa
+ * certifies 2.55e-7 (3.39 ulps), docs/gappa.md. No bound outside this domain.
+ *
  * Proof: `kernel.sh2_matrix`. Output: `y[m + 2, 0..2] = (re, im)` of ₂Y₂ₘ.
  */
 static inline void s2l2_sh2_matrix_f32(const float cols[3][3], float y[5][2])
@@ -456,6 +474,9 @@ static inline void s2l2_sh2_matrix_f32(const float cols[3][3], float y[5][2])
  * Emitted by s2l2-codegen from the derivation in docs/derivations.md; the program was
  * proved equal to it exactly. Live operations: 42 add/sub, 111 mul, 5 neg, 0 div, 3
  * sin_cos.
+ *
+ * Rounding error: no proved bound (an angle form: sin_cos has no error model yet);
+ * measured errors: docs/accuracy.md.
  *
  * Proof: `kernel.wigner_d2_euler`. Output: `d[m′ + 2, m + 2, 0..2] = (re, im)` of
  * D²_{m′m}.
@@ -699,6 +720,12 @@ static inline void s2l2_wigner_d2_euler_f32(float phi, float theta, float psi, f
  * Emitted by s2l2-codegen from the derivation in docs/derivations.md; the program was
  * proved equal to it exactly. Live operations: 75 add/sub, 179 mul, 3 neg, 1 div, 0
  * sin_cos.
+ *
+ * Rounding error (proved, docs/bounds.md): for `q0..q3 in [-1, 1], q.q in [1 - 2^-10, 1 +
+ * 2^-10]`, inputs taken as exact f32 numbers and every operation rounded to nearest, each
+ * output is within 1.47e-6 (12.31 ulps of the output scale) of the exact value (the
+ * generator's bound); Gappa certifies 1.67e-5 (139.38 ulps), docs/gappa.md. No bound
+ * outside this domain.
  *
  * Proof: `kernel.wigner_d2_quaternion`. Output: `d[m′ + 2, m + 2, 0..2] = (re, im)` of
  * D²_{m′m}.
@@ -1038,6 +1065,11 @@ static inline void s2l2_wigner_d2_quaternion_f32(const float q[4], float d[5][5]
  * proved equal to it exactly. Live operations: 87 add/sub, 145 mul, 0 neg, 0 div, 0
  * sin_cos.
  *
+ * Rounding error (proved, docs/bounds.md): for `frame entries in [-1, 1]`, inputs taken as
+ * exact f32 numbers and every operation rounded to nearest, each output is within 6.66e-7
+ * (5.59 ulps of the output scale) of the exact value (the generator's bound); Gappa
+ * certifies 6.66e-7 (5.59 ulps), docs/gappa.md. No bound outside this domain.
+ *
  * Proof: `kernel.wigner_d2_matrix`. Output: `d[m′ + 2, m + 2, 0..2] = (re, im)` of
  * D²_{m′m}.
  */
@@ -1361,6 +1393,9 @@ static inline void s2l2_wigner_d2_matrix_f32(const float cols[3][3], float d[5][
  * proved equal to it exactly. Live operations: 11 add/sub, 37 mul, 1 neg, 0 div, 2
  * sin_cos.
  *
+ * Rounding error: no proved bound (an angle form: sin_cos has no error model yet);
+ * measured errors: docs/accuracy.md.
+ *
  * Proof: `kernel.encode_theta_phi`. Output: the S2L2 vector `r[0..12]`.
  */
 static inline void s2l2_encode_theta_phi_f32(float theta, float phi, const float s[4], float r[12])
@@ -1450,6 +1485,9 @@ static inline void s2l2_encode_theta_phi_f32(float theta, float phi, const float
  * Emitted by s2l2-codegen from the derivation in docs/derivations.md; the program was
  * proved equal to it exactly. Live operations: 31 add/sub, 76 mul, 1 neg, 0 div, 3
  * sin_cos.
+ *
+ * Rounding error: no proved bound (an angle form: sin_cos has no error model yet);
+ * measured errors: docs/accuracy.md.
  *
  * Proof: `kernel.encode_euler`. Output: the S2L2 vector `r[0..12]`.
  */
@@ -1604,6 +1642,12 @@ static inline void s2l2_encode_euler_f32(float phi, float theta, float psi, cons
  * proved equal to it exactly. Live operations: 35 add/sub, 77 mul, 0 neg, 1 div, 0
  * sin_cos.
  *
+ * Rounding error (proved, docs/bounds.md): for `q0..q3 in [-1, 1], q.q in [1 - 2^-10, 1 +
+ * 2^-10]; s in [-1, 1]^4`, inputs taken as exact f32 numbers and every operation rounded
+ * to nearest, each output is within 2.29e-6 (19.16 ulps of the output scale) of the exact
+ * value (the generator's bound); Gappa certifies 3.29e-5 (275.50 ulps), docs/gappa.md. No
+ * bound outside this domain.
+ *
  * Proof: `kernel.encode_quaternion`. Output: the S2L2 vector `r[0..12]`.
  */
 static inline void s2l2_encode_quaternion_f32(const float q[4], const float s[4], float r[12])
@@ -1756,6 +1800,12 @@ static inline void s2l2_encode_quaternion_f32(const float q[4], const float s[4]
  * Emitted by s2l2-codegen from the derivation in docs/derivations.md; the program was
  * proved equal to it exactly. Live operations: 40 add/sub, 65 mul, 6 neg, 0 div, 0
  * sin_cos.
+ *
+ * Rounding error (proved, docs/bounds.md): for `frame entries in [-1, 1]; s in [-1, 1]^4`,
+ * inputs taken as exact f32 numbers and every operation rounded to nearest, each output is
+ * within 7.28e-7 (6.11 ulps of the output scale) of the exact value (the generator's
+ * bound); Gappa certifies 8.05e-7 (6.76 ulps), docs/gappa.md. No bound outside this
+ * domain.
  *
  * Proof: `kernel.encode_matrix`. Output: the S2L2 vector `r[0..12]`.
  */
@@ -1915,6 +1965,13 @@ static inline void s2l2_encode_matrix_f32(const float cols[3][3], const float s[
  * proved equal to it exactly. Live operations: 17 add/sub, 51 mul, 1 neg, 1 div, 0
  * sin_cos.
  *
+ * Rounding error (proved, docs/bounds.md): for `w in [-1, 1]^2 x [0, 1], w.w in [1 -
+ * 2^-10, 1 + 2^-10] (the upper unit half-sphere, within the tolerance); s in [-1, 1]^4`,
+ * inputs taken as exact f32 numbers and every operation rounded to nearest, each output is
+ * within 1.11e-6 (9.26 ulps of the output scale) of the exact value (the generator's
+ * bound); Gappa certifies 5.73e-5 (480.13 ulps), docs/gappa.md. No bound outside this
+ * domain.
+ *
  * Proof: `kernel.encode_upper`. Output: the S2L2 vector `r[0..12]`.
  */
 static inline void s2l2_encode_upper_f32(const float w[3], const float s[4], float r[12])
@@ -2025,6 +2082,9 @@ static inline void s2l2_encode_upper_f32(const float w[3], const float s[4], flo
  * Emitted by s2l2-codegen from the derivation in docs/derivations.md; the program was
  * proved equal to it exactly. Live operations: 19 add/sub, 55 mul, 0 neg, 1 div, 0
  * sin_cos.
+ *
+ * Rounding error: no proved bound (the geodesic lower branch is singular at the south
+ * pole, inside its direction domain); measured errors: docs/accuracy.md.
  *
  * Proof: `kernel.encode_geodesic_lower`. Output: the S2L2 vector `r[0..12]`.
  */
@@ -2141,6 +2201,13 @@ static inline void s2l2_encode_geodesic_lower_f32(const float w[3], const float 
  * Emitted by s2l2-codegen from the derivation in docs/derivations.md; the program was
  * proved equal to it exactly. Live operations: 17 add/sub, 59 mul, 4 neg, 1 div, 0
  * sin_cos.
+ *
+ * Rounding error (proved, docs/bounds.md): for `w in [-1, 1]^2 x [-1, 0], w.w in [1 -
+ * 2^-10, 1 + 2^-10] (the lower unit half-sphere, within the tolerance); s in [-1, 1]^4`,
+ * inputs taken as exact f32 numbers and every operation rounded to nearest, each output is
+ * within 1.08e-6 (9.03 ulps of the output scale) of the exact value (the generator's
+ * bound); Gappa certifies 5.73e-5 (480.13 ulps), docs/gappa.md. No bound outside this
+ * domain.
  *
  * Proof: `kernel.encode_duff_lower`. Output: the S2L2 vector `r[0..12]`.
  */
@@ -2261,6 +2328,9 @@ static inline void s2l2_encode_duff_lower_f32(const float w[3], const float s[4]
  * proved equal to it exactly. Live operations: 19 add/sub, 43 mul, 1 neg, 0 div, 2
  * sin_cos.
  *
+ * Rounding error: no proved bound (an angle form: sin_cos has no error model yet);
+ * measured errors: docs/accuracy.md.
+ *
  * Proof: `kernel.decode_theta_phi`. Output: the Stokes vector `s[0..4]`.
  */
 static inline void s2l2_decode_theta_phi_f32(float theta, float phi, const float r[12], float s[4])
@@ -2363,6 +2433,9 @@ static inline void s2l2_decode_theta_phi_f32(float theta, float phi, const float
  * Emitted by s2l2-codegen from the derivation in docs/derivations.md; the program was
  * proved equal to it exactly. Live operations: 39 add/sub, 76 mul, 3 neg, 0 div, 3
  * sin_cos.
+ *
+ * Rounding error: no proved bound (an angle form: sin_cos has no error model yet);
+ * measured errors: docs/accuracy.md.
  *
  * Proof: `kernel.decode_euler`. Output: the Stokes vector `s[0..4]`.
  */
@@ -2526,6 +2599,12 @@ static inline void s2l2_decode_euler_f32(float phi, float theta, float psi, cons
  * proved equal to it exactly. Live operations: 43 add/sub, 69 mul, 3 neg, 1 div, 0
  * sin_cos.
  *
+ * Rounding error (proved, docs/bounds.md): for `q0..q3 in [-1, 1], q.q in [1 - 2^-10, 1 +
+ * 2^-10]; r in [-1, 1]^12`, inputs taken as exact f32 numbers and every operation rounded
+ * to nearest, each output is within 7.67e-6 (64.28 ulps of the output scale) of the exact
+ * value (the generator's bound); Gappa certifies 1.21e-4 (1008.00 ulps), docs/gappa.md. No
+ * bound outside this domain.
+ *
  * Proof: `kernel.decode_quaternion`. Output: the Stokes vector `s[0..4]`.
  */
 static inline void s2l2_decode_quaternion_f32(const float q[4], const float r[12], float s[4])
@@ -2680,6 +2759,12 @@ static inline void s2l2_decode_quaternion_f32(const float q[4], const float r[12
  * Emitted by s2l2-codegen from the derivation in docs/derivations.md; the program was
  * proved equal to it exactly. Live operations: 62 add/sub, 99 mul, 1 neg, 0 div, 0
  * sin_cos.
+ *
+ * Rounding error (proved, docs/bounds.md): for `frame entries in [-1, 1]; r in [-1,
+ * 1]^12`, inputs taken as exact f32 numbers and every operation rounded to nearest, each
+ * output is within 8.13e-6 (68.20 ulps of the output scale) of the exact value (the
+ * generator's bound); Gappa certifies 8.72e-6 (73.13 ulps), docs/gappa.md. No bound
+ * outside this domain.
  *
  * Proof: `kernel.decode_matrix`. Output: the Stokes vector `s[0..4]`.
  */
@@ -2889,6 +2974,13 @@ static inline void s2l2_decode_matrix_f32(const float cols[3][3], const float r[
  * proved equal to it exactly. Live operations: 25 add/sub, 43 mul, 0 neg, 1 div, 0
  * sin_cos.
  *
+ * Rounding error (proved, docs/bounds.md): for `w in [-1, 1]^2 x [0, 1], w.w in [1 -
+ * 2^-10, 1 + 2^-10] (the upper unit half-sphere, within the tolerance); r in [-1, 1]^12`,
+ * inputs taken as exact f32 numbers and every operation rounded to nearest, each output is
+ * within 3.24e-6 (27.14 ulps of the output scale) of the exact value (the generator's
+ * bound); Gappa certifies 3.69e-5 (308.75 ulps), docs/gappa.md. No bound outside this
+ * domain.
+ *
  * Proof: `kernel.decode_upper`. Output: the Stokes vector `s[0..4]`.
  */
 static inline void s2l2_decode_upper_f32(const float w[3], const float r[12], float s[4])
@@ -2997,6 +3089,9 @@ static inline void s2l2_decode_upper_f32(const float w[3], const float r[12], fl
  * Emitted by s2l2-codegen from the derivation in docs/derivations.md; the program was
  * proved equal to it exactly. Live operations: 27 add/sub, 47 mul, 1 neg, 1 div, 0
  * sin_cos.
+ *
+ * Rounding error: no proved bound (the geodesic lower branch is singular at the south
+ * pole, inside its direction domain); measured errors: docs/accuracy.md.
  *
  * Proof: `kernel.decode_geodesic_lower`. Output: the Stokes vector `s[0..4]`.
  */
@@ -3111,6 +3206,13 @@ static inline void s2l2_decode_geodesic_lower_f32(const float w[3], const float 
  * Emitted by s2l2-codegen from the derivation in docs/derivations.md; the program was
  * proved equal to it exactly. Live operations: 25 add/sub, 51 mul, 2 neg, 1 div, 0
  * sin_cos.
+ *
+ * Rounding error (proved, docs/bounds.md): for `w in [-1, 1]^2 x [-1, 0], w.w in [1 -
+ * 2^-10, 1 + 2^-10] (the lower unit half-sphere, within the tolerance); r in [-1, 1]^12`,
+ * inputs taken as exact f32 numbers and every operation rounded to nearest, each output is
+ * within 3.23e-6 (27.02 ulps of the output scale) of the exact value (the generator's
+ * bound); Gappa certifies 3.77e-5 (315.75 ulps), docs/gappa.md. No bound outside this
+ * domain.
  *
  * Proof: `kernel.decode_duff_lower`. Output: the Stokes vector `s[0..4]`.
  */
@@ -3231,6 +3333,12 @@ static inline void s2l2_decode_duff_lower_f32(const float w[3], const float r[12
  * Emitted by s2l2-codegen from the derivation in docs/derivations.md; the program was
  * proved equal to it exactly. Live operations: 7 add/sub, 14 mul, 2 neg, 1 div, 0 sin_cos.
  *
+ * Rounding error (proved, docs/bounds.md): for `w in [-1, 1]^2 x [0, 1], w.w in [1 -
+ * 2^-10, 1 + 2^-10] (the upper unit half-sphere, within the tolerance)`, inputs taken as
+ * exact f32 numbers and every operation rounded to nearest, each output is within 5.33e-7
+ * (4.47 ulps of the output scale) of the exact value (the generator's bound); Gappa
+ * certifies 4.66e-6 (39.02 ulps), docs/gappa.md. No bound outside this domain.
+ *
  * Proof: `kernel.frame_upper`. Output: the frame's columns `f[c, r] = F_rc` (x̂, ŷ, ω̂).
  */
 static inline void s2l2_frame_upper_f32(const float w[3], float f[3][3])
@@ -3287,6 +3395,9 @@ static inline void s2l2_frame_upper_f32(const float w[3], float f[3][3])
  *
  * Emitted by s2l2-codegen from the derivation in docs/derivations.md; the program was
  * proved equal to it exactly. Live operations: 9 add/sub, 18 mul, 0 neg, 1 div, 0 sin_cos.
+ *
+ * Rounding error: no proved bound (the geodesic lower branch is singular at the south
+ * pole, inside its direction domain); measured errors: docs/accuracy.md.
  *
  * Proof: `kernel.frame_geodesic_lower`. Output: the frame's columns `f[c, r] = F_rc` (x̂,
  * ŷ, ω̂).
@@ -3347,6 +3458,12 @@ static inline void s2l2_frame_geodesic_lower_f32(const float w[3], float f[3][3]
  *
  * Emitted by s2l2-codegen from the derivation in docs/derivations.md; the program was
  * proved equal to it exactly. Live operations: 7 add/sub, 16 mul, 4 neg, 1 div, 0 sin_cos.
+ *
+ * Rounding error (proved, docs/bounds.md): for `w in [-1, 1]^2 x [-1, 0], w.w in [1 -
+ * 2^-10, 1 + 2^-10] (the lower unit half-sphere, within the tolerance)`, inputs taken as
+ * exact f32 numbers and every operation rounded to nearest, each output is within 5.52e-7
+ * (4.63 ulps of the output scale) of the exact value (the generator's bound); Gappa
+ * certifies 4.86e-6 (40.77 ulps), docs/gappa.md. No bound outside this domain.
  *
  * Proof: `kernel.frame_duff_lower`. Output: the frame's columns `f[c, r] = F_rc` (x̂, ŷ,
  * ω̂).
@@ -3409,6 +3526,9 @@ static inline void s2l2_frame_duff_lower_f32(const float w[3], float f[3][3])
  * Emitted by s2l2-codegen from the derivation in docs/derivations.md; the program was
  * proved equal to it exactly. Live operations: 1 add/sub, 8 mul, 2 neg, 1 div, 0 sin_cos.
  *
+ * Rounding error: no proved bound (the frame goes through a square root, singular on the
+ * field's singular set); measured errors: docs/accuracy.md.
+ *
  * Proof: `kernel.frame_theta_phi_field`. Output: the frame's columns `f[c, r] = F_rc` (x̂,
  * ŷ, ω̂).
  */
@@ -3451,6 +3571,9 @@ static inline void s2l2_frame_theta_phi_field_f32(const float w[3], float f[3][3
  *
  * Emitted by s2l2-codegen from the derivation in docs/derivations.md; the program was
  * proved equal to it exactly. Live operations: 1 add/sub, 8 mul, 3 neg, 1 div, 0 sin_cos.
+ *
+ * Rounding error: no proved bound (the frame goes through a square root, singular on the
+ * field's singular set); measured errors: docs/accuracy.md.
  *
  * Proof: `kernel.frame_phi_theta_field`. Output: the frame's columns `f[c, r] = F_rc` (x̂,
  * ŷ, ω̂).
@@ -3497,6 +3620,9 @@ static inline void s2l2_frame_phi_theta_field_f32(const float w[3], float f[3][3
  *
  * Emitted by s2l2-codegen from the derivation in docs/derivations.md; the program was
  * proved equal to it exactly. Live operations: 8 add/sub, 18 mul, 0 neg, 1 div, 0 sin_cos.
+ *
+ * Rounding error: no proved bound (the frame goes through a square root, singular on the
+ * field's singular set); measured errors: docs/accuracy.md.
  *
  * Proof: `kernel.frame_perspective`. Output: the frame's columns `f[c, r] = F_rc` (x̂, ŷ,
  * ω̂).

@@ -23,8 +23,9 @@
  * kernel.decode_geodesic_lower, kernel.decode_duff_lower, kernel.frame_upper,
  * kernel.frame_geodesic_lower, kernel.frame_duff_lower, kernel.frame_theta_phi_field,
  * kernel.frame_phi_theta_field, kernel.frame_perspective.
- * Derivations, proofs and operation counts: docs/derivations.md; usage and measured f32 errors:
- * docs/kernels/README.md. Every operation is unfused (no FMA); constants are the exact decimal
+ * Derivations, proofs and operation counts: docs/derivations.md; usage, measured errors and
+ * proved rounding-error bounds: docs/kernels/README.md. Each function's documentation states its
+ * proved bound and domain, or that it has none (docs/bounds.md: model, assumptions, limits). Every operation is unfused (no FMA); constants are the exact decimal
  * values of the correctly rounded f64 constants.
  */
 #ifndef S2L2_KERNELS_F64_H_CUDA
@@ -39,6 +40,9 @@
  *
  * Emitted by s2l2-codegen from the derivation in docs/derivations.md; the program was
  * proved equal to it exactly. Live operations: 3 add/sub, 27 mul, 2 neg, 0 div, 2 sin_cos.
+ *
+ * Rounding error: no proved bound (an angle form: sin_cos has no error model yet);
+ * measured errors: docs/accuracy.md.
  *
  * Proof: `kernel.sh2_theta_phi`. Output: `y[m + 2, 0..2] = (re, im)` of ₂Y₂ₘ.
  */
@@ -106,6 +110,9 @@ static inline __host__ __device__ void s2l2_sh2_theta_phi_f64(double theta, doub
  * Emitted by s2l2-codegen from the derivation in docs/derivations.md; the program was
  * proved equal to it exactly. Live operations: 21 add/sub, 58 mul, 3 neg, 0 div, 3
  * sin_cos.
+ *
+ * Rounding error: no proved bound (an angle form: sin_cos has no error model yet);
+ * measured errors: docs/accuracy.md.
  *
  * Proof: `kernel.sh2_euler`. Output: `y[m + 2, 0..2] = (re, im)` of ₂Y₂ₘ.
  */
@@ -226,6 +233,12 @@ static inline __host__ __device__ void s2l2_sh2_euler_f64(double phi, double the
  * Emitted by s2l2-codegen from the derivation in docs/derivations.md; the program was
  * proved equal to it exactly. Live operations: 25 add/sub, 61 mul, 3 neg, 1 div, 0
  * sin_cos.
+ *
+ * Rounding error (proved, docs/bounds.md): for `q0..q3 in [-1, 1], q.q in [1 - 2^-10, 1 +
+ * 2^-10]`, inputs taken as exact f64 numbers and every operation rounded to nearest, each
+ * output is within 1.51e-15 (10.75 ulps of the output scale) of the exact value (the
+ * generator's bound); Gappa certifies 1.92e-14 (136.79 ulps), docs/gappa.md. No bound
+ * outside this domain.
  *
  * Proof: `kernel.sh2_quaternion`. Output: `y[m + 2, 0..2] = (re, im)` of ₂Y₂ₘ.
  */
@@ -350,6 +363,11 @@ static inline __host__ __device__ void s2l2_sh2_quaternion_f64(const double q[4]
  * proved equal to it exactly. Live operations: 28 add/sub, 41 mul, 0 neg, 0 div, 0
  * sin_cos.
  *
+ * Rounding error (proved, docs/bounds.md): for `frame entries in [-1, 1]`, inputs taken as
+ * exact f64 numbers and every operation rounded to nearest, each output is within 4.48e-16
+ * (3.20 ulps of the output scale) of the exact value (the generator's bound); Gappa
+ * certifies 4.88e-16 (3.49 ulps), docs/gappa.md. No bound outside this domain.
+ *
  * Proof: `kernel.sh2_matrix`. Output: `y[m + 2, 0..2] = (re, im)` of ₂Y₂ₘ.
  */
 static inline __host__ __device__ void s2l2_sh2_matrix_f64(const double cols[3][3], double y[5][2])
@@ -456,6 +474,9 @@ static inline __host__ __device__ void s2l2_sh2_matrix_f64(const double cols[3][
  * Emitted by s2l2-codegen from the derivation in docs/derivations.md; the program was
  * proved equal to it exactly. Live operations: 42 add/sub, 111 mul, 5 neg, 0 div, 3
  * sin_cos.
+ *
+ * Rounding error: no proved bound (an angle form: sin_cos has no error model yet);
+ * measured errors: docs/accuracy.md.
  *
  * Proof: `kernel.wigner_d2_euler`. Output: `d[m′ + 2, m + 2, 0..2] = (re, im)` of
  * D²_{m′m}.
@@ -699,6 +720,12 @@ static inline __host__ __device__ void s2l2_wigner_d2_euler_f64(double phi, doub
  * Emitted by s2l2-codegen from the derivation in docs/derivations.md; the program was
  * proved equal to it exactly. Live operations: 75 add/sub, 179 mul, 3 neg, 1 div, 0
  * sin_cos.
+ *
+ * Rounding error (proved, docs/bounds.md): for `q0..q3 in [-1, 1], q.q in [1 - 2^-10, 1 +
+ * 2^-10]`, inputs taken as exact f64 numbers and every operation rounded to nearest, each
+ * output is within 2.74e-15 (12.31 ulps of the output scale) of the exact value (the
+ * generator's bound); Gappa certifies 3.10e-14 (139.50 ulps), docs/gappa.md. No bound
+ * outside this domain.
  *
  * Proof: `kernel.wigner_d2_quaternion`. Output: `d[m′ + 2, m + 2, 0..2] = (re, im)` of
  * D²_{m′m}.
@@ -1038,6 +1065,11 @@ static inline __host__ __device__ void s2l2_wigner_d2_quaternion_f64(const doubl
  * proved equal to it exactly. Live operations: 87 add/sub, 145 mul, 0 neg, 0 div, 0
  * sin_cos.
  *
+ * Rounding error (proved, docs/bounds.md): for `frame entries in [-1, 1]`, inputs taken as
+ * exact f64 numbers and every operation rounded to nearest, each output is within 1.19e-15
+ * (5.34 ulps of the output scale) of the exact value (the generator's bound); Gappa
+ * certifies 1.19e-15 (5.34 ulps), docs/gappa.md. No bound outside this domain.
+ *
  * Proof: `kernel.wigner_d2_matrix`. Output: `d[m′ + 2, m + 2, 0..2] = (re, im)` of
  * D²_{m′m}.
  */
@@ -1361,6 +1393,9 @@ static inline __host__ __device__ void s2l2_wigner_d2_matrix_f64(const double co
  * proved equal to it exactly. Live operations: 11 add/sub, 37 mul, 1 neg, 0 div, 2
  * sin_cos.
  *
+ * Rounding error: no proved bound (an angle form: sin_cos has no error model yet);
+ * measured errors: docs/accuracy.md.
+ *
  * Proof: `kernel.encode_theta_phi`. Output: the S2L2 vector `r[0..12]`.
  */
 static inline __host__ __device__ void s2l2_encode_theta_phi_f64(double theta, double phi, const double s[4], double r[12])
@@ -1450,6 +1485,9 @@ static inline __host__ __device__ void s2l2_encode_theta_phi_f64(double theta, d
  * Emitted by s2l2-codegen from the derivation in docs/derivations.md; the program was
  * proved equal to it exactly. Live operations: 31 add/sub, 76 mul, 1 neg, 0 div, 3
  * sin_cos.
+ *
+ * Rounding error: no proved bound (an angle form: sin_cos has no error model yet);
+ * measured errors: docs/accuracy.md.
  *
  * Proof: `kernel.encode_euler`. Output: the S2L2 vector `r[0..12]`.
  */
@@ -1604,6 +1642,12 @@ static inline __host__ __device__ void s2l2_encode_euler_f64(double phi, double 
  * proved equal to it exactly. Live operations: 35 add/sub, 77 mul, 0 neg, 1 div, 0
  * sin_cos.
  *
+ * Rounding error (proved, docs/bounds.md): for `q0..q3 in [-1, 1], q.q in [1 - 2^-10, 1 +
+ * 2^-10]; s in [-1, 1]^4`, inputs taken as exact f64 numbers and every operation rounded
+ * to nearest, each output is within 4.30e-15 (19.34 ulps of the output scale) of the exact
+ * value (the generator's bound); Gappa certifies 6.19e-14 (278.38 ulps), docs/gappa.md. No
+ * bound outside this domain.
+ *
  * Proof: `kernel.encode_quaternion`. Output: the S2L2 vector `r[0..12]`.
  */
 static inline __host__ __device__ void s2l2_encode_quaternion_f64(const double q[4], const double s[4], double r[12])
@@ -1756,6 +1800,12 @@ static inline __host__ __device__ void s2l2_encode_quaternion_f64(const double q
  * Emitted by s2l2-codegen from the derivation in docs/derivations.md; the program was
  * proved equal to it exactly. Live operations: 40 add/sub, 65 mul, 6 neg, 0 div, 0
  * sin_cos.
+ *
+ * Rounding error (proved, docs/bounds.md): for `frame entries in [-1, 1]; s in [-1, 1]^4`,
+ * inputs taken as exact f64 numbers and every operation rounded to nearest, each output is
+ * within 1.28e-15 (5.76 ulps of the output scale) of the exact value (the generator's
+ * bound); Gappa certifies 1.51e-15 (6.78 ulps), docs/gappa.md. No bound outside this
+ * domain.
  *
  * Proof: `kernel.encode_matrix`. Output: the S2L2 vector `r[0..12]`.
  */
@@ -1915,6 +1965,13 @@ static inline __host__ __device__ void s2l2_encode_matrix_f64(const double cols[
  * proved equal to it exactly. Live operations: 17 add/sub, 51 mul, 1 neg, 1 div, 0
  * sin_cos.
  *
+ * Rounding error (proved, docs/bounds.md): for `w in [-1, 1]^2 x [0, 1], w.w in [1 -
+ * 2^-10, 1 + 2^-10] (the upper unit half-sphere, within the tolerance); s in [-1, 1]^4`,
+ * inputs taken as exact f64 numbers and every operation rounded to nearest, each output is
+ * within 2.08e-15 (9.36 ulps of the output scale) of the exact value (the generator's
+ * bound); Gappa certifies 1.08e-13 (482.75 ulps), docs/gappa.md. No bound outside this
+ * domain.
+ *
  * Proof: `kernel.encode_upper`. Output: the S2L2 vector `r[0..12]`.
  */
 static inline __host__ __device__ void s2l2_encode_upper_f64(const double w[3], const double s[4], double r[12])
@@ -2025,6 +2082,9 @@ static inline __host__ __device__ void s2l2_encode_upper_f64(const double w[3], 
  * Emitted by s2l2-codegen from the derivation in docs/derivations.md; the program was
  * proved equal to it exactly. Live operations: 19 add/sub, 55 mul, 0 neg, 1 div, 0
  * sin_cos.
+ *
+ * Rounding error: no proved bound (the geodesic lower branch is singular at the south
+ * pole, inside its direction domain); measured errors: docs/accuracy.md.
  *
  * Proof: `kernel.encode_geodesic_lower`. Output: the S2L2 vector `r[0..12]`.
  */
@@ -2141,6 +2201,13 @@ static inline __host__ __device__ void s2l2_encode_geodesic_lower_f64(const doub
  * Emitted by s2l2-codegen from the derivation in docs/derivations.md; the program was
  * proved equal to it exactly. Live operations: 17 add/sub, 59 mul, 4 neg, 1 div, 0
  * sin_cos.
+ *
+ * Rounding error (proved, docs/bounds.md): for `w in [-1, 1]^2 x [-1, 0], w.w in [1 -
+ * 2^-10, 1 + 2^-10] (the lower unit half-sphere, within the tolerance); s in [-1, 1]^4`,
+ * inputs taken as exact f64 numbers and every operation rounded to nearest, each output is
+ * within 2.03e-15 (9.13 ulps of the output scale) of the exact value (the generator's
+ * bound); Gappa certifies 1.08e-13 (482.75 ulps), docs/gappa.md. No bound outside this
+ * domain.
  *
  * Proof: `kernel.encode_duff_lower`. Output: the S2L2 vector `r[0..12]`.
  */
@@ -2261,6 +2328,9 @@ static inline __host__ __device__ void s2l2_encode_duff_lower_f64(const double w
  * proved equal to it exactly. Live operations: 19 add/sub, 43 mul, 1 neg, 0 div, 2
  * sin_cos.
  *
+ * Rounding error: no proved bound (an angle form: sin_cos has no error model yet);
+ * measured errors: docs/accuracy.md.
+ *
  * Proof: `kernel.decode_theta_phi`. Output: the Stokes vector `s[0..4]`.
  */
 static inline __host__ __device__ void s2l2_decode_theta_phi_f64(double theta, double phi, const double r[12], double s[4])
@@ -2363,6 +2433,9 @@ static inline __host__ __device__ void s2l2_decode_theta_phi_f64(double theta, d
  * Emitted by s2l2-codegen from the derivation in docs/derivations.md; the program was
  * proved equal to it exactly. Live operations: 39 add/sub, 76 mul, 3 neg, 0 div, 3
  * sin_cos.
+ *
+ * Rounding error: no proved bound (an angle form: sin_cos has no error model yet);
+ * measured errors: docs/accuracy.md.
  *
  * Proof: `kernel.decode_euler`. Output: the Stokes vector `s[0..4]`.
  */
@@ -2526,6 +2599,12 @@ static inline __host__ __device__ void s2l2_decode_euler_f64(double phi, double 
  * proved equal to it exactly. Live operations: 43 add/sub, 69 mul, 3 neg, 1 div, 0
  * sin_cos.
  *
+ * Rounding error (proved, docs/bounds.md): for `q0..q3 in [-1, 1], q.q in [1 - 2^-10, 1 +
+ * 2^-10]; r in [-1, 1]^12`, inputs taken as exact f64 numbers and every operation rounded
+ * to nearest, each output is within 1.44e-14 (64.48 ulps of the output scale) of the exact
+ * value (the generator's bound); Gappa certifies 2.25e-13 (1011.25 ulps), docs/gappa.md.
+ * No bound outside this domain.
+ *
  * Proof: `kernel.decode_quaternion`. Output: the Stokes vector `s[0..4]`.
  */
 static inline __host__ __device__ void s2l2_decode_quaternion_f64(const double q[4], const double r[12], double s[4])
@@ -2680,6 +2759,12 @@ static inline __host__ __device__ void s2l2_decode_quaternion_f64(const double q
  * Emitted by s2l2-codegen from the derivation in docs/derivations.md; the program was
  * proved equal to it exactly. Live operations: 62 add/sub, 99 mul, 1 neg, 0 div, 0
  * sin_cos.
+ *
+ * Rounding error (proved, docs/bounds.md): for `frame entries in [-1, 1]; r in [-1,
+ * 1]^12`, inputs taken as exact f64 numbers and every operation rounded to nearest, each
+ * output is within 1.50e-14 (67.48 ulps of the output scale) of the exact value (the
+ * generator's bound); Gappa certifies 1.61e-14 (72.50 ulps), docs/gappa.md. No bound
+ * outside this domain.
  *
  * Proof: `kernel.decode_matrix`. Output: the Stokes vector `s[0..4]`.
  */
@@ -2889,6 +2974,13 @@ static inline __host__ __device__ void s2l2_decode_matrix_f64(const double cols[
  * proved equal to it exactly. Live operations: 25 add/sub, 43 mul, 0 neg, 1 div, 0
  * sin_cos.
  *
+ * Rounding error (proved, docs/bounds.md): for `w in [-1, 1]^2 x [0, 1], w.w in [1 -
+ * 2^-10, 1 + 2^-10] (the upper unit half-sphere, within the tolerance); r in [-1, 1]^12`,
+ * inputs taken as exact f64 numbers and every operation rounded to nearest, each output is
+ * within 6.05e-15 (27.22 ulps of the output scale) of the exact value (the generator's
+ * bound); Gappa certifies 7.02e-14 (316.13 ulps), docs/gappa.md. No bound outside this
+ * domain.
+ *
  * Proof: `kernel.decode_upper`. Output: the Stokes vector `s[0..4]`.
  */
 static inline __host__ __device__ void s2l2_decode_upper_f64(const double w[3], const double r[12], double s[4])
@@ -2997,6 +3089,9 @@ static inline __host__ __device__ void s2l2_decode_upper_f64(const double w[3], 
  * Emitted by s2l2-codegen from the derivation in docs/derivations.md; the program was
  * proved equal to it exactly. Live operations: 27 add/sub, 47 mul, 1 neg, 1 div, 0
  * sin_cos.
+ *
+ * Rounding error: no proved bound (the geodesic lower branch is singular at the south
+ * pole, inside its direction domain); measured errors: docs/accuracy.md.
  *
  * Proof: `kernel.decode_geodesic_lower`. Output: the Stokes vector `s[0..4]`.
  */
@@ -3111,6 +3206,13 @@ static inline __host__ __device__ void s2l2_decode_geodesic_lower_f64(const doub
  * Emitted by s2l2-codegen from the derivation in docs/derivations.md; the program was
  * proved equal to it exactly. Live operations: 25 add/sub, 51 mul, 2 neg, 1 div, 0
  * sin_cos.
+ *
+ * Rounding error (proved, docs/bounds.md): for `w in [-1, 1]^2 x [-1, 0], w.w in [1 -
+ * 2^-10, 1 + 2^-10] (the lower unit half-sphere, within the tolerance); r in [-1, 1]^12`,
+ * inputs taken as exact f64 numbers and every operation rounded to nearest, each output is
+ * within 6.02e-15 (27.10 ulps of the output scale) of the exact value (the generator's
+ * bound); Gappa certifies 7.08e-14 (318.50 ulps), docs/gappa.md. No bound outside this
+ * domain.
  *
  * Proof: `kernel.decode_duff_lower`. Output: the Stokes vector `s[0..4]`.
  */
@@ -3231,6 +3333,12 @@ static inline __host__ __device__ void s2l2_decode_duff_lower_f64(const double w
  * Emitted by s2l2-codegen from the derivation in docs/derivations.md; the program was
  * proved equal to it exactly. Live operations: 7 add/sub, 14 mul, 2 neg, 1 div, 0 sin_cos.
  *
+ * Rounding error (proved, docs/bounds.md): for `w in [-1, 1]^2 x [0, 1], w.w in [1 -
+ * 2^-10, 1 + 2^-10] (the upper unit half-sphere, within the tolerance)`, inputs taken as
+ * exact f64 numbers and every operation rounded to nearest, each output is within 9.93e-16
+ * (4.47 ulps of the output scale) of the exact value (the generator's bound); Gappa
+ * certifies 8.71e-15 (39.19 ulps), docs/gappa.md. No bound outside this domain.
+ *
  * Proof: `kernel.frame_upper`. Output: the frame's columns `f[c, r] = F_rc` (x̂, ŷ, ω̂).
  */
 static inline __host__ __device__ void s2l2_frame_upper_f64(const double w[3], double f[3][3])
@@ -3287,6 +3395,9 @@ static inline __host__ __device__ void s2l2_frame_upper_f64(const double w[3], d
  *
  * Emitted by s2l2-codegen from the derivation in docs/derivations.md; the program was
  * proved equal to it exactly. Live operations: 9 add/sub, 18 mul, 0 neg, 1 div, 0 sin_cos.
+ *
+ * Rounding error: no proved bound (the geodesic lower branch is singular at the south
+ * pole, inside its direction domain); measured errors: docs/accuracy.md.
  *
  * Proof: `kernel.frame_geodesic_lower`. Output: the frame's columns `f[c, r] = F_rc` (x̂,
  * ŷ, ω̂).
@@ -3347,6 +3458,12 @@ static inline __host__ __device__ void s2l2_frame_geodesic_lower_f64(const doubl
  *
  * Emitted by s2l2-codegen from the derivation in docs/derivations.md; the program was
  * proved equal to it exactly. Live operations: 7 add/sub, 16 mul, 4 neg, 1 div, 0 sin_cos.
+ *
+ * Rounding error (proved, docs/bounds.md): for `w in [-1, 1]^2 x [-1, 0], w.w in [1 -
+ * 2^-10, 1 + 2^-10] (the lower unit half-sphere, within the tolerance)`, inputs taken as
+ * exact f64 numbers and every operation rounded to nearest, each output is within 1.03e-15
+ * (4.63 ulps of the output scale) of the exact value (the generator's bound); Gappa
+ * certifies 9.09e-15 (40.94 ulps), docs/gappa.md. No bound outside this domain.
  *
  * Proof: `kernel.frame_duff_lower`. Output: the frame's columns `f[c, r] = F_rc` (x̂, ŷ,
  * ω̂).
@@ -3409,6 +3526,9 @@ static inline __host__ __device__ void s2l2_frame_duff_lower_f64(const double w[
  * Emitted by s2l2-codegen from the derivation in docs/derivations.md; the program was
  * proved equal to it exactly. Live operations: 1 add/sub, 8 mul, 2 neg, 1 div, 0 sin_cos.
  *
+ * Rounding error: no proved bound (the frame goes through a square root, singular on the
+ * field's singular set); measured errors: docs/accuracy.md.
+ *
  * Proof: `kernel.frame_theta_phi_field`. Output: the frame's columns `f[c, r] = F_rc` (x̂,
  * ŷ, ω̂).
  */
@@ -3451,6 +3571,9 @@ static inline __host__ __device__ void s2l2_frame_theta_phi_field_f64(const doub
  *
  * Emitted by s2l2-codegen from the derivation in docs/derivations.md; the program was
  * proved equal to it exactly. Live operations: 1 add/sub, 8 mul, 3 neg, 1 div, 0 sin_cos.
+ *
+ * Rounding error: no proved bound (the frame goes through a square root, singular on the
+ * field's singular set); measured errors: docs/accuracy.md.
  *
  * Proof: `kernel.frame_phi_theta_field`. Output: the frame's columns `f[c, r] = F_rc` (x̂,
  * ŷ, ω̂).
@@ -3497,6 +3620,9 @@ static inline __host__ __device__ void s2l2_frame_phi_theta_field_f64(const doub
  *
  * Emitted by s2l2-codegen from the derivation in docs/derivations.md; the program was
  * proved equal to it exactly. Live operations: 8 add/sub, 18 mul, 0 neg, 1 div, 0 sin_cos.
+ *
+ * Rounding error: no proved bound (the frame goes through a square root, singular on the
+ * field's singular set); measured errors: docs/accuracy.md.
  *
  * Proof: `kernel.frame_perspective`. Output: the frame's columns `f[c, r] = F_rc` (x̂, ŷ,
  * ω̂).

@@ -22,8 +22,9 @@
 # kernel.decode_geodesic_lower, kernel.decode_duff_lower, kernel.frame_upper,
 # kernel.frame_geodesic_lower, kernel.frame_duff_lower, kernel.frame_theta_phi_field,
 # kernel.frame_phi_theta_field, kernel.frame_perspective.
-# Derivations, proofs and operation counts: docs/derivations.md; usage and measured f32 errors:
-# docs/kernels/README.md. Every operation is unfused (no FMA); constants are the exact decimal
+# Derivations, proofs and operation counts: docs/derivations.md; usage, measured errors and
+# proved rounding-error bounds: docs/kernels/README.md. Each function's documentation states its
+# proved bound and domain, or that it has none (docs/bounds.md: model, assumptions, limits). Every operation is unfused (no FMA); constants are the exact decimal
 # values of the correctly rounded f64 constants.
 
 """s2l2 kernels, vectorized over NumPy arrays (f64)."""
@@ -46,6 +47,9 @@ def sh2_theta_phi(theta, phi):
 
     Emitted by s2l2-codegen from the derivation in docs/derivations.md; the program was
     proved equal to it exactly. Live operations: 3 add/sub, 27 mul, 2 neg, 0 div, 2 sin_cos.
+
+    Rounding error: no proved bound (an angle form: sin_cos has no error model yet);
+    measured errors: docs/accuracy.md.
 
     Proof: `kernel.sh2_theta_phi`. Output: `y[..., m + 2, 0..2] = (re, im)` of ₂Y₂ₘ.
     """
@@ -106,6 +110,9 @@ def sh2_euler(phi, theta, psi):
     Emitted by s2l2-codegen from the derivation in docs/derivations.md; the program was
     proved equal to it exactly. Live operations: 21 add/sub, 58 mul, 3 neg, 0 div, 3
     sin_cos.
+
+    Rounding error: no proved bound (an angle form: sin_cos has no error model yet);
+    measured errors: docs/accuracy.md.
 
     Proof: `kernel.sh2_euler`. Output: `y[..., m + 2, 0..2] = (re, im)` of ₂Y₂ₘ.
     """
@@ -220,6 +227,12 @@ def sh2_quaternion(q):
     Emitted by s2l2-codegen from the derivation in docs/derivations.md; the program was
     proved equal to it exactly. Live operations: 25 add/sub, 61 mul, 3 neg, 1 div, 0
     sin_cos.
+
+    Rounding error (proved, docs/bounds.md): for `q0..q3 in [-1, 1], q.q in [1 - 2^-10, 1 +
+    2^-10]`, inputs taken as exact f64 numbers and every operation rounded to nearest, each
+    output is within 1.51e-15 (10.75 ulps of the output scale) of the exact value (the
+    generator's bound); Gappa certifies 1.92e-14 (136.79 ulps), docs/gappa.md. No bound
+    outside this domain.
 
     Proof: `kernel.sh2_quaternion`. Output: `y[..., m + 2, 0..2] = (re, im)` of ₂Y₂ₘ.
     """
@@ -336,6 +349,11 @@ def sh2_matrix(cols):
     proved equal to it exactly. Live operations: 28 add/sub, 41 mul, 0 neg, 0 div, 0
     sin_cos.
 
+    Rounding error (proved, docs/bounds.md): for `frame entries in [-1, 1]`, inputs taken as
+    exact f64 numbers and every operation rounded to nearest, each output is within 4.48e-16
+    (3.20 ulps of the output scale) of the exact value (the generator's bound); Gappa
+    certifies 4.88e-16 (3.49 ulps), docs/gappa.md. No bound outside this domain.
+
     Proof: `kernel.sh2_matrix`. Output: `y[..., m + 2, 0..2] = (re, im)` of ₂Y₂ₘ.
     """
     cols = np.asarray(cols, dtype=_T)
@@ -434,6 +452,9 @@ def wigner_d2_euler(phi, theta, psi):
     Emitted by s2l2-codegen from the derivation in docs/derivations.md; the program was
     proved equal to it exactly. Live operations: 42 add/sub, 111 mul, 5 neg, 0 div, 3
     sin_cos.
+
+    Rounding error: no proved bound (an angle form: sin_cos has no error model yet);
+    measured errors: docs/accuracy.md.
 
     Proof: `kernel.wigner_d2_euler`. Output: `d[..., m′ + 2, m + 2, 0..2] = (re, im)` of
     D²_{m′m}.
@@ -631,6 +652,12 @@ def wigner_d2_quaternion(q):
     Emitted by s2l2-codegen from the derivation in docs/derivations.md; the program was
     proved equal to it exactly. Live operations: 75 add/sub, 179 mul, 3 neg, 1 div, 0
     sin_cos.
+
+    Rounding error (proved, docs/bounds.md): for `q0..q3 in [-1, 1], q.q in [1 - 2^-10, 1 +
+    2^-10]`, inputs taken as exact f64 numbers and every operation rounded to nearest, each
+    output is within 2.74e-15 (12.31 ulps of the output scale) of the exact value (the
+    generator's bound); Gappa certifies 3.10e-14 (139.50 ulps), docs/gappa.md. No bound
+    outside this domain.
 
     Proof: `kernel.wigner_d2_quaternion`. Output: `d[..., m′ + 2, m + 2, 0..2] = (re, im)`
     of D²_{m′m}.
@@ -922,6 +949,11 @@ def wigner_d2_matrix(cols):
     proved equal to it exactly. Live operations: 87 add/sub, 145 mul, 0 neg, 0 div, 0
     sin_cos.
 
+    Rounding error (proved, docs/bounds.md): for `frame entries in [-1, 1]`, inputs taken as
+    exact f64 numbers and every operation rounded to nearest, each output is within 1.19e-15
+    (5.34 ulps of the output scale) of the exact value (the generator's bound); Gappa
+    certifies 1.19e-15 (5.34 ulps), docs/gappa.md. No bound outside this domain.
+
     Proof: `kernel.wigner_d2_matrix`. Output: `d[..., m′ + 2, m + 2, 0..2] = (re, im)` of
     D²_{m′m}.
     """
@@ -1197,6 +1229,9 @@ def encode_theta_phi(theta, phi, s):
     proved equal to it exactly. Live operations: 11 add/sub, 37 mul, 1 neg, 0 div, 2
     sin_cos.
 
+    Rounding error: no proved bound (an angle form: sin_cos has no error model yet);
+    measured errors: docs/accuracy.md.
+
     Proof: `kernel.encode_theta_phi`. Output: the S2L2 vector `r[0..12]`.
     """
     theta = np.asarray(theta, dtype=_T)
@@ -1278,6 +1313,9 @@ def encode_euler(phi, theta, psi, s):
     Emitted by s2l2-codegen from the derivation in docs/derivations.md; the program was
     proved equal to it exactly. Live operations: 31 add/sub, 76 mul, 1 neg, 0 div, 3
     sin_cos.
+
+    Rounding error: no proved bound (an angle form: sin_cos has no error model yet);
+    measured errors: docs/accuracy.md.
 
     Proof: `kernel.encode_euler`. Output: the S2L2 vector `r[0..12]`.
     """
@@ -1425,6 +1463,12 @@ def encode_quaternion(q, s):
     proved equal to it exactly. Live operations: 35 add/sub, 77 mul, 0 neg, 1 div, 0
     sin_cos.
 
+    Rounding error (proved, docs/bounds.md): for `q0..q3 in [-1, 1], q.q in [1 - 2^-10, 1 +
+    2^-10]; s in [-1, 1]^4`, inputs taken as exact f64 numbers and every operation rounded
+    to nearest, each output is within 4.30e-15 (19.34 ulps of the output scale) of the exact
+    value (the generator's bound); Gappa certifies 6.19e-14 (278.38 ulps), docs/gappa.md. No
+    bound outside this domain.
+
     Proof: `kernel.encode_quaternion`. Output: the S2L2 vector `r[0..12]`.
     """
     q = np.asarray(q, dtype=_T)
@@ -1568,6 +1612,12 @@ def encode_matrix(cols, s):
     Emitted by s2l2-codegen from the derivation in docs/derivations.md; the program was
     proved equal to it exactly. Live operations: 40 add/sub, 65 mul, 6 neg, 0 div, 0
     sin_cos.
+
+    Rounding error (proved, docs/bounds.md): for `frame entries in [-1, 1]; s in [-1, 1]^4`,
+    inputs taken as exact f64 numbers and every operation rounded to nearest, each output is
+    within 1.28e-15 (5.76 ulps of the output scale) of the exact value (the generator's
+    bound); Gappa certifies 1.51e-15 (6.78 ulps), docs/gappa.md. No bound outside this
+    domain.
 
     Proof: `kernel.encode_matrix`. Output: the S2L2 vector `r[0..12]`.
     """
@@ -1718,6 +1768,13 @@ def encode_upper(w, s):
     proved equal to it exactly. Live operations: 17 add/sub, 51 mul, 1 neg, 1 div, 0
     sin_cos.
 
+    Rounding error (proved, docs/bounds.md): for `w in [-1, 1]^2 x [0, 1], w.w in [1 -
+    2^-10, 1 + 2^-10] (the upper unit half-sphere, within the tolerance); s in [-1, 1]^4`,
+    inputs taken as exact f64 numbers and every operation rounded to nearest, each output is
+    within 2.08e-15 (9.36 ulps of the output scale) of the exact value (the generator's
+    bound); Gappa certifies 1.08e-13 (482.75 ulps), docs/gappa.md. No bound outside this
+    domain.
+
     Proof: `kernel.encode_upper`. Output: the S2L2 vector `r[0..12]`.
     """
     w = np.asarray(w, dtype=_T)
@@ -1819,6 +1876,9 @@ def encode_geodesic_lower(w, s):
     Emitted by s2l2-codegen from the derivation in docs/derivations.md; the program was
     proved equal to it exactly. Live operations: 19 add/sub, 55 mul, 0 neg, 1 div, 0
     sin_cos.
+
+    Rounding error: no proved bound (the geodesic lower branch is singular at the south
+    pole, inside its direction domain); measured errors: docs/accuracy.md.
 
     Proof: `kernel.encode_geodesic_lower`. Output: the S2L2 vector `r[0..12]`.
     """
@@ -1926,6 +1986,13 @@ def encode_duff_lower(w, s):
     Emitted by s2l2-codegen from the derivation in docs/derivations.md; the program was
     proved equal to it exactly. Live operations: 17 add/sub, 59 mul, 4 neg, 1 div, 0
     sin_cos.
+
+    Rounding error (proved, docs/bounds.md): for `w in [-1, 1]^2 x [-1, 0], w.w in [1 -
+    2^-10, 1 + 2^-10] (the lower unit half-sphere, within the tolerance); s in [-1, 1]^4`,
+    inputs taken as exact f64 numbers and every operation rounded to nearest, each output is
+    within 2.03e-15 (9.13 ulps of the output scale) of the exact value (the generator's
+    bound); Gappa certifies 1.08e-13 (482.75 ulps), docs/gappa.md. No bound outside this
+    domain.
 
     Proof: `kernel.encode_duff_lower`. Output: the S2L2 vector `r[0..12]`.
     """
@@ -2037,6 +2104,9 @@ def decode_theta_phi(theta, phi, r):
     proved equal to it exactly. Live operations: 19 add/sub, 43 mul, 1 neg, 0 div, 2
     sin_cos.
 
+    Rounding error: no proved bound (an angle form: sin_cos has no error model yet);
+    measured errors: docs/accuracy.md.
+
     Proof: `kernel.decode_theta_phi`. Output: the Stokes vector `s[0..4]`.
     """
     theta = np.asarray(theta, dtype=_T)
@@ -2139,6 +2209,9 @@ def decode_euler(phi, theta, psi, r):
     Emitted by s2l2-codegen from the derivation in docs/derivations.md; the program was
     proved equal to it exactly. Live operations: 39 add/sub, 76 mul, 3 neg, 0 div, 3
     sin_cos.
+
+    Rounding error: no proved bound (an angle form: sin_cos has no error model yet);
+    measured errors: docs/accuracy.md.
 
     Proof: `kernel.decode_euler`. Output: the Stokes vector `s[0..4]`.
     """
@@ -2303,6 +2376,12 @@ def decode_quaternion(q, r):
     proved equal to it exactly. Live operations: 43 add/sub, 69 mul, 3 neg, 1 div, 0
     sin_cos.
 
+    Rounding error (proved, docs/bounds.md): for `q0..q3 in [-1, 1], q.q in [1 - 2^-10, 1 +
+    2^-10]; r in [-1, 1]^12`, inputs taken as exact f64 numbers and every operation rounded
+    to nearest, each output is within 1.44e-14 (64.48 ulps of the output scale) of the exact
+    value (the generator's bound); Gappa certifies 2.25e-13 (1011.25 ulps), docs/gappa.md.
+    No bound outside this domain.
+
     Proof: `kernel.decode_quaternion`. Output: the Stokes vector `s[0..4]`.
     """
     q = np.asarray(q, dtype=_T)
@@ -2456,6 +2535,12 @@ def decode_matrix(cols, r):
     Emitted by s2l2-codegen from the derivation in docs/derivations.md; the program was
     proved equal to it exactly. Live operations: 62 add/sub, 99 mul, 1 neg, 0 div, 0
     sin_cos.
+
+    Rounding error (proved, docs/bounds.md): for `frame entries in [-1, 1]; r in [-1,
+    1]^12`, inputs taken as exact f64 numbers and every operation rounded to nearest, each
+    output is within 1.50e-14 (67.48 ulps of the output scale) of the exact value (the
+    generator's bound); Gappa certifies 1.61e-14 (72.50 ulps), docs/gappa.md. No bound
+    outside this domain.
 
     Proof: `kernel.decode_matrix`. Output: the Stokes vector `s[0..4]`.
     """
@@ -2664,6 +2749,13 @@ def decode_upper(w, r):
     proved equal to it exactly. Live operations: 25 add/sub, 43 mul, 0 neg, 1 div, 0
     sin_cos.
 
+    Rounding error (proved, docs/bounds.md): for `w in [-1, 1]^2 x [0, 1], w.w in [1 -
+    2^-10, 1 + 2^-10] (the upper unit half-sphere, within the tolerance); r in [-1, 1]^12`,
+    inputs taken as exact f64 numbers and every operation rounded to nearest, each output is
+    within 6.05e-15 (27.22 ulps of the output scale) of the exact value (the generator's
+    bound); Gappa certifies 7.02e-14 (316.13 ulps), docs/gappa.md. No bound outside this
+    domain.
+
     Proof: `kernel.decode_upper`. Output: the Stokes vector `s[0..4]`.
     """
     w = np.asarray(w, dtype=_T)
@@ -2771,6 +2863,9 @@ def decode_geodesic_lower(w, r):
     Emitted by s2l2-codegen from the derivation in docs/derivations.md; the program was
     proved equal to it exactly. Live operations: 27 add/sub, 47 mul, 1 neg, 1 div, 0
     sin_cos.
+
+    Rounding error: no proved bound (the geodesic lower branch is singular at the south
+    pole, inside its direction domain); measured errors: docs/accuracy.md.
 
     Proof: `kernel.decode_geodesic_lower`. Output: the Stokes vector `s[0..4]`.
     """
@@ -2884,6 +2979,13 @@ def decode_duff_lower(w, r):
     Emitted by s2l2-codegen from the derivation in docs/derivations.md; the program was
     proved equal to it exactly. Live operations: 25 add/sub, 51 mul, 2 neg, 1 div, 0
     sin_cos.
+
+    Rounding error (proved, docs/bounds.md): for `w in [-1, 1]^2 x [-1, 0], w.w in [1 -
+    2^-10, 1 + 2^-10] (the lower unit half-sphere, within the tolerance); r in [-1, 1]^12`,
+    inputs taken as exact f64 numbers and every operation rounded to nearest, each output is
+    within 6.02e-15 (27.10 ulps of the output scale) of the exact value (the generator's
+    bound); Gappa certifies 7.08e-14 (318.50 ulps), docs/gappa.md. No bound outside this
+    domain.
 
     Proof: `kernel.decode_duff_lower`. Output: the Stokes vector `s[0..4]`.
     """
@@ -3003,6 +3105,12 @@ def frame_upper(w):
     Emitted by s2l2-codegen from the derivation in docs/derivations.md; the program was
     proved equal to it exactly. Live operations: 7 add/sub, 14 mul, 2 neg, 1 div, 0 sin_cos.
 
+    Rounding error (proved, docs/bounds.md): for `w in [-1, 1]^2 x [0, 1], w.w in [1 -
+    2^-10, 1 + 2^-10] (the upper unit half-sphere, within the tolerance)`, inputs taken as
+    exact f64 numbers and every operation rounded to nearest, each output is within 9.93e-16
+    (4.47 ulps of the output scale) of the exact value (the generator's bound); Gappa
+    certifies 8.71e-15 (39.19 ulps), docs/gappa.md. No bound outside this domain.
+
     Proof: `kernel.frame_upper`. Output: the frame's columns `f[..., c, r] = F_rc` (x̂, ŷ,
     ω̂).
     """
@@ -3053,6 +3161,9 @@ def frame_geodesic_lower(w):
 
     Emitted by s2l2-codegen from the derivation in docs/derivations.md; the program was
     proved equal to it exactly. Live operations: 9 add/sub, 18 mul, 0 neg, 1 div, 0 sin_cos.
+
+    Rounding error: no proved bound (the geodesic lower branch is singular at the south
+    pole, inside its direction domain); measured errors: docs/accuracy.md.
 
     Proof: `kernel.frame_geodesic_lower`. Output: the frame's columns `f[..., c, r] = F_rc`
     (x̂, ŷ, ω̂).
@@ -3106,6 +3217,12 @@ def frame_duff_lower(w):
 
     Emitted by s2l2-codegen from the derivation in docs/derivations.md; the program was
     proved equal to it exactly. Live operations: 7 add/sub, 16 mul, 4 neg, 1 div, 0 sin_cos.
+
+    Rounding error (proved, docs/bounds.md): for `w in [-1, 1]^2 x [-1, 0], w.w in [1 -
+    2^-10, 1 + 2^-10] (the lower unit half-sphere, within the tolerance)`, inputs taken as
+    exact f64 numbers and every operation rounded to nearest, each output is within 1.03e-15
+    (4.63 ulps of the output scale) of the exact value (the generator's bound); Gappa
+    certifies 9.09e-15 (40.94 ulps), docs/gappa.md. No bound outside this domain.
 
     Proof: `kernel.frame_duff_lower`. Output: the frame's columns `f[..., c, r] = F_rc` (x̂,
     ŷ, ω̂).
@@ -3161,6 +3278,9 @@ def frame_theta_phi_field(w):
     Emitted by s2l2-codegen from the derivation in docs/derivations.md; the program was
     proved equal to it exactly. Live operations: 1 add/sub, 8 mul, 2 neg, 1 div, 0 sin_cos.
 
+    Rounding error: no proved bound (the frame goes through a square root, singular on the
+    field's singular set); measured errors: docs/accuracy.md.
+
     Proof: `kernel.frame_theta_phi_field`. Output: the frame's columns `f[..., c, r] = F_rc`
     (x̂, ŷ, ω̂).
     """
@@ -3196,6 +3316,9 @@ def frame_phi_theta_field(w):
 
     Emitted by s2l2-codegen from the derivation in docs/derivations.md; the program was
     proved equal to it exactly. Live operations: 1 add/sub, 8 mul, 3 neg, 1 div, 0 sin_cos.
+
+    Rounding error: no proved bound (the frame goes through a square root, singular on the
+    field's singular set); measured errors: docs/accuracy.md.
 
     Proof: `kernel.frame_phi_theta_field`. Output: the frame's columns `f[..., c, r] = F_rc`
     (x̂, ŷ, ω̂).
@@ -3235,6 +3358,9 @@ def frame_perspective(w, u):
 
     Emitted by s2l2-codegen from the derivation in docs/derivations.md; the program was
     proved equal to it exactly. Live operations: 8 add/sub, 18 mul, 0 neg, 1 div, 0 sin_cos.
+
+    Rounding error: no proved bound (the frame goes through a square root, singular on the
+    field's singular set); measured errors: docs/accuracy.md.
 
     Proof: `kernel.frame_perspective`. Output: the frame's columns `f[..., c, r] = F_rc`
     (x̂, ŷ, ω̂).

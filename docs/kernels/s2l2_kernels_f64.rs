@@ -22,8 +22,9 @@
 // kernel.decode_geodesic_lower, kernel.decode_duff_lower, kernel.frame_upper,
 // kernel.frame_geodesic_lower, kernel.frame_duff_lower, kernel.frame_theta_phi_field,
 // kernel.frame_phi_theta_field, kernel.frame_perspective.
-// Derivations, proofs and operation counts: docs/derivations.md; usage and measured f32 errors:
-// docs/kernels/README.md. Every operation is unfused (no FMA); constants are 40-digit decimal
+// Derivations, proofs and operation counts: docs/derivations.md; usage, measured errors and
+// proved rounding-error bounds: docs/kernels/README.md. Each function's documentation states its
+// proved bound and domain, or that it has none (docs/bounds.md: model, assumptions, limits). Every operation is unfused (no FMA); constants are 40-digit decimal
 // literals, which rustc rounds correctly.
 
 /// Spin-2 spherical harmonics ₂Y₂ₘ(F), m = −2…2, as `[re, im]` pairs.
@@ -32,6 +33,9 @@
 ///
 /// Emitted by s2l2-codegen from the derivation in docs/derivations.md; the program was proved
 /// equal to it exactly. Live operations: 3 add/sub, 27 mul, 2 neg, 0 div, 2 sin_cos.
+///
+/// Rounding error: no proved bound (an angle form: sin_cos has no error model yet); measured
+/// errors: docs/accuracy.md.
 #[inline]
 #[must_use]
 #[allow(clippy::excessive_precision, clippy::unreadable_literal, clippy::neg_multiply, clippy::let_and_return)]
@@ -87,6 +91,9 @@ pub fn sh2_theta_phi(theta: f64, phi: f64) -> [[f64; 2]; 5] {
 ///
 /// Emitted by s2l2-codegen from the derivation in docs/derivations.md; the program was proved
 /// equal to it exactly. Live operations: 21 add/sub, 58 mul, 3 neg, 0 div, 3 sin_cos.
+///
+/// Rounding error: no proved bound (an angle form: sin_cos has no error model yet); measured
+/// errors: docs/accuracy.md.
 #[inline]
 #[must_use]
 #[allow(clippy::excessive_precision, clippy::unreadable_literal, clippy::neg_multiply, clippy::let_and_return)]
@@ -195,6 +202,12 @@ pub fn sh2_euler(phi: f64, theta: f64, psi: f64) -> [[f64; 2]; 5] {
 ///
 /// Emitted by s2l2-codegen from the derivation in docs/derivations.md; the program was proved
 /// equal to it exactly. Live operations: 25 add/sub, 61 mul, 3 neg, 1 div, 0 sin_cos.
+///
+/// Rounding error (proved, docs/bounds.md): for `q0..q3 in [-1, 1], q.q in [1 - 2^-10, 1 +
+/// 2^-10]`, inputs taken as exact f64 numbers and every operation rounded to nearest, each
+/// output is within 1.51e-15 (10.75 ulps of the output scale) of the exact value (the
+/// generator's bound); Gappa certifies 1.92e-14 (136.79 ulps), docs/gappa.md. No bound outside
+/// this domain.
 #[inline]
 #[must_use]
 #[allow(clippy::excessive_precision, clippy::unreadable_literal, clippy::neg_multiply, clippy::let_and_return)]
@@ -307,6 +320,11 @@ pub fn sh2_quaternion(q: [f64; 4]) -> [[f64; 2]; 5] {
 ///
 /// Emitted by s2l2-codegen from the derivation in docs/derivations.md; the program was proved
 /// equal to it exactly. Live operations: 28 add/sub, 41 mul, 0 neg, 0 div, 0 sin_cos.
+///
+/// Rounding error (proved, docs/bounds.md): for `frame entries in [-1, 1]`, inputs taken as
+/// exact f64 numbers and every operation rounded to nearest, each output is within 4.48e-16
+/// (3.20 ulps of the output scale) of the exact value (the generator's bound); Gappa certifies
+/// 4.88e-16 (3.49 ulps), docs/gappa.md. No bound outside this domain.
 #[inline]
 #[must_use]
 #[allow(clippy::excessive_precision, clippy::unreadable_literal, clippy::neg_multiply, clippy::let_and_return)]
@@ -403,6 +421,9 @@ pub fn sh2_matrix(cols: [[f64; 3]; 3]) -> [[f64; 2]; 5] {
 ///
 /// Emitted by s2l2-codegen from the derivation in docs/derivations.md; the program was proved
 /// equal to it exactly. Live operations: 42 add/sub, 111 mul, 5 neg, 0 div, 3 sin_cos.
+///
+/// Rounding error: no proved bound (an angle form: sin_cos has no error model yet); measured
+/// errors: docs/accuracy.md.
 #[inline]
 #[must_use]
 #[allow(clippy::excessive_precision, clippy::unreadable_literal, clippy::neg_multiply, clippy::let_and_return)]
@@ -593,6 +614,12 @@ pub fn wigner_d2_euler(phi: f64, theta: f64, psi: f64) -> [[[f64; 2]; 5]; 5] {
 ///
 /// Emitted by s2l2-codegen from the derivation in docs/derivations.md; the program was proved
 /// equal to it exactly. Live operations: 75 add/sub, 179 mul, 3 neg, 1 div, 0 sin_cos.
+///
+/// Rounding error (proved, docs/bounds.md): for `q0..q3 in [-1, 1], q.q in [1 - 2^-10, 1 +
+/// 2^-10]`, inputs taken as exact f64 numbers and every operation rounded to nearest, each
+/// output is within 2.74e-15 (12.31 ulps of the output scale) of the exact value (the
+/// generator's bound); Gappa certifies 3.10e-14 (139.50 ulps), docs/gappa.md. No bound outside
+/// this domain.
 #[inline]
 #[must_use]
 #[allow(clippy::excessive_precision, clippy::unreadable_literal, clippy::neg_multiply, clippy::let_and_return)]
@@ -879,6 +906,11 @@ pub fn wigner_d2_quaternion(q: [f64; 4]) -> [[[f64; 2]; 5]; 5] {
 ///
 /// Emitted by s2l2-codegen from the derivation in docs/derivations.md; the program was proved
 /// equal to it exactly. Live operations: 87 add/sub, 145 mul, 0 neg, 0 div, 0 sin_cos.
+///
+/// Rounding error (proved, docs/bounds.md): for `frame entries in [-1, 1]`, inputs taken as
+/// exact f64 numbers and every operation rounded to nearest, each output is within 1.19e-15
+/// (5.34 ulps of the output scale) of the exact value (the generator's bound); Gappa certifies
+/// 1.19e-15 (5.34 ulps), docs/gappa.md. No bound outside this domain.
 #[inline]
 #[must_use]
 #[allow(clippy::excessive_precision, clippy::unreadable_literal, clippy::neg_multiply, clippy::let_and_return)]
@@ -1150,6 +1182,9 @@ pub fn wigner_d2_matrix(cols: [[f64; 3]; 3]) -> [[[f64; 2]; 5]; 5] {
 ///
 /// Emitted by s2l2-codegen from the derivation in docs/derivations.md; the program was proved
 /// equal to it exactly. Live operations: 11 add/sub, 37 mul, 1 neg, 0 div, 2 sin_cos.
+///
+/// Rounding error: no proved bound (an angle form: sin_cos has no error model yet); measured
+/// errors: docs/accuracy.md.
 #[inline]
 #[must_use]
 #[allow(clippy::excessive_precision, clippy::unreadable_literal, clippy::neg_multiply, clippy::let_and_return)]
@@ -1227,6 +1262,9 @@ pub fn encode_theta_phi(theta: f64, phi: f64, s: [f64; 4]) -> [f64; 12] {
 ///
 /// Emitted by s2l2-codegen from the derivation in docs/derivations.md; the program was proved
 /// equal to it exactly. Live operations: 31 add/sub, 76 mul, 1 neg, 0 div, 3 sin_cos.
+///
+/// Rounding error: no proved bound (an angle form: sin_cos has no error model yet); measured
+/// errors: docs/accuracy.md.
 #[inline]
 #[must_use]
 #[allow(clippy::excessive_precision, clippy::unreadable_literal, clippy::neg_multiply, clippy::let_and_return)]
@@ -1367,6 +1405,12 @@ pub fn encode_euler(phi: f64, theta: f64, psi: f64, s: [f64; 4]) -> [f64; 12] {
 ///
 /// Emitted by s2l2-codegen from the derivation in docs/derivations.md; the program was proved
 /// equal to it exactly. Live operations: 35 add/sub, 77 mul, 0 neg, 1 div, 0 sin_cos.
+///
+/// Rounding error (proved, docs/bounds.md): for `q0..q3 in [-1, 1], q.q in [1 - 2^-10, 1 +
+/// 2^-10]; s in [-1, 1]^4`, inputs taken as exact f64 numbers and every operation rounded to
+/// nearest, each output is within 4.30e-15 (19.34 ulps of the output scale) of the exact value
+/// (the generator's bound); Gappa certifies 6.19e-14 (278.38 ulps), docs/gappa.md. No bound
+/// outside this domain.
 #[inline]
 #[must_use]
 #[allow(clippy::excessive_precision, clippy::unreadable_literal, clippy::neg_multiply, clippy::let_and_return)]
@@ -1508,6 +1552,11 @@ pub fn encode_quaternion(q: [f64; 4], s: [f64; 4]) -> [f64; 12] {
 ///
 /// Emitted by s2l2-codegen from the derivation in docs/derivations.md; the program was proved
 /// equal to it exactly. Live operations: 40 add/sub, 65 mul, 6 neg, 0 div, 0 sin_cos.
+///
+/// Rounding error (proved, docs/bounds.md): for `frame entries in [-1, 1]; s in [-1, 1]^4`,
+/// inputs taken as exact f64 numbers and every operation rounded to nearest, each output is
+/// within 1.28e-15 (5.76 ulps of the output scale) of the exact value (the generator's bound);
+/// Gappa certifies 1.51e-15 (6.78 ulps), docs/gappa.md. No bound outside this domain.
 #[inline]
 #[must_use]
 #[allow(clippy::excessive_precision, clippy::unreadable_literal, clippy::neg_multiply, clippy::let_and_return)]
@@ -1654,6 +1703,12 @@ pub fn encode_matrix(cols: [[f64; 3]; 3], s: [f64; 4]) -> [f64; 12] {
 ///
 /// Emitted by s2l2-codegen from the derivation in docs/derivations.md; the program was proved
 /// equal to it exactly. Live operations: 17 add/sub, 51 mul, 1 neg, 1 div, 0 sin_cos.
+///
+/// Rounding error (proved, docs/bounds.md): for `w in [-1, 1]^2 x [0, 1], w.w in [1 - 2^-10, 1
+/// + 2^-10] (the upper unit half-sphere, within the tolerance); s in [-1, 1]^4`, inputs taken
+/// as exact f64 numbers and every operation rounded to nearest, each output is within 2.08e-15
+/// (9.36 ulps of the output scale) of the exact value (the generator's bound); Gappa certifies
+/// 1.08e-13 (482.75 ulps), docs/gappa.md. No bound outside this domain.
 #[inline]
 #[must_use]
 #[allow(clippy::excessive_precision, clippy::unreadable_literal, clippy::neg_multiply, clippy::let_and_return)]
@@ -1753,6 +1808,9 @@ pub fn encode_upper(w: [f64; 3], s: [f64; 4]) -> [f64; 12] {
 ///
 /// Emitted by s2l2-codegen from the derivation in docs/derivations.md; the program was proved
 /// equal to it exactly. Live operations: 19 add/sub, 55 mul, 0 neg, 1 div, 0 sin_cos.
+///
+/// Rounding error: no proved bound (the geodesic lower branch is singular at the south pole,
+/// inside its direction domain); measured errors: docs/accuracy.md.
 #[inline]
 #[must_use]
 #[allow(clippy::excessive_precision, clippy::unreadable_literal, clippy::neg_multiply, clippy::let_and_return)]
@@ -1857,6 +1915,12 @@ pub fn encode_geodesic_lower(w: [f64; 3], s: [f64; 4]) -> [f64; 12] {
 ///
 /// Emitted by s2l2-codegen from the derivation in docs/derivations.md; the program was proved
 /// equal to it exactly. Live operations: 17 add/sub, 59 mul, 4 neg, 1 div, 0 sin_cos.
+///
+/// Rounding error (proved, docs/bounds.md): for `w in [-1, 1]^2 x [-1, 0], w.w in [1 - 2^-10, 1
+/// + 2^-10] (the lower unit half-sphere, within the tolerance); s in [-1, 1]^4`, inputs taken
+/// as exact f64 numbers and every operation rounded to nearest, each output is within 2.03e-15
+/// (9.13 ulps of the output scale) of the exact value (the generator's bound); Gappa certifies
+/// 1.08e-13 (482.75 ulps), docs/gappa.md. No bound outside this domain.
 #[inline]
 #[must_use]
 #[allow(clippy::excessive_precision, clippy::unreadable_literal, clippy::neg_multiply, clippy::let_and_return)]
@@ -1964,6 +2028,9 @@ pub fn encode_duff_lower(w: [f64; 3], s: [f64; 4]) -> [f64; 12] {
 ///
 /// Emitted by s2l2-codegen from the derivation in docs/derivations.md; the program was proved
 /// equal to it exactly. Live operations: 19 add/sub, 43 mul, 1 neg, 0 div, 2 sin_cos.
+///
+/// Rounding error: no proved bound (an angle form: sin_cos has no error model yet); measured
+/// errors: docs/accuracy.md.
 #[inline]
 #[must_use]
 #[allow(clippy::excessive_precision, clippy::unreadable_literal, clippy::neg_multiply, clippy::let_and_return)]
@@ -2062,6 +2129,9 @@ pub fn decode_theta_phi(theta: f64, phi: f64, r: [f64; 12]) -> [f64; 4] {
 ///
 /// Emitted by s2l2-codegen from the derivation in docs/derivations.md; the program was proved
 /// equal to it exactly. Live operations: 39 add/sub, 76 mul, 3 neg, 0 div, 3 sin_cos.
+///
+/// Rounding error: no proved bound (an angle form: sin_cos has no error model yet); measured
+/// errors: docs/accuracy.md.
 #[inline]
 #[must_use]
 #[allow(clippy::excessive_precision, clippy::unreadable_literal, clippy::neg_multiply, clippy::let_and_return)]
@@ -2219,6 +2289,12 @@ pub fn decode_euler(phi: f64, theta: f64, psi: f64, r: [f64; 12]) -> [f64; 4] {
 ///
 /// Emitted by s2l2-codegen from the derivation in docs/derivations.md; the program was proved
 /// equal to it exactly. Live operations: 43 add/sub, 69 mul, 3 neg, 1 div, 0 sin_cos.
+///
+/// Rounding error (proved, docs/bounds.md): for `q0..q3 in [-1, 1], q.q in [1 - 2^-10, 1 +
+/// 2^-10]; r in [-1, 1]^12`, inputs taken as exact f64 numbers and every operation rounded to
+/// nearest, each output is within 1.44e-14 (64.48 ulps of the output scale) of the exact value
+/// (the generator's bound); Gappa certifies 2.25e-13 (1011.25 ulps), docs/gappa.md. No bound
+/// outside this domain.
 #[inline]
 #[must_use]
 #[allow(clippy::excessive_precision, clippy::unreadable_literal, clippy::neg_multiply, clippy::let_and_return)]
@@ -2370,6 +2446,11 @@ pub fn decode_quaternion(q: [f64; 4], r: [f64; 12]) -> [f64; 4] {
 ///
 /// Emitted by s2l2-codegen from the derivation in docs/derivations.md; the program was proved
 /// equal to it exactly. Live operations: 62 add/sub, 99 mul, 1 neg, 0 div, 0 sin_cos.
+///
+/// Rounding error (proved, docs/bounds.md): for `frame entries in [-1, 1]; r in [-1, 1]^12`,
+/// inputs taken as exact f64 numbers and every operation rounded to nearest, each output is
+/// within 1.50e-14 (67.48 ulps of the output scale) of the exact value (the generator's bound);
+/// Gappa certifies 1.61e-14 (72.50 ulps), docs/gappa.md. No bound outside this domain.
 #[inline]
 #[must_use]
 #[allow(clippy::excessive_precision, clippy::unreadable_literal, clippy::neg_multiply, clippy::let_and_return)]
@@ -2574,6 +2655,12 @@ pub fn decode_matrix(cols: [[f64; 3]; 3], r: [f64; 12]) -> [f64; 4] {
 ///
 /// Emitted by s2l2-codegen from the derivation in docs/derivations.md; the program was proved
 /// equal to it exactly. Live operations: 25 add/sub, 43 mul, 0 neg, 1 div, 0 sin_cos.
+///
+/// Rounding error (proved, docs/bounds.md): for `w in [-1, 1]^2 x [0, 1], w.w in [1 - 2^-10, 1
+/// + 2^-10] (the upper unit half-sphere, within the tolerance); r in [-1, 1]^12`, inputs taken
+/// as exact f64 numbers and every operation rounded to nearest, each output is within 6.05e-15
+/// (27.22 ulps of the output scale) of the exact value (the generator's bound); Gappa certifies
+/// 7.02e-14 (316.13 ulps), docs/gappa.md. No bound outside this domain.
 #[inline]
 #[must_use]
 #[allow(clippy::excessive_precision, clippy::unreadable_literal, clippy::neg_multiply, clippy::let_and_return)]
@@ -2679,6 +2766,9 @@ pub fn decode_upper(w: [f64; 3], r: [f64; 12]) -> [f64; 4] {
 ///
 /// Emitted by s2l2-codegen from the derivation in docs/derivations.md; the program was proved
 /// equal to it exactly. Live operations: 27 add/sub, 47 mul, 1 neg, 1 div, 0 sin_cos.
+///
+/// Rounding error: no proved bound (the geodesic lower branch is singular at the south pole,
+/// inside its direction domain); measured errors: docs/accuracy.md.
 #[inline]
 #[must_use]
 #[allow(clippy::excessive_precision, clippy::unreadable_literal, clippy::neg_multiply, clippy::let_and_return)]
@@ -2789,6 +2879,12 @@ pub fn decode_geodesic_lower(w: [f64; 3], r: [f64; 12]) -> [f64; 4] {
 ///
 /// Emitted by s2l2-codegen from the derivation in docs/derivations.md; the program was proved
 /// equal to it exactly. Live operations: 25 add/sub, 51 mul, 2 neg, 1 div, 0 sin_cos.
+///
+/// Rounding error (proved, docs/bounds.md): for `w in [-1, 1]^2 x [-1, 0], w.w in [1 - 2^-10, 1
+/// + 2^-10] (the lower unit half-sphere, within the tolerance); r in [-1, 1]^12`, inputs taken
+/// as exact f64 numbers and every operation rounded to nearest, each output is within 6.02e-15
+/// (27.10 ulps of the output scale) of the exact value (the generator's bound); Gappa certifies
+/// 7.08e-14 (318.50 ulps), docs/gappa.md. No bound outside this domain.
 #[inline]
 #[must_use]
 #[allow(clippy::excessive_precision, clippy::unreadable_literal, clippy::neg_multiply, clippy::let_and_return)]
@@ -2905,6 +3001,12 @@ pub fn decode_duff_lower(w: [f64; 3], r: [f64; 12]) -> [f64; 4] {
 ///
 /// Emitted by s2l2-codegen from the derivation in docs/derivations.md; the program was proved
 /// equal to it exactly. Live operations: 7 add/sub, 14 mul, 2 neg, 1 div, 0 sin_cos.
+///
+/// Rounding error (proved, docs/bounds.md): for `w in [-1, 1]^2 x [0, 1], w.w in [1 - 2^-10, 1
+/// + 2^-10] (the upper unit half-sphere, within the tolerance)`, inputs taken as exact f64
+/// numbers and every operation rounded to nearest, each output is within 9.93e-16 (4.47 ulps of
+/// the output scale) of the exact value (the generator's bound); Gappa certifies 8.71e-15
+/// (39.19 ulps), docs/gappa.md. No bound outside this domain.
 #[inline]
 #[must_use]
 #[allow(clippy::excessive_precision, clippy::unreadable_literal, clippy::neg_multiply, clippy::let_and_return)]
@@ -2953,6 +3055,9 @@ pub fn frame_upper(w: [f64; 3]) -> [[f64; 3]; 3] {
 ///
 /// Emitted by s2l2-codegen from the derivation in docs/derivations.md; the program was proved
 /// equal to it exactly. Live operations: 9 add/sub, 18 mul, 0 neg, 1 div, 0 sin_cos.
+///
+/// Rounding error: no proved bound (the geodesic lower branch is singular at the south pole,
+/// inside its direction domain); measured errors: docs/accuracy.md.
 #[inline]
 #[must_use]
 #[allow(clippy::excessive_precision, clippy::unreadable_literal, clippy::neg_multiply, clippy::let_and_return)]
@@ -3003,6 +3108,12 @@ pub fn frame_geodesic_lower(w: [f64; 3]) -> [[f64; 3]; 3] {
 ///
 /// Emitted by s2l2-codegen from the derivation in docs/derivations.md; the program was proved
 /// equal to it exactly. Live operations: 7 add/sub, 16 mul, 4 neg, 1 div, 0 sin_cos.
+///
+/// Rounding error (proved, docs/bounds.md): for `w in [-1, 1]^2 x [-1, 0], w.w in [1 - 2^-10, 1
+/// + 2^-10] (the lower unit half-sphere, within the tolerance)`, inputs taken as exact f64
+/// numbers and every operation rounded to nearest, each output is within 1.03e-15 (4.63 ulps of
+/// the output scale) of the exact value (the generator's bound); Gappa certifies 9.09e-15
+/// (40.94 ulps), docs/gappa.md. No bound outside this domain.
 #[inline]
 #[must_use]
 #[allow(clippy::excessive_precision, clippy::unreadable_literal, clippy::neg_multiply, clippy::let_and_return)]
@@ -3054,6 +3165,9 @@ pub fn frame_duff_lower(w: [f64; 3]) -> [[f64; 3]; 3] {
 ///
 /// Emitted by s2l2-codegen from the derivation in docs/derivations.md; the program was proved
 /// equal to it exactly. Live operations: 1 add/sub, 8 mul, 2 neg, 1 div, 0 sin_cos.
+///
+/// Rounding error: no proved bound (the frame goes through a square root, singular on the
+/// field's singular set); measured errors: docs/accuracy.md.
 #[inline]
 #[must_use]
 #[allow(clippy::excessive_precision, clippy::unreadable_literal, clippy::neg_multiply, clippy::let_and_return)]
@@ -3087,6 +3201,9 @@ pub fn frame_theta_phi_field(w: [f64; 3]) -> [[f64; 3]; 3] {
 ///
 /// Emitted by s2l2-codegen from the derivation in docs/derivations.md; the program was proved
 /// equal to it exactly. Live operations: 1 add/sub, 8 mul, 3 neg, 1 div, 0 sin_cos.
+///
+/// Rounding error: no proved bound (the frame goes through a square root, singular on the
+/// field's singular set); measured errors: docs/accuracy.md.
 #[inline]
 #[must_use]
 #[allow(clippy::excessive_precision, clippy::unreadable_literal, clippy::neg_multiply, clippy::let_and_return)]
@@ -3123,6 +3240,9 @@ pub fn frame_phi_theta_field(w: [f64; 3]) -> [[f64; 3]; 3] {
 ///
 /// Emitted by s2l2-codegen from the derivation in docs/derivations.md; the program was proved
 /// equal to it exactly. Live operations: 8 add/sub, 18 mul, 0 neg, 1 div, 0 sin_cos.
+///
+/// Rounding error: no proved bound (the frame goes through a square root, singular on the
+/// field's singular set); measured errors: docs/accuracy.md.
 #[inline]
 #[must_use]
 #[allow(clippy::excessive_precision, clippy::unreadable_literal, clippy::neg_multiply, clippy::let_and_return)]

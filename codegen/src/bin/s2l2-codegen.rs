@@ -1,6 +1,7 @@
 //! Writes (`--write`) or checks (`--check`) the generated documentation:
-//! `docs/derivations.md`, `docs/errata.md` and `docs/kernels/` (glam's
-//! `--check` habit); or emits kernels in another language (`--emit LANG`).
+//! `docs/derivations.md`, `docs/errata.md`, `docs/kernels/`, the operation orders
+//! and the table of the generator's bounds (glam's `--check` habit); or emits
+//! kernels in another language (`--emit LANG`).
 
 use s2l2_codegen::emit::{self, Lang};
 use s2l2_codegen::{Kernel, Precision};
@@ -113,6 +114,12 @@ fn docs(write: bool) -> Result<(), String> {
     let orders_rs = std::fs::read_to_string(root.join("codegen/src/orders.rs")).unwrap_or_default();
     if write && orders_rs != s2l2_codegen::kernels::ORDERS_RS {
         return Err("codegen/src/orders.rs changed (another operation order was chosen): run `cargo run -p s2l2-codegen -- --write` again so that the samples are built with it".into());
+    }
+    // So is the bound table, which the emitted documentation reads.
+    let table = s2l2_codegen::bound::table::PATH;
+    let table_txt = std::fs::read_to_string(root.join(table)).unwrap_or_default();
+    if write && table_txt != s2l2_codegen::bound::table::TEXT {
+        return Err(format!("{table} changed (the generator's bounds): run `cargo run -p s2l2-codegen -- --write` again so that the documentation shows them"));
     }
     if stale.is_empty() {
         Ok(())

@@ -46,6 +46,21 @@ pub fn supported(kernel: Kernel, form: Form) -> bool {
     )
 }
 
+/// Why a kernel form has no bound yet (`None` for a [`supported`] one): shown
+/// wherever the bounds are.
+pub fn unbounded_reason(kernel: Kernel, form: Form) -> Option<&'static str> {
+    if supported(kernel, form) {
+        return None;
+    }
+    Some(match form {
+        Form::ThetaPhi | Form::Euler => "an angle form: sin_cos has no error model yet",
+        Form::GeodesicLower => {
+            "the geodesic lower branch is singular at the south pole, inside its direction domain"
+        }
+        _ => "the frame goes through a square root, singular on the field's singular set",
+    })
+}
+
 /// The domain of a supported kernel form.
 pub fn of(kp: &KernelProgram) -> Option<Domain> {
     if !supported(kp.kernel, kp.form) {

@@ -22,8 +22,9 @@ pub mod forward;
 pub mod interval;
 pub mod model;
 pub mod refine;
+pub mod table;
 
-pub use domain::{supported, Domain};
+pub use domain::{supported, unbounded_reason, Domain};
 
 use crate::kernels::KernelProgram;
 use crate::Precision;
@@ -38,7 +39,7 @@ pub const LIMITS: refine::Limits = refine::Limits {
     evals: 8_000,
 };
 use std::collections::HashMap;
-use std::sync::{Mutex, OnceLock};
+use std::sync::{Arc, Mutex, OnceLock};
 
 /// The bounded entries ([`supported`]), in table order, each in f64 then f32: the
 /// list that the bound tests and the Gappa certification walk.
@@ -120,27 +121,20 @@ pub fn compute_with(
     })
 }
 
-/// [`compute`], once per kernel program and precision in a process.
+/// [`compute`], once per kernel program of [`crate::verified`] and precision in a
+/// process (keyed by function name: not for other builds of the same kernel); a
+/// thread asking for an entry being computed waits for it.
 pub fn cached(kp: &KernelProgram, p: Precision) -> Result<Bound, String> {
-    type Cache = Mutex<HashMap<(String, Precision), Result<Bound, String>>>;
-    static CACHE: OnceLock<Cache> = OnceLock::new();
-    let key = (kp.fn_name(), p);
-    if let Some(b) = CACHE
+    type Cell = Arc<OnceLock<Result<Bound, String>>>;
+    static CACHE: OnceLock<Mutex<HashMap<(String, Precision), Cell>>> = OnceLock::new();
+    let cell = CACHE
         .get_or_init(Default::default)
         .lock()
         .unwrap_or_else(|e| e.into_inner())
-        .get(&key)
-    {
-        return b.clone();
-    }
-    let b = compute(kp, p);
-    CACHE
-        .get()
-        .expect("initialized")
-        .lock()
-        .unwrap_or_else(|e| e.into_inner())
-        .insert(key, b.clone());
-    b
+        .entry((kp.fn_name(), p))
+        .or_default()
+        .clone();
+    cell.get_or_init(|| compute(kp, p)).clone()
 }
 
 #[cfg(test)]

@@ -13,8 +13,8 @@
 //! the fields through a square root or singular in the domain (geodesic lower
 //! branch: south pole) have no script yet ([`supported`]).
 //!
-//! The claimed bound `B` of each output is the generator's ([`crate::bound`],
-//! rounded up to a 12-bit mantissa) where Gappa's own best bound (`in ?`, the
+//! The claimed bound `B` of each output is the generator's ([`crate::bound`], as
+//! committed in `codegen/bounds/generator.txt`, rounded up to a 12-bit mantissa) where Gappa's own best bound (`in ?`, the
 //! committed `codegen/gappa/bounds.txt`) is not larger; where Gappa's own analysis
 //! is looser than the generator's, Gappa cannot prove the generator's bound and
 //! the script claims Gappa's ([`Claimed`]; both are shown in `docs/gappa.md`).
@@ -45,10 +45,26 @@ pub enum Claim {
     Bounds(Vec<String>),
 }
 
+/// Gappa's own committed bounds of a kernel form in a precision (`in ?`,
+/// `codegen/gappa/bounds.txt`), in output order, as many as the file has (none for
+/// an entry it lacks); malformed lines are skipped here and refused by [`committed`].
+pub fn committed_entry(kernel: Kernel, form: Form, p: Precision) -> Vec<String> {
+    BOUNDS
+        .lines()
+        .map(str::trim)
+        .filter(|l| !l.is_empty() && !l.starts_with('#'))
+        .map(|l| l.split_whitespace().collect::<Vec<&str>>())
+        .filter(|f| {
+            f.len() == 5 && f[0] == kernel.name() && f[1] == form.name() && f[2] == p.name()
+        })
+        .map(|f| f[4].to_string())
+        .collect()
+}
+
 /// Gappa's own committed bounds of an entry (`in ?`, `codegen/gappa/bounds.txt`),
 /// one per output, in output order.
 pub fn committed(kp: &KernelProgram, p: Precision) -> Result<Vec<String>, String> {
-    let mut out = Vec::new();
+    let mut n = 0;
     for line in BOUNDS.lines() {
         let line = line.trim();
         if line.is_empty() || line.starts_with('#') {
@@ -60,25 +76,25 @@ pub fn committed(kp: &KernelProgram, p: Precision) -> Result<Vec<String>, String
         }
         if f[0] == kp.kernel.name() && f[1] == kp.form.name() && f[2] == p.name() {
             let i: usize = f[3].parse().map_err(|_| format!("bad index in {line:?}"))?;
-            if i != out.len() {
+            if i != n {
                 return Err(format!(
                     "gappa/bounds.txt: outputs out of order at {line:?}"
                 ));
             }
-            out.push(f[4].to_string());
+            value(f[4])?;
+            n += 1;
         }
     }
-    if out.len() != kp.program.outputs.len() {
+    if n != kp.program.outputs.len() {
         return Err(format!(
-            "gappa/bounds.txt has {} bounds for {} {} (expected {}): regenerate with \
+            "gappa/bounds.txt has {n} bounds for {} {} (expected {}): regenerate with \
              S2L2_WRITE_GAPPA=1 cargo test --release -p s2l2-codegen --test gappa",
-            out.len(),
             kp.fn_name(),
             p.name(),
             kp.program.outputs.len()
         ));
     }
-    Ok(out)
+    Ok(committed_entry(kp.kernel, kp.form, p))
 }
 
 /// The claim of one output: the generator's bound and Gappa's own.
@@ -91,6 +107,15 @@ pub struct Claimed {
 }
 
 impl Claimed {
+    /// The claim of an output from the generator's bound (absolute) and Gappa's own
+    /// (a Gappa number).
+    pub fn new(generator: f64, gappa: &str) -> Result<Claimed, String> {
+        Ok(Claimed {
+            generator: round_up(&dyadic(generator))?,
+            gappa: (gappa.to_string(), value(gappa)?),
+        })
+    }
+
     /// Whether the script claims the generator's bound (Gappa's own is not larger).
     pub fn claims_generator(&self) -> bool {
         self.generator.1 >= self.gappa.1
@@ -106,20 +131,26 @@ impl Claimed {
     }
 }
 
-/// The claims of an entry, one per output: the generator's bounds
-/// ([`crate::bound::cached`]) against the committed Gappa bounds.
+/// The claims of an entry, one per output: the generator's committed bounds
+/// (`codegen/bounds/generator.txt`, [`crate::bound::table`], kept equal to
+/// [`crate::bound::compute`] by `s2l2-codegen --check`) against the committed
+/// Gappa bounds.
 pub fn claimed(kp: &KernelProgram, p: Precision) -> Result<Vec<Claimed>, String> {
-    let ours = crate::bound::cached(kp, p)?;
+    let ours = crate::bound::table::committed(kp.kernel, kp.form, p)?
+        .ok_or_else(|| format!("{} has no error-bound domain", kp.fn_name()))?;
     let found = committed(kp, p)?;
+    if ours.abs.len() != found.len() {
+        return Err(format!(
+            "{}: {} generator bounds for {} outputs: rerun `cargo run --release -p s2l2-codegen -- --write`",
+            kp.fn_name(),
+            ours.abs.len(),
+            found.len()
+        ));
+    }
     ours.abs
         .iter()
         .zip(found)
-        .map(|(&g, f)| -> Result<Claimed, String> {
-            Ok(Claimed {
-                generator: round_up(&dyadic(g))?,
-                gappa: (f.clone(), value(&f)?),
-            })
-        })
+        .map(|(&g, f)| Claimed::new(g, &f))
         .collect()
 }
 

@@ -264,7 +264,10 @@ fn printed(
                 Lang::Gappa => unreachable!("gappa scripts have no functions"),
             };
             m.insert("name", lang.fn_name(kp, precision).into());
-            m.insert("doc", tera::to_value(doc_lines(kp, lang)).expect("doc"));
+            m.insert(
+                "doc",
+                tera::to_value(doc_lines(kp, lang, precision)).expect("doc"),
+            );
             m
         })
         .collect()
@@ -394,9 +397,9 @@ fn header_context(
     Ok(ctx)
 }
 
-/// A kernel's documentation, word-wrapped, plus its proof id.
-fn doc_lines(kp: &KernelProgram, lang: Lang) -> Vec<String> {
-    let mut text = rust_tokens::doc(kp);
+/// A kernel's documentation in a precision, word-wrapped, plus its proof id.
+fn doc_lines(kp: &KernelProgram, lang: Lang, p: Precision) -> Vec<String> {
+    let mut text = rust_tokens::doc(kp, p);
     text.push_str(&format!(
         "\n\n Proof: `kernel.{}`. {}",
         kp.fn_name(),

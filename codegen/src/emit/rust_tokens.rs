@@ -33,8 +33,9 @@ fn literal(c: &Const, p: Precision) -> TokenStream {
     }
 }
 
-/// The documentation of a kernel function (shared by every language's printer).
-pub fn doc(kp: &KernelProgram) -> String {
+/// The documentation of a kernel function in a precision (shared by every
+/// language's printer), its proved rounding-error bound included ([`bound_doc`]).
+pub fn doc(kp: &KernelProgram, p: Precision) -> String {
     let what = match kp.kernel {
         Kernel::Sh2 => "Spin-2 spherical harmonics ₂Y₂ₘ(F), m = −2…2, as `[re, im]` pairs.",
         Kernel::WignerD2 => "Wigner D²_{m′m}(R) (Wikipedia/Sakurai convention), rows m′ = −2…2, columns m = −2…2, as `[re, im]` pairs.",
@@ -93,9 +94,46 @@ pub fn doc(kp: &KernelProgram) -> String {
     let ops = kp.program.op_counts();
     format!(
         " {what}\n\n {input}\n\n Emitted by s2l2-codegen from the derivation in docs/derivations.md; the program \
-         was proved equal to it exactly. Live operations: {} add/sub, {} mul, {} neg, {} div, {} sin_cos.",
-        ops.add, ops.mul, ops.neg, ops.div, ops.sincos
+         was proved equal to it exactly. Live operations: {} add/sub, {} mul, {} neg, {} div, {} sin_cos.\n\n {}",
+        ops.add,
+        ops.mul,
+        ops.neg,
+        ops.div,
+        ops.sincos,
+        bound_doc(kp, p)
     )
+}
+
+/// The paragraph on a kernel's rounding error in a precision: its domain, the
+/// generator's bound and the Gappa-certified one (largest over the outputs,
+/// absolute and in ulps of the output scale, rounded up), read from the committed
+/// tables ([`crate::bound::table::Shown`]; nothing is computed here), or why it
+/// has none.
+pub fn bound_doc(kp: &KernelProgram, p: Precision) -> String {
+    use crate::bound::table::{up_fixed, up_sci, Shown};
+    if let Some(why) = crate::bound::unbounded_reason(kp.kernel, kp.form) {
+        return format!(
+            "Rounding error: no proved bound ({why}); measured errors: docs/accuracy.md."
+        );
+    }
+    let domain = crate::bound::domain::of(kp)
+        .map(|d| d.text)
+        .unwrap_or_default();
+    match Shown::of(kp.kernel, kp.form, p) {
+        Ok(Some(s)) => format!(
+            "Rounding error (proved, docs/bounds.md): for `{domain}`, inputs taken as exact {p} \
+             numbers and every operation rounded to nearest, each output is within {} ({} ulps of \
+             the output scale) of the exact value (the generator's bound); Gappa certifies {} ({} \
+             ulps), docs/gappa.md. No bound outside this domain.",
+            up_sci(s.generator),
+            up_fixed(s.generator_ulps()),
+            up_sci(s.certified),
+            up_fixed(s.certified_ulps()),
+            p = p.name()
+        ),
+        Ok(None) => "Rounding error: no proved bound; measured errors: docs/accuracy.md.".into(),
+        Err(e) => format!("Rounding error: the committed bound table is stale ({e})."),
+    }
 }
 
 /// How an emitted function is marked for inlining.
@@ -255,7 +293,7 @@ pub fn function_styled(
         .collect();
     let output = crate::emit::entry(kp).output();
     let (ret, value) = (rust_type(output, &t), nested(&output.dims(), &outs));
-    let mut doc = doc(kp);
+    let mut doc = doc(kp, p);
     if let Some(path) = &style.examples {
         doc.push_str(&crate::examples::example(kp, p, path));
     }

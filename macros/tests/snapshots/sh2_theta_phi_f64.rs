@@ -1,4 +1,4 @@
-#[doc = " Spin-2 spherical harmonics ₂Y₂ₘ(F), m = −2…2, as `[re, im]` pairs.\n\n Input: θ, φ (the θφ frame field F = R_z(φ) R_y(θ), i.e. ψ = 0).\n\n Emitted by s2l2-codegen from the derivation in docs/derivations.md; the program was proved equal to it exactly. Live operations: 3 add/sub, 27 mul, 2 neg, 0 div, 2 sin_cos."]
+#[doc = " Spin-2 spherical harmonics ₂Y₂ₘ(F), m = −2…2, as `[re, im]` pairs.\n\n Input: θ, φ (the θφ frame field F = R_z(φ) R_y(θ), i.e. ψ = 0).\n\n Emitted by s2l2-codegen from the derivation in docs/derivations.md; the program was proved equal to it exactly. Live operations: 3 add/sub, 27 mul, 2 neg, 0 div, 2 sin_cos.\n\n Rounding error: no proved bound (an angle form: sin_cos has no error model yet); measured errors: docs/accuracy.md."]
 #[inline]
 #[must_use]
 #[allow(
