@@ -637,6 +637,52 @@ fn accuracy_md(m: &Measurements, props: &[(&str, f64, f64)]) -> String {
          off-unit rows: {sens:.2} (allowance {OFF_UNIT_PER_ETA}).\n"
     ));
     s.push_str(
+        "\n## Proved bounds beside the measured maxima\n\n\
+         The proved rounding-error bound of each kernel's emitted program over its domain, the largest over \
+         the outputs, in the same ulps, rounded up: the generator's (`s2l2_codegen::bound`, committed in \
+         `codegen/bounds/generator.txt` by `cargo run --release -p s2l2-codegen -- --write`, checked by `--check`) and \
+         the one Gappa certifies independently ([`docs/gappa.md`](gappa.md)); beside them the raw measured maximum of \
+         the table above (its rows include inputs outside the bound's domain, e.g. unnormalized quaternions, where the \
+         bound does not apply) and the live operations of the program. Model, domains, assumptions and limits: \
+         [`docs/bounds.md`](bounds.md).\n\n\
+         | kernel | form | precision | ops | proved (ulps) | Gappa-certified (ulps) | measured raw (ulps) |\n\
+         |---|---|---|---:|---:|---:|---:|\n",
+    );
+    let v = s2l2_codegen::verified().expect("the generator's proofs");
+    let up = s2l2_codegen::bound::table::up_fixed;
+    for (e, (r, _)) in &per {
+        let (k, f) = codegen_of(*e);
+        let c = v
+            .kernel(k, f)
+            .expect("a kernel program")
+            .program
+            .op_counts();
+        let ops = c.add + c.mul + c.neg + c.div + c.sqrt + c.sincos;
+        for (p, measured) in [
+            (s2l2_codegen::Precision::F64, r.f64_ulps),
+            (s2l2_codegen::Precision::F32, r.f32_worst()),
+        ] {
+            let (proved, certified) = match s2l2_codegen::bound::table::Shown::of(k, f, p)
+                .expect("the committed bound tables")
+            {
+                Some(b) => (up(b.generator_ulps()), up(b.certified_ulps())),
+                None => (
+                    format!(
+                        "not bounded ({})",
+                        s2l2_codegen::bound::unbounded_reason(k, f).unwrap_or_default()
+                    ),
+                    "–".to_string(),
+                ),
+            };
+            s.push_str(&format!(
+                "| {} | {} | {} | {ops} | {proved} | {certified} | {measured:.2} |\n",
+                e.kernel(),
+                e.form(),
+                p.name()
+            ));
+        }
+    }
+    s.push_str(
         "\n## Raw kernels per row class\n\n\
          | kernel | form | class | rows | f64 (ulps) | f32 (ulps) |\n|---|---|---|---:|---:|---:|\n",
     );

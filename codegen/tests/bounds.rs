@@ -191,6 +191,28 @@ fn measured_errors_are_within_the_generator_bounds() {
     );
 }
 
+/// The committed table (`codegen/bounds/generator.txt`), which the emitted headers,
+/// the macros' doc comments, the Gappa scripts and the docs read, is what the
+/// generator computes now (as `s2l2-codegen --check` also checks).
+#[test]
+fn the_committed_bound_table_is_the_computed_one() {
+    let computed = bound::table::computed().unwrap();
+    let committed = bound::table::TEXT;
+    let diff: Vec<String> = computed
+        .lines()
+        .zip(committed.lines())
+        .filter(|(a, b)| a != b)
+        .map(|(a, b)| format!("computed {a:?}, committed {b:?}"))
+        .take(5)
+        .collect();
+    assert!(
+        computed == committed,
+        "{} is stale (run `cargo run --release -p s2l2-codegen -- --write`):\n{}",
+        bound::table::PATH,
+        diff.join("\n")
+    );
+}
+
 #[test]
 fn the_reference_agrees_with_the_oracle_where_both_are_the_exact_program() {
     let v = s2l2_codegen::verified().unwrap();

@@ -148,7 +148,9 @@ fn page() -> Result<String, String> {
          (`bound::refine`) while an output's bound exceeds LIMIT_TOL times the largest bound \
          at a single point, up to LIMIT_DEPTH bisections of a grid box and LIMIT_EVALS boxes \
          (`boxes`: evaluated); the bound is the largest over the final boxes, which cover the \
-         domain. Bound arithmetic: outward-rounded f64 (every end and bound moved outward \
+         domain. The bounds are committed in `codegen/bounds/generator.txt` (written by \
+         `cargo run --release -p s2l2-codegen -- --write`, checked by `--check`), which this page, \
+         the scripts' claims and every doc comment read. Bound arithmetic: outward-rounded f64 (every end and bound moved outward \
          where rounding went inward), not exact rationals (`i128` rationals overflow within a \
          few products of 53-bit numbers).\n\n\
          **Gappa certificate.** `s2l2 emit --lang gappa` writes each kernel as a Gappa script \
@@ -171,7 +173,8 @@ fn page() -> Result<String, String> {
          and the frames through a square root (theta_phi_field, phi_theta_field, \
          perspective).\n\n\
          **Units**: ulps of the output scale as in `docs/accuracy.md` (ε = 2⁻⁵² or 2⁻²³ times \
-         √(5/(4π)) for ₂Y₂ₘ, 1 otherwise), the largest over the outputs. `generator`: the \
+         √(5/(4π)) for ₂Y₂ₘ, 1 otherwise), the largest over the outputs, bounds rounded up. \
+         `generator`: the \
          generator's bound; `Gappa`: Gappa's own best bound; `certified`: what Gappa proves \
          (per output the claimed bound); `claims`: outputs whose claim is the generator's \
          bound; `measured`: docs/accuracy.md's raw maximum against the 50-digit oracle (its \
@@ -202,12 +205,17 @@ fn page() -> Result<String, String> {
                 "–".into()
             }
         };
+        let boxes =
+            s2l2_codegen::bound::table::committed(kp.kernel, kp.form, p)?.map_or(0, |c| c.boxes);
+        let up = s2l2_codegen::bound::table::up_fixed;
         s.push_str(&format!(
-            "| {} | {} | {} | {} | {ours:.2} | {own:.2} | {cert:.2} | {n_gen}/{} | {m:.2} | {} | {} |\n",
+            "| {} | {} | {} | {boxes} | {} | {} | {} | {n_gen}/{} | {m:.2} | {} | {} |\n",
             kp.kernel.name(),
             kp.form.name(),
             p.name(),
-            s2l2_codegen::bound::cached(kp, p)?.boxes,
+            up(ours),
+            up(own),
+            up(cert),
             c.len(),
             ratio(ours),
             ratio(own),
