@@ -1,4 +1,4 @@
-//! Rendering of `docs/derivations.md` and `docs/errata.md` with tera.
+//! Rendering of `docs/derivations.md`, `docs/errata.md` and `docs/bounds.md` with tera.
 
 use crate::derive::{self, Form, L};
 use crate::kernels::Kernel;
@@ -162,10 +162,95 @@ pub fn errata(v: &Verified) -> Result<String, String> {
     render(include_str!("../templates/errata.md.tera"), &ctx)
 }
 
+/// `docs/bounds.md`: the bounds' model, domains, assumptions and limits, with the
+/// model's constants, the analysis's limits, the domains and the counts read from
+/// the code and the committed tables (nothing is computed).
+pub fn bounds(v: &Verified) -> Result<String, String> {
+    use crate::bound::{self, model::Model};
+    use crate::Precision;
+    let mut ctx = tera::Context::new();
+    let pow2 = |x: f64| format!("2^{}", x.log2().round() as i32);
+    ctx.insert("u64", &pow2(Model::of(Precision::F64).u));
+    ctx.insert("u32", &pow2(Model::of(Precision::F32).u));
+    ctx.insert("eta64", &pow2(Model::of(Precision::F64).eta));
+    ctx.insert("eta32", &pow2(Model::of(Precision::F32).eta));
+    ctx.insert("norm_tol", &pow2(bound::domain::NORM_TOL));
+    ctx.insert("tie", &format!("{}", 1.0 + bound::LIMITS.tol));
+    ctx.insert("depth", &bound::LIMITS.depth);
+    ctx.insert("evals", &bound::LIMITS.evals);
+    let entries = bound::entries()?;
+    ctx.insert("n_entries", &entries.len());
+    let (mut bounded, mut domains, mut unbounded): (Vec<&str>, Vec<Row>, Vec<(String, &str)>) =
+        Default::default();
+    for f in Form::ALL
+        .into_iter()
+        .chain(Form::FIELDS)
+        .chain(Form::SQRT_FIELDS)
+    {
+        let kp = Kernel::ALL
+            .iter()
+            .find_map(|&k| v.kernel(k, f))
+            .ok_or_else(|| format!("no kernel in the form {}", f.name()))?;
+        match bound::domain::of(kp) {
+            Some(d) => {
+                bounded.push(f.name());
+                // The frame part of the text: the kernel inputs' part is said once.
+                let text = d.text.split(';').next().unwrap_or_default().to_string();
+                domains.push(row(&[("form", f.name().to_string()), ("text", text)]));
+            }
+            None => {
+                let why = bound::unbounded_reason(kp.kernel, f).unwrap_or_default();
+                match unbounded.iter_mut().find(|(_, w)| *w == why) {
+                    Some((forms, _)) => forms.push_str(&format!(", `{}`", f.name())),
+                    None => unbounded.push((format!("`{}`", f.name()), why)),
+                }
+            }
+        }
+    }
+    ctx.insert(
+        "bounded_forms",
+        &bounded
+            .iter()
+            .map(|f| format!("`{f}`"))
+            .collect::<Vec<_>>()
+            .join(", "),
+    );
+    ctx.insert("domains", &domains);
+    for (key, k) in [
+        ("encode_extra", Kernel::Encode),
+        ("decode_extra", Kernel::Decode),
+    ] {
+        let d = v
+            .kernel(k, Form::Matrix)
+            .and_then(bound::domain::of)
+            .ok_or("no encode/decode matrix domain")?;
+        let extra = d.text.split_once("; ").map(|(_, e)| e.to_string());
+        ctx.insert(
+            key,
+            &extra.ok_or("an encode/decode domain without its vector")?,
+        );
+    }
+    let unbounded: Vec<Row> = unbounded
+        .into_iter()
+        .map(|(forms, why)| row(&[("forms", forms), ("why", why.to_string())]))
+        .collect();
+    ctx.insert("unbounded", &unbounded);
+    let (mut ours, mut all) = (0, 0);
+    for (kp, p) in &entries {
+        let c = crate::emit::gappa::claimed(kp, *p)?;
+        ours += c.iter().filter(|x| x.claims_generator()).count();
+        all += c.len();
+    }
+    ctx.insert("n_generator_claims", &ours);
+    ctx.insert("n_outputs", &all);
+    render(include_str!("../templates/bounds.md.tera"), &ctx)
+}
+
 /// The generated documentation files, relative to the workspace root.
 pub fn generated_files(v: &Verified) -> Result<Vec<(&'static str, String)>, String> {
     Ok(vec![
         ("docs/derivations.md", derivations(v)?),
         ("docs/errata.md", errata(v)?),
+        ("docs/bounds.md", bounds(v)?),
     ])
 }
