@@ -8,7 +8,9 @@
 //! (`s2l2_codegen::bound`), per kernel × form × precision × output. Rows outside
 //! the bound's domain (unnormalized quaternions) are skipped and counted.
 //!
-//! Also: the double-double reference agrees with the oracle within its f64
+//! Also: the committed table `codegen/bounds/generator.txt`, which every doc
+//! comment, header and Gappa claim reads, is what the generator computes now; the
+//! double-double reference agrees with the oracle within its f64
 //! rounding where the oracle is the exact program's value (the quaternion forms,
 //! which normalize exactly), and the check refuses a tenth of the bound.
 

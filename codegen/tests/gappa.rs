@@ -1,6 +1,7 @@
 //! Gappa certificates of the emitted kernels' rounding error (`s2l2 emit --lang
 //! gappa`): every supported kernel × form × precision is emitted with its claimed
-//! bounds (the generator's, `s2l2_codegen::bound`, where Gappa's own committed best
+//! bounds (the generator's, `s2l2_codegen::bound`, as committed in
+//! `codegen/bounds/generator.txt`, where Gappa's own committed best
 //! bound in `codegen/gappa/bounds.txt` is not larger, else Gappa's) and Gappa must
 //! prove every claim (exit 0); a claim below the measured error (half of
 //! `docs/accuracy.md`'s measured maximum, for every output) must be refused;
