@@ -8,7 +8,9 @@
 //! (`s2l2_codegen::bound`), per kernel × form × precision × output. Rows outside
 //! the bound's domain (unnormalized quaternions) are skipped and counted.
 //!
-//! Also: the double-double reference agrees with the oracle within its f64
+//! Also: the committed table `codegen/bounds/generator.txt`, which every doc
+//! comment, header and Gappa claim reads, is what the generator computes now; the
+//! double-double reference agrees with the oracle within its f64
 //! rounding where the oracle is the exact program's value (the quaternion forms,
 //! which normalize exactly), and the check refuses a tenth of the bound.
 
@@ -188,6 +190,28 @@ fn measured_errors_are_within_the_generator_bounds() {
     assert!(
         !bad.is_empty(),
         "no output measured above a tenth of its bound"
+    );
+}
+
+/// The committed table (`codegen/bounds/generator.txt`), which the emitted headers,
+/// the macros' doc comments, the Gappa scripts and the docs read, is what the
+/// generator computes now (as `s2l2-codegen --check` also checks).
+#[test]
+fn the_committed_bound_table_is_the_computed_one() {
+    let computed = bound::table::computed().unwrap();
+    let committed = bound::table::TEXT;
+    let diff: Vec<String> = computed
+        .lines()
+        .zip(committed.lines())
+        .filter(|(a, b)| a != b)
+        .map(|(a, b)| format!("computed {a:?}, committed {b:?}"))
+        .take(5)
+        .collect();
+    assert!(
+        computed == committed,
+        "{} is stale (run `cargo run --release -p s2l2-codegen -- --write`):\n{}",
+        bound::table::PATH,
+        diff.join("\n")
     );
 }
 
