@@ -166,6 +166,15 @@ fn run_validate<W: Write, E: Write>(
 
 /// `s2l2 bench`: the table or the JSON object.
 fn run_bench<W: Write, E: Write>(options: &bench::Options, mut stdout: W, mut stderr: E) -> u8 {
+    if options.count {
+        return match bench::count(options, &mut stdout) {
+            Ok(()) => EXIT_OK,
+            Err(e) => {
+                let _ = writeln!(stderr, "s2l2: {e}");
+                EXIT_IO
+            }
+        };
+    }
     let report = match bench::run(options) {
         Ok(r) => r,
         Err(e) => {

@@ -61,6 +61,17 @@ pub struct BenchArgs {
     /// "rows", "samples", "rows_per_second", "bytes_in", "bytes_out"}.
     #[arg(long, verbatim_doc_comment, conflicts_with = "resample")]
     pub eval: bool,
+    /// Instead of timing, run each case once per size (for bench/icount.py)
+    ///
+    /// Instead of timing, run each batch case (both precisions and layouts, at
+    /// --level), the resampler (S2L2 and naive, bilinear, 128x64 equirect to a
+    /// cube strip) and `s2l2 eval` (encode --form quaternion, f64) once at each
+    /// of --sizes items (default 1024,3072), each run announced by a line
+    /// LABEL<TAB>N: for counting instructions under callgrind with a dump
+    /// before and after each run (bench/icount.py, the regression guard of
+    /// .ci/run). Deterministic inputs (the timed bench's seeds).
+    #[arg(long, verbatim_doc_comment, conflicts_with_all = ["resample", "eval", "json", "quick", "threads"])]
+    pub count: bool,
 }
 
 const AFTER: &str = "Exit status: 0 on success; 2 on a usage error; 1 on an I/O error.";
@@ -73,10 +84,14 @@ impl BenchArgs {
             quick: self.quick,
             resample: self.resample,
             eval: self.eval,
+            count: self.count,
             ..Options::default()
         };
         if self.eval {
             o.sizes = vec![1_000_000];
+        }
+        if self.count {
+            o.sizes = vec![1024, 3072];
         }
         if let Some(v) = &self.sizes {
             o.sizes = v

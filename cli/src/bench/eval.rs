@@ -53,7 +53,7 @@ fn quaternion(rng: &mut SplitMix64) -> [f64; 4] {
 
 /// `rows` input rows of `kernel --form form`: a random rotation (as the form's columns),
 /// then random Stokes or S2L2 numbers, each in shortest round-trip form, comma-separated.
-fn input(form: &str, extra: usize, rows: usize, seed: u64) -> Vec<u8> {
+pub(super) fn input(form: &str, extra: usize, rows: usize, seed: u64) -> Vec<u8> {
     use std::fmt::Write as _;
     let mut rng = SplitMix64::new(seed);
     let mut text = String::with_capacity(rows * 24 * (4 + extra));
@@ -96,6 +96,16 @@ impl io::Write for Count {
     fn flush(&mut self) -> io::Result<()> {
         Ok(())
     }
+}
+
+/// `s2l2 eval encode --form quaternion` (f64) on `text`, the output counted and dropped.
+pub(super) fn encode_rows(text: &[u8]) -> Result<(), String> {
+    let kernel = Kernel::new("encode", Some("quaternion"))?;
+    let options = Options {
+        kernel,
+        precision: Precision::F64,
+    };
+    eval::run(options, text, &mut Count(0)).map_err(|e| e.to_string())
 }
 
 /// Times every case at each of `sizes` rows.

@@ -26,7 +26,7 @@ fn unit(rng: &mut SplitMix64) -> [f64; 3] {
 }
 
 /// One item of a frame input.
-fn draw_a(input: Input, rng: &mut SplitMix64) -> Vec<f64> {
+pub(super) fn draw_a(input: Input, rng: &mut SplitMix64) -> Vec<f64> {
     use std::f64::consts::PI;
     match input {
         Input::ThetaPhi => vec![PI * rng.unit_interval(), PI * sym(rng)],
@@ -58,7 +58,7 @@ fn draw_a(input: Input, rng: &mut SplitMix64) -> Vec<f64> {
     }
 }
 
-fn draw_b(second: Second, rng: &mut SplitMix64) -> Vec<f64> {
+pub(super) fn draw_b(second: Second, rng: &mut SplitMix64) -> Vec<f64> {
     match second {
         Second::None => vec![],
         Second::Stokes => {
@@ -101,14 +101,14 @@ impl Prec for f64 {
 }
 
 /// Per-item inputs in SoA (component vectors) and AoS (flat) form.
-struct Data<T> {
-    a_soa: Vec<Vec<T>>,
-    b_soa: Vec<Vec<T>>,
-    a_aos: Vec<T>,
-    b_aos: Vec<T>,
+pub(super) struct Data<T> {
+    pub(super) a_soa: Vec<Vec<T>>,
+    pub(super) b_soa: Vec<Vec<T>>,
+    pub(super) a_aos: Vec<T>,
+    pub(super) b_aos: Vec<T>,
 }
 
-fn data<T: Prec>(case: &Case, items: &[(Vec<f64>, Vec<f64>)]) -> Data<T> {
+pub(super) fn data<T: Prec>(case: &Case, items: &[(Vec<f64>, Vec<f64>)]) -> Data<T> {
     let col = |k: usize, second: bool| -> Vec<T> {
         items
             .iter()

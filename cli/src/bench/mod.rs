@@ -10,9 +10,11 @@
 //! dispatch level, with copies instead of the kernel) and `copy_floor` (libc's
 //! memcpy per slice).
 //! The error column is described in [`oracle`]. `measure` times, [`output`] prints;
-//! `--resample` and `--eval` time [`resample`] and [`eval`] instead.
+//! `--resample` and `--eval` time [`resample`] and [`eval`] instead; `--count` runs
+//! every case once for instruction counting ([`count()`]).
 
 pub mod cases;
+mod count;
 pub mod eval;
 mod measure;
 pub mod oracle;
@@ -42,6 +44,8 @@ pub struct Options {
     pub resample: bool,
     /// Time `s2l2 eval` on generated rows instead of the kernels.
     pub eval: bool,
+    /// Run each case once per size for instruction counting instead of timing.
+    pub count: bool,
 }
 
 impl Default for Options {
@@ -55,6 +59,7 @@ impl Default for Options {
             level: None,
             resample: false,
             eval: false,
+            count: false,
         }
     }
 }
@@ -94,6 +99,12 @@ pub struct Report {
     pub scaling: Vec<resample::Line>,
     /// `s2l2 eval` lines (`--eval`).
     pub eval: Vec<eval::Line>,
+}
+
+/// `--count`: every case once at each size, each run announced on `out` as
+/// `LABEL<TAB>N` and run inside `count::measured` (see `bench/icount.py`).
+pub fn count(opts: &Options, out: &mut dyn std::io::Write) -> Result<(), String> {
+    count::run(opts, measure::level(opts)?, out)
 }
 
 /// Runs the benchmark.
