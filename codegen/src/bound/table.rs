@@ -171,7 +171,7 @@ impl Shown {
             return Err(format!(
                 "{} {} {}: {} generator bounds, {} Gappa bounds (stale tables: rerun \
                  `cargo run --release -p s2l2-codegen -- --write` and \
-                 `S2L2_WRITE_GAPPA=1 cargo test --release -p s2l2-codegen --test gappa`)",
+                 `S2L2_WRITE_GAPPA=1 cargo test --release -p s2l2-codegen --test gappa -- --include-ignored`)",
                 kernel.name(),
                 form.name(),
                 p.name(),

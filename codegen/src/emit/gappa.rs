@@ -88,7 +88,7 @@ pub fn committed(kp: &KernelProgram, p: Precision) -> Result<Vec<String>, String
     if n != kp.program.outputs.len() {
         return Err(format!(
             "gappa/bounds.txt has {n} bounds for {} {} (expected {}): regenerate with \
-             S2L2_WRITE_GAPPA=1 cargo test --release -p s2l2-codegen --test gappa",
+             S2L2_WRITE_GAPPA=1 cargo test --release -p s2l2-codegen --test gappa -- --include-ignored",
             kp.fn_name(),
             p.name(),
             kp.program.outputs.len()
