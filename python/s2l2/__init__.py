@@ -35,6 +35,10 @@ array of the output's shape and dtype that does not overlap the inputs; it is re
 
 The kernels and their forms are those of the Rust kernel table (``s2l2.table``):
 ``FORMS[kernel]`` lists the forms of each kernel, ``FIELDS`` the frame fields.
+
+Polarized environment maps, (H, W, C, 4) Stokes images in the mappings of ``s2l2 envmap``
+(EXR files in Mitsuba 3's layout, frame-free resampling, analytic skies, texel directions
+and frames), are in the submodule :mod:`s2l2.envmap`.
 """
 
 from __future__ import annotations
@@ -44,6 +48,7 @@ from typing import NamedTuple, Optional, Tuple
 import numpy as np
 
 from . import _s2l2
+from . import envmap
 
 __all__ = [
     "sh2",
@@ -62,6 +67,7 @@ __all__ = [
     "FORMS",
     "FIELDS",
     "level",
+    "envmap",
 ]
 
 

@@ -5,6 +5,8 @@ from typing import Dict, Literal, NamedTuple, Optional, Tuple
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
+from . import envmap as envmap
+
 Sh2Form = Literal["theta_phi", "euler", "quaternion", "matrix"]
 WignerD2Form = Literal["euler", "quaternion", "matrix"]
 EncodeForm = Literal[

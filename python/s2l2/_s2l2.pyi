@@ -34,3 +34,42 @@ def run_calculus(
     out: NDArray[np.floating],
     check: bool = True,
 ) -> None: ...
+def envmap_parse(text: str) -> str: ...
+def envmap_read_exr(path: str) -> Tuple[NDArray[np.float32], Optional[str], List[str]]: ...
+def envmap_write_exr(
+    path: str,
+    data: NDArray[np.float32],
+    width: int,
+    height: int,
+    channels: List[str],
+    mapping: Optional[str] = None,
+    compression: str = "zip",
+    half: bool = False,
+    threads: int = 1,
+) -> None: ...
+def envmap_resample(
+    data: NDArray[np.float32],
+    width: int,
+    height: int,
+    channels: List[str],
+    from_mapping: str,
+    to_mapping: str,
+    to_width: int,
+    to_height: int,
+    method: str = "s2l2",
+    filter: str = "bilinear",
+    threads: int = 1,
+) -> NDArray[np.float32]: ...
+def envmap_synth(
+    mapping: str,
+    width: int,
+    height: int,
+    kind: str,
+    sun: List[float],
+    axis: List[float],
+    s3: float,
+    channels: List[str],
+) -> NDArray[np.float32]: ...
+def envmap_directions(mapping: str, width: int, height: int) -> NDArray[np.float64]: ...
+def envmap_frames(mapping: str, width: int, height: int) -> NDArray[np.float64]: ...
+def envmap_max_pixels() -> int: ...

@@ -3,7 +3,8 @@
 //! buffers, with the GIL released during the work.
 //!
 //! The Stokes and Mueller calculus (`calculus`) runs the library's per-item functions
-//! over the items the same way.
+//! over the items the same way; polarized environment maps (`envmap`) read, write,
+//! resample and synthesize `s2l2::envmap` images as `(height, width, channels, 4)` arrays.
 //!
 //! The Python package (`python/s2l2/__init__.py`) checks dtypes and shapes, broadcasts
 //! and allocates the outputs; this module reads the buffers in place (no copy), runs
@@ -14,6 +15,7 @@
 
 mod buffers;
 mod calculus;
+mod envmap;
 mod run;
 mod threads;
 
@@ -82,5 +84,13 @@ fn _s2l2(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(run::run_field, m)?)?;
     m.add_function(wrap_pyfunction!(run::run_distance, m)?)?;
     m.add_function(wrap_pyfunction!(calculus::run_calculus, m)?)?;
+    m.add_function(wrap_pyfunction!(envmap::envmap_parse, m)?)?;
+    m.add_function(wrap_pyfunction!(envmap::envmap_read_exr, m)?)?;
+    m.add_function(wrap_pyfunction!(envmap::envmap_write_exr, m)?)?;
+    m.add_function(wrap_pyfunction!(envmap::envmap_resample, m)?)?;
+    m.add_function(wrap_pyfunction!(envmap::envmap_synth, m)?)?;
+    m.add_function(wrap_pyfunction!(envmap::envmap_directions, m)?)?;
+    m.add_function(wrap_pyfunction!(envmap::envmap_frames, m)?)?;
+    m.add_function(wrap_pyfunction!(envmap::envmap_max_pixels, m)?)?;
     Ok(())
 }

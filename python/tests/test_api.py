@@ -406,6 +406,7 @@ def test_the_python_md_examples_run():
     text = (Path(__file__).resolve().parents[2] / "docs" / "python.md").read_text(encoding="utf-8")
     blocks = [b.split("```", 1)[0] for b in text.split("```python\n")[1:]]
     assert blocks, "docs/python.md has no python example"
+    assert any("envmap." in b for b in blocks), "docs/python.md has no s2l2.envmap example"
     for code in blocks:
         exec(compile(code, "docs/python.md", "exec"), {})
 

@@ -1,0 +1,325 @@
+//! Polarized environment maps (`s2l2::envmap`) on NumPy arrays: OpenEXR files in
+//! Mitsuba 3's polarized channel layout (`exr::read`, `exr::write_with`), resampling
+//! between mappings (`resample::resample`), the analytic test fields of
+//! `s2l2 envmap synth` (`sky::Field::render`), and each mapping's texel directions and
+//! Stokes frames.
+//!
+//! Images cross the boundary as `StokesImage`'s interleaved `f32` data,
+//! `data[((y · width + x) · channels + c) · 4 + k]`, which is C order of a NumPy array of
+//! shape `(height, width, channels, 4)`. Mapping specs `MAPPING[/KEY=VALUE…][:FIELD]`
+//! are parsed by `MapSpec::parse` only (no second parser in Python). Texels are indexed by
+//! the viewing direction `d`; their Stokes frames are the field's at the travel direction
+//! `−d` (`MapSpec::frame`). Sizes are limited to `exr::MAX_PIXELS` pixels, as the CLI's
+//! `--size`. The work runs with the GIL released; I/O errors are `OSError`s (the
+//! subclass of the operating system's error kind), every other error a `ValueError`,
+//! each with the Rust error's message.
+
+use std::path::PathBuf;
+
+use numpy::ndarray::{Array3, Array4};
+use numpy::{IntoPyArray, PyArray3, PyArray4};
+use pyo3::exceptions::{PyFileNotFoundError, PyOSError, PyPermissionError, PyValueError};
+use pyo3::prelude::*;
+use s2l2::envmap::exr::{self, Compression, ExrError, Sample, WriteOptions};
+use s2l2::envmap::resample::{self, Filter, Method};
+use s2l2::envmap::sky::Field;
+use s2l2::envmap::{EnvMap, MapSpec, StokesImage};
+
+use crate::buffers::{input, slice};
+
+fn value_error(e: impl std::fmt::Display) -> PyErr {
+    PyValueError::new_err(e.to_string())
+}
+
+/// An `ExrError` as a Python exception: `OSError` (by the error's kind) for I/O, else
+/// `ValueError`; the message is the error's.
+fn exr_error(e: ExrError) -> PyErr {
+    let message = e.to_string();
+    match &e {
+        ExrError::Io { source, .. } => match source.kind() {
+            std::io::ErrorKind::NotFound => PyFileNotFoundError::new_err(message),
+            std::io::ErrorKind::PermissionDenied => PyPermissionError::new_err(message),
+            _ => PyOSError::new_err(message),
+        },
+        _ => PyValueError::new_err(message),
+    }
+}
+
+/// The spec `text` (argument `name`), parsed by `MapSpec::parse`.
+fn spec(name: &str, text: &str) -> PyResult<MapSpec> {
+    MapSpec::parse(text).map_err(|e| PyValueError::new_err(format!("{name} {text:?}: {e}")))
+}
+
+/// `spec` with a `w × h` image: `Mapping::check_size` and the pixel limit.
+fn sized(name: &str, text: &str, w: usize, h: usize) -> PyResult<MapSpec> {
+    let s = spec(name, text)?;
+    if w.checked_mul(h).is_none_or(|n| n > exr::MAX_PIXELS) {
+        return Err(PyValueError::new_err(format!(
+            "size {w}x{h} exceeds the limit of {} pixels",
+            exr::MAX_PIXELS
+        )));
+    }
+    s.mapping
+        .check_size(w, h)
+        .map_err(|e| PyValueError::new_err(format!("{name} {text:?}, size {w}x{h}: {e}")))?;
+    Ok(s)
+}
+
+/// `threads`, with 0 meaning one per core.
+fn thread_count(threads: usize) -> usize {
+    if threads == 0 {
+        std::thread::available_parallelism().map_or(1, |n| n.get())
+    } else {
+        threads
+    }
+}
+
+/// An image's data as a NumPy array of shape `(height, width, channels, 4)`, without a copy.
+fn image_array(py: Python<'_>, img: StokesImage) -> PyResult<Bound<'_, PyArray4<f32>>> {
+    let shape = (img.height(), img.width(), img.channels().len(), 4);
+    let a = Array4::from_shape_vec(shape, img.into_data()).map_err(value_error)?;
+    Ok(a.into_pyarray(py))
+}
+
+/// The image of the flat `f32` buffer `data` (`height · width · channels · 4` values),
+/// copied into a `StokesImage` (without the GIL).
+fn image_of(
+    py: Python<'_>,
+    data: &Bound<'_, PyAny>,
+    w: usize,
+    h: usize,
+    channels: Vec<String>,
+) -> PyResult<StokesImage> {
+    let r = input::<f32>("data", data)?;
+    let s = slice("data", &r)?;
+    py.detach(|| StokesImage::from_data(w, h, channels, s.to_vec()))
+        .map_err(value_error)
+}
+
+/// The canonical form of a mapping spec (`MapSpec`'s `Display`: every perspective option
+/// and the field written out).
+#[pyfunction]
+pub fn envmap_parse(text: &str) -> PyResult<String> {
+    Ok(spec("mapping", text)?.to_string())
+}
+
+/// `exr::read`: the image as `(height, width, channels, 4)` float32, the file's
+/// `s2l2:mapping` attribute as stored (or `None`), and the channel names.
+#[pyfunction]
+pub fn envmap_read_exr(
+    py: Python<'_>,
+    path: PathBuf,
+) -> PyResult<(Bound<'_, PyArray4<f32>>, Option<String>, Vec<String>)> {
+    let (img, mapping) = py.detach(|| exr::read(&path)).map_err(exr_error)?;
+    let channels = img.channels().to_vec();
+    Ok((image_array(py, img)?, mapping, channels))
+}
+
+/// `exr::write_with` of the flat float32 `data` (a `width × height` image with the
+/// channels `channels`). `mapping`, if given, is parsed, checked against the size and
+/// stored in its canonical form (as `s2l2 envmap` stores it). `compression` by
+/// `exr::Compression`'s names; `half` writes f16 samples.
+#[pyfunction]
+#[pyo3(signature = (path, data, width, height, channels, mapping = None, compression = "zip", half = false, threads = 1))]
+#[allow(clippy::too_many_arguments)]
+pub fn envmap_write_exr(
+    py: Python<'_>,
+    path: PathBuf,
+    data: &Bound<'_, PyAny>,
+    width: usize,
+    height: usize,
+    channels: Vec<String>,
+    mapping: Option<&str>,
+    compression: &str,
+    half: bool,
+    threads: usize,
+) -> PyResult<()> {
+    let canonical = match mapping {
+        Some(m) => Some(sized("mapping", m, width, height)?.to_string()),
+        None => None,
+    };
+    let compression: Compression = compression.parse().map_err(value_error)?;
+    let options = WriteOptions {
+        compression,
+        sample: if half { Sample::F16 } else { Sample::F32 },
+        threads: thread_count(threads),
+    };
+    let img = image_of(py, data, width, height, channels)?;
+    py.detach(|| exr::write_with(&path, &img, canonical.as_deref(), &options))
+        .map_err(exr_error)
+}
+
+/// `resample::resample` of the flat float32 `data` (a `width × height` map in the spec
+/// `from_mapping`) to a `to_width × to_height` map in `to_mapping`:
+/// `(to_height, to_width, channels, 4)` float32.
+#[pyfunction]
+#[pyo3(signature = (data, width, height, channels, from_mapping, to_mapping, to_width, to_height, method = "s2l2", filter = "bilinear", threads = 1))]
+#[allow(clippy::too_many_arguments)]
+pub fn envmap_resample<'py>(
+    py: Python<'py>,
+    data: &Bound<'py, PyAny>,
+    width: usize,
+    height: usize,
+    channels: Vec<String>,
+    from_mapping: &str,
+    to_mapping: &str,
+    to_width: usize,
+    to_height: usize,
+    method: &str,
+    filter: &str,
+    threads: usize,
+) -> PyResult<Bound<'py, PyArray4<f32>>> {
+    let from = sized("from_mapping", from_mapping, width, height)?;
+    let to = sized("to_mapping", to_mapping, to_width, to_height)?;
+    // The names and messages of `s2l2 envmap convert --method` and `--filter`.
+    let method = match method {
+        "s2l2" => Method::S2l2,
+        "naive" => Method::Naive,
+        other => {
+            return Err(PyValueError::new_err(format!(
+                "unknown method {other:?} (expected s2l2 or naive)"
+            )));
+        }
+    };
+    let filter = match filter {
+        "nearest" => Filter::Nearest,
+        "bilinear" => Filter::Bilinear,
+        "box" => Filter::Box,
+        other => {
+            return Err(PyValueError::new_err(format!(
+                "unknown filter {other:?} (expected nearest, bilinear or box)"
+            )));
+        }
+    };
+    let opts = resample::Options {
+        method,
+        filter,
+        threads: thread_count(threads),
+        // As `s2l2 envmap convert`: the box filter's automatic n.
+        box_n: None,
+    };
+    let src =
+        EnvMap::new(image_of(py, data, width, height, channels)?, from).map_err(value_error)?;
+    let out = py
+        .detach(|| resample::resample(&src, to, to_width, to_height, opts, None))
+        .map_err(value_error)?;
+    image_array(py, out.image)
+}
+
+/// A vector made unit as `s2l2 envmap synth --sun/--axis` does (divided by its length;
+/// zero or non-finite refused).
+fn unit(name: &str, v: [f64; 3]) -> PyResult<[f64; 3]> {
+    let n = (v[0] * v[0] + v[1] * v[1] + v[2] * v[2]).sqrt();
+    if !(n > 0.0 && n.is_finite()) {
+        return Err(PyValueError::new_err(format!(
+            "{name} {v:?} is not a non-zero finite vector"
+        )));
+    }
+    Ok(v.map(|c| c / n))
+}
+
+/// `sky::Field::render` of the field `kind` (`rayleigh` with `sun`, `uniform` with `s3`,
+/// `axial` with `axis`; the vectors normalized) at the texel centres of a `width × height`
+/// map in `mapping`, one channel per name: `(height, width, channels, 4)` float32.
+#[pyfunction]
+#[pyo3(signature = (mapping, width, height, kind, sun, axis, s3, channels))]
+#[allow(clippy::too_many_arguments)]
+pub fn envmap_synth<'py>(
+    py: Python<'py>,
+    mapping: &str,
+    width: usize,
+    height: usize,
+    kind: &str,
+    sun: [f64; 3],
+    axis: [f64; 3],
+    s3: f64,
+    channels: Vec<String>,
+) -> PyResult<Bound<'py, PyArray4<f32>>> {
+    let spec = sized("mapping", mapping, width, height)?;
+    let field = match kind {
+        "rayleigh" => Field::Rayleigh {
+            sun: unit("sun", sun)?,
+        },
+        "uniform" => {
+            if !(-1.0..=1.0).contains(&s3) {
+                return Err(PyValueError::new_err(format!("s3 {s3} is not in [-1, 1]")));
+            }
+            Field::Uniform { s3 }
+        }
+        "axial" => Field::Axial {
+            axis: unit("axis", axis)?,
+        },
+        other => {
+            return Err(PyValueError::new_err(format!(
+                "unknown kind {other:?} (expected rayleigh, uniform or axial)"
+            )));
+        }
+    };
+    let names: Vec<&str> = channels.iter().map(String::as_str).collect();
+    let map = py
+        .detach(|| field.render(spec, width, height, &names))
+        .map_err(value_error)?;
+    image_array(py, map.image)
+}
+
+/// The viewing direction of every texel centre of a `width × height` map in `mapping`:
+/// `(height, width, 3)` float64, NaN outside the mapped region.
+#[pyfunction]
+pub fn envmap_directions<'py>(
+    py: Python<'py>,
+    mapping: &str,
+    width: usize,
+    height: usize,
+) -> PyResult<Bound<'py, PyArray3<f64>>> {
+    let spec = sized("mapping", mapping, width, height)?;
+    let a = py.detach(|| {
+        let mut out = Array3::from_elem((height, width, 3), f64::NAN);
+        for j in 0..height {
+            for i in 0..width {
+                if let Some(d) = spec.mapping.texel_direction(width, height, i, j) {
+                    for k in 0..3 {
+                        out[[j, i, k]] = d[k];
+                    }
+                }
+            }
+        }
+        out
+    });
+    Ok(a.into_pyarray(py))
+}
+
+/// The Stokes frame of every texel of a `width × height` map in `mapping`
+/// (`MapSpec::frame`: the field's columns at the travel direction `−d`):
+/// `(height, width, 3, 3)` float64 with `[j, i, c, :]` column `c` (x̂, ŷ, ω̂ = −d), NaN
+/// outside the mapped region.
+#[pyfunction]
+pub fn envmap_frames<'py>(
+    py: Python<'py>,
+    mapping: &str,
+    width: usize,
+    height: usize,
+) -> PyResult<Bound<'py, PyArray4<f64>>> {
+    let spec = sized("mapping", mapping, width, height)?;
+    let a = py.detach(|| {
+        let mut out = Array4::from_elem((height, width, 3, 3), f64::NAN);
+        for j in 0..height {
+            for i in 0..width {
+                if let Some(d) = spec.mapping.texel_direction(width, height, i, j) {
+                    for (c, col) in spec.frame(d).iter().enumerate() {
+                        for k in 0..3 {
+                            out[[j, i, c, k]] = col[k];
+                        }
+                    }
+                }
+            }
+        }
+        out
+    });
+    Ok(a.into_pyarray(py))
+}
+
+/// The largest map size in pixels (`exr::MAX_PIXELS`, also the CLI's `--size` limit).
+#[pyfunction]
+pub fn envmap_max_pixels() -> usize {
+    exr::MAX_PIXELS
+}
