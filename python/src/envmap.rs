@@ -103,13 +103,13 @@ pub fn envmap_parse(text: &str) -> PyResult<String> {
     Ok(spec("mapping", text)?.to_string())
 }
 
+/// What `envmap_read_exr` returns: the image, the mapping attribute, the channel names.
+type ReadResult<'py> = (Bound<'py, PyArray4<f32>>, Option<String>, Vec<String>);
+
 /// `exr::read`: the image as `(height, width, channels, 4)` float32, the file's
 /// `s2l2:mapping` attribute as stored (or `None`), and the channel names.
 #[pyfunction]
-pub fn envmap_read_exr(
-    py: Python<'_>,
-    path: PathBuf,
-) -> PyResult<(Bound<'_, PyArray4<f32>>, Option<String>, Vec<String>)> {
+pub fn envmap_read_exr(py: Python<'_>, path: PathBuf) -> PyResult<ReadResult<'_>> {
     let (img, mapping) = py.detach(|| exr::read(&path)).map_err(exr_error)?;
     let channels = img.channels().to_vec();
     Ok((image_array(py, img)?, mapping, channels))

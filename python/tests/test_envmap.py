@@ -235,6 +235,28 @@ def test_directions_follow_the_documented_layouts():
     np.testing.assert_allclose(f[1, 1], [[0, -1, 0], [0, 0, 1], [-1, 0, 0]], atol=1e-15)
 
 
+def test_perspective_texels_match_mitsubas_sensor():
+    """tests/data/peer_mitsuba_perspective.csv (Mitsuba 3's sensor.sample_ray, f32): at the
+    texel centres among its rows, our viewing directions are Mitsuba's rays, and the x axis
+    of the standard field's Stokes frame is normalize(d × up′) with Mitsuba's camera up′."""
+    path = ROOT / "tests" / "data" / "peer_mitsuba_perspective.csv"
+    rows = np.loadtxt(path, delimiter=",", comments="#", ndmin=2)
+    checked = 0
+    for fx, fy, fz, ux, uy, uz, fov, w, h, x, y, dx, dy, dz, vx, vy, vz in rows.tolist():
+        i, j = x - 0.5, y - 0.5
+        if i != int(i) or j != int(j) or not (0 <= i < w and 0 <= j < h):
+            continue
+        spec = f"perspective/forward={fx!r},{fy!r},{fz!r}/up={ux!r},{uy!r},{uz!r}/fov={fov!r}"
+        d = envmap.directions(spec, (int(w), int(h)))[int(j), int(i)]
+        peer = np.array([dx, dy, dz]) / np.linalg.norm([dx, dy, dz])
+        assert np.arccos(min(1.0, d @ peer)) < 1e-6, (spec, x, y, d, peer)
+        xh = envmap.frames(spec, (int(w), int(h)))[int(j), int(i), 0]
+        c = np.cross(d, [vx, vy, vz])
+        np.testing.assert_allclose(xh, c / np.linalg.norm(c), atol=1e-6)
+        checked += 1
+    assert checked >= 10, checked
+
+
 # ---------------------------------------------------------------- errors
 
 
