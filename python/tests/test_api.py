@@ -285,18 +285,15 @@ def test_threads_give_the_same_bits():
     np.testing.assert_array_equal(s2l2.frame(w, field="geodesic", threads=2), s2l2.frame(w, field="geodesic"))
 
 
-def test_the_gil_is_released_during_the_work():
-    """Another Python thread runs while a long kernel call is in Rust: it would not get a
-    single iteration in the middle of the call if the GIL were held."""
-    n = 400_000
-    q = quaternions(n)
-    s2l2.wigner_d2(q[:10])
+def assert_gil_released(call):
+    """Another Python thread runs while `call()` (one long call into Rust) runs: it would
+    not get a single iteration in the middle of the call if the GIL were held."""
     span = {}
 
     def work():
         # One call: apart from microseconds of preparation, [t0, t1] is inside Rust.
         span["t0"] = time.perf_counter()
-        s2l2.wigner_d2(q)
+        call()
         span["t1"] = time.perf_counter()
 
     th = threading.Thread(target=work)
@@ -310,6 +307,13 @@ def test_the_gil_is_released_during_the_work():
     t0, t1 = span["t0"], span["t1"]
     mid = [t for t in ticks if t0 + 0.25 * (t1 - t0) < t < t0 + 0.75 * (t1 - t0)]
     assert t1 - t0 > 0.005 and len(mid) > 0, (t1 - t0, len(ticks), len(mid))
+
+
+def test_the_gil_is_released_during_the_work():
+    n = 400_000
+    q = quaternions(n)
+    s2l2.wigner_d2(q[:10])
+    assert_gil_released(lambda: s2l2.wigner_d2(q))
 
 
 # ---------------------------------------------------------------- round trips and fields

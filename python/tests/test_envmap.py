@@ -5,8 +5,6 @@ import ast
 import inspect
 import os
 import subprocess
-import threading
-import time
 from pathlib import Path
 
 import numpy as np
@@ -14,6 +12,7 @@ import pytest
 
 import s2l2
 from s2l2 import envmap
+from test_api import assert_gil_released
 
 RNG = np.random.default_rng(20261214)
 ROOT = Path(__file__).resolve().parents[2]
@@ -315,25 +314,8 @@ def test_file_errors(tmp_path):
 
 
 def test_the_gil_is_released_during_a_resample():
-    """As test_api's kernel test: another Python thread runs in the middle of the call."""
     a = envmap.synth("equirect", (256, 128))
-    span = {}
-
-    def work():
-        span["t0"] = time.perf_counter()
-        envmap.resample(a, "equirect", "cube", (1536, 256))
-        span["t1"] = time.perf_counter()
-
-    th = threading.Thread(target=work)
-    ticks = []
-    th.start()
-    while th.is_alive():
-        time.sleep(0.001)
-        ticks.append(time.perf_counter())
-    th.join()
-    t0, t1 = span["t0"], span["t1"]
-    mid = [t for t in ticks if t0 + 0.25 * (t1 - t0) < t < t0 + 0.75 * (t1 - t0)]
-    assert t1 - t0 > 0.005 and len(mid) > 0, (t1 - t0, len(ticks), len(mid))
+    assert_gil_released(lambda: envmap.resample(a, "equirect", "cube", (1536, 256)))
 
 
 def test_the_stub_matches_the_module():

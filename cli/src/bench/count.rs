@@ -19,9 +19,8 @@ use s2l2::envmap::resample::{self, Filter, Method};
 use s2l2::envmap::sky::Field;
 
 use super::cases::{self, Case};
-use super::measure::{data, draw_a, draw_b, Prec};
+use super::measure::{inputs, Prec};
 use super::{eval, Options};
-use crate::rng::SplitMix64;
 
 /// Runs `work` once, between two functions that callgrind dumps its counters after
 /// (`--dump-after`): [`icount_start`], whose dump takes everything before the run, and
@@ -54,11 +53,7 @@ fn announce(out: &mut dyn Write, label: &str, n: usize) -> Result<(), String> {
 
 /// One batch case in precision `T`, both layouts, at `n` items.
 fn kernel<T: Prec>(out: &mut dyn Write, case: &Case, n: usize, level: Level) -> Result<(), String> {
-    let mut rng = SplitMix64::new(0x5EED ^ (n as u64) ^ ((case.na * 131 + case.no) as u64));
-    let items: Vec<(Vec<f64>, Vec<f64>)> = (0..n)
-        .map(|_| (draw_a(case.input, &mut rng), draw_b(case.second, &mut rng)))
-        .collect();
-    let d = data::<T>(case, &items);
+    let d = inputs::<T>(case, n);
     let bt = Batch::<T>::with_level(level).map_err(|e| e.to_string())?;
     let zero = T::from_f64(0.0);
     let a: Vec<&[T]> = d.a_soa.iter().map(Vec::as_slice).collect();

@@ -26,7 +26,7 @@ fn unit(rng: &mut SplitMix64) -> [f64; 3] {
 }
 
 /// One item of a frame input.
-pub(super) fn draw_a(input: Input, rng: &mut SplitMix64) -> Vec<f64> {
+fn draw_a(input: Input, rng: &mut SplitMix64) -> Vec<f64> {
     use std::f64::consts::PI;
     match input {
         Input::ThetaPhi => vec![PI * rng.unit_interval(), PI * sym(rng)],
@@ -58,7 +58,7 @@ pub(super) fn draw_a(input: Input, rng: &mut SplitMix64) -> Vec<f64> {
     }
 }
 
-pub(super) fn draw_b(second: Second, rng: &mut SplitMix64) -> Vec<f64> {
+fn draw_b(second: Second, rng: &mut SplitMix64) -> Vec<f64> {
     match second {
         Second::None => vec![],
         Second::Stokes => {
@@ -108,7 +108,7 @@ pub(super) struct Data<T> {
     pub(super) b_aos: Vec<T>,
 }
 
-pub(super) fn data<T: Prec>(case: &Case, items: &[(Vec<f64>, Vec<f64>)]) -> Data<T> {
+fn data<T: Prec>(case: &Case, items: &[(Vec<f64>, Vec<f64>)]) -> Data<T> {
     let col = |k: usize, second: bool| -> Vec<T> {
         items
             .iter()
@@ -128,6 +128,15 @@ pub(super) fn data<T: Prec>(case: &Case, items: &[(Vec<f64>, Vec<f64>)]) -> Data
         a_aos: flat(false),
         b_aos: flat(true),
     }
+}
+
+/// The bench's `n` inputs of `case` (a seed of `n` and the case's shape), in both layouts.
+pub(super) fn inputs<T: Prec>(case: &Case, n: usize) -> Data<T> {
+    let mut rng = SplitMix64::new(0x5EED ^ (n as u64) ^ ((case.na * 131 + case.no) as u64));
+    let items: Vec<(Vec<f64>, Vec<f64>)> = (0..n)
+        .map(|_| (draw_a(case.input, &mut rng), draw_b(case.second, &mut rng)))
+        .collect();
+    data::<T>(case, &items)
 }
 
 /// Runs one layout's call on `d`, returning the outputs flat, item by item.
@@ -230,12 +239,7 @@ pub(super) fn measure<T: Prec>(
     out: &mut Vec<Result_>,
 ) -> Result<(), String> {
     let rows = oracle::rows(case)?;
-    let mut rng = SplitMix64::new(0x5EED ^ (n as u64) ^ ((case.na * 131 + case.no) as u64));
-    let items: Vec<(Vec<f64>, Vec<f64>)> = (0..n)
-        .map(|_| (draw_a(case.input, &mut rng), draw_b(case.second, &mut rng)))
-        .collect();
-    let d = data::<T>(case, &items);
-    drop(items);
+    let d = inputs::<T>(case, n);
     let bt = batch::<T>(level).parallel(opts.threads > 1);
     let samples = if opts.quick { 3 } else { 11 };
     let zero = T::from_f64(0.0);
