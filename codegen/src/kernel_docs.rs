@@ -25,7 +25,7 @@ pub fn all_kernels() -> Vec<(Kernel, Vec<Form>)> {
 }
 
 /// The sample files: (path relative to the workspace root, language, precision).
-pub const SAMPLES: [(&str, Lang, Precision); 10] = [
+pub const SAMPLES: [(&str, Lang, Precision); 14] = [
     (
         "docs/kernels/s2l2_kernels_f64.rs",
         Lang::Rust,
@@ -58,6 +58,26 @@ pub const SAMPLES: [(&str, Lang, Precision); 10] = [
     (
         "docs/kernels/s2l2_kernels_f32.py",
         Lang::Numpy,
+        Precision::F32,
+    ),
+    (
+        "docs/kernels/s2l2_kernels_array_api_f64.py",
+        Lang::ArrayApi,
+        Precision::F64,
+    ),
+    (
+        "docs/kernels/s2l2_kernels_array_api_f32.py",
+        Lang::ArrayApi,
+        Precision::F32,
+    ),
+    (
+        "docs/kernels/s2l2_kernels_drjit_f64.py",
+        Lang::Drjit,
+        Precision::F64,
+    ),
+    (
+        "docs/kernels/s2l2_kernels_drjit_f32.py",
+        Lang::Drjit,
         Precision::F32,
     ),
 ];
@@ -96,6 +116,8 @@ pub fn readme(
         (Lang::Glsl, Precision::F32),
         (Lang::Wgsl, Precision::F32),
         (Lang::Numpy, Precision::F32),
+        (Lang::ArrayApi, Precision::F32),
+        (Lang::Drjit, Precision::F32),
     ] {
         let mut m = BTreeMap::new();
         m.insert("lang", s(lang.name()));
@@ -107,7 +129,7 @@ pub fn readme(
                 Lang::Cuda => "cuda",
                 Lang::Glsl => "glsl",
                 Lang::Wgsl => "wgsl",
-                Lang::Numpy => "python",
+                Lang::Numpy | Lang::ArrayApi | Lang::Drjit => "python",
                 Lang::Gappa => "gappa",
             }),
         );

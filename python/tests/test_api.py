@@ -406,8 +406,10 @@ def test_the_readme_python_example_runs():
     exec(compile(code, "README.md", "exec"), {})
 
 
-def test_the_python_md_examples_run():
-    text = (Path(__file__).resolve().parents[2] / "docs" / "python.md").read_text(encoding="utf-8")
+def test_the_python_md_examples_run(monkeypatch):
+    root = Path(__file__).resolve().parents[2]
+    monkeypatch.chdir(root)  # the examples name files from the repository root
+    text = (root / "docs" / "python.md").read_text(encoding="utf-8")
     blocks = [b.split("```", 1)[0] for b in text.split("```python\n")[1:]]
     assert blocks, "docs/python.md has no python example"
     assert any("envmap." in b for b in blocks), "docs/python.md has no s2l2.envmap example"

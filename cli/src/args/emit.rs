@@ -8,17 +8,19 @@ use s2l2_codegen::Precision;
 
 use crate::emit::{parse_kernels, Options};
 
-/// Write the proved kernels as C, CUDA, GLSL, WGSL, NumPy or Rust source
+/// Write the proved kernels as C, CUDA, GLSL, WGSL, NumPy, array-API, Dr.Jit or Rust source
 ///
 /// Writes the kernels, emitted from the same proved expression trees as the Rust
 /// kernels, as one source file (stdout, or FILE written atomically).
 #[derive(Args, Clone, Debug, Default, PartialEq, Eq)]
 #[command(after_long_help = AFTER)]
 pub struct EmitArgs {
-    /// rust, c, cuda, glsl, wgsl, numpy or gappa
+    /// rust, c, cuda, glsl, wgsl, numpy, array-api, drjit or gappa
     ///
     /// rust, c (C99 header, static inline), cuda (__host__ __device__), glsl
     /// (450, f32 only), wgsl (f32 only), numpy (vectorized functions on arrays),
+    /// array-api (Python array API standard: NumPy >= 2, JAX, CuPy, PyTorch),
+    /// drjit (Dr.Jit JIT arrays, Mitsuba 3's LLVM/CUDA backends, differentiable),
     /// gappa (a Gappa script certifying each kernel's rounding-error bound;
     /// quaternion, matrix, upper and duff_lower forms; see docs/gappa.md)
     #[arg(long, value_name = "LANG", verbatim_doc_comment)]
@@ -52,11 +54,8 @@ impl EmitArgs {
     /// The language, kernels, precision and output these arguments name.
     pub fn options(&self) -> Result<Options, String> {
         let lang = self.lang.as_deref().ok_or("missing --lang")?;
-        let lang = Lang::parse(lang).ok_or_else(|| {
-            format!(
-                "unknown language {lang:?} (expected rust, c, cuda, glsl, wgsl, numpy or gappa)"
-            )
-        })?;
+        let lang = Lang::parse(lang)
+            .ok_or_else(|| format!("unknown language {lang:?} (expected {})", Lang::names()))?;
         let kernels = parse_kernels(self.kernels.as_deref().ok_or("missing --kernels")?)?;
         let precision = match self.precision.as_deref() {
             None if lang.has_f64() => Precision::F64,

@@ -10,7 +10,7 @@ use std::process::ExitCode;
 
 const USAGE: &str = "usage: s2l2-codegen --write | --check
        s2l2-codegen --emit LANG [--kernels LIST] [--precision f32|f64] [--out FILE]
-  LANG: rust, c, cuda, glsl, wgsl, numpy, gappa (glsl and wgsl: f32 only)
+  LANG: rust, c, cuda, glsl, wgsl, numpy, array-api, drjit, gappa (glsl and wgsl: f32 only)
   LIST: comma-separated KERNEL or KERNEL:FORM[+FORM…], as `s2l2 emit --kernels`
      KERNEL: sh2, wigner_d2, encode, decode, frame (default: all, every form)
      FORM: theta_phi, euler, quaternion, matrix, upper, geodesic_lower, duff_lower,

@@ -1,5 +1,5 @@
-//! Multi-language kernel emission: Rust, C99, CUDA, GLSL 450, WGSL and NumPy, and
-//! Gappa scripts that certify each kernel's rounding-error bound ([`gappa`]).
+//! Multi-language kernel emission: Rust, C99, CUDA, GLSL 450, WGSL, NumPy, the
+//! Python array API standard and Dr.Jit, and Gappa scripts that certify each kernel's rounding-error bound ([`gappa`]).
 //!
 //! Every language has one expression printer here (a submodule: each node of a
 //! kernel's straight-line [`Program`](crate::ir::Program) becomes one statement)
@@ -13,7 +13,9 @@
 //! [`rust_tokens::const_text`]), so every conforming parser yields the
 //! intended bits, whatever its rounding of inexact literals.
 
+mod array_api;
 mod c;
+mod drjit;
 pub mod gappa;
 mod glsl;
 mod numpy;
@@ -45,23 +47,30 @@ pub enum Lang {
     Wgsl,
     /// A NumPy module of vectorized functions.
     Numpy,
+    /// A Python module over any array API library (NumPy ≥ 2, JAX, CuPy, …).
+    ArrayApi,
+    /// A Python module over Dr.Jit's JIT arrays (Mitsuba 3; differentiable).
+    Drjit,
     /// A Gappa script certifying the rounding-error bound of each kernel ([`gappa`]).
     Gappa,
 }
 
 impl Lang {
     /// Every language.
-    pub const ALL: [Lang; 7] = [
+    pub const ALL: [Lang; 9] = [
         Lang::Rust,
         Lang::C,
         Lang::Cuda,
         Lang::Glsl,
         Lang::Wgsl,
         Lang::Numpy,
+        Lang::ArrayApi,
+        Lang::Drjit,
         Lang::Gappa,
     ];
 
-    /// Option/CLI name: `rust`, `c`, `cuda`, `glsl`, `wgsl`, `numpy`, `gappa`.
+    /// Option/CLI name: `rust`, `c`, `cuda`, `glsl`, `wgsl`, `numpy`, `array-api`,
+    /// `drjit`, `gappa`.
     pub fn name(self) -> &'static str {
         match self {
             Lang::Rust => "rust",
@@ -70,13 +79,23 @@ impl Lang {
             Lang::Glsl => "glsl",
             Lang::Wgsl => "wgsl",
             Lang::Numpy => "numpy",
+            Lang::ArrayApi => "array-api",
+            Lang::Drjit => "drjit",
             Lang::Gappa => "gappa",
         }
     }
 
-    /// Parses [`Lang::name`].
+    /// Parses [`Lang::name`] (`array_api` for `array-api` too).
     pub fn parse(s: &str) -> Option<Lang> {
-        Lang::ALL.into_iter().find(|l| l.name() == s)
+        Lang::ALL
+            .into_iter()
+            .find(|l| l.name() == s || norm(l.name()) == s)
+    }
+
+    /// Every [`Lang::name`], for messages: `rust, c, …, drjit or gappa`.
+    pub fn names() -> String {
+        let n: Vec<&str> = Lang::ALL.iter().map(|l| l.name()).collect();
+        format!("{} or {}", n[..n.len() - 1].join(", "), n[n.len() - 1])
     }
 
     /// The usual file extension.
@@ -87,7 +106,7 @@ impl Lang {
             Lang::Cuda => "cuh",
             Lang::Glsl => "glsl",
             Lang::Wgsl => "wgsl",
-            Lang::Numpy => "py",
+            Lang::Numpy | Lang::ArrayApi | Lang::Drjit => "py",
             Lang::Gappa => "g",
         }
     }
@@ -98,11 +117,11 @@ impl Lang {
     }
 
     /// The name of a kernel's function in this language and precision:
-    /// `sh2_quaternion` (Rust, NumPy), `s2l2_sh2_quaternion_f64` (C, CUDA: both
+    /// `sh2_quaternion` (Rust, the Python languages), `s2l2_sh2_quaternion_f64` (C, CUDA: both
     /// precisions can be included together), `s2l2_sh2_quaternion` (GLSL, WGSL).
     pub fn fn_name(self, kp: &KernelProgram, p: Precision) -> String {
         match self {
-            Lang::Rust | Lang::Numpy | Lang::Gappa => kp.fn_name(),
+            Lang::Rust | Lang::Numpy | Lang::ArrayApi | Lang::Drjit | Lang::Gappa => kp.fn_name(),
             Lang::C | Lang::Cuda => format!("s2l2_{}_{}", kp.fn_name(), p.name()),
             Lang::Glsl | Lang::Wgsl => format!("s2l2_{}", kp.fn_name()),
         }
@@ -176,7 +195,7 @@ pub fn emit(
 ) -> Result<String, String> {
     if precision == Precision::F64 && !lang.has_f64() {
         return Err(format!(
-            "s2l2 emit: {} kernels are f32 only (`--precision f32`); f64 is available for rust, c, cuda and numpy",
+            "s2l2 emit: {} kernels are f32 only (`--precision f32`); f64 is available for every other language",
             lang.name()
         ));
     }
@@ -241,6 +260,8 @@ pub fn emit(
         Lang::Glsl => include_str!("../../templates/kernels/glsl.tera"),
         Lang::Wgsl => include_str!("../../templates/kernels/wgsl.tera"),
         Lang::Numpy => include_str!("../../templates/kernels/numpy.tera"),
+        Lang::ArrayApi => include_str!("../../templates/kernels/array_api.tera"),
+        Lang::Drjit => include_str!("../../templates/kernels/drjit.tera"),
         Lang::Gappa => unreachable!("gappa scripts are printed above"),
     };
     render(template, &ctx)
@@ -261,6 +282,8 @@ fn printed(
                 Lang::Glsl => glsl::function(kp),
                 Lang::Wgsl => wgsl::function(kp),
                 Lang::Numpy => numpy::function(kp, precision),
+                Lang::ArrayApi => array_api::function(kp, precision),
+                Lang::Drjit => drjit::function(kp, precision),
                 Lang::Gappa => unreachable!("gappa scripts have no functions"),
             };
             m.insert("name", lang.fn_name(kp, precision).into());
@@ -318,7 +341,7 @@ pub fn signatures(
                 Lang::Glsl => format!("void {name}({params});"),
                 Lang::Gappa => unreachable!("returned above"),
                 Lang::Wgsl => format!("fn {name}({params}) -> {}", s(m, "ret")),
-                Lang::Numpy => {
+                Lang::Numpy | Lang::ArrayApi => {
                     let tail: Vec<String> = entry(kp)
                         .output()
                         .dims()
@@ -329,6 +352,15 @@ pub fn signatures(
                         "{name}({params}) -> array of shape (..., {})",
                         tail.join(", ")
                     )
+                }
+                Lang::Drjit => {
+                    let dims: Vec<String> = entry(kp)
+                        .output()
+                        .dims()
+                        .iter()
+                        .map(|d| d.to_string())
+                        .collect();
+                    format!("{name}({params}) -> tuples of arrays {}", dims.join("×"))
                 }
             }
         })
@@ -417,7 +449,8 @@ fn doc_lines(kp: &KernelProgram, lang: Lang, p: Precision) -> Vec<String> {
 
 /// How the outputs are laid out, in words.
 fn signature_doc(kp: &KernelProgram, lang: Lang) -> String {
-    let (glsl_like, numpy) = (matches!(lang, Lang::Glsl | Lang::Wgsl), lang == Lang::Numpy);
+    let glsl_like = matches!(lang, Lang::Glsl | Lang::Wgsl | Lang::Drjit);
+    let numpy = matches!(lang, Lang::Numpy | Lang::ArrayApi);
     let lead = if numpy { "..., " } else { "" };
     match kp.kernel {
         Kernel::Sh2 if glsl_like => "Output: `y[m + 2] = (re, im)` of ₂Y₂ₘ.".into(),
