@@ -38,7 +38,9 @@ The kernels and their forms are those of the Rust kernel table (``s2l2.table``):
 
 Polarized environment maps, (H, W, C, 4) Stokes images in the mappings of ``s2l2 envmap``
 (EXR files in Mitsuba 3's layout, frame-free resampling, analytic skies, texel directions
-and frames), are in the submodule :mod:`s2l2.envmap`.
+and frames), are in the submodule :mod:`s2l2.envmap`; Mitsuba 3's polarized renders
+(``mi.Bitmap``, ``mi.render``'s tensor) become such maps, and back, through
+:mod:`s2l2.mitsuba` (which imports Mitsuba only when called).
 """
 
 from __future__ import annotations
@@ -49,6 +51,7 @@ import numpy as np
 
 from . import _s2l2
 from . import envmap
+from . import mitsuba
 
 __all__ = [
     "sh2",
@@ -68,6 +71,7 @@ __all__ = [
     "FIELDS",
     "level",
     "envmap",
+    "mitsuba",
 ]
 
 

@@ -6,6 +6,7 @@ import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
 from . import envmap as envmap
+from . import mitsuba as mitsuba
 
 Sh2Form = Literal["theta_phi", "euler", "quaternion", "matrix"]
 WignerD2Form = Literal["euler", "quaternion", "matrix"]

@@ -2,6 +2,7 @@
 round trips and the frame fields of the s2l2 package."""
 
 import ast
+import inspect
 import math
 import threading
 import time
@@ -285,6 +286,26 @@ def test_threads_give_the_same_bits():
     np.testing.assert_array_equal(s2l2.frame(w, field="geodesic", threads=2), s2l2.frame(w, field="geodesic"))
 
 
+def assert_stub_matches(module, classes):
+    """MODULE.pyi beside the module declares every public function of ``module.__all__``
+    with the module's parameter names and defaults, and exactly the classes ``classes``."""
+    stub = Path(module.__file__).with_suffix(".pyi")
+    tree = ast.parse(stub.read_text(encoding="utf-8"))
+    defs = {n.name: n for n in tree.body if isinstance(n, ast.FunctionDef)}
+    public = {n for n in module.__all__ if inspect.isfunction(getattr(module, n))}
+    assert set(defs) == public, stub
+    for name, node in defs.items():
+        sig = inspect.signature(getattr(module, name))
+        args = node.args.posonlyargs + node.args.args + node.args.kwonlyargs
+        assert [a.arg for a in args] == list(sig.parameters), name
+        stub_defaults = [ast.literal_eval(d) for d in node.args.defaults] + [
+            ast.literal_eval(d) for d in node.args.kw_defaults if d is not None
+        ]
+        defaults = [p.default for p in sig.parameters.values() if p.default is not inspect.Parameter.empty]
+        assert stub_defaults == defaults, name
+    assert {n.name for n in tree.body if isinstance(n, ast.ClassDef)} == set(classes), stub
+
+
 def assert_gil_released(call):
     """Another Python thread runs while `call()` (one long call into Rust) runs: it would
     not get a single iteration in the middle of the call if the GIL were held."""
@@ -406,15 +427,19 @@ def test_the_readme_python_example_runs():
     exec(compile(code, "README.md", "exec"), {})
 
 
-def test_the_python_md_examples_run(monkeypatch):
+def test_the_python_md_examples_run(monkeypatch, tmp_path):
     root = Path(__file__).resolve().parents[2]
-    monkeypatch.chdir(root)  # the examples name files from the repository root
+    # The examples read docs/kernels/… from the repository root and write their outputs
+    # (aolp_dolp.png) where they run: here, a scratch directory with docs/ linked in.
+    (tmp_path / "docs").symlink_to(root / "docs")
+    monkeypatch.chdir(tmp_path)
     text = (root / "docs" / "python.md").read_text(encoding="utf-8")
     blocks = [b.split("```", 1)[0] for b in text.split("```python\n")[1:]]
     assert blocks, "docs/python.md has no python example"
     assert any("envmap." in b for b in blocks), "docs/python.md has no s2l2.envmap example"
     for code in blocks:
         exec(compile(code, "docs/python.md", "exec"), {})
+    assert (tmp_path / "aolp_dolp.png").stat().st_size > 1000
 
 
 def test_out_is_written_in_place_and_returned():

@@ -1,8 +1,6 @@
 """s2l2.envmap: EXR round trips, resampling and synthesis against the CLI (`s2l2 envmap`),
 texel directions and frames, errors, threads and the GIL."""
 
-import ast
-import inspect
 import os
 import subprocess
 from pathlib import Path
@@ -12,7 +10,7 @@ import pytest
 
 import s2l2
 from s2l2 import envmap
-from test_api import assert_gil_released
+from test_api import assert_gil_released, assert_stub_matches
 
 RNG = np.random.default_rng(20261214)
 ROOT = Path(__file__).resolve().parents[2]
@@ -320,18 +318,5 @@ def test_the_gil_is_released_during_a_resample():
 
 def test_the_stub_matches_the_module():
     """envmap.pyi declares every public function with the module's parameters and defaults."""
-    tree = ast.parse((Path(envmap.__file__).parent / "envmap.pyi").read_text(encoding="utf-8"))
-    defs = {n.name: n for n in tree.body if isinstance(n, ast.FunctionDef)}
-    public = {n for n in envmap.__all__ if inspect.isfunction(getattr(envmap, n))}
-    assert set(defs) == public
-    for name, node in defs.items():
-        sig = inspect.signature(getattr(envmap, name))
-        args = node.args.posonlyargs + node.args.args + node.args.kwonlyargs
-        assert [a.arg for a in args] == list(sig.parameters), name
-        stub_defaults = [ast.literal_eval(d) for d in node.args.defaults] + [
-            ast.literal_eval(d) for d in node.args.kw_defaults if d is not None
-        ]
-        defaults = [p.default for p in sig.parameters.values() if p.default is not inspect.Parameter.empty]
-        assert stub_defaults == defaults, name
-    assert {n.name for n in tree.body if isinstance(n, ast.ClassDef)} == {"ExrMap"}
+    assert_stub_matches(envmap, {"ExrMap"})
     assert "envmap" in s2l2.__all__ and s2l2.envmap is envmap
