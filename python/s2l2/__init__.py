@@ -129,13 +129,27 @@ def _precision(arrays) -> np.dtype:
     return np.dtype(np.float64)
 
 
-def _check_item(fn: str, name: str, a: np.ndarray, item: Tuple[int, ...], what: str) -> None:
+def _check_item(fn: str, name: str, a: np.ndarray, item: Tuple[int, ...], what) -> None:
+    """`what`: the items' description, or a function that makes it (only on an error)."""
     k = len(item)
     if a.ndim < k or a.shape[a.ndim - k :] != item:
         shape = ", ".join(map(str, item))
+        what = what() if callable(what) else what
         raise ValueError(
             f"s2l2.{fn}: `{name}` must have shape (..., {shape}) ({what}), got {a.shape}"
         )
+
+
+def _broadcast(fn: str, lead, other):
+    """The broadcast of two leading shapes (the same tuple when they are equal)."""
+    if lead == other:
+        return lead
+    try:
+        return np.broadcast_shapes(lead, other)
+    except ValueError:
+        raise ValueError(
+            f"s2l2.{fn}: leading dimensions {lead} and {other} do not broadcast"
+        ) from None
 
 
 def _flat(a: np.ndarray, lead: Tuple[int, ...], item: Tuple[int, ...], dtype) -> np.ndarray:
@@ -164,25 +178,48 @@ def _frame_what(e: Entry) -> str:
     return "directions"
 
 
+_FAST_DTYPES = (np.dtype(np.float32), np.dtype(np.float64))
+
+
 def _run(fn: str, e: Entry, x, second, threads: int, out) -> np.ndarray:
+    # The common call, on the fewest Python steps: C-contiguous float32 or float64 arrays of one
+    # dtype and one leading shape, item shapes right (anything else takes the general path).
+    if (
+        type(x) is np.ndarray
+        and x.dtype in _FAST_DTYPES
+        and x.flags.c_contiguous
+        and (e.second_len == 0) == (second is None)
+    ):
+        item_a = _item_shape(e.frame_len)
+        k = len(item_a)
+        lead = x.shape[: x.ndim - k]
+        if x.shape[x.ndim - k :] == item_a and (
+            second is None
+            or (
+                type(second) is np.ndarray
+                and second.dtype == x.dtype
+                and second.flags.c_contiguous
+                and second.shape == lead + (e.second_len,)
+            )
+        ):
+            fa = x.reshape(-1)
+            fb = None if second is None else second.reshape(-1)
+            return _call(
+                fn, e.output_len, lead, x.dtype,
+                lambda o: _s2l2.run_entry(e.name, fa, fb, o, threads), out,
+            )
     a = _asarray(fn, "x", x)
-    _check_item(fn, "x", a, _item_shape(e.frame_len), f"{_frame_what(e)}, form {e.form!r}")
-    arrays = [a]
     item_a = _item_shape(e.frame_len)
+    _check_item(fn, "x", a, item_a, lambda: f"{_frame_what(e)}, form {e.form!r}")
+    arrays = [a]
     lead = a.shape[: a.ndim - len(item_a)]
     if e.second_len:
         if second is None:
             raise TypeError(f"s2l2.{fn}(form={e.form!r}) takes a second input")
         b = _asarray(fn, "second input", second)
-        _check_item(fn, "second input", b, (e.second_len,), f"form {e.form!r}")
+        _check_item(fn, "second input", b, (e.second_len,), lambda: f"form {e.form!r}")
         arrays.append(b)
-        try:
-            lead = np.broadcast_shapes(lead, b.shape[:-1])
-        except ValueError:
-            raise ValueError(
-                f"s2l2.{fn}: leading dimensions {a.shape[: a.ndim - len(item_a)]} and "
-                f"{b.shape[:-1]} do not broadcast"
-            ) from None
+        lead = _broadcast(fn, lead, b.shape[:-1])
     elif second is not None:
         raise TypeError(f"s2l2.{fn}(form={e.form!r}) takes no second input")
     dtype = _precision(arrays)
@@ -232,12 +269,7 @@ def _run_field(fn: str, kernel: str, field: str, w, second, check: bool, threads
         b = _asarray(fn, "second input", second)
         _check_item(fn, "second input", b, (n2,), "Stokes vectors" if n2 == 4 else "S2L2 vectors")
         arrays.append(b)
-        try:
-            lead = np.broadcast_shapes(lead, b.shape[:-1])
-        except ValueError:
-            raise ValueError(
-                f"s2l2.{fn}: leading dimensions {a.shape[:-1]} and {b.shape[:-1]} do not broadcast"
-            ) from None
+        lead = _broadcast(fn, lead, b.shape[:-1])
     dtype = _precision(arrays)
     fw = _flat(a, lead, (3,), dtype)
     fb = _flat(arrays[1], lead, (n2,), dtype) if n2 else None
