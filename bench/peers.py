@@ -17,6 +17,12 @@ dr.set_thread_count(1)), at the same N (4096 and 1e6):
   - sphericart: real spherical harmonics up to l = 2 from xyz, f64 and f32;
   - a numpy closed form: our encode/sh2 quaternion kernels emitted for NumPy
     (`s2l2 emit --lang numpy`);
+  - the Python package (`pip install ./python`, installed into the venv on every run):
+    s2l2.encode on (N, 4) quaternions beside the Rust batch kernel (array of structs) and
+    the NumPy closed form, with and without `out=`, and its call overhead at N = 1, 64, 4096;
+    the same encode emitted for the array API (`--lang array-api`) on JAX under `jax.jit`
+    (CPU) and for Dr.Jit (`--lang drjit`, LLVM backend, timed with dr.eval and
+    dr.sync_thread);
   - ours: `cargo run --release -- bench --json` (every kernel, form, precision, layout),
     and the scaling of the batch encode with N (1e3 ... 1e7) and threads (1, 2), and of
     environment-map resampling (`bench --json --resample`: S2L2 and naive, bilinear,
@@ -77,6 +83,12 @@ def bootstrap():
             failed = [r for r in reqs if subprocess.call(pip + [r]) != 0]
             print("peers.py: WARNING: could not install:", ", ".join(failed) or "(?)",
                   file=sys.stderr, flush=True)
+    # The Python package, built from this checkout into the workspace's target directory.
+    print("peers.py: pip install ./python", flush=True)
+    penv = dict(os.environ, CARGO_TARGET_DIR=os.environ.get("CARGO_TARGET_DIR", os.path.join(ROOT, "target")))
+    if subprocess.call([py, "-m", "pip", "install", "--quiet", "--disable-pip-version-check",
+                        os.path.join(ROOT, "python")], env=penv) != 0:
+        print("peers.py: WARNING: could not install the Python package", file=sys.stderr, flush=True)
     env = dict(os.environ)
     env[FLAG] = "1"
     os.execve(py, [py, os.path.abspath(__file__)] + sys.argv[1:], env)
@@ -246,6 +258,71 @@ def peer_numpy(np, sizes, samples, rng):
     return out
 
 
+def peer_python(np, sizes, samples, rng):
+    """{"encode": [(prec, n, call ns/item, out= ns/item)], "overhead": [(n, ns/call)],
+    "emitted": [(what, prec, n, ns/item)]}: the Python package and the emitted Python kernels
+    on encode from quaternions."""
+    res = {"encode": [], "overhead": [], "emitted": []}
+    try:
+        import s2l2
+    except Exception as e:  # noqa: BLE001
+        note("Python package skipped: %s" % e)
+        return res
+    qs = {}
+    for prec, dt in (("f32", np.float32), ("f64", np.float64)):
+        for n in sizes:
+            q = random_quaternions(np, n, rng).astype(dt)
+            s = rng.uniform(-1.0, 1.0, (n, 4)).astype(dt)
+            r = np.empty((n, 12), dtype=dt)
+            qs[(prec, n)] = (q, s)
+            res["encode"].append((prec, n, time_ns_per_item(lambda: s2l2.encode(q, s), n, samples),
+                                  time_ns_per_item(lambda: s2l2.encode(q, s, out=r), n, samples)))
+    for n in (1, 64, 4096):
+        q = random_quaternions(np, n, rng).astype(np.float32)
+        s = rng.uniform(-1.0, 1.0, (n, 4)).astype(np.float32)
+        res["overhead"].append((n, time_ns_per_item(lambda: s2l2.encode(q, s), 1, samples)))
+    try:
+        import jax
+        jax.config.update("jax_enable_x64", True)
+        jax.config.update("jax_platforms", "cpu")
+        import jax.numpy as jnp
+        for prec in ("f32", "f64"):
+            mod = {}
+            exec(compile(cargo(["emit", "--lang", "array-api", "--kernels", "encode:quaternion",
+                                "--precision", prec]), "s2l2_xp", "exec"), mod)
+            f = jax.jit(mod["encode_quaternion"])
+            for n in sizes:
+                q, s = (jnp.asarray(a) for a in qs[(prec, n)])
+                res["emitted"].append(("array-API on JAX (jax.jit, CPU)", prec, n, time_ns_per_item(
+                    lambda: f(q, s).block_until_ready(), n, samples)))
+    except Exception as e:  # noqa: BLE001
+        note("array-API kernel on JAX skipped: %s" % e)
+    try:
+        import drjit as dr
+        from drjit.llvm import Float, Float64
+        dr.set_thread_count(1)
+        for prec, T in (("f32", Float), ("f64", Float64)):
+            mod = {}
+            exec(compile(cargo(["emit", "--lang", "drjit", "--kernels", "encode:quaternion",
+                                "--precision", prec]), "s2l2_dr", "exec"), mod)
+            for n in sizes:
+                q, s = qs[(prec, n)]
+                qa = [T(np.ascontiguousarray(q[:, i])) for i in range(4)]
+                sa = [T(np.ascontiguousarray(s[:, i])) for i in range(4)]
+                dr.eval(qa, sa)
+
+                def run():
+                    out = mod["encode_quaternion"](qa, sa)
+                    dr.eval(out)
+                    dr.sync_thread()
+
+                res["emitted"].append(("Dr.Jit (LLVM, 1 thread)", prec, n,
+                                       time_ns_per_item(run, n, samples)))
+    except Exception as e:  # noqa: BLE001
+        note("Dr.Jit kernel skipped: %s" % e)
+    return res
+
+
 # ---------------------------------------------------------------------------
 # The document
 # ---------------------------------------------------------------------------
@@ -363,7 +440,50 @@ def load_average():
         return "?"
 
 
-def write_doc(cpu, ours, peers, scaling, levels, resampling, quick, wall, loads):
+def python_section(ours, peers, py):
+    """The lines of the Python section."""
+    L = ["## Python: the package and the emitted kernels (encode from quaternions)\n"]
+    L.append("`s2l2.encode(q, s)` on C-contiguous (N, 4) arrays, one thread (a new output array, and "
+             "`out=` a preallocated one), beside the Rust batch kernel it calls (`s2l2 bench`, array of "
+             "structs: the same (N, 4) layout) and the same proved program emitted for NumPy, in this "
+             "run. ratio = Python / Rust; NumPy / Python = how much faster the package is than the "
+             "emitted NumPy kernel.\n")
+    if not py["encode"]:
+        return L + ["(not measured in this run: see the notes above)\n"]
+    numpy = {(prec, n): ns for (peer, op, prec, n, ns) in peers
+             if peer == "numpy closed form" and op == "encode quaternion"}
+    L.append("| prec | N | s2l2.encode ns/item | out= ns/item | Rust AoS ns/item | ratio | ratio out= | NumPy ns/item | NumPy / Python |")
+    L.append("|---|---|---|---|---|---|---|---|---|")
+    for prec, n, call, outv in py["encode"]:
+        rows = [r for r in ours if r["kernel"] == "encode" and r["form"] == "quaternion"
+                and r["precision"] == prec and r["n"] == n and r["layout"] == "aos"]
+        rust = rows[0]["ns_per_item"] if rows else None
+        nump = numpy.get((prec, n))
+        L.append("| %s | %d | %s | %s | %s | %s | %s | %s | %s |" % (
+            prec, n, fmt(call), fmt(outv), fmt(rust),
+            ("%.2f" % (call / rust)) if rust else "–", ("%.2f" % (outv / rust)) if rust else "–",
+            fmt(nump), ("%.0f×" % (nump / call)) if nump else "–"))
+    L.append("")
+    L.append("Call overhead (f32, a new output array; median ns per call): " + "; ".join(
+        "N = %d: %s ns" % (n, fmt(ns, 0)) for n, ns in py["overhead"]) + ". A new output array "
+        "pays its page faults on first write (the Rust bench reuses its buffers): at N = 1e6 that "
+        "is the difference between the first two columns; `out=` times the call itself.\n")
+    if py["emitted"]:
+        L.append("The same encode emitted for other array libraries (`s2l2 emit --lang array-api|drjit`), "
+                 "one thread; ns/item. They run the same proved program on one array per component "
+                 "(Dr.Jit) or on (N, 4) arrays (JAX). Bytes per item in f32: the package reads q and s "
+                 "and writes r, 80 B; the Dr.Jit kernel reads q and s1, s2 and writes r1..r10 (its r0 "
+                 "and r11 are the input arrays s0 and s3 themselves), 64 B.\n")
+        L.append("| kernel | prec | N | ns/item | s2l2.encode ns/item |")
+        L.append("|---|---|---|---|---|")
+        call = {(prec, n): c for prec, n, c, _ in py["encode"]}
+        for what, prec, n, ns in py["emitted"]:
+            L.append("| %s | %s | %d | %s | %s |" % (what, prec, n, fmt(ns), fmt(call.get((prec, n)))))
+        L.append("")
+    return L
+
+
+def write_doc(cpu, ours, peers, scaling, levels, resampling, quick, wall, loads, py):
     os.makedirs(FIGS, exist_ok=True)
     plots = []
     try:
@@ -410,6 +530,7 @@ def write_doc(cpu, ours, peers, scaling, levels, resampling, quick, wall, loads)
             peer, op, prec, n, fmt(ns), k, f, fmt(o["ns_per_item"]) if o else "–",
             ("%.1f×" % (ns / o["ns_per_item"])) if o else "–", what))
     L.append("")
+    L.extend(python_section(ours, peers, py))
     if NOTES:
         L.append("Skipped or degraded in this run:\n")
         for m in NOTES:
@@ -515,6 +636,7 @@ def main():
     peers += peer_mitsuba(np, sizes, samples, rng)
     peers += peer_sphericart(np, sizes, samples, rng)
     peers += peer_numpy(np, sizes, samples, rng)
+    py = peer_python(np, sizes, samples, rng)
     scaling = {}
     big = "1000,10000,100000,1000000,10000000"
     for threads in (1, 2):
@@ -546,7 +668,7 @@ def main():
     for p in peers:
         print("%-18s %-34s %s N=%-8d %10.3f ns/item" % p)
     write_doc(cpu, ours, peers, scaling, levels, resampling, quick, time.perf_counter() - t0,
-              (load0, load_average()))
+              (load0, load_average()), py)
 
 
 if __name__ == "__main__":
