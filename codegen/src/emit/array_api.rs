@@ -7,7 +7,7 @@
 //! `sqrt`, `sin`, `cos`, `asarray`, `broadcast_to`, `stack`, `reshape`), so the
 //! functions trace through JAX's transformations (`jit`, `jvp`, `grad`).
 
-use super::{entry, exact_decimal, input_access, ops, params, Access, CLike};
+use super::{exact_decimal, input_access, ops, output_tail, params, Access, CLike};
 use crate::kernels::KernelProgram;
 use crate::Precision;
 use std::collections::BTreeMap;
@@ -17,21 +17,6 @@ fn access(a: &Access) -> String {
         Access::Scalar(n) => n.clone(),
         Access::Elem(n, i) => format!("{n}[..., {i}]"),
         Access::Elem2(n, i, j) => format!("{n}[..., {i}, {j}]"),
-    }
-}
-
-/// The output's trailing axes as a Python tuple, e.g. `(5, 2)` or `(12,)`.
-pub(crate) fn output_tail(kp: &KernelProgram) -> String {
-    let dims: Vec<String> = entry(kp)
-        .output()
-        .dims()
-        .iter()
-        .map(|d| d.to_string())
-        .collect();
-    if dims.len() == 1 {
-        format!("({},)", dims[0])
-    } else {
-        format!("({})", dims.join(", "))
     }
 }
 

@@ -7,7 +7,7 @@
 //! nested tuples of arrays, outermost axis first (`y[m + 2][0..2]` for ₂Y₂ₘ),
 //! a pytree that `dr.eval`, `dr.forward_to` and `dr.backward` accept.
 
-use super::{c_access, exact_decimal, input_access, ops, params, CLike};
+use super::{c_access, exact_decimal, input_access, ops, output_tail, params, CLike};
 use crate::kernels::KernelProgram;
 use crate::Precision;
 use std::collections::BTreeMap;
@@ -40,7 +40,7 @@ pub(crate) fn function(kp: &KernelProgram, p: Precision) -> BTreeMap<&'static st
     body.push(format!(
         "return _nest(T, _width({}), {}, [{}])",
         inputs.join(", "),
-        super::array_api::output_tail(kp),
+        output_tail(kp),
         outs.join(", ")
     ));
     let mut m = BTreeMap::new();

@@ -341,27 +341,14 @@ pub fn signatures(
                 Lang::Glsl => format!("void {name}({params});"),
                 Lang::Gappa => unreachable!("returned above"),
                 Lang::Wgsl => format!("fn {name}({params}) -> {}", s(m, "ret")),
-                Lang::Numpy | Lang::ArrayApi => {
-                    let tail: Vec<String> = entry(kp)
-                        .output()
-                        .dims()
-                        .iter()
-                        .map(|d| d.to_string())
-                        .collect();
-                    format!(
-                        "{name}({params}) -> array of shape (..., {})",
-                        tail.join(", ")
-                    )
-                }
-                Lang::Drjit => {
-                    let dims: Vec<String> = entry(kp)
-                        .output()
-                        .dims()
-                        .iter()
-                        .map(|d| d.to_string())
-                        .collect();
-                    format!("{name}({params}) -> tuples of arrays {}", dims.join("×"))
-                }
+                Lang::Numpy | Lang::ArrayApi => format!(
+                    "{name}({params}) -> array of shape (..., {})",
+                    output_dims(kp).join(", ")
+                ),
+                Lang::Drjit => format!(
+                    "{name}({params}) -> tuples of arrays {}",
+                    output_dims(kp).join("×")
+                ),
             }
         })
         .collect())
@@ -505,6 +492,24 @@ pub(crate) fn entry(kp: &KernelProgram) -> Entry {
     Entry {
         kernel: kp.kernel,
         form: kp.form,
+    }
+}
+
+/// The output's dimensions, outermost first, as text (`["5", "2"]` for ₂Y₂ₘ).
+pub(crate) fn output_dims(kp: &KernelProgram) -> Vec<String> {
+    entry(kp)
+        .output()
+        .dims()
+        .iter()
+        .map(|d| d.to_string())
+        .collect()
+}
+
+/// The output's dimensions as a Python tuple: `(5, 2)`, `(12,)` (the Python printers).
+pub(crate) fn output_tail(kp: &KernelProgram) -> String {
+    match output_dims(kp).as_slice() {
+        [one] => format!("({one},)"),
+        dims => format!("({})", dims.join(", ")),
     }
 }
 

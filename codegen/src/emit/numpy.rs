@@ -3,7 +3,7 @@
 //! `cols[..., c, r] = F_rc`) are the components; the result stacks the outputs
 //! along new last axes, e.g. `(..., 5, 2)` for ₂Y₂ₘ.
 
-use super::{entry, exact_decimal, input_access, ops, params, Access, CLike};
+use super::{exact_decimal, input_access, ops, output_tail, params, Access, CLike};
 use crate::kernels::KernelProgram;
 use crate::Precision;
 use std::collections::BTreeMap;
@@ -53,19 +53,9 @@ pub(crate) fn function(kp: &KernelProgram, p: Precision) -> BTreeMap<&'static st
             .map(|(i, op)| format!("t{i} = {}", printer.expr(op))),
     );
     let outs: Vec<String> = kp.program.outputs.iter().map(|o| format!("t{o}")).collect();
-    let tail: Vec<String> = entry(kp)
-        .output()
-        .dims()
-        .iter()
-        .map(|d| d.to_string())
-        .collect();
-    let tail = if tail.len() == 1 {
-        format!("({},)", tail[0])
-    } else {
-        format!("({})", tail.join(", "))
-    };
     body.push(format!(
-        "return _stack(shape, {tail}, [{}])",
+        "return _stack(shape, {}, [{}])",
+        output_tail(kp),
         outs.join(", ")
     ));
     let mut m = BTreeMap::new();
