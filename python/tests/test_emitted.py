@@ -94,7 +94,8 @@ def array_api_call(entry, x, dtype, xp, m=None, wrap=None):
     m = m or module("array_api", precision_of(dtype))
     args = [xp.asarray(np.ascontiguousarray(a, dtype=dtype)) for a in split(entry, x)]
     f = getattr(m, entry.name)
-    out = (wrap(f) if wrap else f)(*args)
+    with np.errstate(all="ignore"):  # the oracle's singular rows give NaN, as documented
+        out = (wrap(f) if wrap else f)(*args)
     assert out.dtype == (xp.float64 if dtype == np.float64 else xp.float32), (entry.name, out)
     return np.from_dlpack(out).astype(np.float64).reshape(len(x), -1)
 
