@@ -3,7 +3,7 @@
 //! them. Each input scalar is one Dr.Jit array (one lane per item): angles are
 //! arrays, `q`, `w`, `s`, `r` are sequences of arrays indexed `q[i]` (a Dr.Jit
 //! `Array4f`, a tuple, a list), `cols` is indexed `cols[c][r] = F_rc` (a Mitsuba
-//! `Matrix3f` `M` is indexed `M[r][c]`: pass `dr.transpose(M)`). The result is
+//! `Matrix3f` `M` is indexed `M[r][c]`: pass `M.T`). The result is
 //! nested tuples of arrays, outermost axis first (`y[m + 2][0..2]` for ₂Y₂ₘ),
 //! a pytree that `dr.eval`, `dr.forward_to` and `dr.backward` accept.
 
