@@ -181,33 +181,37 @@ def _frame_what(e: Entry) -> str:
 _FAST_DTYPES = (np.dtype(np.float32), np.dtype(np.float64))
 
 
-def _run(fn: str, e: Entry, x, second, threads: int, out) -> np.ndarray:
-    # The common call, on the fewest Python steps: C-contiguous float32 or float64 arrays of one
-    # dtype and one leading shape, item shapes right (anything else takes the general path).
-    if (
+def _ready(e: Entry, x, second):
+    """(lead, dtype, flat x, flat second) when the call needs no conversion and no check
+    beyond these tests — C-contiguous float32 or float64 arrays of one dtype and one leading
+    shape, item shapes right — else None (the general path of :func:`_inputs`)."""
+    if not (
         type(x) is np.ndarray
         and x.dtype in _FAST_DTYPES
         and x.flags.c_contiguous
         and (e.second_len == 0) == (second is None)
     ):
-        item_a = _item_shape(e.frame_len)
-        k = len(item_a)
-        lead = x.shape[: x.ndim - k]
-        if x.shape[x.ndim - k :] == item_a and (
-            second is None
-            or (
-                type(second) is np.ndarray
-                and second.dtype == x.dtype
-                and second.flags.c_contiguous
-                and second.shape == lead + (e.second_len,)
-            )
-        ):
-            fa = x.reshape(-1)
-            fb = None if second is None else second.reshape(-1)
-            return _call(
-                fn, e.output_len, lead, x.dtype,
-                lambda o: _s2l2.run_entry(e.name, fa, fb, o, threads), out,
-            )
+        return None
+    item_a = _item_shape(e.frame_len)
+    k = len(item_a)
+    lead = x.shape[: x.ndim - k]
+    if x.shape[x.ndim - k :] != item_a:
+        return None
+    if second is None:
+        return lead, x.dtype, x.reshape(-1), None
+    if (
+        type(second) is np.ndarray
+        and second.dtype == x.dtype
+        and second.flags.c_contiguous
+        and second.shape == lead + (e.second_len,)
+    ):
+        return lead, x.dtype, x.reshape(-1), second.reshape(-1)
+    return None
+
+
+def _inputs(fn: str, e: Entry, x, second):
+    """(lead, dtype, flat x, flat second or None): any array-likes, checked, converted to the
+    call's precision and broadcast."""
     a = _asarray(fn, "x", x)
     item_a = _item_shape(e.frame_len)
     _check_item(fn, "x", a, item_a, lambda: f"{_frame_what(e)}, form {e.form!r}")
@@ -225,6 +229,11 @@ def _run(fn: str, e: Entry, x, second, threads: int, out) -> np.ndarray:
     dtype = _precision(arrays)
     fa = _flat(a, lead, item_a, dtype)
     fb = _flat(arrays[1], lead, (e.second_len,), dtype) if e.second_len else None
+    return lead, dtype, fa, fb
+
+
+def _run(fn: str, e: Entry, x, second, threads: int, out) -> np.ndarray:
+    lead, dtype, fa, fb = _ready(e, x, second) or _inputs(fn, e, x, second)
     return _call(
         fn, e.output_len, lead, dtype, lambda o: _s2l2.run_entry(e.name, fa, fb, o, threads), out
     )
