@@ -2,8 +2,10 @@
 round trips and the frame fields of the s2l2 package."""
 
 import ast
+import importlib
 import inspect
 import math
+import os
 import threading
 import time
 import tracemalloc
@@ -284,6 +286,14 @@ def test_threads_give_the_same_bits():
         np.testing.assert_array_equal(s2l2.encode(q, s, threads=t), r1)
     w = directions(n)
     np.testing.assert_array_equal(s2l2.frame(w, field="geodesic", threads=2), s2l2.frame(w, field="geodesic"))
+
+
+def need(name):
+    """The optional test dependency `name` (pinned in requirements-test.txt), imported;
+    missing: a failure under CI, a skip elsewhere."""
+    if os.environ.get("CI"):
+        return importlib.import_module(name)
+    return pytest.importorskip(name)
 
 
 def assert_stub_matches(module, classes):

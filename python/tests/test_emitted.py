@@ -19,7 +19,6 @@ codegen/tests/emit.rs. Under CI a missing library fails the suite; elsewhere it 
 import functools
 import importlib
 import importlib.util
-import os
 import re
 
 import numpy as np
@@ -27,18 +26,12 @@ import pytest
 
 import s2l2
 from oracle_rules import BUDGET_F32, BUDGET_F64, DATA, EPS64, ROOT, load, measure, scale
+from test_api import need
 
 KERNELS = ROOT / "docs" / "kernels"
 TRIG_FACTOR = 4.0
 # |AD − oracle| ≤ DERIV_TOL · max(1, max |oracle derivative| of the row), per precision.
 DERIV_TOL = {np.float64: 1e-13, np.float32: 1e-5}
-
-
-def need(name):
-    """The module `name`; missing: a failure under CI, a skip elsewhere."""
-    if os.environ.get("CI"):
-        return importlib.import_module(name)
-    return pytest.importorskip(name)
 
 
 def sample(lang, precision):
@@ -142,7 +135,9 @@ def oracle_rows(entry):
     return x, y
 
 
+@functools.lru_cache(maxsize=None)
 def jax_namespace():
+    """(jax, jax.numpy), configured once: CPU, float64 enabled."""
     jax = need("jax")
     jax.config.update("jax_enable_x64", True)
     jax.config.update("jax_platforms", "cpu")

@@ -6,8 +6,6 @@ and carried from view A into view B by s2l2.envmap.resample against Mitsuba's re
 Under CI a missing Mitsuba fails the suite; elsewhere it is skipped."""
 
 import importlib
-import math
-import os
 import sys
 
 import numpy as np
@@ -17,15 +15,9 @@ import s2l2
 from s2l2 import envmap
 from s2l2 import mitsuba as smi
 from oracle_rules import ROOT
-from test_api import assert_stub_matches
+from test_api import assert_stub_matches, need
 
 FIXTURE = ROOT / "tests" / "data" / "envmap"
-
-
-def need(name):
-    if os.environ.get("CI"):
-        return importlib.import_module(name)
-    return pytest.importorskip(name)
 
 
 @pytest.fixture(scope="module")
