@@ -258,6 +258,27 @@ def peer_numpy(np, sizes, samples, rng):
     return out
 
 
+def python_encode_times(np, s2l2, sizes, samples, rng, inputs=None):
+    """s2l2.encode on C-contiguous (N, 4) quaternions and Stokes vectors, one thread:
+    ([(prec, n, ns/item with a new output, ns/item with out=)], [(n, ns per call)] at
+    N = 1, 64, 4096, f32). The inputs timed go into `inputs[(prec, n)]` if given."""
+    times, overhead = [], []
+    for prec, dt in (("f32", np.float32), ("f64", np.float64)):
+        for n in sizes:
+            q = random_quaternions(np, n, rng).astype(dt)
+            s = rng.uniform(-1.0, 1.0, (n, 4)).astype(dt)
+            r = np.empty((n, 12), dtype=dt)
+            if inputs is not None:
+                inputs[(prec, n)] = (q, s)
+            times.append((prec, n, time_ns_per_item(lambda: s2l2.encode(q, s), n, samples),
+                          time_ns_per_item(lambda: s2l2.encode(q, s, out=r), n, samples)))
+    for n in (1, 64, 4096):
+        q = random_quaternions(np, n, rng).astype(np.float32)
+        s = rng.uniform(-1.0, 1.0, (n, 4)).astype(np.float32)
+        overhead.append((n, time_ns_per_item(lambda: s2l2.encode(q, s), 1, samples)))
+    return times, overhead
+
+
 def peer_python(np, sizes, samples, rng):
     """{"encode": [(prec, n, call ns/item, out= ns/item)], "overhead": [(n, ns/call)],
     "emitted": [(what, prec, n, ns/item)]}: the Python package and the emitted Python kernels
@@ -269,18 +290,7 @@ def peer_python(np, sizes, samples, rng):
         note("Python package skipped: %s" % e)
         return res
     qs = {}
-    for prec, dt in (("f32", np.float32), ("f64", np.float64)):
-        for n in sizes:
-            q = random_quaternions(np, n, rng).astype(dt)
-            s = rng.uniform(-1.0, 1.0, (n, 4)).astype(dt)
-            r = np.empty((n, 12), dtype=dt)
-            qs[(prec, n)] = (q, s)
-            res["encode"].append((prec, n, time_ns_per_item(lambda: s2l2.encode(q, s), n, samples),
-                                  time_ns_per_item(lambda: s2l2.encode(q, s, out=r), n, samples)))
-    for n in (1, 64, 4096):
-        q = random_quaternions(np, n, rng).astype(np.float32)
-        s = rng.uniform(-1.0, 1.0, (n, 4)).astype(np.float32)
-        res["overhead"].append((n, time_ns_per_item(lambda: s2l2.encode(q, s), 1, samples)))
+    res["encode"], res["overhead"] = python_encode_times(np, s2l2, sizes, samples, rng, qs)
     try:
         import jax
         jax.config.update("jax_enable_x64", True)
