@@ -37,6 +37,7 @@ fn mappings() -> Vec<(Mapping, usize, usize)> {
         (Mapping::Equirect, 64, 32),
         (Mapping::Perspective(camera()), 40, 30),
         (Mapping::CubeMap, 96, 16),
+        (Mapping::Cross, 64, 48),
         (Mapping::MirrorBall, 33, 33),
         (Mapping::Octahedral, 32, 32),
         (Mapping::Hemispheres, 64, 32),
@@ -256,6 +257,81 @@ fn cube_faces_edges_and_corners() {
     }
 }
 
+/// The cross: faces in polarsh's blocks, the side faces as the strip's and the ±z faces
+/// turned by 180°; the same light in a cross and a strip is the same numbers, texel for
+/// texel; the empty blocks map nowhere, edges stay in their face.
+#[test]
+fn cross_is_the_strip_rearranged() {
+    let n = 8;
+    let (cross, strip) = (Mapping::Cross, Mapping::CubeMap);
+    // (column, row) of faces +x, −x, +y, −y, +z, −z in the cross.
+    let blocks = [(2, 1), (0, 1), (1, 1), (3, 1), (1, 0), (1, 2)];
+    let light = sky();
+    let a = light
+        .render(MapSpec::standard(cross), 4 * n, 3 * n, &["Y"])
+        .unwrap();
+    let b = light
+        .render(MapSpec::standard(strip), 6 * n, n, &["Y"])
+        .unwrap();
+    for (k, (c, r)) in blocks.into_iter().enumerate() {
+        for j in 0..n {
+            for i in 0..n {
+                // The strip's texel: the same (i, j), or turned by 180° on the ±z faces.
+                let (si, sj) = if k >= 4 {
+                    (n - 1 - i, n - 1 - j)
+                } else {
+                    (i, j)
+                };
+                let (ci, cj) = (c * n + i, r * n + j);
+                let d = cross.texel_direction(4 * n, 3 * n, ci, cj).unwrap();
+                let e = strip.texel_direction(6 * n, n, k * n + si, sj).unwrap();
+                assert!(angle(d, e) < 1e-15, "face {k} ({i}, {j})");
+                assert_eq!(cube_face(d), k);
+                let p = cross.pixel(4 * n, 3 * n, d).unwrap();
+                assert!(abs_diff_eq!(p[0], ci as f64 + 0.5, epsilon = 1e-12));
+                assert!(abs_diff_eq!(p[1], cj as f64 + 0.5, epsilon = 1e-12));
+                let (u, v) = (a.image.get(ci, cj, 0), b.image.get(k * n + si, sj, 0));
+                for q in 0..4 {
+                    assert!(
+                        abs_diff_eq!(u[q], v[q], epsilon = 1e-6),
+                        "face {k}: {u:?} {v:?}"
+                    );
+                }
+            }
+        }
+    }
+    // The six blocks without a face.
+    for (c, r) in [(0, 0), (2, 0), (3, 0), (0, 2), (2, 2), (3, 2)] {
+        let centre = ((c as f64 + 0.5) * n as f64, (r as f64 + 0.5) * n as f64);
+        assert_eq!(cross.direction(4 * n, 3 * n, centre.0, centre.1), None);
+        assert_eq!(a.image.get(c * n, r * n, 0), [0.0; 4]);
+    }
+    // A direction on the edge between +y and −z, or +x and −y, maps into one face.
+    let s = 0.5f64.sqrt();
+    let p = cross.pixel(4 * n, 3 * n, [0.0, s, -s]).unwrap(); // ties go to −z
+    assert!(p[1] >= 2.0 * n as f64 && p[1] < 3.0 * n as f64, "{p:?}");
+    let p = cross.pixel(4 * n, 3 * n, [s, -s, 0.0]).unwrap(); // to +x
+    assert!(p[0] < 3.0 * n as f64 && p[1] < 2.0 * n as f64, "{p:?}");
+    let p = cross.pixel(4 * n, 3 * n, [0.0, s, s]).unwrap(); // to +z, the bottom edge
+    assert!(p[1] < n as f64, "{p:?}");
+    // Bilinear taps across every face seam read the neighbouring face: resampled to a
+    // smaller strip (taps between texel centres, across seams), the cross gives the strip's
+    // numbers (the same taps, weights and Stokes vectors; rounding apart).
+    let m = 5;
+    let to = MapSpec::standard(strip);
+    let o = opts(Method::S2l2, Filter::Bilinear);
+    let from_cross = resample(&a, to, 6 * m, m, o, None).unwrap();
+    let from_strip = resample(&b, to, 6 * m, m, o, None).unwrap();
+    let mut worst = 0.0f32;
+    for j in 0..m {
+        for i in 0..6 * m {
+            let (u, v) = (from_cross.image.get(i, j, 0), from_strip.image.get(i, j, 0));
+            worst = (0..4).map(|q| (u[q] - v[q]).abs()).fold(worst, f32::max);
+        }
+    }
+    assert!(worst < 1e-5, "{worst}");
+}
+
 /// tests/data/peer_mitsuba_perspective.csv (tests/reference/envmap_perspective.py).
 #[test]
 fn perspective_matches_mitsuba_sensor() {
@@ -469,10 +545,17 @@ fn s2l2_resampling_is_encode_interpolate_decode() {
     let src = sky()
         .render(MapSpec::standard(Mapping::Equirect), 48, 24, &["Y"])
         .unwrap();
-    for to in ["octahedral", "cube", "hemispheres", "equirect:phi-theta"] {
+    for to in [
+        "octahedral",
+        "cube",
+        "cross",
+        "hemispheres",
+        "equirect:phi-theta",
+    ] {
         let to = MapSpec::parse(to).unwrap();
         let (w, h) = match to.mapping {
             Mapping::CubeMap => (60, 10),
+            Mapping::Cross => (40, 30),
             Mapping::Hemispheres => (40, 20),
             _ => (20, 20),
         };

@@ -62,6 +62,7 @@ fn mapping() -> impl Strategy<Value = Mapping> {
     prop_oneof![
         Just(Mapping::Equirect),
         Just(Mapping::CubeMap),
+        Just(Mapping::Cross),
         Just(Mapping::MirrorBall),
         Just(Mapping::Octahedral),
         Just(Mapping::Hemispheres),
@@ -73,6 +74,7 @@ fn mapping() -> impl Strategy<Value = Mapping> {
 fn size_for(m: Mapping, n: usize, k: usize) -> (usize, usize) {
     match m {
         Mapping::CubeMap => (6 * n, n),
+        Mapping::Cross => (4 * n, 3 * n),
         Mapping::Hemispheres => (2 * n, n),
         Mapping::Equirect => (2 * n + k % 2, n),
         _ => (n + k, n),
@@ -186,7 +188,7 @@ proptest! {
     /// an accepted perspective spec has a camera that `check_size` accepts.
     #[test]
     fn spec_parser_total(text in ".{0,40}",
-                         name in prop::sample::select(vec!["equirect", "perspective", "cube", "mirrorball", "octahedral", "hemispheres", ""]),
+                         name in prop::sample::select(vec!["equirect", "perspective", "cube", "cross", "mirrorball", "octahedral", "hemispheres", ""]),
                          keys in prop::collection::vec((prop::sample::select(vec!["forward", "up", "fov", "x"]), ".{0,12}"), 0..3),
                          fld in prop::sample::select(vec!["", ":theta-phi", ":phi-theta", ":geodesic", ":duff", ":cubemap", ":perspective", ":perspective=1,e9,NaN", ":perspective=0,0,0"])) {
         let _ = MapSpec::parse(&text);

@@ -23,6 +23,7 @@
 //! | [`Mapping::Equirect`] | any (2:1 usual) | φ = 2π x / w, θ = π y / h, `d = (sin θ cos φ, sin θ sin φ, cos θ)` (φ grows to the right, row 0 is +z) | θφ (or φθ) | top and bottom rows (poles) |
 //! | [`Mapping::Perspective`] | any | Mitsuba 3's `perspective` sensor with `look_at` (fov along x, aspect `w/h`) | Mitsuba-perspective with the camera's up (Eq. 33) | none in the image (±up lie outside for fov < 180°) |
 //! | [`Mapping::CubeMap`] | `6n × n` | a strip of six 90° perspective faces, see below | cube-map field (Eq. 34) | the edges of the ±z faces |
+//! | [`Mapping::Cross`] | `4n × 3n` | polarsh's cross of the same six faces, see below | cube-map field (Eq. 34) | the edges of the ±z faces |
 //! | [`Mapping::MirrorBall`] | any, disc inscribed | a chrome ball photographed by an orthographic camera looking along +ẑ with up +ŷ: centre `d = −ẑ`, rim `d = +ẑ` | geodesic (Eq. 35) | the rim (ω = −ẑ ⇔ d = +ẑ) |
 //! | [`Mapping::Octahedral`] | any | Cigolle et al.'s octahedral encoding of `(d_x, d_y, −d_z)`: centre `d = −ẑ`, the four corners `d = +ẑ`, right +x, up +y | geodesic | the corners |
 //! | [`Mapping::Hemispheres`] | `2n × n` | two orthographic discs: left `d_z ≥ 0` seen from +z (right +x, up +y), right `d_z < 0` seen from −z (right +x, up −y) | Duff (Eq. 36) | the discs' rims (equator) |
@@ -41,11 +42,26 @@
 //! in its standard field. A direction belongs to the face of its largest |component|; ties go
 //! to the ±z faces first (as [`FrameField::CubeMap`]), then to ±x.
 //!
+//! ## The cross (polarsh's layout)
+//!
+//! A `4n × 3n` image of `n × n` blocks, as polarsh (`envmap_stack`, `SphereGridCube`) reads
+//! and writes cube maps: +z in the top row above +y; −x, +y, +x, −y left to right in the
+//! middle row; −z in the bottom row below +y; the other six blocks map to no direction. The
+//! side faces are the strip's faces; the ±z faces are the strip's turned by 180°: (forward,
+//! up) = (+z, −ŷ) and (−z, +ŷ), both with right +x̂, so that each face is continuous with
+//! +y across their shared edge. polarsh's frame field is Eq. 34 with the opposite up on the
+//! ±z faces (`vec2Fcube`: up +ŷ where ω_z is largest), which turns x̂ and ŷ by 180°: the
+//! same Stokes vectors, so the cross's standard field is [`FrameField::CubeMap`] and a
+//! cross and a strip of the same light hold the same numbers, texel for texel (moved, and
+//! on the ±z faces turned by 180°). `tests/data/polarsh/` checks this against polarsh's own
+//! code.
+//!
 //! ```
 //! use s2l2::envmap::mapping::Mapping;
 //! // Every texel centre in the mapped region maps to a direction and back to itself.
 //! for (m, w, h) in [(Mapping::Equirect, 16, 8), (Mapping::CubeMap, 24, 4),
-//!     (Mapping::MirrorBall, 8, 8), (Mapping::Octahedral, 8, 8), (Mapping::Hemispheres, 16, 8)] {
+//!     (Mapping::Cross, 16, 12), (Mapping::MirrorBall, 8, 8), (Mapping::Octahedral, 8, 8),
+//!     (Mapping::Hemispheres, 16, 8)] {
 //!     for (i, j) in (0..w).flat_map(|i| (0..h).map(move |j| (i, j))) {
 //!         let Some(d) = m.texel_direction(w, h, i, j) else { continue };
 //!         let [x, y] = m.pixel(w, h, d).unwrap();
@@ -59,7 +75,10 @@ use core::fmt;
 use crate::frame_field::{cross, dot, FrameField};
 use crate::real::rescale_pow2;
 
+mod cube;
 mod spec;
+pub(in crate::envmap) use cube::FACES;
+pub use cube::{cube_face, cube_face_up};
 pub use spec::MapSpec;
 
 /// A unit direction (f64).
@@ -200,6 +219,8 @@ pub enum Mapping {
     Perspective(Camera),
     /// A `6n × n` strip of cube faces.
     CubeMap,
+    /// polarsh's `4n × 3n` cross of cube faces.
+    Cross,
     /// A mirror ball (chrome ball) image.
     MirrorBall,
     /// An octahedral map.
@@ -242,92 +263,6 @@ impl fmt::Display for MappingError {
 #[cfg(feature = "std")]
 impl std::error::Error for MappingError {}
 
-/// Face `(forward, right, up)` of the cube strip, in the order +x, −x, +y, −y, +z, −z.
-pub(super) const FACES: [Basis; 6] = [
-    Basis {
-        f: [1.0, 0.0, 0.0],
-        r: [0.0, -1.0, 0.0],
-        u: [0.0, 0.0, 1.0],
-    },
-    Basis {
-        f: [-1.0, 0.0, 0.0],
-        r: [0.0, 1.0, 0.0],
-        u: [0.0, 0.0, 1.0],
-    },
-    Basis {
-        f: [0.0, 1.0, 0.0],
-        r: [1.0, 0.0, 0.0],
-        u: [0.0, 0.0, 1.0],
-    },
-    Basis {
-        f: [0.0, -1.0, 0.0],
-        r: [-1.0, 0.0, 0.0],
-        u: [0.0, 0.0, 1.0],
-    },
-    Basis {
-        f: [0.0, 0.0, 1.0],
-        r: [-1.0, 0.0, 0.0],
-        u: [0.0, 1.0, 0.0],
-    },
-    Basis {
-        f: [0.0, 0.0, -1.0],
-        r: [-1.0, 0.0, 0.0],
-        u: [0.0, -1.0, 0.0],
-    },
-];
-
-/// The cube face of a direction (0…5 = +x, −x, +y, −y, +z, −z); ties go to ±z, then ±x.
-/// `f32` or `f64` components (compared in f64, exactly).
-///
-/// ```
-/// use s2l2::envmap::mapping::cube_face;
-/// assert_eq!(cube_face([1.0, 0.0, 0.0]), 0); // +x
-/// assert_eq!(cube_face([0.2, -0.9, 0.3]), 3); // −y
-/// assert_eq!(cube_face([0.0, 0.0, -1.0]), 5); // −z
-/// assert_eq!(cube_face([0.5, -0.5, 0.5]), 4); // a corner: ±z first …
-/// assert_eq!(cube_face([-0.5, 0.5, 0.0]), 1); // … then ±x
-/// ```
-#[must_use]
-#[inline]
-pub fn cube_face<T: crate::real::Real>(d: [T; 3]) -> usize {
-    let d = d.map(|c| c.to_f64());
-    let (ax, ay, az) = (d[0].abs(), d[1].abs(), d[2].abs());
-    if az >= ax && az >= ay && az > 0.0 {
-        if d[2] > 0.0 {
-            4
-        } else {
-            5
-        }
-    } else if ax >= ay {
-        if d[0].is_sign_negative() {
-            1
-        } else {
-            0
-        }
-    } else if d[1].is_sign_negative() {
-        3
-    } else {
-        2
-    }
-}
-
-/// The up vector of cube face `k` (its camera's up, the `u` of Eq. 34 for that face).
-///
-/// ```
-/// use s2l2::envmap::mapping::{cube_face, cube_face_up, travel};
-/// use s2l2::FrameField;
-/// assert_eq!(cube_face_up(4), [0.0, 1.0, 0.0]); // the +z face: up +ŷ
-/// // Each face's perspective field is the cube-map field (Eq. 34) of the travel direction.
-/// for d in [[0.3, -0.2, 0.93], [0.1, 0.3, -0.95], [-0.9, 0.2, 0.39], [0.2, 0.9, -0.39]] {
-///     let persp = FrameField::Perspective { up: cube_face_up(cube_face(d)) };
-///     assert_eq!(persp.columns(travel(d)), FrameField::CubeMap.columns(travel(d)));
-/// }
-/// ```
-#[must_use]
-pub fn cube_face_up(k: usize) -> Dir {
-    FACES[k.min(5)].u
-}
-
 impl Mapping {
     /// The standard frame field of the mapping (Appendix E; θφ for the equirectangular map).
     ///
@@ -346,7 +281,7 @@ impl Mapping {
         match self {
             Mapping::Equirect => FrameField::ThetaPhi,
             Mapping::Perspective(c) => FrameField::Perspective { up: c.true_up() },
-            Mapping::CubeMap => FrameField::CubeMap,
+            Mapping::CubeMap | Mapping::Cross => FrameField::CubeMap,
             Mapping::MirrorBall | Mapping::Octahedral => FrameField::Geodesic,
             Mapping::Hemispheres => FrameField::Duff,
         }
@@ -359,6 +294,9 @@ impl Mapping {
     /// use s2l2::envmap::mapping::Mapping;
     /// assert!(Mapping::CubeMap.check_size(12, 2).is_ok()); // 6n × n
     /// assert!(Mapping::CubeMap.check_size(12, 3).is_err());
+    /// assert!(Mapping::Cross.check_size(16, 12).is_ok()); // 4n × 3n
+    /// assert!(Mapping::Cross.check_size(8, 6).is_ok() && Mapping::Cross.check_size(4, 3).is_ok());
+    /// assert!(Mapping::Cross.check_size(12, 9).is_ok() && Mapping::Cross.check_size(16, 16).is_err());
     /// assert!(Mapping::Hemispheres.check_size(8, 4).is_ok()); // 2n × n
     /// assert!(Mapping::Hemispheres.check_size(8, 8).is_err());
     /// assert!(Mapping::Equirect.check_size(7, 3).is_ok());
@@ -372,6 +310,9 @@ impl Mapping {
             Mapping::CubeMap if w != 6 * h => Err(MappingError::Size(format!(
                 "a cube map is 6n x n (a strip of six square faces), not {w}x{h}"
             ))),
+            Mapping::Cross if 3 * w != 4 * h || !h.is_multiple_of(3) => Err(MappingError::Size(
+                format!("a cross cube map is 4n x 3n (a 4 x 3 grid of square blocks), not {w}x{h}"),
+            )),
             Mapping::Hemispheres if w != 2 * h => Err(MappingError::Size(format!(
                 "a hemispheres map is 2n x n (two square discs), not {w}x{h}"
             ))),
@@ -407,6 +348,12 @@ impl Mapping {
     /// for (k, f) in faces.into_iter().enumerate() {
     ///     assert_eq!(Mapping::CubeMap.texel_direction(6, 1, k, 0), Some(f));
     /// }
+    /// // A 4 × 3 cross: +z above +y, then −x +y +x −y, then −z; the other texels map nowhere.
+    /// let cross = |i, j| Mapping::Cross.texel_direction(4, 3, i, j);
+    /// for (i, j, k) in [(1, 0, 4), (0, 1, 1), (1, 1, 2), (2, 1, 0), (3, 1, 3), (1, 2, 5)] {
+    ///     assert_eq!(cross(i, j), Some(faces[k]));
+    /// }
+    /// assert_eq!((cross(0, 0), cross(3, 2)), (None, None));
     /// ```
     #[must_use]
     pub fn texel_direction(&self, w: usize, h: usize, i: usize, j: usize) -> Option<Dir> {
@@ -440,7 +387,8 @@ impl Mapping {
     /// The texel that a filter tap `(i, j)` (integer pixel indices, possibly outside the
     /// image) of a sample at continuous coordinates `p` reads, or `None` when the tap is
     /// dropped. Equirectangular: columns wrap, a row above/below the image is the row itself
-    /// on the opposite meridian (`i + w/2`, exact across the pole; for even `w`). Cube map:
+    /// on the opposite meridian (`i + w/2`, exact across the pole; for even `w`). Cube map
+    /// (strip or cross):
     /// a tap off the sample's face reads the texel of the neighbouring face that contains
     /// the direction of the tap's centre on the sample face's extended plane. Octahedral:
     /// the fold's mirror symmetry across each edge. Discs: taps whose centre is outside the
@@ -467,32 +415,20 @@ impl Mapping {
                         return None;
                     }
                     j = if j < 0 { 0 } else { hi - 1 };
-                    i += wi / 2;
+                    i = i.rem_euclid(wi) + wi / 2;
                 }
                 Some((i.rem_euclid(wi) as usize, j as usize))
             }
-            Mapping::CubeMap => {
-                let n = hi;
-                let face = ((p[0] / n as f64) as i64).clamp(0, 5);
-                if i >= face * n && i < (face + 1) * n && j >= 0 && j < n {
-                    return Some((i as usize, j as usize));
-                }
-                // Off the face: the tap's centre on the face's plane, extended, points into
-                // a neighbouring face; read the texel there that contains that direction.
-                let nf = n as f64;
-                let a = 2.0 * (i as f64 + 0.5 - (face * n) as f64) / nf - 1.0;
-                let v = 1.0 - 2.0 * (j as f64 + 0.5) / nf;
-                if a.abs() > 3.0 || v.abs() > 3.0 {
-                    return None;
-                }
-                let d = normalize(plane(FACES[face as usize], a, v));
-                let q = Sampler::new(*self, w, h).pixel(d)?;
-                Some(((q[0] as usize).min(w - 1), (q[1] as usize).min(h - 1)))
-            }
+            Mapping::CubeMap => cube::STRIP.tap(w, h, p, i, j),
+            Mapping::Cross => cube::CROSS.tap(w, h, p, i, j),
             Mapping::Octahedral => {
                 // The octahedral fold: across an edge, the image continues mirrored about
                 // the edge's midpoint, (−1, v) ~ (−1, −v).
                 let (mut i, mut j) = (i, j);
+                // One fold across each edge at most (beyond, the tap is dropped).
+                if i < -wi || i >= 2 * wi || j < -hi || j >= 2 * hi {
+                    return None;
+                }
                 if i < 0 || i >= wi {
                     i = if i < 0 { -1 - i } else { 2 * wi - 1 - i };
                     j = hi - 1 - j;
@@ -525,8 +461,8 @@ impl Mapping {
     /// ```
     /// use s2l2::envmap::mapping::{MapSpec, Mapping};
     /// assert_eq!(Mapping::CubeMap.name(), "cube");
-    /// for m in [Mapping::Equirect, Mapping::CubeMap, Mapping::MirrorBall, Mapping::Octahedral,
-    ///           Mapping::Hemispheres] {
+    /// for m in [Mapping::Equirect, Mapping::CubeMap, Mapping::Cross, Mapping::MirrorBall,
+    ///           Mapping::Octahedral, Mapping::Hemispheres] {
     ///     assert_eq!(MapSpec::parse(m.name()), Ok(MapSpec::standard(m)));
     /// }
     /// ```
@@ -536,6 +472,7 @@ impl Mapping {
             Mapping::Equirect => "equirect",
             Mapping::Perspective(_) => "perspective",
             Mapping::CubeMap => "cube",
+            Mapping::Cross => "cross",
             Mapping::MirrorBall => "mirrorball",
             Mapping::Octahedral => "octahedral",
             Mapping::Hemispheres => "hemispheres",
@@ -626,13 +563,8 @@ impl Sampler {
                 let v = (1.0 - 2.0 * y / hf) * self.ty;
                 Some(normalize(plane(self.basis, a, v)))
             }
-            Mapping::CubeMap => {
-                let n = hf;
-                let k = ((x / n) as usize).min(5);
-                let a = 2.0 * (x - k as f64 * n) / n - 1.0;
-                let v = 1.0 - 2.0 * y / n;
-                Some(normalize(plane(FACES[k], a, v)))
-            }
+            Mapping::CubeMap => cube::STRIP.direction(hf, x, y),
+            Mapping::Cross => cube::CROSS.direction(hf / 3.0, x, y),
             Mapping::MirrorBall => {
                 let (u, v) = (2.0 * x / wf - 1.0, 1.0 - 2.0 * y / hf);
                 let r2 = u * u + v * v;
@@ -714,17 +646,8 @@ impl Sampler {
                 let p = [(a + 1.0) * 0.5 * wf, (1.0 - v) * 0.5 * hf];
                 (p[0] >= 0.0 && p[0] <= wf && p[1] >= 0.0 && p[1] <= hf).then_some(p)
             }
-            Mapping::CubeMap => {
-                let k = cube_face(d);
-                let b = FACES[k];
-                let z = dot(d, b.f);
-                let a = (dot(d, b.r) / z).clamp(-1.0, 1.0);
-                let v = (dot(d, b.u) / z).clamp(-1.0, 1.0);
-                // A direction on the face's right edge stays in the face (x < (k + 1) n).
-                let x = ((k as f64 + (a + 1.0) * 0.5) * hf)
-                    .min((k as f64 + 1.0) * hf * (1.0 - f64::EPSILON));
-                Some([x, (1.0 - v) * 0.5 * hf])
-            }
+            Mapping::CubeMap => Some(cube::STRIP.pixel(hf, d)),
+            Mapping::Cross => Some(cube::CROSS.pixel(hf / 3.0, d)),
             Mapping::MirrorBall => {
                 // s = |d − (0, 0, 1)|/2 = √((1 − d_z)/2) and (u, v) = (−d_x, d_y)/(2s).
                 let (u, v) = if d[2] > 0.0 {

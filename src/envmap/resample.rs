@@ -925,6 +925,7 @@ mod tests {
             "equirect:duff",
             "cube",
             "cube:theta_phi",
+            "cross",
             "octahedral",
             "mirrorball",
             "hemispheres",
@@ -932,6 +933,7 @@ mod tests {
         ];
         let size = |s: &str| match s.split(':').next() {
             Some("cube") => (96, 16),
+            Some("cross") => (48, 36),
             Some("equirect") => (70, 35),
             Some("hemispheres") => (48, 24),
             _ => (33, 33),

@@ -64,7 +64,7 @@ impl MapSpec {
 
     /// Parses `MAPPING[/KEY=VALUE…][:FIELD]`.
     ///
-    /// - MAPPING: `equirect`, `perspective`, `cube`, `mirrorball`, `octahedral`,
+    /// - MAPPING: `equirect`, `perspective`, `cube`, `cross`, `mirrorball`, `octahedral`,
     ///   `hemispheres`. Perspective keys: `forward=X,Y,Z` (default `1,0,0`), `up=X,Y,Z`
     ///   (default `0,0,1`), `fov=DEGREES` (default 90, horizontal).
     /// - FIELD (default: the mapping's standard field): `theta_phi`, `phi_theta`,
@@ -95,6 +95,7 @@ impl MapSpec {
         let mapping = match name {
             "equirect" => Mapping::Equirect,
             "cube" => Mapping::CubeMap,
+            "cross" => Mapping::Cross,
             "mirrorball" => Mapping::MirrorBall,
             "octahedral" => Mapping::Octahedral,
             "hemispheres" => Mapping::Hemispheres,
@@ -129,7 +130,7 @@ impl MapSpec {
             other => {
                 return err(format!(
                     "unknown mapping {other:?} (expected equirect, perspective, cube, \
-                     mirrorball, octahedral or hemispheres)"
+                     cross, mirrorball, octahedral or hemispheres)"
                 ))
             }
         };
