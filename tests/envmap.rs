@@ -322,14 +322,15 @@ fn cross_is_the_strip_rearranged() {
     let o = opts(Method::S2l2, Filter::Bilinear);
     let from_cross = resample(&a, to, 6 * m, m, o, None).unwrap();
     let from_strip = resample(&b, to, 6 * m, m, o, None).unwrap();
-    let mut worst = 0.0f32;
+    let mut most = 0.0f64;
     for j in 0..m {
         for i in 0..6 * m {
             let (u, v) = (from_cross.image.get(i, j, 0), from_strip.image.get(i, j, 0));
-            worst = (0..4).map(|q| (u[q] - v[q]).abs()).fold(worst, f32::max);
+            let (u, v) = (u.map(f64::from), v.map(f64::from));
+            most = worst(most, common::max_err(&u, &v, 1.0));
         }
     }
-    assert!(worst < 1e-5, "{worst}");
+    assert!(most < 1e-5, "{most}");
 }
 
 /// tests/data/peer_mitsuba_perspective.csv (tests/reference/envmap_perspective.py).

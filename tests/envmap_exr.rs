@@ -962,3 +962,101 @@ fn parallel_compression_needs_the_rayon_feature() {
         Err(ExrError::NoParallelism { threads: 2 })
     ));
 }
+
+/// Stokes sets (polarsh's four files, `sexr::read_set` / `write_set`): bit-exact round
+/// trips in f32, f16 as each value rounded, every file a plain EXR image of one component,
+/// and every defect a typed error that names the file.
+#[test]
+fn stokes_sets_round_trip_and_reject_mismatched_files() {
+    let bits = |i: &StokesImage| i.data().iter().map(|x| x.to_bits()).collect::<Vec<_>>();
+    let vals = special_values();
+    let rgb = StokesImage::from_data(7, 5, vec!["R".into(), "G".into(), "B".into()], vals.clone())
+        .unwrap();
+    let dir = scratch("sets");
+    std::fs::create_dir_all(&dir).unwrap();
+    let a = dir.join("a_s%d.exr");
+    let o = sexr::WriteOptions::default();
+    sexr::write_set(&a, &rgb, Some("cross"), &o).unwrap();
+    let (back, m) = sexr::read_set(&a).unwrap();
+    assert_eq!(
+        (bits(&back), back.channels(), m.as_deref()),
+        (bits(&rgb), rgb.channels(), Some("cross"))
+    );
+    assert_eq!(sexr::read_any(&a).unwrap().0, back);
+    // File k holds s_k in plain channels R, G, B (what polarsh's cv2 reader reads).
+    for k in 0..4 {
+        let file = dir.join(format!("a_s{k}.exr"));
+        assert!(
+            matches!(sexr::read(&file), Err(ExrError::NoStokesChannels { found, .. })
+            if found == ["B", "G", "R"])
+        );
+    }
+    // Half floats: each value rounded, as the single-file writer rounds.
+    let half = sexr::WriteOptions {
+        sample: sexr::Sample::F16,
+        ..o
+    };
+    let small = StokesImage::from_data(
+        3,
+        2,
+        vec!["Y".into()],
+        (0..24).map(|i| i as f32 / 7.0).collect(),
+    )
+    .unwrap();
+    sexr::write_set(&dir.join("h_%d.exr"), &small, None, &half).unwrap();
+    sexr::write_with(&dir.join("h.exr"), &small, None, &half).unwrap();
+    assert_eq!(
+        sexr::read_set(&dir.join("h_%d.exr")).unwrap().0,
+        sexr::read(&dir.join("h.exr")).unwrap().0
+    );
+    // A value beyond the half range writes no file at all.
+    let mut big = small.clone();
+    big.set(2, 1, 0, [1.0, 2.0, 1e6, 0.0]);
+    let e = sexr::write_set(&dir.join("big_%d.exr"), &big, None, &half).unwrap_err();
+    assert!(
+        matches!(e, ExrError::HalfOverflow { ref channel, x: 2, y: 1, .. } if channel == "S2.Y"),
+        "{e}"
+    );
+    assert!(!dir.join("big_0.exr").exists());
+    // Patterns: exactly one %d in the file name.
+    for bad in ["a.exr", "a_%d_%d.exr"] {
+        let e = sexr::read_set(&dir.join(bad)).unwrap_err();
+        assert!(
+            matches!(e, ExrError::SetPattern { .. }) && e.to_string().contains("exactly one %d"),
+            "{e}"
+        );
+    }
+    // A file of another size or with other channels, or a missing one.
+    let other = StokesImage::zeros(6, 5, &["R", "G", "B"]).unwrap();
+    sexr::write_set(&dir.join("b_s%d.exr"), &other, None, &o).unwrap();
+    std::fs::copy(dir.join("b_s2.exr"), dir.join("a_s2.exr")).unwrap();
+    let e = sexr::read_set(&a).unwrap_err();
+    assert!(
+        matches!(e, ExrError::SetMismatch { ref path, .. } if path.ends_with("a_s2.exr")),
+        "{e}"
+    );
+    assert!(
+        e.to_string().contains("6x5 [R, G, B]") && e.to_string().contains("7x5 [R, G, B]"),
+        "{e}"
+    );
+    sexr::write_set(
+        &dir.join("c_s%d.exr"),
+        &StokesImage::zeros(7, 5, &["Y"]).unwrap(),
+        None,
+        &o,
+    )
+    .unwrap();
+    std::fs::copy(dir.join("c_s1.exr"), dir.join("a_s2.exr")).unwrap();
+    assert!(matches!(
+        sexr::read_set(&a),
+        Err(ExrError::SetMismatch { .. })
+    ));
+    std::fs::remove_file(dir.join("a_s3.exr")).unwrap();
+    std::fs::copy(dir.join("a_s1.exr"), dir.join("a_s2.exr")).unwrap();
+    let e = sexr::read_set(&a).unwrap_err();
+    assert!(
+        matches!(e, ExrError::Io { ref path, .. } if path.ends_with("a_s3.exr")),
+        "{e}"
+    );
+    std::fs::remove_dir_all(&dir).unwrap();
+}

@@ -509,3 +509,103 @@ fn compression_and_half_flags() {
         r.stderr
     );
 }
+
+/// polarsh's cross cube map and four-file Stokes sets (`tests/data/polarsh/`): converted by
+/// `envmap convert` to a strip and back (`--filter nearest`: texels moved, the same numbers),
+/// and to θφ frames in the cross, where it gives what polarsh's own conversion wrote.
+#[test]
+fn convert_reads_and_writes_polarsh_sets() {
+    let d = tmp("polarsh");
+    let data = Path::new(env!("CARGO_MANIFEST_DIR")).join("../tests/data/polarsh");
+    let input = data.join("cathedral_64_s%d.exr");
+    let convert = |from: &Path, to: &str, size: &str, out: &Path| {
+        let mut args = vec!["envmap", "convert", p(from), "--to", to, "--size", size];
+        args.extend(["--filter", "nearest", p(out)]);
+        if from == input {
+            args.extend(["--from", "cross"]);
+        }
+        let r = s2l2(&args);
+        assert_eq!(r.status, 0, "{}", r.stderr);
+        s2l2::envmap::exr::read_any(out).unwrap()
+    };
+    let (source, _) = s2l2::envmap::exr::read_set(&input).unwrap();
+    // Without --from, the set (no s2l2:mapping attribute) is refused with the remedy.
+    let r = s2l2(&[
+        "envmap",
+        "convert",
+        p(&input),
+        "--to",
+        "cube",
+        "--size",
+        "384x64",
+        p(&d.join("x.exr")),
+    ]);
+    assert_eq!(r.status, 2);
+    assert!(
+        r.stderr.contains(
+            "cathedral_64_s%d.exr: no s2l2:mapping attribute; give the mapping with --from"
+        ),
+        "{}",
+        r.stderr
+    );
+    // Cross → strip (one file) → cross (a set): the same numbers texel for texel.
+    let (strip, attr) = convert(&input, "cube", "384x64", &d.join("strip.exr"));
+    assert_eq!(
+        (strip.width(), attr.as_deref()),
+        (384, Some("cube:cubemap"))
+    );
+    let (back, attr) = convert(
+        &d.join("strip.exr"),
+        "cross",
+        "256x192",
+        &d.join("back_%d.exr"),
+    );
+    assert_eq!(attr.as_deref(), Some("cross:cubemap"));
+    assert!(d.join("back_3.exr").exists());
+    // The S2L2 path runs in f32: errors of a few ulps of the texel's intensity s0 per pass.
+    let ulps = |a: f32, b: f32, s0: f32| f64::from((a - b).abs()) / f64::from(f32::EPSILON * s0);
+    let (mut worst, mut face_texels) = (0.0f64, 0);
+    for (a, b) in source.stokes_vectors().iter().zip(back.stokes_vectors()) {
+        if a[0] == 0.0 {
+            assert_eq!(a, b);
+            continue;
+        }
+        face_texels += 1;
+        worst = (0..4).map(|k| ulps(a[k], b[k], a[0])).fold(worst, |w, e| {
+            if e.is_nan() {
+                f64::INFINITY
+            } else {
+                w.max(e)
+            }
+        });
+    }
+    println!("cross -> strip -> cross: worst {worst:.2} ulps of s0");
+    assert_eq!(face_texels, 6 * 64 * 64 * 3);
+    assert!(worst <= 16.0, "{worst}");
+    // Cross in θφ frames: polarsh's s1, s2.
+    let (tp, attr) = convert(&input, "cross:theta_phi", "256x192", &d.join("tp_s%d.exr"));
+    assert_eq!(attr.as_deref(), Some("cross:theta_phi"));
+    for k in [1, 2] {
+        let file = data.join(format!("cathedral_64_theta_phi_s{k}.exr"));
+        for j in 0..4 {
+            std::fs::copy(&file, d.join(format!("polarsh_{j}.exr"))).unwrap();
+        }
+        let (theirs, _) = s2l2::envmap::exr::read_set(&d.join("polarsh_%d.exr")).unwrap();
+        let mut worst = 0.0f64;
+        for (a, b) in tp.stokes_vectors().iter().zip(theirs.stokes_vectors()) {
+            let e = if a[0] == 0.0 {
+                f64::from((a[k] - b[0]).abs())
+            } else {
+                ulps(a[k], b[0], a[0])
+            };
+            worst = if e.is_nan() {
+                f64::INFINITY
+            } else {
+                worst.max(e)
+            };
+        }
+        println!("s{k} in θφ frames against polarsh's: worst {worst:.2} ulps of s0");
+        assert!(worst <= 8.0, "{worst}");
+    }
+    let _ = std::fs::remove_dir_all(&d);
+}

@@ -7,12 +7,12 @@ interpreted by a mapping spec ``MAPPING[/KEY=VALUE…][:FIELD]``, the strings of
 canonical form):
 
 - MAPPING: ``equirect`` (any size), ``cube`` (a 6n × n strip, faces +x, −x, +y, −y, +z, −z),
-  ``mirrorball``, ``octahedral``, ``hemispheres`` (2n × n), ``perspective`` with the keys
+  ``cross`` (polarsh's 4n × 3n cross: +z above +y, then −x +y +x −y, then −z), ``mirrorball``, ``octahedral``, ``hemispheres`` (2n × n), ``perspective`` with the keys
   ``forward=X,Y,Z`` (default 1,0,0), ``up=X,Y,Z`` (0,0,1) and ``fov=DEGREES`` (90, along x):
   Mitsuba 3's perspective sensor.
 - FIELD: the frame field the Stokes vectors are written in: ``theta_phi``, ``phi_theta``,
   ``geodesic``, ``duff``, ``cubemap``, ``perspective``, ``perspective=X,Y,Z``; default the
-  mapping's standard field (equirect θφ, cube cubemap, mirrorball and octahedral geodesic,
+  mapping's standard field (equirect θφ, cube and cross cubemap, mirrorball and octahedral geodesic,
   hemispheres Duff, perspective the camera's up).
 
 Conventions (docs/envmaps.md): texels are indexed by the **viewing direction** d (the texel
@@ -130,6 +130,12 @@ def read_exr(path) -> ExrMap:
     row 0 at the top; ``mapping`` is the file's ``s2l2:mapping`` attribute (None when absent:
     give the mapping to :func:`resample` yourself, e.g. a Mitsuba render's camera as a
     ``perspective/…`` spec). ``s2l2::envmap::exr::read``.
+
+    A ``path`` whose file name contains ``%d`` is a *Stokes set*, polarsh's layout: four
+    files ``%d`` = 0, 1, 2, 3, file k holding s_k of every colour in plain channels (R, G, B
+    first, then the rest alphabetically), all of the same size and channels; ``mapping`` is
+    file 0's attribute (polarsh's files have none: its cube maps are ``"cross"``).
+    ``s2l2::envmap::exr::read_set``.
     """
     data, mapping, channels = _s2l2.envmap_read_exr(os.fspath(path))
     return ExrMap(data, mapping, tuple(channels))
@@ -156,6 +162,10 @@ def write_exr(
     ``half=True`` (Mitsuba's film default; rounded to nearest, a finite |v| ≥ 65520 raises
     ValueError). ``threads`` compress (0: one per core; the bytes do not depend on it).
     The file is replaced atomically. ``s2l2::envmap::exr::write_with``.
+
+    A ``path`` whose file name contains ``%d`` writes a Stokes set (see :func:`read_exr`):
+    four files, each replaced atomically, each with the plain channels of one component and
+    the mapping attribute. ``s2l2::envmap::exr::write_set``.
     """
     a = _image("write_exr", data)
     h, w, c, _ = a.shape

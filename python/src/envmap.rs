@@ -106,16 +106,18 @@ pub fn envmap_parse(text: &str) -> PyResult<String> {
 /// What `envmap_read_exr` returns: the image, the mapping attribute, the channel names.
 type ReadResult<'py> = (Bound<'py, PyArray4<f32>>, Option<String>, Vec<String>);
 
-/// `exr::read`: the image as `(height, width, channels, 4)` float32, the file's
-/// `s2l2:mapping` attribute as stored (or `None`), and the channel names.
+/// `exr::read_any` (one file, or a Stokes set for a path with `%d`): the image as
+/// `(height, width, channels, 4)` float32, the file's `s2l2:mapping` attribute as stored
+/// (or `None`), and the channel names.
 #[pyfunction]
 pub fn envmap_read_exr(py: Python<'_>, path: PathBuf) -> PyResult<ReadResult<'_>> {
-    let (img, mapping) = py.detach(|| exr::read(&path)).map_err(exr_error)?;
+    let (img, mapping) = py.detach(|| exr::read_any(&path)).map_err(exr_error)?;
     let channels = img.channels().to_vec();
     Ok((image_array(py, img)?, mapping, channels))
 }
 
-/// `exr::write_with` of the flat float32 `data` (a `width × height` image with the
+/// `exr::write_any` (one file, or a Stokes set for a path with `%d`) of the flat float32
+/// `data` (a `width × height` image with the
 /// channels `channels`). `mapping`, if given, is parsed, checked against the size and
 /// stored in its canonical form (as `s2l2 envmap` stores it). `compression` by
 /// `exr::Compression`'s names; `half` writes f16 samples.
@@ -145,7 +147,7 @@ pub fn envmap_write_exr(
         threads: thread_count(threads),
     };
     let img = image_of(py, data, width, height, channels)?;
-    py.detach(|| exr::write_with(&path, &img, canonical.as_deref(), &options))
+    py.detach(|| exr::write_any(&path, &img, canonical.as_deref(), &options))
         .map_err(exr_error)
 }
 

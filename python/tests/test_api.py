@@ -439,9 +439,11 @@ def test_the_readme_python_example_runs():
 
 def test_the_python_md_examples_run(monkeypatch, tmp_path):
     root = Path(__file__).resolve().parents[2]
-    # The examples read docs/kernels/… from the repository root and write their outputs
-    # (aolp_dolp.png) where they run: here, a scratch directory with docs/ linked in.
+    # The examples read docs/kernels/… and tests/data/… from the repository root and write
+    # their outputs (aolp_dolp.png) where they run: here, a scratch directory with docs/ and
+    # tests/ linked in.
     (tmp_path / "docs").symlink_to(root / "docs")
+    (tmp_path / "tests").symlink_to(root / "tests")
     monkeypatch.chdir(tmp_path)
     text = (root / "docs" / "python.md").read_text(encoding="utf-8")
     blocks = [b.split("```", 1)[0] for b in text.split("```python\n")[1:]]

@@ -176,6 +176,8 @@ SPECS = [
     ("equirect:duff", (16, 8)),
     ("cube", (24, 4)),
     ("cube:theta_phi", (24, 4)),
+    ("cross", (16, 12)),
+    ("cross:geodesic", (8, 6)),
     ("mirrorball", (9, 9)),
     ("octahedral", (8, 8)),
     ("hemispheres", (16, 8)),
@@ -227,6 +229,12 @@ def test_directions_follow_the_documented_layouts():
     for k, ax in enumerate(axes):
         centre = c[:, 2 * k : 2 * k + 2].sum((0, 1))
         np.testing.assert_allclose(centre / np.linalg.norm(centre), ax, atol=1e-15)
+    # Cross (polarsh): +z above +y, then −x +y +x −y, then −z; six blocks map nowhere.
+    c = envmap.directions("cross", (8, 6))
+    for (col, row), ax in zip([(2, 1), (0, 1), (1, 1), (3, 1), (1, 0), (1, 2)], axes):
+        centre = c[2 * row : 2 * row + 2, 2 * col : 2 * col + 2].sum((0, 1))
+        np.testing.assert_allclose(centre / np.linalg.norm(centre), ax, atol=1e-15)
+    assert np.isnan(c[..., 0]).sum() == 6 * 4
     # Perspective: x̂ of the standard field is the image's right, forward × up (Mitsuba).
     f = envmap.frames("perspective/forward=1,0,0/up=0,0,1/fov=90", (3, 3))
     np.testing.assert_allclose(f[1, 1], [[0, -1, 0], [0, 0, 1], [-1, 0, 0]], atol=1e-15)
@@ -278,6 +286,33 @@ ERRORS = [
     (lambda: envmap.resample(np.zeros((4, 8, 1, 4)), "equirect", "cube", (12, 2), threads=-1), ValueError, "threads must be"),
     (lambda: envmap.resample(np.zeros((4, 8, 1, 4)), 3, "cube", (12, 2)), TypeError, "`from_mapping` must be a str"),
 ]
+
+
+def test_polarsh_stokes_sets_read_and_write(tmp_path):
+    """polarsh's four-file sets (tests/data/polarsh, polarsh's own cathedral_64 cross):
+    read as the Rust reader reads them; written and read back bit for bit; the CLI reads
+    what Python wrote."""
+    pattern = ROOT / "tests" / "data" / "polarsh" / "cathedral_64_s%d.exr"
+    m = envmap.read_exr(pattern)
+    assert m.data.shape == (192, 256, 3, 4) and m.mapping is None and m.channels == ("R", "G", "B")
+    # Outside the six faces polarsh writes zeros; every face texel is lit.
+    lit = ~np.isnan(envmap.directions("cross", (256, 192))[..., 0])
+    assert np.array_equal(m.data[..., 0, 0] > 0, lit)
+    out = tmp_path / "copy_s%d.exr"
+    envmap.write_exr(out, m.data, "cross")
+    assert sorted(p.name for p in tmp_path.iterdir()) == [f"copy_s{k}.exr" for k in range(4)]
+    back = envmap.read_exr(out)
+    assert back.mapping == "cross:cubemap" and np.array_equal(bits(back.data), bits(m.data))
+    eq = tmp_path / "eq.exr"
+    r = subprocess.run([cli(), "envmap", "convert", str(out), "--to", "equirect", "--size", "64x32", str(eq)],
+                       capture_output=True, text=True)
+    assert r.returncode == 0, r.stderr
+    np.testing.assert_array_equal(envmap.read_exr(eq).data, envmap.resample(m.data, "cross", "equirect", (64, 32)))
+    for bad in ("two_%d_%d.exr", "none.exr"):
+        with pytest.raises((ValueError, OSError)):
+            envmap.read_exr(tmp_path / bad)
+    with pytest.raises(ValueError, match="exactly one %d"):
+        envmap.read_exr(tmp_path / "two_%d_%d.exr")
 
 
 @pytest.mark.parametrize("call, exc, message", ERRORS, ids=lambda v: v if isinstance(v, str) else "")

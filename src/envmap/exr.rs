@@ -27,6 +27,10 @@
 //!
 //! Rows run from the top of the image (OpenEXR's smallest `y`), as in [`StokesImage`].
 //!
+//! **Stokes sets** (polarsh's layout): four plain-channel files, one per Stokes component,
+//! named by a pattern with one `%d` ([`read_set()`], [`write_set()`]; [`read_any()`] and
+//! [`write_any()`] pick by the name).
+//!
 //! ```
 //! use s2l2::envmap::{exr, StokesImage};
 //! let dir = std::env::temp_dir().join(format!("s2l2-doc-exr-{}", std::process::id()));
@@ -51,6 +55,9 @@ use exr::prelude::{
 };
 
 use super::image::{ImageError, StokesImage};
+
+mod set;
+pub use set::{is_set, read_any, read_set, set_file, write_any, write_set, SET_PLACEHOLDER};
 
 /// The name of the string header attribute that holds the mapping spec.
 ///
@@ -179,6 +186,21 @@ pub enum ExrError {
         /// The threads asked for.
         threads: usize,
     },
+    /// A Stokes set's pattern has no `%d`, or more than one, in its file name
+    /// ([`set_file`]).
+    SetPattern {
+        /// The pattern.
+        pattern: PathBuf,
+    },
+    /// A file of a Stokes set differs from file 0 in size or channel names.
+    SetMismatch {
+        /// The file.
+        path: PathBuf,
+        /// File 0's size and channels.
+        expected: String,
+        /// This file's.
+        found: String,
+    },
     /// The pixel data does not form a [`StokesImage`].
     Image(ImageError),
 }
@@ -254,6 +276,21 @@ impl core::fmt::Display for ExrError {
                 f,
                 "{threads} compression threads need the rayon feature of s2l2"
             ),
+            ExrError::SetPattern { pattern } => write!(
+                f,
+                "{}: a Stokes set's file name needs exactly one {SET_PLACEHOLDER} \
+                 (replaced by 0, 1, 2, 3)",
+                pattern.display()
+            ),
+            ExrError::SetMismatch {
+                path,
+                expected,
+                found,
+            } => write!(
+                f,
+                "{}: is {found}, but file 0 of its Stokes set is {expected}",
+                path.display()
+            ),
             ExrError::Image(e) => write!(f, "{e}"),
         }
     }
@@ -323,6 +360,49 @@ fn colour_key(c: &str) -> (usize, &str) {
 /// std::fs::remove_dir_all(&dir).unwrap();
 /// ```
 pub fn read(path: &Path) -> Result<(StokesImage, Option<String>), ExrError> {
+    let file = decode(path)?;
+    let names = file.names();
+    let mut colours: Vec<&str> = names.iter().filter_map(|c| c.strip_prefix("S0.")).collect();
+    if colours.is_empty() {
+        return Err(ExrError::NoStokesChannels {
+            path: path.to_path_buf(),
+            found: names.clone(),
+        });
+    }
+    colours.sort_by_key(|c| colour_key(c));
+    let mut data = file.buffer(colours.len())?;
+    for (ci, colour) in colours.iter().enumerate() {
+        for k in 0..4 {
+            let name = format!("S{k}.{colour}");
+            let idx =
+                names
+                    .iter()
+                    .position(|c| *c == name)
+                    .ok_or_else(|| ExrError::MissingChannel {
+                        path: path.to_path_buf(),
+                        channel: name.clone(),
+                    })?;
+            file.copy_channel(idx, &mut data, colours.len(), ci, k)?;
+        }
+    }
+    let mapping = file.mapping()?;
+    let channels = colours.iter().map(|c| (*c).to_string()).collect();
+    let img =
+        StokesImage::from_data(file.width, file.height, channels, data).map_err(ExrError::Image)?;
+    Ok((img, mapping))
+}
+
+/// The first valid layer of a file, decoded after its declared size was checked.
+pub(super) struct Decoded<'a> {
+    path: &'a Path,
+    image: Image<Layer<AnyChannels<FlatSamples>>>,
+    pub(super) width: usize,
+    pub(super) height: usize,
+}
+
+/// Opens and decodes `path` (every layer's declared size is checked against
+/// [`MAX_PIXELS`] before any pixel is decoded).
+pub(super) fn decode(path: &Path) -> Result<Decoded<'_>, ExrError> {
     let file = File::open(path).map_err(io_err(path))?;
     let mut reader = BufReader::new(file);
 
@@ -362,105 +442,103 @@ pub fn read(path: &Path) -> Result<(StokesImage, Option<String>), ExrError> {
         .non_parallel()
         .from_buffered(reader)
         .map_err(|e| format_err(path, e))?;
-    let layer = &image.layer_data;
-    let (w, h) = (layer.size.width(), layer.size.height());
-    if w == 0 || h == 0 {
+    let (width, height) = (
+        image.layer_data.size.width(),
+        image.layer_data.size.height(),
+    );
+    if width == 0 || height == 0 {
         return Err(ExrError::ZeroSize {
             path: path.to_path_buf(),
         });
     }
-    let n = w
-        .checked_mul(h)
-        .filter(|&n| n <= MAX_PIXELS)
-        .ok_or(ExrError::TooLarge {
+    if width.checked_mul(height).is_none_or(|n| n > MAX_PIXELS) {
+        return Err(ExrError::TooLarge {
             path: path.to_path_buf(),
-            width: w,
-            height: h,
-        })?;
-
-    let names: Vec<String> = layer
-        .channel_data
-        .list
-        .iter()
-        .map(|c| text_to_string(&c.name))
-        .collect();
-    let find = |name: &str| names.iter().position(|c| c == name);
-    let mut colours: Vec<&str> = names.iter().filter_map(|c| c.strip_prefix("S0.")).collect();
-    if colours.is_empty() {
-        return Err(ExrError::NoStokesChannels {
-            path: path.to_path_buf(),
-            found: names.clone(),
+            width,
+            height,
         });
     }
-    colours.sort_by_key(|c| colour_key(c));
+    Ok(Decoded {
+        path,
+        image,
+        width,
+        height,
+    })
+}
 
-    let nc = colours.len();
-    let total = n
-        .checked_mul(nc)
-        .and_then(|v| v.checked_mul(4))
-        .ok_or(ExrError::TooLarge {
-            path: path.to_path_buf(),
-            width: w,
-            height: h,
-        })?;
-    let mut data = vec![0.0f32; total];
-    for (ci, colour) in colours.iter().enumerate() {
-        for k in 0..4 {
-            let name = format!("S{k}.{colour}");
-            let idx = find(&name).ok_or_else(|| ExrError::MissingChannel {
-                path: path.to_path_buf(),
-                channel: name.clone(),
-            })?;
-            let samples = &layer.channel_data.list[idx].sample_data;
-            let len = match samples {
-                FlatSamples::F16(v) => v.len(),
-                FlatSamples::F32(v) => v.len(),
-                FlatSamples::U32(_) => {
-                    return Err(ExrError::UnsupportedSampleType {
-                        path: path.to_path_buf(),
-                        channel: name,
-                    })
-                }
-            };
-            if len != n {
-                return Err(ExrError::ChannelSize {
-                    path: path.to_path_buf(),
-                    channel: name,
-                    expected: n,
-                    found: len,
-                });
-            }
-            let out = data.iter_mut().skip(ci * 4 + k).step_by(nc * 4);
-            match samples {
-                FlatSamples::F16(v) => out.zip(v).for_each(|(o, s)| *o = s.to_f32()),
-                FlatSamples::F32(v) => out.zip(v).for_each(|(o, s)| *o = *s),
-                FlatSamples::U32(_) => unreachable!("rejected above"),
-            }
-        }
+impl Decoded<'_> {
+    /// The channel names, in the file's (alphabetical) order.
+    pub(super) fn names(&self) -> Vec<String> {
+        let list = &self.image.layer_data.channel_data.list;
+        list.iter().map(|c| text_to_string(&c.name)).collect()
     }
 
-    let mapping = match layer
-        .attributes
-        .other
-        .get(&Text::from_slice_unchecked(MAPPING_ATTRIBUTE.as_bytes()))
-        .or_else(|| {
-            image
-                .attributes
-                .other
-                .get(&Text::from_slice_unchecked(MAPPING_ATTRIBUTE.as_bytes()))
-        }) {
-        None => None,
-        Some(AttributeValue::Text(t)) => Some(text_to_string(t)),
-        Some(_) => {
-            return Err(ExrError::MappingNotText {
-                path: path.to_path_buf(),
-            })
-        }
-    };
+    /// A zeroed buffer for `nc` colour channels of Stokes vectors (`w · h · nc · 4`).
+    pub(super) fn buffer(&self, nc: usize) -> Result<Vec<f32>, ExrError> {
+        let total = (self.width * self.height)
+            .checked_mul(nc)
+            .and_then(|v| v.checked_mul(4))
+            .ok_or(ExrError::TooLarge {
+                path: self.path.to_path_buf(),
+                width: self.width,
+                height: self.height,
+            })?;
+        Ok(vec![0.0f32; total])
+    }
 
-    let channels = colours.iter().map(|c| (*c).to_string()).collect();
-    let img = StokesImage::from_data(w, h, channels, data).map_err(ExrError::Image)?;
-    Ok((img, mapping))
+    /// Copies channel `idx` into Stokes component `k` of colour channel `ci` of `data`
+    /// (`nc` colour channels; `f16` widened exactly; `u32` and subsampled channels refused).
+    pub(super) fn copy_channel(
+        &self,
+        idx: usize,
+        data: &mut [f32],
+        nc: usize,
+        ci: usize,
+        k: usize,
+    ) -> Result<(), ExrError> {
+        let channel = &self.image.layer_data.channel_data.list[idx];
+        let name = || text_to_string(&channel.name);
+        let n = self.width * self.height;
+        let len = match &channel.sample_data {
+            FlatSamples::F16(v) => v.len(),
+            FlatSamples::F32(v) => v.len(),
+            FlatSamples::U32(_) => {
+                return Err(ExrError::UnsupportedSampleType {
+                    path: self.path.to_path_buf(),
+                    channel: name(),
+                })
+            }
+        };
+        if len != n {
+            return Err(ExrError::ChannelSize {
+                path: self.path.to_path_buf(),
+                channel: name(),
+                expected: n,
+                found: len,
+            });
+        }
+        let out = data.iter_mut().skip(ci * 4 + k).step_by(nc * 4);
+        match &channel.sample_data {
+            FlatSamples::F16(v) => out.zip(v).for_each(|(o, s)| *o = s.to_f32()),
+            FlatSamples::F32(v) => out.zip(v).for_each(|(o, s)| *o = *s),
+            FlatSamples::U32(_) => unreachable!("rejected above"),
+        }
+        Ok(())
+    }
+
+    /// The [`MAPPING_ATTRIBUTE`] string of the layer (or of the file), if any.
+    pub(super) fn mapping(&self) -> Result<Option<String>, ExrError> {
+        let key = Text::from_slice_unchecked(MAPPING_ATTRIBUTE.as_bytes());
+        let attr = (self.image.layer_data.attributes.other.get(&key))
+            .or_else(|| self.image.attributes.other.get(&key));
+        match attr {
+            None => Ok(None),
+            Some(AttributeValue::Text(t)) => Ok(Some(text_to_string(t))),
+            Some(_) => Err(ExrError::MappingNotText {
+                path: self.path.to_path_buf(),
+            }),
+        }
+    }
 }
 
 /// The compression of a written file (OpenEXR's methods that the `exr` crate encodes).
@@ -665,57 +743,91 @@ pub fn write_with(
     mapping: Option<&str>,
     options: &WriteOptions,
 ) -> Result<(), ExrError> {
-    for name in img.channels() {
-        if name.is_empty() || name.contains('.') {
-            return Err(ExrError::ChannelName { name: name.clone() });
+    check_channel_names(img)?;
+    let nc = img.channels().len();
+    let mut list: SmallVec<[AnyChannel<FlatSamples>; 4]> = SmallVec::new();
+    for (ci, c) in img.channels().iter().enumerate() {
+        let planes = (0..4)
+            .map(|k| {
+                let values = img.data().iter().skip(ci * 4 + k).step_by(nc * 4).copied();
+                samples(values, img.width(), options.sample, || format!("S{k}.{c}"))
+            })
+            .collect::<Result<Vec<_>, _>>()?;
+        list.push(AnyChannel::new(channel_name(c, c)?, planes[0].clone()));
+        for (k, samples) in planes.into_iter().enumerate() {
+            list.push(AnyChannel::new(
+                channel_name(&format!("S{k}.{c}"), c)?,
+                samples,
+            ));
         }
     }
+    write_layer(path, img.width(), img.height(), list, mapping, options)
+}
+
+/// Every channel name of `img` is non-empty and without `.` (else [`ExrError::ChannelName`]).
+pub(super) fn check_channel_names(img: &StokesImage) -> Result<(), ExrError> {
+    match img
+        .channels()
+        .iter()
+        .find(|n| n.is_empty() || n.contains('.'))
+    {
+        Some(name) => Err(ExrError::ChannelName { name: name.clone() }),
+        None => Ok(()),
+    }
+}
+
+/// An EXR channel name (`ChannelName` naming the image channel `c` when not Latin-1).
+pub(super) fn channel_name(name: &str, c: &str) -> Result<Text, ExrError> {
+    Text::new_or_none(name).ok_or(ExrError::ChannelName {
+        name: c.to_string(),
+    })
+}
+
+/// The samples of one channel of a `w`-wide image in `sample`'s type; `channel` names it in
+/// a [`ExrError::HalfOverflow`].
+pub(super) fn samples(
+    values: impl Iterator<Item = f32>,
+    w: usize,
+    sample: Sample,
+    channel: impl Fn() -> String,
+) -> Result<FlatSamples, ExrError> {
+    Ok(match sample {
+        Sample::F32 => FlatSamples::F32(values.collect()),
+        Sample::F16 => {
+            let mut out = Vec::new();
+            for (i, v) in values.enumerate() {
+                let half = f16::from_f32(v);
+                if half.is_infinite() && v.is_finite() {
+                    return Err(ExrError::HalfOverflow {
+                        channel: channel(),
+                        x: i % w,
+                        y: i / w,
+                        value: v,
+                    });
+                }
+                out.push(half);
+            }
+            FlatSamples::F16(out)
+        }
+    })
+}
+
+/// Writes one layer of `w × h` with `list`'s channels and the mapping attribute, with
+/// `options`' compression and threads, atomically.
+pub(super) fn write_layer(
+    path: &Path,
+    w: usize,
+    h: usize,
+    list: SmallVec<[AnyChannel<FlatSamples>; 4]>,
+    mapping: Option<&str>,
+    options: &WriteOptions,
+) -> Result<(), ExrError> {
     let threads = options.threads.max(1);
     if threads > 1 && cfg!(not(feature = "rayon")) {
         return Err(ExrError::NoParallelism { threads });
     }
-    let (w, h, nc) = (img.width(), img.height(), img.channels().len());
     let text = |s: &str| Text::new_or_none(s).ok_or(ExrError::MappingNotLatin1);
-
-    let plane = |ci: usize, k: usize| -> Result<FlatSamples, ExrError> {
-        let values = img.data().iter().skip(ci * 4 + k).step_by(nc * 4).copied();
-        Ok(match options.sample {
-            Sample::F32 => FlatSamples::F32(values.collect()),
-            Sample::F16 => {
-                let mut out = Vec::with_capacity(w * h);
-                for (i, v) in values.enumerate() {
-                    let half = f16::from_f32(v);
-                    if half.is_infinite() && v.is_finite() {
-                        return Err(ExrError::HalfOverflow {
-                            channel: format!("S{k}.{}", img.channels()[ci]),
-                            x: i % w,
-                            y: i / w,
-                            value: v,
-                        });
-                    }
-                    out.push(half);
-                }
-                FlatSamples::F16(out)
-            }
-        })
-    };
-    let mut list: SmallVec<[AnyChannel<FlatSamples>; 4]> = SmallVec::new();
-    for (ci, c) in img.channels().iter().enumerate() {
-        let name = |s: String| {
-            Text::new_or_none(&s).ok_or(ExrError::ChannelName {
-                name: c.to_string(),
-            })
-        };
-        let planes = (0..4)
-            .map(|k| plane(ci, k))
-            .collect::<Result<Vec<_>, _>>()?;
-        list.push(AnyChannel::new(name(c.clone())?, planes[0].clone()));
-        for (k, samples) in planes.into_iter().enumerate() {
-            list.push(AnyChannel::new(name(format!("S{k}.{c}"))?, samples));
-        }
-    }
     let channels = AnyChannels::sort(list);
-
     let mut attributes = LayerAttributes::default();
     if let Some(m) = mapping {
         attributes
@@ -738,8 +850,6 @@ pub fn write_with(
     })
 }
 
-/// `exr`'s `image.write().to_buffered(..)`, with the compression pool's size chosen here
-/// (exr's own parallel path sizes its pool by the machine, not by the caller).
 fn encode(
     image: &Image<Layer<AnyChannels<FlatSamples>>>,
     out: &mut (impl Write + Seek),

@@ -53,46 +53,43 @@ REEXEC_FLAG = "S2L2_PEERS_IN_VENV"
 # Virtual environment bootstrap (standard library only)
 # ---------------------------------------------------------------------------
 
-def _venv_python():
-    return os.path.join(VENV, "bin", "python")
-
-
 def _sha256(path):
     with open(path, "rb") as f:
         return hashlib.sha256(f.read()).hexdigest()
 
 
-def _requirements():
-    with open(REQ) as f:
+def _requirements(req=REQ):
+    with open(req) as f:
         return [l.strip() for l in f if l.strip() and not l.lstrip().startswith("#")]
 
 
-def bootstrap(script=None, flag=REEXEC_FLAG):
-    """Make sure we run inside tests/reference/.venv with the pinned packages:
-    create and fill it if needed, then re-execute `script` (default: this file)
-    with the venv's python. `flag` is the environment variable that marks the
+def bootstrap(script=None, flag=REEXEC_FLAG, venv=VENV, req=REQ):
+    """Make sure we run inside `venv` (default tests/reference/.venv) with the pinned
+    packages of `req`: create and fill it if needed, then re-execute `script` (default:
+    this file) with the venv's python. `flag` is the environment variable that marks the
     re-execution (one per script)."""
     script = os.path.abspath(script or __file__)
     name = os.path.basename(script)
-    if os.path.realpath(sys.prefix) == os.path.realpath(VENV):
+    if os.path.realpath(sys.prefix) == os.path.realpath(venv):
         return
     if os.environ.get(flag):
-        sys.exit("%s: re-executed, but not inside %s (sys.prefix=%s)" % (name, VENV, sys.prefix))
-    py = _venv_python()
+        sys.exit("%s: re-executed, but not inside %s (sys.prefix=%s)" % (name, venv, sys.prefix))
+    py = os.path.join(venv, "bin", "python")
+    stamp = os.path.join(venv, os.path.splitext(os.path.basename(req))[0] + ".sha256")
     if not os.path.exists(py):
-        print(name + ": creating virtual environment", VENV, flush=True)
-        subprocess.check_call([sys.executable, "-m", "venv", VENV])
-    want = _sha256(REQ)
-    have = open(STAMP).read().strip() if os.path.exists(STAMP) else None
+        print(name + ": creating virtual environment", venv, flush=True)
+        subprocess.check_call([sys.executable, "-m", "venv", venv])
+    want = _sha256(req)
+    have = open(stamp).read().strip() if os.path.exists(stamp) else None
     if want != have:
-        print(name + ": installing", REQ, flush=True)
+        print(name + ": installing", req, flush=True)
         pip = [py, "-m", "pip", "install", "--disable-pip-version-check"]
-        if subprocess.call(pip + ["-r", REQ]) == 0:
-            with open(STAMP, "w") as f:
+        if subprocess.call(pip + ["-r", req]) == 0:
+            with open(stamp, "w") as f:
                 f.write(want + "\n")
         else:
             # Install what can be installed; the parts whose imports fail are skipped.
-            failed = [r for r in _requirements() if subprocess.call(pip + [r]) != 0]
+            failed = [r for r in _requirements(req) if subprocess.call(pip + [r]) != 0]
             print(name + ": WARNING: could not install:", ", ".join(failed) or "(?)",
                   file=sys.stderr, flush=True)
     env = dict(os.environ)

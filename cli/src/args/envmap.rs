@@ -14,15 +14,19 @@ use crate::envmap::{convert, parse_size, parse_spec, report, synth, Options};
 ///
 /// Polarized environment maps (OpenEXR, Mitsuba 3's polarized channel layout
 /// S0.R ... S3.B; the mapping spec is stored in the attribute s2l2:mapping).
+/// A path whose file name contains %d is a Stokes set, polarsh's layout: four
+/// files (%d = 0..3), file k holding s_k in plain channels (R, G, B).
 ///
 /// Mapping specs: MAPPING[/KEY=VALUE...][:FIELD]
 ///   MAPPING   equirect (any size, usually 2:1), cube (6n x n strip, faces
-///             +x -x +y -y +z -z), mirrorball, octahedral, hemispheres (2n x n),
+///             +x -x +y -y +z -z), cross (polarsh's 4n x 3n cross: +z above
+///             +y, then -x +y +x -y, then -z), mirrorball, octahedral,
+///             hemispheres (2n x n),
 ///             perspective (keys forward=X,Y,Z up=X,Y,Z fov=DEGREES; defaults
 ///             1,0,0  0,0,1  90; Mitsuba's perspective sensor, fov along x)
 ///   FIELD     theta_phi, phi_theta, geodesic, duff, cubemap, perspective,
 ///             perspective=X,Y,Z; default: the mapping's standard field
-///             (equirect theta_phi, cube cubemap, mirrorball and octahedral
+///             (equirect theta_phi, cube and cross cubemap, mirrorball and octahedral
 ///             geodesic, hemispheres duff, perspective the camera's up)
 /// Texels are indexed by viewing direction d; their Stokes frames are those of
 /// the field at the direction of travel -d (as Mitsuba's film). See

@@ -60,9 +60,10 @@ pub enum Error {
     Io(String),
 }
 
-/// Reads an EXR map; its mapping from `from` or the file's attribute.
+/// Reads an EXR map (or a Stokes set, for a path with `%d`); its mapping from `from` or the
+/// file's attribute.
 pub(crate) fn read_map(path: &Path, from: Option<MapSpec>) -> Result<EnvMap, Error> {
-    let (image, attr) = exr::read(path).map_err(|e| match e {
+    let (image, attr) = exr::read_any(path).map_err(|e| match e {
         exr::ExrError::Io { .. } => Error::Io(e.to_string()),
         _ => Error::Input(e.to_string()),
     })?;
@@ -81,14 +82,15 @@ pub(crate) fn read_map(path: &Path, from: Option<MapSpec>) -> Result<EnvMap, Err
     EnvMap::new(image, spec).map_err(|e| Error::Input(format!("{}: {e}", path.display())))
 }
 
-/// Writes a map with its spec attribute (atomically). A value beyond the half-float range
+/// Writes a map (or a Stokes set, for a path with `%d`) with its spec attribute
+/// (atomically, file by file). A value beyond the half-float range
 /// is bad input (exit status 2), any other failure I/O (1).
 pub(crate) fn write_map(
     path: &Path,
     map: &EnvMap,
     options: &exr::WriteOptions,
 ) -> Result<(), Error> {
-    exr::write_with(path, &map.image, Some(&map.spec.to_string()), options).map_err(|e| match e {
+    exr::write_any(path, &map.image, Some(&map.spec.to_string()), options).map_err(|e| match e {
         exr::ExrError::HalfOverflow { .. } => Error::Input(format!("{}: {e}", path.display())),
         _ => Error::Io(e.to_string()),
     })
@@ -149,8 +151,10 @@ pub fn run<W: Write, E: Write>(options: &Options, mut stdout: W, mut stderr: E) 
 
 /// The image of an EXR file (no mapping needed).
 fn read_map_any(path: &Path) -> Result<s2l2::envmap::StokesImage, Error> {
-    exr::read(path).map(|(img, _)| img).map_err(|e| match e {
-        exr::ExrError::Io { .. } => Error::Io(e.to_string()),
-        _ => Error::Input(e.to_string()),
-    })
+    exr::read_any(path)
+        .map(|(img, _)| img)
+        .map_err(|e| match e {
+            exr::ExrError::Io { .. } => Error::Io(e.to_string()),
+            _ => Error::Input(e.to_string()),
+        })
 }

@@ -548,6 +548,7 @@ properties at smaller sizes.
 | `equirect` | any | φ = 2π x/w grows to the right, θ = π y/h, row 0 = +z | θφ (`:phi_theta` for φθ) | top and bottom rows |
 | `perspective/forward=…/up=…/fov=…` | any | Mitsuba 3 `perspective` sensor, `look_at`, fov along x, aspect w/h (checked against Mitsuba's `sample_ray`, `tests/data/peer_mitsuba_perspective.csv`) | Mitsuba-perspective, up = the camera's up′ | none (±up′ out of view) |
 | `cube` | 6n × n | faces +x, −x, +y, −y, +z, −z (OpenGL's order); each a 90° Mitsuba perspective camera with up +z for the side faces, +y for +z and −y for −z | cube-map field, Eq. 34 | edges of the ±z faces |
+| `cross` | 4n × 3n | polarsh's cross: +z above +y, then −x, +y, +x, −y, then −z below +y; the side faces as `cube`'s, the ±z faces turned by 180° (up −y for +z, +y for −z), the other six blocks empty | cube-map field, Eq. 34 (polarsh's frames: the same Stokes vectors, `docs/conventions.md`) | edges of the ±z faces |
 | `mirrorball` | square | chrome ball seen by an orthographic camera looking along +z, up +y: centre d = −z, rim d = +z | geodesic | the rim |
 | `octahedral` | square | octahedral encoding of (d_x, d_y, −d_z): centre d = −z, corners d = +z | geodesic | the corners |
 | `hemispheres` | 2n × n | left disc d_z ≥ 0 seen from +z, right disc d_z < 0 seen from −z | Duff | the rims |
