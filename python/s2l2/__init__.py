@@ -45,6 +45,7 @@ and frames), are in the submodule :mod:`s2l2.envmap`; Mitsuba 3's polarized rend
 
 from __future__ import annotations
 
+import functools
 from typing import NamedTuple, Optional, Tuple
 
 import numpy as np
@@ -185,14 +186,19 @@ def _ready(e: Entry, x, second):
     """(lead, dtype, flat x, flat second) when the call needs no conversion and no check
     beyond these tests — C-contiguous float32 or float64 arrays of one dtype and one leading
     shape, item shapes right — else None (the general path of :func:`_inputs`)."""
+    return _ready_arrays(x, _item_shape(e.frame_len), second, e.second_len)
+
+
+def _ready_arrays(x, item_a, second, second_len: int):
+    """:func:`_ready` for an input of item shape `item_a` and a second input of `second_len`
+    numbers per item (0: none)."""
     if not (
         type(x) is np.ndarray
         and x.dtype in _FAST_DTYPES
         and x.flags.c_contiguous
-        and (e.second_len == 0) == (second is None)
+        and (second_len == 0) == (second is None)
     ):
         return None
-    item_a = _item_shape(e.frame_len)
     k = len(item_a)
     lead = x.shape[: x.ndim - k]
     if x.shape[x.ndim - k :] != item_a:
@@ -203,7 +209,7 @@ def _ready(e: Entry, x, second):
         type(second) is np.ndarray
         and second.dtype == x.dtype
         and second.flags.c_contiguous
-        and second.shape == lead + (e.second_len,)
+        and second.shape == lead + (second_len,)
     ):
         return lead, x.dtype, x.reshape(-1), second.reshape(-1)
     return None
@@ -267,21 +273,31 @@ def _call(fn: str, output_len: int, lead, dtype, run, out=None) -> np.ndarray:
     return out
 
 
+@functools.lru_cache(maxsize=64)
+def _field(field: str) -> str:
+    """The canonical name of a frame field (ValueError for an unknown one; not cached)."""
+    return _s2l2.parse_field(field)
+
+
 def _run_field(fn: str, kernel: str, field: str, w, second, check: bool, threads: int, out):
-    canonical = _s2l2.parse_field(field)
-    a = _asarray(fn, "w", w)
-    _check_item(fn, "w", a, (3,), "unit directions")
-    arrays = [a]
-    lead = a.shape[:-1]
+    canonical = _field(field) if isinstance(field, str) else _s2l2.parse_field(field)
     n2 = {"encode": 4, "decode": 12}.get(kernel, 0)
-    if n2:
-        b = _asarray(fn, "second input", second)
-        _check_item(fn, "second input", b, (n2,), "Stokes vectors" if n2 == 4 else "S2L2 vectors")
-        arrays.append(b)
-        lead = _broadcast(fn, lead, b.shape[:-1])
-    dtype = _precision(arrays)
-    fw = _flat(a, lead, (3,), dtype)
-    fb = _flat(arrays[1], lead, (n2,), dtype) if n2 else None
+    ready = _ready_arrays(w, (3,), second if n2 else None, n2) if (n2 == 0) == (second is None) else None
+    if ready:
+        lead, dtype, fw, fb = ready
+    else:
+        a = _asarray(fn, "w", w)
+        _check_item(fn, "w", a, (3,), "unit directions")
+        arrays = [a]
+        lead = a.shape[:-1]
+        if n2:
+            b = _asarray(fn, "second input", second)
+            _check_item(fn, "second input", b, (n2,), "Stokes vectors" if n2 == 4 else "S2L2 vectors")
+            arrays.append(b)
+            lead = _broadcast(fn, lead, b.shape[:-1])
+        dtype = _precision(arrays)
+        fw = _flat(a, lead, (3,), dtype)
+        fb = _flat(arrays[1], lead, (n2,), dtype) if n2 else None
     n_out = {"frame": 9, "encode": 12, "decode": 4}[kernel]
     return _call(
         fn, n_out, lead, dtype, lambda o: _s2l2.run_field(kernel, canonical, fw, fb, o, check, threads), out
@@ -414,6 +430,12 @@ def distance(a, b, *, out=None) -> np.ndarray:
 def _calculus(fn: str, call: str, inputs, out_item: Tuple[int, ...], check: bool, out) -> np.ndarray:
     """Runs the calculus call `call` on `inputs` (name, array-like, item shape, what), leading
     dimensions broadcast, into `out` (or a new array of shape lead + `out_item`)."""
+    flats = _calculus_ready(inputs)
+    if flats is not None:
+        lead, dtype, flats = flats
+        out = _output(fn, out, lead + out_item, dtype)
+        _s2l2.run_calculus(call, flats, out.reshape(-1), bool(check))
+        return out
     arrays = []
     for name, x, item, what in inputs:
         a = _asarray(fn, name, x)
@@ -431,6 +453,23 @@ def _calculus(fn: str, call: str, inputs, out_item: Tuple[int, ...], check: bool
     out = _output(fn, out, lead + out_item, dtype)
     _s2l2.run_calculus(call, flats, out.reshape(-1), bool(check))
     return out
+
+
+def _calculus_ready(inputs):
+    """(lead, dtype, flat arrays) when every input of :func:`_calculus` is a C-contiguous
+    float32/float64 array of one dtype, its item shape right and one leading shape for all
+    (no conversion, no broadcast), else None (the general path)."""
+    lead = dtype = None
+    flats = []
+    for _, x, item, _ in inputs:
+        if not (type(x) is np.ndarray and x.dtype in _FAST_DTYPES and x.flags.c_contiguous):
+            return None
+        k = x.ndim - len(item)
+        if k < 0 or x.shape[k:] != item or (lead is not None and (x.shape[:k] != lead or x.dtype != dtype)):
+            return None
+        lead, dtype = x.shape[:k], x.dtype
+        flats.append(x.reshape(-1))
+    return lead, dtype, flats
 
 
 _FRAME = ((3, 3), "frame columns")

@@ -267,20 +267,22 @@ def synth(
     )
 
 
-def directions(mapping: str, size) -> np.ndarray:
+def directions(mapping: str, size, *, threads: int = 1) -> np.ndarray:
     """The viewing direction d of every texel centre of a map in ``mapping`` at
     ``size = (width, height)``: (height, width, 3) float64, unit; NaN outside the mapped
-    region (mirror-ball and hemisphere corners). The texel holds the light arriving from d."""
+    region (mirror-ball and hemisphere corners, the cross's empty blocks). The texel holds
+    the light arriving from d. ``threads`` split the rows (0: one per core; the values do not
+    depend on it)."""
     w, h = _size("directions", size)
-    return _s2l2.envmap_directions(_text("directions", "mapping", mapping), w, h)
+    return _s2l2.envmap_directions(_text("directions", "mapping", mapping), w, h, _threads("directions", threads))
 
 
-def frames(mapping: str, size) -> np.ndarray:
+def frames(mapping: str, size, *, threads: int = 1) -> np.ndarray:
     """The Stokes frame of every texel of a map in ``mapping`` (its field) at
     ``size = (width, height)``: (height, width, 3, 3) float64 rotations as columns,
     ``f[..., j, :]`` column j (x̂, ŷ, ω̂) as :func:`s2l2.frame` returns them. ω̂ = −d, the
     direction of travel of the light seen along the texel's viewing direction d, so
     ``frames(m, size) == s2l2.frame(-directions(m, size), field=FIELD)``. NaN outside the
-    mapped region."""
+    mapped region. ``threads`` as in :func:`directions`."""
     w, h = _size("frames", size)
-    return _s2l2.envmap_frames(_text("frames", "mapping", mapping), w, h)
+    return _s2l2.envmap_frames(_text("frames", "mapping", mapping), w, h, _threads("frames", threads))

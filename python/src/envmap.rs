@@ -26,6 +26,7 @@ use s2l2::envmap::sky::Field;
 use s2l2::envmap::{EnvMap, MapSpec, StokesImage};
 
 use crate::buffers::{input, slice};
+use crate::threads::with_threads;
 
 fn value_error(e: impl std::fmt::Display) -> PyErr {
     PyValueError::new_err(e.to_string())
@@ -265,59 +266,85 @@ pub fn envmap_synth<'py>(
 }
 
 /// The viewing direction of every texel centre of a `width × height` map in `mapping`:
-/// `(height, width, 3)` float64, NaN outside the mapped region.
+/// `(height, width, 3)` float64, NaN outside the mapped region; rows split over `threads`
+/// (the values do not depend on it).
 #[pyfunction]
+#[pyo3(signature = (mapping, width, height, threads = 1))]
 pub fn envmap_directions<'py>(
     py: Python<'py>,
     mapping: &str,
     width: usize,
     height: usize,
+    threads: usize,
 ) -> PyResult<Bound<'py, PyArray3<f64>>> {
     let spec = sized("mapping", mapping, width, height)?;
-    let a = py.detach(|| {
-        let mut out = Array3::from_elem((height, width, 3), f64::NAN);
-        for j in 0..height {
-            for i in 0..width {
+    let mut out = Array3::from_elem((height, width, 3), f64::NAN);
+    let data = out.as_slice_mut().expect("a new array is contiguous");
+    py.detach(|| {
+        by_rows(data, 3 * width, threads, |j, row| {
+            for (i, px) in row.chunks_exact_mut(3).enumerate() {
                 if let Some(d) = spec.mapping.texel_direction(width, height, i, j) {
-                    for k in 0..3 {
-                        out[[j, i, k]] = d[k];
-                    }
+                    px.copy_from_slice(&d);
                 }
             }
-        }
-        out
-    });
-    Ok(a.into_pyarray(py))
+        })
+    })?;
+    Ok(out.into_pyarray(py))
 }
 
 /// The Stokes frame of every texel of a `width × height` map in `mapping`
 /// (`MapSpec::frame`: the field's columns at the travel direction `−d`):
 /// `(height, width, 3, 3)` float64 with `[j, i, c, :]` column `c` (x̂, ŷ, ω̂ = −d), NaN
-/// outside the mapped region.
+/// outside the mapped region; rows split over `threads`.
 #[pyfunction]
+#[pyo3(signature = (mapping, width, height, threads = 1))]
 pub fn envmap_frames<'py>(
     py: Python<'py>,
     mapping: &str,
     width: usize,
     height: usize,
+    threads: usize,
 ) -> PyResult<Bound<'py, PyArray4<f64>>> {
     let spec = sized("mapping", mapping, width, height)?;
-    let a = py.detach(|| {
-        let mut out = Array4::from_elem((height, width, 3, 3), f64::NAN);
-        for j in 0..height {
-            for i in 0..width {
+    let mut out = Array4::from_elem((height, width, 3, 3), f64::NAN);
+    let data = out.as_slice_mut().expect("a new array is contiguous");
+    py.detach(|| {
+        by_rows(data, 9 * width, threads, |j, row| {
+            for (i, px) in row.chunks_exact_mut(9).enumerate() {
                 if let Some(d) = spec.mapping.texel_direction(width, height, i, j) {
                     for (c, col) in spec.frame(d).iter().enumerate() {
-                        for k in 0..3 {
-                            out[[j, i, c, k]] = col[k];
-                        }
+                        px[3 * c..3 * c + 3].copy_from_slice(col);
                     }
                 }
             }
+        })
+    })?;
+    Ok(out.into_pyarray(py))
+}
+
+/// `fill(j, row)` for each row `j` of `data` (rows of `row_len` values), on `threads`
+/// (`threads::with_threads`: 1 this thread, 0 one per core).
+fn by_rows(
+    data: &mut [f64],
+    row_len: usize,
+    threads: usize,
+    fill: impl Fn(usize, &mut [f64]) + Sync,
+) -> PyResult<()> {
+    if row_len == 0 {
+        return Ok(());
+    }
+    with_threads(thread_count(threads), |parallel| {
+        if parallel {
+            use rayon::prelude::*;
+            data.par_chunks_mut(row_len)
+                .enumerate()
+                .for_each(|(j, row)| fill(j, row));
+        } else {
+            data.chunks_mut(row_len)
+                .enumerate()
+                .for_each(|(j, row)| fill(j, row));
         }
-        out
-    });
-    Ok(a.into_pyarray(py))
+    })
 }
 
 /// The largest map size in pixels (`exr::MAX_PIXELS`, also the CLI's `--size` limit).

@@ -208,6 +208,20 @@ def test_directions_are_unit_and_frames_are_rotations_about_the_travel_direction
     np.testing.assert_allclose(ff, s2l2.frame(-dd, field=field), rtol=0, atol=1e-15)
 
 
+@pytest.mark.parametrize("spec, size", [("cross", (64, 48)), ("equirect:duff", (33, 17)), ("mirrorball", (21, 21))])
+def test_directions_and_frames_do_not_depend_on_threads(spec, size):
+    for fn in (envmap.directions, envmap.frames):
+        one = fn(spec, size)
+        for t in (0, 2, 3):
+            np.testing.assert_array_equal(fn(spec, size, threads=t), one)
+    with pytest.raises(ValueError, match="threads must be an integer >= 0"):
+        envmap.frames("cross", (8, 6), threads=-1)
+
+
+def test_directions_release_the_gil():
+    assert_gil_released(lambda: envmap.frames("equirect", (1024, 512)))
+
+
 def test_directions_follow_the_documented_layouts():
     # Equirect: φ = 2π x / w to the right, θ = π y / h down from +z, at the pixel centres.
     w, h = 16, 8
