@@ -83,6 +83,30 @@ impl Level {
     }
 }
 
+impl Level {
+    /// The level of the array-of-structs methods of [`Batch::new`](super::Batch::new):
+    /// AVX2+FMA where the CPU has it, also on CPUs with AVX-512, else portable. Why: in the
+    /// array-of-structs layout the kernels ran slower at AVX-512 than at AVX2+FMA in every
+    /// array-of-structs row of the dispatch table of `docs/performance.md` (encode, sh2 and
+    /// wigner_d2 from quaternions, f32 and f64, N = 4096 and 10⁶; `python3 bench/peers.py`
+    /// measures it), while the struct-of-arrays kernels are faster or level at AVX-512.
+    ///
+    /// ```
+    /// use s2l2::batch::Level;
+    /// let aos = Level::detect_aos();
+    /// assert!(aos.is_supported() && aos != Level::Avx512);
+    /// assert_eq!(aos == Level::Avx2Fma, Level::Avx2Fma.is_supported());
+    /// ```
+    #[must_use]
+    pub fn detect_aos() -> Level {
+        if Level::Avx2Fma.is_supported() {
+            Level::Avx2Fma
+        } else {
+            Level::Portable
+        }
+    }
+}
+
 #[cfg(all(feature = "std", any(target_arch = "x86", target_arch = "x86_64")))]
 fn avx2_supported() -> bool {
     std::is_x86_feature_detected!("avx2") && std::is_x86_feature_detected!("fma")

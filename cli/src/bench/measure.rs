@@ -160,7 +160,12 @@ fn call<T: Prec>(case: &Case, bt: &Batch<T>, layout: &str, d: &Data<T>) -> Vec<T
 }
 
 /// Max abs error of one case, precision and layout (see [`oracle`]).
-fn max_error<T: Prec>(case: &Case, layout: &str, rows: &[oracle::Row], level: Level) -> f64 {
+fn max_error<T: Prec>(
+    case: &Case,
+    layout: &str,
+    rows: &[oracle::Row],
+    level: Option<Level>,
+) -> f64 {
     let items: Vec<(Vec<f64>, Vec<f64>)> =
         rows.iter().map(|r| (r.a.clone(), r.b.clone())).collect();
     let bt = batch::<T>(level);
@@ -230,17 +235,17 @@ fn copy_floor<T: Prec>(a: &[&[T]], o: &mut [&mut [T]]) {
     }
 }
 
-/// Times one case at `n` items in precision `T`, both layouts, and appends the lines.
+/// Times one case at `n` items in precision `T`, both layouts, and appends the lines
+/// (at `--level`, else with [`Batch::new`]'s levels).
 pub(super) fn measure<T: Prec>(
     case: &Case,
     n: usize,
     opts: &Options,
-    level: Level,
     out: &mut Vec<Result_>,
 ) -> Result<(), String> {
     let rows = oracle::rows(case)?;
     let d = inputs::<T>(case, n);
-    let bt = batch::<T>(level).parallel(opts.threads > 1);
+    let bt = batch::<T>(opts.level).parallel(opts.threads > 1);
     let samples = if opts.quick { 3 } else { 11 };
     let zero = T::from_f64(0.0);
     // Floor inputs: the frame and second inputs as SoA slices; outputs: NO slices.
@@ -286,7 +291,8 @@ pub(super) fn measure<T: Prec>(
             n,
             ns_per_item: ns,
             floor_ns_per_item: floor,
-            max_abs_error: (!rows.is_empty()).then(|| max_error::<T>(case, layout, &rows, level)),
+            max_abs_error: (!rows.is_empty())
+                .then(|| max_error::<T>(case, layout, &rows, opts.level)),
         });
     }
     Ok(())
@@ -301,13 +307,27 @@ pub(super) fn level(opts: &Options) -> Result<Level, String> {
     }
 }
 
-/// A handle at a supported level.
-fn batch<T: Prec>(level: Level) -> Batch<T> {
-    Batch::<T>::with_level(level).expect("a supported level")
+/// The handle of a run: `--level`'s (every method at that supported level), else
+/// [`Batch::new`]'s (the fastest level of each layout, as a user's default handle).
+fn batch<T: Prec>(level: Option<Level>) -> Batch<T> {
+    match level {
+        Some(l) => Batch::<T>::with_level(l).expect("a supported level"),
+        None => Batch::<T>::new(),
+    }
 }
 
-/// The CPU model and the dispatch level.
-pub(super) fn cpu_name(level: Level) -> String {
+/// The CPU model and the dispatch levels of a run (`--level`'s, else both of
+/// [`Batch::new`]'s).
+pub(super) fn cpu_name(opts: &Options) -> String {
+    let levels = match opts.level {
+        Some(l) => l.name().to_string(),
+        None if Level::detect_aos() == Level::detect() => Level::detect().name().to_string(),
+        None => format!(
+            "{}, array of structs {}",
+            Level::detect().name(),
+            Level::detect_aos().name()
+        ),
+    };
     let model = std::fs::read_to_string("/proc/cpuinfo")
         .ok()
         .and_then(|t| {
@@ -317,5 +337,5 @@ pub(super) fn cpu_name(level: Level) -> String {
                 .map(|(_, v)| v.trim().to_string())
         })
         .unwrap_or_else(|| std::env::consts::ARCH.to_string());
-    format!("{model} (dispatch: {})", level.name())
+    format!("{model} (dispatch: {levels})")
 }

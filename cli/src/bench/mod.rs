@@ -109,10 +109,10 @@ pub fn count(opts: &Options, out: &mut dyn std::io::Write) -> Result<(), String>
 
 /// Runs the benchmark.
 pub fn run(opts: &Options) -> Result<Report, String> {
-    let level = measure::level(opts)?;
+    measure::level(opts)?; // --level checked against this CPU
     if opts.resample {
         return Ok(Report {
-            cpu: measure::cpu_name(level),
+            cpu: measure::cpu_name(opts),
             threads: opts.threads,
             results: Vec::new(),
             scaling: resample::run(&opts.sizes, opts.threads, opts.quick)?,
@@ -121,7 +121,7 @@ pub fn run(opts: &Options) -> Result<Report, String> {
     }
     if opts.eval {
         return Ok(Report {
-            cpu: measure::cpu_name(level),
+            cpu: measure::cpu_name(opts),
             threads: 1,
             results: Vec::new(),
             scaling: Vec::new(),
@@ -141,14 +141,14 @@ pub fn run(opts: &Options) -> Result<Report, String> {
                 }
             }
             for &n in &opts.sizes {
-                measure::measure::<f32>(&case, n, opts, level, &mut results)?;
-                measure::measure::<f64>(&case, n, opts, level, &mut results)?;
+                measure::measure::<f32>(&case, n, opts, &mut results)?;
+                measure::measure::<f64>(&case, n, opts, &mut results)?;
             }
         }
         Ok(())
     })?;
     Ok(Report {
-        cpu: measure::cpu_name(level),
+        cpu: measure::cpu_name(opts),
         threads: opts.threads,
         results,
         scaling: Vec::new(),
