@@ -1,9 +1,13 @@
 #!/usr/bin/env python3
 """Side-by-side speed of s2l2's batch kernels and their peers; writes docs/performance.md.
 
-    python3 bench/peers.py [--quick]
+    python3 bench/peers.py [--quick]   # measure: docs/performance/run.json, then render
+    python3 bench/peers.py --render    # docs/performance.md and its plots from run.json
+    python3 bench/peers.py --check     # fail unless docs/performance.md renders from run.json
 
-The first run creates a virtual environment at bench/.venv (git-ignored), installs
+The measurements of a run are kept in docs/performance/run.json; the document and its plots
+are rendered from them, so a change of layout needs no new measurement, and CI checks that
+the document is what its data renders to (and that no table is empty). The first run creates a virtual environment at bench/.venv (git-ignored), installs
 bench/requirements.txt into it and re-executes itself with the venv's python.
 Mitsuba 3's llvm variants need LLVM >= 15 with a newer API than Debian 12's default:
 when run as root the script apt-get installs Debian's libllvm19 and points
@@ -13,7 +17,10 @@ reported as skipped, with the reason, in the output and in the document.
 In one run, single thread (NUMBA_NUM_THREADS, OMP_NUM_THREADS = 1,
 dr.set_thread_count(1)), at the same N (4096 and 1e6):
   - Mike Boyle's `spherical`: Wigner(2).sYlm(2, R) and Wigner(2).D(R) (numba);
-  - Mitsuba 3 (llvm_ad_rgb, f32, JIT): mueller.stokes_basis and rotate_stokes_basis;
+  - Mitsuba 3 (llvm_ad_rgb, f32, JIT): mueller.stokes_basis, coordinate_system (the full
+    Duff frame), rotate_stokes_basis, and rotate_stokes_basis(...) @ s (a frame change of
+    Stokes vectors), the last two against the Python package's rotate_stokes_basis and
+    rotate_stokes (the same inputs and outputs), with the bytes each moves per item;
   - sphericart: real spherical harmonics up to l = 2 from xyz, f64 and f32;
   - a numpy closed form: our encode/sh2 quaternion kernels emitted for NumPy
     (`s2l2 emit --lang numpy`);
@@ -209,8 +216,55 @@ def peer_mitsuba(np, sizes, samples, rng):
             dr.eval(r)
             dr.sync_thread()
 
-        out.append(("Mitsuba 3", "stokes_basis(w)", "f32", n, time_ns_per_item(basis, n, samples)))
-        out.append(("Mitsuba 3", "rotate_stokes_basis(w, b1, b2)", "f32", n, time_ns_per_item(rotate, n, samples)))
+        def frame():
+            r = mi.coordinate_system(v)
+            dr.eval(r)
+            dr.sync_thread()
+
+        st = rng.normal(size=(4, n)).astype(np.float32)
+        stokes = mi.Vector4f(st[0], st[1], st[2], st[3])
+        dr.eval(stokes)
+
+        def change():
+            r = mi.mueller.rotate_stokes_basis(v, b1, b2) @ stokes
+            dr.eval(r)
+            dr.sync_thread()
+
+        for op, f in (("stokes_basis(w)", basis), ("coordinate_system(w)", frame),
+                      ("rotate_stokes_basis(w, b1, b2)", rotate),
+                      ("rotate_stokes_basis(w, b1, b2) @ s", change)):
+            out.append(("Mitsuba 3", op, "f32", n, time_ns_per_item(f, n, samples)))
+        if n == max(sizes):
+            # The thread check: the same call on two threads must be faster, or the
+            # one-thread rows were not on one thread.
+            dr.set_thread_count(2)
+            out.append(("Mitsuba 3", "stokes_basis(w), 2 threads", "f32", n,
+                        time_ns_per_item(basis, n, samples)))
+            dr.set_thread_count(1)
+    return out
+
+
+def peer_s2l2_calculus(np, sizes, samples, rng):
+    """The Python package's frame change and Mitsuba-compatible rotator (f32, one thread),
+    the ours of the Mitsuba rows with the same inputs and outputs."""
+    out = []
+    try:
+        import s2l2
+    except Exception as e:  # noqa: BLE001
+        note("s2l2 (Python) calculus skipped: %s" % e)
+        return out
+    for n in sizes:
+        w = random_directions(np, n, rng).astype(np.float32)
+        up = np.broadcast_to(np.float32([0.3, -0.2, 0.93]), w.shape)
+        b1 = s2l2.frame(w, field="duff")[:, 0, :]
+        b2 = np.ascontiguousarray(np.cross(w, b1))
+        f1 = s2l2.frame(w, field="duff")
+        f2 = s2l2.frame(w, up, form="perspective")
+        s = rng.normal(size=(n, 4)).astype(np.float32)
+        out.append(("s2l2 (Python)", "rotate_stokes_basis(w, b1, b2)", "f32", n, time_ns_per_item(
+            lambda: s2l2.rotate_stokes_basis(w, b1, b2, check=False), n, samples)))
+        out.append(("s2l2 (Python)", "rotate_stokes(s, F1, F2)", "f32", n, time_ns_per_item(
+            lambda: s2l2.rotate_stokes(s, f1, f2, check=False), n, samples)))
     return out
 
 
@@ -351,12 +405,38 @@ LEVEL_KERNELS = ["encode:quaternion", "sh2:quaternion", "wigner_d2:quaternion"]
 COMPARE = {
     ("spherical", "sYlm(2, R)"): ("sh2", "quaternion", "same values (5 complex numbers)"),
     ("spherical", "D(R) (l <= 2)"): ("wigner_d2", "quaternion", "spherical computes l = 0, 1, 2 (35 entries), we l = 2 (25)"),
-    ("Mitsuba 3", "stokes_basis(w)"): ("frame_field", "duff", "Mitsuba returns x̂ (3 numbers), we the whole frame (9)"),
-    ("Mitsuba 3", "rotate_stokes_basis(w, b1, b2)"): ("encode", "direction_duff", "not the same operation: Mitsuba builds the 4×4 basis-change matrix, we make the Stokes vector frame-free (S2L2 replaces the basis change)"),
+    ("Mitsuba 3", "stokes_basis(w)"): ("frame_field", "duff", "Mitsuba returns x̂ (3 numbers), we the whole frame (9); compare GB/s"),
+    ("Mitsuba 3", "stokes_basis(w), 2 threads"): ("frame_field", "duff", "the thread check: Mitsuba on two threads (`dr.set_thread_count(2)`), ours on one; the one-thread row above is slower by the factor two threads give, so `dr.set_thread_count(1)` holds"),
+    ("Mitsuba 3", "coordinate_system(w)"): ("frame_field", "duff", "the same frame (Duff et al.); Mitsuba returns x̂, ŷ (6 numbers), we x̂, ŷ, ω (9)"),
+    ("Mitsuba 3", "rotate_stokes_basis(w, b1, b2)"): ("python", "rotate_stokes_basis(w, b1, b2)", "the same 4×4 rotators from the same vectors; ours through the Python package (NumPy arrays in and out)"),
+    ("Mitsuba 3", "rotate_stokes_basis(w, b1, b2) @ s"): ("python", "rotate_stokes(s, F1, F2)", "a Stokes vector into another frame: Mitsuba from 3 vectors through the 4×4 matrix (fused by its JIT), ours from two 3×3 frames (trig-free double angle), through the Python package"),
     ("sphericart", "real SH l <= 2 (xyz)"): ("sh2", "quaternion", "sphericart: 9 real scalar SH from xyz; we 5 complex spin-2 SH of a frame"),
     ("numpy closed form", "encode quaternion"): ("encode", "quaternion", "the same proved program, emitted for NumPy (`s2l2 emit --lang numpy`), on (N, 4) arrays"),
     ("numpy closed form", "sh2 quaternion"): ("sh2", "quaternion", "the same proved program, emitted for NumPy, on (N, 4) arrays"),
 }
+
+
+# Numbers (inputs + outputs) each peer operation must read and write per item.
+BYTES = {
+    ("spherical", "sYlm(2, R)"): 4 + 10,
+    ("spherical", "D(R) (l <= 2)"): 4 + 70,
+    ("Mitsuba 3", "stokes_basis(w)"): 3 + 3,
+    ("Mitsuba 3", "stokes_basis(w), 2 threads"): 3 + 3,
+    ("Mitsuba 3", "coordinate_system(w)"): 3 + 6,
+    ("Mitsuba 3", "rotate_stokes_basis(w, b1, b2)"): 9 + 16,
+    ("Mitsuba 3", "rotate_stokes_basis(w, b1, b2) @ s"): 9 + 4 + 4,
+    ("sphericart", "real SH l <= 2 (xyz)"): 3 + 9,
+    ("numpy closed form", "encode quaternion"): 4 + 4 + 12,
+    ("numpy closed form", "sh2 quaternion"): 4 + 10,
+}
+
+
+def bandwidth(ours):
+    """Single-core streaming bandwidth (GB/s) of this run: 48 B per item (3 f32 in, 9 out)
+    over the streaming floor of frame_field duff, f32 SoA, N = 1e6."""
+    rows = [r for r in ours if r["kernel"] == "frame_field" and r["form"] == "duff"
+            and r["precision"] == "f32" and r["layout"] == "soa" and r["n"] == 1000000]
+    return 48.0 / rows[0]["floor_ns_per_item"] if rows and rows[0]["floor_ns_per_item"] else None
 
 
 def fmt(x, d=3):
@@ -369,37 +449,67 @@ def fmt(x, d=3):
     return ("%%.%df" % d) % x
 
 
+def pareto(points):
+    """The points (x, y, label) that no other point beats in both x and y (smaller is better),
+    by increasing x."""
+    front, best_y = [], float("inf")
+    for x, y, label in sorted(points):
+        if y < best_y:
+            front.append((x, y, label))
+            best_y = y
+    return front
+
+
 def plot_error(ours, path):
+    """One panel per kernel: ns per item against max error, f32 and f64, every form a point;
+    the Pareto front of each precision (the forms that no other form beats in both speed and
+    error) joined and labelled, the other points unlabelled (the table above names them)."""
     import matplotlib
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
-    fig, axes = plt.subplots(1, 2, figsize=(12, 5.5), sharey=False)
     n = 1000000 if any(r["n"] == 1000000 for r in ours) else max(r["n"] for r in ours)
-    for ax, prec in zip(axes, ("f32", "f64")):
-        kernels = sorted({r["kernel"] for r in ours})
-        markers = dict(zip(kernels, "os^Dv*P"))
-        colors = dict(zip(kernels, ["C%d" % i for i in range(10)]))
-        for r in ours:
-            if r["precision"] != prec or r["n"] != n or r["layout"] != "soa" or not r["max_abs_error"]:
+    kernels = sorted({r["kernel"] for r in ours})
+    cols = 3
+    rows_n = (len(kernels) + cols - 1) // cols
+    fig, axes = plt.subplots(rows_n, cols, figsize=(5.2 * cols, 4.0 * rows_n), squeeze=False)
+    style = {"f32": ("C0", "o"), "f64": ("C3", "s")}
+    for ax, kernel in zip(axes.flat, kernels):
+        for prec, (color, marker) in style.items():
+            pts = {}
+            for r in ours:
+                if (r["kernel"] != kernel or r["precision"] != prec or r["n"] != n
+                        or not r["max_abs_error"]):
+                    continue
+                key = r["form"]  # the faster layout of each form
+                if key not in pts or r["ns_per_item"] < pts[key][0]:
+                    pts[key] = (r["ns_per_item"], r["max_abs_error"], key)
+            if not pts:
                 continue
-            ax.scatter(r["ns_per_item"], r["max_abs_error"], marker=markers[r["kernel"]], s=30,
-                       color=colors[r["kernel"]])
-            ax.annotate(r["form"], (r["ns_per_item"], r["max_abs_error"]), fontsize=6,
-                        xytext=(3, 2), textcoords="offset points")
-        # The legend is drawn from the same marker/colour tables as the points (not
-        # from the first artist of each label), one entry per kernel plotted.
-        from matplotlib.lines import Line2D
-        shown = [k for k in kernels if any(
-            r["kernel"] == k and r["precision"] == prec and r["n"] == n and r["layout"] == "soa"
-            and r["max_abs_error"] for r in ours)]
-        ax.legend(handles=[Line2D([], [], ls="", marker=markers[k], color=colors[k], label=k)
-                           for k in shown], fontsize=7)
+            xs, ys = [p[0] for p in pts.values()], [p[1] for p in pts.values()]
+            ax.scatter(xs, ys, s=18, color=color, marker=marker, alpha=0.35, lw=0)
+            front = pareto(pts.values())
+            ax.plot([p[0] for p in front], [p[1] for p in front], color=color, marker=marker,
+                    ms=6, lw=1, label="%s (Pareto front)" % prec, drawstyle="steps-post")
+            for i, (x, y, label) in enumerate(front):
+                ax.annotate(label, (x, y), fontsize=7, color=color,
+                            xytext=(5, 6 if i % 2 == 0 else -11), textcoords="offset points")
         ax.set_xscale("log")
         ax.set_yscale("log")
-        ax.set_xlabel("ns per item (SoA, N = %d, one thread)" % n)
-        ax.set_ylabel("max abs error vs oracle")
-        ax.set_title(prec)
-        ax.grid(True, which="both", alpha=0.3)
+        ax.set_title(kernel)
+        ax.set_xlabel("ns per item (best layout, N = %d, one thread)" % n, fontsize=8)
+        ax.set_ylabel("max abs error vs oracle", fontsize=8)
+        ax.grid(True, which="major", alpha=0.3)
+        ax.legend(fontsize=7, loc="best")
+        from matplotlib.ticker import FuncFormatter, LogLocator, NullFormatter
+        # x: plain numbers at 1, 2, 5 × 10^k (no "2×10¹ 3×10¹" crowding); y: decades.
+        ax.xaxis.set_major_locator(LogLocator(base=10, subs=(1.0, 2.0, 5.0)))
+        ax.xaxis.set_major_formatter(FuncFormatter(lambda v, _: "%g" % v))
+        ax.yaxis.set_major_locator(LogLocator(base=10))
+        for axis in (ax.xaxis, ax.yaxis):
+            axis.set_minor_formatter(NullFormatter())
+        ax.margins(x=0.25, y=0.25)
+    for ax in list(axes.flat)[len(kernels):]:
+        ax.set_visible(False)
     fig.tight_layout()
     fig.savefig(path, dpi=110)
     plt.close(fig)
@@ -493,16 +603,68 @@ def python_section(ours, peers, py):
     return L
 
 
-def write_doc(cpu, ours, peers, scaling, levels, resampling, quick, wall, loads, py):
-    os.makedirs(FIGS, exist_ok=True)
-    plots = []
+def tables_without_rows(markdown):
+    """The header lines of the Markdown tables in `markdown` that have no data row."""
+    lines = markdown.split("\n")
+    empty = []
+    for i in range(len(lines) - 1):
+        if lines[i].startswith("|") and lines[i + 1].startswith("|---"):
+            if i + 2 >= len(lines) or not lines[i + 2].startswith("|"):
+                empty.append(lines[i])
+    return empty
+
+
+def l3_size():
+    """This machine's last-level cache as the kernel reports it (e.g. "48 MB"), or None."""
     try:
-        plot_error(ours, os.path.join(FIGS, "speed_vs_error.png"))
-        plot_scaling(scaling, resampling, os.path.join(FIGS, "scaling.png"))
-        plots = True
-    except Exception as e:  # noqa: BLE001
-        note("plots skipped: %s" % e)
-        plots = False
+        with open("/sys/devices/system/cpu/cpu0/cache/index3/size") as f:
+            size = f.read().strip()
+    except OSError:
+        return None
+    return size[:-1] + " KB" if size.endswith("K") and int(size[:-1]) < 1024 else (
+        "%d MB" % (int(size[:-1]) // 1024) if size.endswith("K") else size)
+
+
+def to_json(cpu, ours, peers, scaling, levels, resampling, quick, wall, loads, py):
+    """A run's measurements as JSON data (docs/performance/run.json): what `render` needs."""
+    return {
+        "cpu": cpu, "python": platform.python_version(), "quick": quick, "wall_s": wall,
+        "l3": l3_size(),
+        "loads": list(loads), "notes": list(NOTES), "ours": ours, "peers": [list(p) for p in peers],
+        "py": py,
+        "scaling": [{"threads": t, "precision": p, "layout": l, "rows": rows}
+                    for (t, p, l), rows in sorted(scaling.items())],
+        "levels": [dict(r, level=key[5]) for key, r in sorted(levels.items())],
+        "resampling": [{"method": m, "threads": t, "rows": rows}
+                       for (m, t), rows in sorted(resampling.items())],
+    }
+
+
+def render(run, plots=True):
+    """docs/performance.md's text from a run (and, with `plots`, its two figures)."""
+    scaling = {(e["threads"], e["precision"], e["layout"]): e["rows"] for e in run["scaling"]}
+    levels = {(r["kernel"], r["form"], r["precision"], r["layout"], r["n"], r["level"]): r
+              for r in run["levels"]}
+    resampling = {(e["method"], e["threads"]): e["rows"] for e in run["resampling"]}
+    NOTES[:] = run["notes"]
+    if plots:
+        os.makedirs(FIGS, exist_ok=True)
+        try:
+            plot_error(run["ours"], os.path.join(FIGS, "speed_vs_error.png"))
+            plot_scaling(scaling, resampling, os.path.join(FIGS, "scaling.png"))
+        except Exception as e:  # noqa: BLE001
+            sys.exit("peers.py: the plots failed: %s" % e)
+    text = write_doc(run["cpu"], run["ours"], run["peers"], scaling, levels, resampling,
+                     run["quick"], run["wall_s"], run["loads"], run["py"], run["python"],
+                     run.get("l3"))
+    empty = tables_without_rows(text)
+    if empty:
+        sys.exit("peers.py: tables without rows: %s" % "; ".join(empty))
+    return text
+
+
+def write_doc(cpu, ours, peers, scaling, levels, resampling, quick, wall, loads, py, python, l3):
+    plots = True
     L = []
     L.append("# Performance: speed against error\n")
     L.append("> Generated by `python3 bench/peers.py%s` (%.0f s); do not edit by hand. Our figures come "
@@ -511,7 +673,7 @@ def write_doc(cpu, ours, peers, scaling, levels, resampling, quick, wall, loads,
              "thread-scaling plot. Times are medians of ns per item; the machine is shared, so compare "
              "figures of one run only (1-minute load average at the start and the end of this run: "
              "%s, %s; with a load near the core count the 2-thread figures cannot scale).\n"
-             % (cpu, platform.python_version(), loads[0], loads[1]))
+             % (cpu, python, loads[0], loads[1]))
     L.append("## Ours against the memory floor\n")
     L.append("The floor is a plain streaming pass that reads the same input bytes and writes the same "
              "output bytes as the kernel, timed alternately with the kernel: per sample the faster of "
@@ -528,17 +690,43 @@ def write_doc(cpu, ours, peers, scaling, levels, resampling, quick, wall, loads,
             fmt(r["floor_ns_per_item"]), r["ratio_to_floor"] or 0, fmt(r["max_abs_error"])))
     L.append("")
     L.append("## Peers, side by side\n")
-    L.append("Our time is the faster layout of the closest kernel (named in the last column with what "
-             "differs); speedup = peer / ours.\n")
-    L.append("| peer | operation | prec | N | peer ns/item | ours | our ns/item | speedup | note |")
-    L.append("|---|---|---|---|---|---|---|---|---|")
+    bw = bandwidth(ours)
+    L.append("Our time is the faster layout of the closest Rust batch kernel, or the Python package's "
+             "function where the peer's inputs and outputs are those of a function of the package "
+             "(named in the last column with what differs); speedup = peer / ours. Every peer runs on "
+             "one thread with its outputs evaluated inside the timed region (Dr.Jit: `dr.eval` and "
+             "`dr.sync_thread`). GB/s = the bytes the operation must read and write per item "
+             "(its inputs and outputs at the precision's size) / its time. Sanity rule: a one-thread "
+             "figure at N = 1e6 above the single-core streaming bandwidth measured in this run, "
+             "%s (the floor of `frame_field duff` f32 SoA at N = 1e6: 48 B per item, 48 MB in all), "
+             "is marked ⚠: that operation did not stream its nominal bytes from memory as timed. "
+             "Two honest reasons are known here, besides a timing error: this machine's L3 cache "
+             "holds %s, so a smaller working set (`stokes_basis` at 1e6: 24 MB) can stay in it "
+             "between samples; and Dr.Jit stores constant entries of its results as literals and "
+             "computes equal entries once (`rotate_stokes_basis`'s 16 entries are two distinct arrays "
+             "and constants), so it writes fewer bytes than the nominal count. The thread check row "
+             "(two threads) shows that the one-thread rows ran on one thread.\n"
+             % (("%.1f GB/s" % bw) if bw else "–", l3 or "an unknown size"))
+    L.append("| peer | operation | prec | N | peer ns/item | peer GB/s | ours | our ns/item | speedup | note |")
+    L.append("|---|---|---|---|---|---|---|---|---|---|")
+    python = {(op, prec, n): ns for (peer, op, prec, n, ns) in peers if peer == "s2l2 (Python)"}
     for (peer, op, prec, n, ns) in peers:
+        if peer == "s2l2 (Python)":
+            continue
         k, f, what = COMPARE[(peer, op)]
         # Mitsuba is f32 only; spherical f64 only.
-        o = best(ours, k, f, prec, n)
-        L.append("| %s | %s | %s | %d | %s | %s %s | %s | %s | %s |" % (
-            peer, op, prec, n, fmt(ns), k, f, fmt(o["ns_per_item"]) if o else "–",
-            ("%.1f×" % (ns / o["ns_per_item"])) if o else "–", what))
+        if k == "python":
+            o = python.get((f, prec, n))
+            ours_name, o = "`s2l2.%s`" % f.split("(")[0], ({"ns_per_item": o} if o else None)
+        else:
+            ours_name, o = "%s %s" % (k, f), best(ours, k, f, prec, n)
+        gbs = BYTES.get((peer, op)) and BYTES[(peer, op)] * (4 if prec == "f32" else 8) / ns
+        flag = (" ⚠" if gbs and bw and n >= 1000000 and gbs > bw and "2 threads" not in op
+                else "")
+        L.append("| %s | %s | %s | %d | %s | %s%s | %s | %s | %s | %s |" % (
+            peer, op, prec, n, fmt(ns), fmt(gbs) if gbs else "–", flag, ours_name,
+            fmt(o["ns_per_item"]) if o else "–", ("%.1f×" % (ns / o["ns_per_item"])) if o else "–",
+            what))
     L.append("")
     L.extend(python_section(ours, peers, py))
     if NOTES:
@@ -577,8 +765,10 @@ def write_doc(cpu, ours, peers, scaling, levels, resampling, quick, wall, loads,
         L.append("![scaling](performance/scaling.png)\n")
     L.append("## By dispatch level\n")
     L.append("`s2l2 bench --json --level LEVEL --only K` for K in %s: the same kernels at each level "
-             "this CPU has (a default build picks the fastest at run time; `portable` is what a CPU "
-             "without AVX2+FMA gets). ns/item (ratio to the floor measured beside it).\n"
+             "this CPU has (`Batch::new` picks at run time: the widest level for the struct-of-arrays "
+             "kernels, AVX2+FMA for the array-of-structs ones, `Level::detect_aos`, because AVX-512 "
+             "ran them slower; `portable` is what a CPU without AVX2+FMA gets). ns/item (ratio to "
+             "the floor measured beside it).\n"
              % ", ".join("`%s`" % k for k in LEVEL_KERNELS))
     present = [lv for lv in LEVELS if any(key[5] == lv for key in levels)]
     if present:
@@ -621,13 +811,31 @@ def write_doc(cpu, ours, peers, scaling, levels, resampling, quick, wall, loads,
         L.append("S2L2 / naive time: " + "; ".join(ratio) + ".\n")
     else:
         L.append("(not measured in this run: see the notes above)\n")
-    with open(DOC, "w") as f:
-        f.write("\n".join(L))
-    print("peers.py: wrote", DOC, flush=True)
+    return "\n".join(L)
+
+
+RUN = os.path.join(FIGS, "run.json")
 
 
 def main():
-    quick = "--quick" in sys.argv[1:]
+    args = sys.argv[1:]
+    if "--render" in args or "--check" in args:
+        # From the committed measurements: no venv, no timing (matplotlib for the plots).
+        with open(RUN) as f:
+            run = json.load(f)
+        text = render(run, plots="--render" in args)
+        if "--check" in args:
+            with open(DOC) as f:
+                if f.read() != text:
+                    sys.exit("peers.py: docs/performance.md is stale: regenerate it with "
+                             "`python3 bench/peers.py --render` (from %s)" % RUN)
+            print("peers.py: docs/performance.md is up to date with", RUN)
+            return
+        with open(DOC, "w") as f:
+            f.write(text)
+        print("peers.py: wrote", DOC, "from", RUN, flush=True)
+        return
+    quick = "--quick" in args
     for k in ("NUMBA_NUM_THREADS", "OMP_NUM_THREADS", "MKL_NUM_THREADS", "OPENBLAS_NUM_THREADS"):
         os.environ[k] = "1"
     bootstrap()
@@ -644,6 +852,7 @@ def main():
     peers = []
     peers += peer_spherical(np, sizes, samples, rng)
     peers += peer_mitsuba(np, sizes, samples, rng)
+    peers += peer_s2l2_calculus(np, sizes, samples, rng)
     peers += peer_sphericart(np, sizes, samples, rng)
     peers += peer_numpy(np, sizes, samples, rng)
     py = peer_python(np, sizes, samples, rng)
@@ -677,8 +886,16 @@ def main():
             resampling.setdefault((r["method"], threads), []).append(r)
     for p in peers:
         print("%-18s %-34s %s N=%-8d %10.3f ns/item" % p)
-    write_doc(cpu, ours, peers, scaling, levels, resampling, quick, time.perf_counter() - t0,
-              (load0, load_average()), py)
+    run = to_json(cpu, ours, peers, scaling, levels, resampling, quick,
+                  round(time.perf_counter() - t0), (load0, load_average()), py)
+    os.makedirs(FIGS, exist_ok=True)
+    with open(RUN, "w") as f:
+        json.dump(run, f, indent=1, sort_keys=True)
+        f.write("\n")
+    text = render(run)
+    with open(DOC, "w") as f:
+        f.write(text)
+    print("peers.py: wrote", DOC, "and", RUN, flush=True)
 
 
 if __name__ == "__main__":
