@@ -86,10 +86,11 @@ impl Level {
 impl Level {
     /// The level of the array-of-structs methods of [`Batch::new`](super::Batch::new):
     /// AVX2+FMA where the CPU has it, also on CPUs with AVX-512, else portable. Why: in the
-    /// array-of-structs layout the kernels ran slower at AVX-512 than at AVX2+FMA in every
-    /// array-of-structs row of the dispatch table of `docs/performance.md` (encode, sh2 and
+    /// array-of-structs layout the kernels ran slower at AVX-512 than at AVX2+FMA in most
+    /// array-of-structs rows of the dispatch table of `docs/performance.md` (encode, sh2 and
     /// wigner_d2 from quaternions, f32 and f64, N = 4096 and 10⁶; `python3 bench/peers.py`
-    /// measures it), while the struct-of-arrays kernels are faster or level at AVX-512.
+    /// measures it; a few f32 rows at N = 4096 were faster), while most struct-of-arrays
+    /// rows are faster at AVX-512.
     ///
     /// ```
     /// use s2l2::batch::Level;
