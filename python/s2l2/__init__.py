@@ -282,7 +282,7 @@ def _field(field: str) -> str:
 def _run_field(fn: str, kernel: str, field: str, w, second, check: bool, threads: int, out):
     canonical = _field(field) if isinstance(field, str) else _s2l2.parse_field(field)
     n2 = {"encode": 4, "decode": 12}.get(kernel, 0)
-    ready = _ready_arrays(w, (3,), second if n2 else None, n2) if (n2 == 0) == (second is None) else None
+    ready = _ready_arrays(w, (3,), second if n2 else None, n2)
     if ready:
         lead, dtype, fw, fb = ready
     else:

@@ -89,13 +89,17 @@ pub fn read_set(pattern: &Path) -> Result<(StokesImage, Option<String>), ExrErro
         c.sort_by(|a, b| colour_key(a).cmp(&colour_key(b)));
         c
     };
-    let first = decode(&paths[0])?;
-    let (w, h, names) = (first.width, first.height, colours(&first.names()));
-    let mapping = first.mapping()?;
-    let mut data = first.buffer(names.len())?;
-    drop(first);
+    // File 0 fixes the size, the channels and the mapping; it is decoded once.
+    let mut first = Some(decode(&paths[0])?);
+    let file0 = first.as_ref().expect("decoded");
+    let (w, h, names) = (file0.width, file0.height, colours(&file0.names()));
+    let mapping = file0.mapping()?;
+    let mut data = file0.buffer(names.len())?;
     for (k, path) in paths.iter().enumerate() {
-        let file = decode(path)?;
+        let file = match first.take() {
+            Some(file0) => file0,
+            None => decode(path)?,
+        };
         let all = file.names();
         if (file.width, file.height) != (w, h) || colours(&all) != names {
             return Err(ExrError::SetMismatch {
