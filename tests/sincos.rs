@@ -10,8 +10,13 @@ use s2l2_codegen::accuracy::err;
 /// Max error in f64 ulps over the mpmath inputs (measured: 0.7733, see the report
 /// printed by `cargo test --test sincos -- --nocapture`).
 const F64_ULPS: f64 = 0.8;
-/// Max error in f32 ulps (measured: 0.5009 over every f32 of the range).
-const F32_ULPS: f64 = 0.502;
+// The bound model assumes 1 ulp in f64; the measurement must stay within it.
+const _: () =
+    assert!(F64_ULPS <= s2l2_codegen::bound::model::sin_cos_ulps(s2l2_codegen::Precision::F64));
+/// Max error in f32 ulps (measured: 0.5009 over every f32 of the range): the
+/// proved bound models' constant (`s2l2_codegen::bound::model::sin_cos_ulps`),
+/// which the exhaustive test proves.
+const F32_ULPS: f64 = s2l2_codegen::bound::model::sin_cos_ulps(s2l2_codegen::Precision::F32);
 
 fn ulp64(t: f64) -> f64 {
     let e = ((t.abs().to_bits() >> 52) as i32).max(1) - 1075;

@@ -169,9 +169,18 @@ fn domain_math(kp: &KernelProgram) -> Option<String> {
         } else {
             names[i..=j].join(", ")
         };
+        // The angles' ±2²⁰ as powers of two.
+        let end = |x: f64| {
+            if x.abs() == bound::domain::ANGLE_LIMIT {
+                format!("{}2^{{20}}", if x < 0.0 { "-" } else { "" })
+            } else {
+                format!("{x}")
+            }
+        };
         parts.push(format!(
             "{run} \\in [{}, {}]",
-            d.inputs[i].lo, d.inputs[i].hi
+            end(d.inputs[i].lo),
+            end(d.inputs[i].hi)
         ));
         i = j + 1;
     }
@@ -188,20 +197,22 @@ fn domain_math(kp: &KernelProgram) -> Option<String> {
     Some(format!("${}$", parts.join(", \\quad ")))
 }
 
+/// What the angle forms' bounds take of `sin_cos` (`bound::model`).
+fn sin_cos_note() -> String {
+    format!(
+        " Each `sin_cos` result is taken within {} ulp (f32: proved by the exhaustive test) or {} \
+         ulp (f64: assumed; `tests/sincos.rs` measures it) of its exact value ([`docs/bounds.md`](bounds.md)).",
+        bound::model::sin_cos_ulps(Precision::F32),
+        bound::model::sin_cos_ulps(Precision::F64)
+    )
+}
+
 /// Why a form has no proved bound (the forms outside `bound::supported`).
-fn not_bounded(f: Form) -> &'static str {
-    match f {
-        Form::ThetaPhi | Form::Euler => {
-            "Not bounded: the angle forms call `sin_cos`, which the bound model does not cover yet."
-        }
-        Form::GeodesicLower => {
-            "Not bounded: the geodesic lower branch is singular at the south pole."
-        }
-        _ => {
-            "Not bounded: the frame goes through a square root, which the bound model does not \
-              cover yet."
-        }
-    }
+fn not_bounded(k: Kernel, f: Form) -> String {
+    format!(
+        "Not bounded: {}.",
+        bound::unbounded_reason(k, f).unwrap_or("no domain")
+    )
 }
 
 /// The derivation of one kernel program, as Markdown with display math.
@@ -453,10 +464,15 @@ pub fn derivations(v: &Verified, root: &Path) -> Result<String, String> {
                 (
                     "bound",
                     match [bound_of(Precision::F64)?, bound_of(Precision::F32)?] {
-                        [a, b] if a.is_empty() && b.is_empty() => not_bounded(f).to_string(),
+                        [a, b] if a.is_empty() && b.is_empty() => not_bounded(k, f),
                         [a, b] => format!(
-                            "Over the domain {}: {a}; {b}.",
-                            domain_math(kp).unwrap_or_default()
+                            "Over the domain {}: {a}; {b}.{}",
+                            domain_math(kp).unwrap_or_default(),
+                            if bound::domain::uses_sin_cos(f) {
+                                sin_cos_note()
+                            } else {
+                                String::new()
+                            }
                         ),
                     },
                 ),
@@ -540,6 +556,9 @@ pub fn bounds(v: &Verified) -> Result<String, String> {
     ctx.insert("tie", &format!("{}", 1.0 + bound::LIMITS.tol));
     ctx.insert("depth", &bound::LIMITS.depth);
     ctx.insert("evals", &bound::LIMITS.evals);
+    ctx.insert("angle_evals", &bound::ANGLE_LIMITS.evals);
+    ctx.insert("trig32", &bound::model::sin_cos_ulps(Precision::F32));
+    ctx.insert("trig64", &bound::model::sin_cos_ulps(Precision::F64));
     let entries = bound::entries()?;
     ctx.insert("n_entries", &entries.len());
     let (mut bounded, mut domains, mut unbounded): (Vec<&str>, Vec<Row>, Vec<(String, &str)>) =

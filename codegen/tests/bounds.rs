@@ -44,14 +44,16 @@ fn next(state: &mut u64) -> f64 {
     (r >> 11) as f64 / (1u64 << 52) as f64 - 1.0
 }
 
-/// `n` points of the domain: the box's inputs uniform, the norm's inputs scaled
-/// onto the unit sphere (then rounded to f64).
+/// `n` points of the domain: the box's inputs uniform (the angles over the
+/// period the analysis covers), the norm's inputs scaled onto the unit sphere
+/// (then rounded to f64).
 fn random_points(d: &Domain, n: usize, seed: u64) -> Vec<Vec<f64>> {
     let mut s = seed | 1;
     let mut out = Vec::new();
     while out.len() < n {
+        // Over the analysis's cover (the angles: one period; else the domain).
         let mut x: Vec<f64> = d
-            .inputs
+            .cover
             .iter()
             .map(|i| i.lo + (next(&mut s) + 1.0) / 2.0 * (i.hi - i.lo))
             .collect();
@@ -244,5 +246,50 @@ fn the_reference_agrees_with_the_oracle_where_both_are_the_exact_program() {
             n += 1;
         }
         assert!(n > 100, "{}: {n} rows", kp.fn_name());
+    }
+}
+
+/// The reference's sine and cosine against 40-digit values (Python `decimal`,
+/// Taylor series after reduction by a 120-digit π), to 1e-30: among them the
+/// largest angle of the domain, 2²⁰.
+#[test]
+fn the_reference_sin_cos_is_exact_to_1e_30() {
+    #[allow(clippy::type_complexity)]
+    let known: [(f64, [(f64, f64); 2]); 4] = [
+        (
+            1.0,
+            [
+                (0.8414709848078965, 1.776845092935536e-18),
+                (0.5403023058681398, -4.760954612604417e-17),
+            ],
+        ),
+        (
+            1048576.0,
+            [
+                (0.3304931400217347, -1.6543399442668335e-17),
+                (0.943808393901312, -8.729095955788883e-18),
+            ],
+        ),
+        (
+            100000.3,
+            [
+                (-0.26117918120114625, -7.17088801031557e-18),
+                (-0.9652903373115773, -4.811220599508075e-17),
+            ],
+        ),
+        (
+            -7.5,
+            [
+                (-0.9379999767747389, 3.928541021503273e-17),
+                (0.3466353178350258, -1.3646025848672254e-17),
+            ],
+        ),
+    ];
+    for (x, want) in known {
+        let (s, c) = dd::sin_cos(x);
+        for (got, (hi, lo)) in [s, c].into_iter().zip(want) {
+            let d = dd::distance(hi, lo, got);
+            assert!(d <= 1e-30, "{x}: {got:?} vs {hi:e} + {lo:e}: {d:e} apart");
+        }
     }
 }

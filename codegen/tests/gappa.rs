@@ -14,6 +14,7 @@
 
 mod ci;
 
+use s2l2_codegen::bound::model::sin_cos_ulps;
 use s2l2_codegen::emit::gappa::{self, Claim};
 use s2l2_codegen::emit::{self, Lang};
 use s2l2_codegen::kernels::KernelProgram;
@@ -148,7 +149,7 @@ fn page() -> Result<String, String> {
          `bound::domain`), each contracted to the norm constraint and bisected adaptively \
          (`bound::refine`) while an output's bound exceeds LIMIT_TOL times the largest bound \
          at a single point, up to LIMIT_DEPTH bisections of a grid box and LIMIT_EVALS boxes \
-         (`boxes`: evaluated); the bound is the largest over the final boxes, which cover the \
+         (ANGLE_EVALS for the angle forms; `boxes`: evaluated); the bound is the largest over the final boxes, which cover the \
          domain. The bounds are committed in `codegen/bounds/generator.txt` (written by \
          `cargo run --release -p s2l2-codegen -- --write`, checked by `--check`), which this page, \
          the scripts' claims and every doc comment read. Bound arithmetic: outward-rounded f64 (every end and bound moved outward \
@@ -168,11 +169,14 @@ fn page() -> Result<String, String> {
          q·q ∈ [1 − 2⁻¹⁰, 1 + 2⁻¹⁰]; frame-matrix entries in [−1, 1] (orthonormality not \
          assumed); directions ω ∈ [−1, 1]² × [0, 1] (upper) or × [−1, 0] (Duff's lower branch) \
          with ω·ω ∈ [1 − 2⁻¹⁰, 1 + 2⁻¹⁰] (the runtime accepts 1e-12 in f64, 1e-6 in f32); \
-         Stokes s ∈ [−1, 1]⁴, S2L2 r ∈ [−1, 1]¹². Outside the domain the totality policy of \
-         the kernels holds, unbounded here. Not yet bounded: the angle forms (theta_phi, \
-         euler: need a sin_cos model), the geodesic lower branch (singular at the south pole) \
-         and the frames through a square root (theta_phi_field, phi_theta_field, \
-         perspective).\n\n\
+         angles (theta_phi, euler) in [−2²⁰, 2²⁰], with `sin_cos` within SINCOS32 ulp (f32, \
+         proved by the exhaustive test) or SINCOS64 ulp (f64, assumed) of the exact values: in \
+         the scripts each `sin`/`cos` result is a free variable within that error of an exact \
+         value in [−1, 1] (Gappa has no `sin`; the generator's boxes cover a period of each \
+         angle instead); Stokes s ∈ [−1, 1]⁴, S2L2 r ∈ [−1, 1]¹². Outside the domain the \
+         totality policy of the kernels holds, unbounded here. Not yet bounded: the geodesic \
+         lower branch (singular at the south pole) and the frames through a square root \
+         (theta_phi_field, phi_theta_field, perspective).\n\n\
          **Units**: ulps of the output scale as in `docs/accuracy.md` (ε = 2⁻⁵² or 2⁻²³ times \
          √(5/(4π)) for ₂Y₂ₘ, 1 otherwise), the largest over the outputs, bounds rounded up. \
          `generator`: the \
@@ -188,7 +192,13 @@ fn page() -> Result<String, String> {
     s = s
         .replace("LIMIT_TOL", &format!("{}", 1.0 + l.tol))
         .replace("LIMIT_DEPTH", &l.depth.to_string())
-        .replace("LIMIT_EVALS", &l.evals.to_string());
+        .replace("LIMIT_EVALS", &l.evals.to_string())
+        .replace(
+            "ANGLE_EVALS",
+            &s2l2_codegen::bound::ANGLE_LIMITS.evals.to_string(),
+        )
+        .replace("SINCOS32", &sin_cos_ulps(Precision::F32).to_string())
+        .replace("SINCOS64", &sin_cos_ulps(Precision::F64).to_string());
     for (kp, p) in entries() {
         let c = gappa::claimed(kp, p)?;
         let u = ulp(kp, p);
@@ -331,6 +341,7 @@ fn gappa_refuses_a_bound_below_the_measured_error() {
     for (k, f, p) in [
         (Kernel::Sh2, s2l2_codegen::Form::Quaternion, Precision::F64),
         (Kernel::Encode, s2l2_codegen::Form::Matrix, Precision::F32),
+        (Kernel::Sh2, s2l2_codegen::Form::ThetaPhi, Precision::F64),
     ] {
         let kp = v.kernel(k, f).unwrap();
         let half = measured(&accuracy, kp, p) * ulp(kp, p) / 2.0;

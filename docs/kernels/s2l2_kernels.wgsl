@@ -34,8 +34,11 @@
 // Emitted by s2l2-codegen from the derivation in docs/derivations.md; the program was
 // proved equal to it exactly. Live operations: 3 add/sub, 27 mul, 2 neg, 0 div, 2 sin_cos.
 //
-// Rounding error: no proved bound (an angle form: sin_cos has no error model yet);
-// measured errors: docs/accuracy.md.
+// Rounding error (proved, docs/bounds.md): for `theta, phi in [-2^20, 2^20]; sin_cos
+// within 0.502 ulp of the exact values (proved by the exhaustive f32 test)`, inputs taken
+// as exact f32 numbers and every operation rounded to nearest, each output is within
+// 4.85e-7 (6.44 ulps of the output scale) of the exact value (the generator's bound);
+// Gappa certifies 9.69e-7 (12.89 ulps), docs/gappa.md. No bound outside this domain.
 //
 // Proof: `kernel.sh2_theta_phi`. Output: `y[m + 2] = (re, im)` of ₂Y₂ₘ.
 fn s2l2_sh2_theta_phi(theta: f32, phi: f32) -> array<vec2<f32>, 5> {
@@ -92,8 +95,11 @@ fn s2l2_sh2_theta_phi(theta: f32, phi: f32) -> array<vec2<f32>, 5> {
 // proved equal to it exactly. Live operations: 21 add/sub, 58 mul, 3 neg, 0 div, 3
 // sin_cos.
 //
-// Rounding error: no proved bound (an angle form: sin_cos has no error model yet);
-// measured errors: docs/accuracy.md.
+// Rounding error (proved, docs/bounds.md): for `phi, theta, psi in [-2^20, 2^20]; sin_cos
+// within 0.502 ulp of the exact values (proved by the exhaustive f32 test)`, inputs taken
+// as exact f32 numbers and every operation rounded to nearest, each output is within
+// 1.24e-6 (16.40 ulps of the output scale) of the exact value (the generator's bound);
+// Gappa certifies 4.78e-6 (63.54 ulps), docs/gappa.md. No bound outside this domain.
 //
 // Proof: `kernel.sh2_euler`. Output: `y[m + 2] = (re, im)` of ₂Y₂ₘ.
 fn s2l2_sh2_euler(phi: f32, theta: f32, psi: f32) -> array<vec2<f32>, 5> {
@@ -420,8 +426,11 @@ fn s2l2_sh2_matrix(cols: mat3x3<f32>) -> array<vec2<f32>, 5> {
 // proved equal to it exactly. Live operations: 42 add/sub, 111 mul, 5 neg, 0 div, 3
 // sin_cos.
 //
-// Rounding error: no proved bound (an angle form: sin_cos has no error model yet);
-// measured errors: docs/accuracy.md.
+// Rounding error (proved, docs/bounds.md): for `phi, theta, psi in [-2^20, 2^20]; sin_cos
+// within 0.502 ulp of the exact values (proved by the exhaustive f32 test)`, inputs taken
+// as exact f32 numbers and every operation rounded to nearest, each output is within
+// 1.84e-6 (15.38 ulps of the output scale) of the exact value (the generator's bound);
+// Gappa certifies 7.17e-6 (60.13 ulps), docs/gappa.md. No bound outside this domain.
 //
 // Proof: `kernel.wigner_d2_euler`. Output: `d[m′ + 2][m + 2] = (re, im)` of D²_{m′m}.
 fn s2l2_wigner_d2_euler(phi: f32, theta: f32, psi: f32) -> array<array<vec2<f32>, 5>, 5> {
@@ -1179,8 +1188,12 @@ fn s2l2_wigner_d2_matrix(cols: mat3x3<f32>) -> array<array<vec2<f32>, 5>, 5> {
 // proved equal to it exactly. Live operations: 11 add/sub, 37 mul, 1 neg, 0 div, 2
 // sin_cos.
 //
-// Rounding error: no proved bound (an angle form: sin_cos has no error model yet);
-// measured errors: docs/accuracy.md.
+// Rounding error (proved, docs/bounds.md): for `theta, phi in [-2^20, 2^20]; s in [-1,
+// 1]^4; sin_cos within 0.502 ulp of the exact values (proved by the exhaustive f32 test)`,
+// inputs taken as exact f32 numbers and every operation rounded to nearest, each output is
+// within 1.05e-6 (8.79 ulps of the output scale) of the exact value (the generator's
+// bound); Gappa certifies 2.63e-6 (22.05 ulps), docs/gappa.md. No bound outside this
+// domain.
 //
 // Proof: `kernel.encode_theta_phi`. Output: the S2L2 vector `r[0..12]`.
 fn s2l2_encode_theta_phi(theta: f32, phi: f32, s: vec4<f32>) -> array<f32, 12> {
@@ -1258,8 +1271,12 @@ fn s2l2_encode_theta_phi(theta: f32, phi: f32, s: vec4<f32>) -> array<f32, 12> {
 // proved equal to it exactly. Live operations: 31 add/sub, 76 mul, 1 neg, 0 div, 3
 // sin_cos.
 //
-// Rounding error: no proved bound (an angle form: sin_cos has no error model yet);
-// measured errors: docs/accuracy.md.
+// Rounding error (proved, docs/bounds.md): for `phi, theta, psi in [-2^20, 2^20]; s in
+// [-1, 1]^4; sin_cos within 0.502 ulp of the exact values (proved by the exhaustive f32
+// test)`, inputs taken as exact f32 numbers and every operation rounded to nearest, each
+// output is within 3.60e-6 (30.16 ulps of the output scale) of the exact value (the
+// generator's bound); Gappa certifies 1.63e-5 (136.25 ulps), docs/gappa.md. No bound
+// outside this domain.
 //
 // Proof: `kernel.encode_euler`. Output: the S2L2 vector `r[0..12]`.
 fn s2l2_encode_euler(phi: f32, theta: f32, psi: f32, s: vec4<f32>) -> array<f32, 12> {
@@ -2016,8 +2033,12 @@ fn s2l2_encode_duff_lower(w: vec3<f32>, s: vec4<f32>) -> array<f32, 12> {
 // proved equal to it exactly. Live operations: 19 add/sub, 43 mul, 1 neg, 0 div, 2
 // sin_cos.
 //
-// Rounding error: no proved bound (an angle form: sin_cos has no error model yet);
-// measured errors: docs/accuracy.md.
+// Rounding error (proved, docs/bounds.md): for `theta, phi in [-2^20, 2^20]; r in [-1,
+// 1]^12; sin_cos within 0.502 ulp of the exact values (proved by the exhaustive f32
+// test)`, inputs taken as exact f32 numbers and every operation rounded to nearest, each
+// output is within 1.82e-6 (15.19 ulps of the output scale) of the exact value (the
+// generator's bound); Gappa certifies 1.12e-5 (93.19 ulps), docs/gappa.md. No bound
+// outside this domain.
 //
 // Proof: `kernel.decode_theta_phi`. Output: the Stokes vector `s[0..4]`.
 fn s2l2_decode_theta_phi(theta: f32, phi: f32, r: array<f32, 12>) -> vec4<f32> {
@@ -2116,8 +2137,12 @@ fn s2l2_decode_theta_phi(theta: f32, phi: f32, r: array<f32, 12>) -> vec4<f32> {
 // proved equal to it exactly. Live operations: 39 add/sub, 76 mul, 3 neg, 0 div, 3
 // sin_cos.
 //
-// Rounding error: no proved bound (an angle form: sin_cos has no error model yet);
-// measured errors: docs/accuracy.md.
+// Rounding error (proved, docs/bounds.md): for `phi, theta, psi in [-2^20, 2^20]; r in
+// [-1, 1]^12; sin_cos within 0.502 ulp of the exact values (proved by the exhaustive f32
+// test)`, inputs taken as exact f32 numbers and every operation rounded to nearest, each
+// output is within 6.85e-6 (57.40 ulps of the output scale) of the exact value (the
+// generator's bound); Gappa certifies 5.79e-5 (484.88 ulps), docs/gappa.md. No bound
+// outside this domain.
 //
 // Proof: `kernel.decode_euler`. Output: the Stokes vector `s[0..4]`.
 fn s2l2_decode_euler(phi: f32, theta: f32, psi: f32, r: array<f32, 12>) -> vec4<f32> {

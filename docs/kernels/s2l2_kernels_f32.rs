@@ -34,8 +34,11 @@
 /// Emitted by s2l2-codegen from the derivation in docs/derivations.md; the program was proved
 /// equal to it exactly. Live operations: 3 add/sub, 27 mul, 2 neg, 0 div, 2 sin_cos.
 ///
-/// Rounding error: no proved bound (an angle form: sin_cos has no error model yet); measured
-/// errors: docs/accuracy.md.
+/// Rounding error (proved, docs/bounds.md): for `theta, phi in [-2^20, 2^20]; sin_cos within
+/// 0.502 ulp of the exact values (proved by the exhaustive f32 test)`, inputs taken as exact
+/// f32 numbers and every operation rounded to nearest, each output is within 4.85e-7 (6.44 ulps
+/// of the output scale) of the exact value (the generator's bound); Gappa certifies 9.69e-7
+/// (12.89 ulps), docs/gappa.md. No bound outside this domain.
 #[inline]
 #[must_use]
 #[allow(clippy::excessive_precision, clippy::unreadable_literal, clippy::neg_multiply, clippy::let_and_return)]
@@ -92,8 +95,11 @@ pub fn sh2_theta_phi(theta: f32, phi: f32) -> [[f32; 2]; 5] {
 /// Emitted by s2l2-codegen from the derivation in docs/derivations.md; the program was proved
 /// equal to it exactly. Live operations: 21 add/sub, 58 mul, 3 neg, 0 div, 3 sin_cos.
 ///
-/// Rounding error: no proved bound (an angle form: sin_cos has no error model yet); measured
-/// errors: docs/accuracy.md.
+/// Rounding error (proved, docs/bounds.md): for `phi, theta, psi in [-2^20, 2^20]; sin_cos
+/// within 0.502 ulp of the exact values (proved by the exhaustive f32 test)`, inputs taken as
+/// exact f32 numbers and every operation rounded to nearest, each output is within 1.24e-6
+/// (16.40 ulps of the output scale) of the exact value (the generator's bound); Gappa certifies
+/// 4.78e-6 (63.54 ulps), docs/gappa.md. No bound outside this domain.
 #[inline]
 #[must_use]
 #[allow(clippy::excessive_precision, clippy::unreadable_literal, clippy::neg_multiply, clippy::let_and_return)]
@@ -422,8 +428,11 @@ pub fn sh2_matrix(cols: [[f32; 3]; 3]) -> [[f32; 2]; 5] {
 /// Emitted by s2l2-codegen from the derivation in docs/derivations.md; the program was proved
 /// equal to it exactly. Live operations: 42 add/sub, 111 mul, 5 neg, 0 div, 3 sin_cos.
 ///
-/// Rounding error: no proved bound (an angle form: sin_cos has no error model yet); measured
-/// errors: docs/accuracy.md.
+/// Rounding error (proved, docs/bounds.md): for `phi, theta, psi in [-2^20, 2^20]; sin_cos
+/// within 0.502 ulp of the exact values (proved by the exhaustive f32 test)`, inputs taken as
+/// exact f32 numbers and every operation rounded to nearest, each output is within 1.84e-6
+/// (15.38 ulps of the output scale) of the exact value (the generator's bound); Gappa certifies
+/// 7.17e-6 (60.13 ulps), docs/gappa.md. No bound outside this domain.
 #[inline]
 #[must_use]
 #[allow(clippy::excessive_precision, clippy::unreadable_literal, clippy::neg_multiply, clippy::let_and_return)]
@@ -1183,8 +1192,11 @@ pub fn wigner_d2_matrix(cols: [[f32; 3]; 3]) -> [[[f32; 2]; 5]; 5] {
 /// Emitted by s2l2-codegen from the derivation in docs/derivations.md; the program was proved
 /// equal to it exactly. Live operations: 11 add/sub, 37 mul, 1 neg, 0 div, 2 sin_cos.
 ///
-/// Rounding error: no proved bound (an angle form: sin_cos has no error model yet); measured
-/// errors: docs/accuracy.md.
+/// Rounding error (proved, docs/bounds.md): for `theta, phi in [-2^20, 2^20]; s in [-1, 1]^4;
+/// sin_cos within 0.502 ulp of the exact values (proved by the exhaustive f32 test)`, inputs
+/// taken as exact f32 numbers and every operation rounded to nearest, each output is within
+/// 1.05e-6 (8.79 ulps of the output scale) of the exact value (the generator's bound); Gappa
+/// certifies 2.63e-6 (22.05 ulps), docs/gappa.md. No bound outside this domain.
 #[inline]
 #[must_use]
 #[allow(clippy::excessive_precision, clippy::unreadable_literal, clippy::neg_multiply, clippy::let_and_return)]
@@ -1263,8 +1275,11 @@ pub fn encode_theta_phi(theta: f32, phi: f32, s: [f32; 4]) -> [f32; 12] {
 /// Emitted by s2l2-codegen from the derivation in docs/derivations.md; the program was proved
 /// equal to it exactly. Live operations: 31 add/sub, 76 mul, 1 neg, 0 div, 3 sin_cos.
 ///
-/// Rounding error: no proved bound (an angle form: sin_cos has no error model yet); measured
-/// errors: docs/accuracy.md.
+/// Rounding error (proved, docs/bounds.md): for `phi, theta, psi in [-2^20, 2^20]; s in [-1,
+/// 1]^4; sin_cos within 0.502 ulp of the exact values (proved by the exhaustive f32 test)`,
+/// inputs taken as exact f32 numbers and every operation rounded to nearest, each output is
+/// within 3.60e-6 (30.16 ulps of the output scale) of the exact value (the generator's bound);
+/// Gappa certifies 1.63e-5 (136.25 ulps), docs/gappa.md. No bound outside this domain.
 #[inline]
 #[must_use]
 #[allow(clippy::excessive_precision, clippy::unreadable_literal, clippy::neg_multiply, clippy::let_and_return)]
@@ -2029,8 +2044,11 @@ pub fn encode_duff_lower(w: [f32; 3], s: [f32; 4]) -> [f32; 12] {
 /// Emitted by s2l2-codegen from the derivation in docs/derivations.md; the program was proved
 /// equal to it exactly. Live operations: 19 add/sub, 43 mul, 1 neg, 0 div, 2 sin_cos.
 ///
-/// Rounding error: no proved bound (an angle form: sin_cos has no error model yet); measured
-/// errors: docs/accuracy.md.
+/// Rounding error (proved, docs/bounds.md): for `theta, phi in [-2^20, 2^20]; r in [-1, 1]^12;
+/// sin_cos within 0.502 ulp of the exact values (proved by the exhaustive f32 test)`, inputs
+/// taken as exact f32 numbers and every operation rounded to nearest, each output is within
+/// 1.82e-6 (15.19 ulps of the output scale) of the exact value (the generator's bound); Gappa
+/// certifies 1.12e-5 (93.19 ulps), docs/gappa.md. No bound outside this domain.
 #[inline]
 #[must_use]
 #[allow(clippy::excessive_precision, clippy::unreadable_literal, clippy::neg_multiply, clippy::let_and_return)]
@@ -2130,8 +2148,11 @@ pub fn decode_theta_phi(theta: f32, phi: f32, r: [f32; 12]) -> [f32; 4] {
 /// Emitted by s2l2-codegen from the derivation in docs/derivations.md; the program was proved
 /// equal to it exactly. Live operations: 39 add/sub, 76 mul, 3 neg, 0 div, 3 sin_cos.
 ///
-/// Rounding error: no proved bound (an angle form: sin_cos has no error model yet); measured
-/// errors: docs/accuracy.md.
+/// Rounding error (proved, docs/bounds.md): for `phi, theta, psi in [-2^20, 2^20]; r in [-1,
+/// 1]^12; sin_cos within 0.502 ulp of the exact values (proved by the exhaustive f32 test)`,
+/// inputs taken as exact f32 numbers and every operation rounded to nearest, each output is
+/// within 6.85e-6 (57.40 ulps of the output scale) of the exact value (the generator's bound);
+/// Gappa certifies 5.79e-5 (484.88 ulps), docs/gappa.md. No bound outside this domain.
 #[inline]
 #[must_use]
 #[allow(clippy::excessive_precision, clippy::unreadable_literal, clippy::neg_multiply, clippy::let_and_return)]

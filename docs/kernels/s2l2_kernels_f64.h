@@ -41,8 +41,11 @@
  * Emitted by s2l2-codegen from the derivation in docs/derivations.md; the program was
  * proved equal to it exactly. Live operations: 3 add/sub, 27 mul, 2 neg, 0 div, 2 sin_cos.
  *
- * Rounding error: no proved bound (an angle form: sin_cos has no error model yet);
- * measured errors: docs/accuracy.md.
+ * Rounding error (proved, docs/bounds.md): for `theta, phi in [-2^20, 2^20]; sin_cos
+ * within 1 ulp of the exact values (assumed)`, inputs taken as exact f64 numbers and every
+ * operation rounded to nearest, each output is within 1.34e-15 (9.53 ulps of the output
+ * scale) of the exact value (the generator's bound); Gappa certifies 2.67e-15 (19.07
+ * ulps), docs/gappa.md. No bound outside this domain.
  *
  * Proof: `kernel.sh2_theta_phi`. Output: `y[m + 2, 0..2] = (re, im)` of ₂Y₂ₘ.
  */
@@ -111,8 +114,11 @@ static inline void s2l2_sh2_theta_phi_f64(double theta, double phi, double y[5][
  * proved equal to it exactly. Live operations: 21 add/sub, 58 mul, 3 neg, 0 div, 3
  * sin_cos.
  *
- * Rounding error: no proved bound (an angle form: sin_cos has no error model yet);
- * measured errors: docs/accuracy.md.
+ * Rounding error (proved, docs/bounds.md): for `phi, theta, psi in [-2^20, 2^20]; sin_cos
+ * within 1 ulp of the exact values (assumed)`, inputs taken as exact f64 numbers and every
+ * operation rounded to nearest, each output is within 3.28e-15 (23.39 ulps of the output
+ * scale) of the exact value (the generator's bound); Gappa certifies 1.30e-14 (92.25
+ * ulps), docs/gappa.md. No bound outside this domain.
  *
  * Proof: `kernel.sh2_euler`. Output: `y[m + 2, 0..2] = (re, im)` of ₂Y₂ₘ.
  */
@@ -475,8 +481,11 @@ static inline void s2l2_sh2_matrix_f64(const double cols[3][3], double y[5][2])
  * proved equal to it exactly. Live operations: 42 add/sub, 111 mul, 5 neg, 0 div, 3
  * sin_cos.
  *
- * Rounding error: no proved bound (an angle form: sin_cos has no error model yet);
- * measured errors: docs/accuracy.md.
+ * Rounding error (proved, docs/bounds.md): for `phi, theta, psi in [-2^20, 2^20]; sin_cos
+ * within 1 ulp of the exact values (assumed)`, inputs taken as exact f64 numbers and every
+ * operation rounded to nearest, each output is within 4.95e-15 (22.26 ulps of the output
+ * scale) of the exact value (the generator's bound); Gappa certifies 1.96e-14 (88.10
+ * ulps), docs/gappa.md. No bound outside this domain.
  *
  * Proof: `kernel.wigner_d2_euler`. Output: `d[m′ + 2, m + 2, 0..2] = (re, im)` of
  * D²_{m′m}.
@@ -1393,8 +1402,11 @@ static inline void s2l2_wigner_d2_matrix_f64(const double cols[3][3], double d[5
  * proved equal to it exactly. Live operations: 11 add/sub, 37 mul, 1 neg, 0 div, 2
  * sin_cos.
  *
- * Rounding error: no proved bound (an angle form: sin_cos has no error model yet);
- * measured errors: docs/accuracy.md.
+ * Rounding error (proved, docs/bounds.md): for `theta, phi in [-2^20, 2^20]; s in [-1,
+ * 1]^4; sin_cos within 1 ulp of the exact values (assumed)`, inputs taken as exact f64
+ * numbers and every operation rounded to nearest, each output is within 2.86e-15 (12.88
+ * ulps of the output scale) of the exact value (the generator's bound); Gappa certifies
+ * 7.12e-15 (32.05 ulps), docs/gappa.md. No bound outside this domain.
  *
  * Proof: `kernel.encode_theta_phi`. Output: the S2L2 vector `r[0..12]`.
  */
@@ -1486,8 +1498,11 @@ static inline void s2l2_encode_theta_phi_f64(double theta, double phi, const dou
  * proved equal to it exactly. Live operations: 31 add/sub, 76 mul, 1 neg, 0 div, 3
  * sin_cos.
  *
- * Rounding error: no proved bound (an angle form: sin_cos has no error model yet);
- * measured errors: docs/accuracy.md.
+ * Rounding error (proved, docs/bounds.md): for `phi, theta, psi in [-2^20, 2^20]; s in
+ * [-1, 1]^4; sin_cos within 1 ulp of the exact values (assumed)`, inputs taken as exact
+ * f64 numbers and every operation rounded to nearest, each output is within 9.41e-15
+ * (42.36 ulps of the output scale) of the exact value (the generator's bound); Gappa
+ * certifies 4.27e-14 (192.19 ulps), docs/gappa.md. No bound outside this domain.
  *
  * Proof: `kernel.encode_euler`. Output: the S2L2 vector `r[0..12]`.
  */
@@ -2328,8 +2343,11 @@ static inline void s2l2_encode_duff_lower_f64(const double w[3], const double s[
  * proved equal to it exactly. Live operations: 19 add/sub, 43 mul, 1 neg, 0 div, 2
  * sin_cos.
  *
- * Rounding error: no proved bound (an angle form: sin_cos has no error model yet);
- * measured errors: docs/accuracy.md.
+ * Rounding error (proved, docs/bounds.md): for `theta, phi in [-2^20, 2^20]; r in [-1,
+ * 1]^12; sin_cos within 1 ulp of the exact values (assumed)`, inputs taken as exact f64
+ * numbers and every operation rounded to nearest, each output is within 4.53e-15 (20.36
+ * ulps of the output scale) of the exact value (the generator's bound); Gappa certifies
+ * 3.07e-14 (138.19 ulps), docs/gappa.md. No bound outside this domain.
  *
  * Proof: `kernel.decode_theta_phi`. Output: the Stokes vector `s[0..4]`.
  */
@@ -2434,8 +2452,11 @@ static inline void s2l2_decode_theta_phi_f64(double theta, double phi, const dou
  * proved equal to it exactly. Live operations: 39 add/sub, 76 mul, 3 neg, 0 div, 3
  * sin_cos.
  *
- * Rounding error: no proved bound (an angle form: sin_cos has no error model yet);
- * measured errors: docs/accuracy.md.
+ * Rounding error (proved, docs/bounds.md): for `phi, theta, psi in [-2^20, 2^20]; r in
+ * [-1, 1]^12; sin_cos within 1 ulp of the exact values (assumed)`, inputs taken as exact
+ * f64 numbers and every operation rounded to nearest, each output is within 1.72e-14
+ * (77.32 ulps of the output scale) of the exact value (the generator's bound); Gappa
+ * certifies 1.62e-13 (725.50 ulps), docs/gappa.md. No bound outside this domain.
  *
  * Proof: `kernel.decode_euler`. Output: the Stokes vector `s[0..4]`.
  */

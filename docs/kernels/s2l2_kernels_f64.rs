@@ -34,8 +34,11 @@
 /// Emitted by s2l2-codegen from the derivation in docs/derivations.md; the program was proved
 /// equal to it exactly. Live operations: 3 add/sub, 27 mul, 2 neg, 0 div, 2 sin_cos.
 ///
-/// Rounding error: no proved bound (an angle form: sin_cos has no error model yet); measured
-/// errors: docs/accuracy.md.
+/// Rounding error (proved, docs/bounds.md): for `theta, phi in [-2^20, 2^20]; sin_cos within 1
+/// ulp of the exact values (assumed)`, inputs taken as exact f64 numbers and every operation
+/// rounded to nearest, each output is within 1.34e-15 (9.53 ulps of the output scale) of the
+/// exact value (the generator's bound); Gappa certifies 2.67e-15 (19.07 ulps), docs/gappa.md.
+/// No bound outside this domain.
 #[inline]
 #[must_use]
 #[allow(clippy::excessive_precision, clippy::unreadable_literal, clippy::neg_multiply, clippy::let_and_return)]
@@ -92,8 +95,11 @@ pub fn sh2_theta_phi(theta: f64, phi: f64) -> [[f64; 2]; 5] {
 /// Emitted by s2l2-codegen from the derivation in docs/derivations.md; the program was proved
 /// equal to it exactly. Live operations: 21 add/sub, 58 mul, 3 neg, 0 div, 3 sin_cos.
 ///
-/// Rounding error: no proved bound (an angle form: sin_cos has no error model yet); measured
-/// errors: docs/accuracy.md.
+/// Rounding error (proved, docs/bounds.md): for `phi, theta, psi in [-2^20, 2^20]; sin_cos
+/// within 1 ulp of the exact values (assumed)`, inputs taken as exact f64 numbers and every
+/// operation rounded to nearest, each output is within 3.28e-15 (23.39 ulps of the output
+/// scale) of the exact value (the generator's bound); Gappa certifies 1.30e-14 (92.25 ulps),
+/// docs/gappa.md. No bound outside this domain.
 #[inline]
 #[must_use]
 #[allow(clippy::excessive_precision, clippy::unreadable_literal, clippy::neg_multiply, clippy::let_and_return)]
@@ -422,8 +428,11 @@ pub fn sh2_matrix(cols: [[f64; 3]; 3]) -> [[f64; 2]; 5] {
 /// Emitted by s2l2-codegen from the derivation in docs/derivations.md; the program was proved
 /// equal to it exactly. Live operations: 42 add/sub, 111 mul, 5 neg, 0 div, 3 sin_cos.
 ///
-/// Rounding error: no proved bound (an angle form: sin_cos has no error model yet); measured
-/// errors: docs/accuracy.md.
+/// Rounding error (proved, docs/bounds.md): for `phi, theta, psi in [-2^20, 2^20]; sin_cos
+/// within 1 ulp of the exact values (assumed)`, inputs taken as exact f64 numbers and every
+/// operation rounded to nearest, each output is within 4.95e-15 (22.26 ulps of the output
+/// scale) of the exact value (the generator's bound); Gappa certifies 1.96e-14 (88.10 ulps),
+/// docs/gappa.md. No bound outside this domain.
 #[inline]
 #[must_use]
 #[allow(clippy::excessive_precision, clippy::unreadable_literal, clippy::neg_multiply, clippy::let_and_return)]
@@ -1183,8 +1192,11 @@ pub fn wigner_d2_matrix(cols: [[f64; 3]; 3]) -> [[[f64; 2]; 5]; 5] {
 /// Emitted by s2l2-codegen from the derivation in docs/derivations.md; the program was proved
 /// equal to it exactly. Live operations: 11 add/sub, 37 mul, 1 neg, 0 div, 2 sin_cos.
 ///
-/// Rounding error: no proved bound (an angle form: sin_cos has no error model yet); measured
-/// errors: docs/accuracy.md.
+/// Rounding error (proved, docs/bounds.md): for `theta, phi in [-2^20, 2^20]; s in [-1, 1]^4;
+/// sin_cos within 1 ulp of the exact values (assumed)`, inputs taken as exact f64 numbers and
+/// every operation rounded to nearest, each output is within 2.86e-15 (12.88 ulps of the output
+/// scale) of the exact value (the generator's bound); Gappa certifies 7.12e-15 (32.05 ulps),
+/// docs/gappa.md. No bound outside this domain.
 #[inline]
 #[must_use]
 #[allow(clippy::excessive_precision, clippy::unreadable_literal, clippy::neg_multiply, clippy::let_and_return)]
@@ -1263,8 +1275,11 @@ pub fn encode_theta_phi(theta: f64, phi: f64, s: [f64; 4]) -> [f64; 12] {
 /// Emitted by s2l2-codegen from the derivation in docs/derivations.md; the program was proved
 /// equal to it exactly. Live operations: 31 add/sub, 76 mul, 1 neg, 0 div, 3 sin_cos.
 ///
-/// Rounding error: no proved bound (an angle form: sin_cos has no error model yet); measured
-/// errors: docs/accuracy.md.
+/// Rounding error (proved, docs/bounds.md): for `phi, theta, psi in [-2^20, 2^20]; s in [-1,
+/// 1]^4; sin_cos within 1 ulp of the exact values (assumed)`, inputs taken as exact f64 numbers
+/// and every operation rounded to nearest, each output is within 9.41e-15 (42.36 ulps of the
+/// output scale) of the exact value (the generator's bound); Gappa certifies 4.27e-14 (192.19
+/// ulps), docs/gappa.md. No bound outside this domain.
 #[inline]
 #[must_use]
 #[allow(clippy::excessive_precision, clippy::unreadable_literal, clippy::neg_multiply, clippy::let_and_return)]
@@ -2029,8 +2044,11 @@ pub fn encode_duff_lower(w: [f64; 3], s: [f64; 4]) -> [f64; 12] {
 /// Emitted by s2l2-codegen from the derivation in docs/derivations.md; the program was proved
 /// equal to it exactly. Live operations: 19 add/sub, 43 mul, 1 neg, 0 div, 2 sin_cos.
 ///
-/// Rounding error: no proved bound (an angle form: sin_cos has no error model yet); measured
-/// errors: docs/accuracy.md.
+/// Rounding error (proved, docs/bounds.md): for `theta, phi in [-2^20, 2^20]; r in [-1, 1]^12;
+/// sin_cos within 1 ulp of the exact values (assumed)`, inputs taken as exact f64 numbers and
+/// every operation rounded to nearest, each output is within 4.53e-15 (20.36 ulps of the output
+/// scale) of the exact value (the generator's bound); Gappa certifies 3.07e-14 (138.19 ulps),
+/// docs/gappa.md. No bound outside this domain.
 #[inline]
 #[must_use]
 #[allow(clippy::excessive_precision, clippy::unreadable_literal, clippy::neg_multiply, clippy::let_and_return)]
@@ -2130,8 +2148,11 @@ pub fn decode_theta_phi(theta: f64, phi: f64, r: [f64; 12]) -> [f64; 4] {
 /// Emitted by s2l2-codegen from the derivation in docs/derivations.md; the program was proved
 /// equal to it exactly. Live operations: 39 add/sub, 76 mul, 3 neg, 0 div, 3 sin_cos.
 ///
-/// Rounding error: no proved bound (an angle form: sin_cos has no error model yet); measured
-/// errors: docs/accuracy.md.
+/// Rounding error (proved, docs/bounds.md): for `phi, theta, psi in [-2^20, 2^20]; r in [-1,
+/// 1]^12; sin_cos within 1 ulp of the exact values (assumed)`, inputs taken as exact f64
+/// numbers and every operation rounded to nearest, each output is within 1.72e-14 (77.32 ulps
+/// of the output scale) of the exact value (the generator's bound); Gappa certifies 1.62e-13
+/// (725.50 ulps), docs/gappa.md. No bound outside this domain.
 #[inline]
 #[must_use]
 #[allow(clippy::excessive_precision, clippy::unreadable_literal, clippy::neg_multiply, clippy::let_and_return)]

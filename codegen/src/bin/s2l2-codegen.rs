@@ -91,11 +91,20 @@ fn emit_cmd(args: &[String]) -> Result<(), String> {
 fn docs(write: bool) -> Result<(), String> {
     let v = s2l2_codegen::verified()?;
     let root = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("..");
-    let mut files: Vec<(String, String)> = s2l2_codegen::docs::generated_files(v, &root)?
-        .into_iter()
-        .map(|(p, t)| (p.to_string(), t))
-        .collect();
-    files.extend(s2l2_codegen::kernel_docs::generated_files(v, &root)?);
+    // The kernel files and the bound table first: the pages of `docs` read the
+    // committed table's consumers (docs/gappa.md), so a new table is written
+    // even when they refuse the old pages (run `--write` again, after the Gappa
+    // step where the bounded entries changed).
+    let mut files: Vec<(String, String)> = s2l2_codegen::kernel_docs::generated_files(v, &root)?;
+    let pages = s2l2_codegen::docs::generated_files(v, &root);
+    let pages_err = match pages {
+        Ok(p) => {
+            files.extend(p.into_iter().map(|(p, t)| (p.to_string(), t)));
+            None
+        }
+        Err(e) if write => Some(e),
+        Err(e) => return Err(e),
+    };
     let mut stale = Vec::new();
     for (rel, text) in files {
         let path = root.join(&rel);
@@ -120,6 +129,11 @@ fn docs(write: bool) -> Result<(), String> {
     let table_txt = std::fs::read_to_string(root.join(table)).unwrap_or_default();
     if write && table_txt != s2l2_codegen::bound::table::TEXT {
         return Err(format!("{table} changed (the generator's bounds): run `cargo run -p s2l2-codegen -- --write` again so that the documentation shows them"));
+    }
+    if let Some(e) = pages_err {
+        return Err(format!(
+            "{e} (the kernel files and the bound table were written)"
+        ));
     }
     if stale.is_empty() {
         Ok(())

@@ -8,6 +8,12 @@
 //! * quaternion: q ∈ [−1, 1]⁴ with the norm constraint;
 //! * matrix: every entry in [−1, 1] (orthonormality is not assumed);
 //! * upper / duff_lower: ω ∈ [−1, 1]² × [0, 1] / × [−1, 0] with the norm constraint;
+//! * theta_phi / euler (the angle forms): every angle in [−2²⁰, 2²⁰] (the range
+//!   of the crate's `sin_cos` polynomial, [`ANGLE_LIMIT`]). The angles enter only
+//!   through `sin_cos`, so the analysis covers one period of each: [−4, 4] ⊃
+//!   [−π, π], or [−8, 8] ⊃ [−2π, 2π] for an angle that is also halved; every
+//!   `(sin, cos)` value the range reaches is reached there. The `sin_cos` error
+//!   is the model's ([`super::model::sin_cos_ulps`]);
 //! * encode: s ∈ [−1, 1]⁴; decode: r ∈ [−1, 1]¹².
 //!
 //! For the analysis, the constrained inputs are split into a grid of boxes; boxes
@@ -22,11 +28,20 @@ use std::collections::BTreeSet;
 /// The tolerance of the norm constraint: `Σ xᵢ² ∈ [1 − 2⁻¹⁰, 1 + 2⁻¹⁰]`.
 pub const NORM_TOL: f64 = 1.0 / 1024.0;
 
+/// The largest |angle| of the angle forms' domain: 2²⁰ (`SIN_COS_POLY_LIMIT`).
+pub const ANGLE_LIMIT: f64 = 1_048_576.0;
+
 /// A kernel form's input domain.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Domain {
-    /// Each input's interval (dyadic ends), in the program's input order.
+    /// Each input's interval (dyadic ends), in the program's input order: the
+    /// domain as stated.
     pub inputs: Vec<Interval>,
+    /// The intervals the analysis's boxes cover: `inputs`, except the angles'
+    /// one period (see the module docs).
+    pub cover: Vec<Interval>,
+    /// The inputs that enter only through `sin_cos` (the angles).
+    pub angles: Vec<usize>,
     /// `Σ xᵢ²` over these inputs lies in the interval.
     pub norm: Option<(Vec<usize>, Interval)>,
     /// How many equal parts the analysis's initial grid splits each input into
@@ -36,13 +51,37 @@ pub struct Domain {
     pub text: String,
 }
 
-/// Whether a kernel form has a domain here (trig-free, no square root, no
-/// singular denominator inside it).
+/// Whether a kernel form has a domain here (no square root, no singular
+/// denominator inside it).
 pub fn supported(kernel: Kernel, form: Form) -> bool {
     let _ = kernel;
     matches!(
         form,
-        Form::Quaternion | Form::Matrix | Form::Upper | Form::DuffLower
+        Form::Quaternion
+            | Form::Matrix
+            | Form::Upper
+            | Form::DuffLower
+            | Form::ThetaPhi
+            | Form::Euler
+    )
+}
+
+/// Whether a form's bound rests on the `sin_cos` error model.
+pub fn uses_sin_cos(form: Form) -> bool {
+    matches!(form, Form::ThetaPhi | Form::Euler)
+}
+
+/// What an angle form's bound takes of `sin_cos` in a precision (shown beside
+/// the domain wherever its bound is): the model's ulps, proved or assumed.
+pub fn sin_cos_text(p: crate::Precision) -> String {
+    format!(
+        "sin_cos within {} ulp of the exact values ({})",
+        super::model::sin_cos_ulps(p),
+        if super::model::sin_cos_proved(p) {
+            "proved by the exhaustive f32 test"
+        } else {
+            "assumed"
+        }
     )
 }
 
@@ -53,7 +92,6 @@ pub fn unbounded_reason(kernel: Kernel, form: Form) -> Option<&'static str> {
         return None;
     }
     Some(match form {
-        Form::ThetaPhi | Form::Euler => "an angle form: sin_cos has no error model yet",
         Form::GeodesicLower => {
             "the geodesic lower branch is singular at the south pole, inside its direction domain"
         }
@@ -71,6 +109,8 @@ pub fn of(kp: &KernelProgram) -> Option<Domain> {
     let unit = Interval::new(-1.0, 1.0);
     let mut inputs = vec![unit; n];
     let mut parts = vec![1; n];
+    let mut cover = vec![unit; n];
+    let mut angles = Vec::new();
     let shell = Interval::new(1.0 - NORM_TOL, 1.0 + NORM_TOL);
     let (norm, mut text): (Option<(Vec<usize>, Interval)>, String) = match kp.form {
         Form::Quaternion => {
@@ -99,8 +139,24 @@ pub fn of(kp: &KernelProgram) -> Option<Domain> {
                 ),
             )
         }
+        Form::ThetaPhi | Form::Euler => {
+            let names = frame_input_names(kp.form);
+            for (k, iv) in inputs.iter_mut().enumerate().take(n_frame) {
+                let (uses, halved) = angle_uses(kp, k)?;
+                debug_assert!(uses > 0, "{} {k}", kp.fn_name());
+                *iv = Interval::new(-ANGLE_LIMIT, ANGLE_LIMIT);
+                let period = if halved { 8.0 } else { 4.0 };
+                cover[k] = Interval::new(-period, period);
+                parts[k] = if halved { 16 } else { 8 };
+                angles.push(k);
+            }
+            (None, format!("{} in [-2^20, 2^20]", names.join(", ")))
+        }
         _ => unreachable!("supported"),
     };
+    for k in (0..n).filter(|k| !angles.contains(k)) {
+        cover[k] = inputs[k];
+    }
     debug_assert!(norm.as_ref().is_none_or(|(v, _)| v.len() <= n_frame));
     match kp.kernel {
         Kernel::Encode => text.push_str("; s in [-1, 1]^4"),
@@ -109,10 +165,43 @@ pub fn of(kp: &KernelProgram) -> Option<Domain> {
     }
     Some(Domain {
         inputs,
+        cover,
+        angles,
         norm,
         parts,
         text,
     })
+}
+
+/// How often input `k` is the argument of a `sin_cos` node, and whether one
+/// of them halves it; `None` when the input is also used otherwise (the period
+/// argument of the module docs would not hold).
+fn angle_uses(kp: &KernelProgram, k: usize) -> Option<(usize, bool)> {
+    let live = kp.program.live();
+    let (mut uses, mut halved) = (0, false);
+    for (i, n) in kp.program.nodes.iter().enumerate() {
+        match *n {
+            Node::SinCos { input, half } if input == k && live[i] => {
+                uses += 1;
+                halved |= half;
+            }
+            Node::Input(j) if j == k && live[i] => {
+                let used = kp.program.nodes.iter().enumerate().any(|(u, m)| {
+                    live[u]
+                        && match *m {
+                            Node::Add(a, b) | Node::Sub(a, b) | Node::Mul(a, b) => a == i || b == i,
+                            Node::Neg(a) | Node::Recip(a) | Node::Sqrt(a) => a == i,
+                            _ => false,
+                        }
+                }) || kp.program.outputs.contains(&i);
+                if used {
+                    return None;
+                }
+            }
+            _ => {}
+        }
+    }
+    Some((uses, halved))
 }
 
 /// The set of inputs `i` such that node `id` is exactly `Σ_i x_i²` (sums of
@@ -183,7 +272,7 @@ pub fn boxes(d: &Domain) -> Vec<Vec<Interval>> {
     for _ in 0..total {
         let mut b: Vec<Interval> = (0..n)
             .map(|i| {
-                let (x, k) = (d.inputs[i], d.parts[i]);
+                let (x, k) = (d.cover[i], d.parts[i]);
                 if k == 1 {
                     return x;
                 }
@@ -232,6 +321,8 @@ mod tests {
             let p = [a.cos() * 0.6, a.sin() * 0.6, 0.8];
             let d = Domain {
                 inputs: vec![Interval::new(-1.0, 1.0); 3],
+                cover: vec![Interval::new(-1.0, 1.0); 3],
+                angles: Vec::new(),
                 norm: Some((vec![0, 1, 2], shell)),
                 parts: vec![8, 8, 8],
                 text: String::new(),

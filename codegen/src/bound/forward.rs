@@ -14,6 +14,11 @@
 //! * `1/a`: `E = E_a / (min |R_a| · min |V_a|) + ρ` (0 ∉ `R_a`);
 //! * `√a`: `E = min(√E_a, E_a / (√min R_a + √min V_a)) + ρ` (`R_a ≥ 0`);
 //! * `−a`: exact. Inputs are exact; constants carry their own rounding error.
+//! * `sin`, `cos` of `x` (or of `x · 0.5`, exact but below the normal range,
+//!   where it is within `η`): `V` the rigorous enclosure of [`trig`] at the exact
+//!   argument, `E = E_arg + k · ulp` of the largest exact result at the rounded
+//!   argument, `k` the model's `sin_cos` ulps ([`Model::sin_cos`]; proved for
+//!   f32, assumed for f64).
 //!
 //! The rounded values' ranges `R` are tracked too (`V ± E` intersected with the
 //! rounding of the operation's range on the rounded operands; rounding is
@@ -24,6 +29,7 @@
 use super::constant::{self, Constant};
 use super::interval::{add_up, div_up, mul_down, mul_up, sqrt_down, sqrt_up, Interval};
 use super::model::{Model, Op};
+use super::trig;
 use crate::ir::{Id, Node, Program};
 use crate::Precision;
 
@@ -50,7 +56,7 @@ pub enum Fail {
     ZeroDivisor(Id),
     /// A square root's argument may be negative.
     NegativeSqrt(Id),
-    /// `sin_cos` has no model here.
+    /// A `sin`/`cos` of something other than a `sin_cos` node.
     Trig(Id),
 }
 
@@ -230,7 +236,40 @@ impl<'a> Forward<'a> {
                     }
                     self.state(v, add_up(prop, self.rho(i, x, Op::Sqrt)?), x)
                 }
-                Node::SinCos { .. } | Node::Sin(_) | Node::Cos(_) => return Err(Fail::Trig(i)),
+                Node::SinCos { input, half } => {
+                    // The argument: the input, or its half (`x · 0.5`, exact
+                    // unless subnormal: then within η).
+                    let x = inputs[input];
+                    if half {
+                        let v = x.times(Interval::point(0.5));
+                        State {
+                            v,
+                            e: self.model.eta,
+                            r: v.widen(self.model.eta),
+                        }
+                    } else {
+                        State { v: x, e: 0.0, r: x }
+                    }
+                }
+                Node::Sin(a) | Node::Cos(a) => {
+                    let arg = states[a];
+                    if !matches!(self.program.nodes[a], Node::SinCos { .. }) {
+                        return Err(Fail::Trig(i));
+                    }
+                    let sin = matches!(self.program.nodes[i], Node::Sin(_));
+                    let pick = |(s, c): (Interval, Interval)| if sin { s } else { c };
+                    // The exact value at the exact argument; the computed one is
+                    // within the model's ulps of the exact value at the rounded
+                    // argument, which is within `arg.e` of it (|sin'|, |cos'| ≤ 1).
+                    let v = pick(trig::sin_cos(arg.v));
+                    let at_rounded = pick(trig::sin_cos(arg.r));
+                    let e = add_up(arg.e, self.model.sin_cos(at_rounded.mag()));
+                    State {
+                        v,
+                        e,
+                        r: at_rounded.widen(self.model.sin_cos(at_rounded.mag())),
+                    }
+                }
             };
             let s = match self.known {
                 Some((k, range)) if k == i => {

@@ -23,6 +23,7 @@ pub mod interval;
 pub mod model;
 pub mod refine;
 pub mod table;
+pub mod trig;
 
 pub use domain::{supported, unbounded_reason, Domain};
 
@@ -38,6 +39,25 @@ pub const LIMITS: refine::Limits = refine::Limits {
     depth: 30,
     evals: 8_000,
 };
+
+/// The limits of the angle forms ([`domain::uses_sin_cos`]): [`LIMITS`] with
+/// 32 000 evaluations (about 3.5 s per entry in release). Their boxes split
+/// two or three angles over a whole period each, and the Euler forms' bounds
+/// were still falling at 8 000 (sh2_euler f64: 33.6 ulps at 8 000, 23.4 at
+/// 32 000, 17.9 at 128 000; sh2_theta_phi: 9.53 at each).
+pub const ANGLE_LIMITS: refine::Limits = refine::Limits {
+    evals: 32_000,
+    ..LIMITS
+};
+
+/// The limits [`compute`] uses for a form.
+pub fn limits(form: crate::Form) -> refine::Limits {
+    if domain::uses_sin_cos(form) {
+        ANGLE_LIMITS
+    } else {
+        LIMITS
+    }
+}
 use std::collections::HashMap;
 use std::sync::{Arc, Mutex, OnceLock};
 
@@ -82,7 +102,7 @@ impl Bound {
 
 /// Computes the bound of a supported kernel program (see the module docs).
 pub fn compute(kp: &KernelProgram, p: Precision) -> Result<Bound, String> {
-    compute_with(kp, p, LIMITS)
+    compute_with(kp, p, limits(kp.form))
 }
 
 /// [`compute`] with other subdivision limits.
@@ -93,9 +113,9 @@ pub fn compute_with(
 ) -> Result<Bound, String> {
     let d = domain::of(kp).ok_or_else(|| {
         format!(
-            "{}: no error-bound domain yet (supported: the quaternion, matrix, upper and \
-             duff_lower forms)",
-            kp.fn_name()
+            "{}: no error-bound domain yet ({})",
+            kp.fn_name(),
+            unbounded_reason(kp.kernel, kp.form).unwrap_or_default()
         )
     })?;
     let known = domain::norm_node(kp, &d).map(|id| (id, d.norm.as_ref().expect("norm").1));
@@ -106,7 +126,7 @@ pub fn compute_with(
                 Fail::Overflow(i) => ("may overflow", i),
                 Fail::ZeroDivisor(i) => ("divides by an enclosure of 0", i),
                 Fail::NegativeSqrt(i) => ("takes the square root of a negative enclosure", i),
-                Fail::Trig(i) => ("has sin_cos (no model)", i),
+                Fail::Trig(i) => ("takes sin/cos of a node that is not a sin_cos", i),
             };
             format!(
                 "{} {}: node {id} {what} on the box {b:?}",
@@ -174,6 +194,38 @@ mod tests {
         let f = Forward::new(&p, Precision::F64, None);
         f.run(&b, &mut st).unwrap();
         assert_eq!(st[d].e, 0.0);
+    }
+
+    /// `sin x` and `cos(x/2)` for x ∈ [0.5, 1]: sin x ∈ [0.479, 0.842] (binade
+    /// [1/2, 1), ulp 2⁻⁵³), so its bound is the model's 1 ulp = 2⁻⁵³; cos(x/2) ∈
+    /// [0.877, 0.969] adds `η` for the halving; both exact values enclosed.
+    #[test]
+    fn sin_cos_enters_with_the_model_error() {
+        let mut p = Program::new(&["x"]);
+        let sc = p.node(crate::ir::Node::SinCos {
+            input: 0,
+            half: false,
+        });
+        let s = p.node(crate::ir::Node::Sin(sc));
+        let hc = p.node(crate::ir::Node::SinCos {
+            input: 0,
+            half: true,
+        });
+        let c = p.node(crate::ir::Node::Cos(hc));
+        p.outputs.extend([s, c]);
+        let f = Forward::new(&p, Precision::F64, None);
+        let mut st = Vec::new();
+        f.run(&[Interval::new(0.5, 1.0)], &mut st).unwrap();
+        assert_eq!(st[s].e, 2f64.powi(-53));
+        assert!(st[s].v.lo <= 0.5f64.sin() && 1f64.sin() <= st[s].v.hi);
+        assert!(st[s].v.lo > 0.479 && st[s].v.hi < 0.8415);
+        // 2⁻⁵³ + η, rounded up.
+        assert_eq!(st[c].e, 2f64.powi(-53).next_up());
+        assert!(st[c].v.lo <= 0.5f64.cos() && 0.25f64.cos() <= st[c].v.hi);
+        // f32: 0.502 ulps of 2⁻²⁴.
+        let f = Forward::new(&p, Precision::F32, None);
+        f.run(&[Interval::new(0.5, 1.0)], &mut st).unwrap();
+        assert!(st[s].e >= 0.502 * 2f64.powi(-24) && st[s].e < 0.5021 * 2f64.powi(-24));
     }
 
     #[test]

@@ -19,6 +19,36 @@ pub struct Model {
     pub max: f64,
     /// The unit of `docs/accuracy.md`: ε = 2u (one ulp of 1).
     pub eps: f64,
+    /// The error of `sin_cos` in ulps of the exact result ([`sin_cos_ulps`]).
+    pub trig_ulps: f64,
+    /// The smallest positive (subnormal) number: the ulp below the normal range.
+    pub tiny: f64,
+}
+
+/// The error model of `sin_cos(x)` for |x| ≤ 2²⁰ (the crate's polynomial,
+/// `s2l2::math::sin_cos`): each of `sin x`, `cos x` within this many ulps of
+/// the exact value `t` (`ulp(t) = 2^(⌊log₂|t|⌋ − 52)` resp. `− 23`, at least
+/// the smallest subnormal).
+///
+/// * f32: 0.502, **proved** by the exhaustive test over every `f32` of the
+///   range (`tests/sincos.rs`, measured 0.5009 against `f64`, whose own error,
+///   < 2⁻²⁹ ulp of f32, the margin covers).
+/// * f64: 1, **assumed**: measured 0.774 against mpmath on 6416 inputs with the
+///   reduction's hardest cases (`tests/sincos.rs`); no proof of the polynomial's
+///   rounding is made here.
+///
+/// The emitted C, CUDA, GLSL, WGSL and NumPy kernels call the platform's
+/// `sin`/`cos`: the bound holds for them where those meet the same accuracy.
+pub const fn sin_cos_ulps(p: Precision) -> f64 {
+    match p {
+        Precision::F64 => 1.0,
+        Precision::F32 => 0.502,
+    }
+}
+
+/// Whether the precision's `sin_cos` error model is proved (else assumed).
+pub const fn sin_cos_proved(p: Precision) -> bool {
+    matches!(p, Precision::F32)
 }
 
 /// What kind of operation a rounding follows (which error terms it has).
@@ -41,12 +71,16 @@ impl Model {
                 eta: f64::from_bits(1),
                 max: f64::MAX,
                 eps: f64::EPSILON,
+                trig_ulps: sin_cos_ulps(p),
+                tiny: f64::from_bits(1),
             },
             Precision::F32 => Model {
                 u: 2f64.powi(-24),
                 eta: 2f64.powi(-150),
                 max: f32::MAX as f64,
                 eps: f32::EPSILON as f64,
+                trig_ulps: sin_cos_ulps(p),
+                tiny: 2f64.powi(-149),
             },
         }
     }
@@ -88,6 +122,21 @@ impl Model {
     }
 }
 
+impl Model {
+    /// An upper bound of `sin_cos`'s error on a result whose exact value `t`
+    /// has `|t| ≤ m`: [`Model::trig_ulps`] ulps of the largest binade reached.
+    pub fn sin_cos(&self, m: f64) -> f64 {
+        // ulp(t) ≤ 2^⌊log₂ m⌋ · 2u for |t| ≤ m (2u = ε), at least the tiny ulp.
+        let binade = if m >= f64::MIN_POSITIVE {
+            f64::from_bits(m.to_bits() & 0xfff0_0000_0000_0000)
+        } else {
+            f64::MIN_POSITIVE
+        };
+        let ulp = (binade * self.eps).max(self.tiny);
+        super::interval::mul_up(ulp, self.trig_ulps)
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -107,5 +156,21 @@ mod tests {
         assert_eq!(s.rounding(3.0, Op::Sum), Some(2f64.powi(-23)));
         assert_eq!(s.rounding(1e-40, Op::Product), Some(2f64.powi(-150)));
         assert_eq!(s.rounding(1e39, Op::Sum), None);
+    }
+
+    #[test]
+    fn sin_cos_ulps_of_the_binade() {
+        let m = Model::of(Precision::F64);
+        // |t| ≤ 1: t = 1 has ulp 2⁻⁵²; [0.5, 0.75]: 2⁻⁵³.
+        assert_eq!(m.sin_cos(1.0), 2f64.powi(-52));
+        assert_eq!(m.sin_cos(0.75), 2f64.powi(-53));
+        // At the bottom: the smallest subnormal (widened by the directed product).
+        let t = m.sin_cos(0.0);
+        assert!(t >= f64::from_bits(1) && t <= f64::from_bits(2), "{t:e}");
+        let s = Model::of(Precision::F32);
+        assert!(
+            s.sin_cos(0.9) >= 0.502 * 2f64.powi(-24) && s.sin_cos(0.9) < 0.503 * 2f64.powi(-24)
+        );
+        assert!(s.sin_cos(1e-45) >= 0.502 * 2f64.powi(-149));
     }
 }

@@ -9,9 +9,12 @@
 //! same sets): quaternion components in [−1, 1] with the exact q·q in
 //! [1 − 2⁻¹⁰, 1 + 2⁻¹⁰]; frame-matrix entries, Stokes and S2L2 components in
 //! [−1, 1]; directions in the box [−1, 1]² × [0, 1] (upper) or × [−1, 0] (Duff's
-//! lower branch) with ω·ω in [1 − 2⁻¹⁰, 1 + 2⁻¹⁰]. Angle forms (`sin_cos`) and
-//! the fields through a square root or singular in the domain (geodesic lower
-//! branch: south pole) have no script yet ([`supported`]).
+//! lower branch) with ω·ω in [1 − 2⁻¹⁰, 1 + 2⁻¹⁰]. In the angle forms each
+//! `sin`/`cos` result of `sin_cos` is a free variable within the model's error
+//! ([`crate::bound::model::sin_cos_ulps`] ulps of 1, plus `η` for a halved
+//! angle) of its exact value, itself any number in [−1, 1] (no angle appears:
+//! Gappa has no `sin`). The fields through a square root or singular in the
+//! domain (geodesic lower branch: south pole) have no script yet ([`supported`]).
 //!
 //! The claimed bound `B` of each output is the generator's ([`crate::bound`], as
 //! committed in `codegen/bounds/generator.txt`, rounded up to a 12-bit mantissa) where Gappa's own best bound (`in ?`, the
@@ -212,7 +215,11 @@ fn end_text(x: f64) -> String {
 pub(crate) fn domain(kp: &KernelProgram, access: &[Access], prefix: &str) -> (Vec<String>, String) {
     let d = crate::bound::domain::of(kp).expect("supported");
     let mut hyps = Vec::new();
-    for (a, x) in access.iter().zip(&d.inputs) {
+    for (k, (a, x)) in access.iter().zip(&d.inputs).enumerate() {
+        // The angles enter only through `sin_cos` (its hypotheses, below).
+        if d.angles.contains(&k) {
+            continue;
+        }
         hyps.push(format!(
             "{prefix}{} in [{}, {}]",
             input_name(a),
@@ -237,6 +244,16 @@ pub(crate) fn domain(kp: &KernelProgram, access: &[Access], prefix: &str) -> (Ve
         }
     }
     (hyps, d.text)
+}
+
+/// The domain's description in a script of precision `p` (the angle forms add
+/// their `sin_cos` model).
+fn domain_text(kp: &KernelProgram, text: String, p: Precision) -> String {
+    if crate::bound::domain::uses_sin_cos(kp.form) {
+        format!("{text}; {}", crate::bound::domain::sin_cos_text(p))
+    } else {
+        text
+    }
 }
 
 /// The rounded and exact names of the nodes: inputs by name, constants `c…`
@@ -304,8 +321,28 @@ fn kernel_parts(
                 format!("{} rnd= sqrt({});", r(i), r(a)),
                 format!("{} = sqrt({});", e(i), e(a)),
             ),
-            Node::SinCos { .. } | Node::Sin(_) | Node::Cos(_) => {
-                unreachable!("{}: no sin_cos model (see supported)", kp.fn_name())
+            // `sin_cos` has no Gappa operator: its rounded results are free
+            // variables within the model's error of the exact ones, which lie in
+            // [−1, 1] (the hypotheses; Gappa proves the rest of the program).
+            Node::SinCos { .. } => continue,
+            Node::Sin(a) | Node::Cos(a) => {
+                let Node::SinCos { half, .. } = kp.program.nodes[a] else {
+                    unreachable!("{}: sin/cos of a non-sin_cos node", kp.fn_name())
+                };
+                let m = crate::bound::model::Model::of(p);
+                let mut err = m.sin_cos(1.0);
+                if half {
+                    err = crate::bound::interval::add_up(err, m.eta);
+                }
+                hyps.push(format!("{} in [-1, 1]", e(i)));
+                hyps.push(format!(
+                    "{} - {} in [-{}, {}]",
+                    r(i),
+                    e(i),
+                    dyadic(err),
+                    dyadic(err)
+                ));
+                continue;
             }
         };
         defs.push(rounded);
@@ -326,7 +363,7 @@ fn kernel_parts(
             format!("|{} - {}| {bound}", r(o), e(o))
         })
         .collect();
-    (defs, hyps, goals, what)
+    (defs, hyps, goals, domain_text(kp, what, p))
 }
 
 /// The Gappa script of the given kernels (one proposition; with several kernels
@@ -340,9 +377,9 @@ pub fn script(
     for kp in kps {
         if !supported(kp.kernel, kp.form) {
             return Err(format!(
-                "s2l2 emit --lang gappa: {} has no Gappa model yet (supported: the quaternion, \
-                 matrix, upper and duff_lower forms)",
-                kp.fn_name()
+                "s2l2 emit --lang gappa: {} has no Gappa model yet ({})",
+                kp.fn_name(),
+                crate::bound::unbounded_reason(kp.kernel, kp.form).unwrap_or_default()
             ));
         }
     }

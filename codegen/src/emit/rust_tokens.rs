@@ -116,9 +116,12 @@ pub fn bound_doc(kp: &KernelProgram, p: Precision) -> String {
             "Rounding error: no proved bound ({why}); measured errors: docs/accuracy.md."
         );
     }
-    let domain = crate::bound::domain::of(kp)
+    let mut domain = crate::bound::domain::of(kp)
         .map(|d| d.text)
         .unwrap_or_default();
+    if crate::bound::domain::uses_sin_cos(kp.form) {
+        domain = format!("{domain}; {}", crate::bound::domain::sin_cos_text(p));
+    }
     match Shown::of(kp.kernel, kp.form, p) {
         Ok(Some(s)) => format!(
             "Rounding error (proved, docs/bounds.md): for `{domain}`, inputs taken as exact {p} \

@@ -73,6 +73,56 @@ impl Dd {
     }
 }
 
+/// π/2 = P1 + P2 + P3 + O(10⁻⁴⁹) (each the nearest `f64` to what is left).
+const PIO2: [f64; 3] = [
+    f64::from_bits(0x3FF9_21FB_5444_2D18),
+    f64::from_bits(0x3C91_A626_3314_5C07),
+    f64::from_bits(0xB91F_1976_B7ED_8FBC),
+];
+
+impl Dd {
+    /// `x · k` for an integer-valued `k` (exact: two-product).
+    fn times_int(x: f64, k: f64) -> Dd {
+        let p = x * k;
+        Dd {
+            hi: p,
+            lo: x.mul_add(k, -p),
+        }
+    }
+
+    fn div_int(self, k: f64) -> Dd {
+        self.mul(Dd::of(k).recip())
+    }
+}
+
+/// `(sin x, cos x)` in double-double for |x| ≤ 2²⁰: `x − k·π/2` with π/2 to
+/// ~160 bits (each `k·Pᵢ` exact), then the Taylor series to degree 29/28 on
+/// |r| ≤ π/4 (remainder < 10⁻³⁵).
+pub fn sin_cos(x: f64) -> (Dd, Dd) {
+    assert!(x.abs() <= 1_048_576.0, "{x}");
+    let k = (x / PIO2[0]).round();
+    let mut r = Dd::of(x);
+    for p in PIO2 {
+        r = r.add(Dd::times_int(p, k).neg());
+    }
+    let r2 = r.mul(r);
+    let (mut s, mut ts) = (r, r);
+    let (mut c, mut tc) = (Dd::of(1.0), Dd::of(1.0));
+    for n in 1..=14 {
+        let (a, b) = ((2 * n - 1) as f64, (2 * n) as f64);
+        tc = tc.mul(r2).div_int(a * b).neg();
+        ts = ts.mul(r2).div_int(b * (b + 1.0)).neg();
+        c = c.add(tc);
+        s = s.add(ts);
+    }
+    match (k as i64).rem_euclid(4) {
+        0 => (s, c),
+        1 => (c, s.neg()),
+        2 => (s.neg(), c.neg()),
+        _ => (c.neg(), s),
+    }
+}
+
 /// The exact constant `c·√b/√π^j` in double-double.
 pub fn constant(c: &Const) -> Dd {
     let lit = decimal::literal(c.c, c.b, c.inv_sqrt_pi as u32, 36);
@@ -119,6 +169,8 @@ impl<'a> Exact<'a> {
     /// The exact program's outputs at `inputs`, in double-double.
     pub fn eval(&self, inputs: &[f64]) -> Vec<Dd> {
         let mut v = vec![Dd::of(0.0); self.p.nodes.len()];
+        // The cosine of each `sin_cos` node (its sine is in `v`).
+        let mut cs = v.clone();
         for (i, n) in self.p.nodes.iter().enumerate() {
             if !self.live[i] {
                 continue;
@@ -132,13 +184,30 @@ impl<'a> Exact<'a> {
                 Node::Neg(a) => v[a].neg(),
                 Node::Recip(a) => v[a].recip(),
                 Node::Sqrt(a) => v[a].sqrt(),
-                Node::SinCos { .. } | Node::Sin(_) | Node::Cos(_) => {
-                    panic!("no double-double sin_cos")
+                // The exact argument: x, or x/2 (exact in f64 but below the
+                // normal range, where it is negligible here).
+                Node::SinCos { input, half } => {
+                    let x = if half {
+                        inputs[input] * 0.5
+                    } else {
+                        inputs[input]
+                    };
+                    let (s, c) = sin_cos(x);
+                    cs[i] = c;
+                    s
                 }
+                Node::Sin(a) => v[a],
+                Node::Cos(a) => cs[a],
             };
         }
         self.p.outputs.iter().map(|&o| v[o]).collect()
     }
+}
+
+/// `|a − b|` of two double-doubles, `a = hi + lo` given by its parts.
+#[allow(dead_code)] // only codegen/tests/bounds.rs's reference check
+pub fn distance(hi: f64, lo: f64, b: Dd) -> f64 {
+    norm(hi, lo).add(b.neg()).value().abs()
 }
 
 /// `|computed − reference| / unit` through `accuracy::err` (NaN-proof: a NaN or
