@@ -194,6 +194,10 @@ fn domain_math(kp: &KernelProgram) -> Option<String> {
             tol(shell.hi)
         ));
     }
+    if let Some((vars, lo)) = &d.floor {
+        let sum: Vec<String> = vars.iter().map(|&k| latex::power(&names[k], 2)).collect();
+        parts.push(format!("{} \\geq 2^{{{}}}", sum.join(" + "), lo.log2()));
+    }
     Some(format!("${}$", parts.join(", \\quad ")))
 }
 
@@ -557,6 +561,9 @@ pub fn bounds(v: &Verified) -> Result<String, String> {
     ctx.insert("depth", &bound::LIMITS.depth);
     ctx.insert("evals", &bound::LIMITS.evals);
     ctx.insert("angle_evals", &bound::ANGLE_LIMITS.evals);
+    ctx.insert("axis_evals", &bound::AXIS_LIMITS.evals);
+    ctx.insert("axis_depth", &bound::AXIS_LIMITS.depth);
+    ctx.insert("floor", &format!("2^{}", bound::domain::AXIS_FLOOR.log2()));
     ctx.insert("trig32", &bound::model::sin_cos_ulps(Precision::F32));
     ctx.insert("trig64", &bound::model::sin_cos_ulps(Precision::F64));
     let entries = bound::entries()?;

@@ -34,6 +34,7 @@ pub const COMMANDS: &[&str] = &[
     "ell",
     "end",
     "frac",
+    "geq",
     "hat",
     "in",
     "langle",

@@ -25,13 +25,18 @@ fn data() -> PathBuf {
     PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../tests/data")
 }
 
-/// Whether an input lies in the domain (with a margin of 1e-12 on the norm).
+/// Whether an input lies in the domain (with a margin of 1e-12 on the norm and
+/// the floor).
 fn inside(d: &Domain, x: &[f64]) -> bool {
     let boxed = d.inputs.iter().zip(x).all(|(i, &v)| i.lo <= v && v <= i.hi);
     boxed
         && d.norm.as_ref().is_none_or(|(vars, shell)| {
             let n: f64 = vars.iter().map(|&i| x[i] * x[i]).sum();
             shell.lo + 1e-12 <= n && n <= shell.hi - 1e-12
+        })
+        && d.floor.as_ref().is_none_or(|(vars, lo)| {
+            let n: f64 = vars.iter().map(|&i| x[i] * x[i]).sum();
+            n >= lo * (1.0 + 1e-12)
         })
 }
 
@@ -100,6 +105,24 @@ fn measure(kp: &KernelProgram, p: Precision) -> Measured {
         1000,
         0x5eed ^ kp.program.nodes.len() as u64,
     ));
+    // A floor's edge: 200 unit directions at distances 2^(−15·t) from the z
+    // axis, t uniform in [0, 1] (down to the floor's 2⁻¹⁵).
+    if let Some((vars, lo)) = &d.floor {
+        let mut st = 0x9e37_79b9_7f4a_7c15u64;
+        for _ in 0..200 {
+            let (t, a) = (
+                (next(&mut st) + 1.0) / 2.0,
+                next(&mut st) * std::f64::consts::PI,
+            );
+            let rho = lo.sqrt() * 2f64.powf(15.0 * (1.0 - t)) * (1.0 + 1e-9);
+            let z = (1.0 - rho * rho).sqrt() * next(&mut st).signum();
+            let mut x = vec![0.0; kp.program.inputs.len()];
+            x[vars[0]] = rho * a.cos();
+            x[vars[1]] = rho * a.sin();
+            x[2] = z;
+            inputs.push(x);
+        }
+    }
     let exact = dd::Exact::new(&kp.program);
     let mut err = vec![0.0f64; kp.program.outputs.len()];
     let (mut rows, mut skipped) = (0, 0);

@@ -174,9 +174,13 @@ fn page() -> Result<String, String> {
          the scripts each `sin`/`cos` result is a free variable within that error of an exact \
          value in [−1, 1] (Gappa has no `sin`; the generator's boxes cover a period of each \
          angle instead); Stokes s ∈ [−1, 1]⁴, S2L2 r ∈ [−1, 1]¹². Outside the domain the \
-         totality policy of the kernels holds, unbounded here. Not yet bounded: the geodesic \
-         lower branch (singular at the south pole) and the frames through a square root \
-         (theta_phi_field, phi_theta_field, perspective).\n\n\
+         totality policy of the kernels holds, unbounded here. The frame fields through \
+         √(x² + y²) (theta_phi_field, phi_theta_field) on the unit sphere within the tolerance \
+         and x² + y² ≥ 2⁻³⁰ (2⁻¹⁵ from the poles; their scripts split x² + y² at every power of \
+         two, AXIS_EVALS evaluations and AXIS_DEPTH bisections for the generator). Not yet \
+         bounded: the geodesic lower branch (singular at the south pole; kept off it the \
+         generator bounds it, but Gappa, even split, certifies nothing useful) and the \
+         perspective frame (six inputs, singular where u ∥ ω).\n\n\
          **Units**: ulps of the output scale as in `docs/accuracy.md` (ε = 2⁻⁵² or 2⁻²³ times \
          √(5/(4π)) for ₂Y₂ₘ, 1 otherwise), the largest over the outputs, bounds rounded up. \
          `generator`: the \
@@ -196,6 +200,14 @@ fn page() -> Result<String, String> {
         .replace(
             "ANGLE_EVALS",
             &s2l2_codegen::bound::ANGLE_LIMITS.evals.to_string(),
+        )
+        .replace(
+            "AXIS_EVALS",
+            &s2l2_codegen::bound::AXIS_LIMITS.evals.to_string(),
+        )
+        .replace(
+            "AXIS_DEPTH",
+            &s2l2_codegen::bound::AXIS_LIMITS.depth.to_string(),
         )
         .replace("SINCOS32", &sin_cos_ulps(Precision::F32).to_string())
         .replace("SINCOS64", &sin_cos_ulps(Precision::F64).to_string());

@@ -1817,7 +1817,9 @@ fn s2l2_encode_upper(w: vec3<f32>, s: vec4<f32>) -> array<f32, 12> {
 // sin_cos.
 //
 // Rounding error: no proved bound (the geodesic lower branch is singular at the south
-// pole, inside its direction domain); measured errors: docs/accuracy.md.
+// pole, inside its direction domain; kept off it (x^2 + y^2 >= 2^-30) the generator's
+// analysis bounds it, but Gappa, even split on x^2 + y^2, certifies no useful bound yet);
+// measured errors: docs/accuracy.md.
 //
 // Proof: `kernel.encode_geodesic_lower`. Output: the S2L2 vector `r[0..12]`.
 fn s2l2_encode_geodesic_lower(w: vec3<f32>, s: vec4<f32>) -> array<f32, 12> {
@@ -2774,7 +2776,9 @@ fn s2l2_decode_upper(w: vec3<f32>, r: array<f32, 12>) -> vec4<f32> {
 // sin_cos.
 //
 // Rounding error: no proved bound (the geodesic lower branch is singular at the south
-// pole, inside its direction domain); measured errors: docs/accuracy.md.
+// pole, inside its direction domain; kept off it (x^2 + y^2 >= 2^-30) the generator's
+// analysis bounds it, but Gappa, even split on x^2 + y^2, certifies no useful bound yet);
+// measured errors: docs/accuracy.md.
 //
 // Proof: `kernel.decode_geodesic_lower`. Output: the Stokes vector `s[0..4]`.
 fn s2l2_decode_geodesic_lower(w: vec3<f32>, r: array<f32, 12>) -> vec4<f32> {
@@ -3058,7 +3062,9 @@ fn s2l2_frame_upper(w: vec3<f32>) -> mat3x3<f32> {
 // proved equal to it exactly. Live operations: 9 add/sub, 18 mul, 0 neg, 1 div, 0 sin_cos.
 //
 // Rounding error: no proved bound (the geodesic lower branch is singular at the south
-// pole, inside its direction domain); measured errors: docs/accuracy.md.
+// pole, inside its direction domain; kept off it (x^2 + y^2 >= 2^-30) the generator's
+// analysis bounds it, but Gappa, even split on x^2 + y^2, certifies no useful bound yet);
+// measured errors: docs/accuracy.md.
 //
 // Proof: `kernel.frame_geodesic_lower`. Output: the frame as a 3×3 matrix with columns
 // `(x̂, ŷ, ω̂)`: `f[c][r] = F_rc`.
@@ -3165,8 +3171,12 @@ fn s2l2_frame_duff_lower(w: vec3<f32>) -> mat3x3<f32> {
 // Emitted by s2l2-codegen from the derivation in docs/derivations.md; the program was
 // proved equal to it exactly. Live operations: 1 add/sub, 8 mul, 2 neg, 1 div, 0 sin_cos.
 //
-// Rounding error: no proved bound (the frame goes through a square root, singular on the
-// field's singular set); measured errors: docs/accuracy.md.
+// Rounding error (proved, docs/bounds.md): for `w in [-1, 1]^3, w.w in [1 - 2^-10, 1 +
+// 2^-10], x^2 + y^2 >= 2^-30 (the unit sphere, within the tolerance, outside 2^-15 of the
+// poles)`, inputs taken as exact f32 numbers and every operation rounded to nearest, each
+// output is within 3.11e-7 (2.61 ulps of the output scale) of the exact value (the
+// generator's bound); Gappa certifies 4.15e-7 (3.48 ulps), docs/gappa.md. No bound outside
+// this domain.
 //
 // Proof: `kernel.frame_theta_phi_field`. Output: the frame as a 3×3 matrix with columns
 // `(x̂, ŷ, ω̂)`: `f[c][r] = F_rc`.
@@ -3200,8 +3210,12 @@ fn s2l2_frame_theta_phi_field(w: vec3<f32>) -> mat3x3<f32> {
 // Emitted by s2l2-codegen from the derivation in docs/derivations.md; the program was
 // proved equal to it exactly. Live operations: 1 add/sub, 8 mul, 3 neg, 1 div, 0 sin_cos.
 //
-// Rounding error: no proved bound (the frame goes through a square root, singular on the
-// field's singular set); measured errors: docs/accuracy.md.
+// Rounding error (proved, docs/bounds.md): for `w in [-1, 1]^3, w.w in [1 - 2^-10, 1 +
+// 2^-10], x^2 + y^2 >= 2^-30 (the unit sphere, within the tolerance, outside 2^-15 of the
+// poles)`, inputs taken as exact f32 numbers and every operation rounded to nearest, each
+// output is within 3.11e-7 (2.61 ulps of the output scale) of the exact value (the
+// generator's bound); Gappa certifies 4.15e-7 (3.48 ulps), docs/gappa.md. No bound outside
+// this domain.
 //
 // Proof: `kernel.frame_phi_theta_field`. Output: the frame as a 3×3 matrix with columns
 // `(x̂, ŷ, ω̂)`: `f[c][r] = F_rc`.
@@ -3238,8 +3252,9 @@ fn s2l2_frame_phi_theta_field(w: vec3<f32>) -> mat3x3<f32> {
 // Emitted by s2l2-codegen from the derivation in docs/derivations.md; the program was
 // proved equal to it exactly. Live operations: 8 add/sub, 18 mul, 0 neg, 1 div, 0 sin_cos.
 //
-// Rounding error: no proved bound (the frame goes through a square root, singular on the
-// field's singular set); measured errors: docs/accuracy.md.
+// Rounding error: no proved bound (the frame goes through the square root of |w x u|^2,
+// singular where u is parallel to w (six inputs: not analyzed yet)); measured errors:
+// docs/accuracy.md.
 //
 // Proof: `kernel.frame_perspective`. Output: the frame as a 3×3 matrix with columns `(x̂,
 // ŷ, ω̂)`: `f[c][r] = F_rc`.

@@ -2101,7 +2101,9 @@ static inline __host__ __device__ void s2l2_encode_upper_f32(const float w[3], c
  * sin_cos.
  *
  * Rounding error: no proved bound (the geodesic lower branch is singular at the south
- * pole, inside its direction domain); measured errors: docs/accuracy.md.
+ * pole, inside its direction domain; kept off it (x^2 + y^2 >= 2^-30) the generator's
+ * analysis bounds it, but Gappa, even split on x^2 + y^2, certifies no useful bound yet);
+ * measured errors: docs/accuracy.md.
  *
  * Proof: `kernel.encode_geodesic_lower`. Output: the S2L2 vector `r[0..12]`.
  */
@@ -3116,7 +3118,9 @@ static inline __host__ __device__ void s2l2_decode_upper_f32(const float w[3], c
  * sin_cos.
  *
  * Rounding error: no proved bound (the geodesic lower branch is singular at the south
- * pole, inside its direction domain); measured errors: docs/accuracy.md.
+ * pole, inside its direction domain; kept off it (x^2 + y^2 >= 2^-30) the generator's
+ * analysis bounds it, but Gappa, even split on x^2 + y^2, certifies no useful bound yet);
+ * measured errors: docs/accuracy.md.
  *
  * Proof: `kernel.decode_geodesic_lower`. Output: the Stokes vector `s[0..4]`.
  */
@@ -3422,7 +3426,9 @@ static inline __host__ __device__ void s2l2_frame_upper_f32(const float w[3], fl
  * proved equal to it exactly. Live operations: 9 add/sub, 18 mul, 0 neg, 1 div, 0 sin_cos.
  *
  * Rounding error: no proved bound (the geodesic lower branch is singular at the south
- * pole, inside its direction domain); measured errors: docs/accuracy.md.
+ * pole, inside its direction domain; kept off it (x^2 + y^2 >= 2^-30) the generator's
+ * analysis bounds it, but Gappa, even split on x^2 + y^2, certifies no useful bound yet);
+ * measured errors: docs/accuracy.md.
  *
  * Proof: `kernel.frame_geodesic_lower`. Output: the frame's columns `f[c, r] = F_rc` (x̂,
  * ŷ, ω̂).
@@ -3551,8 +3557,12 @@ static inline __host__ __device__ void s2l2_frame_duff_lower_f32(const float w[3
  * Emitted by s2l2-codegen from the derivation in docs/derivations.md; the program was
  * proved equal to it exactly. Live operations: 1 add/sub, 8 mul, 2 neg, 1 div, 0 sin_cos.
  *
- * Rounding error: no proved bound (the frame goes through a square root, singular on the
- * field's singular set); measured errors: docs/accuracy.md.
+ * Rounding error (proved, docs/bounds.md): for `w in [-1, 1]^3, w.w in [1 - 2^-10, 1 +
+ * 2^-10], x^2 + y^2 >= 2^-30 (the unit sphere, within the tolerance, outside 2^-15 of the
+ * poles)`, inputs taken as exact f32 numbers and every operation rounded to nearest, each
+ * output is within 3.11e-7 (2.61 ulps of the output scale) of the exact value (the
+ * generator's bound); Gappa certifies 4.15e-7 (3.48 ulps), docs/gappa.md. No bound outside
+ * this domain.
  *
  * Proof: `kernel.frame_theta_phi_field`. Output: the frame's columns `f[c, r] = F_rc` (x̂,
  * ŷ, ω̂).
@@ -3597,8 +3607,12 @@ static inline __host__ __device__ void s2l2_frame_theta_phi_field_f32(const floa
  * Emitted by s2l2-codegen from the derivation in docs/derivations.md; the program was
  * proved equal to it exactly. Live operations: 1 add/sub, 8 mul, 3 neg, 1 div, 0 sin_cos.
  *
- * Rounding error: no proved bound (the frame goes through a square root, singular on the
- * field's singular set); measured errors: docs/accuracy.md.
+ * Rounding error (proved, docs/bounds.md): for `w in [-1, 1]^3, w.w in [1 - 2^-10, 1 +
+ * 2^-10], x^2 + y^2 >= 2^-30 (the unit sphere, within the tolerance, outside 2^-15 of the
+ * poles)`, inputs taken as exact f32 numbers and every operation rounded to nearest, each
+ * output is within 3.11e-7 (2.61 ulps of the output scale) of the exact value (the
+ * generator's bound); Gappa certifies 4.15e-7 (3.48 ulps), docs/gappa.md. No bound outside
+ * this domain.
  *
  * Proof: `kernel.frame_phi_theta_field`. Output: the frame's columns `f[c, r] = F_rc` (x̂,
  * ŷ, ω̂).
@@ -3646,8 +3660,9 @@ static inline __host__ __device__ void s2l2_frame_phi_theta_field_f32(const floa
  * Emitted by s2l2-codegen from the derivation in docs/derivations.md; the program was
  * proved equal to it exactly. Live operations: 8 add/sub, 18 mul, 0 neg, 1 div, 0 sin_cos.
  *
- * Rounding error: no proved bound (the frame goes through a square root, singular on the
- * field's singular set); measured errors: docs/accuracy.md.
+ * Rounding error: no proved bound (the frame goes through the square root of |w x u|^2,
+ * singular where u is parallel to w (six inputs: not analyzed yet)); measured errors:
+ * docs/accuracy.md.
  *
  * Proof: `kernel.frame_perspective`. Output: the frame's columns `f[c, r] = F_rc` (x̂, ŷ,
  * ω̂).

@@ -1825,7 +1825,9 @@ pub fn encode_upper(w: [f32; 3], s: [f32; 4]) -> [f32; 12] {
 /// equal to it exactly. Live operations: 19 add/sub, 55 mul, 0 neg, 1 div, 0 sin_cos.
 ///
 /// Rounding error: no proved bound (the geodesic lower branch is singular at the south pole,
-/// inside its direction domain); measured errors: docs/accuracy.md.
+/// inside its direction domain; kept off it (x^2 + y^2 >= 2^-30) the generator's analysis
+/// bounds it, but Gappa, even split on x^2 + y^2, certifies no useful bound yet); measured
+/// errors: docs/accuracy.md.
 #[inline]
 #[must_use]
 #[allow(clippy::excessive_precision, clippy::unreadable_literal, clippy::neg_multiply, clippy::let_and_return)]
@@ -2789,7 +2791,9 @@ pub fn decode_upper(w: [f32; 3], r: [f32; 12]) -> [f32; 4] {
 /// equal to it exactly. Live operations: 27 add/sub, 47 mul, 1 neg, 1 div, 0 sin_cos.
 ///
 /// Rounding error: no proved bound (the geodesic lower branch is singular at the south pole,
-/// inside its direction domain); measured errors: docs/accuracy.md.
+/// inside its direction domain; kept off it (x^2 + y^2 >= 2^-30) the generator's analysis
+/// bounds it, but Gappa, even split on x^2 + y^2, certifies no useful bound yet); measured
+/// errors: docs/accuracy.md.
 #[inline]
 #[must_use]
 #[allow(clippy::excessive_precision, clippy::unreadable_literal, clippy::neg_multiply, clippy::let_and_return)]
@@ -3078,7 +3082,9 @@ pub fn frame_upper(w: [f32; 3]) -> [[f32; 3]; 3] {
 /// equal to it exactly. Live operations: 9 add/sub, 18 mul, 0 neg, 1 div, 0 sin_cos.
 ///
 /// Rounding error: no proved bound (the geodesic lower branch is singular at the south pole,
-/// inside its direction domain); measured errors: docs/accuracy.md.
+/// inside its direction domain; kept off it (x^2 + y^2 >= 2^-30) the generator's analysis
+/// bounds it, but Gappa, even split on x^2 + y^2, certifies no useful bound yet); measured
+/// errors: docs/accuracy.md.
 #[inline]
 #[must_use]
 #[allow(clippy::excessive_precision, clippy::unreadable_literal, clippy::neg_multiply, clippy::let_and_return)]
@@ -3187,8 +3193,11 @@ pub fn frame_duff_lower(w: [f32; 3]) -> [[f32; 3]; 3] {
 /// Emitted by s2l2-codegen from the derivation in docs/derivations.md; the program was proved
 /// equal to it exactly. Live operations: 1 add/sub, 8 mul, 2 neg, 1 div, 0 sin_cos.
 ///
-/// Rounding error: no proved bound (the frame goes through a square root, singular on the
-/// field's singular set); measured errors: docs/accuracy.md.
+/// Rounding error (proved, docs/bounds.md): for `w in [-1, 1]^3, w.w in [1 - 2^-10, 1 + 2^-10],
+/// x^2 + y^2 >= 2^-30 (the unit sphere, within the tolerance, outside 2^-15 of the poles)`,
+/// inputs taken as exact f32 numbers and every operation rounded to nearest, each output is
+/// within 3.11e-7 (2.61 ulps of the output scale) of the exact value (the generator's bound);
+/// Gappa certifies 4.15e-7 (3.48 ulps), docs/gappa.md. No bound outside this domain.
 #[inline]
 #[must_use]
 #[allow(clippy::excessive_precision, clippy::unreadable_literal, clippy::neg_multiply, clippy::let_and_return)]
@@ -3223,8 +3232,11 @@ pub fn frame_theta_phi_field(w: [f32; 3]) -> [[f32; 3]; 3] {
 /// Emitted by s2l2-codegen from the derivation in docs/derivations.md; the program was proved
 /// equal to it exactly. Live operations: 1 add/sub, 8 mul, 3 neg, 1 div, 0 sin_cos.
 ///
-/// Rounding error: no proved bound (the frame goes through a square root, singular on the
-/// field's singular set); measured errors: docs/accuracy.md.
+/// Rounding error (proved, docs/bounds.md): for `w in [-1, 1]^3, w.w in [1 - 2^-10, 1 + 2^-10],
+/// x^2 + y^2 >= 2^-30 (the unit sphere, within the tolerance, outside 2^-15 of the poles)`,
+/// inputs taken as exact f32 numbers and every operation rounded to nearest, each output is
+/// within 3.11e-7 (2.61 ulps of the output scale) of the exact value (the generator's bound);
+/// Gappa certifies 4.15e-7 (3.48 ulps), docs/gappa.md. No bound outside this domain.
 #[inline]
 #[must_use]
 #[allow(clippy::excessive_precision, clippy::unreadable_literal, clippy::neg_multiply, clippy::let_and_return)]
@@ -3262,8 +3274,9 @@ pub fn frame_phi_theta_field(w: [f32; 3]) -> [[f32; 3]; 3] {
 /// Emitted by s2l2-codegen from the derivation in docs/derivations.md; the program was proved
 /// equal to it exactly. Live operations: 8 add/sub, 18 mul, 0 neg, 1 div, 0 sin_cos.
 ///
-/// Rounding error: no proved bound (the frame goes through a square root, singular on the
-/// field's singular set); measured errors: docs/accuracy.md.
+/// Rounding error: no proved bound (the frame goes through the square root of |w x u|^2,
+/// singular where u is parallel to w (six inputs: not analyzed yet)); measured errors:
+/// docs/accuracy.md.
 #[inline]
 #[must_use]
 #[allow(clippy::excessive_precision, clippy::unreadable_literal, clippy::neg_multiply, clippy::let_and_return)]

@@ -1893,7 +1893,9 @@ def encode_geodesic_lower(w, s):
     sin_cos.
 
     Rounding error: no proved bound (the geodesic lower branch is singular at the south
-    pole, inside its direction domain); measured errors: docs/accuracy.md.
+    pole, inside its direction domain; kept off it (x^2 + y^2 >= 2^-30) the generator's
+    analysis bounds it, but Gappa, even split on x^2 + y^2, certifies no useful bound yet);
+    measured errors: docs/accuracy.md.
 
     Proof: `kernel.encode_geodesic_lower`. Output: the S2L2 vector `r[0..12]`.
     """
@@ -2886,7 +2888,9 @@ def decode_geodesic_lower(w, r):
     sin_cos.
 
     Rounding error: no proved bound (the geodesic lower branch is singular at the south
-    pole, inside its direction domain); measured errors: docs/accuracy.md.
+    pole, inside its direction domain; kept off it (x^2 + y^2 >= 2^-30) the generator's
+    analysis bounds it, but Gappa, even split on x^2 + y^2, certifies no useful bound yet);
+    measured errors: docs/accuracy.md.
 
     Proof: `kernel.decode_geodesic_lower`. Output: the Stokes vector `s[0..4]`.
     """
@@ -3184,7 +3188,9 @@ def frame_geodesic_lower(w):
     proved equal to it exactly. Live operations: 9 add/sub, 18 mul, 0 neg, 1 div, 0 sin_cos.
 
     Rounding error: no proved bound (the geodesic lower branch is singular at the south
-    pole, inside its direction domain); measured errors: docs/accuracy.md.
+    pole, inside its direction domain; kept off it (x^2 + y^2 >= 2^-30) the generator's
+    analysis bounds it, but Gappa, even split on x^2 + y^2, certifies no useful bound yet);
+    measured errors: docs/accuracy.md.
 
     Proof: `kernel.frame_geodesic_lower`. Output: the frame's columns `f[..., c, r] = F_rc`
     (x̂, ŷ, ω̂).
@@ -3299,8 +3305,12 @@ def frame_theta_phi_field(w):
     Emitted by s2l2-codegen from the derivation in docs/derivations.md; the program was
     proved equal to it exactly. Live operations: 1 add/sub, 8 mul, 2 neg, 1 div, 0 sin_cos.
 
-    Rounding error: no proved bound (the frame goes through a square root, singular on the
-    field's singular set); measured errors: docs/accuracy.md.
+    Rounding error (proved, docs/bounds.md): for `w in [-1, 1]^3, w.w in [1 - 2^-10, 1 +
+    2^-10], x^2 + y^2 >= 2^-30 (the unit sphere, within the tolerance, outside 2^-15 of the
+    poles)`, inputs taken as exact f64 numbers and every operation rounded to nearest, each
+    output is within 5.78e-16 (2.61 ulps of the output scale) of the exact value (the
+    generator's bound); Gappa certifies 8.53e-16 (3.84 ulps), docs/gappa.md. No bound
+    outside this domain.
 
     Proof: `kernel.frame_theta_phi_field`. Output: the frame's columns `f[..., c, r] = F_rc`
     (x̂, ŷ, ω̂).
@@ -3338,8 +3348,12 @@ def frame_phi_theta_field(w):
     Emitted by s2l2-codegen from the derivation in docs/derivations.md; the program was
     proved equal to it exactly. Live operations: 1 add/sub, 8 mul, 3 neg, 1 div, 0 sin_cos.
 
-    Rounding error: no proved bound (the frame goes through a square root, singular on the
-    field's singular set); measured errors: docs/accuracy.md.
+    Rounding error (proved, docs/bounds.md): for `w in [-1, 1]^3, w.w in [1 - 2^-10, 1 +
+    2^-10], x^2 + y^2 >= 2^-30 (the unit sphere, within the tolerance, outside 2^-15 of the
+    poles)`, inputs taken as exact f64 numbers and every operation rounded to nearest, each
+    output is within 5.78e-16 (2.61 ulps of the output scale) of the exact value (the
+    generator's bound); Gappa certifies 8.53e-16 (3.84 ulps), docs/gappa.md. No bound
+    outside this domain.
 
     Proof: `kernel.frame_phi_theta_field`. Output: the frame's columns `f[..., c, r] = F_rc`
     (x̂, ŷ, ω̂).
@@ -3380,8 +3394,9 @@ def frame_perspective(w, u):
     Emitted by s2l2-codegen from the derivation in docs/derivations.md; the program was
     proved equal to it exactly. Live operations: 8 add/sub, 18 mul, 0 neg, 1 div, 0 sin_cos.
 
-    Rounding error: no proved bound (the frame goes through a square root, singular on the
-    field's singular set); measured errors: docs/accuracy.md.
+    Rounding error: no proved bound (the frame goes through the square root of |w x u|^2,
+    singular where u is parallel to w (six inputs: not analyzed yet)); measured errors:
+    docs/accuracy.md.
 
     Proof: `kernel.frame_perspective`. Output: the frame's columns `f[..., c, r] = F_rc`
     (x̂, ŷ, ω̂).

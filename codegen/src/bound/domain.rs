@@ -28,6 +28,16 @@ use std::collections::BTreeSet;
 /// The tolerance of the norm constraint: `Σ xᵢ² ∈ [1 − 2⁻¹⁰, 1 + 2⁻¹⁰]`.
 pub const NORM_TOL: f64 = 1.0 / 1024.0;
 
+/// The squared distance from the z axis that the fields through `√(x² + y²)`
+/// keep: x² + y² ≥ 2⁻³⁰ (sin θ ≥ 2⁻¹⁵ ≈ 3.1e-5, 6.3″ from a pole). The analysis
+/// needs boxes about as small as their distance from the axis there.
+pub const AXIS_FLOOR: f64 = 1.0 / 1_073_741_824.0;
+
+/// Whether a form's domain keeps off a singular axis ([`AXIS_FLOOR`]).
+pub fn has_axis_floor(form: Form) -> bool {
+    matches!(form, Form::ThetaPhiField | Form::PhiThetaField)
+}
+
 /// The largest |angle| of the angle forms' domain: 2²⁰ (`SIN_COS_POLY_LIMIT`).
 pub const ANGLE_LIMIT: f64 = 1_048_576.0;
 
@@ -44,6 +54,10 @@ pub struct Domain {
     pub angles: Vec<usize>,
     /// `Σ xᵢ²` over these inputs lies in the interval.
     pub norm: Option<(Vec<usize>, Interval)>,
+    /// `Σ xᵢ²` over these inputs is at least this (the distance² from a
+    /// singular axis: x² + y² ≥ [`AXIS_FLOOR`] for the fields through
+    /// `√(x² + y²)` and the geodesic lower branch).
+    pub floor: Option<(Vec<usize>, f64)>,
     /// How many equal parts the analysis's initial grid splits each input into
     /// (inputs with more than one are the ones [`super::refine`] bisects).
     pub parts: Vec<usize>,
@@ -63,6 +77,8 @@ pub fn supported(kernel: Kernel, form: Form) -> bool {
             | Form::DuffLower
             | Form::ThetaPhi
             | Form::Euler
+            | Form::ThetaPhiField
+            | Form::PhiThetaField
     )
 }
 
@@ -93,9 +109,15 @@ pub fn unbounded_reason(kernel: Kernel, form: Form) -> Option<&'static str> {
     }
     Some(match form {
         Form::GeodesicLower => {
-            "the geodesic lower branch is singular at the south pole, inside its direction domain"
+            "the geodesic lower branch is singular at the south pole, inside its direction \
+             domain; kept off it (x^2 + y^2 >= 2^-30) the generator's analysis bounds it, but \
+             Gappa, even split on x^2 + y^2, certifies no useful bound yet"
         }
-        _ => "the frame goes through a square root, singular on the field's singular set",
+        Form::Perspective => {
+            "the frame goes through the square root of |w x u|^2, singular where u is parallel to \
+             w (six inputs: not analyzed yet)"
+        }
+        _ => "no domain yet",
     })
 }
 
@@ -111,6 +133,7 @@ pub fn of(kp: &KernelProgram) -> Option<Domain> {
     let mut parts = vec![1; n];
     let mut cover = vec![unit; n];
     let mut angles = Vec::new();
+    let mut floor = None;
     let shell = Interval::new(1.0 - NORM_TOL, 1.0 + NORM_TOL);
     let (norm, mut text): (Option<(Vec<usize>, Interval)>, String) = match kp.form {
         Form::Quaternion => {
@@ -137,6 +160,16 @@ pub fn of(kp: &KernelProgram) -> Option<Domain> {
                     if upper { "[0, 1]" } else { "[-1, 0]" },
                     if upper { "upper" } else { "lower" }
                 ),
+            )
+        }
+        _ if has_axis_floor(kp.form) => {
+            parts[..3].copy_from_slice(&[8, 8, 8]);
+            floor = Some((vec![0, 1], AXIS_FLOOR));
+            (
+                Some(((0..3).collect(), shell)),
+                "w in [-1, 1]^3, w.w in [1 - 2^-10, 1 + 2^-10], x^2 + y^2 >= 2^-30 (the unit \
+                 sphere, within the tolerance, outside 2^-15 of the poles)"
+                    .to_string(),
             )
         }
         Form::ThetaPhi | Form::Euler => {
@@ -168,6 +201,7 @@ pub fn of(kp: &KernelProgram) -> Option<Domain> {
         cover,
         angles,
         norm,
+        floor,
         parts,
         text,
     })
@@ -229,6 +263,48 @@ pub fn norm_node(kp: &KernelProgram, d: &Domain) -> Option<usize> {
     (0..kp.program.nodes.len()).find(|&i| live[i] && square_sum(kp, i).as_ref() == Some(&want))
 }
 
+/// The program's nodes with an exact range that the domain states: the norm's
+/// `Σ xᵢ²` (q·q in the quaternion forms) and the floor's `x² + y²`, where the
+/// program computes them exactly so.
+pub fn known_nodes(kp: &KernelProgram, d: &Domain) -> Vec<(usize, Interval)> {
+    let live = kp.program.live();
+    let find = |vars: &[usize]| {
+        let want: BTreeSet<usize> = vars.iter().copied().collect();
+        (0..kp.program.nodes.len())
+            .filter(|&i| live[i] && square_sum(kp, i).as_ref() == Some(&want))
+            .collect::<Vec<_>>()
+    };
+    let mut out = Vec::new();
+    if let Some((vars, shell)) = &d.norm {
+        out.extend(find(vars).into_iter().map(|i| (i, *shell)));
+    }
+    if let Some((vars, lo)) = &d.floor {
+        let hi = d.norm.as_ref().map_or(f64::MAX, |(_, s)| s.hi);
+        out.extend(find(vars).into_iter().map(|i| (i, Interval::new(*lo, hi))));
+    }
+    out
+}
+
+/// Contracts a box to the domain's constraints (the norm shell, the floor);
+/// `None` when it misses them.
+pub fn constrain(d: &Domain, b: &mut [Interval]) -> Option<()> {
+    if let Some((vars, shell)) = &d.norm {
+        contract(b, vars, *shell)?;
+    }
+    if let Some((vars, lo)) = &d.floor {
+        contract(b, vars, Interval::new(*lo, 2.0))?;
+    }
+    Some(())
+}
+
+/// Whether a point satisfies the floor (a box centre: its bound is a target
+/// only where the domain holds it).
+pub fn above_floor(d: &Domain, x: &[Interval]) -> bool {
+    d.floor
+        .as_ref()
+        .is_none_or(|(vars, lo)| vars.iter().map(|&i| x[i].lo * x[i].lo).sum::<f64>() >= *lo)
+}
+
 /// Contracts a box to the norm shell: each constrained side is cut to the `x`
 /// with `x² ∈ [lo − Σ_{j≠i} max x_j², hi − Σ_{j≠i} min x_j²]` (one pass).
 /// `None` when the box misses the shell.
@@ -282,10 +358,7 @@ pub fn boxes(d: &Domain) -> Vec<Vec<Interval>> {
                 Interval::new(x.lo + w * idx[i] as f64, x.lo + w * (idx[i] + 1) as f64)
             })
             .collect();
-        let keep = match &d.norm {
-            Some((vars, shell)) => contract(&mut b, vars, *shell).is_some(),
-            None => true,
-        };
+        let keep = constrain(d, &mut b).is_some();
         if keep {
             out.push(b);
         }
@@ -323,6 +396,7 @@ mod tests {
                 inputs: vec![Interval::new(-1.0, 1.0); 3],
                 cover: vec![Interval::new(-1.0, 1.0); 3],
                 angles: Vec::new(),
+                floor: None,
                 norm: Some((vec![0, 1, 2], shell)),
                 parts: vec![8, 8, 8],
                 text: String::new(),

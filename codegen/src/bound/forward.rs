@@ -70,8 +70,9 @@ pub struct Forward<'a> {
     model: Model,
     /// Whether the precision is f32 (else f64).
     f32: bool,
-    /// A node whose exact value is known to lie in an interval (the norm).
-    known: Option<(Id, Interval)>,
+    /// Nodes whose exact values are known to lie in intervals (the domain's
+    /// sums of squares: the norm, the distance from a singular axis).
+    known: Vec<(Id, Interval)>,
 }
 
 /// `k` if `x = ±2^k`.
@@ -81,10 +82,19 @@ fn power_of_two(x: f64) -> Option<i32> {
         .then(|| ((a.to_bits() >> 52) as i32) - 1023)
 }
 
+/// The number of squares in a node that is a sum of squares (`x·x`, `a + b`).
+fn squares(p: &Program, id: Id) -> usize {
+    match p.nodes[id] {
+        Node::Add(a, b) => squares(p, a) + squares(p, b),
+        Node::Mul(a, b) if a == b => 1,
+        _ => 0,
+    }
+}
+
 impl<'a> Forward<'a> {
-    /// Prepares the analysis; `known` states a node's exact range (intersected
-    /// with its computed enclosure).
-    pub fn new(program: &'a Program, p: Precision, known: Option<(Id, Interval)>) -> Forward<'a> {
+    /// Prepares the analysis; `known` states nodes' exact ranges (intersected
+    /// with their computed enclosures).
+    pub fn new(program: &'a Program, p: Precision, known: Vec<(Id, Interval)>) -> Forward<'a> {
         let live = program.live();
         let order: Vec<Id> = (0..program.nodes.len()).filter(|&i| live[i]).collect();
         let mut consts = vec![None; program.nodes.len()];
@@ -271,17 +281,27 @@ impl<'a> Forward<'a> {
                     }
                 }
             };
-            let s = match self.known {
-                Some((k, range)) if k == i => {
+            let s = match self.known.iter().find(|(k, _)| *k == i) {
+                Some(&(_, range)) => {
                     // The stated range holds for the exact value (a hypothesis of
                     // the domain); the computed enclosure holds too.
                     let v = s.v.intersect(range).unwrap_or(range);
                     let w = v.widen(s.e);
-                    State {
-                        v,
-                        e: s.e,
-                        r: s.r.intersect(w).unwrap_or(w),
+                    let mut r = s.r.intersect(w).unwrap_or(w);
+                    // A sum of n squares of inputs rounded: each of its 2n − 1
+                    // roundings loses at most a factor (1 − u), or η below the
+                    // normal range, so the rounded sum is at least
+                    // (lo − n·η)(1 − u)^(2n − 1) — positive where the exact one
+                    // is bounded away from 0 (however small against the box).
+                    let n = squares(self.program, i) as f64;
+                    let mut lo = range.lo - n * self.model.eta;
+                    for _ in 0..(2.0 * n - 1.0) as usize {
+                        lo = mul_down(lo, 1.0 - self.model.u);
                     }
+                    if lo > r.lo {
+                        r = Interval::new(lo.min(r.hi), r.hi);
+                    }
+                    State { v, e: s.e, r }
                 }
                 _ => s,
             };

@@ -50,10 +50,22 @@ pub const ANGLE_LIMITS: refine::Limits = refine::Limits {
     ..LIMITS
 };
 
+/// The limits of the forms that keep off a singular axis
+/// ([`domain::has_axis_floor`]): 48 bisections and 128 000 evaluations (about
+/// 1 s per entry). Near the axis the boxes must be about as small as their
+/// distance from it, down to 2⁻¹⁵: 30 bisections do not reach it.
+pub const AXIS_LIMITS: refine::Limits = refine::Limits {
+    tol: LIMITS.tol,
+    depth: 48,
+    evals: 128_000,
+};
+
 /// The limits [`compute`] uses for a form.
 pub fn limits(form: crate::Form) -> refine::Limits {
     if domain::uses_sin_cos(form) {
         ANGLE_LIMITS
+    } else if domain::has_axis_floor(form) {
+        AXIS_LIMITS
     } else {
         LIMITS
     }
@@ -118,7 +130,7 @@ pub fn compute_with(
             unbounded_reason(kp.kernel, kp.form).unwrap_or_default()
         )
     })?;
-    let known = domain::norm_node(kp, &d).map(|id| (id, d.norm.as_ref().expect("norm").1));
+    let known = domain::known_nodes(kp, &d);
     let fwd = Forward::new(&kp.program, p, known);
     let r = refine::refine(&fwd, &d, &kp.program.outputs, domain::boxes(&d), limits).map_err(
         |(f, b)| {
@@ -178,7 +190,7 @@ mod tests {
         });
         let s = p.add(xy, c);
         p.outputs.push(s);
-        let f = Forward::new(&p, Precision::F64, None);
+        let f = Forward::new(&p, Precision::F64, Vec::new());
         let mut st = Vec::new();
         let b = [Interval::new(0.5, 1.0), Interval::new(0.5, 1.0)];
         f.run(&b, &mut st).unwrap();
@@ -191,7 +203,7 @@ mod tests {
         // Doubling is exact: x + x has no rounding error of its own.
         let d = p.add(x, x);
         p.outputs.push(d);
-        let f = Forward::new(&p, Precision::F64, None);
+        let f = Forward::new(&p, Precision::F64, Vec::new());
         f.run(&b, &mut st).unwrap();
         assert_eq!(st[d].e, 0.0);
     }
@@ -213,7 +225,7 @@ mod tests {
         });
         let c = p.node(crate::ir::Node::Cos(hc));
         p.outputs.extend([s, c]);
-        let f = Forward::new(&p, Precision::F64, None);
+        let f = Forward::new(&p, Precision::F64, Vec::new());
         let mut st = Vec::new();
         f.run(&[Interval::new(0.5, 1.0)], &mut st).unwrap();
         assert_eq!(st[s].e, 2f64.powi(-53));
@@ -223,7 +235,7 @@ mod tests {
         assert_eq!(st[c].e, 2f64.powi(-53).next_up());
         assert!(st[c].v.lo <= 0.5f64.cos() && 0.25f64.cos() <= st[c].v.hi);
         // f32: 0.502 ulps of 2⁻²⁴.
-        let f = Forward::new(&p, Precision::F32, None);
+        let f = Forward::new(&p, Precision::F32, Vec::new());
         f.run(&[Interval::new(0.5, 1.0)], &mut st).unwrap();
         assert!(st[s].e >= 0.502 * 2f64.powi(-24) && st[s].e < 0.5021 * 2f64.powi(-24));
     }
@@ -234,7 +246,7 @@ mod tests {
         let x = p.input(0);
         let r = p.node(crate::ir::Node::Recip(x));
         p.outputs.push(r);
-        let f = Forward::new(&p, Precision::F32, None);
+        let f = Forward::new(&p, Precision::F32, Vec::new());
         let mut st = Vec::new();
         assert_eq!(
             f.run(&[Interval::new(-1.0, 1.0)], &mut st),

@@ -7,7 +7,7 @@
 //! bisected is kept, so the union of the final boxes always covers the domain and
 //! their largest bound is sound whatever the limits cut short.
 
-use super::domain::{contract, Domain};
+use super::domain::{above_floor, constrain, Domain};
 use super::forward::{Fail, Forward, State};
 use super::interval::Interval;
 use crate::ir::Id;
@@ -55,9 +55,11 @@ pub fn refine(
         for &i in &split {
             c[i] = Interval::point(0.5 * b[i].lo + 0.5 * b[i].hi);
         }
-        fwd.run(&c, &mut states)?;
-        for (p, &o) in point.iter_mut().zip(outputs) {
-            *p = p.max(states[o].e);
+        if above_floor(d, &c) {
+            fwd.run(&c, &mut states)?;
+            for (p, &o) in point.iter_mut().zip(outputs) {
+                *p = p.max(states[o].e);
+            }
         }
         Ok(e)
     };
@@ -141,10 +143,8 @@ pub fn refine(
         for half in [Interval::new(b[k].lo, mid), Interval::new(mid, b[k].hi)] {
             let mut c = b.clone();
             c[k] = half;
-            if let Some((vars, shell)) = &d.norm {
-                if contract(&mut c, vars, *shell).is_none() {
-                    continue;
-                }
+            if constrain(d, &mut c).is_none() {
+                continue;
             }
             let e = eval(&c, &mut point).map_err(|f| (f, c.clone()))?;
             evals += 1;

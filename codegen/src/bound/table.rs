@@ -275,7 +275,7 @@ mod tests {
             let c = committed(kp.kernel, kp.form, p).unwrap().unwrap();
             assert_eq!(c.abs.len(), kp.program.outputs.len(), "{}", kp.fn_name());
         }
-        let kp = v.kernel(Kernel::Frame, Form::ThetaPhiField).unwrap();
+        let kp = v.kernel(Kernel::Frame, Form::Perspective).unwrap();
         assert_eq!(committed(kp.kernel, kp.form, Precision::F64), Ok(None));
     }
 }

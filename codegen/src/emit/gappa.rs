@@ -243,7 +243,54 @@ pub(crate) fn domain(kp: &KernelProgram, access: &[Access], prefix: &str) -> (Ve
             }
         }
     }
+    if let Some((vars, lo)) = &d.floor {
+        let range = format!(
+            "[{}, {}]",
+            dyadic(*lo),
+            d.norm
+                .as_ref()
+                .map_or("1".to_string(), |(_, s)| end_text(s.hi))
+        );
+        let nodes: Vec<usize> = crate::bound::domain::known_nodes(kp, &d)
+            .into_iter()
+            .filter(|(_, iv)| iv.lo == *lo)
+            .map(|(i, _)| i)
+            .collect();
+        if nodes.is_empty() {
+            let sum: Vec<String> = vars
+                .iter()
+                .map(|&i| {
+                    let n = format!("{prefix}{}", input_name(&access[i]));
+                    format!("{n} * {n}")
+                })
+                .collect();
+            hyps.push(format!("{} in {range}", sum.join(" + ")));
+        }
+        for node in nodes {
+            hyps.push(format!("{prefix}e{node} in {range}"));
+        }
+    }
     (hyps, d.text)
+}
+
+/// Gappa's hints for a domain with a floor (`x² + y² ≥ 2⁻³⁰`): split the exact
+/// `x² + y²` at every power of two between the floor and 1, so that each piece
+/// has a bounded ratio of largest to smallest distance from the axis (one box
+/// gives Gappa only a useless bound near it).
+fn floor_hints(kp: &KernelProgram, prefix: &str) -> Vec<String> {
+    let Some(d) = crate::bound::domain::of(kp) else {
+        return Vec::new();
+    };
+    let Some((_, lo)) = d.floor else {
+        return Vec::new();
+    };
+    let k0 = lo.log2().round() as i32;
+    let points: Vec<String> = (k0 + 1..0).map(|k| format!("1b{k}")).collect();
+    crate::bound::domain::known_nodes(kp, &d)
+        .into_iter()
+        .filter(|(_, iv)| iv.lo == lo)
+        .map(|(i, _)| format!("$ {prefix}e{i} in ({});", points.join(", ")))
+        .collect()
 }
 
 /// The domain's description in a script of precision `p` (the angle forms add
@@ -400,7 +447,7 @@ pub fn script(
          (exit 0: every claim proved).\n\n@rnd = float<{fmt}, ne>;\n",
         p.name()
     ));
-    let (mut hyps, mut goals) = (Vec::new(), Vec::new());
+    let (mut hyps, mut goals, mut hints) = (Vec::new(), Vec::new(), Vec::new());
     for (j, kp) in kps.iter().enumerate() {
         let prefix = if kps.len() == 1 {
             String::new()
@@ -419,12 +466,17 @@ pub fn script(
         }
         hyps.extend(h);
         goals.extend(g);
+        hints.extend(floor_hints(kp, &prefix));
     }
     out.push_str("\n{\n  ");
     out.push_str(&hyps.join("\n  /\\ "));
     out.push_str("\n  ->\n  ");
     out.push_str(&goals.join("\n  /\\ "));
     out.push_str("\n}\n");
+    for h in hints {
+        out.push_str(&h);
+        out.push('\n');
+    }
     Ok(out)
 }
 
@@ -468,6 +520,7 @@ pub fn goal_lhs(kp: &KernelProgram) -> Vec<String> {
 /// nothing; Gappa is much faster on the parts (it bounds every defined term).
 pub fn split(script: &str) -> Vec<String> {
     let (head, prop) = script.split_once("\n{\n").expect("a proposition");
+    let (prop, hints) = prop.split_once("\n}\n").expect("the proposition's end");
     let (hyps, goals) = prop.split_once("\n  ->\n").expect("hypotheses -> goals");
     let goals: Vec<&str> = goals
         .trim_end()
@@ -510,7 +563,7 @@ pub fn split(script: &str) -> Vec<String> {
                     !defs.contains_key(name) || need.contains(name)
                 })
                 .collect();
-            format!("{}\n{{\n{hyps}\n  ->\n  {g}\n}}\n", kept.join("\n"))
+            format!("{}\n{{\n{hyps}\n  ->\n  {g}\n}}\n{hints}", kept.join("\n"))
         })
         .collect()
 }
