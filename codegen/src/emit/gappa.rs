@@ -227,20 +227,21 @@ pub(crate) fn domain(kp: &KernelProgram, access: &[Access], prefix: &str) -> (Ve
             end_text(x.hi)
         ));
     }
+    // `x0 * x0 + x1 * x1 + …` of the inputs, where the program has no such node.
+    let squares = |vars: &[usize]| {
+        vars.iter()
+            .map(|&i| {
+                let n = format!("{prefix}{}", input_name(&access[i]));
+                format!("{n} * {n}")
+            })
+            .collect::<Vec<String>>()
+            .join(" + ")
+    };
     if let Some((vars, shell)) = &d.norm {
         let range = format!("[{}, {}]", end_text(shell.lo), end_text(shell.hi));
         match crate::bound::domain::norm_node(kp, &d) {
             Some(node) => hyps.push(format!("{prefix}e{node} in {range}")),
-            None => {
-                let sum: Vec<String> = vars
-                    .iter()
-                    .map(|&i| {
-                        let n = format!("{prefix}{}", input_name(&access[i]));
-                        format!("{n} * {n}")
-                    })
-                    .collect();
-                hyps.push(format!("{} in {range}", sum.join(" + ")));
-            }
+            None => hyps.push(format!("{} in {range}", squares(vars))),
         }
     }
     if let Some((vars, lo)) = &d.floor {
@@ -257,14 +258,7 @@ pub(crate) fn domain(kp: &KernelProgram, access: &[Access], prefix: &str) -> (Ve
             .map(|(i, _)| i)
             .collect();
         if nodes.is_empty() {
-            let sum: Vec<String> = vars
-                .iter()
-                .map(|&i| {
-                    let n = format!("{prefix}{}", input_name(&access[i]));
-                    format!("{n} * {n}")
-                })
-                .collect();
-            hyps.push(format!("{} in {range}", sum.join(" + ")));
+            hyps.push(format!("{} in {range}", squares(vars)));
         }
         for node in nodes {
             hyps.push(format!("{prefix}e{node} in {range}"));
