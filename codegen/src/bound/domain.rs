@@ -56,7 +56,7 @@ pub struct Domain {
     pub norm: Option<(Vec<usize>, Interval)>,
     /// `Σ xᵢ²` over these inputs is at least this (the distance² from a
     /// singular axis: x² + y² ≥ [`AXIS_FLOOR`] for the fields through
-    /// `√(x² + y²)` and the geodesic lower branch).
+    /// `√(x² + y²)`).
     pub floor: Option<(Vec<usize>, f64)>,
     /// How many equal parts the analysis's initial grid splits each input into
     /// (inputs with more than one are the ones [`super::refine`] bisects).
@@ -219,19 +219,9 @@ fn angle_uses(kp: &KernelProgram, k: usize) -> Option<(usize, bool)> {
                 uses += 1;
                 halved |= half;
             }
-            Node::Input(j) if j == k && live[i] => {
-                let used = kp.program.nodes.iter().enumerate().any(|(u, m)| {
-                    live[u]
-                        && match *m {
-                            Node::Add(a, b) | Node::Sub(a, b) | Node::Mul(a, b) => a == i || b == i,
-                            Node::Neg(a) | Node::Recip(a) | Node::Sqrt(a) => a == i,
-                            _ => false,
-                        }
-                }) || kp.program.outputs.contains(&i);
-                if used {
-                    return None;
-                }
-            }
+            // `sin_cos` names its input by index, so a live `Input` node is one
+            // that arithmetic or an output uses (`Program::live`).
+            Node::Input(j) if j == k && live[i] => return None,
             _ => {}
         }
     }
@@ -258,29 +248,37 @@ pub fn square_sum(kp: &KernelProgram, id: usize) -> Option<BTreeSet<usize>> {
 /// quaternion forms compute q·q).
 pub fn norm_node(kp: &KernelProgram, d: &Domain) -> Option<usize> {
     let (vars, _) = d.norm.as_ref()?;
+    sum_nodes(kp, vars).first().copied()
+}
+
+/// The live nodes of the program that are exactly `Σ_{i ∈ vars} x_i²`.
+fn sum_nodes(kp: &KernelProgram, vars: &[usize]) -> Vec<usize> {
     let want: BTreeSet<usize> = vars.iter().copied().collect();
     let live = kp.program.live();
-    (0..kp.program.nodes.len()).find(|&i| live[i] && square_sum(kp, i).as_ref() == Some(&want))
+    (0..kp.program.nodes.len())
+        .filter(|&i| live[i] && square_sum(kp, i).as_ref() == Some(&want))
+        .collect()
+}
+
+/// The live nodes that are exactly the floor's `x² + y²` (none without a floor).
+pub fn floor_nodes(kp: &KernelProgram, d: &Domain) -> Vec<usize> {
+    d.floor
+        .as_ref()
+        .map_or(Vec::new(), |(vars, _)| sum_nodes(kp, vars))
 }
 
 /// The program's nodes with an exact range that the domain states: the norm's
 /// `Σ xᵢ²` (q·q in the quaternion forms) and the floor's `x² + y²`, where the
 /// program computes them exactly so.
 pub fn known_nodes(kp: &KernelProgram, d: &Domain) -> Vec<(usize, Interval)> {
-    let live = kp.program.live();
-    let find = |vars: &[usize]| {
-        let want: BTreeSet<usize> = vars.iter().copied().collect();
-        (0..kp.program.nodes.len())
-            .filter(|&i| live[i] && square_sum(kp, i).as_ref() == Some(&want))
-            .collect::<Vec<_>>()
-    };
     let mut out = Vec::new();
     if let Some((vars, shell)) = &d.norm {
-        out.extend(find(vars).into_iter().map(|i| (i, *shell)));
+        out.extend(sum_nodes(kp, vars).into_iter().map(|i| (i, *shell)));
     }
-    if let Some((vars, lo)) = &d.floor {
+    if let Some((_, lo)) = &d.floor {
         let hi = d.norm.as_ref().map_or(f64::MAX, |(_, s)| s.hi);
-        out.extend(find(vars).into_iter().map(|i| (i, Interval::new(*lo, hi))));
+        let range = Interval::new(*lo, hi);
+        out.extend(floor_nodes(kp, d).into_iter().map(|i| (i, range)));
     }
     out
 }

@@ -273,11 +273,11 @@ impl<'a> Forward<'a> {
                     // argument, which is within `arg.e` of it (|sin'|, |cos'| ≤ 1).
                     let v = pick(trig::sin_cos(arg.v));
                     let at_rounded = pick(trig::sin_cos(arg.r));
-                    let e = add_up(arg.e, self.model.sin_cos(at_rounded.mag()));
+                    let model = self.model.sin_cos(at_rounded.mag());
                     State {
                         v,
-                        e,
-                        r: at_rounded.widen(self.model.sin_cos(at_rounded.mag())),
+                        e: add_up(arg.e, model),
+                        r: at_rounded.widen(model),
                     }
                 }
             };

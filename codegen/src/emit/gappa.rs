@@ -13,8 +13,9 @@
 //! `sin`/`cos` result of `sin_cos` is a free variable within the model's error
 //! ([`crate::bound::model::sin_cos_ulps`] ulps of 1, plus `η` for a halved
 //! angle) of its exact value, itself any number in [−1, 1] (no angle appears:
-//! Gappa has no `sin`). The fields through a square root or singular in the
-//! domain (geodesic lower branch: south pole) have no script yet ([`supported`]).
+//! Gappa has no `sin`). The θφ/φθ fields keep x² + y² ≥ 2⁻³⁰, split by a hint
+//! at every power of two. The geodesic lower branch (south pole) and the
+//! perspective frame have no script yet ([`supported`]).
 //!
 //! The claimed bound `B` of each output is the generator's ([`crate::bound`], as
 //! committed in `codegen/bounds/generator.txt`, rounded up to a 12-bit mantissa) where Gappa's own best bound (`in ?`, the
@@ -252,11 +253,7 @@ pub(crate) fn domain(kp: &KernelProgram, access: &[Access], prefix: &str) -> (Ve
                 .as_ref()
                 .map_or("1".to_string(), |(_, s)| end_text(s.hi))
         );
-        let nodes: Vec<usize> = crate::bound::domain::known_nodes(kp, &d)
-            .into_iter()
-            .filter(|(_, iv)| iv.lo == *lo)
-            .map(|(i, _)| i)
-            .collect();
+        let nodes = crate::bound::domain::floor_nodes(kp, &d);
         if nodes.is_empty() {
             hyps.push(format!("{} in {range}", squares(vars)));
         }
@@ -280,10 +277,9 @@ fn floor_hints(kp: &KernelProgram, prefix: &str) -> Vec<String> {
     };
     let k0 = lo.log2().round() as i32;
     let points: Vec<String> = (k0 + 1..0).map(|k| format!("1b{k}")).collect();
-    crate::bound::domain::known_nodes(kp, &d)
+    crate::bound::domain::floor_nodes(kp, &d)
         .into_iter()
-        .filter(|(_, iv)| iv.lo == lo)
-        .map(|(i, _)| format!("$ {prefix}e{i} in ({});", points.join(", ")))
+        .map(|i| format!("$ {prefix}e{i} in ({});", points.join(", ")))
         .collect()
 }
 
