@@ -85,7 +85,7 @@ use super::EnvMap;
 use crate::batch::{dispatch, Job, Level};
 
 mod texels;
-use texels::{neg, Coeffs, Dirs, Pixels, RowStart, Separable, Texels, LANES};
+use texels::{neg, rotate, Coeffs, Dirs, Pixels, RowStart, Separable, Texels, LANES};
 
 /// How to interpolate (see the module docs).
 ///
@@ -402,63 +402,102 @@ impl Ctx<'_> {
         let len = 4 * if NC > 0 { NC } else { self.nc };
         let out = &mut out[..len];
         let data = self.src.image.data();
+        let ws = self.src.image.width();
+        let texel = |ti: u32, tj: u32| {
+            let idx = tj as usize * ws + ti as usize;
+            &data[idx * len..idx * len + len]
+        };
         match self.opts.method {
             Method::S2l2 => {
-                // g = Σ_m conj(ct_m) ck_m = (ct · ck) + i (ct′ · ck) over the 10 interleaved
-                // floats, with ct′ = (−Im, Re) per m: two 10-term dot products per tap.
-                let mut ctp = [0.0f32; 10];
-                for m in 0..5 {
-                    ctp[2 * m] = -ct[2 * m + 1];
-                    ctp[2 * m + 1] = ct[2 * m];
-                }
-                let ws = self.src.image.width();
+                let ctp = turned(ct);
                 for &(ti, tj, wt) in taps {
-                    let (ti, tj) = (ti as usize, tj as usize);
-                    let ck = self.coeffs.at(ti, tj, ws);
-                    let idx = tj * ws + ti;
-                    let px = &data[idx * len..idx * len + len];
-                    let (mut pr, mut pi) = ([0.0f32; 10], [0.0f32; 10]);
-                    for k in 0..10 {
-                        pr[k] = ct[k] * ck[k];
-                        pi[k] = ctp[k] * ck[k];
-                    }
-                    let gr = sum10(&pr);
-                    let gi = sum10(&pi);
+                    let ck = self.coeffs.at(ti as usize, tj as usize, ws);
+                    let (gr, gi) = gain(ct, &ctp, &ck);
                     let wt = wt * inv;
-                    let (gr, gi) = (gr * wt, gi * wt);
-                    // Per channel, lane-wise: o += a ⊙ s + b ⊙ (s0, s2, s1, s3).
-                    let a = [wt, gr, gr, wt];
-                    let b = [0.0, -gi, gi, 0.0];
-                    let (o4, s4) = (out.as_chunks_mut::<4>().0, px.as_chunks::<4>().0);
-                    for c in 0..len / 4 {
-                        let s = s4[c];
-                        let sw = [s[0], s[2], s[1], s[3]];
-                        let o = &mut o4[c];
-                        for k in 0..4 {
-                            o[k] += a[k] * s[k] + b[k] * sw[k];
-                        }
-                    }
+                    add_s2l2(out, texel(ti, tj), wt, gr * wt, gi * wt);
                 }
             }
             Method::Naive => {
-                let ws = self.src.image.width();
                 for &(ti, tj, wt) in taps {
-                    let wt = wt * inv;
-                    let idx = tj as usize * ws + ti as usize;
-                    let px = &data[idx * len..idx * len + len];
-                    for k in 0..len {
-                        out[k] += wt * px[k];
-                    }
+                    add_plain(out, texel(ti, tj), wt * inv);
                 }
-                let w = neg(d);
-                let (a, b) = (self.src_t.field().frame(w), self.to_t.field().frame(w));
-                let (c2, s2) = crate::stokes::double_angle(a, b);
-                for c in 0..len / 4 {
-                    let (s1, s2v) = (out[4 * c + 1], out[4 * c + 2]);
-                    out[4 * c + 1] = c2 * s1 + s2 * s2v;
-                    out[4 * c + 2] = c2 * s2v - s2 * s1;
-                }
+                self.naive_turn(d, out);
             }
+        }
+    }
+
+    /// The naive method's last step: `out`'s Stokes vectors (in the source field at `d`)
+    /// rotated to the target field there.
+    #[inline(always)]
+    fn naive_turn(&self, d: [f32; 3], out: &mut [f32]) {
+        let w = neg(d);
+        let (a, b) = (self.src_t.field().frame(w), self.to_t.field().frame(w));
+        let (c2, s2) = crate::stokes::double_angle(a, b);
+        for o in out.as_chunks_mut::<4>().0 {
+            let (s1, s2v) = (o[1], o[2]);
+            o[1] = c2 * s1 + s2 * s2v;
+            o[2] = c2 * s2v - s2 * s1;
+        }
+    }
+}
+
+/// `ct′ = (−Im, Re)` per m of `ct`, so that `Σ_m conj(ct_m) ck_m = (ct · ck) + i (ct′ · ck)`.
+#[inline(always)]
+fn turned(ct: &Coeffs) -> Coeffs {
+    let mut ctp = [0.0f32; 10];
+    for m in 0..5 {
+        ctp[2 * m] = -ct[2 * m + 1];
+        ctp[2 * m + 1] = ct[2 * m];
+    }
+    ctp
+}
+
+/// The gain `g = Σ_m conj(ct_m) ck_m` as `(Re, Im)`: two 10-term dot products over the
+/// interleaved floats (`ctp`: [`turned`] `ct`).
+#[inline(always)]
+fn gain(ct: &Coeffs, ctp: &Coeffs, ck: &Coeffs) -> (f32, f32) {
+    let (mut pr, mut pi) = ([0.0f32; 10], [0.0f32; 10]);
+    for k in 0..10 {
+        pr[k] = ct[k] * ck[k];
+        pi[k] = ctp[k] * ck[k];
+    }
+    (sum10(&pr), sum10(&pi))
+}
+
+/// Adds one tap (`px`: its channels' Stokes vectors) of weight `wt` and weighted gain
+/// `(gr, gi) = g · wt` in the S2L2 method: per channel, lane-wise,
+/// `o += a ⊙ s + b ⊙ (s0, s2, s1, s3)` with `a = (wt, gr, gr, wt)`, `b = (0, −gi, gi, 0)`.
+#[inline(always)]
+fn add_s2l2(out: &mut [f32], px: &[f32], wt: f32, gr: f32, gi: f32) {
+    let a = [wt, gr, gr, wt];
+    let b = [0.0, -gi, gi, 0.0];
+    for (o, s) in out
+        .as_chunks_mut::<4>()
+        .0
+        .iter_mut()
+        .zip(px.as_chunks::<4>().0)
+    {
+        // By value: the channel's four floats loaded before `o` is stored (vectorizes).
+        let s = *s;
+        let sw = [s[0], s[2], s[1], s[3]];
+        for k in 0..4 {
+            o[k] += a[k] * s[k] + b[k] * sw[k];
+        }
+    }
+}
+
+/// Adds one tap of weight `wt` in the naive method: `out += wt · px`.
+#[inline(always)]
+fn add_plain(out: &mut [f32], px: &[f32], wt: f32) {
+    for (o, p) in out
+        .as_chunks_mut::<4>()
+        .0
+        .iter_mut()
+        .zip(px.as_chunks::<4>().0)
+    {
+        let p = *p;
+        for k in 0..4 {
+            o[k] += wt * p[k];
         }
     }
 }
@@ -478,6 +517,21 @@ struct Lanes {
     tj: [[u32; LANES]; 4],
     wt: [[f32; LANES]; 4],
     fast: [bool; LANES],
+    /// Stage 4: per tap, its weight over the taps' total, and (S2L2 method) the gain times
+    /// that weight, `(gr, gi)`; whether the total is positive (else the texel stays zero).
+    gw: [[f32; LANES]; 4],
+    /// Stage 4: per tap, its texel's index in the source, row-major.
+    at: [[usize; LANES]; 4],
+    gr: [[f32; LANES]; 4],
+    gi: [[f32; LANES]; 4],
+    live: [bool; LANES],
+    /// Stage 4 scratch, one array per component: the target's `c_m` and [`turned`] `c_m`,
+    /// a tap's `c_m`, and for a separable source its row's `c_m` and its column's phase.
+    ctt: [[f32; LANES]; 10],
+    ctp: [[f32; LANES]; 10],
+    ck: [[f32; LANES]; 10],
+    base: [[f32; LANES]; 10],
+    phase: [[f32; LANES]; 4],
 }
 
 impl Lanes {
@@ -491,14 +545,27 @@ impl Lanes {
             tj: [[0; LANES]; 4],
             wt: [[0.0; LANES]; 4],
             fast: [false; LANES],
+            gw: [[0.0; LANES]; 4],
+            at: [[0; LANES]; 4],
+            gr: [[0.0; LANES]; 4],
+            gi: [[0.0; LANES]; 4],
+            live: [false; LANES],
+            ctt: [[0.0; LANES]; 10],
+            ctp: [[0.0; LANES]; 10],
+            ck: [[0.0; LANES]; 10],
+            base: [[0.0; LANES]; 10],
+            phase: [[0.0; LANES]; 4],
         })
     }
 }
 
-/// `⌊x⌋` as [`floor`] for `|x| < 2³⁰` (in `i32`, which vectorizes).
+/// `⌊x⌋` as [`floor`] for `|x| < 2³⁰`, in `i32`; any other `x` (NaN included) gives 0.
+/// Branch-free without a saturating conversion, so that lane loops of it vectorize.
 #[inline(always)]
 fn floor32(x: f32) -> i32 {
-    let i = x as i32;
+    let x = if x.abs() < 1073741824.0 { x } else { 0.0 };
+    // SAFETY: `x` is finite and |x| < 2³⁰, so its truncation is an `i32`.
+    let i = unsafe { x.to_int_unchecked::<i32>() };
     i - i32::from((i as f32) > x)
 }
 
@@ -589,6 +656,7 @@ impl Ctx<'_> {
                 _ => s.fast = [false; LANES],
             }
         }
+        self.lane_gains(s, n);
         let texel_len = self.nc * 4;
         let mut taps = [(0u32, 0u32, 0.0f32); MAX_TAPS];
         for l in 0..n {
@@ -598,21 +666,123 @@ impl Ctx<'_> {
             let i = i0 + l;
             let out = &mut row[i * texel_len..(i + 1) * texel_len];
             let d = s.d.get(l);
-            let ct = if s2l2 { s.ct[l] } else { [0.0; 10] };
             if !s.fast[l] {
+                let ct = if s2l2 { s.ct[l] } else { [0.0; 10] };
                 self.texel(i, start.j, d, &ct, out, &mut taps);
                 continue;
             }
-            let t: [Tap; 4] = core::array::from_fn(|k| (s.ti[k][l], s.tj[k][l], s.wt[k][l]));
-            let total: f32 = t.iter().map(|t| t.2).sum();
-            if total.is_nan() || total <= 0.0 {
+            if !s.live[l] {
                 continue;
             }
-            let inv = 1.0 / total;
             match self.nc {
-                1 => self.accumulate::<1>(d, &ct, &t, inv, out),
-                3 => self.accumulate::<3>(d, &ct, &t, inv, out),
-                _ => self.accumulate::<0>(d, &ct, &t, inv, out),
+                1 => self.add_lane::<1>(s, l, d, out),
+                3 => self.add_lane::<3>(s, l, d, out),
+                _ => self.add_lane::<0>(s, l, d, out),
+            }
+        }
+    }
+
+    /// Stage 4 of [`Ctx::block_row`] for lanes `0..n`, as lane loops: the taps' weights
+    /// over their total and, in the S2L2 method, their weighted gains (the source's `c_m`
+    /// gathered per tap into one array per component first) — [`Ctx::accumulate`]'s
+    /// operations, so its bits. Lanes that are not fast read texel (0, 0) and are not used.
+    #[inline(always)]
+    #[allow(clippy::needless_range_loop)] // lane loops over parallel arrays
+    fn lane_gains(&self, s: &mut Lanes, n: usize) {
+        let n = n.min(LANES);
+        let ws = self.src.image.width();
+        for k in 0..4 {
+            for l in 0..n {
+                s.at[k][l] = s.tj[k][l] as usize * ws + s.ti[k][l] as usize;
+            }
+        }
+        for l in 0..n {
+            let w = [s.wt[0][l], s.wt[1][l], s.wt[2][l], s.wt[3][l]];
+            let total: f32 = w.iter().sum();
+            s.live[l] = !(total.is_nan() || total <= 0.0);
+            let inv = 1.0 / total;
+            for k in 0..4 {
+                s.gw[k][l] = w[k] * inv;
+            }
+        }
+        if self.opts.method != Method::S2l2 {
+            return;
+        }
+        for l in 0..n {
+            let ctp = turned(&s.ct[l]);
+            for m in 0..10 {
+                s.ctt[m][l] = s.ct[l][m];
+                s.ctp[m][l] = ctp[m];
+            }
+        }
+        for k in 0..4 {
+            match &self.coeffs {
+                SourceCoeffs::Table(t) => {
+                    for l in 0..n {
+                        let at = s.at[k][l] * 10;
+                        let c: &Coeffs = t[at..at + 10].try_into().expect("10 coefficients");
+                        for m in 0..10 {
+                            s.ck[m][l] = c[m];
+                        }
+                    }
+                }
+                SourceCoeffs::Separable { sep, rows } => {
+                    // Taps 0, 1 share row j0 and taps 2, 3 row j0 + 1 (`lane_taps`).
+                    if k % 2 == 0 {
+                        for l in 0..n {
+                            let b = &rows[s.tj[k][l] as usize];
+                            for m in 0..10 {
+                                s.base[m][l] = b[m];
+                            }
+                        }
+                    }
+                    for l in 0..n {
+                        let p = sep.phase(s.ti[k][l] as usize);
+                        for q in 0..4 {
+                            s.phase[q][l] = p[q];
+                        }
+                    }
+                    for l in 0..n {
+                        let b: Coeffs = core::array::from_fn(|m| s.base[m][l]);
+                        let c = rotate(&b, core::array::from_fn(|q| s.phase[q][l]));
+                        for m in 0..10 {
+                            s.ck[m][l] = c[m];
+                        }
+                    }
+                }
+                SourceCoeffs::None => return,
+            }
+            for l in 0..n {
+                let ct: Coeffs = core::array::from_fn(|m| s.ctt[m][l]);
+                let ctp: Coeffs = core::array::from_fn(|m| s.ctp[m][l]);
+                let ck: Coeffs = core::array::from_fn(|m| s.ck[m][l]);
+                let (gr, gi) = gain(&ct, &ctp, &ck);
+                let wt = s.gw[k][l];
+                s.gr[k][l] = gr * wt;
+                s.gi[k][l] = gi * wt;
+            }
+        }
+    }
+
+    /// Stage 4's last step for fast lane `l` ([`Ctx::lane_gains`] done): adds its four taps
+    /// into `out` as [`Ctx::accumulate`] does; `NC` channels, or `self.nc` where `NC = 0`.
+    #[inline(always)]
+    fn add_lane<const NC: usize>(&self, s: &Lanes, l: usize, d: [f32; 3], out: &mut [f32]) {
+        let len = 4 * if NC > 0 { NC } else { self.nc };
+        let out = &mut out[..len];
+        let data = self.src.image.data();
+        let texel = |k: usize| &data[s.at[k][l] * len..][..len];
+        match self.opts.method {
+            Method::S2l2 => {
+                for k in 0..4 {
+                    add_s2l2(out, texel(k), s.gw[k][l], s.gr[k][l], s.gi[k][l]);
+                }
+            }
+            Method::Naive => {
+                for k in 0..4 {
+                    add_plain(out, texel(k), s.gw[k][l]);
+                }
+                self.naive_turn(d, out);
             }
         }
     }

@@ -49,7 +49,11 @@ pub struct BenchArgs {
     /// RGB equirect sky to a 6n x n cube map with 6n^2 close to each of --sizes
     /// output texels, on T threads); JSON: "results" is empty and "scaling"
     /// holds {"op", "method", "filter", "from", "to", "texels", "threads",
-    /// "samples", "ns_per_texel"}.
+    /// "samples", "ns_per_texel", "floor_ns_per_texel", "floor_gb_per_s",
+    /// "ratio_to_floor", "stream_ns_per_texel", "stream_gb_per_s",
+    /// "ratio_to_stream"}: the floor is a fresh output of the same size (48 B per
+    /// texel) written once on the same threads, the stream floor the same writes
+    /// into a buffer written before (no page faults), both timed alternately.
     #[arg(long, verbatim_doc_comment)]
     pub resample: bool,
     /// Instead of the kernels, time `s2l2 eval` on generated rows (rows/s)

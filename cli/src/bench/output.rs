@@ -49,7 +49,9 @@ pub fn json(r: &Report) -> String {
             s.push_str(&format!(
                 "{{\"op\": \"resample\", \"method\": \"{}\", \"filter\": \"bilinear\", \
                  \"from\": \"equirect {}x{} RGB\", \"to\": \"cubemap {}x{}\", \"texels\": {}, \
-                 \"threads\": {}, \"samples\": {}, \"ns_per_texel\": {}}}",
+                 \"threads\": {}, \"samples\": {}, \"ns_per_texel\": {}, \
+                 \"floor_ns_per_texel\": {}, \"floor_gb_per_s\": {}, \"ratio_to_floor\": {}, \
+                 \"stream_ns_per_texel\": {}, \"stream_gb_per_s\": {}, \"ratio_to_stream\": {}}}",
                 x.method,
                 resample::SOURCE.0,
                 resample::SOURCE.1,
@@ -58,7 +60,13 @@ pub fn json(r: &Report) -> String {
                 x.texels,
                 x.threads,
                 x.samples,
-                num(x.ns_per_texel)
+                num(x.ns_per_texel),
+                num(x.floor_ns_per_texel),
+                num(resample::TEXEL_BYTES as f64 / x.floor_ns_per_texel),
+                num(x.ns_per_texel / x.floor_ns_per_texel),
+                num(x.stream_ns_per_texel),
+                num(resample::TEXEL_BYTES as f64 / x.stream_ns_per_texel),
+                num(x.ns_per_texel / x.stream_ns_per_texel)
             ));
         }
         s.push_str("\n]");
@@ -111,7 +119,8 @@ pub fn table(r: &Report) -> String {
     }
     for x in &r.scaling {
         s.push_str(&format!(
-            "resample {:<6} bilinear, equirect {}x{} RGB -> cubemap {}x{} ({} texels), {} thread(s): {:.2} ns/texel\n",
+            "resample {:<6} bilinear, equirect {}x{} RGB -> cubemap {}x{} ({} texels), {} thread(s): {:.2} ns/texel, \
+             output floor {:.2} ns/texel ({:.2} GB/s), {:.1}x; stream floor {:.2} ns/texel ({:.2} GB/s), {:.1}x\n",
             x.method,
             resample::SOURCE.0,
             resample::SOURCE.1,
@@ -119,7 +128,13 @@ pub fn table(r: &Report) -> String {
             x.face,
             x.texels,
             x.threads,
-            x.ns_per_texel
+            x.ns_per_texel,
+            x.floor_ns_per_texel,
+            resample::TEXEL_BYTES as f64 / x.floor_ns_per_texel,
+            x.ns_per_texel / x.floor_ns_per_texel,
+            x.stream_ns_per_texel,
+            resample::TEXEL_BYTES as f64 / x.stream_ns_per_texel,
+            x.ns_per_texel / x.stream_ns_per_texel
         ));
     }
     for x in &r.eval {

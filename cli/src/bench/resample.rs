@@ -8,6 +8,14 @@
 //! `6n² ≈ N` output texels, by the S2L2 and the naive method, with the
 //! `--threads` given. The figure is the median over samples of the wall time per
 //! output texel, allocation of the output included (it is part of the call).
+//!
+//! Beside it, the **output floor**: a fresh output of the same size (12 `f32`, 48 B per
+//! texel, allocated as the resampler allocates it) written once, in row bands on the same
+//! threads, timed alternately with the resampler (one floor sample after each of its
+//! samples): the memory work any resampler of this output does, first-touch page
+//! faults included, at this machine's speed in this run. And the **stream floor**: the
+//! same writes into a buffer already written once (no page faults), i.e. the output's
+//! bytes at this run's streaming write bandwidth, the limit issue 18 sets its 10× in.
 
 use std::time::Instant;
 
@@ -34,6 +42,45 @@ pub struct Line {
     pub samples: usize,
     /// Median ns per output texel.
     pub ns_per_texel: f64,
+    /// Median ns per output texel of the output floor (module docs), over the samples of
+    /// both methods at this size.
+    pub floor_ns_per_texel: f64,
+    /// Median ns per output texel of the stream floor (module docs), likewise.
+    pub stream_ns_per_texel: f64,
+}
+
+/// Bytes of output per texel (RGB, 4 Stokes components, `f32`).
+pub const TEXEL_BYTES: usize = 3 * 4 * 4;
+
+/// One sample of the output floor: a zeroed output of `texels` texels (as
+/// [`s2l2::envmap::StokesImage::zeros`] allocates it) written once on `threads` threads;
+/// the seconds it took.
+fn floor_once(texels: usize, threads: usize) -> f64 {
+    let t = Instant::now();
+    let mut data = vec![0.0f32; texels * TEXEL_BYTES / 4];
+    fill(&mut data, threads, 1.0);
+    let dt = t.elapsed().as_secs_f64();
+    std::hint::black_box(&data);
+    dt
+}
+
+/// One sample of the stream floor: `data` (already written) written again; the seconds.
+fn stream_once(data: &mut [f32], threads: usize, v: f32) -> f64 {
+    let t = Instant::now();
+    fill(data, threads, v);
+    let dt = t.elapsed().as_secs_f64();
+    std::hint::black_box(&data);
+    dt
+}
+
+/// `data` filled with `v` in one band per thread.
+fn fill(data: &mut [f32], threads: usize, v: f32) {
+    let band = data.len().div_ceil(threads.max(1)).max(1);
+    std::thread::scope(|s| {
+        for chunk in data.chunks_mut(band) {
+            s.spawn(move || chunk.fill(v));
+        }
+    });
 }
 
 /// The source map: the Rayleigh sky, sun at elevation 35°, azimuth 30°.
@@ -67,6 +114,10 @@ pub fn run(sizes: &[usize], threads: usize, quick: bool) -> Result<Vec<Line>, St
         // About 2e7 texels of work per line at most, at least one sample.
         let base = if quick { 3 } else { 7 };
         let samples = (2e7 / texels as f64).ceil().clamp(1.0, base as f64) as usize;
+        let (mut floor, mut stream) = (Vec::new(), Vec::new());
+        let mut warm = vec![0.0f32; texels * TEXEL_BYTES / 4];
+        fill(&mut warm, threads, 0.5);
+        let first = out.len();
         for (method, name) in [(Method::S2l2, "s2l2"), (Method::Naive, "naive")] {
             let opts = resample::Options {
                 method,
@@ -83,9 +134,13 @@ pub fn run(sizes: &[usize], threads: usize, quick: bool) -> Result<Vec<Line>, St
                 Ok(dt)
             };
             once()?; // warm-up
-            let mut ts = (0..samples)
-                .map(|_| once())
-                .collect::<Result<Vec<f64>, String>>()?;
+            floor_once(texels, threads);
+            let mut ts = Vec::with_capacity(samples);
+            for _ in 0..samples {
+                ts.push(once()?);
+                floor.push(floor_once(texels, threads));
+                stream.push(stream_once(&mut warm, threads, ts.len() as f32));
+            }
             let med = crate::stats::median(&mut ts);
             out.push(Line {
                 method: name,
@@ -94,7 +149,15 @@ pub fn run(sizes: &[usize], threads: usize, quick: bool) -> Result<Vec<Line>, St
                 threads,
                 samples,
                 ns_per_texel: med * 1e9 / texels as f64,
+                floor_ns_per_texel: 0.0,
+                stream_ns_per_texel: 0.0,
             });
+        }
+        let floor = crate::stats::median(&mut floor) * 1e9 / texels as f64;
+        let stream = crate::stats::median(&mut stream) * 1e9 / texels as f64;
+        for line in &mut out[first..] {
+            line.floor_ns_per_texel = floor;
+            line.stream_ns_per_texel = stream;
         }
     }
     Ok(out)
@@ -119,6 +182,12 @@ mod tests {
         assert!(lines
             .iter()
             .all(|l| l.texels == 600 && l.ns_per_texel > 0.0 && l.samples == 3));
+        // One floor per size, shared by both methods, and positive.
+        assert!(lines[0].floor_ns_per_texel > 0.0 && lines[0].stream_ns_per_texel > 0.0);
+        assert_eq!(
+            lines[0].floor_ns_per_texel.to_bits(),
+            lines[1].floor_ns_per_texel.to_bits()
+        );
     }
 
     #[test]

@@ -120,16 +120,24 @@ impl Field {
         };
         match self.kind {
             Kind::Perspective(_) | Kind::CubeMap => {
-                for (w, c) in ws.iter().zip(out.chunks_exact_mut(10)) {
-                    let r = emitted::encode_matrix(
-                        emitted::frame_perspective(*w, up(*w)),
-                        [0.0, 1.0, 0.0, 0.0],
-                    );
-                    c.copy_from_slice(&r[1..11]);
-                }
-                for (w, c) in ws.iter().zip(out.chunks_exact_mut(10)) {
-                    if perspective(*w, up(*w)).is_none() {
-                        c.copy_from_slice(&self.coeffs(*w));
+                const CHUNK: usize = 32;
+                for (ws, out) in ws.chunks(CHUNK).zip(out.chunks_mut(10 * CHUNK)) {
+                    let mut near = [false; CHUNK];
+                    for ((w, c), near) in ws.iter().zip(out.chunks_exact_mut(10)).zip(&mut near) {
+                        let u = up(*w);
+                        let r = emitted::encode_matrix(
+                            emitted::frame_perspective(*w, u),
+                            [0.0, 1.0, 0.0, 0.0],
+                        );
+                        c.copy_from_slice(&r[1..11]);
+                        *near = !safe(*w, u);
+                    }
+                    if near.contains(&true) {
+                        for ((w, c), near) in ws.iter().zip(out.chunks_exact_mut(10)).zip(near) {
+                            if near {
+                                c.copy_from_slice(&self.coeffs(*w));
+                            }
+                        }
                     }
                 }
             }
@@ -145,13 +153,18 @@ impl Field {
 /// The emitted perspective frame, where `|u × ω|²` is safely away from the singular set.
 #[inline(always)]
 fn perspective(w: [f32; 3], u: [f32; 3]) -> Option<[[f32; 3]; 3]> {
+    safe(w, u).then(|| emitted::frame_perspective(w, u))
+}
+
+/// Whether `|u × w|² > PERSPECTIVE_SAFE`, where [`perspective`] takes the emitted frame.
+#[inline(always)]
+fn safe(w: [f32; 3], u: [f32; 3]) -> bool {
     let c = [
         u[1] * w[2] - u[2] * w[1],
         u[2] * w[0] - u[0] * w[2],
         u[0] * w[1] - u[1] * w[0],
     ];
-    (c[0] * c[0] + c[1] * c[1] + c[2] * c[2] > PERSPECTIVE_SAFE)
-        .then(|| emitted::frame_perspective(w, u))
+    c[0] * c[0] + c[1] * c[1] + c[2] * c[2] > PERSPECTIVE_SAFE
 }
 
 /// `atan2(y, x)` in `f32`: max error 3.1·10⁻⁷ rad (1.3 ulp of π) against libm's f64
@@ -542,17 +555,30 @@ impl Separable {
     /// `c_m(i, j)` from `base = c_m(0, j)`.
     #[inline(always)]
     pub(super) fn at(&self, i: usize, base: &Coeffs) -> Coeffs {
-        let [c1, s1, c2, s2] = self.phases[i];
-        let mul = |re: f32, im: f32, pr: f32, pi: f32| [re * pr - im * pi, re * pi + im * pr];
-        // m = −2, −1 take the conjugate phases e^{+2iα}, e^{+iα}; m = 0 is unchanged.
-        let m2 = mul(base[0], base[1], c2, -s2);
-        let m1 = mul(base[2], base[3], c1, -s1);
-        let p1 = mul(base[6], base[7], c1, s1);
-        let p2 = mul(base[8], base[9], c2, s2);
-        [
-            m2[0], m2[1], m1[0], m1[1], base[4], base[5], p1[0], p1[1], p2[0], p2[1],
-        ]
+        rotate(base, self.phase(i))
     }
+
+    /// Column `i`'s phases `(cos α, −sin α, cos 2α, −sin 2α)`, `α = 2πi/w`.
+    #[inline(always)]
+    pub(super) fn phase(&self, i: usize) -> [f32; 4] {
+        self.phases[i]
+    }
+}
+
+/// `c_m(i, j)` from `base = c_m(0, j)` and column `i`'s [`Separable::phase`] (the one
+/// formula of [`Separable::at`] and the resampler's lane loops).
+#[inline(always)]
+pub(super) fn rotate(base: &Coeffs, phase: [f32; 4]) -> Coeffs {
+    let [c1, s1, c2, s2] = phase;
+    let mul = |re: f32, im: f32, pr: f32, pi: f32| [re * pr - im * pi, re * pi + im * pr];
+    // m = −2, −1 take the conjugate phases e^{+2iα}, e^{+iα}; m = 0 is unchanged.
+    let m2 = mul(base[0], base[1], c2, -s2);
+    let m1 = mul(base[2], base[3], c1, -s1);
+    let p1 = mul(base[6], base[7], c1, s1);
+    let p2 = mul(base[8], base[9], c2, s2);
+    [
+        m2[0], m2[1], m1[0], m1[1], base[4], base[5], p1[0], p1[1], p2[0], p2[1],
+    ]
 }
 
 /// The texels of one map, row by row: their viewing directions and the `c_m` of the map's
@@ -648,7 +674,10 @@ impl Texels {
                 let v = 1.0 - 2.0 * (r.j as f32 + 0.5) / nf;
                 for l in 0..n {
                     let i = (i0 + l) as i32 as f32;
-                    let k = ((i / nf) as u32).min(5);
+                    let q = i / nf;
+                    // SAFETY: 0 ≤ i / nf < 2²⁴ (the guard above), so it truncates to a `u32`
+                    // (as `as` would: without the saturating conversion, which vectorizes).
+                    let k = unsafe { q.to_int_unchecked::<u32>() }.min(5);
                     let [bf, br, bu] = face_basis(k);
                     let a = 2.0 * (i + 0.5 - k as f32 * nf) / nf - 1.0;
                     let p = [
