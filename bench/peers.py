@@ -789,16 +789,22 @@ def write_doc(cpu, ours, peers, scaling, levels, resampling, quick, wall, loads,
              "`s2l2::envmap::resample::resample` (the public API) of a 1024×512 RGB equirect map of the "
              "Rayleigh sky (θφ field) into a 6n×n cube-map strip (cube-map field) with 6n² ≈ N output "
              "texels, bilinear; wall time per output texel (allocation of the output included), median "
-             "over samples; M/s = million output texels per second.\n")
+             "over samples; M/s = million output texels per second; ×s = that time over the stream "
+             "floor of the same size and thread count (the output's 48 B per texel written into a "
+             "buffer written before, timed alternately: this run's streaming write bandwidth).\n")
     if resampling:
         sizes = sorted({r["texels"] for rows in resampling.values() for r in rows})
         L.append("| method | threads | " + " | ".join("%d texels" % n for n in sizes) + " |")
         L.append("|---|---|" + "---|" * len(sizes))
         for (method, threads), rows in sorted(resampling.items()):
             by = {r["texels"]: r for r in rows}
+            def cell(r):
+                text = "%s ns (%.2f M/s" % (fmt(r["ns_per_texel"]), 1e3 / r["ns_per_texel"])
+                if r.get("ratio_to_stream"):  # runs before the stream floor have none
+                    text += ", %.1f×s" % r["ratio_to_stream"]
+                return text + ")"
             L.append("| %s | %d | %s |" % (method, threads, " | ".join(
-                ("%s ns (%.2f M/s)" % (fmt(by[n]["ns_per_texel"]), 1e3 / by[n]["ns_per_texel"]))
-                if n in by else "–" for n in sizes)))
+                cell(by[n]) if n in by else "–" for n in sizes)))
         ratio = []
         for threads in (1, 2):
             a = {r["texels"]: r for r in resampling.get(("s2l2", threads), [])}

@@ -153,7 +153,11 @@ fn report_writes_the_page_and_images() {
         "| experiment",
         "## Throughput",
         "M texels/s",
-        "`cube:cubemap` 768×128 → `equirect:theta_phi` 512×256",
+        "| S2L2 / floor |",
+        "GB/s) |",
+        "S2L2, one thread / two threads (median times): ",
+        "`cube:cubemap` 96×16 → `equirect:theta_phi` 64×32 | 1 |",
+        "`cube:cubemap` 96×16 → `equirect:theta_phi` 64×32 | 2 |",
     ] {
         assert!(md.contains(needle), "missing {needle}");
     }

@@ -65,7 +65,7 @@ fn floor_once(texels: usize, threads: usize) -> f64 {
 }
 
 /// One sample of the stream floor: `data` (already written) written again; the seconds.
-fn stream_once(data: &mut [f32], threads: usize, v: f32) -> f64 {
+pub fn stream_once(data: &mut [f32], threads: usize, v: f32) -> f64 {
     let t = Instant::now();
     fill(data, threads, v);
     let dt = t.elapsed().as_secs_f64();
@@ -74,7 +74,7 @@ fn stream_once(data: &mut [f32], threads: usize, v: f32) -> f64 {
 }
 
 /// `data` filled with `v` in one band per thread.
-fn fill(data: &mut [f32], threads: usize, v: f32) {
+pub fn fill(data: &mut [f32], threads: usize, v: f32) {
     let band = data.len().div_ceil(threads.max(1)).max(1);
     std::thread::scope(|s| {
         for chunk in data.chunks_mut(band) {

@@ -364,54 +364,83 @@ pub fn run(o: &Options) -> Result<String, Error> {
     );
     let _ = writeln!(
         md,
-        "| source → target (RGB, bilinear, 2 threads) | output texels | S2L2 median | naive median | S2L2 M texels/s | naive M texels/s | S2L2 / naive time | S2L2 M texels/CPU-s | naive M texels/CPU-s |"
+        "| source → target (RGB, bilinear) | threads | output texels | S2L2 median | naive median | S2L2 M texels/s | naive M texels/s | S2L2 / naive time | stream floor | S2L2 / floor | naive / floor | S2L2 M texels/CPU-s | naive M texels/CPU-s |"
     );
-    let _ = writeln!(md, "|---|---:|---:|---:|---:|---:|---:|---:|---:|");
+    let _ = writeln!(
+        md,
+        "|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|"
+    );
+    let mut speedups = Vec::new();
     for (src, to, w, h) in [(&src_eq, cube, 6 * n, n), (&src_cube, eq, bw, bh)] {
-        let (mut ts, mut tn) = (Vec::new(), Vec::new());
-        let (mut cs, mut cn) = (Vec::new(), Vec::new());
-        for _ in 0..o.runs {
-            for (m, v, c) in [
-                (Method::S2l2, &mut ts, &mut cs),
-                (Method::Naive, &mut tn, &mut cn),
-            ] {
-                let (t, c0) = (Instant::now(), cpu_seconds());
-                let out = resample::resample(src, to, w, h, opts(m, 2), None)
-                    .map_err(|e| Error::Input(e.to_string()))?;
-                v.push(t.elapsed().as_secs_f64());
-                if let (Some(a), Some(b)) = (c0, cpu_seconds()) {
-                    c.push(b - a);
+        let mut one = 0.0;
+        for threads in [1, 2] {
+            let (mut ts, mut tn, mut tf) = (Vec::new(), Vec::new(), Vec::new());
+            let (mut cs, mut cn) = (Vec::new(), Vec::new());
+            let texel_len = 4 * src.image.channels().len();
+            let mut warm = vec![0.0f32; w * h * texel_len];
+            crate::bench::resample::fill(&mut warm, threads, 0.5);
+            for run in 0..o.runs {
+                for (m, v, c) in [
+                    (Method::S2l2, &mut ts, &mut cs),
+                    (Method::Naive, &mut tn, &mut cn),
+                ] {
+                    let (t, c0) = (Instant::now(), cpu_seconds());
+                    let out = resample::resample(src, to, w, h, opts(m, threads), None)
+                        .map_err(|e| Error::Input(e.to_string()))?;
+                    v.push(t.elapsed().as_secs_f64());
+                    if let (Some(a), Some(b)) = (c0, cpu_seconds()) {
+                        c.push(b - a);
+                    }
+                    drop(out);
+                    tf.push(crate::bench::resample::stream_once(
+                        &mut warm, threads, run as f32,
+                    ));
                 }
-                drop(out);
             }
-        }
-        let (ms, mn) = (median(&mut ts), median(&mut tn));
-        let per_cpu = |c: &mut Vec<f64>| {
-            if c.is_empty() {
-                "n/a".to_string()
+            let (ms, mn, mf) = (median(&mut ts), median(&mut tn), median(&mut tf));
+            if threads == 1 {
+                one = ms;
             } else {
-                format!("{:.2}", (w * h) as f64 / median(c).max(0.01) / 1e6)
+                speedups.push(format!("`{}` → `{}`: {:.2}×", src.spec, to, one / ms));
             }
-        };
-        let (pcs, pcn) = (per_cpu(&mut cs), per_cpu(&mut cn));
-        let texels = (w * h) as f64;
-        let _ = writeln!(
-            md,
-            "| `{}` {}×{} → `{}` {}×{} | {} | {:.1} ms | {:.1} ms | {:.2} | {:.2} | {:.2} | {pcs} | {pcn} |",
-            src.spec,
-            src.image.width(),
-            src.image.height(),
-            to,
-            w,
-            h,
-            w * h,
-            ms * 1e3,
-            mn * 1e3,
-            texels / ms / 1e6,
-            texels / mn / 1e6,
-            ms / mn
-        );
+            let per_cpu = |c: &mut Vec<f64>| {
+                if c.is_empty() {
+                    "n/a".to_string()
+                } else {
+                    format!("{:.2}", (w * h) as f64 / median(c).max(0.01) / 1e6)
+                }
+            };
+            let (pcs, pcn) = (per_cpu(&mut cs), per_cpu(&mut cn));
+            let texels = (w * h) as f64;
+            let floor_ns = mf * 1e9 / texels;
+            let gbs = (texel_len * 4) as f64 / floor_ns;
+            let _ = writeln!(
+                md,
+                "| `{}` {}×{} → `{}` {}×{} | {threads} | {} | {:.1} ms | {:.1} ms | {:.2} | {:.2} | {:.2} | {:.2} ns ({:.1} GB/s) | {:.1}× | {:.1}× | {pcs} | {pcn} |",
+                src.spec,
+                src.image.width(),
+                src.image.height(),
+                to,
+                w,
+                h,
+                w * h,
+                ms * 1e3,
+                mn * 1e3,
+                texels / ms / 1e6,
+                texels / mn / 1e6,
+                ms / mn,
+                floor_ns,
+                gbs,
+                ms / mf,
+                mn / mf
+            );
+        }
     }
+    let _ = writeln!(
+        md,
+        "\nS2L2, one thread / two threads (median times): {}.",
+        speedups.join("; ")
+    );
     let load = std::fs::read_to_string("/proc/loadavg")
         .ok()
         .and_then(|s| s.split_whitespace().next().map(str::to_string))
@@ -605,11 +634,15 @@ width and height of the table's (files stay small); the artifacts are the same.
 ";
 
 const THROUGHPUT_NOTE: &str = "\
-Output texels per second of `s2l2::envmap::resample::resample` (bilinear, f32, RGB,
-`threads = 2`), including everything the call does (the S2L2 method's source
+Output texels per second of `s2l2::envmap::resample::resample` (bilinear, f32, RGB, on 1
+and 2 threads), including everything the call does (the S2L2 method's source
 coefficients: a table for the cube-map source, per-row vectors and per-column phases for the
-separable equirectangular θφ source; the output allocation). Medians of {runs} runs each, the two methods
-alternating, in one process. Wall-clock throughput depends on what else runs on the
+separable equirectangular θφ source; the output allocation and its first-touch page faults).
+Medians of {runs} runs each, the two methods alternating, in one process. The **stream floor**
+is the output's bytes (48 B per texel) written into a buffer of the same size that was
+written before (no page faults), on the same threads, timed after each resampling run: this
+run's streaming write bandwidth, the limit the resampler is compared with (issue 18 asks for
+S2L2 within 10× of it on one thread). Wall-clock throughput depends on what else runs on the
 machine; the CPU-time columns (output texels per second of process CPU time, all threads,
 from `/proc/self/stat`, 10 ms resolution) depend on it less (times 2 for two unshared
 cores).
