@@ -709,9 +709,13 @@ impl Ctx<'_> {
             return;
         }
         for l in 0..n {
-            let ctp = turned(&s.ct[l]);
             for m in 0..10 {
                 s.ctt[m][l] = s.ct[l][m];
+            }
+        }
+        for l in 0..n {
+            let ctp = turned(&core::array::from_fn(|m| s.ctt[m][l]));
+            for m in 0..10 {
                 s.ctp[m][l] = ctp[m];
             }
         }
