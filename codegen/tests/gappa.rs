@@ -292,7 +292,7 @@ fn write_bounds() {
 }
 
 #[test]
-#[ignore = "runs Gappa on every kernel (~40 s): .ci/run runs it with --ignored"]
+#[ignore = "runs Gappa on every kernel (~2 min on 2 cores): .ci/run runs it with --ignored"]
 fn gappa_proves_every_committed_bound() {
     if std::env::var_os("S2L2_WRITE_GAPPA").is_some() {
         assert!(have_gappa(), "S2L2_WRITE_GAPPA needs gappa");

@@ -282,7 +282,7 @@ def sh2_quaternion(q, *, xp=None):
     Rounding error (proved, docs/bounds.md): for `q0..q3 in [-1, 1], q.q in [1 - 2^-10, 1 +
     2^-10]`, inputs taken as exact f64 numbers and every operation rounded to nearest, each
     output is within 1.51e-15 (10.75 ulps of the output scale) of the exact value (the
-    generator's bound); Gappa certifies 1.92e-14 (136.79 ulps), docs/gappa.md. No bound
+    generator's bound); Gappa certifies 1.28e-14 (90.72 ulps), docs/gappa.md. No bound
     outside this domain.
 
     Proof: `kernel.sh2_quaternion`. Output: `y[..., m + 2, 0..2] = (re, im)` of ₂Y₂ₘ.
@@ -716,7 +716,7 @@ def wigner_d2_quaternion(q, *, xp=None):
     Rounding error (proved, docs/bounds.md): for `q0..q3 in [-1, 1], q.q in [1 - 2^-10, 1 +
     2^-10]`, inputs taken as exact f64 numbers and every operation rounded to nearest, each
     output is within 2.74e-15 (12.31 ulps of the output scale) of the exact value (the
-    generator's bound); Gappa certifies 3.10e-14 (139.50 ulps), docs/gappa.md. No bound
+    generator's bound); Gappa certifies 2.00e-14 (89.82 ulps), docs/gappa.md. No bound
     outside this domain.
 
     Proof: `kernel.wigner_d2_quaternion`. Output: `d[..., m′ + 2, m + 2, 0..2] = (re, im)`
@@ -1540,7 +1540,7 @@ def encode_quaternion(q, s, *, xp=None):
     Rounding error (proved, docs/bounds.md): for `q0..q3 in [-1, 1], q.q in [1 - 2^-10, 1 +
     2^-10]; s in [-1, 1]^4`, inputs taken as exact f64 numbers and every operation rounded
     to nearest, each output is within 4.30e-15 (19.34 ulps of the output scale) of the exact
-    value (the generator's bound); Gappa certifies 6.19e-14 (278.38 ulps), docs/gappa.md. No
+    value (the generator's bound); Gappa certifies 4.18e-14 (187.82 ulps), docs/gappa.md. No
     bound outside this domain.
 
     Proof: `kernel.encode_quaternion`. Output: the S2L2 vector `r[0..12]`.
@@ -1850,7 +1850,7 @@ def encode_upper(w, s, *, xp=None):
     2^-10, 1 + 2^-10] (the upper unit half-sphere, within the tolerance); s in [-1, 1]^4`,
     inputs taken as exact f64 numbers and every operation rounded to nearest, each output is
     within 2.08e-15 (9.36 ulps of the output scale) of the exact value (the generator's
-    bound); Gappa certifies 1.08e-13 (482.75 ulps), docs/gappa.md. No bound outside this
+    bound); Gappa certifies 3.08e-14 (138.50 ulps), docs/gappa.md. No bound outside this
     domain.
 
     Proof: `kernel.encode_upper`. Output: the S2L2 vector `r[0..12]`.
@@ -2075,7 +2075,7 @@ def encode_duff_lower(w, s, *, xp=None):
     2^-10, 1 + 2^-10] (the lower unit half-sphere, within the tolerance); s in [-1, 1]^4`,
     inputs taken as exact f64 numbers and every operation rounded to nearest, each output is
     within 2.03e-15 (9.13 ulps of the output scale) of the exact value (the generator's
-    bound); Gappa certifies 1.08e-13 (482.75 ulps), docs/gappa.md. No bound outside this
+    bound); Gappa certifies 3.07e-14 (137.94 ulps), docs/gappa.md. No bound outside this
     domain.
 
     Proof: `kernel.encode_duff_lower`. Output: the S2L2 vector `r[0..12]`.
@@ -2475,8 +2475,8 @@ def decode_quaternion(q, r, *, xp=None):
     Rounding error (proved, docs/bounds.md): for `q0..q3 in [-1, 1], q.q in [1 - 2^-10, 1 +
     2^-10]; r in [-1, 1]^12`, inputs taken as exact f64 numbers and every operation rounded
     to nearest, each output is within 1.44e-14 (64.48 ulps of the output scale) of the exact
-    value (the generator's bound); Gappa certifies 2.25e-13 (1011.25 ulps), docs/gappa.md.
-    No bound outside this domain.
+    value (the generator's bound); Gappa certifies 1.32e-13 (592.50 ulps), docs/gappa.md. No
+    bound outside this domain.
 
     Proof: `kernel.decode_quaternion`. Output: the Stokes vector `s[0..4]`.
     """
@@ -3217,7 +3217,7 @@ def frame_upper(w, *, xp=None):
     2^-10, 1 + 2^-10] (the upper unit half-sphere, within the tolerance)`, inputs taken as
     exact f64 numbers and every operation rounded to nearest, each output is within 9.93e-16
     (4.47 ulps of the output scale) of the exact value (the generator's bound); Gappa
-    certifies 8.71e-15 (39.19 ulps), docs/gappa.md. No bound outside this domain.
+    certifies 2.77e-15 (12.48 ulps), docs/gappa.md. No bound outside this domain.
 
     Proof: `kernel.frame_upper`. Output: the frame's columns `f[..., c, r] = F_rc` (x̂, ŷ,
     ω̂).
@@ -3336,7 +3336,7 @@ def frame_duff_lower(w, *, xp=None):
     2^-10, 1 + 2^-10] (the lower unit half-sphere, within the tolerance)`, inputs taken as
     exact f64 numbers and every operation rounded to nearest, each output is within 1.03e-15
     (4.63 ulps of the output scale) of the exact value (the generator's bound); Gappa
-    certifies 9.09e-15 (40.94 ulps), docs/gappa.md. No bound outside this domain.
+    certifies 2.94e-15 (13.23 ulps), docs/gappa.md. No bound outside this domain.
 
     Proof: `kernel.frame_duff_lower`. Output: the frame's columns `f[..., c, r] = F_rc` (x̂,
     ŷ, ω̂).

@@ -284,7 +284,7 @@ def sh2_quaternion(q, *, T=None):
     Rounding error (proved, docs/bounds.md): for `q0..q3 in [-1, 1], q.q in [1 - 2^-10, 1 +
     2^-10]`, inputs taken as exact f32 numbers and every operation rounded to nearest, each
     output is within 7.97e-7 (10.60 ulps of the output scale) of the exact value (the
-    generator's bound); Gappa certifies 1.02e-5 (135.20 ulps), docs/gappa.md. No bound
+    generator's bound); Gappa certifies 6.74e-6 (89.63 ulps), docs/gappa.md. No bound
     outside this domain.
 
     Proof: `kernel.sh2_quaternion`. Output: `y[m + 2] = (re, im)` of ₂Y₂ₘ.
@@ -706,7 +706,7 @@ def wigner_d2_quaternion(q, *, T=None):
     Rounding error (proved, docs/bounds.md): for `q0..q3 in [-1, 1], q.q in [1 - 2^-10, 1 +
     2^-10]`, inputs taken as exact f32 numbers and every operation rounded to nearest, each
     output is within 1.47e-6 (12.31 ulps of the output scale) of the exact value (the
-    generator's bound); Gappa certifies 1.67e-5 (139.38 ulps), docs/gappa.md. No bound
+    generator's bound); Gappa certifies 1.07e-5 (89.69 ulps), docs/gappa.md. No bound
     outside this domain.
 
     Proof: `kernel.wigner_d2_quaternion`. Output: `d[m′ + 2][m + 2] = (re, im)` of D²_{m′m}.
@@ -1513,7 +1513,7 @@ def encode_quaternion(q, s, *, T=None):
     Rounding error (proved, docs/bounds.md): for `q0..q3 in [-1, 1], q.q in [1 - 2^-10, 1 +
     2^-10]; s in [-1, 1]^4`, inputs taken as exact f32 numbers and every operation rounded
     to nearest, each output is within 2.29e-6 (19.16 ulps of the output scale) of the exact
-    value (the generator's bound); Gappa certifies 3.29e-5 (275.50 ulps), docs/gappa.md. No
+    value (the generator's bound); Gappa certifies 2.24e-5 (187.63 ulps), docs/gappa.md. No
     bound outside this domain.
 
     Proof: `kernel.encode_quaternion`. Output: the S2L2 vector `r[0..12]`.
@@ -1815,7 +1815,7 @@ def encode_upper(w, s, *, T=None):
     2^-10, 1 + 2^-10] (the upper unit half-sphere, within the tolerance); s in [-1, 1]^4`,
     inputs taken as exact f32 numbers and every operation rounded to nearest, each output is
     within 1.11e-6 (9.26 ulps of the output scale) of the exact value (the generator's
-    bound); Gappa certifies 5.73e-5 (480.13 ulps), docs/gappa.md. No bound outside this
+    bound); Gappa certifies 1.65e-5 (137.82 ulps), docs/gappa.md. No bound outside this
     domain.
 
     Proof: `kernel.encode_upper`. Output: the S2L2 vector `r[0..12]`.
@@ -2032,7 +2032,7 @@ def encode_duff_lower(w, s, *, T=None):
     2^-10, 1 + 2^-10] (the lower unit half-sphere, within the tolerance); s in [-1, 1]^4`,
     inputs taken as exact f32 numbers and every operation rounded to nearest, each output is
     within 1.08e-6 (9.03 ulps of the output scale) of the exact value (the generator's
-    bound); Gappa certifies 5.73e-5 (480.13 ulps), docs/gappa.md. No bound outside this
+    bound); Gappa certifies 1.64e-5 (137.32 ulps), docs/gappa.md. No bound outside this
     domain.
 
     Proof: `kernel.encode_duff_lower`. Output: the S2L2 vector `r[0..12]`.
@@ -2419,7 +2419,7 @@ def decode_quaternion(q, r, *, T=None):
     Rounding error (proved, docs/bounds.md): for `q0..q3 in [-1, 1], q.q in [1 - 2^-10, 1 +
     2^-10]; r in [-1, 1]^12`, inputs taken as exact f32 numbers and every operation rounded
     to nearest, each output is within 7.67e-6 (64.28 ulps of the output scale) of the exact
-    value (the generator's bound); Gappa certifies 1.21e-4 (1008.00 ulps), docs/gappa.md. No
+    value (the generator's bound); Gappa certifies 7.01e-5 (587.75 ulps), docs/gappa.md. No
     bound outside this domain.
 
     Proof: `kernel.decode_quaternion`. Output: the Stokes vector `s[0..4]`.
@@ -3141,7 +3141,7 @@ def frame_upper(w, *, T=None):
     2^-10, 1 + 2^-10] (the upper unit half-sphere, within the tolerance)`, inputs taken as
     exact f32 numbers and every operation rounded to nearest, each output is within 5.33e-7
     (4.47 ulps of the output scale) of the exact value (the generator's bound); Gappa
-    certifies 4.66e-6 (39.02 ulps), docs/gappa.md. No bound outside this domain.
+    certifies 1.49e-6 (12.43 ulps), docs/gappa.md. No bound outside this domain.
 
     Proof: `kernel.frame_upper`. Output: the frame as a 3×3 matrix with columns `(x̂, ŷ,
     ω̂)`: `f[c][r] = F_rc`.
@@ -3254,7 +3254,7 @@ def frame_duff_lower(w, *, T=None):
     2^-10, 1 + 2^-10] (the lower unit half-sphere, within the tolerance)`, inputs taken as
     exact f32 numbers and every operation rounded to nearest, each output is within 5.52e-7
     (4.63 ulps of the output scale) of the exact value (the generator's bound); Gappa
-    certifies 4.86e-6 (40.77 ulps), docs/gappa.md. No bound outside this domain.
+    certifies 1.58e-6 (13.18 ulps), docs/gappa.md. No bound outside this domain.
 
     Proof: `kernel.frame_duff_lower`. Output: the frame as a 3×3 matrix with columns `(x̂,
     ŷ, ω̂)`: `f[c][r] = F_rc`.

@@ -212,7 +212,7 @@ pub fn sh2_euler(phi: f32, theta: f32, psi: f32) -> [[f32; 2]; 5] {
 /// Rounding error (proved, docs/bounds.md): for `q0..q3 in [-1, 1], q.q in [1 - 2^-10, 1 +
 /// 2^-10]`, inputs taken as exact f32 numbers and every operation rounded to nearest, each
 /// output is within 7.97e-7 (10.60 ulps of the output scale) of the exact value (the
-/// generator's bound); Gappa certifies 1.02e-5 (135.20 ulps), docs/gappa.md. No bound outside
+/// generator's bound); Gappa certifies 6.74e-6 (89.63 ulps), docs/gappa.md. No bound outside
 /// this domain.
 #[inline]
 #[must_use]
@@ -627,7 +627,7 @@ pub fn wigner_d2_euler(phi: f32, theta: f32, psi: f32) -> [[[f32; 2]; 5]; 5] {
 /// Rounding error (proved, docs/bounds.md): for `q0..q3 in [-1, 1], q.q in [1 - 2^-10, 1 +
 /// 2^-10]`, inputs taken as exact f32 numbers and every operation rounded to nearest, each
 /// output is within 1.47e-6 (12.31 ulps of the output scale) of the exact value (the
-/// generator's bound); Gappa certifies 1.67e-5 (139.38 ulps), docs/gappa.md. No bound outside
+/// generator's bound); Gappa certifies 1.07e-5 (89.69 ulps), docs/gappa.md. No bound outside
 /// this domain.
 #[inline]
 #[must_use]
@@ -1424,7 +1424,7 @@ pub fn encode_euler(phi: f32, theta: f32, psi: f32, s: [f32; 4]) -> [f32; 12] {
 /// Rounding error (proved, docs/bounds.md): for `q0..q3 in [-1, 1], q.q in [1 - 2^-10, 1 +
 /// 2^-10]; s in [-1, 1]^4`, inputs taken as exact f32 numbers and every operation rounded to
 /// nearest, each output is within 2.29e-6 (19.16 ulps of the output scale) of the exact value
-/// (the generator's bound); Gappa certifies 3.29e-5 (275.50 ulps), docs/gappa.md. No bound
+/// (the generator's bound); Gappa certifies 2.24e-5 (187.63 ulps), docs/gappa.md. No bound
 /// outside this domain.
 #[inline]
 #[must_use]
@@ -1723,7 +1723,7 @@ pub fn encode_matrix(cols: [[f32; 3]; 3], s: [f32; 4]) -> [f32; 12] {
 /// + 2^-10] (the upper unit half-sphere, within the tolerance); s in [-1, 1]^4`, inputs taken
 /// as exact f32 numbers and every operation rounded to nearest, each output is within 1.11e-6
 /// (9.26 ulps of the output scale) of the exact value (the generator's bound); Gappa certifies
-/// 5.73e-5 (480.13 ulps), docs/gappa.md. No bound outside this domain.
+/// 1.65e-5 (137.82 ulps), docs/gappa.md. No bound outside this domain.
 #[inline]
 #[must_use]
 #[allow(clippy::excessive_precision, clippy::unreadable_literal, clippy::neg_multiply, clippy::let_and_return)]
@@ -1937,7 +1937,7 @@ pub fn encode_geodesic_lower(w: [f32; 3], s: [f32; 4]) -> [f32; 12] {
 /// + 2^-10] (the lower unit half-sphere, within the tolerance); s in [-1, 1]^4`, inputs taken
 /// as exact f32 numbers and every operation rounded to nearest, each output is within 1.08e-6
 /// (9.03 ulps of the output scale) of the exact value (the generator's bound); Gappa certifies
-/// 5.73e-5 (480.13 ulps), docs/gappa.md. No bound outside this domain.
+/// 1.64e-5 (137.32 ulps), docs/gappa.md. No bound outside this domain.
 #[inline]
 #[must_use]
 #[allow(clippy::excessive_precision, clippy::unreadable_literal, clippy::neg_multiply, clippy::let_and_return)]
@@ -2316,7 +2316,7 @@ pub fn decode_euler(phi: f32, theta: f32, psi: f32, r: [f32; 12]) -> [f32; 4] {
 /// Rounding error (proved, docs/bounds.md): for `q0..q3 in [-1, 1], q.q in [1 - 2^-10, 1 +
 /// 2^-10]; r in [-1, 1]^12`, inputs taken as exact f32 numbers and every operation rounded to
 /// nearest, each output is within 7.67e-6 (64.28 ulps of the output scale) of the exact value
-/// (the generator's bound); Gappa certifies 1.21e-4 (1008.00 ulps), docs/gappa.md. No bound
+/// (the generator's bound); Gappa certifies 7.01e-5 (587.75 ulps), docs/gappa.md. No bound
 /// outside this domain.
 #[inline]
 #[must_use]
@@ -3030,7 +3030,7 @@ pub fn decode_duff_lower(w: [f32; 3], r: [f32; 12]) -> [f32; 4] {
 /// Rounding error (proved, docs/bounds.md): for `w in [-1, 1]^2 x [0, 1], w.w in [1 - 2^-10, 1
 /// + 2^-10] (the upper unit half-sphere, within the tolerance)`, inputs taken as exact f32
 /// numbers and every operation rounded to nearest, each output is within 5.33e-7 (4.47 ulps of
-/// the output scale) of the exact value (the generator's bound); Gappa certifies 4.66e-6 (39.02
+/// the output scale) of the exact value (the generator's bound); Gappa certifies 1.49e-6 (12.43
 /// ulps), docs/gappa.md. No bound outside this domain.
 #[inline]
 #[must_use]
@@ -3139,7 +3139,7 @@ pub fn frame_geodesic_lower(w: [f32; 3]) -> [[f32; 3]; 3] {
 /// Rounding error (proved, docs/bounds.md): for `w in [-1, 1]^2 x [-1, 0], w.w in [1 - 2^-10, 1
 /// + 2^-10] (the lower unit half-sphere, within the tolerance)`, inputs taken as exact f32
 /// numbers and every operation rounded to nearest, each output is within 5.52e-7 (4.63 ulps of
-/// the output scale) of the exact value (the generator's bound); Gappa certifies 4.86e-6 (40.77
+/// the output scale) of the exact value (the generator's bound); Gappa certifies 1.58e-6 (13.18
 /// ulps), docs/gappa.md. No bound outside this domain.
 #[inline]
 #[must_use]

@@ -212,7 +212,7 @@ pub fn sh2_euler(phi: f64, theta: f64, psi: f64) -> [[f64; 2]; 5] {
 /// Rounding error (proved, docs/bounds.md): for `q0..q3 in [-1, 1], q.q in [1 - 2^-10, 1 +
 /// 2^-10]`, inputs taken as exact f64 numbers and every operation rounded to nearest, each
 /// output is within 1.51e-15 (10.75 ulps of the output scale) of the exact value (the
-/// generator's bound); Gappa certifies 1.92e-14 (136.79 ulps), docs/gappa.md. No bound outside
+/// generator's bound); Gappa certifies 1.28e-14 (90.72 ulps), docs/gappa.md. No bound outside
 /// this domain.
 #[inline]
 #[must_use]
@@ -627,7 +627,7 @@ pub fn wigner_d2_euler(phi: f64, theta: f64, psi: f64) -> [[[f64; 2]; 5]; 5] {
 /// Rounding error (proved, docs/bounds.md): for `q0..q3 in [-1, 1], q.q in [1 - 2^-10, 1 +
 /// 2^-10]`, inputs taken as exact f64 numbers and every operation rounded to nearest, each
 /// output is within 2.74e-15 (12.31 ulps of the output scale) of the exact value (the
-/// generator's bound); Gappa certifies 3.10e-14 (139.50 ulps), docs/gappa.md. No bound outside
+/// generator's bound); Gappa certifies 2.00e-14 (89.82 ulps), docs/gappa.md. No bound outside
 /// this domain.
 #[inline]
 #[must_use]
@@ -1424,7 +1424,7 @@ pub fn encode_euler(phi: f64, theta: f64, psi: f64, s: [f64; 4]) -> [f64; 12] {
 /// Rounding error (proved, docs/bounds.md): for `q0..q3 in [-1, 1], q.q in [1 - 2^-10, 1 +
 /// 2^-10]; s in [-1, 1]^4`, inputs taken as exact f64 numbers and every operation rounded to
 /// nearest, each output is within 4.30e-15 (19.34 ulps of the output scale) of the exact value
-/// (the generator's bound); Gappa certifies 6.19e-14 (278.38 ulps), docs/gappa.md. No bound
+/// (the generator's bound); Gappa certifies 4.18e-14 (187.82 ulps), docs/gappa.md. No bound
 /// outside this domain.
 #[inline]
 #[must_use]
@@ -1723,7 +1723,7 @@ pub fn encode_matrix(cols: [[f64; 3]; 3], s: [f64; 4]) -> [f64; 12] {
 /// + 2^-10] (the upper unit half-sphere, within the tolerance); s in [-1, 1]^4`, inputs taken
 /// as exact f64 numbers and every operation rounded to nearest, each output is within 2.08e-15
 /// (9.36 ulps of the output scale) of the exact value (the generator's bound); Gappa certifies
-/// 1.08e-13 (482.75 ulps), docs/gappa.md. No bound outside this domain.
+/// 3.08e-14 (138.50 ulps), docs/gappa.md. No bound outside this domain.
 #[inline]
 #[must_use]
 #[allow(clippy::excessive_precision, clippy::unreadable_literal, clippy::neg_multiply, clippy::let_and_return)]
@@ -1937,7 +1937,7 @@ pub fn encode_geodesic_lower(w: [f64; 3], s: [f64; 4]) -> [f64; 12] {
 /// + 2^-10] (the lower unit half-sphere, within the tolerance); s in [-1, 1]^4`, inputs taken
 /// as exact f64 numbers and every operation rounded to nearest, each output is within 2.03e-15
 /// (9.13 ulps of the output scale) of the exact value (the generator's bound); Gappa certifies
-/// 1.08e-13 (482.75 ulps), docs/gappa.md. No bound outside this domain.
+/// 3.07e-14 (137.94 ulps), docs/gappa.md. No bound outside this domain.
 #[inline]
 #[must_use]
 #[allow(clippy::excessive_precision, clippy::unreadable_literal, clippy::neg_multiply, clippy::let_and_return)]
@@ -2316,7 +2316,7 @@ pub fn decode_euler(phi: f64, theta: f64, psi: f64, r: [f64; 12]) -> [f64; 4] {
 /// Rounding error (proved, docs/bounds.md): for `q0..q3 in [-1, 1], q.q in [1 - 2^-10, 1 +
 /// 2^-10]; r in [-1, 1]^12`, inputs taken as exact f64 numbers and every operation rounded to
 /// nearest, each output is within 1.44e-14 (64.48 ulps of the output scale) of the exact value
-/// (the generator's bound); Gappa certifies 2.25e-13 (1011.25 ulps), docs/gappa.md. No bound
+/// (the generator's bound); Gappa certifies 1.32e-13 (592.50 ulps), docs/gappa.md. No bound
 /// outside this domain.
 #[inline]
 #[must_use]
@@ -3030,8 +3030,8 @@ pub fn decode_duff_lower(w: [f64; 3], r: [f64; 12]) -> [f64; 4] {
 /// Rounding error (proved, docs/bounds.md): for `w in [-1, 1]^2 x [0, 1], w.w in [1 - 2^-10, 1
 /// + 2^-10] (the upper unit half-sphere, within the tolerance)`, inputs taken as exact f64
 /// numbers and every operation rounded to nearest, each output is within 9.93e-16 (4.47 ulps of
-/// the output scale) of the exact value (the generator's bound); Gappa certifies 8.71e-15
-/// (39.19 ulps), docs/gappa.md. No bound outside this domain.
+/// the output scale) of the exact value (the generator's bound); Gappa certifies 2.77e-15
+/// (12.48 ulps), docs/gappa.md. No bound outside this domain.
 #[inline]
 #[must_use]
 #[allow(clippy::excessive_precision, clippy::unreadable_literal, clippy::neg_multiply, clippy::let_and_return)]
@@ -3139,8 +3139,8 @@ pub fn frame_geodesic_lower(w: [f64; 3]) -> [[f64; 3]; 3] {
 /// Rounding error (proved, docs/bounds.md): for `w in [-1, 1]^2 x [-1, 0], w.w in [1 - 2^-10, 1
 /// + 2^-10] (the lower unit half-sphere, within the tolerance)`, inputs taken as exact f64
 /// numbers and every operation rounded to nearest, each output is within 1.03e-15 (4.63 ulps of
-/// the output scale) of the exact value (the generator's bound); Gappa certifies 9.09e-15
-/// (40.94 ulps), docs/gappa.md. No bound outside this domain.
+/// the output scale) of the exact value (the generator's bound); Gappa certifies 2.94e-15
+/// (13.23 ulps), docs/gappa.md. No bound outside this domain.
 #[inline]
 #[must_use]
 #[allow(clippy::excessive_precision, clippy::unreadable_literal, clippy::neg_multiply, clippy::let_and_return)]

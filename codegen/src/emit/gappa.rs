@@ -283,6 +283,19 @@ fn floor_hints(kp: &KernelProgram, prefix: &str) -> Vec<String> {
         .collect()
 }
 
+/// Gappa's bisection hints for the direction and quaternion forms: `z` in 16
+/// parts (the direction forms), `q0` and `q1` in 4 each (the quaternion forms).
+/// They tighten Gappa's own bounds (encode_upper f64: 1.07e-13 to 3.1e-14;
+/// sh2_quaternion f64: 1.9e-14 to 1.3e-14, measured once) at 2–4 times its run
+/// time; the generator's subdivision is still far finer.
+fn split_hints(form: Form, prefix: &str) -> Vec<String> {
+    match form {
+        Form::Upper | Form::DuffLower => vec![format!("$ {prefix}w2 in 16;")],
+        Form::Quaternion => vec![format!("$ {prefix}q0 in 4;"), format!("$ {prefix}q1 in 4;")],
+        _ => Vec::new(),
+    }
+}
+
 /// The domain's description in a script of precision `p` (the angle forms add
 /// their `sin_cos` model).
 fn domain_text(kp: &KernelProgram, text: String, p: Precision) -> String {
@@ -457,6 +470,7 @@ pub fn script(
         hyps.extend(h);
         goals.extend(g);
         hints.extend(floor_hints(kp, &prefix));
+        hints.extend(split_hints(kp.form, &prefix));
     }
     out.push_str("\n{\n  ");
     out.push_str(&hyps.join("\n  /\\ "));
