@@ -73,8 +73,13 @@ pub fn stream_once(data: &mut [f32], threads: usize, v: f32) -> f64 {
     dt
 }
 
-/// `data` filled with `v` in one band per thread.
+/// `data` filled with `v` in one band per thread (on this thread where `threads` ≤ 1, as
+/// the resampler runs one thread).
 pub fn fill(data: &mut [f32], threads: usize, v: f32) {
+    if threads <= 1 {
+        data.fill(v);
+        return;
+    }
     let band = data.len().div_ceil(threads.max(1)).max(1);
     std::thread::scope(|s| {
         for chunk in data.chunks_mut(band) {
