@@ -519,11 +519,11 @@ struct Lanes {
     tj: [[u32; LANES]; 4],
     wt: [[f32; LANES]; 4],
     fast: [bool; LANES],
+    /// Stage 4: per tap, its texel's index in the source, row-major.
+    at: [[usize; LANES]; 4],
     /// Stage 4: per tap, its weight over the taps' total, and (S2L2 method) the gain times
     /// that weight, `(gr, gi)`; whether the total is positive (else the texel stays zero).
     gw: [[f32; LANES]; 4],
-    /// Stage 4: per tap, its texel's index in the source, row-major.
-    at: [[usize; LANES]; 4],
     gr: [[f32; LANES]; 4],
     gi: [[f32; LANES]; 4],
     live: [bool; LANES],
@@ -547,8 +547,8 @@ impl Lanes {
             tj: [[0; LANES]; 4],
             wt: [[0.0; LANES]; 4],
             fast: [false; LANES],
-            gw: [[0.0; LANES]; 4],
             at: [[0; LANES]; 4],
+            gw: [[0.0; LANES]; 4],
             gr: [[0.0; LANES]; 4],
             gi: [[0.0; LANES]; 4],
             live: [false; LANES],

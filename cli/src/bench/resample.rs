@@ -80,7 +80,7 @@ pub fn fill(data: &mut [f32], threads: usize, v: f32) {
         data.fill(v);
         return;
     }
-    let band = data.len().div_ceil(threads.max(1)).max(1);
+    let band = data.len().div_ceil(threads).max(1);
     std::thread::scope(|s| {
         for chunk in data.chunks_mut(band) {
             s.spawn(move || chunk.fill(v));
