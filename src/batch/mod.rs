@@ -73,6 +73,7 @@
 #[macro_use]
 mod examples;
 
+mod compute;
 mod dispatch;
 mod fields;
 mod floor;
@@ -82,6 +83,8 @@ mod layout;
 mod loops;
 mod methods;
 
+#[doc(hidden)]
+pub use compute::OpMix;
 pub use dispatch::Level;
 /// For the environment-map resampler (std only), which runs its bands through this dispatch.
 #[cfg(feature = "std")]

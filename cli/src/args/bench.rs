@@ -5,20 +5,26 @@ use s2l2::batch::Level;
 
 use crate::bench::{cases, Options};
 
-/// Time the batch kernels against the memory floor, with their errors against the oracle
+/// Time the batch kernels against the memory and compute floors, with their errors against the oracle
 ///
 /// Times every batch kernel (s2l2::batch) in every form, precision (f32, f64)
 /// and layout (soa: one slice per component; aos: one slice of arrays) at
-/// N = 4096 and N = 1000000 items, single thread, against the floor: the faster
-/// of two plain streaming passes that read and write the same bytes (the kernel's
-/// loop with copies instead of the kernel, and memcpy per slice), timed
-/// alternately with the kernel in the same run. Figures are medians of ns per
-/// item; the ratio is kernel / floor. The error is the max abs error against the
-/// oracle vectors (tests/data; f32 against the f64 kernel at the same f32 inputs).
+/// N = 4096 and N = 1000000 items, single thread, against two floors timed
+/// alternately with the kernel in the same run. The memory floor ("floor") is
+/// the faster of two plain streaming passes that read and write the same bytes
+/// (the kernel's loop with copies instead of the kernel, and memcpy per slice);
+/// "ratio" is kernel / floor. The compute floor ("compute") runs the kernel's
+/// live operations (the generator's counts: adds, muls, divisions, square roots,
+/// sin_cos; negations are free) as independent chains with no memory traffic, at
+/// the same dispatch level ("—" for the hand-written frame fields); "limit" is
+/// kernel / the larger floor. The last lines give each operation's peak rate
+/// alone (operations per ns). Figures are medians of ns per item. The error is
+/// the max abs error against the oracle vectors (tests/data; f32 against the
+/// f64 kernel at the same f32 inputs).
 #[derive(Args, Clone, Debug, Default, PartialEq, Eq)]
 #[command(verbatim_doc_comment, after_long_help = AFTER)]
 pub struct BenchArgs {
-    /// Print one JSON object {"cpu", "threads", "results": [...]}
+    /// Print one JSON object {"cpu", "threads", "results": [...], "peaks": [...]}
     #[arg(long)]
     pub json: bool,
     /// Fewer samples (3 instead of 11)

@@ -72,7 +72,7 @@ pub enum Sub {
     Validate(validate::ValidateArgs),
     /// Write the proved kernels as C, CUDA, GLSL, WGSL, NumPy or Rust source
     Emit(emit::EmitArgs),
-    /// Time the batch kernels against the memory floor, with their errors against the oracle
+    /// Time the batch kernels against the memory and compute floors, with their errors against the oracle
     Bench(bench::BenchArgs),
     /// Polarized environment maps: synth, convert, show, report
     #[command(subcommand, subcommand_value_name = "SUBCOMMAND")]

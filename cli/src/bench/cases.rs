@@ -7,7 +7,7 @@
 //! `o` are flat buffers of `n · NA`, `n · NB`, `n · NO` numbers, seen as slices
 //! of arrays (the AoS types of the batch API).
 
-use s2l2::batch::Batch;
+use s2l2::batch::{Batch, OpMix};
 use s2l2::table::Entry;
 use s2l2::FrameField;
 
@@ -94,6 +94,55 @@ pub struct Case {
     pub reference: Reference,
     /// What it calls.
     pub call: Call,
+}
+
+/// The live operation counts of the generator's program of a table entry.
+fn program_mix(kernel: &str, form: &str) -> Result<OpMix, String> {
+    let v = s2l2_codegen::verified()?;
+    let kp = s2l2_codegen::Kernel::parse(kernel)
+        .zip(s2l2_codegen::Form::parse(form))
+        .and_then(|(k, f)| v.kernel(k, f))
+        .ok_or_else(|| format!("the generator has no program {kernel} {form}"))?;
+    let c = kp.program.op_counts();
+    Ok(OpMix {
+        add: c.add,
+        mul: c.mul,
+        neg: c.neg,
+        div: c.div,
+        sqrt: c.sqrt,
+        sincos: c.sincos,
+    })
+}
+
+impl Case {
+    /// The operations one item costs, where the generator knows them: a table
+    /// entry's program; for the geodesic and Duff direction forms, both hemisphere
+    /// programs, which the batch loop evaluates for every item before selecting by
+    /// the sign of z. `None` for the typed frame fields and the other direction
+    /// forms (hand-written formulas, not generated).
+    pub fn mix(&self) -> Result<Option<OpMix>, String> {
+        let both = |lower: &str| -> Result<OpMix, String> {
+            let k = self.kernel;
+            let (a, b) = (program_mix(k, "upper")?, program_mix(k, lower)?);
+            Ok(OpMix {
+                add: a.add + b.add,
+                mul: a.mul + b.mul,
+                neg: a.neg + b.neg,
+                div: a.div + b.div,
+                sqrt: a.sqrt + b.sqrt,
+                sincos: a.sincos + b.sincos,
+            })
+        };
+        match self.call {
+            Call::Table(e) => program_mix(e.kernel(), e.form()).map(Some),
+            Call::Direction { field, .. } => match field {
+                FrameField::Geodesic => both("geodesic_lower").map(Some),
+                FrameField::Duff => both("duff_lower").map(Some),
+                _ => Ok(None),
+            },
+            Call::Field(_) => Ok(None),
+        }
+    }
 }
 
 /// `s` as `[&[T]; N]` (the counts were checked by the case's construction).
@@ -265,5 +314,41 @@ mod tests {
                 (e.frame_len(), e.second_len(), e.output_len())
             );
         }
+    }
+
+    #[test]
+    fn the_generated_cases_have_their_programs_counts() {
+        for c in all() {
+            let m = c.mix().expect("programs");
+            let generated = !matches!(c.call, Call::Field(_));
+            assert_eq!(m.is_some(), generated, "{} {}", c.kernel, c.form);
+            if let Some(m) = m {
+                assert!(m.add + m.mul > 0, "{} {}: {m:?}", c.kernel, c.form);
+            }
+        }
+        // The angle forms call sin_cos; the quaternion forms + − × and one division.
+        let find = |k: &str, f: &str| all().into_iter().find(|c| (c.kernel, c.form) == (k, f));
+        let tp = find("sh2", "theta_phi").unwrap().mix().unwrap().unwrap();
+        assert!(tp.sincos > 0);
+        let q = find("encode", "quaternion")
+            .unwrap()
+            .mix()
+            .unwrap()
+            .unwrap();
+        assert_eq!((q.div, q.sqrt, q.sincos), (1, 0, 0));
+        // Both hemispheres: the direction form costs the sum of the two programs.
+        let up = find("encode", "upper").unwrap().mix().unwrap().unwrap();
+        let lo = find("encode", "duff_lower")
+            .unwrap()
+            .mix()
+            .unwrap()
+            .unwrap();
+        let d = find("encode", "direction_duff")
+            .unwrap()
+            .mix()
+            .unwrap()
+            .unwrap();
+        assert_eq!(d.add, up.add + lo.add);
+        assert_eq!(d.mul, up.mul + lo.mul);
     }
 }

@@ -172,6 +172,7 @@ mod tests {
             results: Vec::new(),
             scaling: Vec::new(),
             eval: lines,
+            peaks: Vec::new(),
         };
         let json = super::super::json(&report);
         assert!(json.ends_with("\n]}\n"), "{json}");

@@ -2,7 +2,7 @@
 
 use std::time::Instant;
 
-use s2l2::batch::{Batch, Level};
+use s2l2::batch::{Batch, Level, OpMix};
 
 use super::cases::{Case, Input, Second};
 use super::{oracle, Options, Result_};
@@ -78,6 +78,8 @@ pub(super) trait Prec: s2l2::Real + Send + Sync + 'static {
     fn soa(c: &Case, bt: &Batch<Self>, a: &[&[Self]], b: &[&[Self]], o: &mut [&mut [Self]]);
     /// [`Case::aos32`] or [`Case::aos64`].
     fn aos(c: &Case, bt: &Batch<Self>, a: &[Self], b: &[Self], o: &mut [Self]);
+    /// [`Batch::compute_floor`].
+    fn compute_floor(bt: &Batch<Self>, mix: OpMix, n: usize, aos: bool) -> usize;
 }
 
 impl Prec for f32 {
@@ -88,6 +90,9 @@ impl Prec for f32 {
     fn aos(c: &Case, bt: &Batch<f32>, a: &[f32], b: &[f32], o: &mut [f32]) {
         c.aos32(bt, a, b, o);
     }
+    fn compute_floor(bt: &Batch<f32>, mix: OpMix, n: usize, aos: bool) -> usize {
+        bt.compute_floor(mix, n, aos)
+    }
 }
 
 impl Prec for f64 {
@@ -97,6 +102,9 @@ impl Prec for f64 {
     }
     fn aos(c: &Case, bt: &Batch<f64>, a: &[f64], b: &[f64], o: &mut [f64]) {
         c.aos64(bt, a, b, o);
+    }
+    fn compute_floor(bt: &Batch<f64>, mix: OpMix, n: usize, aos: bool) -> usize {
+        bt.compute_floor(mix, n, aos)
     }
 }
 
@@ -195,29 +203,42 @@ fn max_error<T: Prec>(
     s2l2_codegen::accuracy::max_err(&got, &want, 1.0)
 }
 
-/// Median ns/item of `run(0)` (the kernel) and of the floor, timed alternately
-/// sample by sample; a floor sample is the faster of `run(1)` and `run(2)`.
-fn time_three(n: usize, samples: usize, mut run: impl FnMut(u8)) -> (f64, f64) {
+/// Median ns/item of `run(0)` (the kernel), of the memory floor and, with
+/// `compute`, of the compute floor, timed alternately sample by sample. A memory
+/// floor sample is the faster of `run(1)` and `run(2)`; a compute floor sample is
+/// `run(3)`, whose time covers `compute` items (a whole number of its blocks).
+fn time_all(
+    n: usize,
+    samples: usize,
+    compute: Option<usize>,
+    mut run: impl FnMut(u8),
+) -> (f64, f64, Option<f64>) {
     // Repeat short calls so that one sample lasts ≳ 0.3 ms.
     let reps = (300_000 / n.max(1)).clamp(1, 10_000);
-    let mut once = |which: u8| {
+    let mut once = |which: u8, items: usize| {
         let t = Instant::now();
         for _ in 0..reps {
             run(which);
         }
-        t.elapsed().as_nanos() as f64 / (reps * n) as f64
+        t.elapsed().as_nanos() as f64 / (reps * items) as f64
     };
-    for w in 0..3 {
-        once(w);
+    let kinds = if compute.is_some() { 4 } else { 3 };
+    for w in 0..kinds {
+        once(w, n);
     }
     let mut tk = Vec::with_capacity(samples);
     let mut tf = Vec::with_capacity(samples);
+    let mut tc = Vec::with_capacity(samples);
     for _ in 0..samples {
-        tk.push(once(0));
-        let a = once(1);
-        tf.push(a.min(once(2)));
+        tk.push(once(0, n));
+        let a = once(1, n);
+        tf.push(a.min(once(2, n)));
+        if let Some(items) = compute {
+            tc.push(once(3, items.max(1)));
+        }
     }
-    (median(&mut tk), median(&mut tf))
+    let c = compute.map(|_| median(&mut tc));
+    (median(&mut tk), median(&mut tf), c)
 }
 
 /// The second floor pass: each output slice a copy (`copy_from_slice`, libc's
@@ -250,22 +271,28 @@ pub(super) fn measure<T: Prec>(
     let zero = T::from_f64(0.0);
     // Floor inputs: the frame and second inputs as SoA slices; outputs: NO slices.
     let mut fo: Vec<Vec<T>> = (0..case.no).map(|_| vec![zero; n]).collect();
+    let mix = case.mix()?;
     for layout in ["soa", "aos"] {
+        let aos = layout == "aos";
+        // The compute floor's item count (n rounded up to its blocks), from a first call.
+        let compute = mix.map(|m| T::compute_floor(&bt, m, n, aos));
         let ka: Vec<&[T]> = d.a_soa.iter().map(Vec::as_slice).collect();
         let kb: Vec<&[T]> = d.b_soa.iter().map(Vec::as_slice).collect();
         let kab: Vec<&[T]> = ka.iter().chain(&kb).copied().collect();
         let floor = |fom: &mut Vec<&mut [T]>, which: u8| {
-            if which == 1 {
+            if which == 3 {
+                T::compute_floor(&bt, mix.expect("timed with a mix"), n, aos);
+            } else if which == 1 {
                 bt.stream_floor(&ka, &kb, fom).expect("lengths");
             } else {
                 copy_floor(&kab, fom);
             }
         };
-        let (ns, floor) = if layout == "soa" {
+        let (ns, floor, compute) = if !aos {
             let mut o: Vec<Vec<T>> = (0..case.no).map(|_| vec![zero; n]).collect();
             let mut om: Vec<&mut [T]> = o.iter_mut().map(Vec::as_mut_slice).collect();
             let mut fom: Vec<&mut [T]> = fo.iter_mut().map(Vec::as_mut_slice).collect();
-            time_three(n, samples, |which| {
+            time_all(n, samples, compute, |which| {
                 if which == 0 {
                     T::soa(case, &bt, &ka, &kb, &mut om);
                 } else {
@@ -275,7 +302,7 @@ pub(super) fn measure<T: Prec>(
         } else {
             let mut o = vec![zero; n * case.no];
             let mut fom: Vec<&mut [T]> = fo.iter_mut().map(Vec::as_mut_slice).collect();
-            time_three(n, samples, |which| {
+            time_all(n, samples, compute, |which| {
                 if which == 0 {
                     T::aos(case, &bt, &d.a_aos, &d.b_aos, &mut o);
                 } else {
@@ -291,11 +318,66 @@ pub(super) fn measure<T: Prec>(
             n,
             ns_per_item: ns,
             floor_ns_per_item: floor,
+            compute_ns_per_item: compute,
             max_abs_error: (!rows.is_empty())
                 .then(|| max_error::<T>(case, layout, &rows, opts.level)),
         });
     }
     Ok(())
+}
+
+/// The compute floor's throughput for one operation class alone, at one precision,
+/// layout level and thread count: what its loop sustains on this CPU in this run.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Peak {
+    /// `f32` or `f64`.
+    pub precision: &'static str,
+    /// The dispatch level.
+    pub level: &'static str,
+    /// `add`, `mul`, `div`, `sqrt` or `sin_cos`.
+    pub op: &'static str,
+    /// Median operations per nanosecond (10⁹ per second) over the samples.
+    pub per_ns: f64,
+}
+
+/// The peak of each class of [`OpMix`] (negations are free) at the levels of the run's
+/// handle: the compute floor of 60 operations of the class per item (6 for `sin_cos`)
+/// over 65536 items, median of the samples.
+pub(super) fn peaks<T: Prec>(opts: &Options) -> Vec<Peak> {
+    let bt = batch::<T>(opts.level).parallel(opts.threads > 1);
+    let samples = if opts.quick { 3 } else { 11 };
+    let mut levels = vec![(bt.level(), false)];
+    if bt.aos_level() != bt.level() {
+        levels.push((bt.aos_level(), true));
+    }
+    let z = OpMix::default();
+    let classes = [
+        ("add", OpMix { add: 60, ..z }, 60),
+        ("mul", OpMix { mul: 60, ..z }, 60),
+        ("div", OpMix { div: 60, ..z }, 60),
+        ("sqrt", OpMix { sqrt: 60, ..z }, 60),
+        ("sin_cos", OpMix { sincos: 6, ..z }, 6),
+    ];
+    let mut out = Vec::new();
+    for (level, aos) in levels {
+        for (op, mix, ops) in classes {
+            let mut t: Vec<f64> = (0..samples + 1)
+                .map(|_| {
+                    let start = Instant::now();
+                    let items = T::compute_floor(&bt, mix, 65536, aos);
+                    (items * ops) as f64 / start.elapsed().as_nanos().max(1) as f64
+                })
+                .skip(1)
+                .collect();
+            out.push(Peak {
+                precision: T::NAME,
+                level: level.name(),
+                op,
+                per_ns: median(&mut t),
+            });
+        }
+    }
+    out
 }
 
 /// The level `--level` names (checked against this CPU), or the fastest it has.

@@ -1,5 +1,5 @@
 //! `s2l2 bench`: every batch kernel × form × precision × layout against the
-//! memory floor, with its error against the oracle.
+//! memory floor and the compute floor, with its error against the oracle.
 //!
 //! For each case and size N the batch call and the floor are timed alternately,
 //! sample by sample, in the same run; the figures are medians of the per-sample
@@ -8,7 +8,11 @@
 //! layouts: per sample the faster of two such passes,
 //! [`s2l2::batch::Batch::stream_floor`] (the kernels' own loop at the same
 //! dispatch level, with copies instead of the kernel) and `copy_floor` (libc's
-//! memcpy per slice).
+//! memcpy per slice). The compute floor is
+//! [`s2l2::batch::Batch::compute_floor`] of the case's live operation counts
+//! (`Case::mix`: the generator's programs), timed in the same alternation; the
+//! limit of a line is the larger floor, and [`Peak`] lines give each operation
+//! class's rate alone.
 //! The error column is described in [`oracle`]. `measure` times, [`output`] prints;
 //! `--resample` and `--eval` time [`resample`] and [`eval`] instead; `--count` runs
 //! every case once for instruction counting ([`count()`]).
@@ -23,6 +27,7 @@ pub mod resample;
 
 use s2l2::batch::Level;
 
+pub use measure::Peak;
 pub use output::{json, table};
 
 /// Options of `s2l2 bench`.
@@ -81,9 +86,21 @@ pub struct Result_ {
     pub ns_per_item: f64,
     /// Median ns per item of the floor.
     pub floor_ns_per_item: f64,
+    /// Median ns per item of the compute floor (the generator's operation counts
+    /// run by [`s2l2::batch::Batch::compute_floor`]); `None` for the hand-written
+    /// frame fields.
+    pub compute_ns_per_item: Option<f64>,
     /// Max abs error against the reference (see [`oracle`]).
     /// (`None` where the case has no reference yet.)
     pub max_abs_error: Option<f64>,
+}
+
+impl Result_ {
+    /// The honest limit: the larger of the memory floor and the compute floor.
+    pub fn limit(&self) -> f64 {
+        self.compute_ns_per_item
+            .map_or(self.floor_ns_per_item, |c| c.max(self.floor_ns_per_item))
+    }
 }
 
 /// The whole run.
@@ -99,6 +116,8 @@ pub struct Report {
     pub scaling: Vec<resample::Line>,
     /// `s2l2 eval` lines (`--eval`).
     pub eval: Vec<eval::Line>,
+    /// The compute floor's throughput per operation class (kernel runs only).
+    pub peaks: Vec<Peak>,
 }
 
 /// `--count`: every case once at each size, each run announced on `out` as
@@ -117,6 +136,7 @@ pub fn run(opts: &Options) -> Result<Report, String> {
             results: Vec::new(),
             scaling: resample::run(&opts.sizes, opts.threads, opts.quick)?,
             eval: Vec::new(),
+            peaks: Vec::new(),
         });
     }
     if opts.eval {
@@ -126,6 +146,7 @@ pub fn run(opts: &Options) -> Result<Report, String> {
             results: Vec::new(),
             scaling: Vec::new(),
             eval: eval::run(&opts.sizes, opts.quick)?,
+            peaks: Vec::new(),
         });
     }
     let pool = rayon::ThreadPoolBuilder::new()
@@ -133,7 +154,10 @@ pub fn run(opts: &Options) -> Result<Report, String> {
         .build()
         .map_err(|e| e.to_string())?;
     let mut results = Vec::new();
+    let mut peaks = Vec::new();
     pool.install(|| -> Result<(), String> {
+        peaks.extend(measure::peaks::<f32>(opts));
+        peaks.extend(measure::peaks::<f64>(opts));
         for case in cases::all() {
             if let Some((k, f)) = &opts.only {
                 if case.kernel != k || f.as_deref().is_some_and(|f| f != case.form) {
@@ -153,6 +177,7 @@ pub fn run(opts: &Options) -> Result<Report, String> {
         results,
         scaling: Vec::new(),
         eval: Vec::new(),
+        peaks,
     })
 }
 
@@ -227,6 +252,8 @@ mod tests {
         for x in &r.results {
             assert!((x.kernel, x.form, x.n) == ("encode", "quaternion", 64));
             assert!(x.ns_per_item > 0.0 && x.floor_ns_per_item > 0.0);
+            assert!(x.compute_ns_per_item.is_some_and(|c| c > 0.0), "{x:?}");
+            assert!(x.limit() >= x.floor_ns_per_item, "{x:?}");
             let budget = if x.precision == "f32" { 1e-6 } else { 1e-14 };
             assert!(x.max_abs_error.is_some_and(|e| e < budget), "{x:?}");
         }
@@ -241,5 +268,18 @@ mod tests {
             "{text}"
         );
         assert_eq!(text.matches("\"kernel\": \"encode\"").count(), 4);
+        let limit = format!(
+            "\"ratio_to_limit\": {}",
+            crate::json::number(x.ns_per_item / x.limit())
+        );
+        assert!(text.contains(&limit), "{text}");
+        // Every class's peak, in both precisions, at the one level of the run.
+        assert_eq!(r.peaks.len(), 10, "{:?}", r.peaks);
+        assert!(r
+            .peaks
+            .iter()
+            .all(|p| p.level == "portable" && p.per_ns > 0.0));
+        assert_eq!(text.matches("\"op\": \"sin_cos\"").count(), 2);
+        assert_eq!(table(&r).matches("compute peak, ").count(), 2);
     }
 }

@@ -29,7 +29,8 @@ pub fn json(r: &Report) -> String {
         }
         s.push_str(&format!(
             "{{\"kernel\": \"{}\", \"form\": \"{}\", \"precision\": \"{}\", \"layout\": \"{}\", \"n\": {}, \
-             \"ns_per_item\": {}, \"floor_ns_per_item\": {}, \"ratio_to_floor\": {}, \"max_abs_error\": {}}}",
+             \"ns_per_item\": {}, \"floor_ns_per_item\": {}, \"ratio_to_floor\": {}, \
+             \"compute_ns_per_item\": {}, \"ratio_to_limit\": {}, \"max_abs_error\": {}}}",
             x.kernel,
             x.form,
             x.precision,
@@ -38,6 +39,8 @@ pub fn json(r: &Report) -> String {
             num(x.ns_per_item),
             num(x.floor_ns_per_item),
             num(x.ns_per_item / x.floor_ns_per_item),
+            x.compute_ns_per_item.map_or("null".into(), num),
+            num(x.ns_per_item / x.limit()),
             x.max_abs_error.map_or("null".into(), num)
         ));
     }
@@ -71,6 +74,20 @@ pub fn json(r: &Report) -> String {
         }
         s.push_str("\n]");
     }
+    if !r.peaks.is_empty() {
+        s.push_str(", \"peaks\": [");
+        for (i, x) in r.peaks.iter().enumerate() {
+            s.push_str(if i > 0 { ",\n  " } else { "\n  " });
+            s.push_str(&format!(
+                "{{\"precision\": \"{}\", \"level\": \"{}\", \"op\": \"{}\", \"per_ns\": {}}}",
+                x.precision,
+                x.level,
+                x.op,
+                num(x.per_ns)
+            ));
+        }
+        s.push_str("\n]");
+    }
     if !r.eval.is_empty() {
         s.push_str(", \"eval\": [");
         for (i, x) in r.eval.iter().enumerate() {
@@ -99,13 +116,23 @@ pub fn table(r: &Report) -> String {
     let mut s = format!("cpu: {}, threads: {}\n", r.cpu, r.threads);
     if !r.results.is_empty() {
         s.push_str(&format!(
-            "{:<11} {:<19} {:<4} {:<4} {:>8} {:>10} {:>10} {:>6} {:>10}\n",
-            "kernel", "form", "prec", "lay", "n", "ns/item", "floor", "ratio", "max err"
+            "{:<11} {:<19} {:<4} {:<4} {:>8} {:>10} {:>10} {:>6} {:>10} {:>6} {:>10}\n",
+            "kernel",
+            "form",
+            "prec",
+            "lay",
+            "n",
+            "ns/item",
+            "floor",
+            "ratio",
+            "compute",
+            "limit",
+            "max err"
         ));
     }
     for x in &r.results {
         s.push_str(&format!(
-            "{:<11} {:<19} {:<4} {:<4} {:>8} {:>10.3} {:>10.3} {:>6.2} {:>10}\n",
+            "{:<11} {:<19} {:<4} {:<4} {:>8} {:>10.3} {:>10.3} {:>6.2} {:>10} {:>6.2} {:>10}\n",
             x.kernel,
             x.form,
             x.precision,
@@ -114,8 +141,28 @@ pub fn table(r: &Report) -> String {
             x.ns_per_item,
             x.floor_ns_per_item,
             x.ns_per_item / x.floor_ns_per_item,
+            x.compute_ns_per_item
+                .map_or("—".into(), |c| format!("{c:.3}")),
+            x.ns_per_item / x.limit(),
             x.max_abs_error.map_or("—".into(), |e| format!("{e:.2e}"))
         ));
+    }
+    for (i, x) in r.peaks.iter().enumerate() {
+        let first =
+            i == 0 || (r.peaks[i - 1].precision, r.peaks[i - 1].level) != (x.precision, x.level);
+        if first {
+            s.push_str(&format!(
+                "compute peak, {} at {} (ops/ns):",
+                x.precision, x.level
+            ));
+        }
+        s.push_str(&format!(" {} {:.2}", x.op, x.per_ns));
+        if r.peaks
+            .get(i + 1)
+            .is_none_or(|y| (y.precision, y.level) != (x.precision, x.level))
+        {
+            s.push('\n');
+        }
     }
     for x in &r.scaling {
         s.push_str(&format!(
