@@ -30,7 +30,10 @@ dr.set_thread_count(1)), at the same N (4096 and 1e6):
     the same encode emitted for the array API (`--lang array-api`) on JAX under `jax.jit`
     (CPU) and for Dr.Jit (`--lang drjit`, LLVM backend, timed with dr.eval and
     dr.sync_thread);
-  - ours: `cargo run --release -- bench --json` (every kernel, form, precision, layout),
+  - STREAM-style copy and triad on one core (bench/stream.c, built with `cc -O2`), the
+    independent check of our memory floor;
+  - ours: `cargo run --release -- bench --json` (every kernel, form, precision, layout,
+    against the memory floor and the compute floor, and each operation's peak rate),
     and the scaling of the batch encode with N (1e3 ... 1e7) and threads (1, 2), and of
     environment-map resampling (`bench --json --resample`: S2L2 and naive, bilinear,
     equirect to cube map, 1e3 ... 1e7 output texels, threads 1 and 2), and three quaternion
@@ -162,6 +165,30 @@ def cargo(args, env=None):
     cmd = ["cargo", "run", "--release", "--quiet", "--"] + args
     print("peers.py: running", " ".join(cmd), flush=True)
     return subprocess.run(cmd, cwd=ROOT, check=True, capture_output=True, text=True, env=env).stdout
+
+
+def stream(runs=3):
+    """bench/stream.c built with the system C compiler (`cc -O2`, loop-to-memcpy rewriting
+    off, so that copy is the loop it reads as: plain stores, as our floor's) and run `runs`
+    times: the best copy and triad GB/s (counted as STREAM counts), or None with a note."""
+    src = os.path.join(HERE, "stream.c")
+    exe = os.path.join(VENV if os.path.isdir(VENV) else HERE, "stream")
+    for flags in (["-fno-tree-loop-distribute-patterns"], ["-fno-builtin"]):
+        r = subprocess.run(["cc", "-O2"] + flags + ["-o", exe, src], capture_output=True, text=True)
+        if r.returncode == 0:
+            break
+    else:
+        note("STREAM skipped: cc failed: %s" % r.stderr.strip()[:200])
+        return None
+    best = None
+    for _ in range(runs):
+        out = json.loads(subprocess.run([exe], check=True, capture_output=True, text=True).stdout)
+        if best is None:
+            best = out
+        for k in ("copy_gb_per_s", "triad_gb_per_s"):
+            best[k] = max(best[k], out[k])
+    best["flags"] = " ".join(["-O2"] + flags)
+    return best
 
 
 # ---------------------------------------------------------------------------
@@ -405,8 +432,8 @@ LEVEL_KERNELS = ["encode:quaternion", "sh2:quaternion", "wigner_d2:quaternion"]
 COMPARE = {
     ("spherical", "sYlm(2, R)"): ("sh2", "quaternion", "same values (5 complex numbers)"),
     ("spherical", "D(R) (l <= 2)"): ("wigner_d2", "quaternion", "spherical computes l = 0, 1, 2 (35 entries), we l = 2 (25)"),
-    ("Mitsuba 3", "stokes_basis(w)"): ("frame_field", "duff", "Mitsuba returns x̂ (3 numbers), we the whole frame (9); compare GB/s"),
-    ("Mitsuba 3", "stokes_basis(w), 2 threads"): ("frame_field", "duff", "the thread check: Mitsuba on two threads (`dr.set_thread_count(2)`), ours on one; the one-thread row above is slower by the factor two threads give, so `dr.set_thread_count(1)` holds"),
+    ("Mitsuba 3", "stokes_basis(w)"): ("frame_field_x", "duff", "the same x̂ of the same frame field (Duff et al.), 3 numbers in and out (`Batch::frame_field_x`)"),
+    ("Mitsuba 3", "stokes_basis(w), 2 threads"): ("frame_field_x", "duff", "the thread check: Mitsuba on two threads (`dr.set_thread_count(2)`), ours on one; the one-thread row above is slower by the factor two threads give, so `dr.set_thread_count(1)` holds"),
     ("Mitsuba 3", "coordinate_system(w)"): ("frame_field", "duff", "the same frame (Duff et al.); Mitsuba returns x̂, ŷ (6 numbers), we x̂, ŷ, ω (9)"),
     ("Mitsuba 3", "rotate_stokes_basis(w, b1, b2)"): ("python", "rotate_stokes_basis(w, b1, b2)", "the same 4×4 rotators from the same vectors; ours through the Python package (NumPy arrays in and out)"),
     ("Mitsuba 3", "rotate_stokes_basis(w, b1, b2) @ s"): ("python", "rotate_stokes(s, F1, F2)", "a Stokes vector into another frame: Mitsuba from 3 vectors through the 4×4 matrix (fused by its JIT), ours from two 3×3 frames (trig-free double angle), through the Python package"),
@@ -656,14 +683,77 @@ def render(run, plots=True):
             sys.exit("peers.py: the plots failed: %s" % e)
     text = write_doc(run["cpu"], run["ours"], run["peers"], scaling, levels, resampling,
                      run["quick"], run["wall_s"], run["loads"], run["py"], run["python"],
-                     run.get("l3"))
+                     run.get("l3"), run.get("peaks", []), run.get("stream"))
     empty = tables_without_rows(text)
     if empty:
         sys.exit("peers.py: tables without rows: %s" % "; ".join(empty))
     return text
 
 
-def write_doc(cpu, ours, peers, scaling, levels, resampling, quick, wall, loads, py, python, l3):
+def limits_section(ours, peaks, streamed, scaling):
+    """The two floors checked: each operation's peak rate behind the compute floor, and our
+    memory floor against STREAM."""
+    L = ["## The limits: compute floor and memory floor\n"]
+    L.append("The compute floor of a kernel (`compute` above) is `Batch::compute_floor`: the live "
+             "operations of its generated program (`s2l2_codegen` counts: adds/subs, muls, "
+             "divisions, square roots, `sin_cos` calls; negations are free, folded by the compiler) "
+             "run as independent chains of vectors, with no memory traffic, at the kernel's "
+             "dispatch level, timed beside it (`src/batch/compute.rs`). The hand-written frame "
+             "fields have no generated program and no compute floor (–). Each class alone, in this "
+             "run (operations per ns, one thread; `sin_cos` is the crate's polynomial, one call):\n")
+    if peaks:
+        ops = []
+        for p in peaks:
+            if p["op"] not in ops:
+                ops.append(p["op"])
+        keys = []
+        for p in peaks:
+            if (p["precision"], p["level"]) not in keys:
+                keys.append((p["precision"], p["level"]))
+        by = {(p["precision"], p["level"], p["op"]): p["per_ns"] for p in peaks}
+        L.append("| prec | level | " + " | ".join(ops) + " |")
+        L.append("|---|---|" + "---|" * len(ops))
+        for prec, level in keys:
+            L.append("| %s | %s | %s |" % (prec, level, " | ".join(
+                fmt(by.get((prec, level, o)), 2) for o in ops)))
+        L.append("")
+    else:
+        L.append("(not measured in this run)\n")
+    L.append("The memory floor against an independent measurement: STREAM-style copy (`c = a`) and "
+             "triad (`a = b + s·c`) on one core, `bench/stream.c` built with `cc %s`, arrays of %s "
+             "doubles (far beyond the last-level cache), best of 10 × 3 runs. STREAM counts the bytes "
+             "read and written; the hardware also reads each written line before writing it "
+             "(write-allocate), so the traffic is the count plus the bytes written, and a pass that "
+             "writes a larger share of its bytes (ours: 60%% for encode, 75%% for the frame) moves more "
+             "per counted byte. Both columns are given; the ratio compares traffic.\n"
+             % ((streamed or {}).get("flags", "-O2"), fmt((streamed or {}).get("elements"), 0)))
+    rows = []
+    if streamed:
+        rows.append(("STREAM copy", 16, 8, streamed["copy_gb_per_s"]))
+        rows.append(("STREAM triad", 24, 8, streamed["triad_gb_per_s"]))
+    duff = [r for r in ours if (r["kernel"], r["form"], r["precision"], r["layout"], r["n"]) ==
+            ("frame_field", "duff", "f32", "soa", 1000000)]
+    if duff and duff[0]["floor_ns_per_item"]:
+        rows.append(("our floor, frame_field duff f32 SoA, N = 1e6 (48 MB)", 48, 36,
+                     48.0 / duff[0]["floor_ns_per_item"]))
+    big = [r for r in scaling.get((1, "f32", "soa"), []) if r["n"] == 10000000]
+    if big and big[0]["floor_ns_per_item"]:
+        rows.append(("our floor, encode quaternion f32 SoA, N = 1e7 (800 MB)", 80, 48,
+                     80.0 / big[0]["floor_ns_per_item"]))
+    triad = streamed and streamed["triad_gb_per_s"] * 32 / 24
+    L.append("| pass | B counted per item | B written | GB/s counted | GB/s traffic | traffic / triad's |")
+    L.append("|---|---|---|---|---|---|")
+    for name, counted, written, gbs in rows:
+        traffic = gbs * (counted + written) / counted
+        L.append("| %s | %d | %d | %s | %s | %s |" % (
+            name, counted, written, fmt(gbs, 1), fmt(traffic, 1),
+            ("%.2f" % (traffic / triad)) if triad else "–"))
+    L.append("")
+    return L
+
+
+def write_doc(cpu, ours, peers, scaling, levels, resampling, quick, wall, loads, py, python, l3,
+              peaks=(), streamed=None):
     plots = True
     L = []
     L.append("# Performance: speed against error\n")
@@ -674,21 +764,27 @@ def write_doc(cpu, ours, peers, scaling, levels, resampling, quick, wall, loads,
              "figures of one run only (1-minute load average at the start and the end of this run: "
              "%s, %s; with a load near the core count the 2-thread figures cannot scale).\n"
              % (cpu, python, loads[0], loads[1]))
-    L.append("## Ours against the memory floor\n")
+    L.append("## Ours against the memory floor and the compute floor\n")
     L.append("The floor is a plain streaming pass that reads the same input bytes and writes the same "
              "output bytes as the kernel, timed alternately with the kernel: per sample the faster of "
              "`Batch::stream_floor` (the same struct-of-arrays loop, with the kernel replaced by copies) "
              "and a memcpy per slice. For the array-of-structs layout the floor is the same (same bytes, "
              "SoA shape). Errors: max abs error against "
              "the 50-digit oracle vectors in `tests/data` (f32: against the f64 kernel at the same f32 "
-             "inputs); see `cli/src/bench/oracle.rs` for the reference of each form.\n")
-    L.append("| kernel | form | prec | layout | N | ns/item | floor | ratio | max abs error |")
-    L.append("|---|---|---|---|---|---|---|---|---|")
+             "inputs); see `cli/src/bench/oracle.rs` for the reference of each form. `compute`: the "
+             "compute floor (the kernel's operations with no memory traffic; see the limits "
+             "below); `× limit`: ns/item over the larger of the two floors.\n")
+    L.append("| kernel | form | prec | layout | N | ns/item | floor | ratio | compute | × limit | max abs error |")
+    L.append("|---|---|---|---|---|---|---|---|---|---|---|")
     for r in ours:
-        L.append("| %s | %s | %s | %s | %d | %s | %s | %.2f | %s |" % (
+        L.append("| %s | %s | %s | %s | %d | %s | %s | %.2f | %s | %s | %s |" % (
             r["kernel"], r["form"], r["precision"], r["layout"], r["n"], fmt(r["ns_per_item"]),
-            fmt(r["floor_ns_per_item"]), r["ratio_to_floor"] or 0, fmt(r["max_abs_error"])))
+            fmt(r["floor_ns_per_item"]), r["ratio_to_floor"] or 0,
+            fmt(r.get("compute_ns_per_item")),
+            ("%.2f" % r["ratio_to_limit"]) if r.get("ratio_to_limit") else "–",
+            fmt(r["max_abs_error"])))
     L.append("")
+    L.extend(limits_section(ours, peaks, streamed, scaling))
     L.append("## Peers, side by side\n")
     bw = bandwidth(ours)
     L.append("Our time is the faster layout of the closest Rust batch kernel, or the Python package's "
@@ -854,7 +950,8 @@ def main():
     samples = 3 if quick else 7
     bench = ["bench", "--json"] + (["--quick"] if quick else [])
     report = json.loads(cargo(bench))
-    cpu, ours = report["cpu"], report["results"]
+    cpu, ours, peaks = report["cpu"], report["results"], report.get("peaks", [])
+    streamed = stream()
     peers = []
     peers += peer_spherical(np, sizes, samples, rng)
     peers += peer_mitsuba(np, sizes, samples, rng)
@@ -894,6 +991,7 @@ def main():
         print("%-18s %-34s %s N=%-8d %10.3f ns/item" % p)
     run = to_json(cpu, ours, peers, scaling, levels, resampling, quick,
                   round(time.perf_counter() - t0), (load0, load_average()), py)
+    run["peaks"], run["stream"] = peaks, streamed
     os.makedirs(FIGS, exist_ok=True)
     with open(RUN, "w") as f:
         json.dump(run, f, indent=1, sort_keys=True)

@@ -231,6 +231,17 @@ macro_rules! all_kernels {
             );
             check_kernel!(
                 $t,
+                format!("frame_field_x {field:?}"),
+                3,
+                0,
+                3,
+                |w: [$t; 3], _: [$t; 0]| field.columns(w)[0],
+                |bt: &Batch<$t>, a, _b: [&[$t]; 0], o| bt.frame_field_x_soa(field, a, o),
+                |bt: &Batch<$t>, a: &[[$t; 3]], _b: &[[$t; 0]], o: &mut [[$t; 3]]| bt
+                    .frame_field_x(field, a, o)
+            );
+            check_kernel!(
+                $t,
                 format!("encode_direction {field:?}"),
                 3,
                 4,
@@ -622,6 +633,14 @@ macro_rules! hard_fields {
                             )
                             .unwrap();
                         }
+                        let mut xs = vec![[0.0 as $t; 3]; n];
+                        bt.frame_field_x(field, &w, &mut xs).unwrap();
+                        let mut xc: [Vec<$t>; 3] = core::array::from_fn(|_| vec![0.0; n]);
+                        {
+                            let [a, b, c] = &mut xc;
+                            bt.frame_field_x_soa(field, [&wc[0], &wc[1], &wc[2]], [a, b, c])
+                                .unwrap();
+                        }
                         let rr = vec![r; n];
                         let mut d = vec![[0.0 as $t; 4]; n];
                         bt.decode_direction(field, &w, &rr, &mut d).unwrap();
@@ -644,6 +663,10 @@ macro_rules! hard_fields {
                                     f[i]
                                 );
                                 assert!(same(fc[c][i], x), "frame soa {ctx} c {c}");
+                            }
+                            for c in 0..3 {
+                                assert!(same(xs[i][c], want[0][c]), "x̂ aos {ctx} c {c}");
+                                assert!(same(xc[c][i], want[0][c]), "x̂ soa {ctx} c {c}");
                             }
                             for c in 0..12 {
                                 assert!(

@@ -113,6 +113,25 @@ macro_rules! precision_kernels {
             }
         }
 
+        /// The first column x̂ of a field's frame alone: the Stokes basis vector (the
+        /// compiler drops what only ŷ needs).
+        #[derive(Clone, Copy)]
+        pub(in crate::batch) struct FieldX<F>(pub(in crate::batch) F);
+        impl<F: Frames<$t>> super::Kern<$t, 3, 0, 3> for FieldX<F> {
+            const RARE: bool = F::RARE;
+            #[inline(always)]
+            fn eval(&self, w: [$t; 3], _: [$t; 0]) -> [$t; 3] {
+                crate::batch::AsArray::as_array(self.0.cols(w)[0])
+            }
+            #[inline(always)]
+            fn rare(&self, w: [$t; 3]) -> bool {
+                self.0.rare(w)
+            }
+            fn eval_rare(&self, w: [$t; 3], _: [$t; 0]) -> [$t; 3] {
+                self.0.field().columns(w)[0]
+            }
+        }
+
         /// Encode in a field's frames through the matrix form (as
         /// `representation::encode_direction` for the fields other than geodesic and Duff).
         #[derive(Clone, Copy)]

@@ -154,6 +154,8 @@ macro_rules! soa_arities {
     };
 }
 s2l2_macros::for_each_arity!(soa_arities);
+// The x̂-only frame fields (`Batch::frame_field_x_soa`): an arity no table entry has.
+soa_arity!(soa_x_only, 3, 0, 3; [a0 a1 a2]; []; [o0 o1 o2]);
 
 /// Array-of-structs call with one input slice.
 pub(super) struct Aos1<'a, K, A, O, T, const NA: usize, const NO: usize> {

@@ -305,6 +305,56 @@ macro_rules! batch_methods {
                 Ok(())
             }
 
+            /// The first column x̂ of the frames of `field` at unit directions, alone
+            /// (`FrameField::columns(ω)[0]`, bit for bit): the reference direction of the
+            /// Stokes vectors in that field, what Mitsuba 3's `mueller.stokes_basis(ω)`
+            /// returns for [`FrameField::Duff`]. Struct of arrays: `w` and `x` are 3 slices.
+            ///
+            /// ```
+            /// use s2l2::{batch::Batch, FrameField};
+            #[doc = concat!("let (x, y, z) = ([0.0", stringify!($t), ", 0.6], [0.0, 0.0], [-1.0, 0.8]);")]
+            #[doc = concat!("let mut b: [Vec<", stringify!($t), ">; 3] = core::array::from_fn(|_| vec![0.0; 2]);")]
+            /// let [b0, b1, b2] = &mut b;
+            #[doc = concat!("Batch::<", stringify!($t), ">::new().frame_field_x_soa(FrameField::Duff, [&x, &y, &z], [b0, b1, b2])?;")]
+            /// let want = FrameField::Duff.columns([x[1], y[1], z[1]])[0];
+            /// assert!((0..3).all(|k| b[k][1] == want[k]));
+            /// # Ok::<(), s2l2::batch::BatchError>(())
+            /// ```
+            pub fn frame_field_x_soa(
+                &self,
+                field: FrameField,
+                w: [&[$t]; 3],
+                x: [&mut [$t]; 3],
+            ) -> Result<(), BatchError> {
+                let n = first(&lens(&w));
+                check(n, "w", &lens(&w))?;
+                check(n, "x", &x.each_ref().map(|s| s.len()))?;
+                by_field!(field, $t, |g| self.exec(Soa { k: $k::FieldX(g), a: w, b: [], o: x }));
+                Ok(())
+            }
+
+            /// The first column x̂ of the frames of `field` at unit directions (as
+            /// [`Batch::frame_field_x_soa`]). Array of structs.
+            ///
+            /// ```
+            /// use s2l2::{batch::Batch, FrameField};
+            #[doc = concat!("let w = [[0.0", stringify!($t), ", 0.0, -1.0], [0.6, 0.0, 0.8]];")]
+            #[doc = concat!("let mut b = [[0.0", stringify!($t), "; 3]; 2];")]
+            #[doc = concat!("Batch::<", stringify!($t), ">::new().frame_field_x(FrameField::Duff, &w, &mut b)?;")]
+            /// assert_eq!(b[0], FrameField::Duff.columns(w[0])[0]); // the south pole, as Mitsuba
+            /// # Ok::<(), s2l2::batch::BatchError>(())
+            /// ```
+            pub fn frame_field_x<V: AsArray<$t, 3>>(
+                &self,
+                field: FrameField,
+                w: &[V],
+                x: &mut [[$t; 3]],
+            ) -> Result<(), BatchError> {
+                check(w.len(), "x", &[x.len()])?;
+                by_field!(field, $t, |g| self.exec_aos(Aos1 { k: $k::FieldX(g), a: w, o: x, _t: PhantomData }));
+                Ok(())
+            }
+
             /// S2L2 encode of Stokes vectors given in the frames of `field` at unit
             /// directions (as [`crate::representation::encode_direction`]). Struct of arrays.
             ///

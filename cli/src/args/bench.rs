@@ -33,7 +33,7 @@ pub struct BenchArgs {
     /// Item counts instead of 4096,1000000
     #[arg(long, value_name = "N,N,...", allow_hyphen_values = true)]
     pub sizes: Option<String>,
-    /// Only kernel K (sh2, wigner_d2, encode, decode, frame, frame_field), or only its form F
+    /// Only kernel K (sh2, wigner_d2, encode, decode, frame, frame_field, frame_field_x), or only its form F
     #[arg(long, value_name = "K[:F]")]
     pub only: Option<String>,
     /// Split each call over T threads (rayon; default 1)

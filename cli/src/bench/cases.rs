@@ -63,6 +63,8 @@ pub enum Call {
     Table(Entry),
     /// `Batch::frame_field(_soa)`.
     Field(FrameField),
+    /// `Batch::frame_field_x(_soa)`: x̂ alone.
+    FieldX(FrameField),
     /// `Batch::encode_direction(_soa)` (`encode`) or `decode_direction(_soa)`.
     Direction {
         /// Encode (else decode).
@@ -140,7 +142,7 @@ impl Case {
                 FrameField::Duff => both("duff_lower").map(Some),
                 _ => Ok(None),
             },
-            Call::Field(_) => Ok(None),
+            Call::Field(_) | Call::FieldX(_) => Ok(None),
         }
     }
 }
@@ -169,6 +171,7 @@ macro_rules! calls {
                 match self.call {
                     Call::Table(e) => bt.soa(e, a, b, o),
                     Call::Field(f) => bt.frame_field_soa(f, arr(a), arr_mut(o)),
+                    Call::FieldX(f) => bt.frame_field_x_soa(f, arr(a), arr_mut(o)),
                     Call::Direction {
                         encode: true,
                         field,
@@ -187,6 +190,7 @@ macro_rules! calls {
                 match self.call {
                     Call::Table(e) => bt.aos(e, a, b, o),
                     Call::Field(f) => bt.frame_field(f, w(), frame_out(o)),
+                    Call::FieldX(f) => bt.frame_field_x(f, w(), o.as_chunks_mut().0),
                     Call::Direction {
                         encode: true,
                         field,
@@ -261,17 +265,26 @@ fn direction(encode: bool, field: FrameField, form: &'static str) -> Case {
     }
 }
 
-fn field(form: &'static str, field: FrameField) -> Case {
+/// A typed frame field: the whole frame (`x_only` false) or x̂ alone.
+fn field(form: &'static str, field: FrameField, x_only: bool) -> Case {
     Case {
-        kernel: "frame_field",
+        kernel: if x_only {
+            "frame_field_x"
+        } else {
+            "frame_field"
+        },
         form,
         input: Input::Direction,
         second: Second::None,
         na: 3,
         nb: 0,
-        no: 9,
+        no: if x_only { 3 } else { 9 },
         reference: Reference::Field(field),
-        call: Call::Field(field),
+        call: if x_only {
+            Call::FieldX(field)
+        } else {
+            Call::Field(field)
+        },
     }
 }
 
@@ -279,7 +292,7 @@ const GEO: Reference = Reference::Field(FrameField::Geodesic);
 const DUFF: Reference = Reference::Field(FrameField::Duff);
 
 /// Every case, in report order: the table's entries (the generator's order), then
-/// the typed API's direction-plus-field forms and frame fields.
+/// the typed API's direction-plus-field forms, frame fields and their x̂ alone.
 pub fn all() -> Vec<Case> {
     let mut v: Vec<Case> = Entry::ALL.iter().copied().map(table).collect();
     for encode in [true, false] {
@@ -290,9 +303,11 @@ pub fn all() -> Vec<Case> {
         ));
         v.push(direction(encode, FrameField::Duff, "direction_duff"));
     }
-    v.push(field("theta_phi", FrameField::ThetaPhi));
-    v.push(field("geodesic", FrameField::Geodesic));
-    v.push(field("duff", FrameField::Duff));
+    for x_only in [false, true] {
+        v.push(field("theta_phi", FrameField::ThetaPhi, x_only));
+        v.push(field("geodesic", FrameField::Geodesic, x_only));
+        v.push(field("duff", FrameField::Duff, x_only));
+    }
     v
 }
 
@@ -320,7 +335,7 @@ mod tests {
     fn the_generated_cases_have_their_programs_counts() {
         for c in all() {
             let m = c.mix().expect("programs");
-            let generated = !matches!(c.call, Call::Field(_));
+            let generated = !matches!(c.call, Call::Field(_) | Call::FieldX(_));
             assert_eq!(m.is_some(), generated, "{} {}", c.kernel, c.form);
             if let Some(m) = m {
                 assert!(m.add + m.mul > 0, "{} {}: {m:?}", c.kernel, c.form);

@@ -192,7 +192,10 @@ pub fn rows(case: &Case) -> Result<Vec<Row>, String> {
                     })
                     .collect();
                 let (b, o) = match case.second {
-                    Second::None | Second::Up => (vec![], f.iter().flatten().copied().collect()),
+                    // The frame column by column (the x̂-only cases: its first column).
+                    Second::None | Second::Up => {
+                        (vec![], f.iter().flatten().take(case.no).copied().collect())
+                    }
                     Second::Stokes => (STOKES.to_vec(), encode_from_y(&yf)),
                     Second::S2l2 => (encode_from_y(&yf), STOKES.to_vec()),
                 };

@@ -116,7 +116,7 @@ pub fn table(r: &Report) -> String {
     let mut s = format!("cpu: {}, threads: {}\n", r.cpu, r.threads);
     if !r.results.is_empty() {
         s.push_str(&format!(
-            "{:<11} {:<19} {:<4} {:<4} {:>8} {:>10} {:>10} {:>6} {:>10} {:>6} {:>10}\n",
+            "{:<13} {:<19} {:<4} {:<4} {:>8} {:>10} {:>10} {:>6} {:>10} {:>6} {:>10}\n",
             "kernel",
             "form",
             "prec",
@@ -132,7 +132,7 @@ pub fn table(r: &Report) -> String {
     }
     for x in &r.results {
         s.push_str(&format!(
-            "{:<11} {:<19} {:<4} {:<4} {:>8} {:>10.3} {:>10.3} {:>6.2} {:>10} {:>6.2} {:>10}\n",
+            "{:<13} {:<19} {:<4} {:<4} {:>8} {:>10.3} {:>10.3} {:>6.2} {:>10} {:>6.2} {:>10}\n",
             x.kernel,
             x.form,
             x.precision,
