@@ -170,7 +170,8 @@ def cargo(args, env=None):
 def stream(runs=3):
     """bench/stream.c built with the system C compiler (`cc -O2`, loop-to-memcpy rewriting
     off, so that copy is the loop it reads as: plain stores, as our floor's) and run `runs`
-    times: the best copy and triad GB/s (counted as STREAM counts), or None with a note."""
+    times: the best copy, triad and 20-stream GB/s (counted as STREAM counts), or None with a
+    note."""
     src = os.path.join(HERE, "stream.c")
     exe = os.path.join(VENV if os.path.isdir(VENV) else HERE, "stream")
     for flags in (["-fno-tree-loop-distribute-patterns"], ["-fno-builtin"]):
@@ -185,7 +186,7 @@ def stream(runs=3):
         out = json.loads(subprocess.run([exe], check=True, capture_output=True, text=True).stdout)
         if best is None:
             best = out
-        for k in ("copy_gb_per_s", "triad_gb_per_s"):
+        for k in ("copy_gb_per_s", "triad_gb_per_s", "streams20_gb_per_s"):
             best[k] = max(best[k], out[k])
     best["flags"] = " ".join(["-O2"] + flags)
     return best
@@ -721,16 +722,21 @@ def limits_section(ours, peaks, streamed, scaling):
         L.append("(not measured in this run)\n")
     L.append("The memory floor against an independent measurement: STREAM-style copy (`c = a`) and "
              "triad (`a = b + s·c`) on one core, `bench/stream.c` built with `cc %s`, arrays of %s "
-             "doubles (far beyond the last-level cache), best of 10 × 3 runs. STREAM counts the bytes "
-             "read and written; the hardware also reads each written line before writing it "
-             "(write-allocate), so the traffic is the count plus the bytes written, and a pass that "
-             "writes a larger share of its bytes (ours: 60%% for encode, 75%% for the frame) moves more "
-             "per counted byte. Both columns are given; the ratio compares traffic.\n"
+             "doubles (far beyond the last-level cache), best of 10 × 3 runs, and a pass of the shape "
+             "of our encode floor in the same C program: 8 float streams read and 12 written at once "
+             "(arrays of half as many floats). STREAM counts the bytes read and written; the hardware "
+             "also reads each written line before writing it (write-allocate), so the traffic is the "
+             "count plus the bytes written, and a pass that writes a larger share of its bytes (ours: "
+             "60%% for encode, 75%% for the frame) moves more per counted byte. Both columns are "
+             "given; the last compares traffic with triad's.\n"
              % ((streamed or {}).get("flags", "-O2"), fmt((streamed or {}).get("elements"), 0)))
     rows = []
     if streamed:
         rows.append(("STREAM copy", 16, 8, streamed["copy_gb_per_s"]))
         rows.append(("STREAM triad", 24, 8, streamed["triad_gb_per_s"]))
+        if streamed.get("streams20_gb_per_s"):
+            rows.append(("C pass, 8 float streams in, 12 out (encode's shape)", 80, 48,
+                         streamed["streams20_gb_per_s"]))
     duff = [r for r in ours if (r["kernel"], r["form"], r["precision"], r["layout"], r["n"]) ==
             ("frame_field", "duff", "f32", "soa", 1000000)]
     if duff and duff[0]["floor_ns_per_item"]:
@@ -749,6 +755,18 @@ def limits_section(ours, peaks, streamed, scaling):
             name, counted, written, fmt(gbs, 1), fmt(traffic, 1),
             ("%.2f" % (traffic / triad)) if triad else "–"))
     L.append("")
+    c20 = streamed and streamed.get("streams20_gb_per_s")
+    if big and big[0]["floor_ns_per_item"] and c20:
+        ours20 = 80.0 / big[0]["floor_ns_per_item"]
+        r = ours20 / c20
+        verdict = ("they agree within 10%, so what separates both from triad is the number of "
+                   "concurrent streams, not our loop" if abs(r - 1) <= 0.10 else
+                   "ours is the faster, so what separates it from triad is the number of concurrent "
+                   "streams, not our loop" if r > 1 else
+                   "ours is the slower: our floor is below what this shape allows")
+        L.append("Our encode floor at N = 1e7 against the C pass of the same shape: %.2f× its "
+                 "bandwidth (%s against %s GB/s counted); %s.\n"
+                 % (r, fmt(ours20, 1), fmt(c20, 1), verdict))
     return L
 
 

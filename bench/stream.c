@@ -5,7 +5,10 @@
  * a = b + s*c) with its conventions: arrays of doubles far larger than the last-level
  * cache, each kernel timed NTIMES times, the best time kept, bytes counted as STREAM
  * counts them (copy 16 B per element, triad 24 B: the bytes read and written, without
- * the write-allocate reads that the hardware adds). Prints one JSON object.
+ * the write-allocate reads that the hardware adds). A third pass has the shape of our
+ * memory floor for encode: 8 float streams read and 12 written at once (output k is a
+ * copy of input k mod 8; 80 B per element counted), to separate the cost of many
+ * concurrent streams from that of our loop. Prints one JSON object.
  *
  * Usage: stream [elements]   (default 20000000: 160 MB per array) */
 #include <stdio.h>
@@ -18,6 +21,31 @@ static double now(void) {
     struct timespec t;
     clock_gettime(CLOCK_MONOTONIC, &t);
     return (double)t.tv_sec + 1e-9 * (double)t.tv_nsec;
+}
+
+/* The 20-stream pass: separate restrict pointers, so that it vectorizes as our loop does. */
+static void streams20(long m, const float *restrict a0, const float *restrict a1,
+                      const float *restrict a2, const float *restrict a3,
+                      const float *restrict a4, const float *restrict a5,
+                      const float *restrict a6, const float *restrict a7, float *restrict o0,
+                      float *restrict o1, float *restrict o2, float *restrict o3,
+                      float *restrict o4, float *restrict o5, float *restrict o6,
+                      float *restrict o7, float *restrict o8, float *restrict o9,
+                      float *restrict o10, float *restrict o11) {
+    for (long j = 0; j < m; j++) {
+        o0[j] = a0[j];
+        o1[j] = a1[j];
+        o2[j] = a2[j];
+        o3[j] = a3[j];
+        o4[j] = a4[j];
+        o5[j] = a5[j];
+        o6[j] = a6[j];
+        o7[j] = a7[j];
+        o8[j] = a0[j];
+        o9[j] = a1[j];
+        o10[j] = a2[j];
+        o11[j] = a3[j];
+    }
 }
 
 int main(int argc, char **argv) {
@@ -35,6 +63,46 @@ int main(int argc, char **argv) {
         a[j] = 1.0;
         b[j] = 2.0;
         c[j] = 0.0;
+    }
+    /* The 20-stream pass over floats: 8 inputs and 12 outputs of n/2 elements (the
+     * same bytes per array as the doubles above, so also far beyond the cache). Each
+     * array starts 272 floats (17 cache lines) after a page boundary times its index:
+     * large mallocs are page-aligned, and 20 streams at one offset share one L1 set
+     * (8 ways) and alias every 4 KiB. */
+    long m = n / 2;
+    float *in[8], *out[12], *base[20];
+    for (int k = 0; k < 20; k++) {
+        base[k] = malloc((m + 272 * 20) * sizeof(float));
+        if (!base[k]) {
+            fprintf(stderr, "stream: out of memory\n");
+            return 1;
+        }
+    }
+    for (int k = 0; k < 8; k++) {
+        in[k] = base[k] + 272 * k;
+        for (long j = 0; j < m; j++)
+            in[k][j] = (float)k;
+    }
+    for (int k = 0; k < 12; k++) {
+        out[k] = base[8 + k] + 272 * (8 + k);
+        for (long j = 0; j < m; j++)
+            out[k][j] = 0.0f;
+    }
+    double best_many = 1e30;
+    for (int k = 0; k < NTIMES; k++) {
+        double t = now();
+        streams20(m, in[0], in[1], in[2], in[3], in[4], in[5], in[6], in[7], out[0], out[1],
+                  out[2], out[3], out[4], out[5], out[6], out[7], out[8], out[9], out[10],
+                  out[11]);
+        t = now() - t;
+        if (t < best_many)
+            best_many = t;
+    }
+    for (int o = 0; o < 12; o++) {
+        if (out[o][m / 2] != (float)(o % 8)) {
+            fprintf(stderr, "stream: wrong results in the 20-stream pass\n");
+            return 1;
+        }
     }
     const double s = 3.0;
     double best_copy = 1e30, best_triad = 1e30;
@@ -65,10 +133,14 @@ int main(int argc, char **argv) {
         fprintf(stderr, "stream: wrong results (%g)\n", err);
         return 1;
     }
-    printf("{\"elements\": %ld, \"times\": %d, \"copy_gb_per_s\": %.4f, \"triad_gb_per_s\": %.4f}\n",
-           n, NTIMES, 16.0 * (double)n / best_copy / 1e9, 24.0 * (double)n / best_triad / 1e9);
+    printf("{\"elements\": %ld, \"times\": %d, \"copy_gb_per_s\": %.4f, \"triad_gb_per_s\": %.4f, "
+           "\"streams20_gb_per_s\": %.4f}\n",
+           n, NTIMES, 16.0 * (double)n / best_copy / 1e9, 24.0 * (double)n / best_triad / 1e9,
+           80.0 * (double)m / best_many / 1e9);
     free(a);
     free(b);
     free(c);
+    for (int k = 0; k < 20; k++)
+        free(base[k]);
     return 0;
 }
