@@ -434,7 +434,7 @@ COMPARE = {
     ("spherical", "sYlm(2, R)"): ("sh2", "quaternion", "same values (5 complex numbers)"),
     ("spherical", "D(R) (l <= 2)"): ("wigner_d2", "quaternion", "spherical computes l = 0, 1, 2 (35 entries), we l = 2 (25)"),
     ("Mitsuba 3", "stokes_basis(w)"): ("frame_field_x", "duff", "the same x̂ of the same frame field (Duff et al.), 3 numbers in and out (`Batch::frame_field_x`)"),
-    ("Mitsuba 3", "stokes_basis(w), 2 threads"): ("frame_field_x", "duff", "the thread check: Mitsuba on two threads (`dr.set_thread_count(2)`), ours on one; the one-thread row above is slower by the factor two threads give, so `dr.set_thread_count(1)` holds"),
+    ("Mitsuba 3", "stokes_basis(w), 2 threads"): ("frame_field_x", "duff", "the thread check: Mitsuba on two threads (`dr.set_thread_count(2)`), ours on one; where two threads are not faster than the one-thread row above (a working set in the L3 cache, a loaded machine), this row cannot tell whether `dr.set_thread_count(1)` held"),
     ("Mitsuba 3", "coordinate_system(w)"): ("frame_field", "duff", "the same frame (Duff et al.); Mitsuba returns x̂, ŷ (6 numbers), we x̂, ŷ, ω (9)"),
     ("Mitsuba 3", "rotate_stokes_basis(w, b1, b2)"): ("python", "rotate_stokes_basis(w, b1, b2)", "the same 4×4 rotators from the same vectors; ours through the Python package (NumPy arrays in and out)"),
     ("Mitsuba 3", "rotate_stokes_basis(w, b1, b2) @ s"): ("python", "rotate_stokes(s, F1, F2)", "a Stokes vector into another frame: Mitsuba from 3 vectors through the 4×4 matrix (fused by its JIT), ours from two 3×3 frames (trig-free double angle), through the Python package"),
@@ -691,6 +691,23 @@ def render(run, plots=True):
     return text
 
 
+def thread_check(peers):
+    """What the thread check row (Mitsuba's stokes_basis on two threads at N = 1e6) says in
+    this run: one thread is confirmed where two run at least 1.3x faster."""
+    t = {op: ns for (peer, op, prec, n, ns) in peers
+         if peer == "Mitsuba 3" and n == 1000000 and op.startswith("stokes_basis(w)")}
+    one, two = t.get("stokes_basis(w)"), t.get("stokes_basis(w), 2 threads")
+    if not one or not two:
+        return "The thread check row (two threads) was not measured in this run."
+    if one / two >= 1.3:
+        return ("The thread check row (two threads, %.2fx the one-thread speed) shows that the "
+                "one-thread rows ran on one thread." % (one / two))
+    return ("The thread check row is inconclusive in this run: two threads ran %.2fx the "
+            "one-thread speed (a working set in the L3 cache or a loaded machine can hide the "
+            "second thread), so it cannot confirm that the one-thread rows ran on one thread."
+            % (one / two))
+
+
 def limits_section(ours, peaks, streamed, scaling):
     """The two floors checked: each operation's peak rate behind the compute floor, and our
     memory floor against STREAM."""
@@ -818,9 +835,8 @@ def write_doc(cpu, ours, peers, scaling, levels, resampling, quick, wall, loads,
              "holds %s, so a smaller working set (`stokes_basis` at 1e6: 24 MB) can stay in it "
              "between samples; and Dr.Jit stores constant entries of its results as literals and "
              "computes equal entries once (`rotate_stokes_basis`'s 16 entries are two distinct arrays "
-             "and constants), so it writes fewer bytes than the nominal count. The thread check row "
-             "(two threads) shows that the one-thread rows ran on one thread.\n"
-             % (("%.1f GB/s" % bw) if bw else "–", l3 or "an unknown size"))
+             "and constants), so it writes fewer bytes than the nominal count. %s\n"
+             % (("%.1f GB/s" % bw) if bw else "–", l3 or "an unknown size", thread_check(peers)))
     L.append("| peer | operation | prec | N | peer ns/item | peer GB/s | ours | our ns/item | speedup | note |")
     L.append("|---|---|---|---|---|---|---|---|---|---|")
     python = {(op, prec, n): ns for (peer, op, prec, n, ns) in peers if peer == "s2l2 (Python)"}
