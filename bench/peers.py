@@ -30,8 +30,8 @@ dr.set_thread_count(1)), at the same N (4096 and 1e6):
     the same encode emitted for the array API (`--lang array-api`) on JAX under `jax.jit`
     (CPU) and for Dr.Jit (`--lang drjit`, LLVM backend, timed with dr.eval and
     dr.sync_thread);
-  - STREAM-style copy and triad on one core (bench/stream.c, built with `cc -O2`), the
-    independent check of our memory floor;
+  - STREAM-style copy and triad on one core (bench/stream.c, built with `cc -O3`), and a
+    C pass of the shape of our encode floor: the independent check of our memory floor;
   - ours: `cargo run --release -- bench --json` (every kernel, form, precision, layout,
     against the memory floor and the compute floor, and each operation's peak rate),
     and the scaling of the batch encode with N (1e3 ... 1e7) and threads (1, 2), and of
@@ -168,27 +168,30 @@ def cargo(args, env=None):
 
 
 def stream(runs=3):
-    """bench/stream.c built with the system C compiler (`cc -O2`, loop-to-memcpy rewriting
-    off, so that copy is the loop it reads as: plain stores, as our floor's) and run `runs`
-    times: the best copy, triad and 20-stream GB/s (counted as STREAM counts), or None with a
-    note."""
-    src = os.path.join(HERE, "stream.c")
-    exe = os.path.join(VENV if os.path.isdir(VENV) else HERE, "stream")
-    for flags in (["-fno-tree-loop-distribute-patterns"], ["-fno-builtin"]):
-        r = subprocess.run(["cc", "-O2"] + flags + ["-o", exe, src], capture_output=True, text=True)
-        if r.returncode == 0:
-            break
-    else:
-        note("STREAM skipped: cc failed: %s" % r.stderr.strip()[:200])
-        return None
-    best = None
-    for _ in range(runs):
-        out = json.loads(subprocess.run([exe], check=True, capture_output=True, text=True).stdout)
-        if best is None:
-            best = out
-        for k in ("copy_gb_per_s", "triad_gb_per_s", "streams20_gb_per_s"):
-            best[k] = max(best[k], out[k])
-    best["flags"] = " ".join(["-O2"] + flags)
+    """bench/stream.c built with the system C compiler (`cc -O3`, with loop-to-memcpy
+    rewriting off for GCC and clang, so that copy is the loop it reads as: plain stores, as
+    our floor's) and run `runs` times: per pass the best of the runs' medians (GB/s counted
+    as STREAM counts), or None with a note."""
+    import tempfile
+    flags = ["-O3", "-fno-builtin", "-fno-tree-loop-distribute-patterns"]
+    keys = ("copy_gb_per_s", "triad_gb_per_s", "streams20_same_offset_gb_per_s",
+            "streams20_gb_per_s")
+    with tempfile.TemporaryDirectory() as tmp:
+        exe = os.path.join(tmp, "stream")
+        r = subprocess.run(["cc"] + flags + ["-o", exe, os.path.join(HERE, "stream.c")],
+                           capture_output=True, text=True)
+        if r.returncode != 0:
+            note("STREAM skipped: cc failed: %s" % r.stderr.strip()[:200])
+            return None
+        best = None
+        for _ in range(runs):
+            r = subprocess.run([exe], capture_output=True, text=True)
+            if r.returncode != 0:
+                note("STREAM skipped: bench/stream.c failed: %s" % r.stderr.strip()[:200])
+                return None
+            out = json.loads(r.stdout)
+            best = out if best is None else dict(best, **{k: max(best[k], out[k]) for k in keys})
+    best["flags"] = " ".join(flags)
     return best
 
 
@@ -739,20 +742,28 @@ def limits_section(ours, peaks, streamed, scaling):
         L.append("(not measured in this run)\n")
     L.append("The memory floor against an independent measurement: STREAM-style copy (`c = a`) and "
              "triad (`a = b + s·c`) on one core, `bench/stream.c` built with `cc %s`, arrays of %s "
-             "doubles (far beyond the last-level cache), best of 10 × 3 runs, and a pass of the shape "
-             "of our encode floor in the same C program: 8 float streams read and 12 written at once "
-             "(arrays of half as many floats). STREAM counts the bytes read and written; the hardware "
-             "also reads each written line before writing it (write-allocate), so the traffic is the "
-             "count plus the bytes written, and a pass that writes a larger share of its bytes (ours: "
-             "60%% for encode, 75%% for the frame) moves more per counted byte. Both columns are "
-             "given; the last compares traffic with triad's.\n"
-             % ((streamed or {}).get("flags", "-O2"), fmt((streamed or {}).get("elements"), 0)))
+             "doubles (far beyond the last-level cache), and a C pass of the shape of our encode "
+             "floor: 8 float streams read and 12 written at once (arrays of half as many floats), "
+             "once with all 20 arrays at one offset from a page boundary, as large allocations "
+             "(and our floor's slices) fall, and once staggered by 17 cache lines each. Each pass "
+             "is the median of 11 times (the statistic of our floors), the best of 3 runs. STREAM "
+             "counts the bytes read and written; the hardware also reads each written line before "
+             "writing it (write-allocate), so the traffic is the count plus the bytes written, and "
+             "a pass that writes a larger share of its bytes (ours: 60%% for encode, 75%% for the "
+             "frame) moves more per counted byte; where our floor's faster pass is memcpy, glibc "
+             "may use non-temporal stores for slices this large, which skip that read, so the "
+             "traffic column is an upper estimate for our rows. The last column compares traffic "
+             "with triad's.\n"
+             % ((streamed or {}).get("flags", "-O3"), fmt((streamed or {}).get("elements"), 0)))
     rows = []
     if streamed:
         rows.append(("STREAM copy", 16, 8, streamed["copy_gb_per_s"]))
         rows.append(("STREAM triad", 24, 8, streamed["triad_gb_per_s"]))
+        if streamed.get("streams20_same_offset_gb_per_s"):
+            rows.append(("C pass, 8 float streams in, 12 out, one page offset", 80, 48,
+                         streamed["streams20_same_offset_gb_per_s"]))
         if streamed.get("streams20_gb_per_s"):
-            rows.append(("C pass, 8 float streams in, 12 out (encode's shape)", 80, 48,
+            rows.append(("C pass, 8 float streams in, 12 out, staggered", 80, 48,
                          streamed["streams20_gb_per_s"]))
     duff = [r for r in ours if (r["kernel"], r["form"], r["precision"], r["layout"], r["n"]) ==
             ("frame_field", "duff", "f32", "soa", 1000000)]
@@ -773,17 +784,13 @@ def limits_section(ours, peaks, streamed, scaling):
             ("%.2f" % (traffic / triad)) if triad else "–"))
     L.append("")
     c20 = streamed and streamed.get("streams20_gb_per_s")
-    if big and big[0]["floor_ns_per_item"] and c20:
+    c20s = streamed and streamed.get("streams20_same_offset_gb_per_s")
+    if big and big[0]["floor_ns_per_item"] and c20 and c20s:
         ours20 = 80.0 / big[0]["floor_ns_per_item"]
-        r = ours20 / c20
-        verdict = ("they agree within 10%, so what separates both from triad is the number of "
-                   "concurrent streams, not our loop" if abs(r - 1) <= 0.10 else
-                   "ours is the faster, so what separates it from triad is the number of concurrent "
-                   "streams, not our loop" if r > 1 else
-                   "ours is the slower: our floor is below what this shape allows")
-        L.append("Our encode floor at N = 1e7 against the C pass of the same shape: %.2f× its "
-                 "bandwidth (%s against %s GB/s counted); %s.\n"
-                 % (r, fmt(ours20, 1), fmt(c20, 1), verdict))
+        L.append("Our encode floor at N = 1e7 against the C pass of its shape: %.2f× its bandwidth "
+                 "with the arrays staggered (%s GB/s counted), %.2f× with them at one page offset "
+                 "(%s GB/s), as our floor's slices are; ours %s GB/s.\n"
+                 % (ours20 / c20, fmt(c20, 1), ours20 / c20s, fmt(c20s, 1), fmt(ours20, 1)))
     return L
 
 

@@ -60,6 +60,7 @@ __all__ = [
     "encode",
     "decode",
     "frame",
+    "stokes_basis",
     "distance",
     "rotate_stokes",
     "rotate_mueller",
@@ -298,7 +299,7 @@ def _run_field(fn: str, kernel: str, field: str, w, second, check: bool, threads
         dtype = _precision(arrays)
         fw = _flat(a, lead, (3,), dtype)
         fb = _flat(arrays[1], lead, (n2,), dtype) if n2 else None
-    n_out = {"frame": 9, "encode": 12, "decode": 4}[kernel]
+    n_out = {"frame": 9, "frame_x": 3, "encode": 12, "decode": 4}[kernel]
     return _call(
         fn, n_out, lead, dtype, lambda o: _s2l2.run_field(kernel, canonical, fw, fb, o, check, threads), out
     )
@@ -403,6 +404,27 @@ def frame(
     if field is not None and up is not None:
         raise TypeError("s2l2.frame: with field=, give the up vector as field='perspective=X,Y,Z'")
     return _kernel("frame", w, up, form, field, check, threads, out)
+
+
+def stokes_basis(
+    w,
+    *,
+    field: str = "duff",
+    check: bool = True,
+    threads: int = 1,
+    out=None,
+) -> np.ndarray:
+    """x̂ alone (..., 3): the first column of the frames of ``field`` at unit directions ``w`` (..., 3).
+
+    The reference direction of Stokes vectors given in that field's frames: with the default
+    ``field="duff"``, what Mitsuba 3's ``mi.mueller.stokes_basis(w)`` returns (Duff et al.'s
+    frame), bit for bit ``frame(w, field=field)[..., 0, :]`` for any field of ``FIELDS``, and
+    faster, since ŷ is never computed. ``w`` is checked unless ``check=False``, as in
+    :func:`frame`.
+    """
+    if not isinstance(threads, (int, np.integer)) or threads < 0:
+        raise ValueError(f"s2l2.stokes_basis: threads must be an integer >= 0, got {threads!r}")
+    return _run_field("stokes_basis", "frame_x", field, w, None, check, int(threads), out)
 
 
 def distance(a, b, *, out=None) -> np.ndarray:

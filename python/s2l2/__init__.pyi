@@ -76,6 +76,14 @@ def frame(
     threads: int = 1,
     out: Optional[NDArray[np.floating]] = None,
 ) -> NDArray[np.floating]: ...
+def stokes_basis(
+    w: ArrayLike,
+    *,
+    field: Field | str = "duff",
+    check: bool = True,
+    threads: int = 1,
+    out: Optional[NDArray[np.floating]] = None,
+) -> NDArray[np.floating]: ...
 def distance(
     a: ArrayLike, b: ArrayLike, *, out: Optional[NDArray[np.floating]] = None
 ) -> NDArray[np.floating]: ...

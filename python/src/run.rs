@@ -137,9 +137,9 @@ fn check_units<T: Real>(w: &[[T; 3]]) -> Result<(), String> {
     Ok(())
 }
 
-/// A frame-field kernel (`kernel` = `frame`, `encode` or `decode`) at the unit
-/// directions `w` (3 scalars per item) of `field`: the frames (9 scalars, column by
-/// column), the S2L2 encode of the Stokes vectors `b` (4) or the decode of the S2L2
+/// A frame-field kernel (`kernel` = `frame`, `frame_x`, `encode` or `decode`) at the
+/// unit directions `w` (3 scalars per item) of `field`: the frames (9 scalars, column by
+/// column), their first column x̂ alone (3), the S2L2 encode of the Stokes vectors `b` (4) or the decode of the S2L2
 /// vectors `b` (12). With `check`, every direction is checked first (nothing is
 /// written when one fails).
 #[pyfunction]
@@ -156,12 +156,12 @@ pub fn run_field(
     threads: usize,
 ) -> PyResult<()> {
     let f = self::field(field)?;
-    if !matches!(kernel, "frame" | "encode" | "decode") {
+    if !matches!(kernel, "frame" | "frame_x" | "encode" | "decode") {
         return Err(PyValueError::new_err(format!(
-            "no frame-field kernel `{kernel}` (frame, encode, decode)"
+            "no frame-field kernel `{kernel}` (frame, frame_x, encode, decode)"
         )));
     }
-    let second = kernel != "frame";
+    let second = !matches!(kernel, "frame" | "frame_x");
     if second != b.is_some() {
         return Err(PyValueError::new_err(format!(
             "`{kernel}` with a field takes {} second input",
@@ -190,6 +190,12 @@ pub fn run_field(
                     .0;
                 on_directions(py, w3, check, threads, |par| {
                     batch::<T>(par).frame_field(f, w3, o)
+                })
+            }
+            "frame_x" => {
+                let o = items_mut::<T, 3>("out", so)?;
+                on_directions(py, w3, check, threads, |par| {
+                    batch::<T>(par).frame_field_x(f, w3, o)
                 })
             }
             "encode" => {

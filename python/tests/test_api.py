@@ -373,6 +373,30 @@ def test_every_field_round_trips_and_gives_rotations_with_third_column_w(field):
     np.testing.assert_allclose(s2l2.decode(w, r, field=field), s, atol=1e-13)
 
 
+@pytest.mark.parametrize("dtype", [np.float32, np.float64])
+@pytest.mark.parametrize("field", s2l2.FIELDS + ("perspective=0.3,-0.5,0.8",))
+def test_stokes_basis_is_the_first_frame_column_bit_for_bit(field, dtype):
+    # Random directions, the poles (the south pole is Duff's and the geodesic field's
+    # singular point) and the equator, in two leading dimensions.
+    w = np.concatenate([directions(97, dtype=dtype),
+                        np.array([[0, 0, 1], [0, 0, -1], [1, 0, 0], [0, -1, 0]], dtype=dtype)])
+    w = w.reshape(101, 1, 3)
+    x = s2l2.stokes_basis(w, field=field)
+    assert x.shape == (101, 1, 3) and x.dtype == dtype
+    np.testing.assert_array_equal(x, s2l2.frame(w, field=field)[..., 0, :])
+    out = np.empty_like(x)
+    assert s2l2.stokes_basis(w, field=field, out=out, threads=2) is out
+    np.testing.assert_array_equal(out, x)
+
+
+def test_stokes_basis_defaults_to_duff_and_checks_directions():
+    w = directions(8)
+    np.testing.assert_array_equal(s2l2.stokes_basis(w), s2l2.frame(w, field="duff")[:, 0, :])
+    with pytest.raises(ValueError, match="not a unit vector"):
+        s2l2.stokes_basis(2 * w)
+    assert np.isfinite(s2l2.stokes_basis(2 * w, check=False)).all()
+
+
 def test_hemisphere_fields_are_the_table_kernels_bit_for_bit():
     """The batch geodesic and Duff direction kernels select the emitted hemisphere kernel
     by the sign of z (src/batch/mod.rs)."""

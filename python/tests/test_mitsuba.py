@@ -39,21 +39,27 @@ def scenes():
     return out
 
 
-def test_a_live_render_is_read_as_the_fixture_file_bit_for_bit(scenes):
+def test_a_live_render_is_read_as_the_fixture_file(scenes):
     for view in ("a", "b"):
         scene, bitmap, tensor = scenes[view]
         got = smi.from_mitsuba(bitmap, scene.sensors()[0])
         want = envmap.read_exr(FIXTURE / f"mitsuba_view_{view}.exr")
         assert got.channels == want.channels == ("R", "G", "B")
         assert got.data.dtype == np.float32 and got.data.shape == want.data.shape
-        np.testing.assert_array_equal(got.data.view(np.uint32), want.data.view(np.uint32))
-        # mi.render's tensor, named by the sensor's film, and Mitsuba's own EXR reader.
+        # Mitsuba's own EXR reader of the fixture, bit for bit ours.
+        f = smi.from_mitsuba(need("mitsuba").Bitmap(str(FIXTURE / f"mitsuba_view_{view}.exr")))
+        np.testing.assert_array_equal(f.data.view(np.uint32), want.data.view(np.uint32))
+        assert f.mapping is None
+        # The live render is the fixture's up to the last bits of float32 rendering: the
+        # pip wheel's ray tracing picks its vector ISA at run time, and a CPU without
+        # AVX-512 (an AMD EPYC here) moves 30% of the values by up to 1.2e-6 of the
+        # largest; a misread (a channel, a flip, a frame) moves them by O(1).
+        scale = float(np.abs(want.data).max())
+        np.testing.assert_allclose(got.data, want.data, rtol=0, atol=1e-5 * scale)
+        # mi.render's tensor, named by the sensor's film, bit for bit the bitmap's.
         t = smi.from_mitsuba(tensor, scene.sensors()[0])
         np.testing.assert_array_equal(t.data, got.data)
         assert t.mapping == got.mapping
-        f = smi.from_mitsuba(need("mitsuba").Bitmap(str(FIXTURE / f"mitsuba_view_{view}.exr")))
-        np.testing.assert_array_equal(f.data, got.data)
-        assert f.mapping is None
 
 
 def test_the_sensor_mapping_gives_mitsubas_rays(scenes):
@@ -130,6 +136,20 @@ def test_to_mitsuba_is_mitsubas_layout_and_round_trips(scenes, tmp_path):
     assert r.mapping == a.mapping and r.channels == ("R", "G", "B")
     mono = smi.to_mitsuba(a.data[:, :, :1], channels=["Y"])
     assert mono.channel_count() == 5 and smi.from_mitsuba(mono).channels == ("Y",)
+
+
+def test_stokes_basis_is_mitsubas(scenes):
+    """s2l2.stokes_basis (the Duff field's x̂) against mi.mueller.stokes_basis, float32, at
+    random directions, both poles and the equator."""
+    mi = need("mitsuba")
+    rng = np.random.default_rng(7)
+    w = rng.standard_normal((300, 3))
+    w = np.concatenate([w, [[0, 0, 1], [0, 0, -1], [1, 0, 0], [0, 1, 0], [0.6, 0, -0.8]]])
+    w = (w / np.linalg.norm(w, axis=1, keepdims=True)).astype(np.float32)
+    want = np.array([list(mi.mueller.stokes_basis(mi.Vector3f(*map(float, v)))) for v in w],
+                    dtype=np.float32)
+    got = s2l2.stokes_basis(w)
+    np.testing.assert_allclose(got, want, rtol=0, atol=4e-7)
 
 
 def test_errors(scenes):

@@ -2,20 +2,27 @@
 //! memory traffic, the compute-bound pass that `s2l2 bench` compares each kernel with.
 //!
 //! Each operation class (add, mul, div, sqrt, sin/cos) has its own independent chains
-//! of vectors of the level's width (6 chains of adds and of muls, enough to fill two
-//! pipes of latency 3, and the two sets together within the 16 vector registers of
-//! AVX2; 4 of the others), so the loop is bound by throughput, not by latency.
+//! of vectors of the level's width: 6 chains of adds and 6 of muls, enough to fill two
+//! pipes of latency 3 (AMD Zen 3, where this was tuned: 2 adds or muls per cycle alone)
+//! while both sets fit in AVX2's 16 vector registers (8 chains measured slower there when
+//! both run, by spills); 4 of the others. On a core with latency-4 adds (recent Intel)
+//! 6 chains fill 3/4 of the pipes, and the floor is that much too high in add-only or
+//! mul-only stretches.
+//!
 //! Negations are not timed: in the compiled kernels LLVM folds them into the adjacent
 //! operation (`a + (−b)` into `a − b`, `−(c · x)` into `(−c) · x` for a constant `c`),
-//! and leaving them out keeps the floor a lower bound. The counts of one call are cut into segments in which a fixed set of classes
-//! runs side by side (the classes still owing operations), so classes on different pipes
+//! and leaving them out keeps the floor a lower bound.
+//!
+//! The counts of one call are cut into segments in which a fixed set of classes runs
+//! side by side (the classes still owing operations), so classes on different pipes
 //! overlap as far as the core lets them, and each segment's loop body is straight-line
 //! code of that set (one monomorphized loop per set). The order of operations does not
 //! change the floor: every class's total, and nothing else, is what the kernel's counts
 //! fix.
 //!
-//! The chains stay finite and normal: `x + a` with a tiny `a`, `x · 1`, `-x`, `1 / x`
-//! from 1.5 (alternating 1.5, 2/3), `√x` from 2 (to 1), and `cos x − sin x` by the
+//! The chains stay finite and normal: `x + a` with a tiny `a`, `x · 1`, `1 / x` from
+//! 1.5 (alternating 1.5, 2/3), `√x` from 2 (reaching 1 after some 50 steps: a core whose
+//! square root is faster on such inputs would make the floor low there), and `cos x − sin x` by the
 //! crate's `sin_cos` polynomial (so each sin/cos step also does one subtraction, ~3% of
 //! the polynomial's own operations). The constants pass through
 //! [`core::hint::black_box`], so the compiler folds none of it.

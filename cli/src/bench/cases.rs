@@ -117,22 +117,23 @@ fn program_mix(kernel: &str, form: &str) -> Result<OpMix, String> {
 }
 
 impl Case {
-    /// The operations one item costs, where the generator knows them: a table
-    /// entry's program; for the geodesic and Duff direction forms, both hemisphere
-    /// programs, which the batch loop evaluates for every item before selecting by
-    /// the sign of z. `None` for the typed frame fields and the other direction
-    /// forms (hand-written formulas, not generated).
+    /// The operations one item costs at least, where the generator knows them: a
+    /// table entry's program; for the geodesic and Duff direction forms, the larger of
+    /// the two hemisphere programs, class by class (the batch loop evaluates both for
+    /// every item and selects by the sign of z, but LLVM may share operations between
+    /// them, so their sum would not be a floor). `None` for the typed frame fields and
+    /// the other direction forms (hand-written formulas, not generated).
     pub fn mix(&self) -> Result<Option<OpMix>, String> {
         let both = |lower: &str| -> Result<OpMix, String> {
             let k = self.kernel;
             let (a, b) = (program_mix(k, "upper")?, program_mix(k, lower)?);
             Ok(OpMix {
-                add: a.add + b.add,
-                mul: a.mul + b.mul,
-                neg: a.neg + b.neg,
-                div: a.div + b.div,
-                sqrt: a.sqrt + b.sqrt,
-                sincos: a.sincos + b.sincos,
+                add: a.add.max(b.add),
+                mul: a.mul.max(b.mul),
+                neg: a.neg.max(b.neg),
+                div: a.div.max(b.div),
+                sqrt: a.sqrt.max(b.sqrt),
+                sincos: a.sincos.max(b.sincos),
             })
         };
         match self.call {
@@ -351,7 +352,7 @@ mod tests {
             .unwrap()
             .unwrap();
         assert_eq!((q.div, q.sqrt, q.sincos), (1, 0, 0));
-        // Both hemispheres: the direction form costs the sum of the two programs.
+        // Both hemispheres: the direction form costs at least the larger program.
         let up = find("encode", "upper").unwrap().mix().unwrap().unwrap();
         let lo = find("encode", "duff_lower")
             .unwrap()
@@ -363,7 +364,7 @@ mod tests {
             .mix()
             .unwrap()
             .unwrap();
-        assert_eq!(d.add, up.add + lo.add);
-        assert_eq!(d.mul, up.mul + lo.mul);
+        assert_eq!(d.add, up.add.max(lo.add));
+        assert_eq!(d.mul, up.mul.max(lo.mul));
     }
 }
