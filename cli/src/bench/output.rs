@@ -126,7 +126,7 @@ pub fn table(r: &Report) -> String {
             "floor",
             "ratio",
             "compute",
-            "limit",
+            "×limit",
             "max err"
         ));
     }
