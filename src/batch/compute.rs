@@ -65,53 +65,21 @@ struct Chains<T, const L: usize> {
     sc: [[T; L]; 4],
 }
 
-/// The per-precision operations of the loop.
-trait Ops: Copy + Send + Sync {
-    fn k(x: f64) -> Self;
-    fn add(a: Self, b: Self) -> Self;
-    fn mul(a: Self, b: Self) -> Self;
-    fn div(a: Self, b: Self) -> Self;
-    fn sqrt(a: Self) -> Self;
-    fn cos_minus_sin(a: Self) -> Self;
-}
+/// What the loop needs of a precision: the crate's arithmetic (`Real`) and its
+/// `sin_cos` polynomial (`Poly`, as the batch loops evaluate it).
+trait Prec: crate::Real + crate::math::Poly + Send + Sync {}
+impl<T: crate::Real + crate::math::Poly + Send + Sync> Prec for T {}
 
-macro_rules! ops {
-    ($t:ty) => {
-        impl Ops for $t {
-            #[inline(always)]
-            fn k(x: f64) -> $t {
-                x as $t
-            }
-            #[inline(always)]
-            fn add(a: $t, b: $t) -> $t {
-                a + b
-            }
-            #[inline(always)]
-            fn mul(a: $t, b: $t) -> $t {
-                a * b
-            }
-            #[inline(always)]
-            fn div(a: $t, b: $t) -> $t {
-                a / b
-            }
-            #[inline(always)]
-            fn sqrt(a: $t) -> $t {
-                crate::math::poly::sqrt(a)
-            }
-            #[inline(always)]
-            fn cos_minus_sin(a: $t) -> $t {
-                let (s, c) = crate::math::poly::sin_cos(a);
-                c - s
-            }
-        }
-    };
+/// `cos x − sin x` by the polynomial: the sin/cos chains' step.
+#[inline(always)]
+fn cos_minus_sin<T: Prec>(x: T) -> T {
+    let (s, c) = crate::math::poly::sin_cos(x);
+    c - s
 }
-ops!(f32);
-ops!(f64);
 
 /// `iters` steps of the classes in `M` (bit k: class k in [`CHAINS`]' order).
 #[inline(always)]
-fn segment<T: Ops, const L: usize, const M: u8>(x: &mut Chains<T, L>, iters: usize, k: [T; 3]) {
+fn segment<T: Prec, const L: usize, const M: u8>(x: &mut Chains<T, L>, iters: usize, k: [T; 3]) {
     let [a, one, num] = k;
     let mut c = *x;
     /// One step of `op` on every lane of every chain of a class.
@@ -125,19 +93,19 @@ fn segment<T: Ops, const L: usize, const M: u8>(x: &mut Chains<T, L>, iters: usi
     }
     for _ in 0..iters {
         if M & 1 != 0 {
-            step(&mut c.add, |e| T::add(e, a));
+            step(&mut c.add, |e| e + a);
         }
         if M & 2 != 0 {
-            step(&mut c.mul, |e| T::mul(e, one));
+            step(&mut c.mul, |e| e * one);
         }
         if M & 4 != 0 {
-            step(&mut c.div, |e| T::div(num, e));
+            step(&mut c.div, |e| num / e);
         }
         if M & 8 != 0 {
-            step(&mut c.sqrt, T::sqrt);
+            step(&mut c.sqrt, crate::math::poly::sqrt);
         }
         if M & 16 != 0 {
-            step(&mut c.sc, T::cos_minus_sin);
+            step(&mut c.sc, cos_minus_sin);
         }
     }
     *x = c;
@@ -170,11 +138,11 @@ fn schedule(m: OpMix) -> [(u8, usize); 5] {
     out
 }
 
-impl<T: Ops, const L: usize> Job for Mix<T, L> {
+impl<T: Prec, const L: usize> Job for Mix<T, L> {
     #[inline(always)]
     fn run(self) {
-        let v = |x: f64| [[T::k(x); L]; 6];
-        let w = |x: f64| [[T::k(x); L]; 4];
+        let v = |x: f64| [[T::from_f64(x); L]; 6];
+        let w = |x: f64| [[T::from_f64(x); L]; 4];
         let mut x = Chains {
             add: v(1.0),
             mul: v(1.0),
@@ -182,7 +150,7 @@ impl<T: Ops, const L: usize> Job for Mix<T, L> {
             sqrt: w(2.0),
             sc: w(0.5),
         };
-        let k = [T::k(black_box(2e-7)), T::k(black_box(1.0)), T::k(black_box(1.0))];
+        let k = [T::from_f64(black_box(2e-7)), T::from_f64(black_box(1.0)), T::from_f64(black_box(1.0))];
         for (mask, per_block) in schedule(self.mix) {
             let iters = per_block * self.blocks;
             macro_rules! masks {
@@ -201,7 +169,7 @@ impl<T: Ops, const L: usize> Job for Mix<T, L> {
     }
 }
 
-impl<T: Ops, const L: usize> ParJob for Mix<T, L> {
+impl<T: Prec, const L: usize> ParJob for Mix<T, L> {
     fn len(&self) -> usize {
         self.blocks * BLOCK_VECTORS * L
     }
