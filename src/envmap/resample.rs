@@ -619,7 +619,15 @@ impl Ctx<'_> {
     /// unmapped or non-finite points) flagged, (4) gather and accumulate; flagged lanes are
     /// done by [`Ctx::texel`]. The same operations as [`Ctx::texel`], so the same bits.
     #[inline(always)]
-    fn block_row(&self, start: &RowStart, i0: usize, n: usize, row: &mut [f32], s: &mut Lanes) {
+    fn block_row(
+        &self,
+        start: &RowStart,
+        i0: usize,
+        n: usize,
+        row: &mut [f32],
+        s: &mut Lanes,
+        taps: &mut [Tap; MAX_TAPS],
+    ) {
         let n = n.min(LANES);
         let s2l2 = self.opts.method == Method::S2l2;
         self.to_t.directions(start, i0, n, &mut s.d);
@@ -660,7 +668,6 @@ impl Ctx<'_> {
         }
         self.lane_gains(s, n);
         let texel_len = self.nc * 4;
-        let mut taps = [(0u32, 0u32, 0.0f32); MAX_TAPS];
         for l in 0..n {
             if !s.d.ok[l] {
                 continue;
@@ -670,15 +677,15 @@ impl Ctx<'_> {
             let d = s.d.get(l);
             if !s.fast[l] {
                 let ct = if s2l2 { s.ct[l] } else { [0.0; 10] };
-                self.texel(i, start.j, d, &ct, out, &mut taps);
+                self.texel(i, start.j, d, &ct, out, taps);
                 continue;
             }
             if !s.live[l] {
                 continue;
             }
             match self.nc {
-                1 => self.add_lane::<1>(s, l, d, out),
-                3 => self.add_lane::<3>(s, l, d, out),
+                1 => self.add_lane::<4>(s, l, d, out),
+                3 => self.add_lane::<12>(s, l, d, out),
                 _ => self.add_lane::<0>(s, l, d, out),
             }
         }
@@ -771,10 +778,43 @@ impl Ctx<'_> {
     }
 
     /// Stage 4's last step for fast lane `l` ([`Ctx::lane_gains`] done): adds its four taps
-    /// into `out` as [`Ctx::accumulate`] does; `NC` channels, or `self.nc` where `NC = 0`.
+    /// into `out` as [`Ctx::accumulate`] does; `L = 4 · channels` floats per texel, or
+    /// `4 · self.nc` where `L = 0`. With `L` fixed the taps are summed in registers and `out`
+    /// (zero) is added once: the same bits, as `+0 + t` is never `−0`, so every partial
+    /// sum is the one [`Ctx::accumulate`] stores.
     #[inline(always)]
-    fn add_lane<const NC: usize>(&self, s: &Lanes, l: usize, d: [f32; 3], out: &mut [f32]) {
-        let len = 4 * if NC > 0 { NC } else { self.nc };
+    fn add_lane<const L: usize>(&self, s: &Lanes, l: usize, d: [f32; 3], out: &mut [f32]) {
+        if L == 0 {
+            return self.add_lane_any(s, l, d, out);
+        }
+        let data = self.src.image.data();
+        let texel = |k: usize| &data[s.at[k][l] * L..][..L];
+        let mut acc = [0.0f32; L];
+        match self.opts.method {
+            Method::S2l2 => {
+                for k in 0..4 {
+                    add_s2l2(&mut acc, texel(k), s.gw[k][l], s.gr[k][l], s.gi[k][l]);
+                }
+            }
+            Method::Naive => {
+                for k in 0..4 {
+                    add_plain(&mut acc, texel(k), s.gw[k][l]);
+                }
+            }
+        }
+        let out = &mut out[..L];
+        for (o, a) in out.iter_mut().zip(acc) {
+            *o += a;
+        }
+        if self.opts.method == Method::Naive {
+            self.naive_turn(d, out);
+        }
+    }
+
+    /// [`Ctx::add_lane`] for any number of channels, adding into `out` tap by tap.
+    #[inline(always)]
+    fn add_lane_any(&self, s: &Lanes, l: usize, d: [f32; 3], out: &mut [f32]) {
+        let len = 4 * self.nc;
         let out = &mut out[..len];
         let data = self.src.image.data();
         let texel = |k: usize| &data[s.at[k][l] * len..][..len];
@@ -819,7 +859,7 @@ impl Job for Band<'_, '_> {
             let mut lanes = Lanes::new();
             for i0 in (0..w).step_by(BLOCK) {
                 for (start, row) in starts.iter().zip(band.chunks_exact_mut(w * texel_len)) {
-                    ctx.block_row(start, i0, (w - i0).min(BLOCK), row, &mut lanes);
+                    ctx.block_row(start, i0, (w - i0).min(BLOCK), row, &mut lanes, &mut taps);
                 }
             }
             return;
