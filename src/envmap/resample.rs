@@ -508,9 +508,6 @@ fn add_plain(out: &mut [f32], px: &[f32], wt: f32) {
 struct Lanes {
     /// Stage 1: the output texels' viewing directions.
     d: Dirs,
-    /// Stage 1: the target's `c_m` there (S2L2 method), and scratch for it.
-    ct: [Coeffs; LANES],
-    travel: [[f32; 3]; LANES],
     /// Stage 2: the source pixel coordinates.
     p: Pixels,
     /// Stage 3: the four bilinear taps (column, row, weight) where `fast`, else the lane is
@@ -527,9 +524,10 @@ struct Lanes {
     gr: [[f32; LANES]; 4],
     gi: [[f32; LANES]; 4],
     live: [bool; LANES],
-    /// Stage 4 scratch, one array per component: the target's `c_m` and [`turned`] `c_m`,
-    /// a tap's `c_m`, and for a separable source its row's `c_m` and its column's phase.
+    /// Stage 1: the target's `c_m` there (S2L2 method), one array per component.
     ctt: [[f32; LANES]; 10],
+    /// Stage 4 scratch, one array per component: the target's [`turned`] `c_m`,
+    /// a tap's `c_m`, and for a separable source its row's `c_m` and its column's phase.
     ctp: [[f32; LANES]; 10],
     ck: [[f32; LANES]; 10],
     base: [[f32; LANES]; 10],
@@ -540,8 +538,6 @@ impl Lanes {
     fn new() -> Box<Self> {
         Box::new(Self {
             d: Dirs::default(),
-            ct: [[0.0; 10]; LANES],
-            travel: [[0.0; 3]; LANES],
             p: Pixels::default(),
             ti: [[0; LANES]; 4],
             tj: [[0; LANES]; 4],
@@ -632,8 +628,7 @@ impl Ctx<'_> {
         let s2l2 = self.opts.method == Method::S2l2;
         self.to_t.directions(start, i0, n, &mut s.d);
         if s2l2 {
-            self.to_t
-                .coeffs_lanes(start, i0, n, &s.d, &mut s.ct, &mut s.travel);
+            self.to_t.coeffs_lanes(start, i0, n, &s.d, &mut s.ctt);
         }
         self.src_t.lookup().pixels(&s.d, n, &mut s.p);
         let (ws, hs) = (self.src.image.width(), self.src.image.height());
@@ -676,7 +671,11 @@ impl Ctx<'_> {
             let out = &mut row[i * texel_len..(i + 1) * texel_len];
             let d = s.d.get(l);
             if !s.fast[l] {
-                let ct = if s2l2 { s.ct[l] } else { [0.0; 10] };
+                let ct = if s2l2 {
+                    core::array::from_fn(|m| s.ctt[m][l])
+                } else {
+                    [0.0; 10]
+                };
                 self.texel(i, start.j, d, &ct, out, taps);
                 continue;
             }
@@ -716,11 +715,6 @@ impl Ctx<'_> {
         }
         if self.opts.method != Method::S2l2 {
             return;
-        }
-        for l in 0..n {
-            for m in 0..10 {
-                s.ctt[m][l] = s.ct[l][m];
-            }
         }
         for l in 0..n {
             let ctp = turned(&core::array::from_fn(|m| s.ctt[m][l]));

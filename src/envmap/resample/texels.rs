@@ -109,6 +109,58 @@ impl Field {
 }
 
 impl Field {
+    /// `c_m` at the travel directions `−d` of lanes `0..n` of `d` (`ẑ` where a lane is not
+    /// mapped) into `out[m][l]`: [`Field::coeffs`]' bits, with the perspective and cube-map
+    /// fields as a branch-free lane loop (which vectorizes) and a second pass for the lanes
+    /// near the singular set.
+    #[inline(always)]
+    #[allow(clippy::needless_range_loop)] // lane loops over parallel arrays
+    pub(super) fn coeffs_lanes(&self, d: &Dirs, n: usize, out: &mut [[f32; LANES]; 10]) {
+        let n = n.min(LANES);
+        let mut w = [[0.0f32; LANES]; 3];
+        for l in 0..n {
+            let ok = d.ok[l];
+            w[0][l] = if ok { -d.x[l] } else { 0.0 };
+            w[1][l] = if ok { -d.y[l] } else { 0.0 };
+            w[2][l] = if ok { -d.z[l] } else { -1.0 };
+        }
+        let mut near = [true; LANES];
+        #[inline(always)]
+        fn lanes(
+            n: usize,
+            w: &[[f32; LANES]; 3],
+            out: &mut [[f32; LANES]; 10],
+            near: &mut [bool; LANES],
+            up: impl Fn([f32; 3]) -> [f32; 3],
+        ) {
+            for l in 0..n {
+                let wl = [w[0][l], w[1][l], w[2][l]];
+                let u = up(wl);
+                let r =
+                    emitted::encode_matrix(emitted::frame_perspective(wl, u), [0.0, 1.0, 0.0, 0.0]);
+                for m in 0..10 {
+                    out[m][l] = r[m + 1];
+                }
+                near[l] = !safe(wl, u);
+            }
+        }
+        match self.kind {
+            Kind::Perspective(u) => lanes(n, &w, out, &mut near, |_| u),
+            Kind::CubeMap => lanes(n, &w, out, &mut near, cube_up),
+            _ => {}
+        }
+        if near[..n].contains(&true) {
+            for l in 0..n {
+                if near[l] {
+                    let c = self.coeffs([w[0][l], w[1][l], w[2][l]]);
+                    for m in 0..10 {
+                        out[m][l] = c[m];
+                    }
+                }
+            }
+        }
+    }
+
     /// `c_m` at each unit travel direction of `ws` into `out` (10 per direction): the same
     /// numbers as [`Field::coeffs`], with the perspective and cube-map fields computed by a
     /// branch-free loop (which vectorizes) and a second pass for the directions near the
@@ -703,8 +755,8 @@ impl Texels {
     }
 
     /// [`Texels::coeffs`] of texels `i0 + l` of the row for the mapped lanes `l < n` of `d`
-    /// into `out` (`travel`: scratch), bit for bit: rotated row coefficients for a separable
-    /// map, else [`Field::coeffs_into`].
+    /// into `out`, one array per component (`out[m][l]`), bit for bit: rotated row
+    /// coefficients for a separable map, else [`Field::coeffs_lanes`].
     #[inline(always)]
     #[allow(clippy::needless_range_loop)] // lane loops over parallel arrays
     pub(super) fn coeffs_lanes(
@@ -713,25 +765,20 @@ impl Texels {
         i0: usize,
         n: usize,
         d: &Dirs,
-        out: &mut [Coeffs; LANES],
-        travel: &mut [[f32; 3]; LANES],
+        out: &mut [[f32; LANES]; 10],
     ) {
         let n = n.min(LANES);
         if let (Some(sep), Some(base)) = (&self.sep, &r.base) {
+            let phases = &sep.phases[i0..i0 + n];
             for l in 0..n {
-                out[l] = sep.at(i0 + l, base);
+                let c = rotate(base, phases[l]);
+                for m in 0..10 {
+                    out[m][l] = c[m];
+                }
             }
             return;
         }
-        for l in 0..n {
-            travel[l] = if d.ok[l] {
-                neg(d.get(l))
-            } else {
-                [0.0, 0.0, -1.0]
-            };
-        }
-        self.field
-            .coeffs_into(&travel[..n], out[..n].as_flattened_mut());
+        self.field.coeffs_lanes(d, n, out);
     }
 
     /// `c_m` of the field at texel `i` of the row, whose viewing direction is `d`.
@@ -957,20 +1004,20 @@ mod tests {
             let t = Texels::new(m, field, w, h);
             let mut d = Dirs::default();
             let mut p = Pixels::default();
-            let mut ct = [[0.0; 10]; LANES];
-            let mut travel = [[0.0; 3]; LANES];
+            let mut ct = [[0.0; LANES]; 10];
             for j in 0..h {
                 let r = t.row(j, true);
                 for i0 in (0..w).step_by(LANES) {
                     let n = (w - i0).min(LANES);
                     t.directions(&r, i0, n, &mut d);
-                    t.coeffs_lanes(&r, i0, n, &d, &mut ct, &mut travel);
+                    t.coeffs_lanes(&r, i0, n, &d, &mut ct);
                     for l in 0..n {
                         let want = t.direction(&r, i0 + l);
                         assert_eq!(bits(d.ok[l].then(|| d.get(l))), bits(want), "{m:?} {j}");
                         if let Some(dd) = want {
                             let c = t.coeffs(&r, i0 + l, dd);
-                            assert_eq!(ct[l].map(f32::to_bits), c.map(f32::to_bits));
+                            let got: [f32; 10] = core::array::from_fn(|m| ct[m][l]);
+                            assert_eq!(got.map(f32::to_bits), c.map(f32::to_bits));
                         }
                     }
                     // Source lookups of the same directions, turned so that they fall
