@@ -527,11 +527,11 @@ struct Lanes {
     /// Stage 1: the target's `c_m` there (S2L2 method), one array per component.
     ctt: [[f32; LANES]; 10],
     /// Stage 4 scratch, one array per component: the target's [`turned`] `c_m`,
-    /// a tap's `c_m`, and for a separable source its row's `c_m` and its column's phase.
+    /// a tap's `c_m`, and for a separable source its row's `c_m` and its two columns' phases.
     ctp: [[f32; LANES]; 10],
     ck: [[f32; LANES]; 10],
     base: [[f32; LANES]; 10],
-    phase: [[f32; LANES]; 4],
+    phase: [[[f32; LANES]; 4]; 2],
 }
 
 impl Lanes {
@@ -552,7 +552,7 @@ impl Lanes {
             ctp: [[0.0; LANES]; 10],
             ck: [[0.0; LANES]; 10],
             base: [[0.0; LANES]; 10],
-            phase: [[0.0; LANES]; 4],
+            phase: [[[0.0; LANES]; 4]; 2],
         })
     }
 }
@@ -734,7 +734,8 @@ impl Ctx<'_> {
                     }
                 }
                 SourceCoeffs::Separable { sep, rows } => {
-                    // Taps 0, 1 share row j0 and taps 2, 3 row j0 + 1 (`lane_taps`).
+                    // Taps 0, 1 share row j0 and taps 2, 3 row j0 + 1; taps 0, 2 share
+                    // column a and taps 1, 3 column b (`lane_taps`).
                     if k % 2 == 0 {
                         for l in 0..n {
                             let b = &rows[s.tj[k][l] as usize];
@@ -743,15 +744,18 @@ impl Ctx<'_> {
                             }
                         }
                     }
-                    for l in 0..n {
-                        let p = sep.phase(s.ti[k][l] as usize);
-                        for q in 0..4 {
-                            s.phase[q][l] = p[q];
+                    let phase = &mut s.phase[k % 2];
+                    if k < 2 {
+                        for l in 0..n {
+                            let p = sep.phase(s.ti[k][l] as usize);
+                            for q in 0..4 {
+                                phase[q][l] = p[q];
+                            }
                         }
                     }
                     for l in 0..n {
                         let b: Coeffs = core::array::from_fn(|m| s.base[m][l]);
-                        let c = rotate(&b, core::array::from_fn(|q| s.phase[q][l]));
+                        let c = rotate(&b, core::array::from_fn(|q| phase[q][l]));
                         for m in 0..10 {
                             s.ck[m][l] = c[m];
                         }
