@@ -881,6 +881,45 @@ impl Job for Band<'_, '_> {
     }
 }
 
+/// Rows `j0…` of the source's `c_m` table (`rows`: 10 per texel; texels without a
+/// direction stay zero), computed as the pipeline's stage 1 is: directions and
+/// coefficients as lane loops ([`Texels::directions`], [`texels::Field::coeffs_lanes`]),
+/// so [`texels::Field::coeffs`]' bits.
+struct TableRows<'a> {
+    texels: &'a Texels,
+    /// The source's width.
+    w: usize,
+    j0: usize,
+    rows: &'a mut [f32],
+}
+
+impl Job for TableRows<'_> {
+    #[inline(always)]
+    #[allow(clippy::needless_range_loop)] // lane loops over parallel arrays
+    fn run(self) {
+        let TableRows {
+            texels,
+            w,
+            j0,
+            rows,
+        } = self;
+        let (mut d, mut c) = (Dirs::default(), [[0.0f32; LANES]; 10]);
+        for (r, row) in rows.chunks_exact_mut(w * 10).enumerate() {
+            let start = texels.row(j0 + r, false);
+            for i0 in (0..w).step_by(LANES) {
+                let n = (w - i0).min(LANES);
+                texels.directions(&start, i0, n, &mut d);
+                texels.field().coeffs_lanes(&d, n, &mut c);
+                for (l, out) in row[i0 * 10..(i0 + n) * 10].chunks_exact_mut(10).enumerate() {
+                    for m in 0..10 {
+                        out[m] = if d.ok[l] { c[m][l] } else { 0.0 };
+                    }
+                }
+            }
+        }
+    }
+}
+
 /// The sum of 10 numbers as a fixed tree (which vectorizes).
 #[inline(always)]
 fn sum10(p: &[f32; 10]) -> f32 {
@@ -1011,24 +1050,14 @@ fn resample_with(
         }
     } else {
         let mut table = vec![0.0f32; ws * hs * 10];
-        for_rows(&mut table, ws * 10, threads, None, |j, rows| {
-            let (mut dirs, mut travel) = (Vec::with_capacity(ws), Vec::with_capacity(ws));
-            for (r, row) in rows.chunks_exact_mut(ws * 10).enumerate() {
-                let start = src_t.row(j + r, false);
-                dirs.clear();
-                dirs.extend((0..ws).map(|i| src_t.direction(&start, i).map(neg)));
-                if dirs.iter().all(Option::is_some) {
-                    travel.clear();
-                    travel.extend(dirs.iter().flatten());
-                    src_t.field().coeffs_into(&travel, row);
-                } else {
-                    for (d, c) in dirs.iter().zip(row.chunks_exact_mut(10)) {
-                        if let Some(w) = d {
-                            c.copy_from_slice(&src_t.field().coeffs(*w));
-                        }
-                    }
-                }
-            }
+        for_rows(&mut table, ws * 10, threads, None, |j0, rows| {
+            let job = TableRows {
+                texels: &src_t,
+                w: ws,
+                j0,
+                rows,
+            };
+            dispatch(build.level, job);
         });
         SourceCoeffs::Table(table)
     };

@@ -160,46 +160,6 @@ impl Field {
             }
         }
     }
-
-    /// `c_m` at each unit travel direction of `ws` into `out` (10 per direction): the same
-    /// numbers as [`Field::coeffs`], with the perspective and cube-map fields computed by a
-    /// branch-free loop (which vectorizes) and a second pass for the directions near the
-    /// singular set.
-    pub(super) fn coeffs_into(&self, ws: &[[f32; 3]], out: &mut [f32]) {
-        let up = |w: [f32; 3]| match self.kind {
-            Kind::Perspective(u) => u,
-            _ => cube_up(w),
-        };
-        match self.kind {
-            Kind::Perspective(_) | Kind::CubeMap => {
-                const CHUNK: usize = 32;
-                for (ws, out) in ws.chunks(CHUNK).zip(out.chunks_mut(10 * CHUNK)) {
-                    let mut near = [false; CHUNK];
-                    for ((w, c), near) in ws.iter().zip(out.chunks_exact_mut(10)).zip(&mut near) {
-                        let u = up(*w);
-                        let r = emitted::encode_matrix(
-                            emitted::frame_perspective(*w, u),
-                            [0.0, 1.0, 0.0, 0.0],
-                        );
-                        c.copy_from_slice(&r[1..11]);
-                        *near = !safe(*w, u);
-                    }
-                    if near.contains(&true) {
-                        for ((w, c), near) in ws.iter().zip(out.chunks_exact_mut(10)).zip(near) {
-                            if near {
-                                c.copy_from_slice(&self.coeffs(*w));
-                            }
-                        }
-                    }
-                }
-            }
-            _ => {
-                for (w, c) in ws.iter().zip(out.chunks_exact_mut(10)) {
-                    c.copy_from_slice(&self.coeffs(*w));
-                }
-            }
-        }
-    }
 }
 
 /// The emitted perspective frame, where `|u × ω|²` is safely away from the singular set.
@@ -874,14 +834,29 @@ mod tests {
     }
 
     #[test]
-    fn row_coefficients_equal_the_per_texel_ones() {
+    #[allow(clippy::needless_range_loop)]
+    fn lane_coefficients_equal_the_per_texel_ones() {
         for field in fields() {
             let f = Field::new(field);
             let ws: Vec<[f32; 3]> = directions().iter().map(|d| d.map(|c| c as f32)).collect();
-            let mut out = vec![0.0f32; ws.len() * 10];
-            f.coeffs_into(&ws, &mut out);
-            for (w, c) in ws.iter().zip(out.chunks_exact(10)) {
-                assert_eq!(c, f.coeffs(*w), "{field:?} {w:?}");
+            for chunk in ws.chunks(LANES) {
+                // Viewing directions −w; the last lane unmapped (its travel direction ẑ).
+                let mut d = Dirs::default();
+                for (l, w) in chunk.iter().enumerate() {
+                    [d.x[l], d.y[l], d.z[l]] = neg(*w);
+                    d.ok[l] = l + 1 < LANES;
+                }
+                let mut out = [[0.0f32; LANES]; 10];
+                f.coeffs_lanes(&d, chunk.len(), &mut out);
+                for (l, w) in chunk.iter().enumerate() {
+                    let want = f.coeffs(if d.ok[l] { *w } else { [0.0, 0.0, -1.0] });
+                    let got: Coeffs = core::array::from_fn(|m| out[m][l]);
+                    assert_eq!(
+                        got.map(f32::to_bits),
+                        want.map(f32::to_bits),
+                        "{field:?} {w:?}"
+                    );
+                }
             }
         }
     }
