@@ -36,12 +36,15 @@
 //! against the f64 definitions of [`Sampler`](super::mapping::Sampler) and
 //! [`crate::FrameField`]); output texels are visited in blocks of 32 columns × 8 rows, whose
 //! source footprint is compact. With the bilinear filter each block row runs as a
-//! struct-of-arrays pipeline of branch-free lane loops (directions and target `c_m`, source
-//! pixel coordinates, tap indices and weights, the taps' normalized weights and S2L2 gains
-//! over the source's `c_m` gathered per tap), then the taps added per texel; the rare
-//! texels whose taps are not four plain source texels (seams, face edges, folds, disc rims,
-//! poles) are done per texel by the same functions, so the same bits. Instructions per
-//! output texel are guarded by `bench/icount.py`; the block loop runs through
+//! struct-of-arrays pipeline of branch-free lane loops (directions and target `c_m`, one
+//! array per component; source pixel coordinates; tap indices and weights; the taps'
+//! normalized weights and S2L2 gains over the source's `c_m` gathered per tap, a separable
+//! source's row vectors once per row and its column phases once per column), then the
+//! taps added per texel in registers; the rare texels whose taps are not four plain source
+//! texels (seams, face edges, folds, disc rims, poles) are done per texel by the same
+//! functions, so the same bits. The source's table is filled by the same lane loops as the
+//! target's `c_m`. Instructions per output texel are guarded by `bench/icount.py`; the
+//! table and the block loop run through
 //! the batch kernels' dispatch, at the [`Level`] that [`Level::detect`] picks, in the same
 //! `#[target_feature]` clones (same results at every level: Rust does not contract
 //! `a * b + c`). Figures: `docs/envmaps.md` (`s2l2 envmap report`).
