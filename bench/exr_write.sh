@@ -9,7 +9,8 @@
 # 2. Wall time of the whole CLI (`envmap synth` of the target size, `envmap convert`, default
 #    ZIP f32) on 1 and 2 threads; with S2L2_BEFORE=/path/to/old/s2l2 also the old binary.
 # 3. With OPENEXR_PYTHON=/path/to/python (a Python with `pip install OpenEXR numpy`):
-#    OpenEXR's own write of the same channels (bench/openexr_write.py).
+#    OpenEXR's own write of the same channels (bench/openexr_write.py), and each command's
+#    wall time over its computation plus OpenEXR's write of the same file (issue 18, item 0).
 # With WRITE_DOCS=1 the output also replaces the section between the markers
 # "<!-- begin bench/exr_write.sh -->" and "<!-- end bench/exr_write.sh -->" of docs/envmaps.md
 # (appended if absent; `s2l2 envmap report` keeps that section).
@@ -34,7 +35,7 @@ echo "\`--half\` writes f16 (Mitsuba's film default; relative error <= 2^-11, fi
 echo "of magnitude >= 65520 refused); \`--compression\` picks the method; compression runs on"
 echo "\`--threads\` threads, and \"1 thread\" is the write before issue 18."
 echo
-target/release/examples/exr_write "$SRC" "$DST" "$RUNS"
+target/release/examples/exr_write "$SRC" "$DST" "$RUNS" | tee "$TMP/parts.md"
 echo
 "$S2L2" envmap synth --mapping equirect --size "$SRC" "$TMP/sky.exr" >/dev/null
 wall() { # label, command...
@@ -43,6 +44,7 @@ wall() { # label, command...
     t0=$(date +%s.%N); "$@" >/dev/null; t1=$(date +%s.%N)
     printf '| %s | %.2f |\n' "$label" "$(echo "$t1 - $t0" | bc)"
 }
+{
 echo "| command (wall) | time (s) |"
 echo "|---|---|"
 for t in 1 2; do
@@ -57,9 +59,45 @@ for t in 1 2; do
     wall "envmap synth --size $DST --mapping cube --threads $t (zip, f32)" \
         "$S2L2" envmap synth --mapping cube --size "$DST" --threads "$t" "$TMP/synth.exr"
 done
+} | tee "$TMP/wall.md"
 if [ -n "${OPENEXR_PYTHON:-}" ]; then
     echo
-    "$OPENEXR_PYTHON" bench/openexr_write.py "$TMP/cube.exr" "$RUNS"
+    echo "Of \`envmap convert\`'s output (the resampled cube strip):"
+    echo
+    "$OPENEXR_PYTHON" bench/openexr_write.py "$TMP/cube.exr" "$RUNS" | tee "$TMP/openexr.md"
+    echo
+    # A smooth map compresses more slowly than the nearest-filtered one, so synth's own file.
+    echo "Of \`envmap synth\`'s output (the sky rendered directly at the target size):"
+    echo
+    "$OPENEXR_PYTHON" bench/openexr_write.py "$TMP/synth.exr" "$RUNS" | tee "$TMP/openexr_synth.md"
+    echo
+    python3 - "$TMP/parts.md" "$TMP/wall.md" "$TMP/openexr.md" "$TMP/openexr_synth.md" <<'PY'
+# Issue 18, item 0: each command against its computation plus OpenEXR's write of the same
+# file (same compression, sample type and threads), from the tables above.
+import sys
+rows = lambda path: [[c.strip() for c in l.strip().strip("|").split("|")]
+                     for l in open(path) if l.startswith("| ") and not l.startswith("|---")]
+parts, wall, oexr, oexr_synth = (rows(p) for p in sys.argv[1:])
+step = {(r[0], r[1]): float(r[2]) for r in parts if r[0] in ("resample", "synthesize")}
+table = lambda t: {(r[0], r[1]): (float(r[3]), float(r[4])) for r in t if r[0] != "compression"}
+writes = {"convert": table(oexr), "synth": table(oexr_synth)}
+print("End to end against its parts: the command's wall time over the computation (this")
+print("run's resample on the same threads, or the one-thread synthesis) plus OpenEXR's write")
+print("of the same file, compression and sample type on the same threads (issue 18 asks for")
+print("<= 1.5).")
+print()
+print("| command | wall (s) | computation (s) | OpenEXR write (s) | ratio |")
+print("|---|---|---|---|---|")
+for label, t in ((r[0], float(r[1])) for r in wall if r[0] != "command (wall)"):
+    if label.startswith("before"):
+        continue
+    threads = label.split("--threads ")[1].split()[0]
+    key = ("piz", "f16") if "--half" in label else ("zip", "f32")
+    synth = "synth" in label
+    comp = step[("synthesize", "1")] if synth else step[("resample", threads)]
+    w = writes["synth" if synth else "convert"][key][int(threads) - 1]
+    print(f"| {label} | {t:.2f} | {comp:.2f} | {w:.2f} | {t / (comp + w):.2f} |")
+PY
 fi
 }
 if [ "${WRITE_DOCS:-}" = 1 ]; then

@@ -4,8 +4,9 @@ usage: python openexr_write.py IN.exr [RUNS]
 
 Reads IN.exr (every channel, separately), then writes the same channels in f32 and in f16
 with ZIP, PIZ, ZIPS, RLE and no compression, on 1 and 2 threads (OpenEXR.File's
-num_threads), best of RUNS, and prints a Markdown table: compression, sample, size (MB),
-seconds on 1 and on 2 threads. Needs the `OpenEXR` and `numpy` packages (pip).
+num_threads), each synced to disk as s2l2's write is, best of RUNS, and prints a Markdown
+table: compression, sample, size (MB), seconds on 1 and on 2 threads. Needs the `OpenEXR`
+and `numpy` packages (pip).
 """
 
 import os
@@ -38,6 +39,10 @@ for dtype, name in [(np.float32, "f32"), (np.float16, "f16")]:
                 header = {"compression": method, "type": OpenEXR.scanlineimage}
                 t = time.perf_counter()
                 OpenEXR.File(header, data, num_threads=threads).write(out)
+                # Synced, as s2l2's write (its file is on disk when the call returns).
+                fd = os.open(out, os.O_RDONLY)
+                os.fsync(fd)
+                os.close(fd)
                 best = min(best, time.perf_counter() - t)
             times.append(best)
         size = os.path.getsize(out) / 1e6

@@ -5,7 +5,8 @@
 //! CLI and OpenEXR's own write of the same file).
 //!
 //! The source is the Rayleigh sky of `s2l2 envmap synth` (sun 0.5,0.3,0.6, RGB), resampled to
-//! a cube strip with `--filter nearest` as the CLI does. Each write goes through
+//! a cube strip with `--filter nearest` as the CLI does; the target rendered directly (what
+//! `envmap synth` computes before writing, on one thread) is timed too. Each write goes through
 //! `exr::write_with` to a file in the system's temporary folder (synced, as the CLI's);
 //! its best-of-RUNS time and the file size are printed as a Markdown table. Lossless writes
 //! are read back once and compared bit for bit (f32) or with the f16 rounding of each value.
@@ -68,6 +69,16 @@ fn main() {
         });
         println!("| resample | {threads} | {t:.2} |");
     }
+    // `envmap synth` renders on one thread (its --threads is the write's).
+    let t = best(&mut || {
+        let map = Field::Rayleigh {
+            sun: [0.5 / n, 0.3 / n, 0.6 / n],
+        }
+        .render(to, dst.0, dst.1, &["R", "G", "B"])
+        .expect("synthesize");
+        drop(std::hint::black_box(map));
+    });
+    println!("| synthesize | 1 | {t:.2} |");
     let cube = cube.expect("resampled");
     let spec = cube.spec.to_string();
 
