@@ -707,6 +707,7 @@ impl Ctx<'_> {
                 s.at[k][l] = s.tj[k][l] as usize * ws + s.ti[k][l] as usize;
             }
         }
+        prefetch_taps(self.src.image.data(), 4 * self.nc, s, n);
         for l in 0..n {
             let w = [s.wt[0][l], s.wt[1][l], s.wt[2][l], s.wt[3][l]];
             let total: f32 = w.iter().sum();
@@ -921,6 +922,32 @@ impl Job for TableRows<'_> {
             }
         }
     }
+}
+
+/// Asks the cache for the source texels that lanes `0..n` of `s` will read (stage 4's
+/// last step), so that their misses overlap the gains' arithmetic: a hint, no effect on
+/// results. Each lane's taps are texels `at[0], at[0] + 1` and `at[2], at[2] + 1` of
+/// `len` floats, the first and the last float of each pair fetched.
+#[inline(always)]
+fn prefetch_taps(data: &[f32], len: usize, s: &Lanes, n: usize) {
+    #[cfg(target_arch = "x86_64")]
+    for l in 0..n.min(LANES) {
+        for k in [0, 2] {
+            let first = s.at[k][l] * len;
+            for i in [first, first + 2 * len - 1] {
+                if let Some(v) = data.get(i) {
+                    // SAFETY: a prefetch reads nothing and cannot fault.
+                    unsafe {
+                        core::arch::x86_64::_mm_prefetch::<{ core::arch::x86_64::_MM_HINT_T0 }>(
+                            (v as *const f32).cast(),
+                        )
+                    };
+                }
+            }
+        }
+    }
+    #[cfg(not(target_arch = "x86_64"))]
+    let _ = (data, len, s, n);
 }
 
 /// The sum of 10 numbers as a fixed tree (which vectorizes).
