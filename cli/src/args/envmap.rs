@@ -214,7 +214,7 @@ pub struct ReportArgs {
     /// The docs folder (default docs)
     #[arg(long, value_name = "DIR")]
     pub out: Option<PathBuf>,
-    /// Timed runs per method (median reported; default 5)
+    /// Timed runs per method (median reported; default 11)
     #[arg(long, value_name = "N", allow_hyphen_values = true)]
     pub runs: Option<String>,
     /// Output size of the throughput runs (default 1024x512)
@@ -361,7 +361,7 @@ impl ReportArgs {
     fn options(&self) -> Result<report::Options, String> {
         let mut o = report::Options {
             out: self.out.clone().unwrap_or_else(|| PathBuf::from("docs")),
-            runs: 5,
+            runs: 11,
             bench_size: (1024, 512),
         };
         if let Some(v) = &self.runs {
