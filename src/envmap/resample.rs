@@ -757,13 +757,19 @@ impl Ctx<'_> {
                             }
                         }
                     }
+                    // The tap's c_m rotated and its gain in one loop (no round trip
+                    // through `ck`).
                     for l in 0..n {
                         let b: Coeffs = core::array::from_fn(|m| s.base[m][l]);
-                        let c = rotate(&b, core::array::from_fn(|q| phase[q][l]));
-                        for m in 0..10 {
-                            s.ck[m][l] = c[m];
-                        }
+                        let ck = rotate(&b, core::array::from_fn(|q| phase[q][l]));
+                        let ct: Coeffs = core::array::from_fn(|m| s.ctt[m][l]);
+                        let ctp: Coeffs = core::array::from_fn(|m| s.ctp[m][l]);
+                        let (gr, gi) = gain(&ct, &ctp, &ck);
+                        let wt = s.gw[k][l];
+                        s.gr[k][l] = gr * wt;
+                        s.gi[k][l] = gi * wt;
                     }
+                    continue;
                 }
                 SourceCoeffs::None => return,
             }
