@@ -761,26 +761,16 @@ impl Ctx<'_> {
                     // through `ck`).
                     for l in 0..n {
                         let b: Coeffs = core::array::from_fn(|m| s.base[m][l]);
-                        let ck = rotate(&b, core::array::from_fn(|q| phase[q][l]));
-                        let ct: Coeffs = core::array::from_fn(|m| s.ctt[m][l]);
-                        let ctp: Coeffs = core::array::from_fn(|m| s.ctp[m][l]);
-                        let (gr, gi) = gain(&ct, &ctp, &ck);
-                        let wt = s.gw[k][l];
-                        s.gr[k][l] = gr * wt;
-                        s.gi[k][l] = gi * wt;
+                        let p = core::array::from_fn(|q| s.phase[k % 2][q][l]);
+                        set_gain(s, k, l, &rotate(&b, p));
                     }
                     continue;
                 }
                 SourceCoeffs::None => return,
             }
             for l in 0..n {
-                let ct: Coeffs = core::array::from_fn(|m| s.ctt[m][l]);
-                let ctp: Coeffs = core::array::from_fn(|m| s.ctp[m][l]);
                 let ck: Coeffs = core::array::from_fn(|m| s.ck[m][l]);
-                let (gr, gi) = gain(&ct, &ctp, &ck);
-                let wt = s.gw[k][l];
-                s.gr[k][l] = gr * wt;
-                s.gi[k][l] = gi * wt;
+                set_gain(s, k, l, &ck);
             }
         }
     }
@@ -928,6 +918,18 @@ impl Job for TableRows<'_> {
             }
         }
     }
+}
+
+/// Stage 4: tap `k`'s weighted gain in lane `l`, `(gr, gi) = g · w` with `g` the [`gain`]
+/// of the target's `c_m` (and [`turned`] `c_m`) there over the tap's `ck`.
+#[inline(always)]
+fn set_gain(s: &mut Lanes, k: usize, l: usize, ck: &Coeffs) {
+    let ct: Coeffs = core::array::from_fn(|m| s.ctt[m][l]);
+    let ctp: Coeffs = core::array::from_fn(|m| s.ctp[m][l]);
+    let (gr, gi) = gain(&ct, &ctp, ck);
+    let wt = s.gw[k][l];
+    s.gr[k][l] = gr * wt;
+    s.gi[k][l] = gi * wt;
 }
 
 /// Asks the cache for the source texels that lanes `0..n` of `s` will read (stage 4's
