@@ -198,6 +198,12 @@ fn domain_math(kp: &KernelProgram) -> Option<String> {
         let sum: Vec<String> = vars.iter().map(|&k| latex::power(&names[k], 2)).collect();
         parts.push(format!("{} \\geq 2^{{{}}}", sum.join(" + "), lo.log2()));
     }
+    if let Some((_, range)) = &d.separation {
+        parts.push(format!(
+            "|u \\times \\omega|^2 \\geq 2^{{{}}}",
+            range.lo.log2()
+        ));
+    }
     Some(format!("${}$", parts.join(", \\quad ")))
 }
 
@@ -582,8 +588,9 @@ pub fn bounds(v: &Verified) -> Result<String, String> {
         match bound::domain::of(kp) {
             Some(d) => {
                 bounded.push(f.name());
-                // The frame part of the text: the kernel inputs' part is said once.
-                let text = d.text.split(';').next().unwrap_or_default().to_string();
+                // The frame part of the text: the Stokes/S2L2 inputs' part is said once.
+                let text = d.text.split("; s in ").next().unwrap_or_default();
+                let text = text.split("; r in ").next().unwrap_or_default().to_string();
                 domains.push(row(&[("form", f.name().to_string()), ("text", text)]));
             }
             None => {

@@ -536,6 +536,37 @@ impl Program {
         c
     }
 
+    /// Node `id` as a polynomial in the inputs (input `k` is the variable named
+    /// `inputs[k]`), where everything it depends on is an input, a rational
+    /// constant, `+`, `−`, `×` or a negation; `None` otherwise (a reciprocal, a
+    /// square root, `sin`/`cos`, an irrational constant, an input that is not a
+    /// variable of [`crate::exact::poly::VARS`]).
+    pub fn polynomial(&self, id: Id) -> Option<Poly> {
+        fn go(p: &Program, id: Id, memo: &mut HashMap<Id, Option<Poly>>) -> Option<Poly> {
+            if let Some(v) = memo.get(&id) {
+                return v.clone();
+            }
+            let v = match p.nodes[id] {
+                Node::Input(k) => {
+                    let name = p.inputs.get(k)?;
+                    crate::exact::poly::VARS
+                        .iter()
+                        .any(|v| v.0 == name.as_str())
+                        .then(|| Poly::var(name))
+                }
+                Node::Const(c) if c.b == 1 && !c.inv_sqrt_pi => Some(Poly::constant(Num::rat(c.c))),
+                Node::Add(a, b) => Some(&go(p, a, memo)? + &go(p, b, memo)?),
+                Node::Sub(a, b) => Some(&go(p, a, memo)? - &go(p, b, memo)?),
+                Node::Mul(a, b) => Some(&go(p, a, memo)? * &go(p, b, memo)?),
+                Node::Neg(a) => Some(-go(p, a, memo)?),
+                _ => None,
+            };
+            memo.insert(id, v.clone());
+            v
+        }
+        go(self, id, &mut HashMap::new())
+    }
+
     /// Symbolic evaluation back to exact polynomials: input `k` maps to
     /// `inputs[k]`, or, where that is `None` (an angle), may enter only through
     /// `SinCos`; `Sin`/`Cos` of a `SinCos` node map to the polynomials returned

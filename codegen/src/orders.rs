@@ -19,7 +19,7 @@ pub(crate) const CHOSEN: &[(&str, Order)] = &[
     ("encode_quaternion", Order::Expanded),
     ("encode_matrix", Order::Expanded),
     ("encode_upper", Order::Expanded),
-    ("encode_geodesic_lower", Order::Horner),
+    ("encode_geodesic_lower", Order::Expanded),
     ("encode_duff_lower", Order::Expanded),
     ("decode_theta_phi", Order::Expanded),
     ("decode_euler", Order::Expanded),

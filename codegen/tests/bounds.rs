@@ -38,6 +38,21 @@ fn inside(d: &Domain, x: &[f64]) -> bool {
             let n: f64 = vars.iter().map(|&i| x[i] * x[i]).sum();
             n >= lo * (1.0 + 1e-12)
         })
+        && d.separation.as_ref().is_none_or(|(_, range)| {
+            let n = separation(x);
+            range.lo * (1.0 + 1e-9) <= n && n <= range.hi
+        })
+}
+
+/// `|u × ω|²` of a perspective input `(x, y, z, ux, uy, uz)`.
+fn separation(x: &[f64]) -> f64 {
+    let (w, u) = (&x[..3], &x[3..6]);
+    let c = [
+        u[1] * w[2] - u[2] * w[1],
+        u[2] * w[0] - u[0] * w[2],
+        u[0] * w[1] - u[1] * w[0],
+    ];
+    c.iter().map(|v| v * v).sum()
 }
 
 /// A deterministic pseudo-random number in [−1, 1) (xorshift64*).
@@ -121,6 +136,32 @@ fn measure(kp: &KernelProgram, p: Precision) -> Measured {
             x[vars[1]] = rho * a.sin();
             x[2] = z;
             inputs.push(x);
+        }
+    }
+    // The separation's edge (the perspective frame): 200 up vectors
+    // u = (ω + t·p)/2 with p a unit vector ⊥ ω, so |u × ω| = t/2, t = 2^(−15·τ),
+    // τ uniform in [0, 1] (down to the domain's 2⁻¹⁵).
+    if let Some((_, range)) = &d.separation {
+        let mut st = 0x51ed_2701_c0ff_ee11u64;
+        let unit = |v: Vec<f64>| {
+            let n = v.iter().map(|x| x * x).sum::<f64>().sqrt();
+            (n > 0.1).then(|| v.iter().map(|x| x / n).collect::<Vec<f64>>())
+        };
+        let mut added = 0;
+        while added < 200 {
+            let Some(w) = unit((0..3).map(|_| next(&mut st)).collect()) else {
+                continue;
+            };
+            let a: Vec<f64> = (0..3).map(|_| next(&mut st)).collect();
+            let aw: f64 = a.iter().zip(&w).map(|(a, w)| a * w).sum();
+            let Some(p) = unit(a.iter().zip(&w).map(|(a, w)| a - aw * w).collect()) else {
+                continue;
+            };
+            let tau = (next(&mut st) + 1.0) / 2.0;
+            let t = 2.0 * range.lo.sqrt() * 2f64.powf(15.0 * (1.0 - tau)) * (1.0 + 1e-6);
+            let u = w.iter().zip(&p).map(|(w, p)| (w + t * p) / 2.0);
+            inputs.push(w.iter().copied().chain(u).collect());
+            added += 1;
         }
     }
     let exact = dd::Exact::new(&kp.program);

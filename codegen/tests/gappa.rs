@@ -41,7 +41,13 @@ fn entries() -> Vec<(&'static KernelProgram, Precision)> {
     s2l2_codegen::bound::entries().unwrap()
 }
 
-/// Runs Gappa on a script: (exit success, stdout + stderr, seconds).
+/// Gappa's warning for a rewriting hint (`a -> b`) whose sides it cannot show
+/// equal as polynomials: it still uses the hint, so the proof would rest on an
+/// unchecked claim.
+const UNCHECKED_HINT: &str = "are not trivially equal";
+
+/// Runs Gappa on a script: (success, stdout + stderr, seconds). Success is exit 0
+/// with every rewriting hint checked by Gappa ([`UNCHECKED_HINT`]).
 fn run_gappa(script: &str) -> (bool, String, f64) {
     let t = Instant::now();
     let mut child = Command::new("gappa")
@@ -62,7 +68,8 @@ fn run_gappa(script: &str) -> (bool, String, f64) {
         String::from_utf8_lossy(&out.stdout),
         String::from_utf8_lossy(&out.stderr)
     );
-    (out.status.success(), text, t.elapsed().as_secs_f64())
+    let ok = out.status.success() && !text.contains(UNCHECKED_HINT);
+    (ok, text, t.elapsed().as_secs_f64())
 }
 
 /// Runs `f` on every item with two worker threads, results in item order.
@@ -177,10 +184,17 @@ fn page() -> Result<String, String> {
          totality policy of the kernels holds, unbounded here. The frame fields through \
          √(x² + y²) (theta_phi_field, phi_theta_field) on the unit sphere within the tolerance \
          and x² + y² ≥ 2⁻³⁰ (2⁻¹⁵ from the poles; their scripts split x² + y² at every power of \
-         two, AXIS_EVALS evaluations and AXIS_DEPTH bisections for the generator). Not yet \
-         bounded: the geodesic lower branch (singular at the south pole; kept off it the \
-         generator bounds it, but Gappa, even split, certifies nothing useful) and the \
-         perspective frame (six inputs, singular where u ∥ ω).\n\n\
+         two, AXIS_EVALS evaluations and AXIS_DEPTH bisections for the generator); the geodesic \
+         lower branch likewise (ω in the lower half-sphere box, x² + y² ≥ 2⁻³⁰: 2⁻¹⁵ from the \
+         south pole, where its quaternion vanishes), its scripts splitting x² + y² at every \
+         power of two nested with z in 8 parts, and stating its divisor \
+         q·q = s² + s(1 − z)² = s·(s + (1 − z)²), s = x² + y², as a rewriting hint that the \
+         generator finds by exact polynomial division and Gappa checks as an identity (the \
+         certification fails on a hint Gappa cannot check). The perspective frame: ω on the unit \
+         sphere within the tolerance, u ∈ [−1, 1]³ with |u × ω|² ≥ 2⁻³⁰ (singular where u ∥ ω), \
+         its scripts splitting |u × ω|² at every power of two, and the generator analyzing each \
+         such piece on its own; its bound is attained at the floor and falls as 1/|u × ω| \
+         ([`docs/bounds.md`](bounds.md)).\n\n\
          **Units**: ulps of the output scale as in `docs/accuracy.md` (ε = 2⁻⁵² or 2⁻²³ times \
          √(5/(4π)) for ₂Y₂ₘ, 1 otherwise), the largest over the outputs, bounds rounded up. \
          `generator`: the \
@@ -354,6 +368,11 @@ fn gappa_refuses_a_bound_below_the_measured_error() {
         (Kernel::Sh2, s2l2_codegen::Form::Quaternion, Precision::F64),
         (Kernel::Encode, s2l2_codegen::Form::Matrix, Precision::F32),
         (Kernel::Sh2, s2l2_codegen::Form::ThetaPhi, Precision::F64),
+        (
+            Kernel::Frame,
+            s2l2_codegen::Form::GeodesicLower,
+            Precision::F32,
+        ),
     ] {
         let kp = v.kernel(k, f).unwrap();
         let half = measured(&accuracy, kp, p) * ulp(kp, p) / 2.0;
@@ -376,6 +395,30 @@ fn gappa_refuses_a_bound_below_the_measured_error() {
         });
         assert!(out.contains("not satisfied"), "{out}");
     }
+}
+
+#[test]
+#[ignore = "runs Gappa: .ci/run runs it with --ignored"]
+fn gappa_refuses_a_false_factorization_hint() {
+    if !have_gappa() {
+        return;
+    }
+    let v = s2l2_codegen::verified().unwrap();
+    let kp = v
+        .kernel(Kernel::Frame, s2l2_codegen::Form::GeodesicLower)
+        .unwrap();
+    // The emitted script's first part with a rewriting hint (q·q = s·(s + (1 − z)²)),
+    // proved as emitted; then with the hint's right side doubled, which is no
+    // identity: Gappa warns and the certification refuses it.
+    let part = gappa::split(&emitted(kp, Precision::F32))
+        .into_iter()
+        .find(|p| p.contains(" -> "))
+        .expect("a part with a rewriting hint");
+    let (ok, out, _) = run_gappa(&part);
+    assert!(ok, "the emitted hint is refused:\n{out}");
+    let broken = part.replacen(" -> ", " -> 2 * ", 1);
+    let (ok, out, _) = run_gappa(&broken);
+    assert!(!ok && out.contains(UNCHECKED_HINT), "{out}");
 }
 
 #[test]

@@ -1916,10 +1916,12 @@ def encode_geodesic_lower(w, s, *, T=None):
     proved equal to it exactly. Live operations: 19 add/sub, 55 mul, 0 neg, 1 div, 0
     sin_cos.
 
-    Rounding error: no proved bound (the geodesic lower branch is singular at the south
-    pole, inside its direction domain; kept off it (x^2 + y^2 >= 2^-30) the generator's
-    analysis bounds it, but Gappa, even split on x^2 + y^2, certifies no useful bound yet);
-    measured errors: docs/accuracy.md.
+    Rounding error (proved, docs/bounds.md): for `w in [-1, 1]^2 x [-1, 0], w.w in [1 -
+    2^-10, 1 + 2^-10], x^2 + y^2 >= 2^-30 (the lower unit half-sphere, within the tolerance,
+    outside 2^-15 of the south pole); s in [-1, 1]^4`, inputs taken as exact f64 numbers and
+    every operation rounded to nearest, each output is within 1.14e-14 (51.08 ulps of the
+    output scale) of the exact value (the generator's bound); Gappa certifies 2.04e-13
+    (915.00 ulps), docs/gappa.md. No bound outside this domain.
 
     Proof: `kernel.encode_geodesic_lower`. Output: the S2L2 vector `r[0..12]`.
     """
@@ -1928,89 +1930,87 @@ def encode_geodesic_lower(w, s, *, T=None):
     t1 = T(w[1])
     t2 = T(w[2])
     t3 = t1 * t1
-    t4 = T(1.0)
     t5 = t0 * t0
     t6 = t3 + t5
-    t7 = T(-1.0)
-    t8 = t2 + t7
-    t9 = t1 * t8
-    t11 = t4 - t2
-    t12 = t0 * t11
-    t14 = t6 * t6
-    t15 = t12 * t12
-    t16 = t9 * t9
-    t18 = T(s[1])
-    t19 = T(s[2])
-    t20 = t14 * t14
-    t21 = t18 * t20
-    t22 = t19 * t20
-    t23 = t6 * t14
-    t24 = T(-2.0)
-    t25 = t23 * t24
-    t26 = t12 * t18
-    t27 = t9 * t19
-    t28 = t12 * t19
-    t29 = t9 * t18
-    t30 = t26 - t27
-    t31 = t28 + t29
-    t32 = t25 * t30
-    t33 = t25 * t31
-    t34 = T(2.44948974278317788133563226438127458095550537109375)
-    t35 = t14 * t34
-    t36 = t9 * t12
-    t37 = t15 - t16
-    t38 = t36 + t36
-    t39 = t18 * t37
+    t9 = t1 * t2
+    t10 = t9 - t1
+    t11 = t0 * t2
+    t13 = t0 - t11
+    t15 = t6 * t6
+    t16 = t13 * t13
+    t17 = t10 * t10
+    t19 = T(s[1])
+    t20 = T(s[2])
+    t21 = t15 * t15
+    t22 = t19 * t21
+    t23 = t20 * t21
+    t24 = t6 * t15
+    t25 = T(-2.0)
+    t26 = t24 * t25
+    t27 = t13 * t19
+    t28 = t10 * t20
+    t29 = t13 * t20
+    t30 = t10 * t19
+    t31 = t27 - t28
+    t32 = t29 + t30
+    t33 = t26 * t31
+    t34 = t26 * t32
+    t35 = T(2.44948974278317788133563226438127458095550537109375)
+    t36 = t15 * t35
+    t37 = t10 * t13
+    t38 = t16 - t17
+    t39 = t37 + t37
     t40 = t19 * t38
-    t41 = t19 * t37
-    t42 = t18 * t38
-    t43 = t39 - t40
-    t44 = t41 + t42
-    t45 = t35 * t43
-    t46 = t35 * t44
-    t47 = t6 * t24
-    t48 = t12 * t37
-    t49 = t9 * t38
-    t50 = t9 * t37
-    t51 = t12 * t38
-    t52 = t48 - t49
-    t53 = t50 + t51
-    t54 = t18 * t52
+    t41 = t20 * t39
+    t42 = t20 * t38
+    t43 = t19 * t39
+    t44 = t40 - t41
+    t45 = t42 + t43
+    t46 = t36 * t44
+    t47 = t36 * t45
+    t48 = t6 * t25
+    t49 = t13 * t38
+    t50 = t10 * t39
+    t51 = t10 * t38
+    t52 = t13 * t39
+    t53 = t49 - t50
+    t54 = t51 + t52
     t55 = t19 * t53
-    t56 = t19 * t52
-    t57 = t18 * t53
-    t58 = t54 - t55
-    t59 = t56 + t57
-    t60 = t47 * t58
-    t61 = t47 * t59
-    t62 = t37 * t37
+    t56 = t20 * t54
+    t57 = t20 * t53
+    t58 = t19 * t54
+    t59 = t55 - t56
+    t60 = t57 + t58
+    t61 = t48 * t59
+    t62 = t48 * t60
     t63 = t38 * t38
-    t64 = t37 * t38
-    t65 = t62 - t63
-    t66 = t64 + t64
-    t67 = t18 * t65
+    t64 = t39 * t39
+    t65 = t38 * t39
+    t66 = t63 - t64
+    t67 = t65 + t65
     t68 = t19 * t66
-    t69 = t19 * t65
-    t70 = t18 * t66
-    t71 = t67 - t68
-    t72 = t69 + t70
-    t73 = t14 + t16
-    t74 = t15 + t73
-    t75 = t74 * t74
-    t76 = 1.0 / t75
-    t77 = t21 * t76
-    t78 = t22 * t76
-    t79 = t32 * t76
-    t80 = t33 * t76
-    t81 = t45 * t76
-    t82 = t46 * t76
-    t83 = t60 * t76
-    t84 = t61 * t76
-    t85 = t71 * t76
-    t86 = t72 * t76
-    t87 = T(s[0])
-    t88 = T(s[3])
-    return _nest(T, _width(t0, t1, t2, t18, t19, t87, t88), (12,), [t87, t77, t78, t79, t80, t81, t82, t83, t84, t85, t86, t88])
+    t69 = t20 * t67
+    t70 = t20 * t66
+    t71 = t19 * t67
+    t72 = t68 - t69
+    t73 = t70 + t71
+    t74 = t15 + t17
+    t75 = t16 + t74
+    t76 = t75 * t75
+    t77 = 1.0 / t76
+    t78 = t22 * t77
+    t79 = t23 * t77
+    t80 = t33 * t77
+    t81 = t34 * t77
+    t82 = t46 * t77
+    t83 = t47 * t77
+    t84 = t61 * t77
+    t85 = t62 * t77
+    t86 = t72 * t77
+    t87 = t73 * t77
+    t88 = T(s[0])
+    t89 = T(s[3])
+    return _nest(T, _width(t0, t1, t2, t19, t20, t88, t89), (12,), [t88, t78, t79, t80, t81, t82, t83, t84, t85, t86, t87, t89])
 
 
 def encode_duff_lower(w, s, *, T=None):
@@ -2894,10 +2894,12 @@ def decode_geodesic_lower(w, r, *, T=None):
     proved equal to it exactly. Live operations: 27 add/sub, 47 mul, 1 neg, 1 div, 0
     sin_cos.
 
-    Rounding error: no proved bound (the geodesic lower branch is singular at the south
-    pole, inside its direction domain; kept off it (x^2 + y^2 >= 2^-30) the generator's
-    analysis bounds it, but Gappa, even split on x^2 + y^2, certifies no useful bound yet);
-    measured errors: docs/accuracy.md.
+    Rounding error (proved, docs/bounds.md): for `w in [-1, 1]^2 x [-1, 0], w.w in [1 -
+    2^-10, 1 + 2^-10], x^2 + y^2 >= 2^-30 (the lower unit half-sphere, within the tolerance,
+    outside 2^-15 of the south pole); r in [-1, 1]^12`, inputs taken as exact f64 numbers
+    and every operation rounded to nearest, each output is within 1.25e-14 (56.19 ulps of
+    the output scale) of the exact value (the generator's bound); Gappa certifies 3.39e-13
+    (1523.50 ulps), docs/gappa.md. No bound outside this domain.
 
     Proof: `kernel.decode_geodesic_lower`. Output: the Stokes vector `s[0..4]`.
     """
@@ -3189,10 +3191,12 @@ def frame_geodesic_lower(w, *, T=None):
     Emitted by s2l2-codegen from the derivation in docs/derivations.md; the program was
     proved equal to it exactly. Live operations: 9 add/sub, 18 mul, 0 neg, 1 div, 0 sin_cos.
 
-    Rounding error: no proved bound (the geodesic lower branch is singular at the south
-    pole, inside its direction domain; kept off it (x^2 + y^2 >= 2^-30) the generator's
-    analysis bounds it, but Gappa, even split on x^2 + y^2, certifies no useful bound yet);
-    measured errors: docs/accuracy.md.
+    Rounding error (proved, docs/bounds.md): for `w in [-1, 1]^2 x [-1, 0], w.w in [1 -
+    2^-10, 1 + 2^-10], x^2 + y^2 >= 2^-30 (the lower unit half-sphere, within the tolerance,
+    outside 2^-15 of the south pole)`, inputs taken as exact f64 numbers and every operation
+    rounded to nearest, each output is within 1.81e-15 (8.15 ulps of the output scale) of
+    the exact value (the generator's bound); Gappa certifies 1.04e-14 (46.44 ulps),
+    docs/gappa.md. No bound outside this domain.
 
     Proof: `kernel.frame_geodesic_lower`. Output: the frame as a 3×3 matrix with columns
     `(x̂, ŷ, ω̂)`: `f[c][r] = F_rc`.
@@ -3392,9 +3396,13 @@ def frame_perspective(w, u, *, T=None):
     Emitted by s2l2-codegen from the derivation in docs/derivations.md; the program was
     proved equal to it exactly. Live operations: 8 add/sub, 18 mul, 0 neg, 1 div, 0 sin_cos.
 
-    Rounding error: no proved bound (the frame goes through the square root of |w x u|^2,
-    singular where u is parallel to w (six inputs: not analyzed yet)); measured errors:
-    docs/accuracy.md.
+    Rounding error (proved, docs/bounds.md): for `w in [-1, 1]^3, w.w in [1 - 2^-10, 1 +
+    2^-10]; u in [-1, 1]^3, (u x w).(u x w) >= 2^-30 (for a unit u: at least 2^-15 from the
+    line of w; the error grows as 1/norm(u x w) towards it, and the bound is the one next to
+    2^-30)`, inputs taken as exact f64 numbers and every operation rounded to nearest, each
+    output is within 4.66e-11 (209437.27 ulps of the output scale) of the exact value (the
+    generator's bound); Gappa certifies 5.10e-11 (229440.00 ulps), docs/gappa.md. No bound
+    outside this domain.
 
     Proof: `kernel.frame_perspective`. Output: the frame as a 3×3 matrix with columns `(x̂,
     ŷ, ω̂)`: `f[c][r] = F_rc`.

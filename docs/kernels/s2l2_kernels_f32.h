@@ -2100,10 +2100,12 @@ static inline void s2l2_encode_upper_f32(const float w[3], const float s[4], flo
  * proved equal to it exactly. Live operations: 19 add/sub, 55 mul, 0 neg, 1 div, 0
  * sin_cos.
  *
- * Rounding error: no proved bound (the geodesic lower branch is singular at the south
- * pole, inside its direction domain; kept off it (x^2 + y^2 >= 2^-30) the generator's
- * analysis bounds it, but Gappa, even split on x^2 + y^2, certifies no useful bound yet);
- * measured errors: docs/accuracy.md.
+ * Rounding error (proved, docs/bounds.md): for `w in [-1, 1]^2 x [-1, 0], w.w in [1 -
+ * 2^-10, 1 + 2^-10], x^2 + y^2 >= 2^-30 (the lower unit half-sphere, within the tolerance,
+ * outside 2^-15 of the south pole); s in [-1, 1]^4`, inputs taken as exact f32 numbers and
+ * every operation rounded to nearest, each output is within 6.09e-6 (51.08 ulps of the
+ * output scale) of the exact value (the generator's bound); Gappa certifies 1.10e-4
+ * (916.50 ulps), docs/gappa.md. No bound outside this domain.
  *
  * Proof: `kernel.encode_geodesic_lower`. Output: the S2L2 vector `r[0..12]`.
  */
@@ -2113,100 +2115,98 @@ static inline void s2l2_encode_geodesic_lower_f32(const float w[3], const float 
     const float t1 = w[1];
     const float t2 = w[2];
     const float t3 = t1 * t1;
-    const float t4 = 1.0f;
     const float t5 = t0 * t0;
     const float t6 = t3 + t5;
-    const float t7 = -1.0f;
-    const float t8 = t2 + t7;
-    const float t9 = t1 * t8;
-    const float t11 = t4 - t2;
-    const float t12 = t0 * t11;
-    const float t14 = t6 * t6;
-    const float t15 = t12 * t12;
-    const float t16 = t9 * t9;
-    const float t18 = s[1];
-    const float t19 = s[2];
-    const float t20 = t14 * t14;
-    const float t21 = t18 * t20;
-    const float t22 = t19 * t20;
-    const float t23 = t6 * t14;
-    const float t24 = -2.0f;
-    const float t25 = t23 * t24;
-    const float t26 = t12 * t18;
-    const float t27 = t9 * t19;
-    const float t28 = t12 * t19;
-    const float t29 = t9 * t18;
-    const float t30 = t26 - t27;
-    const float t31 = t28 + t29;
-    const float t32 = t25 * t30;
-    const float t33 = t25 * t31;
-    const float t34 = 2.4494898319244384765625f;
-    const float t35 = t14 * t34;
-    const float t36 = t9 * t12;
-    const float t37 = t15 - t16;
-    const float t38 = t36 + t36;
-    const float t39 = t18 * t37;
+    const float t9 = t1 * t2;
+    const float t10 = t9 - t1;
+    const float t11 = t0 * t2;
+    const float t13 = t0 - t11;
+    const float t15 = t6 * t6;
+    const float t16 = t13 * t13;
+    const float t17 = t10 * t10;
+    const float t19 = s[1];
+    const float t20 = s[2];
+    const float t21 = t15 * t15;
+    const float t22 = t19 * t21;
+    const float t23 = t20 * t21;
+    const float t24 = t6 * t15;
+    const float t25 = -2.0f;
+    const float t26 = t24 * t25;
+    const float t27 = t13 * t19;
+    const float t28 = t10 * t20;
+    const float t29 = t13 * t20;
+    const float t30 = t10 * t19;
+    const float t31 = t27 - t28;
+    const float t32 = t29 + t30;
+    const float t33 = t26 * t31;
+    const float t34 = t26 * t32;
+    const float t35 = 2.4494898319244384765625f;
+    const float t36 = t15 * t35;
+    const float t37 = t10 * t13;
+    const float t38 = t16 - t17;
+    const float t39 = t37 + t37;
     const float t40 = t19 * t38;
-    const float t41 = t19 * t37;
-    const float t42 = t18 * t38;
-    const float t43 = t39 - t40;
-    const float t44 = t41 + t42;
-    const float t45 = t35 * t43;
-    const float t46 = t35 * t44;
-    const float t47 = t6 * t24;
-    const float t48 = t12 * t37;
-    const float t49 = t9 * t38;
-    const float t50 = t9 * t37;
-    const float t51 = t12 * t38;
-    const float t52 = t48 - t49;
-    const float t53 = t50 + t51;
-    const float t54 = t18 * t52;
+    const float t41 = t20 * t39;
+    const float t42 = t20 * t38;
+    const float t43 = t19 * t39;
+    const float t44 = t40 - t41;
+    const float t45 = t42 + t43;
+    const float t46 = t36 * t44;
+    const float t47 = t36 * t45;
+    const float t48 = t6 * t25;
+    const float t49 = t13 * t38;
+    const float t50 = t10 * t39;
+    const float t51 = t10 * t38;
+    const float t52 = t13 * t39;
+    const float t53 = t49 - t50;
+    const float t54 = t51 + t52;
     const float t55 = t19 * t53;
-    const float t56 = t19 * t52;
-    const float t57 = t18 * t53;
-    const float t58 = t54 - t55;
-    const float t59 = t56 + t57;
-    const float t60 = t47 * t58;
-    const float t61 = t47 * t59;
-    const float t62 = t37 * t37;
+    const float t56 = t20 * t54;
+    const float t57 = t20 * t53;
+    const float t58 = t19 * t54;
+    const float t59 = t55 - t56;
+    const float t60 = t57 + t58;
+    const float t61 = t48 * t59;
+    const float t62 = t48 * t60;
     const float t63 = t38 * t38;
-    const float t64 = t37 * t38;
-    const float t65 = t62 - t63;
-    const float t66 = t64 + t64;
-    const float t67 = t18 * t65;
+    const float t64 = t39 * t39;
+    const float t65 = t38 * t39;
+    const float t66 = t63 - t64;
+    const float t67 = t65 + t65;
     const float t68 = t19 * t66;
-    const float t69 = t19 * t65;
-    const float t70 = t18 * t66;
-    const float t71 = t67 - t68;
-    const float t72 = t69 + t70;
-    const float t73 = t14 + t16;
-    const float t74 = t15 + t73;
-    const float t75 = t74 * t74;
-    const float t76 = 1.0f / t75;
-    const float t77 = t21 * t76;
-    const float t78 = t22 * t76;
-    const float t79 = t32 * t76;
-    const float t80 = t33 * t76;
-    const float t81 = t45 * t76;
-    const float t82 = t46 * t76;
-    const float t83 = t60 * t76;
-    const float t84 = t61 * t76;
-    const float t85 = t71 * t76;
-    const float t86 = t72 * t76;
-    const float t87 = s[0];
-    const float t88 = s[3];
-    r[0] = t87;
-    r[1] = t77;
-    r[2] = t78;
-    r[3] = t79;
-    r[4] = t80;
-    r[5] = t81;
-    r[6] = t82;
-    r[7] = t83;
-    r[8] = t84;
-    r[9] = t85;
-    r[10] = t86;
-    r[11] = t88;
+    const float t69 = t20 * t67;
+    const float t70 = t20 * t66;
+    const float t71 = t19 * t67;
+    const float t72 = t68 - t69;
+    const float t73 = t70 + t71;
+    const float t74 = t15 + t17;
+    const float t75 = t16 + t74;
+    const float t76 = t75 * t75;
+    const float t77 = 1.0f / t76;
+    const float t78 = t22 * t77;
+    const float t79 = t23 * t77;
+    const float t80 = t33 * t77;
+    const float t81 = t34 * t77;
+    const float t82 = t46 * t77;
+    const float t83 = t47 * t77;
+    const float t84 = t61 * t77;
+    const float t85 = t62 * t77;
+    const float t86 = t72 * t77;
+    const float t87 = t73 * t77;
+    const float t88 = s[0];
+    const float t89 = s[3];
+    r[0] = t88;
+    r[1] = t78;
+    r[2] = t79;
+    r[3] = t80;
+    r[4] = t81;
+    r[5] = t82;
+    r[6] = t83;
+    r[7] = t84;
+    r[8] = t85;
+    r[9] = t86;
+    r[10] = t87;
+    r[11] = t89;
 }
 
 /*
@@ -3117,10 +3117,12 @@ static inline void s2l2_decode_upper_f32(const float w[3], const float r[12], fl
  * proved equal to it exactly. Live operations: 27 add/sub, 47 mul, 1 neg, 1 div, 0
  * sin_cos.
  *
- * Rounding error: no proved bound (the geodesic lower branch is singular at the south
- * pole, inside its direction domain; kept off it (x^2 + y^2 >= 2^-30) the generator's
- * analysis bounds it, but Gappa, even split on x^2 + y^2, certifies no useful bound yet);
- * measured errors: docs/accuracy.md.
+ * Rounding error (proved, docs/bounds.md): for `w in [-1, 1]^2 x [-1, 0], w.w in [1 -
+ * 2^-10, 1 + 2^-10], x^2 + y^2 >= 2^-30 (the lower unit half-sphere, within the tolerance,
+ * outside 2^-15 of the south pole); r in [-1, 1]^12`, inputs taken as exact f32 numbers
+ * and every operation rounded to nearest, each output is within 6.70e-6 (56.19 ulps of the
+ * output scale) of the exact value (the generator's bound); Gappa certifies 1.81e-4
+ * (1518.00 ulps), docs/gappa.md. No bound outside this domain.
  *
  * Proof: `kernel.decode_geodesic_lower`. Output: the Stokes vector `s[0..4]`.
  */
@@ -3425,10 +3427,12 @@ static inline void s2l2_frame_upper_f32(const float w[3], float f[3][3])
  * Emitted by s2l2-codegen from the derivation in docs/derivations.md; the program was
  * proved equal to it exactly. Live operations: 9 add/sub, 18 mul, 0 neg, 1 div, 0 sin_cos.
  *
- * Rounding error: no proved bound (the geodesic lower branch is singular at the south
- * pole, inside its direction domain; kept off it (x^2 + y^2 >= 2^-30) the generator's
- * analysis bounds it, but Gappa, even split on x^2 + y^2, certifies no useful bound yet);
- * measured errors: docs/accuracy.md.
+ * Rounding error (proved, docs/bounds.md): for `w in [-1, 1]^2 x [-1, 0], w.w in [1 -
+ * 2^-10, 1 + 2^-10], x^2 + y^2 >= 2^-30 (the lower unit half-sphere, within the tolerance,
+ * outside 2^-15 of the south pole)`, inputs taken as exact f32 numbers and every operation
+ * rounded to nearest, each output is within 9.49e-7 (7.96 ulps of the output scale) of the
+ * exact value (the generator's bound); Gappa certifies 5.54e-6 (46.41 ulps),
+ * docs/gappa.md. No bound outside this domain.
  *
  * Proof: `kernel.frame_geodesic_lower`. Output: the frame's columns `f[c, r] = F_rc` (x̂,
  * ŷ, ω̂).
@@ -3660,9 +3664,13 @@ static inline void s2l2_frame_phi_theta_field_f32(const float w[3], float f[3][3
  * Emitted by s2l2-codegen from the derivation in docs/derivations.md; the program was
  * proved equal to it exactly. Live operations: 8 add/sub, 18 mul, 0 neg, 1 div, 0 sin_cos.
  *
- * Rounding error: no proved bound (the frame goes through the square root of |w x u|^2,
- * singular where u is parallel to w (six inputs: not analyzed yet)); measured errors:
- * docs/accuracy.md.
+ * Rounding error (proved, docs/bounds.md): for `w in [-1, 1]^3, w.w in [1 - 2^-10, 1 +
+ * 2^-10]; u in [-1, 1]^3, (u x w).(u x w) >= 2^-30 (for a unit u: at least 2^-15 from the
+ * line of w; the error grows as 1/norm(u x w) towards it, and the bound is the one next to
+ * 2^-30)`, inputs taken as exact f32 numbers and every operation rounded to nearest, each
+ * output is within 2.54e-2 (212339.37 ulps of the output scale) of the exact value (the
+ * generator's bound); Gappa certifies 2.79e-2 (233280.00 ulps), docs/gappa.md. No bound
+ * outside this domain.
  *
  * Proof: `kernel.frame_perspective`. Output: the frame's columns `f[c, r] = F_rc` (x̂, ŷ,
  * ω̂).

@@ -1824,10 +1824,12 @@ pub fn encode_upper(w: [f32; 3], s: [f32; 4]) -> [f32; 12] {
 /// Emitted by s2l2-codegen from the derivation in docs/derivations.md; the program was proved
 /// equal to it exactly. Live operations: 19 add/sub, 55 mul, 0 neg, 1 div, 0 sin_cos.
 ///
-/// Rounding error: no proved bound (the geodesic lower branch is singular at the south pole,
-/// inside its direction domain; kept off it (x^2 + y^2 >= 2^-30) the generator's analysis
-/// bounds it, but Gappa, even split on x^2 + y^2, certifies no useful bound yet); measured
-/// errors: docs/accuracy.md.
+/// Rounding error (proved, docs/bounds.md): for `w in [-1, 1]^2 x [-1, 0], w.w in [1 - 2^-10, 1
+/// + 2^-10], x^2 + y^2 >= 2^-30 (the lower unit half-sphere, within the tolerance, outside
+/// 2^-15 of the south pole); s in [-1, 1]^4`, inputs taken as exact f32 numbers and every
+/// operation rounded to nearest, each output is within 6.09e-6 (51.08 ulps of the output scale)
+/// of the exact value (the generator's bound); Gappa certifies 1.10e-4 (916.50 ulps),
+/// docs/gappa.md. No bound outside this domain.
 #[inline]
 #[must_use]
 #[allow(clippy::excessive_precision, clippy::unreadable_literal, clippy::neg_multiply, clippy::let_and_return)]
@@ -1838,89 +1840,87 @@ pub fn encode_geodesic_lower(w: [f32; 3], s: [f32; 4]) -> [f32; 12] {
     let t1 = y;
     let t2 = z;
     let t3 = t1 * t1;
-    let t4 = 1.000000000000000000000000000000000000000e0_f32;
     let t5 = t0 * t0;
     let t6 = t3 + t5;
-    let t7 = -1.000000000000000000000000000000000000000e0_f32;
-    let t8 = t2 + t7;
-    let t9 = t1 * t8;
-    let t11 = t4 - t2;
-    let t12 = t0 * t11;
-    let t14 = t6 * t6;
-    let t15 = t12 * t12;
-    let t16 = t9 * t9;
-    let t18 = s1;
-    let t19 = s2;
-    let t20 = t14 * t14;
-    let t21 = t18 * t20;
-    let t22 = t19 * t20;
-    let t23 = t6 * t14;
-    let t24 = -2.000000000000000000000000000000000000000e0_f32;
-    let t25 = t23 * t24;
-    let t26 = t12 * t18;
-    let t27 = t9 * t19;
-    let t28 = t12 * t19;
-    let t29 = t9 * t18;
-    let t30 = t26 - t27;
-    let t31 = t28 + t29;
-    let t32 = t25 * t30;
-    let t33 = t25 * t31;
-    let t34 = 2.449489742783178098197284074705891391965e0_f32;
-    let t35 = t14 * t34;
-    let t36 = t9 * t12;
-    let t37 = t15 - t16;
-    let t38 = t36 + t36;
-    let t39 = t18 * t37;
+    let t9 = t1 * t2;
+    let t10 = t9 - t1;
+    let t11 = t0 * t2;
+    let t13 = t0 - t11;
+    let t15 = t6 * t6;
+    let t16 = t13 * t13;
+    let t17 = t10 * t10;
+    let t19 = s1;
+    let t20 = s2;
+    let t21 = t15 * t15;
+    let t22 = t19 * t21;
+    let t23 = t20 * t21;
+    let t24 = t6 * t15;
+    let t25 = -2.000000000000000000000000000000000000000e0_f32;
+    let t26 = t24 * t25;
+    let t27 = t13 * t19;
+    let t28 = t10 * t20;
+    let t29 = t13 * t20;
+    let t30 = t10 * t19;
+    let t31 = t27 - t28;
+    let t32 = t29 + t30;
+    let t33 = t26 * t31;
+    let t34 = t26 * t32;
+    let t35 = 2.449489742783178098197284074705891391965e0_f32;
+    let t36 = t15 * t35;
+    let t37 = t10 * t13;
+    let t38 = t16 - t17;
+    let t39 = t37 + t37;
     let t40 = t19 * t38;
-    let t41 = t19 * t37;
-    let t42 = t18 * t38;
-    let t43 = t39 - t40;
-    let t44 = t41 + t42;
-    let t45 = t35 * t43;
-    let t46 = t35 * t44;
-    let t47 = t6 * t24;
-    let t48 = t12 * t37;
-    let t49 = t9 * t38;
-    let t50 = t9 * t37;
-    let t51 = t12 * t38;
-    let t52 = t48 - t49;
-    let t53 = t50 + t51;
-    let t54 = t18 * t52;
+    let t41 = t20 * t39;
+    let t42 = t20 * t38;
+    let t43 = t19 * t39;
+    let t44 = t40 - t41;
+    let t45 = t42 + t43;
+    let t46 = t36 * t44;
+    let t47 = t36 * t45;
+    let t48 = t6 * t25;
+    let t49 = t13 * t38;
+    let t50 = t10 * t39;
+    let t51 = t10 * t38;
+    let t52 = t13 * t39;
+    let t53 = t49 - t50;
+    let t54 = t51 + t52;
     let t55 = t19 * t53;
-    let t56 = t19 * t52;
-    let t57 = t18 * t53;
-    let t58 = t54 - t55;
-    let t59 = t56 + t57;
-    let t60 = t47 * t58;
-    let t61 = t47 * t59;
-    let t62 = t37 * t37;
+    let t56 = t20 * t54;
+    let t57 = t20 * t53;
+    let t58 = t19 * t54;
+    let t59 = t55 - t56;
+    let t60 = t57 + t58;
+    let t61 = t48 * t59;
+    let t62 = t48 * t60;
     let t63 = t38 * t38;
-    let t64 = t37 * t38;
-    let t65 = t62 - t63;
-    let t66 = t64 + t64;
-    let t67 = t18 * t65;
+    let t64 = t39 * t39;
+    let t65 = t38 * t39;
+    let t66 = t63 - t64;
+    let t67 = t65 + t65;
     let t68 = t19 * t66;
-    let t69 = t19 * t65;
-    let t70 = t18 * t66;
-    let t71 = t67 - t68;
-    let t72 = t69 + t70;
-    let t73 = t14 + t16;
-    let t74 = t15 + t73;
-    let t75 = t74 * t74;
-    let t76 = 1.0 / t75;
-    let t77 = t21 * t76;
-    let t78 = t22 * t76;
-    let t79 = t32 * t76;
-    let t80 = t33 * t76;
-    let t81 = t45 * t76;
-    let t82 = t46 * t76;
-    let t83 = t60 * t76;
-    let t84 = t61 * t76;
-    let t85 = t71 * t76;
-    let t86 = t72 * t76;
-    let t87 = s0;
-    let t88 = s3;
-    [t87, t77, t78, t79, t80, t81, t82, t83, t84, t85, t86, t88]
+    let t69 = t20 * t67;
+    let t70 = t20 * t66;
+    let t71 = t19 * t67;
+    let t72 = t68 - t69;
+    let t73 = t70 + t71;
+    let t74 = t15 + t17;
+    let t75 = t16 + t74;
+    let t76 = t75 * t75;
+    let t77 = 1.0 / t76;
+    let t78 = t22 * t77;
+    let t79 = t23 * t77;
+    let t80 = t33 * t77;
+    let t81 = t34 * t77;
+    let t82 = t46 * t77;
+    let t83 = t47 * t77;
+    let t84 = t61 * t77;
+    let t85 = t62 * t77;
+    let t86 = t72 * t77;
+    let t87 = t73 * t77;
+    let t88 = s0;
+    let t89 = s3;
+    [t88, t78, t79, t80, t81, t82, t83, t84, t85, t86, t87, t89]
 }
 
 /// S2L2 encode (Eq. 8): the Stokes vector `s = [s0, s1, s2, s3]` given in the frame F → `r =
@@ -2790,10 +2790,12 @@ pub fn decode_upper(w: [f32; 3], r: [f32; 12]) -> [f32; 4] {
 /// Emitted by s2l2-codegen from the derivation in docs/derivations.md; the program was proved
 /// equal to it exactly. Live operations: 27 add/sub, 47 mul, 1 neg, 1 div, 0 sin_cos.
 ///
-/// Rounding error: no proved bound (the geodesic lower branch is singular at the south pole,
-/// inside its direction domain; kept off it (x^2 + y^2 >= 2^-30) the generator's analysis
-/// bounds it, but Gappa, even split on x^2 + y^2, certifies no useful bound yet); measured
-/// errors: docs/accuracy.md.
+/// Rounding error (proved, docs/bounds.md): for `w in [-1, 1]^2 x [-1, 0], w.w in [1 - 2^-10, 1
+/// + 2^-10], x^2 + y^2 >= 2^-30 (the lower unit half-sphere, within the tolerance, outside
+/// 2^-15 of the south pole); r in [-1, 1]^12`, inputs taken as exact f32 numbers and every
+/// operation rounded to nearest, each output is within 6.70e-6 (56.19 ulps of the output scale)
+/// of the exact value (the generator's bound); Gappa certifies 1.81e-4 (1518.00 ulps),
+/// docs/gappa.md. No bound outside this domain.
 #[inline]
 #[must_use]
 #[allow(clippy::excessive_precision, clippy::unreadable_literal, clippy::neg_multiply, clippy::let_and_return)]
@@ -3081,10 +3083,12 @@ pub fn frame_upper(w: [f32; 3]) -> [[f32; 3]; 3] {
 /// Emitted by s2l2-codegen from the derivation in docs/derivations.md; the program was proved
 /// equal to it exactly. Live operations: 9 add/sub, 18 mul, 0 neg, 1 div, 0 sin_cos.
 ///
-/// Rounding error: no proved bound (the geodesic lower branch is singular at the south pole,
-/// inside its direction domain; kept off it (x^2 + y^2 >= 2^-30) the generator's analysis
-/// bounds it, but Gappa, even split on x^2 + y^2, certifies no useful bound yet); measured
-/// errors: docs/accuracy.md.
+/// Rounding error (proved, docs/bounds.md): for `w in [-1, 1]^2 x [-1, 0], w.w in [1 - 2^-10, 1
+/// + 2^-10], x^2 + y^2 >= 2^-30 (the lower unit half-sphere, within the tolerance, outside
+/// 2^-15 of the south pole)`, inputs taken as exact f32 numbers and every operation rounded to
+/// nearest, each output is within 9.49e-7 (7.96 ulps of the output scale) of the exact value
+/// (the generator's bound); Gappa certifies 5.54e-6 (46.41 ulps), docs/gappa.md. No bound
+/// outside this domain.
 #[inline]
 #[must_use]
 #[allow(clippy::excessive_precision, clippy::unreadable_literal, clippy::neg_multiply, clippy::let_and_return)]
@@ -3274,9 +3278,13 @@ pub fn frame_phi_theta_field(w: [f32; 3]) -> [[f32; 3]; 3] {
 /// Emitted by s2l2-codegen from the derivation in docs/derivations.md; the program was proved
 /// equal to it exactly. Live operations: 8 add/sub, 18 mul, 0 neg, 1 div, 0 sin_cos.
 ///
-/// Rounding error: no proved bound (the frame goes through the square root of |w x u|^2,
-/// singular where u is parallel to w (six inputs: not analyzed yet)); measured errors:
-/// docs/accuracy.md.
+/// Rounding error (proved, docs/bounds.md): for `w in [-1, 1]^3, w.w in [1 - 2^-10, 1 + 2^-10];
+/// u in [-1, 1]^3, (u x w).(u x w) >= 2^-30 (for a unit u: at least 2^-15 from the line of w;
+/// the error grows as 1/norm(u x w) towards it, and the bound is the one next to 2^-30)`,
+/// inputs taken as exact f32 numbers and every operation rounded to nearest, each output is
+/// within 2.54e-2 (212339.37 ulps of the output scale) of the exact value (the generator's
+/// bound); Gappa certifies 2.79e-2 (233280.00 ulps), docs/gappa.md. No bound outside this
+/// domain.
 #[inline]
 #[must_use]
 #[allow(clippy::excessive_precision, clippy::unreadable_literal, clippy::neg_multiply, clippy::let_and_return)]

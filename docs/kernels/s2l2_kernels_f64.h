@@ -2098,10 +2098,12 @@ static inline void s2l2_encode_upper_f64(const double w[3], const double s[4], d
  * proved equal to it exactly. Live operations: 19 add/sub, 55 mul, 0 neg, 1 div, 0
  * sin_cos.
  *
- * Rounding error: no proved bound (the geodesic lower branch is singular at the south
- * pole, inside its direction domain; kept off it (x^2 + y^2 >= 2^-30) the generator's
- * analysis bounds it, but Gappa, even split on x^2 + y^2, certifies no useful bound yet);
- * measured errors: docs/accuracy.md.
+ * Rounding error (proved, docs/bounds.md): for `w in [-1, 1]^2 x [-1, 0], w.w in [1 -
+ * 2^-10, 1 + 2^-10], x^2 + y^2 >= 2^-30 (the lower unit half-sphere, within the tolerance,
+ * outside 2^-15 of the south pole); s in [-1, 1]^4`, inputs taken as exact f64 numbers and
+ * every operation rounded to nearest, each output is within 1.14e-14 (51.08 ulps of the
+ * output scale) of the exact value (the generator's bound); Gappa certifies 2.04e-13
+ * (915.00 ulps), docs/gappa.md. No bound outside this domain.
  *
  * Proof: `kernel.encode_geodesic_lower`. Output: the S2L2 vector `r[0..12]`.
  */
@@ -2111,100 +2113,98 @@ static inline void s2l2_encode_geodesic_lower_f64(const double w[3], const doubl
     const double t1 = w[1];
     const double t2 = w[2];
     const double t3 = t1 * t1;
-    const double t4 = 1.0;
     const double t5 = t0 * t0;
     const double t6 = t3 + t5;
-    const double t7 = -1.0;
-    const double t8 = t2 + t7;
-    const double t9 = t1 * t8;
-    const double t11 = t4 - t2;
-    const double t12 = t0 * t11;
-    const double t14 = t6 * t6;
-    const double t15 = t12 * t12;
-    const double t16 = t9 * t9;
-    const double t18 = s[1];
-    const double t19 = s[2];
-    const double t20 = t14 * t14;
-    const double t21 = t18 * t20;
-    const double t22 = t19 * t20;
-    const double t23 = t6 * t14;
-    const double t24 = -2.0;
-    const double t25 = t23 * t24;
-    const double t26 = t12 * t18;
-    const double t27 = t9 * t19;
-    const double t28 = t12 * t19;
-    const double t29 = t9 * t18;
-    const double t30 = t26 - t27;
-    const double t31 = t28 + t29;
-    const double t32 = t25 * t30;
-    const double t33 = t25 * t31;
-    const double t34 = 2.44948974278317788133563226438127458095550537109375;
-    const double t35 = t14 * t34;
-    const double t36 = t9 * t12;
-    const double t37 = t15 - t16;
-    const double t38 = t36 + t36;
-    const double t39 = t18 * t37;
+    const double t9 = t1 * t2;
+    const double t10 = t9 - t1;
+    const double t11 = t0 * t2;
+    const double t13 = t0 - t11;
+    const double t15 = t6 * t6;
+    const double t16 = t13 * t13;
+    const double t17 = t10 * t10;
+    const double t19 = s[1];
+    const double t20 = s[2];
+    const double t21 = t15 * t15;
+    const double t22 = t19 * t21;
+    const double t23 = t20 * t21;
+    const double t24 = t6 * t15;
+    const double t25 = -2.0;
+    const double t26 = t24 * t25;
+    const double t27 = t13 * t19;
+    const double t28 = t10 * t20;
+    const double t29 = t13 * t20;
+    const double t30 = t10 * t19;
+    const double t31 = t27 - t28;
+    const double t32 = t29 + t30;
+    const double t33 = t26 * t31;
+    const double t34 = t26 * t32;
+    const double t35 = 2.44948974278317788133563226438127458095550537109375;
+    const double t36 = t15 * t35;
+    const double t37 = t10 * t13;
+    const double t38 = t16 - t17;
+    const double t39 = t37 + t37;
     const double t40 = t19 * t38;
-    const double t41 = t19 * t37;
-    const double t42 = t18 * t38;
-    const double t43 = t39 - t40;
-    const double t44 = t41 + t42;
-    const double t45 = t35 * t43;
-    const double t46 = t35 * t44;
-    const double t47 = t6 * t24;
-    const double t48 = t12 * t37;
-    const double t49 = t9 * t38;
-    const double t50 = t9 * t37;
-    const double t51 = t12 * t38;
-    const double t52 = t48 - t49;
-    const double t53 = t50 + t51;
-    const double t54 = t18 * t52;
+    const double t41 = t20 * t39;
+    const double t42 = t20 * t38;
+    const double t43 = t19 * t39;
+    const double t44 = t40 - t41;
+    const double t45 = t42 + t43;
+    const double t46 = t36 * t44;
+    const double t47 = t36 * t45;
+    const double t48 = t6 * t25;
+    const double t49 = t13 * t38;
+    const double t50 = t10 * t39;
+    const double t51 = t10 * t38;
+    const double t52 = t13 * t39;
+    const double t53 = t49 - t50;
+    const double t54 = t51 + t52;
     const double t55 = t19 * t53;
-    const double t56 = t19 * t52;
-    const double t57 = t18 * t53;
-    const double t58 = t54 - t55;
-    const double t59 = t56 + t57;
-    const double t60 = t47 * t58;
-    const double t61 = t47 * t59;
-    const double t62 = t37 * t37;
+    const double t56 = t20 * t54;
+    const double t57 = t20 * t53;
+    const double t58 = t19 * t54;
+    const double t59 = t55 - t56;
+    const double t60 = t57 + t58;
+    const double t61 = t48 * t59;
+    const double t62 = t48 * t60;
     const double t63 = t38 * t38;
-    const double t64 = t37 * t38;
-    const double t65 = t62 - t63;
-    const double t66 = t64 + t64;
-    const double t67 = t18 * t65;
+    const double t64 = t39 * t39;
+    const double t65 = t38 * t39;
+    const double t66 = t63 - t64;
+    const double t67 = t65 + t65;
     const double t68 = t19 * t66;
-    const double t69 = t19 * t65;
-    const double t70 = t18 * t66;
-    const double t71 = t67 - t68;
-    const double t72 = t69 + t70;
-    const double t73 = t14 + t16;
-    const double t74 = t15 + t73;
-    const double t75 = t74 * t74;
-    const double t76 = 1.0 / t75;
-    const double t77 = t21 * t76;
-    const double t78 = t22 * t76;
-    const double t79 = t32 * t76;
-    const double t80 = t33 * t76;
-    const double t81 = t45 * t76;
-    const double t82 = t46 * t76;
-    const double t83 = t60 * t76;
-    const double t84 = t61 * t76;
-    const double t85 = t71 * t76;
-    const double t86 = t72 * t76;
-    const double t87 = s[0];
-    const double t88 = s[3];
-    r[0] = t87;
-    r[1] = t77;
-    r[2] = t78;
-    r[3] = t79;
-    r[4] = t80;
-    r[5] = t81;
-    r[6] = t82;
-    r[7] = t83;
-    r[8] = t84;
-    r[9] = t85;
-    r[10] = t86;
-    r[11] = t88;
+    const double t69 = t20 * t67;
+    const double t70 = t20 * t66;
+    const double t71 = t19 * t67;
+    const double t72 = t68 - t69;
+    const double t73 = t70 + t71;
+    const double t74 = t15 + t17;
+    const double t75 = t16 + t74;
+    const double t76 = t75 * t75;
+    const double t77 = 1.0 / t76;
+    const double t78 = t22 * t77;
+    const double t79 = t23 * t77;
+    const double t80 = t33 * t77;
+    const double t81 = t34 * t77;
+    const double t82 = t46 * t77;
+    const double t83 = t47 * t77;
+    const double t84 = t61 * t77;
+    const double t85 = t62 * t77;
+    const double t86 = t72 * t77;
+    const double t87 = t73 * t77;
+    const double t88 = s[0];
+    const double t89 = s[3];
+    r[0] = t88;
+    r[1] = t78;
+    r[2] = t79;
+    r[3] = t80;
+    r[4] = t81;
+    r[5] = t82;
+    r[6] = t83;
+    r[7] = t84;
+    r[8] = t85;
+    r[9] = t86;
+    r[10] = t87;
+    r[11] = t89;
 }
 
 /*
@@ -3113,10 +3113,12 @@ static inline void s2l2_decode_upper_f64(const double w[3], const double r[12], 
  * proved equal to it exactly. Live operations: 27 add/sub, 47 mul, 1 neg, 1 div, 0
  * sin_cos.
  *
- * Rounding error: no proved bound (the geodesic lower branch is singular at the south
- * pole, inside its direction domain; kept off it (x^2 + y^2 >= 2^-30) the generator's
- * analysis bounds it, but Gappa, even split on x^2 + y^2, certifies no useful bound yet);
- * measured errors: docs/accuracy.md.
+ * Rounding error (proved, docs/bounds.md): for `w in [-1, 1]^2 x [-1, 0], w.w in [1 -
+ * 2^-10, 1 + 2^-10], x^2 + y^2 >= 2^-30 (the lower unit half-sphere, within the tolerance,
+ * outside 2^-15 of the south pole); r in [-1, 1]^12`, inputs taken as exact f64 numbers
+ * and every operation rounded to nearest, each output is within 1.25e-14 (56.19 ulps of
+ * the output scale) of the exact value (the generator's bound); Gappa certifies 3.39e-13
+ * (1523.50 ulps), docs/gappa.md. No bound outside this domain.
  *
  * Proof: `kernel.decode_geodesic_lower`. Output: the Stokes vector `s[0..4]`.
  */
@@ -3421,10 +3423,12 @@ static inline void s2l2_frame_upper_f64(const double w[3], double f[3][3])
  * Emitted by s2l2-codegen from the derivation in docs/derivations.md; the program was
  * proved equal to it exactly. Live operations: 9 add/sub, 18 mul, 0 neg, 1 div, 0 sin_cos.
  *
- * Rounding error: no proved bound (the geodesic lower branch is singular at the south
- * pole, inside its direction domain; kept off it (x^2 + y^2 >= 2^-30) the generator's
- * analysis bounds it, but Gappa, even split on x^2 + y^2, certifies no useful bound yet);
- * measured errors: docs/accuracy.md.
+ * Rounding error (proved, docs/bounds.md): for `w in [-1, 1]^2 x [-1, 0], w.w in [1 -
+ * 2^-10, 1 + 2^-10], x^2 + y^2 >= 2^-30 (the lower unit half-sphere, within the tolerance,
+ * outside 2^-15 of the south pole)`, inputs taken as exact f64 numbers and every operation
+ * rounded to nearest, each output is within 1.81e-15 (8.15 ulps of the output scale) of
+ * the exact value (the generator's bound); Gappa certifies 1.04e-14 (46.44 ulps),
+ * docs/gappa.md. No bound outside this domain.
  *
  * Proof: `kernel.frame_geodesic_lower`. Output: the frame's columns `f[c, r] = F_rc` (x̂,
  * ŷ, ω̂).
@@ -3656,9 +3660,13 @@ static inline void s2l2_frame_phi_theta_field_f64(const double w[3], double f[3]
  * Emitted by s2l2-codegen from the derivation in docs/derivations.md; the program was
  * proved equal to it exactly. Live operations: 8 add/sub, 18 mul, 0 neg, 1 div, 0 sin_cos.
  *
- * Rounding error: no proved bound (the frame goes through the square root of |w x u|^2,
- * singular where u is parallel to w (six inputs: not analyzed yet)); measured errors:
- * docs/accuracy.md.
+ * Rounding error (proved, docs/bounds.md): for `w in [-1, 1]^3, w.w in [1 - 2^-10, 1 +
+ * 2^-10]; u in [-1, 1]^3, (u x w).(u x w) >= 2^-30 (for a unit u: at least 2^-15 from the
+ * line of w; the error grows as 1/norm(u x w) towards it, and the bound is the one next to
+ * 2^-30)`, inputs taken as exact f64 numbers and every operation rounded to nearest, each
+ * output is within 4.66e-11 (209437.27 ulps of the output scale) of the exact value (the
+ * generator's bound); Gappa certifies 5.10e-11 (229440.00 ulps), docs/gappa.md. No bound
+ * outside this domain.
  *
  * Proof: `kernel.frame_perspective`. Output: the frame's columns `f[c, r] = F_rc` (x̂, ŷ,
  * ω̂).

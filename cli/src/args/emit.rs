@@ -22,7 +22,7 @@ pub struct EmitArgs {
     /// array-api (Python array API standard: NumPy >= 2, JAX, CuPy, PyTorch),
     /// drjit (Dr.Jit JIT arrays, Mitsuba 3's LLVM/CUDA backends, differentiable),
     /// gappa (a Gappa script certifying each kernel's rounding-error bound;
-    /// quaternion, matrix, upper and duff_lower forms; see docs/gappa.md)
+    /// every form; see docs/gappa.md)
     #[arg(long, value_name = "LANG", verbatim_doc_comment)]
     pub lang: Option<String>,
     /// Comma-separated items KERNEL or KERNEL:FORM[+FORM...]

@@ -8,6 +8,11 @@
 //! * quaternion: q ∈ [−1, 1]⁴ with the norm constraint;
 //! * matrix: every entry in [−1, 1] (orthonormality is not assumed);
 //! * upper / duff_lower: ω ∈ [−1, 1]² × [0, 1] / × [−1, 0] with the norm constraint;
+//!   geodesic_lower likewise, with x² + y² ≥ 2⁻³⁰ (its quaternion vanishes at the
+//!   south pole), as the θφ/φθ fields on the whole sphere;
+//! * perspective: ω with the norm constraint, u ∈ [−1, 1]³, |u × ω|² ≥ 2⁻³⁰ (the
+//!   frame is singular where u ∥ ω), analyzed per power of two of |u × ω|²
+//!   ([`pieces`]);
 //! * theta_phi / euler (the angle forms): every angle in [−2²⁰, 2²⁰] (the range
 //!   of the crate's `sin_cos` polynomial, [`ANGLE_LIMIT`]). The angles enter only
 //!   through `sin_cos`, so the analysis covers one period of each: [−4, 4] ⊃
@@ -33,9 +38,14 @@ pub const NORM_TOL: f64 = 1.0 / 1024.0;
 /// needs boxes about as small as their distance from the axis there.
 pub const AXIS_FLOOR: f64 = 1.0 / 1_073_741_824.0;
 
-/// Whether a form's domain keeps off a singular axis ([`AXIS_FLOOR`]).
+/// Whether a form's domain keeps off a singular axis ([`AXIS_FLOOR`]): the
+/// fields through `√(x² + y²)` (both poles) and the geodesic lower branch (its
+/// quaternion `(x² + y², −y(1 − z), x(1 − z), 0)` vanishes at the south pole).
 pub fn has_axis_floor(form: Form) -> bool {
-    matches!(form, Form::ThetaPhiField | Form::PhiThetaField)
+    matches!(
+        form,
+        Form::ThetaPhiField | Form::PhiThetaField | Form::GeodesicLower
+    )
 }
 
 /// The largest |angle| of the angle forms' domain: 2²⁰ (`SIN_COS_POLY_LIMIT`).
@@ -58,6 +68,11 @@ pub struct Domain {
     /// singular axis: x² + y² ≥ [`AXIS_FLOOR`] for the fields through
     /// `√(x² + y²)`).
     pub floor: Option<(Vec<usize>, f64)>,
+    /// A polynomial of the inputs and its range: the perspective frame's
+    /// `|u × ω|²` in `[2⁻³⁰, 3 (1 + 2⁻¹⁰)]`, which keeps `u` off ω's axis (the
+    /// frame is singular where `u ∥ ω`). The program's nodes that compute it
+    /// exactly take the range ([`known_nodes`]); boxes are not contracted to it.
+    pub separation: Option<(crate::exact::Poly, Interval)>,
     /// How many equal parts the analysis's initial grid splits each input into
     /// (inputs with more than one are the ones [`super::refine`] bisects).
     pub parts: Vec<usize>,
@@ -74,12 +89,32 @@ pub fn supported(kernel: Kernel, form: Form) -> bool {
         Form::Quaternion
             | Form::Matrix
             | Form::Upper
+            | Form::GeodesicLower
             | Form::DuffLower
             | Form::ThetaPhi
             | Form::Euler
             | Form::ThetaPhiField
             | Form::PhiThetaField
+            | Form::Perspective
     )
+}
+
+/// The largest |u × ω|² of the perspective domain: `|u|² |ω|² ≤ 3 (1 + 2⁻¹⁰)`.
+pub const SEPARATION_MAX: f64 = 3.0 * (1.0 + NORM_TOL);
+
+/// The perspective frame's `|u × ω|²` as a polynomial of its inputs.
+pub fn separation_poly() -> crate::exact::Poly {
+    use crate::exact::Poly;
+    let v = |n: &str| Poly::var(n);
+    let (x, y, z, ux, uy, uz) = (v("x"), v("y"), v("z"), v("ux"), v("uy"), v("uz"));
+    let c = [
+        &(&uy * &z) - &(&uz * &y),
+        &(&uz * &x) - &(&ux * &z),
+        &(&ux * &y) - &(&uy * &x),
+    ];
+    c.iter()
+        .map(|c| c.pow(2))
+        .fold(Poly::zero(), |a, b| &a + &b)
 }
 
 /// Whether a form's bound rests on the `sin_cos` error model.
@@ -101,24 +136,10 @@ pub fn sin_cos_text(p: crate::Precision) -> String {
     )
 }
 
-/// Why a kernel form has no bound yet (`None` for a [`supported`] one): shown
-/// wherever the bounds are.
+/// Why a kernel form has no bound yet (`None` for a [`supported`] one, which
+/// every form is now): shown wherever the bounds are.
 pub fn unbounded_reason(kernel: Kernel, form: Form) -> Option<&'static str> {
-    if supported(kernel, form) {
-        return None;
-    }
-    Some(match form {
-        Form::GeodesicLower => {
-            "the geodesic lower branch is singular at the south pole, inside its direction \
-             domain; kept off it (x^2 + y^2 >= 2^-30) the generator's analysis bounds it, but \
-             Gappa, even split on x^2 + y^2, certifies no useful bound yet"
-        }
-        Form::Perspective => {
-            "the frame goes through the square root of |w x u|^2, singular where u is parallel to \
-             w (six inputs: not analyzed yet)"
-        }
-        _ => "no domain yet",
-    })
+    (!supported(kernel, form)).then_some("no domain yet")
 }
 
 /// The domain of a supported kernel form.
@@ -134,6 +155,7 @@ pub fn of(kp: &KernelProgram) -> Option<Domain> {
     let mut cover = vec![unit; n];
     let mut angles = Vec::new();
     let mut floor = None;
+    let mut separation = None;
     let shell = Interval::new(1.0 - NORM_TOL, 1.0 + NORM_TOL);
     let (norm, mut text): (Option<(Vec<usize>, Interval)>, String) = match kp.form {
         Form::Quaternion => {
@@ -144,7 +166,7 @@ pub fn of(kp: &KernelProgram) -> Option<Domain> {
             )
         }
         Form::Matrix => (None, "frame entries in [-1, 1]".to_string()),
-        Form::Upper | Form::DuffLower => {
+        Form::Upper | Form::DuffLower | Form::GeodesicLower => {
             let upper = kp.form == Form::Upper;
             inputs[2] = if upper {
                 Interval::new(0.0, 1.0)
@@ -152,11 +174,17 @@ pub fn of(kp: &KernelProgram) -> Option<Domain> {
                 Interval::new(-1.0, 0.0)
             };
             parts[..3].copy_from_slice(&[8, 8, 4]);
+            let (floor_text, pole) = if has_axis_floor(kp.form) {
+                floor = Some((vec![0, 1], AXIS_FLOOR));
+                (", x^2 + y^2 >= 2^-30", ", outside 2^-15 of the south pole")
+            } else {
+                ("", "")
+            };
             (
                 Some(((0..3).collect(), shell)),
                 format!(
-                    "w in [-1, 1]^2 x {}, w.w in [1 - 2^-10, 1 + 2^-10] (the {} unit half-sphere, \
-                     within the tolerance)",
+                    "w in [-1, 1]^2 x {}, w.w in [1 - 2^-10, 1 + 2^-10]{floor_text} (the {} unit \
+                     half-sphere, within the tolerance{pole})",
                     if upper { "[0, 1]" } else { "[-1, 0]" },
                     if upper { "upper" } else { "lower" }
                 ),
@@ -169,6 +197,17 @@ pub fn of(kp: &KernelProgram) -> Option<Domain> {
                 Some(((0..3).collect(), shell)),
                 "w in [-1, 1]^3, w.w in [1 - 2^-10, 1 + 2^-10], x^2 + y^2 >= 2^-30 (the unit \
                  sphere, within the tolerance, outside 2^-15 of the poles)"
+                    .to_string(),
+            )
+        }
+        Form::Perspective => {
+            parts.copy_from_slice(&[4, 4, 4, 4, 4, 4]);
+            separation = Some((separation_poly(), Interval::new(AXIS_FLOOR, SEPARATION_MAX)));
+            (
+                Some(((0..3).collect(), shell)),
+                "w in [-1, 1]^3, w.w in [1 - 2^-10, 1 + 2^-10]; u in [-1, 1]^3, (u x w).(u x w) \
+                 >= 2^-30 (for a unit u: at least 2^-15 from the line of w; the error grows as \
+                 1/norm(u x w) towards it, and the bound is the one next to 2^-30)"
                     .to_string(),
             )
         }
@@ -202,6 +241,7 @@ pub fn of(kp: &KernelProgram) -> Option<Domain> {
         angles,
         norm,
         floor,
+        separation,
         parts,
         text,
     })
@@ -267,9 +307,22 @@ pub fn floor_nodes(kp: &KernelProgram, d: &Domain) -> Vec<usize> {
         .map_or(Vec::new(), |(vars, _)| sum_nodes(kp, vars))
 }
 
+/// The live nodes that compute the domain's separation polynomial exactly (the
+/// perspective frame's `|u × ω|²`; none without one).
+pub fn separation_nodes(kp: &KernelProgram, d: &Domain) -> Vec<usize> {
+    let Some((poly, _)) = &d.separation else {
+        return Vec::new();
+    };
+    let live = kp.program.live();
+    (0..kp.program.nodes.len())
+        .filter(|&i| live[i] && !matches!(kp.program.nodes[i], Node::Input(_)))
+        .filter(|&i| kp.program.polynomial(i).as_ref() == Some(poly))
+        .collect()
+}
+
 /// The program's nodes with an exact range that the domain states: the norm's
-/// `Σ xᵢ²` (q·q in the quaternion forms) and the floor's `x² + y²`, where the
-/// program computes them exactly so.
+/// `Σ xᵢ²` (q·q in the quaternion forms), the floor's `x² + y²` and the
+/// separation's `|u × ω|²`, where the program computes them exactly so.
 pub fn known_nodes(kp: &KernelProgram, d: &Domain) -> Vec<(usize, Interval)> {
     let mut out = Vec::new();
     if let Some((vars, shell)) = &d.norm {
@@ -279,6 +332,28 @@ pub fn known_nodes(kp: &KernelProgram, d: &Domain) -> Vec<(usize, Interval)> {
         let hi = d.norm.as_ref().map_or(f64::MAX, |(_, s)| s.hi);
         let range = Interval::new(*lo, hi);
         out.extend(floor_nodes(kp, d).into_iter().map(|i| (i, range)));
+    }
+    if let Some((_, range)) = &d.separation {
+        out.extend(separation_nodes(kp, d).into_iter().map(|i| (i, *range)));
+    }
+    out
+}
+
+/// The pieces the analysis covers one by one: for a domain with a separation,
+/// its range cut at every power of two (`[2⁻³⁰, 2⁻²⁹], …, [2, 3 (1 + 2⁻¹⁰)]`),
+/// each the known range of `|u × ω|²` in its own analysis, so that the bound
+/// of `1/|u × ω|` and of the components of `u × ω` (at most `√hi`) hold per
+/// piece; else the whole domain (`None`).
+pub fn pieces(d: &Domain) -> Vec<Option<Interval>> {
+    let Some((_, range)) = &d.separation else {
+        return vec![None];
+    };
+    let mut out = Vec::new();
+    let mut lo = range.lo;
+    while lo < range.hi {
+        let hi = (2.0 * lo).min(range.hi);
+        out.push(Some(Interval::new(lo, hi)));
+        lo = hi;
     }
     out
 }
@@ -395,6 +470,7 @@ mod tests {
                 cover: vec![Interval::new(-1.0, 1.0); 3],
                 angles: Vec::new(),
                 floor: None,
+                separation: None,
                 norm: Some((vec![0, 1, 2], shell)),
                 parts: vec![8, 8, 8],
                 text: String::new(),

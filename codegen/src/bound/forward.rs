@@ -20,6 +20,11 @@
 //!   argument, `k` the model's `sin_cos` ulps ([`Model::sin_cos`]; proved for
 //!   f32, assumed for f64).
 //!
+//! A node of known exact range (a domain's `Σ xᵢ²`, the perspective frame's
+//! `|u × ω|²` in one piece) is intersected with it, and each computed `c` whose
+//! square it sums with others is capped at `|c| ≤ √hi`; a box whose enclosure of
+//! `c` misses the cap holds no point of the domain ([`Fail::Outside`]).
+//!
 //! The rounded values' ranges `R` are tracked too (`V ± E` intersected with the
 //! rounding of the operation's range on the rounded operands; rounding is
 //! monotone), and `ρ` is taken over them.
@@ -58,6 +63,9 @@ pub enum Fail {
     NegativeSqrt(Id),
     /// A `sin`/`cos` of something other than a `sin_cos` node.
     Trig(Id),
+    /// The box holds no point of the domain: a node's enclosure misses the
+    /// range its cap allows (not an error: the box needs no bound).
+    Outside(Id),
 }
 
 /// The analysis of one program in one precision (constants analyzed once).
@@ -73,6 +81,10 @@ pub struct Forward<'a> {
     /// Nodes whose exact values are known to lie in intervals (the domain's
     /// sums of squares: the norm, the distance from a singular axis).
     known: Vec<(Id, Interval)>,
+    /// `|c| ≤ cap` for the computed nodes `c` whose squares sum to a known node
+    /// (`Σ cᵢ² ≤ hi` gives `|cᵢ| ≤ √hi`: the perspective frame's `u × ω`
+    /// components, from `|u × ω|²`); inputs are left to the boxes.
+    caps: Vec<Option<f64>>,
 }
 
 /// `k` if `x = ±2^k`.
@@ -82,12 +94,29 @@ fn power_of_two(x: f64) -> Option<i32> {
         .then(|| ((a.to_bits() >> 52) as i32) - 1023)
 }
 
-/// The number of squares in a node that is a sum of squares (`x·x`, `a + b`).
-fn squares(p: &Program, id: Id) -> usize {
+/// The number of squares in a node that is a sum of squares of inputs (`x·x`,
+/// `a + b`); `None` for any other node.
+fn input_squares(p: &Program, id: Id) -> Option<usize> {
     match p.nodes[id] {
-        Node::Add(a, b) => squares(p, a) + squares(p, b),
-        Node::Mul(a, b) if a == b => 1,
-        _ => 0,
+        Node::Add(a, b) => Some(input_squares(p, a)? + input_squares(p, b)?),
+        Node::Mul(a, b) if a == b && matches!(p.nodes[a], Node::Input(_)) => Some(1),
+        _ => None,
+    }
+}
+
+/// The nodes whose squares a node sums (`c·c`, `a + b`), if it is a sum of
+/// squares (of any nodes).
+fn squared_terms(p: &Program, id: Id, out: &mut Vec<Id>) -> Option<()> {
+    match p.nodes[id] {
+        Node::Add(a, b) => {
+            squared_terms(p, a, out)?;
+            squared_terms(p, b, out)
+        }
+        Node::Mul(a, b) if a == b => {
+            out.push(a);
+            Some(())
+        }
+        _ => None,
     }
 }
 
@@ -108,6 +137,19 @@ impl<'a> Forward<'a> {
                 consts[i] = Some(k);
             }
         }
+        let mut caps: Vec<Option<f64>> = vec![None; program.nodes.len()];
+        for &(id, range) in &known {
+            let mut terms = Vec::new();
+            if squared_terms(program, id, &mut terms).is_none() {
+                continue;
+            }
+            for c in terms {
+                if !matches!(program.nodes[c], Node::Input(_)) {
+                    let cap = sqrt_up(range.hi.max(0.0));
+                    caps[c] = Some(caps[c].map_or(cap, |x: f64| x.min(cap)));
+                }
+            }
+        }
         Forward {
             program,
             order,
@@ -116,6 +158,7 @@ impl<'a> Forward<'a> {
             model: Model::of(p),
             f32: p == Precision::F32,
             known,
+            caps,
         }
     }
 
@@ -281,6 +324,23 @@ impl<'a> Forward<'a> {
                     }
                 }
             };
+            let s = match self.caps[i] {
+                // |c| ≤ cap on the domain: the exact value in [−cap, cap] (a box
+                // that misses it holds no point of the domain), the rounded one
+                // within `e` of it.
+                Some(cap) => {
+                    let v =
+                        s.v.intersect(Interval::new(-cap, cap))
+                            .ok_or(Fail::Outside(i))?;
+                    let w = v.widen(s.e);
+                    State {
+                        v,
+                        e: s.e,
+                        r: s.r.intersect(w).unwrap_or(w),
+                    }
+                }
+                None => s,
+            };
             let s = match self.known.iter().find(|(k, _)| *k == i) {
                 Some(&(_, range)) => {
                     // The stated range holds for the exact value (a hypothesis of
@@ -293,13 +353,16 @@ impl<'a> Forward<'a> {
                     // normal range, so the rounded sum is at least
                     // (lo − n·η)(1 − u)^(2n − 1) — positive where the exact one
                     // is bounded away from 0 (however small against the box).
-                    let n = squares(self.program, i) as f64;
-                    let mut lo = range.lo - n * self.model.eta;
-                    for _ in 0..(2.0 * n - 1.0) as usize {
-                        lo = mul_down(lo, 1.0 - self.model.u);
-                    }
-                    if lo > r.lo {
-                        r = Interval::new(lo.min(r.hi), r.hi);
+                    // (Squares of computed nodes carry their errors: only `V ± E`.)
+                    if let Some(n) = input_squares(self.program, i) {
+                        let n = n as f64;
+                        let mut lo = range.lo - n * self.model.eta;
+                        for _ in 0..(2.0 * n - 1.0) as usize {
+                            lo = mul_down(lo, 1.0 - self.model.u);
+                        }
+                        if lo > r.lo {
+                            r = Interval::new(lo.min(r.hi), r.hi);
+                        }
                     }
                     State { v, e: s.e, r }
                 }

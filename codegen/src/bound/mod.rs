@@ -60,7 +60,8 @@ pub const AXIS_LIMITS: refine::Limits = refine::Limits {
     evals: 128_000,
 };
 
-/// The limits [`compute`] uses for a form.
+/// The limits [`compute`] uses for a form: per piece of the domain
+/// ([`domain::pieces`]; the perspective frame's 31 pieces take [`LIMITS`] each).
 pub fn limits(form: crate::Form) -> refine::Limits {
     if domain::uses_sin_cos(form) {
         ANGLE_LIMITS
@@ -130,15 +131,47 @@ pub fn compute_with(
             unbounded_reason(kp.kernel, kp.form).unwrap_or_default()
         )
     })?;
-    let known = domain::known_nodes(kp, &d);
+    // The perspective frame's domain is analyzed in pieces of |u × ω|², one per
+    // power of two (each with its own known range: see `domain::pieces`); the
+    // bound is their largest.
+    let sep = domain::separation_nodes(kp, &d);
+    let base: Vec<_> = domain::known_nodes(kp, &d)
+        .into_iter()
+        .filter(|(i, _)| !sep.contains(i))
+        .collect();
+    let pieces = domain::pieces(&d);
+    let (mut abs, mut boxes) = (vec![0.0f64; kp.program.outputs.len()], 0);
+    for piece in &pieces {
+        let mut known = base.clone();
+        if let Some(range) = piece {
+            known.extend(sep.iter().map(|&i| (i, *range)));
+        }
+        let r = one_piece(kp, p, &d, known, limits)?;
+        for (a, b) in abs.iter_mut().zip(&r.abs) {
+            *a = crate::accuracy::worst(*a, *b);
+        }
+        boxes += r.evals;
+    }
+    Ok(Bound { abs, boxes })
+}
+
+/// The refinement of one piece of a domain (`known`: the nodes' exact ranges).
+fn one_piece(
+    kp: &KernelProgram,
+    p: Precision,
+    d: &Domain,
+    known: Vec<(crate::ir::Id, interval::Interval)>,
+    limits: refine::Limits,
+) -> Result<refine::Refined, String> {
     let fwd = Forward::new(&kp.program, p, known);
-    let r = refine::refine(&fwd, &d, &kp.program.outputs, domain::boxes(&d), limits).map_err(
+    let r = refine::refine(&fwd, d, &kp.program.outputs, domain::boxes(d), limits).map_err(
         |(f, b)| {
             let (what, id) = match f {
                 Fail::Overflow(i) => ("may overflow", i),
                 Fail::ZeroDivisor(i) => ("divides by an enclosure of 0", i),
                 Fail::NegativeSqrt(i) => ("takes the square root of a negative enclosure", i),
                 Fail::Trig(i) => ("takes sin/cos of a node that is not a sin_cos", i),
+                Fail::Outside(i) => ("leaves the domain (refine drops such boxes)", i),
             };
             format!(
                 "{} {}: node {id} {what} on the box {b:?}",
@@ -147,10 +180,7 @@ pub fn compute_with(
             )
         },
     )?;
-    Ok(Bound {
-        abs: r.abs,
-        boxes: r.evals,
-    })
+    Ok(r)
 }
 
 /// [`compute`], once per kernel program of [`crate::verified`] and precision in a

@@ -48,7 +48,11 @@ pub fn refine(
     let mut abs = vec![0.0f64; outputs.len()];
     let mut evals = 0;
     let mut eval = |b: &[Interval], point: &mut Vec<f64>| -> Result<Vec<f64>, Fail> {
-        fwd.run(b, &mut states)?;
+        // A box that holds no point of the domain needs no bound.
+        match fwd.run(b, &mut states) {
+            Err(Fail::Outside(_)) => return Ok(vec![0.0; outputs.len()]),
+            r => r?,
+        }
         let e: Vec<f64> = outputs.iter().map(|&o| states[o].e).collect();
         // The centre of the constrained inputs (a lower target).
         let mut c = b.to_vec();
@@ -56,9 +60,14 @@ pub fn refine(
             c[i] = Interval::point(0.5 * b[i].lo + 0.5 * b[i].hi);
         }
         if above_floor(d, &c) {
-            fwd.run(&c, &mut states)?;
-            for (p, &o) in point.iter_mut().zip(outputs) {
-                *p = p.max(states[o].e);
+            match fwd.run(&c, &mut states) {
+                Err(Fail::Outside(_)) => {}
+                r => {
+                    r?;
+                    for (p, &o) in point.iter_mut().zip(outputs) {
+                        *p = p.max(states[o].e);
+                    }
+                }
             }
         }
         Ok(e)

@@ -275,7 +275,15 @@ mod tests {
             let c = committed(kp.kernel, kp.form, p).unwrap().unwrap();
             assert_eq!(c.abs.len(), kp.program.outputs.len(), "{}", kp.fn_name());
         }
-        let kp = v.kernel(Kernel::Frame, Form::Perspective).unwrap();
-        assert_eq!(committed(kp.kernel, kp.form, Precision::F64), Ok(None));
+        // Every kernel form is bounded (all of them are in `entries`).
+        for k in Kernel::ALL {
+            for &f in k.forms() {
+                let kp = v.kernel(k, f).unwrap();
+                assert!(matches!(
+                    committed(kp.kernel, kp.form, Precision::F64),
+                    Ok(Some(_))
+                ));
+            }
+        }
     }
 }

@@ -13,9 +13,11 @@
 //! `sin`/`cos` result of `sin_cos` is a free variable within the model's error
 //! ([`crate::bound::model::sin_cos_ulps`] ulps of 1, plus `η` for a halved
 //! angle) of its exact value, itself any number in [−1, 1] (no angle appears:
-//! Gappa has no `sin`). The θφ/φθ fields keep x² + y² ≥ 2⁻³⁰, split by a hint
-//! at every power of two. The geodesic lower branch (south pole) and the
-//! perspective frame have no script yet ([`supported`]).
+//! Gappa has no `sin`). The θφ/φθ fields and the geodesic lower branch keep
+//! x² + y² ≥ 2⁻³⁰, split by a hint at every power of two; the lower branch's
+//! divisor `s·(s + (1 − z)²)` enters through a rewriting hint that Gappa checks
+//! (`factor_hints`). The perspective frame keeps |u × ω|² ≥ 2⁻³⁰, split
+//! likewise.
 //!
 //! The claimed bound `B` of each output is the generator's ([`crate::bound`], as
 //! committed in `codegen/bounds/generator.txt`, rounded up to a 12-bit mantissa) where Gappa's own best bound (`in ?`, the
@@ -24,6 +26,7 @@
 //! the script claims Gappa's ([`Claimed`]; both are shown in `docs/gappa.md`).
 
 use super::{live_nodes, Access};
+use crate::bound::interval::Interval;
 use crate::derive::Form;
 use crate::exact::decimal;
 use crate::ir::{Const, Node};
@@ -261,39 +264,197 @@ pub(crate) fn domain(kp: &KernelProgram, access: &[Access], prefix: &str) -> (Ve
             hyps.push(format!("{prefix}e{node} in {range}"));
         }
     }
+    if let Some((_, range)) = &d.separation {
+        // The program computes |u × ω|² (checked when the domain is used).
+        for node in crate::bound::domain::separation_nodes(kp, &d) {
+            hyps.push(format!(
+                "{prefix}e{node} in [{}, {}]",
+                dyadic(range.lo),
+                dyadic(range.hi)
+            ));
+        }
+    }
     (hyps, d.text)
 }
 
-/// Gappa's hints for a domain with a floor (`x² + y² ≥ 2⁻³⁰`): split the exact
-/// `x² + y²` at every power of two between the floor and 1, so that each piece
-/// has a bounded ratio of largest to smallest distance from the axis (one box
-/// gives Gappa only a useless bound near it).
-fn floor_hints(kp: &KernelProgram, prefix: &str) -> Vec<String> {
+/// Gappa's split hints: the exact `x² + y²` of a domain with a floor
+/// (`x² + y² ≥ 2⁻³⁰`), or the perspective frame's `|u × ω|² ≥ 2⁻³⁰`, at every
+/// power of two inside its range, so that each piece has a bounded ratio of
+/// largest to smallest distance from the singular set (one box gives Gappa only
+/// a useless bound near it), nested with the form's own splits
+/// ([`split_terms`]); without either, each of the form's splits alone.
+fn split_hints(kp: &KernelProgram, prefix: &str) -> Vec<String> {
+    let terms = split_terms(kp.form, prefix);
     let Some(d) = crate::bound::domain::of(kp) else {
         return Vec::new();
     };
-    let Some((_, lo)) = d.floor else {
-        return Vec::new();
-    };
-    let k0 = lo.log2().round() as i32;
-    let points: Vec<String> = (k0 + 1..0).map(|k| format!("1b{k}")).collect();
-    crate::bound::domain::floor_nodes(kp, &d)
+    // The nodes that keep off a singular set, with the ranges to split (a
+    // floor's up to 1, where its ratio of largest to smallest distance from the
+    // axis is small anyway).
+    let mut pieces: Vec<(usize, Interval)> = Vec::new();
+    if let Some((_, lo)) = &d.floor {
+        let nodes = crate::bound::domain::floor_nodes(kp, &d);
+        pieces.extend(nodes.into_iter().map(|i| (i, Interval::new(*lo, 1.0))));
+    }
+    if let Some((_, range)) = &d.separation {
+        let nodes = crate::bound::domain::separation_nodes(kp, &d);
+        pieces.extend(nodes.into_iter().map(|i| (i, *range)));
+    }
+    if pieces.is_empty() {
+        return terms.into_iter().map(|t| format!("$ {t};")).collect();
+    }
+    pieces
         .into_iter()
-        .map(|i| format!("$ {prefix}e{i} in ({});", points.join(", ")))
+        .map(|(i, range)| {
+            let k0 = range.lo.log2().round() as i32;
+            let points: Vec<String> = (k0 + 1..)
+                .take_while(|&k| 2f64.powi(k) < range.hi)
+                .map(|k| format!("1b{k}"))
+                .collect();
+            let mut t = vec![format!("{prefix}e{i} in ({})", points.join(", "))];
+            t.extend(terms.iter().cloned());
+            format!("$ {};", t.join(", "))
+        })
         .collect()
 }
 
-/// Gappa's bisection hints for the direction and quaternion forms: `z` in 16
-/// parts (the direction forms), `q0` and `q1` in 4 each (the quaternion forms).
-/// They tighten Gappa's own bounds (encode_upper f64: 1.07e-13 to 3.1e-14;
-/// sh2_quaternion f64: 1.9e-14 to 1.3e-14, measured once) at 2–4 times its run
-/// time; the generator's subdivision is still far finer.
-fn split_hints(form: Form, prefix: &str) -> Vec<String> {
+/// The form's own bisections: `z` in 16 parts (the half-sphere direction forms;
+/// 8 for the geodesic lower branch, nested in its 29 pieces of `x² + y²`),
+/// `q0` and `q1` in 4 each (the quaternion forms). They tighten Gappa's own
+/// bounds (encode_upper f64: 1.07e-13 to 3.1e-14; sh2_quaternion f64: 1.9e-14
+/// to 1.3e-14; decode_geodesic_lower f64: 4.3e-13 with 4 parts, 3.4e-13 with
+/// 8, 1.1e-12 with 16; measured once) at 2–4 times its run time; the
+/// generator's subdivision is still far finer.
+fn split_terms(form: Form, prefix: &str) -> Vec<String> {
     match form {
-        Form::Upper | Form::DuffLower => vec![format!("$ {prefix}w2 in 16;")],
-        Form::Quaternion => vec![format!("$ {prefix}q0 in 4;"), format!("$ {prefix}q1 in 4;")],
+        Form::Upper | Form::DuffLower => vec![format!("{prefix}w2 in 16")],
+        Form::GeodesicLower => vec![format!("{prefix}w2 in 8")],
+        Form::Quaternion => vec![format!("{prefix}q0 in 4"), format!("{prefix}q1 in 4")],
         _ => Vec::new(),
     }
+}
+
+/// Gappa's rewriting hints for a domain with a floor: each factor of a divisor
+/// (the operand of a reciprocal, through its products) that `x² + y²` divides
+/// exactly, `e_n -> e_s * (Q)` with `e_s` the program's exact `x² + y²` and `Q`
+/// the quotient as a polynomial in the inputs ([`Poly::div_sum_of_squares`]).
+/// The geodesic lower branch divides by `q·q = s² + s(1 − z)² = s·(s + (1 − z)²)`:
+/// with the hint Gappa bounds it below by `s` instead of `s²`. Gappa checks
+/// that both sides are equal as polynomials and warns when it cannot
+/// (`are not trivially equal`), which the certification refuses.
+///
+/// [`Poly::div_sum_of_squares`]: crate::exact::Poly::div_sum_of_squares
+fn factor_hints(kp: &KernelProgram, access: &[Access], prefix: &str) -> Vec<String> {
+    let Some(d) = crate::bound::domain::of(kp) else {
+        return Vec::new();
+    };
+    let Some((vars, _)) = &d.floor else {
+        return Vec::new();
+    };
+    let floor = crate::bound::domain::floor_nodes(kp, &d);
+    let Some(&s) = floor.first() else {
+        return Vec::new();
+    };
+    let prog = &kp.program;
+    let var = |k: usize| crate::exact::Var::named(&prog.inputs[k]);
+    let (vx, vy) = (var(vars[0]), var(vars[1]));
+    let gappa_name: BTreeMap<&str, String> = prog
+        .inputs
+        .iter()
+        .zip(access)
+        .map(|(n, a)| (n.as_str(), format!("{prefix}{}", input_name(a))))
+        .collect();
+    let mut out = Vec::new();
+    let mut seen = BTreeSet::new();
+    for (_, n) in live_nodes(kp) {
+        let Node::Recip(a) = *n else { continue };
+        let mut stack = vec![a];
+        while let Some(i) = stack.pop() {
+            if !seen.insert(i) {
+                continue;
+            }
+            if let Node::Mul(l, r) = prog.nodes[i] {
+                stack.extend([l, r]);
+                continue;
+            }
+            if floor.contains(&i) {
+                continue;
+            }
+            let q = prog
+                .polynomial(i)
+                .and_then(|p| p.div_sum_of_squares(vx, vy));
+            let e_s = format!("{prefix}e{s}");
+            if let Some(q) = q.and_then(|q| in_powers(&q, (vx, vy), &e_s, &gappa_name)) {
+                out.push(format!("{prefix}e{i} -> {e_s} * ({q});"));
+            }
+        }
+    }
+    out
+}
+
+/// A polynomial in powers of `s = x² + y²`, `s·(…) + R` with `s` the exact node
+/// `e_s` (Gappa then keeps the quotient's `s` correlated with the divisor's,
+/// which tightens its bounds: frame_geodesic_lower f64 1.7e-14 → 8.6e-15).
+fn in_powers(
+    p: &crate::exact::Poly,
+    (x, y): (crate::exact::Var, crate::exact::Var),
+    e_s: &str,
+    names: &BTreeMap<&str, String>,
+) -> Option<String> {
+    let (q, r) = p.div_rem_sum_of_squares(x, y);
+    if q.is_zero() {
+        return gappa_poly(&r, names);
+    }
+    let head = match in_powers(&q, (x, y), e_s, names)?.as_str() {
+        "1" => e_s.to_string(),
+        inner => format!("{e_s} * ({inner})"),
+    };
+    Some(if r.is_zero() {
+        head
+    } else {
+        format!("{head} + ({})", gappa_poly(&r, names)?)
+    })
+}
+
+/// A polynomial in the inputs as a Gappa expression (`None` for a coefficient
+/// that is not rational or a variable that is not an input).
+fn gappa_poly(p: &crate::exact::Poly, names: &BTreeMap<&str, String>) -> Option<String> {
+    let mut terms = Vec::new();
+    for (m, c) in p.terms() {
+        let r = c.as_rational()?;
+        let mut factors = Vec::new();
+        for (slot, &e) in m.iter().enumerate() {
+            let name = names.get(crate::exact::Var(slot as u8).name());
+            for _ in 0..e {
+                factors.push(name?.clone());
+            }
+        }
+        let (num, den) = (r.num(), r.den());
+        let coeff = if den == 1 {
+            format!("{}", num.abs())
+        } else {
+            format!("{}/{den}", num.abs())
+        };
+        let body = if factors.is_empty() {
+            coeff
+        } else if num.abs() == 1 && den == 1 {
+            factors.join(" * ")
+        } else {
+            format!("{coeff} * {}", factors.join(" * "))
+        };
+        terms.push((num < 0, body));
+    }
+    let mut text = String::new();
+    for (k, (neg, body)) in terms.into_iter().enumerate() {
+        text.push_str(match (k, neg) {
+            (0, false) => "",
+            (0, true) => "-",
+            (_, false) => " + ",
+            (_, true) => " - ",
+        });
+        text.push_str(&body);
+    }
+    (!text.is_empty()).then_some(text)
 }
 
 /// The domain's description in a script of precision `p` (the angle forms add
@@ -469,8 +630,8 @@ pub fn script(
         }
         hyps.extend(h);
         goals.extend(g);
-        hints.extend(floor_hints(kp, &prefix));
-        hints.extend(split_hints(kp.form, &prefix));
+        hints.extend(split_hints(kp, &prefix));
+        hints.extend(factor_hints(kp, &super::input_access(kp), &prefix));
     }
     out.push_str("\n{\n  ");
     out.push_str(&hyps.join("\n  /\\ "));
@@ -519,7 +680,8 @@ pub fn goal_lhs(kp: &KernelProgram) -> Vec<String> {
 }
 
 /// Splits a script of [`script`] into one script per goal, each with only the
-/// definitions its goal and the hypotheses need (all hypotheses are kept). Sound:
+/// definitions its goal and the hypotheses need (all hypotheses are kept, and the
+/// rewriting hints about what is kept). Sound:
 /// the conjunction holds when every part holds, and an unused definition changes
 /// nothing; Gappa is much faster on the parts (it bounds every defined term).
 pub fn split(script: &str) -> Vec<String> {
@@ -566,6 +728,16 @@ pub fn split(script: &str) -> Vec<String> {
                     let name = l.split(' ').next().unwrap_or_default();
                     !defs.contains_key(name) || need.contains(name)
                 })
+                .collect();
+            // A rewriting hint `e… -> …` only where its left side is kept (Gappa
+            // cannot check one about an undefined name).
+            let hints: String = hints
+                .lines()
+                .filter(|h| {
+                    h.split_once(" -> ")
+                        .is_none_or(|(lhs, _)| !defs.contains_key(lhs) || need.contains(lhs))
+                })
+                .map(|h| format!("{h}\n"))
                 .collect();
             format!("{}\n{{\n{hyps}\n  ->\n  {g}\n}}\n{hints}", kept.join("\n"))
         })

@@ -345,6 +345,35 @@ impl Poly {
         out
     }
 
+    /// `P = (x² + y²)·Q + R` with `R` of `y`-degree ≤ 1, as `(Q, R)`: long
+    /// division in `y` (each term `c·m·y^e`, `e ≥ 2`, moves `c·m·y^(e−2)` into
+    /// the quotient). `R` is zero exactly when `x² + y²` divides `P`.
+    pub fn div_rem_sum_of_squares(&self, x: Var, y: Var) -> (Poly, Poly) {
+        let s = &Poly::var_pow(x, 2) + &Poly::var_pow(y, 2);
+        let (mut rem, mut q) = (self.clone(), Poly::zero());
+        while let Some((m, c)) = rem
+            .terms
+            .iter()
+            .find(|(m, _)| m[y.0 as usize] >= 2)
+            .map(|(m, c)| (*m, c.clone()))
+        {
+            let mut t = Poly::zero();
+            let mut m = m;
+            m[y.0 as usize] -= 2;
+            t.add_term(m, c);
+            rem = &rem - &(&t * &s);
+            q = q + t;
+        }
+        (q, rem)
+    }
+
+    /// The quotient `P / (x² + y²)` where `x² + y²` divides `P` exactly, else
+    /// `None` ([`Poly::div_rem_sum_of_squares`]).
+    pub fn div_sum_of_squares(&self, x: Var, y: Var) -> Option<Poly> {
+        let (q, r) = self.div_rem_sum_of_squares(x, y);
+        r.is_zero().then_some(q)
+    }
+
     /// Total degree in the given variables if every term has the same degree.
     pub fn homogeneous_degree(&self, vars: &[Var]) -> Option<i32> {
         let mut deg = None;
@@ -500,6 +529,35 @@ impl Mul for Poly {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn division_by_a_sum_of_squares() {
+        let (x, y, z) = (Poly::var("x"), Poly::var("y"), Poly::var("z"));
+        let (vx, vy) = (Var::named("x"), Var::named("y"));
+        let s = &x.pow(2) + &y.pow(2);
+        // The geodesic lower branch's q·q = s² + s(1 − z)² = s·(s + (1 − z)²).
+        let t = &Poly::int(1) - &z;
+        let q = &s + &t.pow(2);
+        let qq = &s.pow(2) + &(&(&y * &t).pow(2) + &(&x * &t).pow(2));
+        assert_eq!(qq.div_sum_of_squares(vx, vy), Some(q.clone()));
+        assert_eq!(
+            (&s.pow(3) * &q).div_sum_of_squares(vx, vy),
+            Some(&s.pow(2) * &q)
+        );
+        // Not divisible: x², x² − y², s + 1, y·s + x.
+        for p in [
+            x.pow(2),
+            &x.pow(2) - &y.pow(2),
+            &s + &Poly::int(1),
+            &(&y * &s) + &x,
+        ] {
+            assert_eq!(p.div_sum_of_squares(vx, vy), None, "{p}");
+            // P = s·Q + R with R of y-degree ≤ 1.
+            let (q, r) = p.div_rem_sum_of_squares(vx, vy);
+            assert_eq!(&(&s * &q) + &r, p);
+            assert!(r.terms().all(|(m, _)| m[vy.0 as usize] <= 1), "{r}");
+        }
+    }
 
     #[test]
     fn algebra_and_reduction() {
