@@ -1,8 +1,10 @@
 //! Measured ≤ proved: on every oracle row of every bounded kernel × form
 //! (`accuracy::oracle_cases`, the kernel's own 50-digit oracle file, with its
 //! hard classes: poles, signed zeros, subnormals, Boyle's unit grid, off-unit
-//! directions, f32-exact inputs; and the shared ₂Y₂ₘ rows of `accuracy::cases`)
-//! and on 1000 pseudo-random points of the domain, the error of the f64 and of the
+//! directions, f32-exact inputs; and the shared ₂Y₂ₘ rows of `accuracy::cases`),
+//! on 1000 pseudo-random points of the domain and 200 at the edge of a floor or
+//! a separation, and on proptest's cases (any entry, any domain point, off-unit
+//! within the tolerance, near the singular set), the error of the f64 and of the
 //! f32 evaluation of the program (`interp`, no FMA) against the exact program at
 //! the same input (double-double, `dd`) is at most the generator's bound
 //! (`s2l2_codegen::bound`), per kernel × form × precision × output. Rows outside
@@ -16,6 +18,7 @@
 
 mod dd;
 
+use proptest::prelude::*;
 use s2l2_codegen::bound::{self, Domain};
 use s2l2_codegen::kernels::KernelProgram;
 use s2l2_codegen::{accuracy, interp, Form, Kernel, Precision};
@@ -187,6 +190,109 @@ fn measure(kp: &KernelProgram, p: Precision) -> Measured {
         }
     }
     Measured { err, rows, skipped }
+}
+
+/// A point of the domain from numbers `t` in [−1, 1) (at least
+/// [`POINT_PARAMS`] more than the inputs): the inputs over the analysis's cover,
+/// the norm's inputs scaled to a length² anywhere in the shell, and, where
+/// `t[n] > 0`, moved next to the singular set at a distance `2^(−15·τ)` of the
+/// floor's scale (`x² + y²`, or `|u × ω|` through `u = (ω + d·p)/2`); `None`
+/// outside the domain.
+fn domain_point(d: &Domain, t: &[f64]) -> Option<Vec<f64>> {
+    let n = d.inputs.len();
+    let mut x: Vec<f64> = (0..n)
+        .map(|i| d.cover[i].lo + (t[i] + 1.0) / 2.0 * (d.cover[i].hi - d.cover[i].lo))
+        .collect();
+    let tau = (t[n + 1] + 1.0) / 2.0;
+    if let Some((vars, shell)) = &d.norm {
+        let r: f64 = vars.iter().map(|&i| x[i] * x[i]).sum::<f64>().sqrt();
+        if r < 0.1 {
+            return None;
+        }
+        let len2 = shell.lo + (t[n + 2] + 1.0) / 2.0 * (shell.hi - shell.lo);
+        for &i in vars {
+            x[i] *= len2.sqrt() / r;
+        }
+        if t[n] > 0.0 {
+            if let Some((fv, lo)) = &d.floor {
+                // x² + y² = ρ², ρ from 2⁻¹⁵ up; z keeps its sign.
+                let (a, b) = (fv[0], fv[1]);
+                let rho = lo.sqrt() * 2f64.powf(15.0 * tau) * (1.0 + 1e-9);
+                let s: f64 = (x[a] * x[a] + x[b] * x[b]).sqrt();
+                if s == 0.0 || rho * rho >= len2 {
+                    return None;
+                }
+                let z = vars.iter().copied().find(|i| !fv.contains(i))?;
+                x[a] *= rho / s;
+                x[b] *= rho / s;
+                x[z] = x[z].signum() * (len2 - rho * rho).sqrt();
+            }
+            if let Some((_, range)) = &d.separation {
+                // u = (ω + d·p)/2, p ⊥ ω a unit vector: |u × ω| = d|ω|/2.
+                let w = [x[0], x[1], x[2]];
+                let a = [x[3], x[4], x[5]];
+                let ww: f64 = w.iter().map(|v| v * v).sum();
+                let aw: f64 = a.iter().zip(&w).map(|(a, w)| a * w).sum::<f64>() / ww;
+                let p: Vec<f64> = a.iter().zip(&w).map(|(a, w)| a - aw * w).collect();
+                let np = p.iter().map(|v| v * v).sum::<f64>().sqrt();
+                if np < 0.1 {
+                    return None;
+                }
+                let dist = 2.0 * range.lo.sqrt() * 2f64.powf(15.0 * tau) * (1.0 + 1e-6) / ww;
+                for k in 0..3 {
+                    x[3 + k] = (w[k] + dist * p[k] / np) / 2.0;
+                }
+            }
+        }
+    }
+    inside(d, &x).then_some(x)
+}
+
+/// How many numbers [`domain_point`] takes beyond the inputs.
+const POINT_PARAMS: usize = 3;
+
+/// The most inputs of a bounded program (decode: a frame of up to 9 and 12 S2L2
+/// components).
+const MOST_INPUTS: usize = 21;
+
+proptest! {
+    #![proptest_config(ProptestConfig::with_cases(2000))]
+
+    /// Any entry, any point of its domain (off-unit within the tolerance, near
+    /// the singular set half the time), in f64 and f32: the error against the
+    /// exact program is within the committed bound, per output.
+    #[test]
+    fn proptest_points_are_within_the_committed_bounds(
+        which in 0usize..1 << 16,
+        t in prop::collection::vec(-1.0f64..1.0, MOST_INPUTS + POINT_PARAMS),
+    ) {
+        let all = entries();
+        let (kp, p) = all[which % all.len()];
+        prop_assert!(kp.program.inputs.len() <= MOST_INPUTS);
+        let d = bound::domain::of(kp).unwrap();
+        let x = domain_point(&d, &t);
+        prop_assume!(x.is_some());
+        let x = match p {
+            Precision::F64 => x.unwrap(),
+            Precision::F32 => x.unwrap().iter().map(|&v| v as f32 as f64).collect(),
+        };
+        prop_assume!(inside(&d, &x));
+        let b = bound::table::committed(kp.kernel, kp.form, p).unwrap().unwrap();
+        let got = match p {
+            Precision::F64 => interp::eval_f64(&kp.program, &x),
+            Precision::F32 => interp::eval_f32(&kp.program, &x),
+        };
+        let want = dd::Exact::new(&kp.program).eval(&x);
+        for (j, &bj) in b.abs.iter().enumerate() {
+            let e = dd::error(got[j], want[j], 1.0);
+            prop_assert!(
+                e <= bj,
+                "{} {} output {j} at {x:?}: error {e:e} > bound {bj:e}",
+                kp.fn_name(),
+                p.name()
+            );
+        }
+    }
 }
 
 /// Every entry's bound and measurement.
