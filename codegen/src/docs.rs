@@ -630,6 +630,13 @@ pub fn bounds(v: &Verified) -> Result<String, String> {
         .map(|(forms, why)| row(&[("forms", forms), ("why", why.to_string())]))
         .collect();
     ctx.insert("unbounded", &unbounded);
+    // The perspective frame's K of |error| ≤ K / |u × ω| (ulps), per precision.
+    for (key, p) in [("scaled64", Precision::F64), ("scaled32", Precision::F32)] {
+        let k = bound::table::Shown::of(Kernel::Frame, Form::Perspective, p)?
+            .and_then(|s| s.scaled_ulps())
+            .ok_or("the perspective frame has no scaled bound")?;
+        ctx.insert(key, &bound::table::up_fixed(k));
+    }
     let (mut ours, mut all) = (0, 0);
     for (kp, p) in &entries {
         let c = crate::emit::gappa::claimed(kp, *p)?;

@@ -105,6 +105,8 @@ fn entries() -> Vec<(&'static KernelProgram, Precision)> {
 /// the exact program, and the inputs measured and skipped.
 struct Measured {
     err: Vec<f64>,
+    /// Per output the largest `error · |u × ω|` (domains with a separation).
+    scaled: Vec<f64>,
     rows: usize,
     skipped: usize,
 }
@@ -169,6 +171,7 @@ fn measure(kp: &KernelProgram, p: Precision) -> Measured {
     }
     let exact = dd::Exact::new(&kp.program);
     let mut err = vec![0.0f64; kp.program.outputs.len()];
+    let mut scaled = vec![0.0f64; kp.program.outputs.len()];
     let (mut rows, mut skipped) = (0, 0);
     for x in inputs {
         let x = match p {
@@ -185,11 +188,21 @@ fn measure(kp: &KernelProgram, p: Precision) -> Measured {
             Precision::F32 => interp::eval_f32(&kp.program, &x),
         };
         let want = exact.eval(&x);
+        let sigma = d.separation.as_ref().map(|_| separation(&x).sqrt());
         for (j, e) in err.iter_mut().enumerate() {
-            *e = accuracy::worst(*e, dd::error(got[j], want[j], 1.0));
+            let ej = dd::error(got[j], want[j], 1.0);
+            *e = accuracy::worst(*e, ej);
+            if let Some(sigma) = sigma {
+                scaled[j] = accuracy::worst(scaled[j], ej * sigma);
+            }
         }
     }
-    Measured { err, rows, skipped }
+    Measured {
+        err,
+        scaled,
+        rows,
+        skipped,
+    }
 }
 
 /// A point of the domain from numbers `t` in [−1, 1) (at least
@@ -291,6 +304,16 @@ proptest! {
                 kp.fn_name(),
                 p.name()
             );
+            // The perspective frame: |error| ≤ K / |u × ω| (margin as above).
+            if let Some(&k) = b.scaled.get(j) {
+                let es = e * separation(&x).sqrt();
+                prop_assert!(
+                    es <= k * (1.0 + 1e-6),
+                    "{} {} output {j} at {x:?}: error · |u × w| {es:e} > {k:e}",
+                    kp.fn_name(),
+                    p.name()
+                );
+            }
         }
     }
 }
@@ -310,6 +333,17 @@ fn violations(
 ) -> Vec<String> {
     let mut bad = Vec::new();
     for (kp, p, b, m) in all {
+        // |error| · |u × ω| ≤ K (|u × ω| computed in f64: a relative margin of 1e-6).
+        for (j, (&e, &k)) in m.scaled.iter().zip(&b.scaled).enumerate() {
+            if e.is_nan() || e > k * factor * (1.0 + 1e-6) {
+                bad.push(format!(
+                    "{} {} output {j}: measured error · |u × w| {e:e} > scaled bound {:e}",
+                    kp.fn_name(),
+                    p.name(),
+                    k * factor
+                ));
+            }
+        }
         for (j, (&e, &bj)) in m.err.iter().zip(&b.abs).enumerate() {
             if e.is_nan() || e > bj * factor {
                 bad.push(format!(
@@ -345,6 +379,17 @@ fn measured_errors_are_within_the_generator_bounds() {
             m.skipped,
             b.boxes
         );
+        if !b.scaled.is_empty() {
+            let k = b.scaled.iter().copied().fold(0.0, accuracy::worst) / unit;
+            let ms = m.scaled.iter().copied().fold(0.0, accuracy::worst) / unit;
+            println!(
+                "{:>22} {}: |error| <= K / |u x w| with K {k:.2} ulps, measured max of \
+                 |error| * |u x w| {ms:.2} ulps, ratio {:.1}",
+                kp.fn_name(),
+                p.name(),
+                k / ms
+            );
+        }
     }
     println!(
         "bounds and measurements in {:.1} s",

@@ -3407,8 +3407,9 @@ def frame_perspective(w, u):
     line of w; the error grows as 1/norm(u x w) towards it, and the bound is the one next to
     2^-30)`, inputs taken as exact f32 numbers and every operation rounded to nearest, each
     output is within 2.54e-2 (212339.37 ulps of the output scale) of the exact value (the
-    generator's bound); Gappa certifies 2.79e-2 (233280.00 ulps), docs/gappa.md. No bound
-    outside this domain.
+    generator's bound); Gappa certifies 2.79e-2 (233280.00 ulps), docs/gappa.md. Everywhere
+    on the domain each output is also within 2.92e-6 (24.48 ulps) divided by |u x w| (the
+    generator's bound, per power of two of |u x w|^2). No bound outside this domain.
 
     Proof: `kernel.frame_perspective`. Output: the frame's columns `f[..., c, r] = F_rc`
     (x̂, ŷ, ω̂).

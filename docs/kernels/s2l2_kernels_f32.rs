@@ -3283,8 +3283,9 @@ pub fn frame_phi_theta_field(w: [f32; 3]) -> [[f32; 3]; 3] {
 /// the error grows as 1/norm(u x w) towards it, and the bound is the one next to 2^-30)`,
 /// inputs taken as exact f32 numbers and every operation rounded to nearest, each output is
 /// within 2.54e-2 (212339.37 ulps of the output scale) of the exact value (the generator's
-/// bound); Gappa certifies 2.79e-2 (233280.00 ulps), docs/gappa.md. No bound outside this
-/// domain.
+/// bound); Gappa certifies 2.79e-2 (233280.00 ulps), docs/gappa.md. Everywhere on the domain
+/// each output is also within 2.92e-6 (24.48 ulps) divided by |u x w| (the generator's bound,
+/// per power of two of |u x w|^2). No bound outside this domain.
 #[inline]
 #[must_use]
 #[allow(clippy::excessive_precision, clippy::unreadable_literal, clippy::neg_multiply, clippy::let_and_return)]

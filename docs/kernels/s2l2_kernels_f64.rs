@@ -3283,8 +3283,9 @@ pub fn frame_phi_theta_field(w: [f64; 3]) -> [[f64; 3]; 3] {
 /// the error grows as 1/norm(u x w) towards it, and the bound is the one next to 2^-30)`,
 /// inputs taken as exact f64 numbers and every operation rounded to nearest, each output is
 /// within 4.66e-11 (209437.27 ulps of the output scale) of the exact value (the generator's
-/// bound); Gappa certifies 5.10e-11 (229440.00 ulps), docs/gappa.md. No bound outside this
-/// domain.
+/// bound); Gappa certifies 5.10e-11 (229440.00 ulps), docs/gappa.md. Everywhere on the domain
+/// each output is also within 5.44e-15 (24.48 ulps) divided by |u x w| (the generator's bound,
+/// per power of two of |u x w|^2). No bound outside this domain.
 #[inline]
 #[must_use]
 #[allow(clippy::excessive_precision, clippy::unreadable_literal, clippy::neg_multiply, clippy::let_and_return)]

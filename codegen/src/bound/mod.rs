@@ -100,6 +100,11 @@ pub struct Bound {
     pub abs: Vec<f64>,
     /// The boxes evaluated (initial grid and subdivision).
     pub boxes: usize,
+    /// For a domain with a separation (the perspective frame), per output `K_j`
+    /// with `|y_j − Y_j| ≤ K_j / |u × ω|` on the whole domain: the largest over
+    /// the pieces `[lo, hi]` of `|u × ω|²` of the piece's bound times `√hi`
+    /// (a point of the piece has `|u × ω| ≤ √hi`). Empty otherwise.
+    pub scaled: Vec<f64>,
 }
 
 impl Bound {
@@ -140,7 +145,9 @@ pub fn compute_with(
         .filter(|(i, _)| !sep.contains(i))
         .collect();
     let pieces = domain::pieces(&d);
-    let (mut abs, mut boxes) = (vec![0.0f64; kp.program.outputs.len()], 0);
+    let n = kp.program.outputs.len();
+    let (mut abs, mut boxes) = (vec![0.0f64; n], 0);
+    let mut scaled = Vec::new();
     for piece in &pieces {
         let mut known = base.clone();
         if let Some(range) = piece {
@@ -150,9 +157,16 @@ pub fn compute_with(
         for (a, b) in abs.iter_mut().zip(&r.abs) {
             *a = crate::accuracy::worst(*a, *b);
         }
+        if let Some(range) = piece {
+            scaled.resize(n, 0.0);
+            let root = interval::sqrt_up(range.hi);
+            for (k, b) in scaled.iter_mut().zip(&r.abs) {
+                *k = crate::accuracy::worst(*k, interval::mul_up(*b, root));
+            }
+        }
         boxes += r.evals;
     }
-    Ok(Bound { abs, boxes })
+    Ok(Bound { abs, boxes, scaled })
 }
 
 /// The refinement of one piece of a domain (`known`: the nodes' exact ranges).

@@ -127,11 +127,20 @@ pub fn bound_doc(kp: &KernelProgram, p: Precision) -> String {
             "Rounding error (proved, docs/bounds.md): for `{domain}`, inputs taken as exact {p} \
              numbers and every operation rounded to nearest, each output is within {} ({} ulps of \
              the output scale) of the exact value (the generator's bound); Gappa certifies {} ({} \
-             ulps), docs/gappa.md. No bound outside this domain.",
+             ulps), docs/gappa.md.{} No bound outside this domain.",
             up_sci(s.generator),
             up_fixed(s.generator_ulps()),
             up_sci(s.certified),
             up_fixed(s.certified_ulps()),
+            match (s.scaled, s.scaled_ulps()) {
+                (Some(k), Some(ku)) => format!(
+                    " Everywhere on the domain each output is also within {} ({} ulps) divided \
+                     by |u x w| (the generator's bound, per power of two of |u x w|^2).",
+                    up_sci(k),
+                    up_fixed(ku)
+                ),
+                _ => String::new(),
+            },
             p = p.name()
         ),
         Ok(None) => "Rounding error: no proved bound; measured errors: docs/accuracy.md.".into(),
