@@ -207,6 +207,24 @@ fn domain_math(kp: &KernelProgram) -> Option<String> {
     Some(format!("${}$", parts.join(", \\quad ")))
 }
 
+/// The perspective frame's bound at every point, `K / |u × ω|` (the table's
+/// scaled lines; empty for the other forms).
+fn scaled_note(k: Kernel, f: Form) -> Result<String, String> {
+    let k_of = |p: Precision| -> Result<Option<String>, String> {
+        Ok(bound::table::Shown::of(k, f, p)?
+            .and_then(|s| s.scaled_ulps())
+            .map(bound::table::up_fixed))
+    };
+    Ok(match (k_of(Precision::F64)?, k_of(Precision::F32)?) {
+        (Some(a), Some(b)) => format!(
+            " At every point of the domain the error is also at most $K / |u \\times \\omega|$ \
+             with $K$ = {a} ulps (f64), {b} ulps (f32) (the generator's, per power of two of \
+             $|u \\times \\omega|^2$; [`docs/bounds.md`](bounds.md))."
+        ),
+        _ => String::new(),
+    })
+}
+
 /// What the angle forms' bounds take of `sin_cos` (`bound::model`).
 fn sin_cos_note() -> String {
     format!(
@@ -476,13 +494,14 @@ pub fn derivations(v: &Verified, root: &Path) -> Result<String, String> {
                     match [bound_of(Precision::F64)?, bound_of(Precision::F32)?] {
                         [a, b] if a.is_empty() && b.is_empty() => not_bounded(k, f),
                         [a, b] => format!(
-                            "Over the domain {}: {a}; {b}.{}",
+                            "Over the domain {}: {a}; {b}.{}{}",
                             domain_math(kp).unwrap_or_default(),
                             if bound::domain::uses_sin_cos(f) {
                                 sin_cos_note()
                             } else {
                                 String::new()
-                            }
+                            },
+                            scaled_note(k, f)?
                         ),
                     },
                 ),
