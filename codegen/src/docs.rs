@@ -210,16 +210,18 @@ fn domain_math(kp: &KernelProgram) -> Option<String> {
 /// The perspective frame's bound at every point, `K / |u × ω|` (the table's
 /// scaled lines; empty for the other forms).
 fn scaled_note(k: Kernel, f: Form) -> Result<String, String> {
-    let k_of = |p: Precision| -> Result<Option<String>, String> {
+    let k_of = |p: Precision| -> Result<Option<(String, String)>, String> {
+        let up = bound::table::up_fixed;
         Ok(bound::table::Shown::of(k, f, p)?
-            .and_then(|s| s.scaled_ulps())
-            .map(bound::table::up_fixed))
+            .and_then(|s| s.scaled_ulps().zip(s.scaled_certified_ulps()))
+            .map(|(g, c)| (up(g), up(c))))
     };
     Ok(match (k_of(Precision::F64)?, k_of(Precision::F32)?) {
-        (Some(a), Some(b)) => format!(
+        (Some((a, ac)), Some((b, bc))) => format!(
             " At every point of the domain the error is also at most $K / |u \\times \\omega|$ \
              with $K$ = {a} ulps (f64), {b} ulps (f32) (the generator's, per power of two of \
-             $|u \\times \\omega|^2$; [`docs/bounds.md`](bounds.md))."
+             $|u \\times \\omega|^2$), {ac} and {bc} ulps certified by Gappa \
+             ([`docs/bounds.md`](bounds.md))."
         ),
         _ => String::new(),
     })
@@ -649,12 +651,17 @@ pub fn bounds(v: &Verified) -> Result<String, String> {
         .map(|(forms, why)| row(&[("forms", forms), ("why", why.to_string())]))
         .collect();
     ctx.insert("unbounded", &unbounded);
-    // The perspective frame's K of |error| ≤ K / |u × ω| (ulps), per precision.
+    // The perspective frame's K of |error| ≤ K / |u × ω| (ulps), per precision:
+    // the generator's and the Gappa-certified one.
     for (key, p) in [("scaled64", Precision::F64), ("scaled32", Precision::F32)] {
-        let k = bound::table::Shown::of(Kernel::Frame, Form::Perspective, p)?
-            .and_then(|s| s.scaled_ulps())
+        let s = bound::table::Shown::of(Kernel::Frame, Form::Perspective, p)?
+            .ok_or("the perspective frame has no bound")?;
+        let (k, c) = s
+            .scaled_ulps()
+            .zip(s.scaled_certified_ulps())
             .ok_or("the perspective frame has no scaled bound")?;
         ctx.insert(key, &bound::table::up_fixed(k));
+        ctx.insert(format!("{key}_certified"), &bound::table::up_fixed(c));
     }
     let (mut ours, mut all) = (0, 0);
     for (kp, p) in &entries {

@@ -168,10 +168,11 @@ fn page() -> Result<String, String> {
          (`cargo test --release -p s2l2-codegen --test gappa -- --include-ignored`) and fails unless every claim is \
          proved; a claim of half the measured maximum is refused. Each output claims the \
          generator's bound where Gappa's own best bound (`in ?`, committed in \
-         `codegen/gappa/bounds.txt`, rewritten by the command above) is not larger; where \
-         Gappa's analysis (one box, no subdivision, no use of the norm constraint beyond q·q \
-         itself) is looser, the claim is Gappa's own bound, and the generator's is not \
-         certified by Gappa.\n\n\
+         `codegen/gappa/bounds.txt`, rewritten by the command above) plus a margin of 2⁻⁵ \
+         (Gappa is not deterministic where it stops at its iteration limit: 0.9% apart between \
+         runs, measured once) is not larger; where Gappa's analysis (one box, no subdivision, \
+         no use of the norm constraint beyond q·q itself) is looser, the claim is Gappa's own \
+         bound plus the margin, and the generator's is not certified by Gappa.\n\n\
          **Domains** (`s2l2_codegen::bound::domain`): quaternion q ∈ [−1, 1]⁴ with \
          q·q ∈ [1 − 2⁻¹⁰, 1 + 2⁻¹⁰]; frame-matrix entries in [−1, 1] (orthonormality not \
          assumed); directions ω ∈ [−1, 1]² × [0, 1] (upper) or × [−1, 0] (Duff's lower branch) \
@@ -258,10 +259,70 @@ fn page() -> Result<String, String> {
             ratio(own),
         ));
     }
+    // The scaled bounds (`|error| ≤ K / |u × ω|` on the whole domain).
+    let mut scaled = String::new();
+    for (kp, p) in entries() {
+        let c = gappa::scaled_claimed(kp, p)?;
+        if c.is_empty() {
+            continue;
+        }
+        let u = ulp(kp, p);
+        let top =
+            |f: &dyn Fn(&gappa::Claimed) -> f64| c.iter().map(f).fold(0.0, accuracy::worst) / u;
+        let up = s2l2_codegen::bound::table::up_fixed;
+        scaled.push_str(&format!(
+            "| {} | {} | {} | {} | {} | {} | {}/{} |\n",
+            kp.kernel.name(),
+            kp.form.name(),
+            p.name(),
+            up(top(&|x| x.generator.1)),
+            up(top(&|x| x.gappa.1)),
+            up(top(&|x| x.claim().1)),
+            c.iter().filter(|x| x.claims_generator()).count(),
+            c.len()
+        ));
+    }
+    if !scaled.is_empty() {
+        s.push_str(
+            "\n**At every point** (the perspective frame): `|error| ≤ K / |u × ω|` on the whole \
+             domain, `K` in ulps: the generator's (the largest over the pieces of |u × ω|² of the \
+             piece's bound times √hi), Gappa's own (the same from its bounds on the pieces) and the \
+             certified one (one script per piece claims `K / √hi`, rounded down).\n\n\
+             | kernel | form | precision | generator K (ulps) | Gappa K (ulps) | certified K (ulps) | claims |\n\
+             |---|---|---|---:|---:|---:|---:|\n",
+        );
+        s.push_str(&scaled);
+    }
     Ok(s)
 }
 
-/// Reruns Gappa with `in ?` and rewrites `codegen/gappa/bounds.txt` (then the page).
+/// Gappa's own best bound of every output of a script (`in ?`), split into one
+/// script per goal, in output order; with the seconds Gappa took.
+fn find_bounds(kp: &KernelProgram, p: Precision, script: &str) -> (Vec<(String, f64)>, f64) {
+    let (mut found, mut secs) = (std::collections::BTreeMap::new(), 0.0);
+    let mut out = String::new();
+    for part in gappa::split(script) {
+        let (ok, o, t) = run_gappa(&part);
+        assert!(ok, "{} {}: gappa failed:\n{o}", kp.fn_name(), p.name());
+        found.extend(gappa::parse_found(&o).unwrap());
+        secs += t;
+        out.push_str(&o);
+    }
+    let b = gappa::goal_lhs(kp)
+        .iter()
+        .map(|g| {
+            found
+                .get(g)
+                .cloned()
+                .unwrap_or_else(|| panic!("{}: no result for {g}:\n{out}", kp.fn_name()))
+        })
+        .collect();
+    (b, secs)
+}
+
+/// Reruns Gappa with `in ?` and rewrites `codegen/gappa/bounds.txt` (then the
+/// page): per output its bound, and for a domain with a separation its scaled
+/// bound from the pieces (`gappa::scaled_from_pieces`).
 fn write_bounds() {
     let header: String = gappa::BOUNDS
         .lines()
@@ -271,35 +332,36 @@ fn write_bounds() {
     let items = entries();
     let found = parallel(&items, |(kp, p)| {
         let script = gappa::script(&[], &[kp], *p, &[Claim::Find]).unwrap();
-        let (mut found, mut secs) = (std::collections::BTreeMap::new(), 0.0);
-        let mut out = String::new();
-        for part in gappa::split(&script) {
-            let (ok, o, t) = run_gappa(&part);
-            assert!(ok, "{} {}: gappa failed:\n{o}", kp.fn_name(), p.name());
-            found.extend(gappa::parse_found(&o).unwrap());
+        let (b, mut secs) = find_bounds(kp, *p, &script);
+        let mut pieces: Vec<Vec<(s2l2_codegen::bound::interval::Interval, f64)>> =
+            vec![Vec::new(); b.len()];
+        for (piece, claim) in gappa::piece_claims(kp, *p, true).unwrap() {
+            let script = gappa::piece_script(kp, *p, &claim, piece).unwrap();
+            let (bp, t) = find_bounds(kp, *p, &script);
             secs += t;
-            out.push_str(&o);
+            for (acc, (_, v)) in pieces.iter_mut().zip(bp) {
+                acc.push((piece, v));
+            }
         }
+        let scaled: Vec<String> = if pieces.iter().all(Vec::is_empty) {
+            Vec::new()
+        } else {
+            pieces
+                .iter()
+                .map(|f| gappa::scaled_from_pieces(f).unwrap().0)
+                .collect()
+        };
         println!("{} {}: found in {secs:.1} s", kp.fn_name(), p.name());
-        gappa::goal_lhs(kp)
-            .iter()
-            .map(|g| {
-                found
-                    .get(g)
-                    .cloned()
-                    .unwrap_or_else(|| panic!("{}: no result for {g}:\n{out}", kp.fn_name()))
-            })
-            .collect::<Vec<_>>()
+        (b, scaled)
     });
     let mut text = header;
-    for ((kp, p), b) in items.iter().zip(found) {
+    for ((kp, p), (b, scaled)) in items.iter().zip(found) {
+        let head = format!("{} {} {}", kp.kernel.name(), kp.form.name(), p.name());
         for (i, (t, _)) in b.iter().enumerate() {
-            text.push_str(&format!(
-                "{} {} {} {i} {t}\n",
-                kp.kernel.name(),
-                kp.form.name(),
-                p.name()
-            ));
+            text.push_str(&format!("{head} {i} {t}\n"));
+        }
+        for (i, t) in scaled.iter().enumerate() {
+            text.push_str(&format!("{head} scaled {i} {t}\n"));
         }
     }
     std::fs::write(root().join("codegen/gappa/bounds.txt"), text).unwrap();
@@ -326,6 +388,13 @@ fn gappa_proves_every_committed_bound() {
         let script = emitted(kp, p);
         for part in gappa::split(&script) {
             parts.push((kp, p, part));
+        }
+        // The scaled bound (the perspective frame): its claim on every piece.
+        for (piece, claim) in gappa::piece_claims(kp, p, false).unwrap() {
+            let script = gappa::piece_script(kp, p, &claim, piece).unwrap();
+            for part in gappa::split(&script) {
+                parts.push((kp, p, part));
+            }
         }
     }
     let results = parallel(&parts, |(_, _, part)| run_gappa(part));

@@ -38,7 +38,7 @@
 // within 0.502 ulp of the exact values (proved by the exhaustive f32 test)`, inputs taken
 // as exact f32 numbers and every operation rounded to nearest, each output is within
 // 4.85e-7 (6.44 ulps of the output scale) of the exact value (the generator's bound);
-// Gappa certifies 9.69e-7 (12.89 ulps), docs/gappa.md. No bound outside this domain.
+// Gappa certifies 9.99e-7 (13.29 ulps), docs/gappa.md. No bound outside this domain.
 //
 // Proof: `kernel.sh2_theta_phi`. Output: `y[m + 2] = (re, im)` of ₂Y₂ₘ.
 fn s2l2_sh2_theta_phi(theta: f32, phi: f32) -> array<vec2<f32>, 5> {
@@ -99,7 +99,7 @@ fn s2l2_sh2_theta_phi(theta: f32, phi: f32) -> array<vec2<f32>, 5> {
 // within 0.502 ulp of the exact values (proved by the exhaustive f32 test)`, inputs taken
 // as exact f32 numbers and every operation rounded to nearest, each output is within
 // 1.24e-6 (16.40 ulps of the output scale) of the exact value (the generator's bound);
-// Gappa certifies 4.78e-6 (63.54 ulps), docs/gappa.md. No bound outside this domain.
+// Gappa certifies 4.93e-6 (65.55 ulps), docs/gappa.md. No bound outside this domain.
 //
 // Proof: `kernel.sh2_euler`. Output: `y[m + 2] = (re, im)` of ₂Y₂ₘ.
 fn s2l2_sh2_euler(phi: f32, theta: f32, psi: f32) -> array<vec2<f32>, 5> {
@@ -212,7 +212,7 @@ fn s2l2_sh2_euler(phi: f32, theta: f32, psi: f32) -> array<vec2<f32>, 5> {
 // Rounding error (proved, docs/bounds.md): for `q0..q3 in [-1, 1], q.q in [1 - 2^-10, 1 +
 // 2^-10]`, inputs taken as exact f32 numbers and every operation rounded to nearest, each
 // output is within 7.97e-7 (10.60 ulps of the output scale) of the exact value (the
-// generator's bound); Gappa certifies 6.74e-6 (89.63 ulps), docs/gappa.md. No bound
+// generator's bound); Gappa certifies 6.96e-6 (92.45 ulps), docs/gappa.md. No bound
 // outside this domain.
 //
 // Proof: `kernel.sh2_quaternion`. Output: `y[m + 2] = (re, im)` of ₂Y₂ₘ.
@@ -329,7 +329,7 @@ fn s2l2_sh2_quaternion(q: vec4<f32>) -> array<vec2<f32>, 5> {
 // Rounding error (proved, docs/bounds.md): for `frame entries in [-1, 1]`, inputs taken as
 // exact f32 numbers and every operation rounded to nearest, each output is within 2.26e-7
 // (3.01 ulps of the output scale) of the exact value (the generator's bound); Gappa
-// certifies 2.55e-7 (3.39 ulps), docs/gappa.md. No bound outside this domain.
+// certifies 2.63e-7 (3.50 ulps), docs/gappa.md. No bound outside this domain.
 //
 // Proof: `kernel.sh2_matrix`. Output: `y[m + 2] = (re, im)` of ₂Y₂ₘ.
 fn s2l2_sh2_matrix(cols: mat3x3<f32>) -> array<vec2<f32>, 5> {
@@ -430,7 +430,7 @@ fn s2l2_sh2_matrix(cols: mat3x3<f32>) -> array<vec2<f32>, 5> {
 // within 0.502 ulp of the exact values (proved by the exhaustive f32 test)`, inputs taken
 // as exact f32 numbers and every operation rounded to nearest, each output is within
 // 1.84e-6 (15.38 ulps of the output scale) of the exact value (the generator's bound);
-// Gappa certifies 7.17e-6 (60.13 ulps), docs/gappa.md. No bound outside this domain.
+// Gappa certifies 7.40e-6 (62.02 ulps), docs/gappa.md. No bound outside this domain.
 //
 // Proof: `kernel.wigner_d2_euler`. Output: `d[m′ + 2][m + 2] = (re, im)` of D²_{m′m}.
 fn s2l2_wigner_d2_euler(phi: f32, theta: f32, psi: f32) -> array<array<vec2<f32>, 5>, 5> {
@@ -625,7 +625,7 @@ fn s2l2_wigner_d2_euler(phi: f32, theta: f32, psi: f32) -> array<array<vec2<f32>
 // Rounding error (proved, docs/bounds.md): for `q0..q3 in [-1, 1], q.q in [1 - 2^-10, 1 +
 // 2^-10]`, inputs taken as exact f32 numbers and every operation rounded to nearest, each
 // output is within 1.47e-6 (12.31 ulps of the output scale) of the exact value (the
-// generator's bound); Gappa certifies 1.07e-5 (89.69 ulps), docs/gappa.md. No bound
+// generator's bound); Gappa certifies 1.11e-5 (92.50 ulps), docs/gappa.md. No bound
 // outside this domain.
 //
 // Proof: `kernel.wigner_d2_quaternion`. Output: `d[m′ + 2][m + 2] = (re, im)` of D²_{m′m}.
@@ -1192,7 +1192,7 @@ fn s2l2_wigner_d2_matrix(cols: mat3x3<f32>) -> array<array<vec2<f32>, 5>, 5> {
 // 1]^4; sin_cos within 0.502 ulp of the exact values (proved by the exhaustive f32 test)`,
 // inputs taken as exact f32 numbers and every operation rounded to nearest, each output is
 // within 1.05e-6 (8.79 ulps of the output scale) of the exact value (the generator's
-// bound); Gappa certifies 2.63e-6 (22.05 ulps), docs/gappa.md. No bound outside this
+// bound); Gappa certifies 2.72e-6 (22.75 ulps), docs/gappa.md. No bound outside this
 // domain.
 //
 // Proof: `kernel.encode_theta_phi`. Output: the S2L2 vector `r[0..12]`.
@@ -1275,7 +1275,7 @@ fn s2l2_encode_theta_phi(theta: f32, phi: f32, s: vec4<f32>) -> array<f32, 12> {
 // [-1, 1]^4; sin_cos within 0.502 ulp of the exact values (proved by the exhaustive f32
 // test)`, inputs taken as exact f32 numbers and every operation rounded to nearest, each
 // output is within 3.60e-6 (30.16 ulps of the output scale) of the exact value (the
-// generator's bound); Gappa certifies 1.63e-5 (136.25 ulps), docs/gappa.md. No bound
+// generator's bound); Gappa certifies 1.68e-5 (140.57 ulps), docs/gappa.md. No bound
 // outside this domain.
 //
 // Proof: `kernel.encode_euler`. Output: the S2L2 vector `r[0..12]`.
@@ -1420,7 +1420,7 @@ fn s2l2_encode_euler(phi: f32, theta: f32, psi: f32, s: vec4<f32>) -> array<f32,
 // Rounding error (proved, docs/bounds.md): for `q0..q3 in [-1, 1], q.q in [1 - 2^-10, 1 +
 // 2^-10]; s in [-1, 1]^4`, inputs taken as exact f32 numbers and every operation rounded
 // to nearest, each output is within 2.29e-6 (19.16 ulps of the output scale) of the exact
-// value (the generator's bound); Gappa certifies 2.24e-5 (187.63 ulps), docs/gappa.md. No
+// value (the generator's bound); Gappa certifies 2.31e-5 (193.50 ulps), docs/gappa.md. No
 // bound outside this domain.
 //
 // Proof: `kernel.encode_quaternion`. Output: the S2L2 vector `r[0..12]`.
@@ -1565,7 +1565,7 @@ fn s2l2_encode_quaternion(q: vec4<f32>, s: vec4<f32>) -> array<f32, 12> {
 // Rounding error (proved, docs/bounds.md): for `frame entries in [-1, 1]; s in [-1, 1]^4`,
 // inputs taken as exact f32 numbers and every operation rounded to nearest, each output is
 // within 7.28e-7 (6.11 ulps of the output scale) of the exact value (the generator's
-// bound); Gappa certifies 8.05e-7 (6.76 ulps), docs/gappa.md. No bound outside this
+// bound); Gappa certifies 8.31e-7 (6.97 ulps), docs/gappa.md. No bound outside this
 // domain.
 //
 // Proof: `kernel.encode_matrix`. Output: the S2L2 vector `r[0..12]`.
@@ -1716,7 +1716,7 @@ fn s2l2_encode_matrix(cols: mat3x3<f32>, s: vec4<f32>) -> array<f32, 12> {
 // 2^-10, 1 + 2^-10] (the upper unit half-sphere, within the tolerance); s in [-1, 1]^4`,
 // inputs taken as exact f32 numbers and every operation rounded to nearest, each output is
 // within 1.11e-6 (9.26 ulps of the output scale) of the exact value (the generator's
-// bound); Gappa certifies 1.65e-5 (137.82 ulps), docs/gappa.md. No bound outside this
+// bound); Gappa certifies 1.70e-5 (142.13 ulps), docs/gappa.md. No bound outside this
 // domain.
 //
 // Proof: `kernel.encode_upper`. Output: the S2L2 vector `r[0..12]`.
@@ -1820,8 +1820,8 @@ fn s2l2_encode_upper(w: vec3<f32>, s: vec4<f32>) -> array<f32, 12> {
 // 2^-10, 1 + 2^-10], x^2 + y^2 >= 2^-30 (the lower unit half-sphere, within the tolerance,
 // outside 2^-15 of the south pole); s in [-1, 1]^4`, inputs taken as exact f32 numbers and
 // every operation rounded to nearest, each output is within 6.09e-6 (51.08 ulps of the
-// output scale) of the exact value (the generator's bound); Gappa certifies 1.10e-4
-// (916.50 ulps), docs/gappa.md. No bound outside this domain.
+// output scale) of the exact value (the generator's bound); Gappa certifies 1.13e-4
+// (944.50 ulps), docs/gappa.md. No bound outside this domain.
 //
 // Proof: `kernel.encode_geodesic_lower`. Output: the S2L2 vector `r[0..12]`.
 fn s2l2_encode_geodesic_lower(w: vec3<f32>, s: vec4<f32>) -> array<f32, 12> {
@@ -1927,7 +1927,7 @@ fn s2l2_encode_geodesic_lower(w: vec3<f32>, s: vec4<f32>) -> array<f32, 12> {
 // 2^-10, 1 + 2^-10] (the lower unit half-sphere, within the tolerance); s in [-1, 1]^4`,
 // inputs taken as exact f32 numbers and every operation rounded to nearest, each output is
 // within 1.08e-6 (9.03 ulps of the output scale) of the exact value (the generator's
-// bound); Gappa certifies 1.64e-5 (137.32 ulps), docs/gappa.md. No bound outside this
+// bound); Gappa certifies 1.69e-5 (141.63 ulps), docs/gappa.md. No bound outside this
 // domain.
 //
 // Proof: `kernel.encode_duff_lower`. Output: the S2L2 vector `r[0..12]`.
@@ -2039,7 +2039,7 @@ fn s2l2_encode_duff_lower(w: vec3<f32>, s: vec4<f32>) -> array<f32, 12> {
 // 1]^12; sin_cos within 0.502 ulp of the exact values (proved by the exhaustive f32
 // test)`, inputs taken as exact f32 numbers and every operation rounded to nearest, each
 // output is within 1.82e-6 (15.19 ulps of the output scale) of the exact value (the
-// generator's bound); Gappa certifies 1.12e-5 (93.19 ulps), docs/gappa.md. No bound
+// generator's bound); Gappa certifies 1.15e-5 (96.13 ulps), docs/gappa.md. No bound
 // outside this domain.
 //
 // Proof: `kernel.decode_theta_phi`. Output: the Stokes vector `s[0..4]`.
@@ -2143,7 +2143,7 @@ fn s2l2_decode_theta_phi(theta: f32, phi: f32, r: array<f32, 12>) -> vec4<f32> {
 // [-1, 1]^12; sin_cos within 0.502 ulp of the exact values (proved by the exhaustive f32
 // test)`, inputs taken as exact f32 numbers and every operation rounded to nearest, each
 // output is within 6.85e-6 (57.40 ulps of the output scale) of the exact value (the
-// generator's bound); Gappa certifies 5.79e-5 (484.88 ulps), docs/gappa.md. No bound
+// generator's bound); Gappa certifies 5.97e-5 (500.13 ulps), docs/gappa.md. No bound
 // outside this domain.
 //
 // Proof: `kernel.decode_euler`. Output: the Stokes vector `s[0..4]`.
@@ -2305,7 +2305,7 @@ fn s2l2_decode_euler(phi: f32, theta: f32, psi: f32, r: array<f32, 12>) -> vec4<
 // Rounding error (proved, docs/bounds.md): for `q0..q3 in [-1, 1], q.q in [1 - 2^-10, 1 +
 // 2^-10]; r in [-1, 1]^12`, inputs taken as exact f32 numbers and every operation rounded
 // to nearest, each output is within 7.67e-6 (64.28 ulps of the output scale) of the exact
-// value (the generator's bound); Gappa certifies 7.01e-5 (587.75 ulps), docs/gappa.md. No
+// value (the generator's bound); Gappa certifies 7.23e-5 (606.25 ulps), docs/gappa.md. No
 // bound outside this domain.
 //
 // Proof: `kernel.decode_quaternion`. Output: the Stokes vector `s[0..4]`.
@@ -2460,7 +2460,7 @@ fn s2l2_decode_quaternion(q: vec4<f32>, r: array<f32, 12>) -> vec4<f32> {
 // Rounding error (proved, docs/bounds.md): for `frame entries in [-1, 1]; r in [-1,
 // 1]^12`, inputs taken as exact f32 numbers and every operation rounded to nearest, each
 // output is within 8.13e-6 (68.20 ulps of the output scale) of the exact value (the
-// generator's bound); Gappa certifies 8.72e-6 (73.13 ulps), docs/gappa.md. No bound
+// generator's bound); Gappa certifies 9.00e-6 (75.44 ulps), docs/gappa.md. No bound
 // outside this domain.
 //
 // Proof: `kernel.decode_matrix`. Output: the Stokes vector `s[0..4]`.
@@ -2669,7 +2669,7 @@ fn s2l2_decode_matrix(cols: mat3x3<f32>, r: array<f32, 12>) -> vec4<f32> {
 // 2^-10, 1 + 2^-10] (the upper unit half-sphere, within the tolerance); r in [-1, 1]^12`,
 // inputs taken as exact f32 numbers and every operation rounded to nearest, each output is
 // within 3.24e-6 (27.14 ulps of the output scale) of the exact value (the generator's
-// bound); Gappa certifies 3.69e-5 (308.75 ulps), docs/gappa.md. No bound outside this
+// bound); Gappa certifies 3.80e-5 (318.50 ulps), docs/gappa.md. No bound outside this
 // domain.
 //
 // Proof: `kernel.decode_upper`. Output: the Stokes vector `s[0..4]`.
@@ -2779,8 +2779,8 @@ fn s2l2_decode_upper(w: vec3<f32>, r: array<f32, 12>) -> vec4<f32> {
 // 2^-10, 1 + 2^-10], x^2 + y^2 >= 2^-30 (the lower unit half-sphere, within the tolerance,
 // outside 2^-15 of the south pole); r in [-1, 1]^12`, inputs taken as exact f32 numbers
 // and every operation rounded to nearest, each output is within 6.70e-6 (56.19 ulps of the
-// output scale) of the exact value (the generator's bound); Gappa certifies 1.81e-4
-// (1518.00 ulps), docs/gappa.md. No bound outside this domain.
+// output scale) of the exact value (the generator's bound); Gappa certifies 1.87e-4
+// (1565.50 ulps), docs/gappa.md. No bound outside this domain.
 //
 // Proof: `kernel.decode_geodesic_lower`. Output: the Stokes vector `s[0..4]`.
 fn s2l2_decode_geodesic_lower(w: vec3<f32>, r: array<f32, 12>) -> vec4<f32> {
@@ -2894,7 +2894,7 @@ fn s2l2_decode_geodesic_lower(w: vec3<f32>, r: array<f32, 12>) -> vec4<f32> {
 // 2^-10, 1 + 2^-10] (the lower unit half-sphere, within the tolerance); r in [-1, 1]^12`,
 // inputs taken as exact f32 numbers and every operation rounded to nearest, each output is
 // within 3.23e-6 (27.02 ulps of the output scale) of the exact value (the generator's
-// bound); Gappa certifies 3.77e-5 (315.75 ulps), docs/gappa.md. No bound outside this
+// bound); Gappa certifies 3.89e-5 (325.63 ulps), docs/gappa.md. No bound outside this
 // domain.
 //
 // Proof: `kernel.decode_duff_lower`. Output: the Stokes vector `s[0..4]`.
@@ -3014,7 +3014,7 @@ fn s2l2_decode_duff_lower(w: vec3<f32>, r: array<f32, 12>) -> vec4<f32> {
 // 2^-10, 1 + 2^-10] (the upper unit half-sphere, within the tolerance)`, inputs taken as
 // exact f32 numbers and every operation rounded to nearest, each output is within 5.33e-7
 // (4.47 ulps of the output scale) of the exact value (the generator's bound); Gappa
-// certifies 1.49e-6 (12.43 ulps), docs/gappa.md. No bound outside this domain.
+// certifies 1.53e-6 (12.83 ulps), docs/gappa.md. No bound outside this domain.
 //
 // Proof: `kernel.frame_upper`. Output: the frame as a 3×3 matrix with columns `(x̂, ŷ,
 // ω̂)`: `f[c][r] = F_rc`.
@@ -3067,7 +3067,7 @@ fn s2l2_frame_upper(w: vec3<f32>) -> mat3x3<f32> {
 // 2^-10, 1 + 2^-10], x^2 + y^2 >= 2^-30 (the lower unit half-sphere, within the tolerance,
 // outside 2^-15 of the south pole)`, inputs taken as exact f32 numbers and every operation
 // rounded to nearest, each output is within 9.49e-7 (7.96 ulps of the output scale) of the
-// exact value (the generator's bound); Gappa certifies 5.54e-6 (46.41 ulps),
+// exact value (the generator's bound); Gappa certifies 5.71e-6 (47.86 ulps),
 // docs/gappa.md. No bound outside this domain.
 //
 // Proof: `kernel.frame_geodesic_lower`. Output: the frame as a 3×3 matrix with columns
@@ -3123,7 +3123,7 @@ fn s2l2_frame_geodesic_lower(w: vec3<f32>) -> mat3x3<f32> {
 // 2^-10, 1 + 2^-10] (the lower unit half-sphere, within the tolerance)`, inputs taken as
 // exact f32 numbers and every operation rounded to nearest, each output is within 5.52e-7
 // (4.63 ulps of the output scale) of the exact value (the generator's bound); Gappa
-// certifies 1.58e-6 (13.18 ulps), docs/gappa.md. No bound outside this domain.
+// certifies 1.63e-6 (13.60 ulps), docs/gappa.md. No bound outside this domain.
 //
 // Proof: `kernel.frame_duff_lower`. Output: the frame as a 3×3 matrix with columns `(x̂,
 // ŷ, ω̂)`: `f[c][r] = F_rc`.
@@ -3179,7 +3179,7 @@ fn s2l2_frame_duff_lower(w: vec3<f32>) -> mat3x3<f32> {
 // 2^-10], x^2 + y^2 >= 2^-30 (the unit sphere, within the tolerance, outside 2^-15 of the
 // poles)`, inputs taken as exact f32 numbers and every operation rounded to nearest, each
 // output is within 3.11e-7 (2.61 ulps of the output scale) of the exact value (the
-// generator's bound); Gappa certifies 4.15e-7 (3.48 ulps), docs/gappa.md. No bound outside
+// generator's bound); Gappa certifies 4.28e-7 (3.59 ulps), docs/gappa.md. No bound outside
 // this domain.
 //
 // Proof: `kernel.frame_theta_phi_field`. Output: the frame as a 3×3 matrix with columns
@@ -3218,7 +3218,7 @@ fn s2l2_frame_theta_phi_field(w: vec3<f32>) -> mat3x3<f32> {
 // 2^-10], x^2 + y^2 >= 2^-30 (the unit sphere, within the tolerance, outside 2^-15 of the
 // poles)`, inputs taken as exact f32 numbers and every operation rounded to nearest, each
 // output is within 3.11e-7 (2.61 ulps of the output scale) of the exact value (the
-// generator's bound); Gappa certifies 4.15e-7 (3.48 ulps), docs/gappa.md. No bound outside
+// generator's bound); Gappa certifies 4.28e-7 (3.59 ulps), docs/gappa.md. No bound outside
 // this domain.
 //
 // Proof: `kernel.frame_phi_theta_field`. Output: the frame as a 3×3 matrix with columns
@@ -3261,9 +3261,10 @@ fn s2l2_frame_phi_theta_field(w: vec3<f32>) -> mat3x3<f32> {
 // line of w; the error grows as 1/norm(u x w) towards it, and the bound is the one next to
 // 2^-30)`, inputs taken as exact f32 numbers and every operation rounded to nearest, each
 // output is within 2.54e-2 (212339.37 ulps of the output scale) of the exact value (the
-// generator's bound); Gappa certifies 2.79e-2 (233280.00 ulps), docs/gappa.md. Everywhere
+// generator's bound); Gappa certifies 2.87e-2 (240576.00 ulps), docs/gappa.md. Everywhere
 // on the domain each output is also within 2.92e-6 (24.48 ulps) divided by |u x w| (the
-// generator's bound, per power of two of |u x w|^2). No bound outside this domain.
+// generator's bound, per power of two of |u x w|^2); Gappa certifies 4.56e-6 (38.22 ulps)
+// divided by |u x w|. No bound outside this domain.
 //
 // Proof: `kernel.frame_perspective`. Output: the frame as a 3×3 matrix with columns `(x̂,
 // ŷ, ω̂)`: `f[c][r] = F_rc`.

@@ -37,8 +37,8 @@
 /// Rounding error (proved, docs/bounds.md): for `theta, phi in [-2^20, 2^20]; sin_cos within
 /// 0.502 ulp of the exact values (proved by the exhaustive f32 test)`, inputs taken as exact
 /// f32 numbers and every operation rounded to nearest, each output is within 4.85e-7 (6.44 ulps
-/// of the output scale) of the exact value (the generator's bound); Gappa certifies 9.69e-7
-/// (12.89 ulps), docs/gappa.md. No bound outside this domain.
+/// of the output scale) of the exact value (the generator's bound); Gappa certifies 9.99e-7
+/// (13.29 ulps), docs/gappa.md. No bound outside this domain.
 #[inline]
 #[must_use]
 #[allow(clippy::excessive_precision, clippy::unreadable_literal, clippy::neg_multiply, clippy::let_and_return)]
@@ -99,7 +99,7 @@ pub fn sh2_theta_phi(theta: f32, phi: f32) -> [[f32; 2]; 5] {
 /// within 0.502 ulp of the exact values (proved by the exhaustive f32 test)`, inputs taken as
 /// exact f32 numbers and every operation rounded to nearest, each output is within 1.24e-6
 /// (16.40 ulps of the output scale) of the exact value (the generator's bound); Gappa certifies
-/// 4.78e-6 (63.54 ulps), docs/gappa.md. No bound outside this domain.
+/// 4.93e-6 (65.55 ulps), docs/gappa.md. No bound outside this domain.
 #[inline]
 #[must_use]
 #[allow(clippy::excessive_precision, clippy::unreadable_literal, clippy::neg_multiply, clippy::let_and_return)]
@@ -212,7 +212,7 @@ pub fn sh2_euler(phi: f32, theta: f32, psi: f32) -> [[f32; 2]; 5] {
 /// Rounding error (proved, docs/bounds.md): for `q0..q3 in [-1, 1], q.q in [1 - 2^-10, 1 +
 /// 2^-10]`, inputs taken as exact f32 numbers and every operation rounded to nearest, each
 /// output is within 7.97e-7 (10.60 ulps of the output scale) of the exact value (the
-/// generator's bound); Gappa certifies 6.74e-6 (89.63 ulps), docs/gappa.md. No bound outside
+/// generator's bound); Gappa certifies 6.96e-6 (92.45 ulps), docs/gappa.md. No bound outside
 /// this domain.
 #[inline]
 #[must_use]
@@ -330,7 +330,7 @@ pub fn sh2_quaternion(q: [f32; 4]) -> [[f32; 2]; 5] {
 /// Rounding error (proved, docs/bounds.md): for `frame entries in [-1, 1]`, inputs taken as
 /// exact f32 numbers and every operation rounded to nearest, each output is within 2.26e-7
 /// (3.01 ulps of the output scale) of the exact value (the generator's bound); Gappa certifies
-/// 2.55e-7 (3.39 ulps), docs/gappa.md. No bound outside this domain.
+/// 2.63e-7 (3.50 ulps), docs/gappa.md. No bound outside this domain.
 #[inline]
 #[must_use]
 #[allow(clippy::excessive_precision, clippy::unreadable_literal, clippy::neg_multiply, clippy::let_and_return)]
@@ -432,7 +432,7 @@ pub fn sh2_matrix(cols: [[f32; 3]; 3]) -> [[f32; 2]; 5] {
 /// within 0.502 ulp of the exact values (proved by the exhaustive f32 test)`, inputs taken as
 /// exact f32 numbers and every operation rounded to nearest, each output is within 1.84e-6
 /// (15.38 ulps of the output scale) of the exact value (the generator's bound); Gappa certifies
-/// 7.17e-6 (60.13 ulps), docs/gappa.md. No bound outside this domain.
+/// 7.40e-6 (62.02 ulps), docs/gappa.md. No bound outside this domain.
 #[inline]
 #[must_use]
 #[allow(clippy::excessive_precision, clippy::unreadable_literal, clippy::neg_multiply, clippy::let_and_return)]
@@ -627,7 +627,7 @@ pub fn wigner_d2_euler(phi: f32, theta: f32, psi: f32) -> [[[f32; 2]; 5]; 5] {
 /// Rounding error (proved, docs/bounds.md): for `q0..q3 in [-1, 1], q.q in [1 - 2^-10, 1 +
 /// 2^-10]`, inputs taken as exact f32 numbers and every operation rounded to nearest, each
 /// output is within 1.47e-6 (12.31 ulps of the output scale) of the exact value (the
-/// generator's bound); Gappa certifies 1.07e-5 (89.69 ulps), docs/gappa.md. No bound outside
+/// generator's bound); Gappa certifies 1.11e-5 (92.50 ulps), docs/gappa.md. No bound outside
 /// this domain.
 #[inline]
 #[must_use]
@@ -1196,7 +1196,7 @@ pub fn wigner_d2_matrix(cols: [[f32; 3]; 3]) -> [[[f32; 2]; 5]; 5] {
 /// sin_cos within 0.502 ulp of the exact values (proved by the exhaustive f32 test)`, inputs
 /// taken as exact f32 numbers and every operation rounded to nearest, each output is within
 /// 1.05e-6 (8.79 ulps of the output scale) of the exact value (the generator's bound); Gappa
-/// certifies 2.63e-6 (22.05 ulps), docs/gappa.md. No bound outside this domain.
+/// certifies 2.72e-6 (22.75 ulps), docs/gappa.md. No bound outside this domain.
 #[inline]
 #[must_use]
 #[allow(clippy::excessive_precision, clippy::unreadable_literal, clippy::neg_multiply, clippy::let_and_return)]
@@ -1279,7 +1279,7 @@ pub fn encode_theta_phi(theta: f32, phi: f32, s: [f32; 4]) -> [f32; 12] {
 /// 1]^4; sin_cos within 0.502 ulp of the exact values (proved by the exhaustive f32 test)`,
 /// inputs taken as exact f32 numbers and every operation rounded to nearest, each output is
 /// within 3.60e-6 (30.16 ulps of the output scale) of the exact value (the generator's bound);
-/// Gappa certifies 1.63e-5 (136.25 ulps), docs/gappa.md. No bound outside this domain.
+/// Gappa certifies 1.68e-5 (140.57 ulps), docs/gappa.md. No bound outside this domain.
 #[inline]
 #[must_use]
 #[allow(clippy::excessive_precision, clippy::unreadable_literal, clippy::neg_multiply, clippy::let_and_return)]
@@ -1424,7 +1424,7 @@ pub fn encode_euler(phi: f32, theta: f32, psi: f32, s: [f32; 4]) -> [f32; 12] {
 /// Rounding error (proved, docs/bounds.md): for `q0..q3 in [-1, 1], q.q in [1 - 2^-10, 1 +
 /// 2^-10]; s in [-1, 1]^4`, inputs taken as exact f32 numbers and every operation rounded to
 /// nearest, each output is within 2.29e-6 (19.16 ulps of the output scale) of the exact value
-/// (the generator's bound); Gappa certifies 2.24e-5 (187.63 ulps), docs/gappa.md. No bound
+/// (the generator's bound); Gappa certifies 2.31e-5 (193.50 ulps), docs/gappa.md. No bound
 /// outside this domain.
 #[inline]
 #[must_use]
@@ -1571,7 +1571,7 @@ pub fn encode_quaternion(q: [f32; 4], s: [f32; 4]) -> [f32; 12] {
 /// Rounding error (proved, docs/bounds.md): for `frame entries in [-1, 1]; s in [-1, 1]^4`,
 /// inputs taken as exact f32 numbers and every operation rounded to nearest, each output is
 /// within 7.28e-7 (6.11 ulps of the output scale) of the exact value (the generator's bound);
-/// Gappa certifies 8.05e-7 (6.76 ulps), docs/gappa.md. No bound outside this domain.
+/// Gappa certifies 8.31e-7 (6.97 ulps), docs/gappa.md. No bound outside this domain.
 #[inline]
 #[must_use]
 #[allow(clippy::excessive_precision, clippy::unreadable_literal, clippy::neg_multiply, clippy::let_and_return)]
@@ -1723,7 +1723,7 @@ pub fn encode_matrix(cols: [[f32; 3]; 3], s: [f32; 4]) -> [f32; 12] {
 /// + 2^-10] (the upper unit half-sphere, within the tolerance); s in [-1, 1]^4`, inputs taken
 /// as exact f32 numbers and every operation rounded to nearest, each output is within 1.11e-6
 /// (9.26 ulps of the output scale) of the exact value (the generator's bound); Gappa certifies
-/// 1.65e-5 (137.82 ulps), docs/gappa.md. No bound outside this domain.
+/// 1.70e-5 (142.13 ulps), docs/gappa.md. No bound outside this domain.
 #[inline]
 #[must_use]
 #[allow(clippy::excessive_precision, clippy::unreadable_literal, clippy::neg_multiply, clippy::let_and_return)]
@@ -1828,7 +1828,7 @@ pub fn encode_upper(w: [f32; 3], s: [f32; 4]) -> [f32; 12] {
 /// + 2^-10], x^2 + y^2 >= 2^-30 (the lower unit half-sphere, within the tolerance, outside
 /// 2^-15 of the south pole); s in [-1, 1]^4`, inputs taken as exact f32 numbers and every
 /// operation rounded to nearest, each output is within 6.09e-6 (51.08 ulps of the output scale)
-/// of the exact value (the generator's bound); Gappa certifies 1.10e-4 (916.50 ulps),
+/// of the exact value (the generator's bound); Gappa certifies 1.13e-4 (944.50 ulps),
 /// docs/gappa.md. No bound outside this domain.
 #[inline]
 #[must_use]
@@ -1937,7 +1937,7 @@ pub fn encode_geodesic_lower(w: [f32; 3], s: [f32; 4]) -> [f32; 12] {
 /// + 2^-10] (the lower unit half-sphere, within the tolerance); s in [-1, 1]^4`, inputs taken
 /// as exact f32 numbers and every operation rounded to nearest, each output is within 1.08e-6
 /// (9.03 ulps of the output scale) of the exact value (the generator's bound); Gappa certifies
-/// 1.64e-5 (137.32 ulps), docs/gappa.md. No bound outside this domain.
+/// 1.69e-5 (141.63 ulps), docs/gappa.md. No bound outside this domain.
 #[inline]
 #[must_use]
 #[allow(clippy::excessive_precision, clippy::unreadable_literal, clippy::neg_multiply, clippy::let_and_return)]
@@ -2050,7 +2050,7 @@ pub fn encode_duff_lower(w: [f32; 3], s: [f32; 4]) -> [f32; 12] {
 /// sin_cos within 0.502 ulp of the exact values (proved by the exhaustive f32 test)`, inputs
 /// taken as exact f32 numbers and every operation rounded to nearest, each output is within
 /// 1.82e-6 (15.19 ulps of the output scale) of the exact value (the generator's bound); Gappa
-/// certifies 1.12e-5 (93.19 ulps), docs/gappa.md. No bound outside this domain.
+/// certifies 1.15e-5 (96.13 ulps), docs/gappa.md. No bound outside this domain.
 #[inline]
 #[must_use]
 #[allow(clippy::excessive_precision, clippy::unreadable_literal, clippy::neg_multiply, clippy::let_and_return)]
@@ -2154,7 +2154,7 @@ pub fn decode_theta_phi(theta: f32, phi: f32, r: [f32; 12]) -> [f32; 4] {
 /// 1]^12; sin_cos within 0.502 ulp of the exact values (proved by the exhaustive f32 test)`,
 /// inputs taken as exact f32 numbers and every operation rounded to nearest, each output is
 /// within 6.85e-6 (57.40 ulps of the output scale) of the exact value (the generator's bound);
-/// Gappa certifies 5.79e-5 (484.88 ulps), docs/gappa.md. No bound outside this domain.
+/// Gappa certifies 5.97e-5 (500.13 ulps), docs/gappa.md. No bound outside this domain.
 #[inline]
 #[must_use]
 #[allow(clippy::excessive_precision, clippy::unreadable_literal, clippy::neg_multiply, clippy::let_and_return)]
@@ -2316,7 +2316,7 @@ pub fn decode_euler(phi: f32, theta: f32, psi: f32, r: [f32; 12]) -> [f32; 4] {
 /// Rounding error (proved, docs/bounds.md): for `q0..q3 in [-1, 1], q.q in [1 - 2^-10, 1 +
 /// 2^-10]; r in [-1, 1]^12`, inputs taken as exact f32 numbers and every operation rounded to
 /// nearest, each output is within 7.67e-6 (64.28 ulps of the output scale) of the exact value
-/// (the generator's bound); Gappa certifies 7.01e-5 (587.75 ulps), docs/gappa.md. No bound
+/// (the generator's bound); Gappa certifies 7.23e-5 (606.25 ulps), docs/gappa.md. No bound
 /// outside this domain.
 #[inline]
 #[must_use]
@@ -2473,7 +2473,7 @@ pub fn decode_quaternion(q: [f32; 4], r: [f32; 12]) -> [f32; 4] {
 /// Rounding error (proved, docs/bounds.md): for `frame entries in [-1, 1]; r in [-1, 1]^12`,
 /// inputs taken as exact f32 numbers and every operation rounded to nearest, each output is
 /// within 8.13e-6 (68.20 ulps of the output scale) of the exact value (the generator's bound);
-/// Gappa certifies 8.72e-6 (73.13 ulps), docs/gappa.md. No bound outside this domain.
+/// Gappa certifies 9.00e-6 (75.44 ulps), docs/gappa.md. No bound outside this domain.
 #[inline]
 #[must_use]
 #[allow(clippy::excessive_precision, clippy::unreadable_literal, clippy::neg_multiply, clippy::let_and_return)]
@@ -2683,7 +2683,7 @@ pub fn decode_matrix(cols: [[f32; 3]; 3], r: [f32; 12]) -> [f32; 4] {
 /// + 2^-10] (the upper unit half-sphere, within the tolerance); r in [-1, 1]^12`, inputs taken
 /// as exact f32 numbers and every operation rounded to nearest, each output is within 3.24e-6
 /// (27.14 ulps of the output scale) of the exact value (the generator's bound); Gappa certifies
-/// 3.69e-5 (308.75 ulps), docs/gappa.md. No bound outside this domain.
+/// 3.80e-5 (318.50 ulps), docs/gappa.md. No bound outside this domain.
 #[inline]
 #[must_use]
 #[allow(clippy::excessive_precision, clippy::unreadable_literal, clippy::neg_multiply, clippy::let_and_return)]
@@ -2794,7 +2794,7 @@ pub fn decode_upper(w: [f32; 3], r: [f32; 12]) -> [f32; 4] {
 /// + 2^-10], x^2 + y^2 >= 2^-30 (the lower unit half-sphere, within the tolerance, outside
 /// 2^-15 of the south pole); r in [-1, 1]^12`, inputs taken as exact f32 numbers and every
 /// operation rounded to nearest, each output is within 6.70e-6 (56.19 ulps of the output scale)
-/// of the exact value (the generator's bound); Gappa certifies 1.81e-4 (1518.00 ulps),
+/// of the exact value (the generator's bound); Gappa certifies 1.87e-4 (1565.50 ulps),
 /// docs/gappa.md. No bound outside this domain.
 #[inline]
 #[must_use]
@@ -2911,7 +2911,7 @@ pub fn decode_geodesic_lower(w: [f32; 3], r: [f32; 12]) -> [f32; 4] {
 /// + 2^-10] (the lower unit half-sphere, within the tolerance); r in [-1, 1]^12`, inputs taken
 /// as exact f32 numbers and every operation rounded to nearest, each output is within 3.23e-6
 /// (27.02 ulps of the output scale) of the exact value (the generator's bound); Gappa certifies
-/// 3.77e-5 (315.75 ulps), docs/gappa.md. No bound outside this domain.
+/// 3.89e-5 (325.63 ulps), docs/gappa.md. No bound outside this domain.
 #[inline]
 #[must_use]
 #[allow(clippy::excessive_precision, clippy::unreadable_literal, clippy::neg_multiply, clippy::let_and_return)]
@@ -3032,7 +3032,7 @@ pub fn decode_duff_lower(w: [f32; 3], r: [f32; 12]) -> [f32; 4] {
 /// Rounding error (proved, docs/bounds.md): for `w in [-1, 1]^2 x [0, 1], w.w in [1 - 2^-10, 1
 /// + 2^-10] (the upper unit half-sphere, within the tolerance)`, inputs taken as exact f32
 /// numbers and every operation rounded to nearest, each output is within 5.33e-7 (4.47 ulps of
-/// the output scale) of the exact value (the generator's bound); Gappa certifies 1.49e-6 (12.43
+/// the output scale) of the exact value (the generator's bound); Gappa certifies 1.53e-6 (12.83
 /// ulps), docs/gappa.md. No bound outside this domain.
 #[inline]
 #[must_use]
@@ -3087,7 +3087,7 @@ pub fn frame_upper(w: [f32; 3]) -> [[f32; 3]; 3] {
 /// + 2^-10], x^2 + y^2 >= 2^-30 (the lower unit half-sphere, within the tolerance, outside
 /// 2^-15 of the south pole)`, inputs taken as exact f32 numbers and every operation rounded to
 /// nearest, each output is within 9.49e-7 (7.96 ulps of the output scale) of the exact value
-/// (the generator's bound); Gappa certifies 5.54e-6 (46.41 ulps), docs/gappa.md. No bound
+/// (the generator's bound); Gappa certifies 5.71e-6 (47.86 ulps), docs/gappa.md. No bound
 /// outside this domain.
 #[inline]
 #[must_use]
@@ -3143,7 +3143,7 @@ pub fn frame_geodesic_lower(w: [f32; 3]) -> [[f32; 3]; 3] {
 /// Rounding error (proved, docs/bounds.md): for `w in [-1, 1]^2 x [-1, 0], w.w in [1 - 2^-10, 1
 /// + 2^-10] (the lower unit half-sphere, within the tolerance)`, inputs taken as exact f32
 /// numbers and every operation rounded to nearest, each output is within 5.52e-7 (4.63 ulps of
-/// the output scale) of the exact value (the generator's bound); Gappa certifies 1.58e-6 (13.18
+/// the output scale) of the exact value (the generator's bound); Gappa certifies 1.63e-6 (13.60
 /// ulps), docs/gappa.md. No bound outside this domain.
 #[inline]
 #[must_use]
@@ -3201,7 +3201,7 @@ pub fn frame_duff_lower(w: [f32; 3]) -> [[f32; 3]; 3] {
 /// x^2 + y^2 >= 2^-30 (the unit sphere, within the tolerance, outside 2^-15 of the poles)`,
 /// inputs taken as exact f32 numbers and every operation rounded to nearest, each output is
 /// within 3.11e-7 (2.61 ulps of the output scale) of the exact value (the generator's bound);
-/// Gappa certifies 4.15e-7 (3.48 ulps), docs/gappa.md. No bound outside this domain.
+/// Gappa certifies 4.28e-7 (3.59 ulps), docs/gappa.md. No bound outside this domain.
 #[inline]
 #[must_use]
 #[allow(clippy::excessive_precision, clippy::unreadable_literal, clippy::neg_multiply, clippy::let_and_return)]
@@ -3240,7 +3240,7 @@ pub fn frame_theta_phi_field(w: [f32; 3]) -> [[f32; 3]; 3] {
 /// x^2 + y^2 >= 2^-30 (the unit sphere, within the tolerance, outside 2^-15 of the poles)`,
 /// inputs taken as exact f32 numbers and every operation rounded to nearest, each output is
 /// within 3.11e-7 (2.61 ulps of the output scale) of the exact value (the generator's bound);
-/// Gappa certifies 4.15e-7 (3.48 ulps), docs/gappa.md. No bound outside this domain.
+/// Gappa certifies 4.28e-7 (3.59 ulps), docs/gappa.md. No bound outside this domain.
 #[inline]
 #[must_use]
 #[allow(clippy::excessive_precision, clippy::unreadable_literal, clippy::neg_multiply, clippy::let_and_return)]
@@ -3283,9 +3283,10 @@ pub fn frame_phi_theta_field(w: [f32; 3]) -> [[f32; 3]; 3] {
 /// the error grows as 1/norm(u x w) towards it, and the bound is the one next to 2^-30)`,
 /// inputs taken as exact f32 numbers and every operation rounded to nearest, each output is
 /// within 2.54e-2 (212339.37 ulps of the output scale) of the exact value (the generator's
-/// bound); Gappa certifies 2.79e-2 (233280.00 ulps), docs/gappa.md. Everywhere on the domain
+/// bound); Gappa certifies 2.87e-2 (240576.00 ulps), docs/gappa.md. Everywhere on the domain
 /// each output is also within 2.92e-6 (24.48 ulps) divided by |u x w| (the generator's bound,
-/// per power of two of |u x w|^2). No bound outside this domain.
+/// per power of two of |u x w|^2); Gappa certifies 4.56e-6 (38.22 ulps) divided by |u x w|. No
+/// bound outside this domain.
 #[inline]
 #[must_use]
 #[allow(clippy::excessive_precision, clippy::unreadable_literal, clippy::neg_multiply, clippy::let_and_return)]

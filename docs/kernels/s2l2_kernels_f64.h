@@ -44,7 +44,7 @@
  * Rounding error (proved, docs/bounds.md): for `theta, phi in [-2^20, 2^20]; sin_cos
  * within 1 ulp of the exact values (assumed)`, inputs taken as exact f64 numbers and every
  * operation rounded to nearest, each output is within 1.34e-15 (9.53 ulps of the output
- * scale) of the exact value (the generator's bound); Gappa certifies 2.67e-15 (19.07
+ * scale) of the exact value (the generator's bound); Gappa certifies 2.76e-15 (19.67
  * ulps), docs/gappa.md. No bound outside this domain.
  *
  * Proof: `kernel.sh2_theta_phi`. Output: `y[m + 2, 0..2] = (re, im)` of ₂Y₂ₘ.
@@ -117,7 +117,7 @@ static inline void s2l2_sh2_theta_phi_f64(double theta, double phi, double y[5][
  * Rounding error (proved, docs/bounds.md): for `phi, theta, psi in [-2^20, 2^20]; sin_cos
  * within 1 ulp of the exact values (assumed)`, inputs taken as exact f64 numbers and every
  * operation rounded to nearest, each output is within 3.28e-15 (23.39 ulps of the output
- * scale) of the exact value (the generator's bound); Gappa certifies 1.30e-14 (92.25
+ * scale) of the exact value (the generator's bound); Gappa certifies 1.34e-14 (95.15
  * ulps), docs/gappa.md. No bound outside this domain.
  *
  * Proof: `kernel.sh2_euler`. Output: `y[m + 2, 0..2] = (re, im)` of ₂Y₂ₘ.
@@ -243,7 +243,7 @@ static inline void s2l2_sh2_euler_f64(double phi, double theta, double psi, doub
  * Rounding error (proved, docs/bounds.md): for `q0..q3 in [-1, 1], q.q in [1 - 2^-10, 1 +
  * 2^-10]`, inputs taken as exact f64 numbers and every operation rounded to nearest, each
  * output is within 1.51e-15 (10.75 ulps of the output scale) of the exact value (the
- * generator's bound); Gappa certifies 1.28e-14 (90.72 ulps), docs/gappa.md. No bound
+ * generator's bound); Gappa certifies 1.32e-14 (93.56 ulps), docs/gappa.md. No bound
  * outside this domain.
  *
  * Proof: `kernel.sh2_quaternion`. Output: `y[m + 2, 0..2] = (re, im)` of ₂Y₂ₘ.
@@ -372,7 +372,7 @@ static inline void s2l2_sh2_quaternion_f64(const double q[4], double y[5][2])
  * Rounding error (proved, docs/bounds.md): for `frame entries in [-1, 1]`, inputs taken as
  * exact f64 numbers and every operation rounded to nearest, each output is within 4.48e-16
  * (3.20 ulps of the output scale) of the exact value (the generator's bound); Gappa
- * certifies 4.88e-16 (3.49 ulps), docs/gappa.md. No bound outside this domain.
+ * certifies 5.03e-16 (3.60 ulps), docs/gappa.md. No bound outside this domain.
  *
  * Proof: `kernel.sh2_matrix`. Output: `y[m + 2, 0..2] = (re, im)` of ₂Y₂ₘ.
  */
@@ -484,7 +484,7 @@ static inline void s2l2_sh2_matrix_f64(const double cols[3][3], double y[5][2])
  * Rounding error (proved, docs/bounds.md): for `phi, theta, psi in [-2^20, 2^20]; sin_cos
  * within 1 ulp of the exact values (assumed)`, inputs taken as exact f64 numbers and every
  * operation rounded to nearest, each output is within 4.95e-15 (22.26 ulps of the output
- * scale) of the exact value (the generator's bound); Gappa certifies 1.96e-14 (88.10
+ * scale) of the exact value (the generator's bound); Gappa certifies 2.02e-14 (90.88
  * ulps), docs/gappa.md. No bound outside this domain.
  *
  * Proof: `kernel.wigner_d2_euler`. Output: `d[m′ + 2, m + 2, 0..2] = (re, im)` of
@@ -733,7 +733,7 @@ static inline void s2l2_wigner_d2_euler_f64(double phi, double theta, double psi
  * Rounding error (proved, docs/bounds.md): for `q0..q3 in [-1, 1], q.q in [1 - 2^-10, 1 +
  * 2^-10]`, inputs taken as exact f64 numbers and every operation rounded to nearest, each
  * output is within 2.74e-15 (12.31 ulps of the output scale) of the exact value (the
- * generator's bound); Gappa certifies 2.00e-14 (89.82 ulps), docs/gappa.md. No bound
+ * generator's bound); Gappa certifies 2.06e-14 (92.63 ulps), docs/gappa.md. No bound
  * outside this domain.
  *
  * Proof: `kernel.wigner_d2_quaternion`. Output: `d[m′ + 2, m + 2, 0..2] = (re, im)` of
@@ -1406,7 +1406,7 @@ static inline void s2l2_wigner_d2_matrix_f64(const double cols[3][3], double d[5
  * 1]^4; sin_cos within 1 ulp of the exact values (assumed)`, inputs taken as exact f64
  * numbers and every operation rounded to nearest, each output is within 2.86e-15 (12.88
  * ulps of the output scale) of the exact value (the generator's bound); Gappa certifies
- * 7.12e-15 (32.05 ulps), docs/gappa.md. No bound outside this domain.
+ * 7.35e-15 (33.07 ulps), docs/gappa.md. No bound outside this domain.
  *
  * Proof: `kernel.encode_theta_phi`. Output: the S2L2 vector `r[0..12]`.
  */
@@ -1502,7 +1502,7 @@ static inline void s2l2_encode_theta_phi_f64(double theta, double phi, const dou
  * [-1, 1]^4; sin_cos within 1 ulp of the exact values (assumed)`, inputs taken as exact
  * f64 numbers and every operation rounded to nearest, each output is within 9.41e-15
  * (42.36 ulps of the output scale) of the exact value (the generator's bound); Gappa
- * certifies 4.27e-14 (192.19 ulps), docs/gappa.md. No bound outside this domain.
+ * certifies 4.41e-14 (198.25 ulps), docs/gappa.md. No bound outside this domain.
  *
  * Proof: `kernel.encode_euler`. Output: the S2L2 vector `r[0..12]`.
  */
@@ -1660,7 +1660,7 @@ static inline void s2l2_encode_euler_f64(double phi, double theta, double psi, c
  * Rounding error (proved, docs/bounds.md): for `q0..q3 in [-1, 1], q.q in [1 - 2^-10, 1 +
  * 2^-10]; s in [-1, 1]^4`, inputs taken as exact f64 numbers and every operation rounded
  * to nearest, each output is within 4.30e-15 (19.34 ulps of the output scale) of the exact
- * value (the generator's bound); Gappa certifies 4.18e-14 (187.82 ulps), docs/gappa.md. No
+ * value (the generator's bound); Gappa certifies 4.31e-14 (193.69 ulps), docs/gappa.md. No
  * bound outside this domain.
  *
  * Proof: `kernel.encode_quaternion`. Output: the S2L2 vector `r[0..12]`.
@@ -1819,7 +1819,7 @@ static inline void s2l2_encode_quaternion_f64(const double q[4], const double s[
  * Rounding error (proved, docs/bounds.md): for `frame entries in [-1, 1]; s in [-1, 1]^4`,
  * inputs taken as exact f64 numbers and every operation rounded to nearest, each output is
  * within 1.28e-15 (5.76 ulps of the output scale) of the exact value (the generator's
- * bound); Gappa certifies 1.51e-15 (6.78 ulps), docs/gappa.md. No bound outside this
+ * bound); Gappa certifies 1.56e-15 (7.00 ulps), docs/gappa.md. No bound outside this
  * domain.
  *
  * Proof: `kernel.encode_matrix`. Output: the S2L2 vector `r[0..12]`.
@@ -1984,7 +1984,7 @@ static inline void s2l2_encode_matrix_f64(const double cols[3][3], const double 
  * 2^-10, 1 + 2^-10] (the upper unit half-sphere, within the tolerance); s in [-1, 1]^4`,
  * inputs taken as exact f64 numbers and every operation rounded to nearest, each output is
  * within 2.08e-15 (9.36 ulps of the output scale) of the exact value (the generator's
- * bound); Gappa certifies 3.08e-14 (138.50 ulps), docs/gappa.md. No bound outside this
+ * bound); Gappa certifies 3.18e-14 (142.88 ulps), docs/gappa.md. No bound outside this
  * domain.
  *
  * Proof: `kernel.encode_upper`. Output: the S2L2 vector `r[0..12]`.
@@ -2102,8 +2102,8 @@ static inline void s2l2_encode_upper_f64(const double w[3], const double s[4], d
  * 2^-10, 1 + 2^-10], x^2 + y^2 >= 2^-30 (the lower unit half-sphere, within the tolerance,
  * outside 2^-15 of the south pole); s in [-1, 1]^4`, inputs taken as exact f64 numbers and
  * every operation rounded to nearest, each output is within 1.14e-14 (51.08 ulps of the
- * output scale) of the exact value (the generator's bound); Gappa certifies 2.04e-13
- * (915.00 ulps), docs/gappa.md. No bound outside this domain.
+ * output scale) of the exact value (the generator's bound); Gappa certifies 2.10e-13
+ * (943.75 ulps), docs/gappa.md. No bound outside this domain.
  *
  * Proof: `kernel.encode_geodesic_lower`. Output: the S2L2 vector `r[0..12]`.
  */
@@ -2223,7 +2223,7 @@ static inline void s2l2_encode_geodesic_lower_f64(const double w[3], const doubl
  * 2^-10, 1 + 2^-10] (the lower unit half-sphere, within the tolerance); s in [-1, 1]^4`,
  * inputs taken as exact f64 numbers and every operation rounded to nearest, each output is
  * within 2.03e-15 (9.13 ulps of the output scale) of the exact value (the generator's
- * bound); Gappa certifies 3.07e-14 (137.94 ulps), docs/gappa.md. No bound outside this
+ * bound); Gappa certifies 3.16e-14 (142.25 ulps), docs/gappa.md. No bound outside this
  * domain.
  *
  * Proof: `kernel.encode_duff_lower`. Output: the S2L2 vector `r[0..12]`.
@@ -2349,7 +2349,7 @@ static inline void s2l2_encode_duff_lower_f64(const double w[3], const double s[
  * 1]^12; sin_cos within 1 ulp of the exact values (assumed)`, inputs taken as exact f64
  * numbers and every operation rounded to nearest, each output is within 4.53e-15 (20.36
  * ulps of the output scale) of the exact value (the generator's bound); Gappa certifies
- * 3.07e-14 (138.19 ulps), docs/gappa.md. No bound outside this domain.
+ * 3.17e-14 (142.57 ulps), docs/gappa.md. No bound outside this domain.
  *
  * Proof: `kernel.decode_theta_phi`. Output: the Stokes vector `s[0..4]`.
  */
@@ -2458,7 +2458,7 @@ static inline void s2l2_decode_theta_phi_f64(double theta, double phi, const dou
  * [-1, 1]^12; sin_cos within 1 ulp of the exact values (assumed)`, inputs taken as exact
  * f64 numbers and every operation rounded to nearest, each output is within 1.72e-14
  * (77.32 ulps of the output scale) of the exact value (the generator's bound); Gappa
- * certifies 1.62e-13 (725.50 ulps), docs/gappa.md. No bound outside this domain.
+ * certifies 1.67e-13 (748.25 ulps), docs/gappa.md. No bound outside this domain.
  *
  * Proof: `kernel.decode_euler`. Output: the Stokes vector `s[0..4]`.
  */
@@ -2625,7 +2625,7 @@ static inline void s2l2_decode_euler_f64(double phi, double theta, double psi, c
  * Rounding error (proved, docs/bounds.md): for `q0..q3 in [-1, 1], q.q in [1 - 2^-10, 1 +
  * 2^-10]; r in [-1, 1]^12`, inputs taken as exact f64 numbers and every operation rounded
  * to nearest, each output is within 1.44e-14 (64.48 ulps of the output scale) of the exact
- * value (the generator's bound); Gappa certifies 1.32e-13 (592.50 ulps), docs/gappa.md. No
+ * value (the generator's bound); Gappa certifies 1.36e-13 (611.25 ulps), docs/gappa.md. No
  * bound outside this domain.
  *
  * Proof: `kernel.decode_quaternion`. Output: the Stokes vector `s[0..4]`.
@@ -2786,7 +2786,7 @@ static inline void s2l2_decode_quaternion_f64(const double q[4], const double r[
  * Rounding error (proved, docs/bounds.md): for `frame entries in [-1, 1]; r in [-1,
  * 1]^12`, inputs taken as exact f64 numbers and every operation rounded to nearest, each
  * output is within 1.50e-14 (67.48 ulps of the output scale) of the exact value (the
- * generator's bound); Gappa certifies 1.61e-14 (72.50 ulps), docs/gappa.md. No bound
+ * generator's bound); Gappa certifies 1.67e-14 (74.79 ulps), docs/gappa.md. No bound
  * outside this domain.
  *
  * Proof: `kernel.decode_matrix`. Output: the Stokes vector `s[0..4]`.
@@ -3001,7 +3001,7 @@ static inline void s2l2_decode_matrix_f64(const double cols[3][3], const double 
  * 2^-10, 1 + 2^-10] (the upper unit half-sphere, within the tolerance); r in [-1, 1]^12`,
  * inputs taken as exact f64 numbers and every operation rounded to nearest, each output is
  * within 6.05e-15 (27.22 ulps of the output scale) of the exact value (the generator's
- * bound); Gappa certifies 7.02e-14 (316.13 ulps), docs/gappa.md. No bound outside this
+ * bound); Gappa certifies 7.25e-14 (326.13 ulps), docs/gappa.md. No bound outside this
  * domain.
  *
  * Proof: `kernel.decode_upper`. Output: the Stokes vector `s[0..4]`.
@@ -3117,8 +3117,8 @@ static inline void s2l2_decode_upper_f64(const double w[3], const double r[12], 
  * 2^-10, 1 + 2^-10], x^2 + y^2 >= 2^-30 (the lower unit half-sphere, within the tolerance,
  * outside 2^-15 of the south pole); r in [-1, 1]^12`, inputs taken as exact f64 numbers
  * and every operation rounded to nearest, each output is within 1.25e-14 (56.19 ulps of
- * the output scale) of the exact value (the generator's bound); Gappa certifies 3.39e-13
- * (1523.50 ulps), docs/gappa.md. No bound outside this domain.
+ * the output scale) of the exact value (the generator's bound); Gappa certifies 3.49e-13
+ * (1571.50 ulps), docs/gappa.md. No bound outside this domain.
  *
  * Proof: `kernel.decode_geodesic_lower`. Output: the Stokes vector `s[0..4]`.
  */
@@ -3238,7 +3238,7 @@ static inline void s2l2_decode_geodesic_lower_f64(const double w[3], const doubl
  * 2^-10, 1 + 2^-10] (the lower unit half-sphere, within the tolerance); r in [-1, 1]^12`,
  * inputs taken as exact f64 numbers and every operation rounded to nearest, each output is
  * within 6.02e-15 (27.10 ulps of the output scale) of the exact value (the generator's
- * bound); Gappa certifies 7.08e-14 (318.50 ulps), docs/gappa.md. No bound outside this
+ * bound); Gappa certifies 7.30e-14 (328.50 ulps), docs/gappa.md. No bound outside this
  * domain.
  *
  * Proof: `kernel.decode_duff_lower`. Output: the Stokes vector `s[0..4]`.
@@ -3364,7 +3364,7 @@ static inline void s2l2_decode_duff_lower_f64(const double w[3], const double r[
  * 2^-10, 1 + 2^-10] (the upper unit half-sphere, within the tolerance)`, inputs taken as
  * exact f64 numbers and every operation rounded to nearest, each output is within 9.93e-16
  * (4.47 ulps of the output scale) of the exact value (the generator's bound); Gappa
- * certifies 2.77e-15 (12.48 ulps), docs/gappa.md. No bound outside this domain.
+ * certifies 2.86e-15 (12.87 ulps), docs/gappa.md. No bound outside this domain.
  *
  * Proof: `kernel.frame_upper`. Output: the frame's columns `f[c, r] = F_rc` (x̂, ŷ, ω̂).
  */
@@ -3427,7 +3427,7 @@ static inline void s2l2_frame_upper_f64(const double w[3], double f[3][3])
  * 2^-10, 1 + 2^-10], x^2 + y^2 >= 2^-30 (the lower unit half-sphere, within the tolerance,
  * outside 2^-15 of the south pole)`, inputs taken as exact f64 numbers and every operation
  * rounded to nearest, each output is within 1.81e-15 (8.15 ulps of the output scale) of
- * the exact value (the generator's bound); Gappa certifies 1.04e-14 (46.44 ulps),
+ * the exact value (the generator's bound); Gappa certifies 1.07e-14 (47.90 ulps),
  * docs/gappa.md. No bound outside this domain.
  *
  * Proof: `kernel.frame_geodesic_lower`. Output: the frame's columns `f[c, r] = F_rc` (x̂,
@@ -3494,7 +3494,7 @@ static inline void s2l2_frame_geodesic_lower_f64(const double w[3], double f[3][
  * 2^-10, 1 + 2^-10] (the lower unit half-sphere, within the tolerance)`, inputs taken as
  * exact f64 numbers and every operation rounded to nearest, each output is within 1.03e-15
  * (4.63 ulps of the output scale) of the exact value (the generator's bound); Gappa
- * certifies 2.94e-15 (13.23 ulps), docs/gappa.md. No bound outside this domain.
+ * certifies 3.03e-15 (13.64 ulps), docs/gappa.md. No bound outside this domain.
  *
  * Proof: `kernel.frame_duff_lower`. Output: the frame's columns `f[c, r] = F_rc` (x̂, ŷ,
  * ω̂).
@@ -3561,7 +3561,7 @@ static inline void s2l2_frame_duff_lower_f64(const double w[3], double f[3][3])
  * 2^-10], x^2 + y^2 >= 2^-30 (the unit sphere, within the tolerance, outside 2^-15 of the
  * poles)`, inputs taken as exact f64 numbers and every operation rounded to nearest, each
  * output is within 5.78e-16 (2.61 ulps of the output scale) of the exact value (the
- * generator's bound); Gappa certifies 8.53e-16 (3.84 ulps), docs/gappa.md. No bound
+ * generator's bound); Gappa certifies 8.80e-16 (3.96 ulps), docs/gappa.md. No bound
  * outside this domain.
  *
  * Proof: `kernel.frame_theta_phi_field`. Output: the frame's columns `f[c, r] = F_rc` (x̂,
@@ -3611,7 +3611,7 @@ static inline void s2l2_frame_theta_phi_field_f64(const double w[3], double f[3]
  * 2^-10], x^2 + y^2 >= 2^-30 (the unit sphere, within the tolerance, outside 2^-15 of the
  * poles)`, inputs taken as exact f64 numbers and every operation rounded to nearest, each
  * output is within 5.78e-16 (2.61 ulps of the output scale) of the exact value (the
- * generator's bound); Gappa certifies 8.53e-16 (3.84 ulps), docs/gappa.md. No bound
+ * generator's bound); Gappa certifies 8.80e-16 (3.96 ulps), docs/gappa.md. No bound
  * outside this domain.
  *
  * Proof: `kernel.frame_phi_theta_field`. Output: the frame's columns `f[c, r] = F_rc` (x̂,
@@ -3665,9 +3665,10 @@ static inline void s2l2_frame_phi_theta_field_f64(const double w[3], double f[3]
  * line of w; the error grows as 1/norm(u x w) towards it, and the bound is the one next to
  * 2^-30)`, inputs taken as exact f64 numbers and every operation rounded to nearest, each
  * output is within 4.66e-11 (209437.27 ulps of the output scale) of the exact value (the
- * generator's bound); Gappa certifies 5.10e-11 (229440.00 ulps), docs/gappa.md. Everywhere
+ * generator's bound); Gappa certifies 5.26e-11 (236672.00 ulps), docs/gappa.md. Everywhere
  * on the domain each output is also within 5.44e-15 (24.48 ulps) divided by |u x w| (the
- * generator's bound, per power of two of |u x w|^2). No bound outside this domain.
+ * generator's bound, per power of two of |u x w|^2); Gappa certifies 8.50e-15 (38.27 ulps)
+ * divided by |u x w|. No bound outside this domain.
  *
  * Proof: `kernel.frame_perspective`. Output: the frame's columns `f[c, r] = F_rc` (x̂, ŷ,
  * ω̂).

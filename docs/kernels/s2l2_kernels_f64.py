@@ -51,7 +51,7 @@ def sh2_theta_phi(theta, phi):
     Rounding error (proved, docs/bounds.md): for `theta, phi in [-2^20, 2^20]; sin_cos
     within 1 ulp of the exact values (assumed)`, inputs taken as exact f64 numbers and every
     operation rounded to nearest, each output is within 1.34e-15 (9.53 ulps of the output
-    scale) of the exact value (the generator's bound); Gappa certifies 2.67e-15 (19.07
+    scale) of the exact value (the generator's bound); Gappa certifies 2.76e-15 (19.67
     ulps), docs/gappa.md. No bound outside this domain.
 
     Proof: `kernel.sh2_theta_phi`. Output: `y[..., m + 2, 0..2] = (re, im)` of ₂Y₂ₘ.
@@ -117,7 +117,7 @@ def sh2_euler(phi, theta, psi):
     Rounding error (proved, docs/bounds.md): for `phi, theta, psi in [-2^20, 2^20]; sin_cos
     within 1 ulp of the exact values (assumed)`, inputs taken as exact f64 numbers and every
     operation rounded to nearest, each output is within 3.28e-15 (23.39 ulps of the output
-    scale) of the exact value (the generator's bound); Gappa certifies 1.30e-14 (92.25
+    scale) of the exact value (the generator's bound); Gappa certifies 1.34e-14 (95.15
     ulps), docs/gappa.md. No bound outside this domain.
 
     Proof: `kernel.sh2_euler`. Output: `y[..., m + 2, 0..2] = (re, im)` of ₂Y₂ₘ.
@@ -237,7 +237,7 @@ def sh2_quaternion(q):
     Rounding error (proved, docs/bounds.md): for `q0..q3 in [-1, 1], q.q in [1 - 2^-10, 1 +
     2^-10]`, inputs taken as exact f64 numbers and every operation rounded to nearest, each
     output is within 1.51e-15 (10.75 ulps of the output scale) of the exact value (the
-    generator's bound); Gappa certifies 1.28e-14 (90.72 ulps), docs/gappa.md. No bound
+    generator's bound); Gappa certifies 1.32e-14 (93.56 ulps), docs/gappa.md. No bound
     outside this domain.
 
     Proof: `kernel.sh2_quaternion`. Output: `y[..., m + 2, 0..2] = (re, im)` of ₂Y₂ₘ.
@@ -358,7 +358,7 @@ def sh2_matrix(cols):
     Rounding error (proved, docs/bounds.md): for `frame entries in [-1, 1]`, inputs taken as
     exact f64 numbers and every operation rounded to nearest, each output is within 4.48e-16
     (3.20 ulps of the output scale) of the exact value (the generator's bound); Gappa
-    certifies 4.88e-16 (3.49 ulps), docs/gappa.md. No bound outside this domain.
+    certifies 5.03e-16 (3.60 ulps), docs/gappa.md. No bound outside this domain.
 
     Proof: `kernel.sh2_matrix`. Output: `y[..., m + 2, 0..2] = (re, im)` of ₂Y₂ₘ.
     """
@@ -462,7 +462,7 @@ def wigner_d2_euler(phi, theta, psi):
     Rounding error (proved, docs/bounds.md): for `phi, theta, psi in [-2^20, 2^20]; sin_cos
     within 1 ulp of the exact values (assumed)`, inputs taken as exact f64 numbers and every
     operation rounded to nearest, each output is within 4.95e-15 (22.26 ulps of the output
-    scale) of the exact value (the generator's bound); Gappa certifies 1.96e-14 (88.10
+    scale) of the exact value (the generator's bound); Gappa certifies 2.02e-14 (90.88
     ulps), docs/gappa.md. No bound outside this domain.
 
     Proof: `kernel.wigner_d2_euler`. Output: `d[..., m′ + 2, m + 2, 0..2] = (re, im)` of
@@ -665,7 +665,7 @@ def wigner_d2_quaternion(q):
     Rounding error (proved, docs/bounds.md): for `q0..q3 in [-1, 1], q.q in [1 - 2^-10, 1 +
     2^-10]`, inputs taken as exact f64 numbers and every operation rounded to nearest, each
     output is within 2.74e-15 (12.31 ulps of the output scale) of the exact value (the
-    generator's bound); Gappa certifies 2.00e-14 (89.82 ulps), docs/gappa.md. No bound
+    generator's bound); Gappa certifies 2.06e-14 (92.63 ulps), docs/gappa.md. No bound
     outside this domain.
 
     Proof: `kernel.wigner_d2_quaternion`. Output: `d[..., m′ + 2, m + 2, 0..2] = (re, im)`
@@ -1242,7 +1242,7 @@ def encode_theta_phi(theta, phi, s):
     1]^4; sin_cos within 1 ulp of the exact values (assumed)`, inputs taken as exact f64
     numbers and every operation rounded to nearest, each output is within 2.86e-15 (12.88
     ulps of the output scale) of the exact value (the generator's bound); Gappa certifies
-    7.12e-15 (32.05 ulps), docs/gappa.md. No bound outside this domain.
+    7.35e-15 (33.07 ulps), docs/gappa.md. No bound outside this domain.
 
     Proof: `kernel.encode_theta_phi`. Output: the S2L2 vector `r[0..12]`.
     """
@@ -1330,7 +1330,7 @@ def encode_euler(phi, theta, psi, s):
     [-1, 1]^4; sin_cos within 1 ulp of the exact values (assumed)`, inputs taken as exact
     f64 numbers and every operation rounded to nearest, each output is within 9.41e-15
     (42.36 ulps of the output scale) of the exact value (the generator's bound); Gappa
-    certifies 4.27e-14 (192.19 ulps), docs/gappa.md. No bound outside this domain.
+    certifies 4.41e-14 (198.25 ulps), docs/gappa.md. No bound outside this domain.
 
     Proof: `kernel.encode_euler`. Output: the S2L2 vector `r[0..12]`.
     """
@@ -1481,7 +1481,7 @@ def encode_quaternion(q, s):
     Rounding error (proved, docs/bounds.md): for `q0..q3 in [-1, 1], q.q in [1 - 2^-10, 1 +
     2^-10]; s in [-1, 1]^4`, inputs taken as exact f64 numbers and every operation rounded
     to nearest, each output is within 4.30e-15 (19.34 ulps of the output scale) of the exact
-    value (the generator's bound); Gappa certifies 4.18e-14 (187.82 ulps), docs/gappa.md. No
+    value (the generator's bound); Gappa certifies 4.31e-14 (193.69 ulps), docs/gappa.md. No
     bound outside this domain.
 
     Proof: `kernel.encode_quaternion`. Output: the S2L2 vector `r[0..12]`.
@@ -1631,7 +1631,7 @@ def encode_matrix(cols, s):
     Rounding error (proved, docs/bounds.md): for `frame entries in [-1, 1]; s in [-1, 1]^4`,
     inputs taken as exact f64 numbers and every operation rounded to nearest, each output is
     within 1.28e-15 (5.76 ulps of the output scale) of the exact value (the generator's
-    bound); Gappa certifies 1.51e-15 (6.78 ulps), docs/gappa.md. No bound outside this
+    bound); Gappa certifies 1.56e-15 (7.00 ulps), docs/gappa.md. No bound outside this
     domain.
 
     Proof: `kernel.encode_matrix`. Output: the S2L2 vector `r[0..12]`.
@@ -1787,7 +1787,7 @@ def encode_upper(w, s):
     2^-10, 1 + 2^-10] (the upper unit half-sphere, within the tolerance); s in [-1, 1]^4`,
     inputs taken as exact f64 numbers and every operation rounded to nearest, each output is
     within 2.08e-15 (9.36 ulps of the output scale) of the exact value (the generator's
-    bound); Gappa certifies 3.08e-14 (138.50 ulps), docs/gappa.md. No bound outside this
+    bound); Gappa certifies 3.18e-14 (142.88 ulps), docs/gappa.md. No bound outside this
     domain.
 
     Proof: `kernel.encode_upper`. Output: the S2L2 vector `r[0..12]`.
@@ -1896,8 +1896,8 @@ def encode_geodesic_lower(w, s):
     2^-10, 1 + 2^-10], x^2 + y^2 >= 2^-30 (the lower unit half-sphere, within the tolerance,
     outside 2^-15 of the south pole); s in [-1, 1]^4`, inputs taken as exact f64 numbers and
     every operation rounded to nearest, each output is within 1.14e-14 (51.08 ulps of the
-    output scale) of the exact value (the generator's bound); Gappa certifies 2.04e-13
-    (915.00 ulps), docs/gappa.md. No bound outside this domain.
+    output scale) of the exact value (the generator's bound); Gappa certifies 2.10e-13
+    (943.75 ulps), docs/gappa.md. No bound outside this domain.
 
     Proof: `kernel.encode_geodesic_lower`. Output: the S2L2 vector `r[0..12]`.
     """
@@ -2008,7 +2008,7 @@ def encode_duff_lower(w, s):
     2^-10, 1 + 2^-10] (the lower unit half-sphere, within the tolerance); s in [-1, 1]^4`,
     inputs taken as exact f64 numbers and every operation rounded to nearest, each output is
     within 2.03e-15 (9.13 ulps of the output scale) of the exact value (the generator's
-    bound); Gappa certifies 3.07e-14 (137.94 ulps), docs/gappa.md. No bound outside this
+    bound); Gappa certifies 3.16e-14 (142.25 ulps), docs/gappa.md. No bound outside this
     domain.
 
     Proof: `kernel.encode_duff_lower`. Output: the S2L2 vector `r[0..12]`.
@@ -2125,7 +2125,7 @@ def decode_theta_phi(theta, phi, r):
     1]^12; sin_cos within 1 ulp of the exact values (assumed)`, inputs taken as exact f64
     numbers and every operation rounded to nearest, each output is within 4.53e-15 (20.36
     ulps of the output scale) of the exact value (the generator's bound); Gappa certifies
-    3.07e-14 (138.19 ulps), docs/gappa.md. No bound outside this domain.
+    3.17e-14 (142.57 ulps), docs/gappa.md. No bound outside this domain.
 
     Proof: `kernel.decode_theta_phi`. Output: the Stokes vector `s[0..4]`.
     """
@@ -2234,7 +2234,7 @@ def decode_euler(phi, theta, psi, r):
     [-1, 1]^12; sin_cos within 1 ulp of the exact values (assumed)`, inputs taken as exact
     f64 numbers and every operation rounded to nearest, each output is within 1.72e-14
     (77.32 ulps of the output scale) of the exact value (the generator's bound); Gappa
-    certifies 1.62e-13 (725.50 ulps), docs/gappa.md. No bound outside this domain.
+    certifies 1.67e-13 (748.25 ulps), docs/gappa.md. No bound outside this domain.
 
     Proof: `kernel.decode_euler`. Output: the Stokes vector `s[0..4]`.
     """
@@ -2402,7 +2402,7 @@ def decode_quaternion(q, r):
     Rounding error (proved, docs/bounds.md): for `q0..q3 in [-1, 1], q.q in [1 - 2^-10, 1 +
     2^-10]; r in [-1, 1]^12`, inputs taken as exact f64 numbers and every operation rounded
     to nearest, each output is within 1.44e-14 (64.48 ulps of the output scale) of the exact
-    value (the generator's bound); Gappa certifies 1.32e-13 (592.50 ulps), docs/gappa.md. No
+    value (the generator's bound); Gappa certifies 1.36e-13 (611.25 ulps), docs/gappa.md. No
     bound outside this domain.
 
     Proof: `kernel.decode_quaternion`. Output: the Stokes vector `s[0..4]`.
@@ -2562,7 +2562,7 @@ def decode_matrix(cols, r):
     Rounding error (proved, docs/bounds.md): for `frame entries in [-1, 1]; r in [-1,
     1]^12`, inputs taken as exact f64 numbers and every operation rounded to nearest, each
     output is within 1.50e-14 (67.48 ulps of the output scale) of the exact value (the
-    generator's bound); Gappa certifies 1.61e-14 (72.50 ulps), docs/gappa.md. No bound
+    generator's bound); Gappa certifies 1.67e-14 (74.79 ulps), docs/gappa.md. No bound
     outside this domain.
 
     Proof: `kernel.decode_matrix`. Output: the Stokes vector `s[0..4]`.
@@ -2776,7 +2776,7 @@ def decode_upper(w, r):
     2^-10, 1 + 2^-10] (the upper unit half-sphere, within the tolerance); r in [-1, 1]^12`,
     inputs taken as exact f64 numbers and every operation rounded to nearest, each output is
     within 6.05e-15 (27.22 ulps of the output scale) of the exact value (the generator's
-    bound); Gappa certifies 7.02e-14 (316.13 ulps), docs/gappa.md. No bound outside this
+    bound); Gappa certifies 7.25e-14 (326.13 ulps), docs/gappa.md. No bound outside this
     domain.
 
     Proof: `kernel.decode_upper`. Output: the Stokes vector `s[0..4]`.
@@ -2891,8 +2891,8 @@ def decode_geodesic_lower(w, r):
     2^-10, 1 + 2^-10], x^2 + y^2 >= 2^-30 (the lower unit half-sphere, within the tolerance,
     outside 2^-15 of the south pole); r in [-1, 1]^12`, inputs taken as exact f64 numbers
     and every operation rounded to nearest, each output is within 1.25e-14 (56.19 ulps of
-    the output scale) of the exact value (the generator's bound); Gappa certifies 3.39e-13
-    (1523.50 ulps), docs/gappa.md. No bound outside this domain.
+    the output scale) of the exact value (the generator's bound); Gappa certifies 3.49e-13
+    (1571.50 ulps), docs/gappa.md. No bound outside this domain.
 
     Proof: `kernel.decode_geodesic_lower`. Output: the Stokes vector `s[0..4]`.
     """
@@ -3011,7 +3011,7 @@ def decode_duff_lower(w, r):
     2^-10, 1 + 2^-10] (the lower unit half-sphere, within the tolerance); r in [-1, 1]^12`,
     inputs taken as exact f64 numbers and every operation rounded to nearest, each output is
     within 6.02e-15 (27.10 ulps of the output scale) of the exact value (the generator's
-    bound); Gappa certifies 7.08e-14 (318.50 ulps), docs/gappa.md. No bound outside this
+    bound); Gappa certifies 7.30e-14 (328.50 ulps), docs/gappa.md. No bound outside this
     domain.
 
     Proof: `kernel.decode_duff_lower`. Output: the Stokes vector `s[0..4]`.
@@ -3136,7 +3136,7 @@ def frame_upper(w):
     2^-10, 1 + 2^-10] (the upper unit half-sphere, within the tolerance)`, inputs taken as
     exact f64 numbers and every operation rounded to nearest, each output is within 9.93e-16
     (4.47 ulps of the output scale) of the exact value (the generator's bound); Gappa
-    certifies 2.77e-15 (12.48 ulps), docs/gappa.md. No bound outside this domain.
+    certifies 2.86e-15 (12.87 ulps), docs/gappa.md. No bound outside this domain.
 
     Proof: `kernel.frame_upper`. Output: the frame's columns `f[..., c, r] = F_rc` (x̂, ŷ,
     ω̂).
@@ -3193,7 +3193,7 @@ def frame_geodesic_lower(w):
     2^-10, 1 + 2^-10], x^2 + y^2 >= 2^-30 (the lower unit half-sphere, within the tolerance,
     outside 2^-15 of the south pole)`, inputs taken as exact f64 numbers and every operation
     rounded to nearest, each output is within 1.81e-15 (8.15 ulps of the output scale) of
-    the exact value (the generator's bound); Gappa certifies 1.04e-14 (46.44 ulps),
+    the exact value (the generator's bound); Gappa certifies 1.07e-14 (47.90 ulps),
     docs/gappa.md. No bound outside this domain.
 
     Proof: `kernel.frame_geodesic_lower`. Output: the frame's columns `f[..., c, r] = F_rc`
@@ -3253,7 +3253,7 @@ def frame_duff_lower(w):
     2^-10, 1 + 2^-10] (the lower unit half-sphere, within the tolerance)`, inputs taken as
     exact f64 numbers and every operation rounded to nearest, each output is within 1.03e-15
     (4.63 ulps of the output scale) of the exact value (the generator's bound); Gappa
-    certifies 2.94e-15 (13.23 ulps), docs/gappa.md. No bound outside this domain.
+    certifies 3.03e-15 (13.64 ulps), docs/gappa.md. No bound outside this domain.
 
     Proof: `kernel.frame_duff_lower`. Output: the frame's columns `f[..., c, r] = F_rc` (x̂,
     ŷ, ω̂).
@@ -3313,7 +3313,7 @@ def frame_theta_phi_field(w):
     2^-10], x^2 + y^2 >= 2^-30 (the unit sphere, within the tolerance, outside 2^-15 of the
     poles)`, inputs taken as exact f64 numbers and every operation rounded to nearest, each
     output is within 5.78e-16 (2.61 ulps of the output scale) of the exact value (the
-    generator's bound); Gappa certifies 8.53e-16 (3.84 ulps), docs/gappa.md. No bound
+    generator's bound); Gappa certifies 8.80e-16 (3.96 ulps), docs/gappa.md. No bound
     outside this domain.
 
     Proof: `kernel.frame_theta_phi_field`. Output: the frame's columns `f[..., c, r] = F_rc`
@@ -3356,7 +3356,7 @@ def frame_phi_theta_field(w):
     2^-10], x^2 + y^2 >= 2^-30 (the unit sphere, within the tolerance, outside 2^-15 of the
     poles)`, inputs taken as exact f64 numbers and every operation rounded to nearest, each
     output is within 5.78e-16 (2.61 ulps of the output scale) of the exact value (the
-    generator's bound); Gappa certifies 8.53e-16 (3.84 ulps), docs/gappa.md. No bound
+    generator's bound); Gappa certifies 8.80e-16 (3.96 ulps), docs/gappa.md. No bound
     outside this domain.
 
     Proof: `kernel.frame_phi_theta_field`. Output: the frame's columns `f[..., c, r] = F_rc`
@@ -3403,9 +3403,10 @@ def frame_perspective(w, u):
     line of w; the error grows as 1/norm(u x w) towards it, and the bound is the one next to
     2^-30)`, inputs taken as exact f64 numbers and every operation rounded to nearest, each
     output is within 4.66e-11 (209437.27 ulps of the output scale) of the exact value (the
-    generator's bound); Gappa certifies 5.10e-11 (229440.00 ulps), docs/gappa.md. Everywhere
+    generator's bound); Gappa certifies 5.26e-11 (236672.00 ulps), docs/gappa.md. Everywhere
     on the domain each output is also within 5.44e-15 (24.48 ulps) divided by |u x w| (the
-    generator's bound, per power of two of |u x w|^2). No bound outside this domain.
+    generator's bound, per power of two of |u x w|^2); Gappa certifies 8.50e-15 (38.27 ulps)
+    divided by |u x w|. No bound outside this domain.
 
     Proof: `kernel.frame_perspective`. Output: the frame's columns `f[..., c, r] = F_rc`
     (x̂, ŷ, ω̂).

@@ -37,7 +37,7 @@
 /// Rounding error (proved, docs/bounds.md): for `theta, phi in [-2^20, 2^20]; sin_cos within 1
 /// ulp of the exact values (assumed)`, inputs taken as exact f64 numbers and every operation
 /// rounded to nearest, each output is within 1.34e-15 (9.53 ulps of the output scale) of the
-/// exact value (the generator's bound); Gappa certifies 2.67e-15 (19.07 ulps), docs/gappa.md.
+/// exact value (the generator's bound); Gappa certifies 2.76e-15 (19.67 ulps), docs/gappa.md.
 /// No bound outside this domain.
 #[inline]
 #[must_use]
@@ -98,7 +98,7 @@ pub fn sh2_theta_phi(theta: f64, phi: f64) -> [[f64; 2]; 5] {
 /// Rounding error (proved, docs/bounds.md): for `phi, theta, psi in [-2^20, 2^20]; sin_cos
 /// within 1 ulp of the exact values (assumed)`, inputs taken as exact f64 numbers and every
 /// operation rounded to nearest, each output is within 3.28e-15 (23.39 ulps of the output
-/// scale) of the exact value (the generator's bound); Gappa certifies 1.30e-14 (92.25 ulps),
+/// scale) of the exact value (the generator's bound); Gappa certifies 1.34e-14 (95.15 ulps),
 /// docs/gappa.md. No bound outside this domain.
 #[inline]
 #[must_use]
@@ -212,7 +212,7 @@ pub fn sh2_euler(phi: f64, theta: f64, psi: f64) -> [[f64; 2]; 5] {
 /// Rounding error (proved, docs/bounds.md): for `q0..q3 in [-1, 1], q.q in [1 - 2^-10, 1 +
 /// 2^-10]`, inputs taken as exact f64 numbers and every operation rounded to nearest, each
 /// output is within 1.51e-15 (10.75 ulps of the output scale) of the exact value (the
-/// generator's bound); Gappa certifies 1.28e-14 (90.72 ulps), docs/gappa.md. No bound outside
+/// generator's bound); Gappa certifies 1.32e-14 (93.56 ulps), docs/gappa.md. No bound outside
 /// this domain.
 #[inline]
 #[must_use]
@@ -330,7 +330,7 @@ pub fn sh2_quaternion(q: [f64; 4]) -> [[f64; 2]; 5] {
 /// Rounding error (proved, docs/bounds.md): for `frame entries in [-1, 1]`, inputs taken as
 /// exact f64 numbers and every operation rounded to nearest, each output is within 4.48e-16
 /// (3.20 ulps of the output scale) of the exact value (the generator's bound); Gappa certifies
-/// 4.88e-16 (3.49 ulps), docs/gappa.md. No bound outside this domain.
+/// 5.03e-16 (3.60 ulps), docs/gappa.md. No bound outside this domain.
 #[inline]
 #[must_use]
 #[allow(clippy::excessive_precision, clippy::unreadable_literal, clippy::neg_multiply, clippy::let_and_return)]
@@ -431,7 +431,7 @@ pub fn sh2_matrix(cols: [[f64; 3]; 3]) -> [[f64; 2]; 5] {
 /// Rounding error (proved, docs/bounds.md): for `phi, theta, psi in [-2^20, 2^20]; sin_cos
 /// within 1 ulp of the exact values (assumed)`, inputs taken as exact f64 numbers and every
 /// operation rounded to nearest, each output is within 4.95e-15 (22.26 ulps of the output
-/// scale) of the exact value (the generator's bound); Gappa certifies 1.96e-14 (88.10 ulps),
+/// scale) of the exact value (the generator's bound); Gappa certifies 2.02e-14 (90.88 ulps),
 /// docs/gappa.md. No bound outside this domain.
 #[inline]
 #[must_use]
@@ -627,7 +627,7 @@ pub fn wigner_d2_euler(phi: f64, theta: f64, psi: f64) -> [[[f64; 2]; 5]; 5] {
 /// Rounding error (proved, docs/bounds.md): for `q0..q3 in [-1, 1], q.q in [1 - 2^-10, 1 +
 /// 2^-10]`, inputs taken as exact f64 numbers and every operation rounded to nearest, each
 /// output is within 2.74e-15 (12.31 ulps of the output scale) of the exact value (the
-/// generator's bound); Gappa certifies 2.00e-14 (89.82 ulps), docs/gappa.md. No bound outside
+/// generator's bound); Gappa certifies 2.06e-14 (92.63 ulps), docs/gappa.md. No bound outside
 /// this domain.
 #[inline]
 #[must_use]
@@ -1195,7 +1195,7 @@ pub fn wigner_d2_matrix(cols: [[f64; 3]; 3]) -> [[[f64; 2]; 5]; 5] {
 /// Rounding error (proved, docs/bounds.md): for `theta, phi in [-2^20, 2^20]; s in [-1, 1]^4;
 /// sin_cos within 1 ulp of the exact values (assumed)`, inputs taken as exact f64 numbers and
 /// every operation rounded to nearest, each output is within 2.86e-15 (12.88 ulps of the output
-/// scale) of the exact value (the generator's bound); Gappa certifies 7.12e-15 (32.05 ulps),
+/// scale) of the exact value (the generator's bound); Gappa certifies 7.35e-15 (33.07 ulps),
 /// docs/gappa.md. No bound outside this domain.
 #[inline]
 #[must_use]
@@ -1278,7 +1278,7 @@ pub fn encode_theta_phi(theta: f64, phi: f64, s: [f64; 4]) -> [f64; 12] {
 /// Rounding error (proved, docs/bounds.md): for `phi, theta, psi in [-2^20, 2^20]; s in [-1,
 /// 1]^4; sin_cos within 1 ulp of the exact values (assumed)`, inputs taken as exact f64 numbers
 /// and every operation rounded to nearest, each output is within 9.41e-15 (42.36 ulps of the
-/// output scale) of the exact value (the generator's bound); Gappa certifies 4.27e-14 (192.19
+/// output scale) of the exact value (the generator's bound); Gappa certifies 4.41e-14 (198.25
 /// ulps), docs/gappa.md. No bound outside this domain.
 #[inline]
 #[must_use]
@@ -1424,7 +1424,7 @@ pub fn encode_euler(phi: f64, theta: f64, psi: f64, s: [f64; 4]) -> [f64; 12] {
 /// Rounding error (proved, docs/bounds.md): for `q0..q3 in [-1, 1], q.q in [1 - 2^-10, 1 +
 /// 2^-10]; s in [-1, 1]^4`, inputs taken as exact f64 numbers and every operation rounded to
 /// nearest, each output is within 4.30e-15 (19.34 ulps of the output scale) of the exact value
-/// (the generator's bound); Gappa certifies 4.18e-14 (187.82 ulps), docs/gappa.md. No bound
+/// (the generator's bound); Gappa certifies 4.31e-14 (193.69 ulps), docs/gappa.md. No bound
 /// outside this domain.
 #[inline]
 #[must_use]
@@ -1571,7 +1571,7 @@ pub fn encode_quaternion(q: [f64; 4], s: [f64; 4]) -> [f64; 12] {
 /// Rounding error (proved, docs/bounds.md): for `frame entries in [-1, 1]; s in [-1, 1]^4`,
 /// inputs taken as exact f64 numbers and every operation rounded to nearest, each output is
 /// within 1.28e-15 (5.76 ulps of the output scale) of the exact value (the generator's bound);
-/// Gappa certifies 1.51e-15 (6.78 ulps), docs/gappa.md. No bound outside this domain.
+/// Gappa certifies 1.56e-15 (7.00 ulps), docs/gappa.md. No bound outside this domain.
 #[inline]
 #[must_use]
 #[allow(clippy::excessive_precision, clippy::unreadable_literal, clippy::neg_multiply, clippy::let_and_return)]
@@ -1723,7 +1723,7 @@ pub fn encode_matrix(cols: [[f64; 3]; 3], s: [f64; 4]) -> [f64; 12] {
 /// + 2^-10] (the upper unit half-sphere, within the tolerance); s in [-1, 1]^4`, inputs taken
 /// as exact f64 numbers and every operation rounded to nearest, each output is within 2.08e-15
 /// (9.36 ulps of the output scale) of the exact value (the generator's bound); Gappa certifies
-/// 3.08e-14 (138.50 ulps), docs/gappa.md. No bound outside this domain.
+/// 3.18e-14 (142.88 ulps), docs/gappa.md. No bound outside this domain.
 #[inline]
 #[must_use]
 #[allow(clippy::excessive_precision, clippy::unreadable_literal, clippy::neg_multiply, clippy::let_and_return)]
@@ -1828,7 +1828,7 @@ pub fn encode_upper(w: [f64; 3], s: [f64; 4]) -> [f64; 12] {
 /// + 2^-10], x^2 + y^2 >= 2^-30 (the lower unit half-sphere, within the tolerance, outside
 /// 2^-15 of the south pole); s in [-1, 1]^4`, inputs taken as exact f64 numbers and every
 /// operation rounded to nearest, each output is within 1.14e-14 (51.08 ulps of the output
-/// scale) of the exact value (the generator's bound); Gappa certifies 2.04e-13 (915.00 ulps),
+/// scale) of the exact value (the generator's bound); Gappa certifies 2.10e-13 (943.75 ulps),
 /// docs/gappa.md. No bound outside this domain.
 #[inline]
 #[must_use]
@@ -1937,7 +1937,7 @@ pub fn encode_geodesic_lower(w: [f64; 3], s: [f64; 4]) -> [f64; 12] {
 /// + 2^-10] (the lower unit half-sphere, within the tolerance); s in [-1, 1]^4`, inputs taken
 /// as exact f64 numbers and every operation rounded to nearest, each output is within 2.03e-15
 /// (9.13 ulps of the output scale) of the exact value (the generator's bound); Gappa certifies
-/// 3.07e-14 (137.94 ulps), docs/gappa.md. No bound outside this domain.
+/// 3.16e-14 (142.25 ulps), docs/gappa.md. No bound outside this domain.
 #[inline]
 #[must_use]
 #[allow(clippy::excessive_precision, clippy::unreadable_literal, clippy::neg_multiply, clippy::let_and_return)]
@@ -2049,7 +2049,7 @@ pub fn encode_duff_lower(w: [f64; 3], s: [f64; 4]) -> [f64; 12] {
 /// Rounding error (proved, docs/bounds.md): for `theta, phi in [-2^20, 2^20]; r in [-1, 1]^12;
 /// sin_cos within 1 ulp of the exact values (assumed)`, inputs taken as exact f64 numbers and
 /// every operation rounded to nearest, each output is within 4.53e-15 (20.36 ulps of the output
-/// scale) of the exact value (the generator's bound); Gappa certifies 3.07e-14 (138.19 ulps),
+/// scale) of the exact value (the generator's bound); Gappa certifies 3.17e-14 (142.57 ulps),
 /// docs/gappa.md. No bound outside this domain.
 #[inline]
 #[must_use]
@@ -2153,8 +2153,8 @@ pub fn decode_theta_phi(theta: f64, phi: f64, r: [f64; 12]) -> [f64; 4] {
 /// Rounding error (proved, docs/bounds.md): for `phi, theta, psi in [-2^20, 2^20]; r in [-1,
 /// 1]^12; sin_cos within 1 ulp of the exact values (assumed)`, inputs taken as exact f64
 /// numbers and every operation rounded to nearest, each output is within 1.72e-14 (77.32 ulps
-/// of the output scale) of the exact value (the generator's bound); Gappa certifies 1.62e-13
-/// (725.50 ulps), docs/gappa.md. No bound outside this domain.
+/// of the output scale) of the exact value (the generator's bound); Gappa certifies 1.67e-13
+/// (748.25 ulps), docs/gappa.md. No bound outside this domain.
 #[inline]
 #[must_use]
 #[allow(clippy::excessive_precision, clippy::unreadable_literal, clippy::neg_multiply, clippy::let_and_return)]
@@ -2316,7 +2316,7 @@ pub fn decode_euler(phi: f64, theta: f64, psi: f64, r: [f64; 12]) -> [f64; 4] {
 /// Rounding error (proved, docs/bounds.md): for `q0..q3 in [-1, 1], q.q in [1 - 2^-10, 1 +
 /// 2^-10]; r in [-1, 1]^12`, inputs taken as exact f64 numbers and every operation rounded to
 /// nearest, each output is within 1.44e-14 (64.48 ulps of the output scale) of the exact value
-/// (the generator's bound); Gappa certifies 1.32e-13 (592.50 ulps), docs/gappa.md. No bound
+/// (the generator's bound); Gappa certifies 1.36e-13 (611.25 ulps), docs/gappa.md. No bound
 /// outside this domain.
 #[inline]
 #[must_use]
@@ -2473,7 +2473,7 @@ pub fn decode_quaternion(q: [f64; 4], r: [f64; 12]) -> [f64; 4] {
 /// Rounding error (proved, docs/bounds.md): for `frame entries in [-1, 1]; r in [-1, 1]^12`,
 /// inputs taken as exact f64 numbers and every operation rounded to nearest, each output is
 /// within 1.50e-14 (67.48 ulps of the output scale) of the exact value (the generator's bound);
-/// Gappa certifies 1.61e-14 (72.50 ulps), docs/gappa.md. No bound outside this domain.
+/// Gappa certifies 1.67e-14 (74.79 ulps), docs/gappa.md. No bound outside this domain.
 #[inline]
 #[must_use]
 #[allow(clippy::excessive_precision, clippy::unreadable_literal, clippy::neg_multiply, clippy::let_and_return)]
@@ -2683,7 +2683,7 @@ pub fn decode_matrix(cols: [[f64; 3]; 3], r: [f64; 12]) -> [f64; 4] {
 /// + 2^-10] (the upper unit half-sphere, within the tolerance); r in [-1, 1]^12`, inputs taken
 /// as exact f64 numbers and every operation rounded to nearest, each output is within 6.05e-15
 /// (27.22 ulps of the output scale) of the exact value (the generator's bound); Gappa certifies
-/// 7.02e-14 (316.13 ulps), docs/gappa.md. No bound outside this domain.
+/// 7.25e-14 (326.13 ulps), docs/gappa.md. No bound outside this domain.
 #[inline]
 #[must_use]
 #[allow(clippy::excessive_precision, clippy::unreadable_literal, clippy::neg_multiply, clippy::let_and_return)]
@@ -2794,7 +2794,7 @@ pub fn decode_upper(w: [f64; 3], r: [f64; 12]) -> [f64; 4] {
 /// + 2^-10], x^2 + y^2 >= 2^-30 (the lower unit half-sphere, within the tolerance, outside
 /// 2^-15 of the south pole); r in [-1, 1]^12`, inputs taken as exact f64 numbers and every
 /// operation rounded to nearest, each output is within 1.25e-14 (56.19 ulps of the output
-/// scale) of the exact value (the generator's bound); Gappa certifies 3.39e-13 (1523.50 ulps),
+/// scale) of the exact value (the generator's bound); Gappa certifies 3.49e-13 (1571.50 ulps),
 /// docs/gappa.md. No bound outside this domain.
 #[inline]
 #[must_use]
@@ -2911,7 +2911,7 @@ pub fn decode_geodesic_lower(w: [f64; 3], r: [f64; 12]) -> [f64; 4] {
 /// + 2^-10] (the lower unit half-sphere, within the tolerance); r in [-1, 1]^12`, inputs taken
 /// as exact f64 numbers and every operation rounded to nearest, each output is within 6.02e-15
 /// (27.10 ulps of the output scale) of the exact value (the generator's bound); Gappa certifies
-/// 7.08e-14 (318.50 ulps), docs/gappa.md. No bound outside this domain.
+/// 7.30e-14 (328.50 ulps), docs/gappa.md. No bound outside this domain.
 #[inline]
 #[must_use]
 #[allow(clippy::excessive_precision, clippy::unreadable_literal, clippy::neg_multiply, clippy::let_and_return)]
@@ -3032,8 +3032,8 @@ pub fn decode_duff_lower(w: [f64; 3], r: [f64; 12]) -> [f64; 4] {
 /// Rounding error (proved, docs/bounds.md): for `w in [-1, 1]^2 x [0, 1], w.w in [1 - 2^-10, 1
 /// + 2^-10] (the upper unit half-sphere, within the tolerance)`, inputs taken as exact f64
 /// numbers and every operation rounded to nearest, each output is within 9.93e-16 (4.47 ulps of
-/// the output scale) of the exact value (the generator's bound); Gappa certifies 2.77e-15
-/// (12.48 ulps), docs/gappa.md. No bound outside this domain.
+/// the output scale) of the exact value (the generator's bound); Gappa certifies 2.86e-15
+/// (12.87 ulps), docs/gappa.md. No bound outside this domain.
 #[inline]
 #[must_use]
 #[allow(clippy::excessive_precision, clippy::unreadable_literal, clippy::neg_multiply, clippy::let_and_return)]
@@ -3087,7 +3087,7 @@ pub fn frame_upper(w: [f64; 3]) -> [[f64; 3]; 3] {
 /// + 2^-10], x^2 + y^2 >= 2^-30 (the lower unit half-sphere, within the tolerance, outside
 /// 2^-15 of the south pole)`, inputs taken as exact f64 numbers and every operation rounded to
 /// nearest, each output is within 1.81e-15 (8.15 ulps of the output scale) of the exact value
-/// (the generator's bound); Gappa certifies 1.04e-14 (46.44 ulps), docs/gappa.md. No bound
+/// (the generator's bound); Gappa certifies 1.07e-14 (47.90 ulps), docs/gappa.md. No bound
 /// outside this domain.
 #[inline]
 #[must_use]
@@ -3143,8 +3143,8 @@ pub fn frame_geodesic_lower(w: [f64; 3]) -> [[f64; 3]; 3] {
 /// Rounding error (proved, docs/bounds.md): for `w in [-1, 1]^2 x [-1, 0], w.w in [1 - 2^-10, 1
 /// + 2^-10] (the lower unit half-sphere, within the tolerance)`, inputs taken as exact f64
 /// numbers and every operation rounded to nearest, each output is within 1.03e-15 (4.63 ulps of
-/// the output scale) of the exact value (the generator's bound); Gappa certifies 2.94e-15
-/// (13.23 ulps), docs/gappa.md. No bound outside this domain.
+/// the output scale) of the exact value (the generator's bound); Gappa certifies 3.03e-15
+/// (13.64 ulps), docs/gappa.md. No bound outside this domain.
 #[inline]
 #[must_use]
 #[allow(clippy::excessive_precision, clippy::unreadable_literal, clippy::neg_multiply, clippy::let_and_return)]
@@ -3201,7 +3201,7 @@ pub fn frame_duff_lower(w: [f64; 3]) -> [[f64; 3]; 3] {
 /// x^2 + y^2 >= 2^-30 (the unit sphere, within the tolerance, outside 2^-15 of the poles)`,
 /// inputs taken as exact f64 numbers and every operation rounded to nearest, each output is
 /// within 5.78e-16 (2.61 ulps of the output scale) of the exact value (the generator's bound);
-/// Gappa certifies 8.53e-16 (3.84 ulps), docs/gappa.md. No bound outside this domain.
+/// Gappa certifies 8.80e-16 (3.96 ulps), docs/gappa.md. No bound outside this domain.
 #[inline]
 #[must_use]
 #[allow(clippy::excessive_precision, clippy::unreadable_literal, clippy::neg_multiply, clippy::let_and_return)]
@@ -3240,7 +3240,7 @@ pub fn frame_theta_phi_field(w: [f64; 3]) -> [[f64; 3]; 3] {
 /// x^2 + y^2 >= 2^-30 (the unit sphere, within the tolerance, outside 2^-15 of the poles)`,
 /// inputs taken as exact f64 numbers and every operation rounded to nearest, each output is
 /// within 5.78e-16 (2.61 ulps of the output scale) of the exact value (the generator's bound);
-/// Gappa certifies 8.53e-16 (3.84 ulps), docs/gappa.md. No bound outside this domain.
+/// Gappa certifies 8.80e-16 (3.96 ulps), docs/gappa.md. No bound outside this domain.
 #[inline]
 #[must_use]
 #[allow(clippy::excessive_precision, clippy::unreadable_literal, clippy::neg_multiply, clippy::let_and_return)]
@@ -3283,9 +3283,10 @@ pub fn frame_phi_theta_field(w: [f64; 3]) -> [[f64; 3]; 3] {
 /// the error grows as 1/norm(u x w) towards it, and the bound is the one next to 2^-30)`,
 /// inputs taken as exact f64 numbers and every operation rounded to nearest, each output is
 /// within 4.66e-11 (209437.27 ulps of the output scale) of the exact value (the generator's
-/// bound); Gappa certifies 5.10e-11 (229440.00 ulps), docs/gappa.md. Everywhere on the domain
+/// bound); Gappa certifies 5.26e-11 (236672.00 ulps), docs/gappa.md. Everywhere on the domain
 /// each output is also within 5.44e-15 (24.48 ulps) divided by |u x w| (the generator's bound,
-/// per power of two of |u x w|^2). No bound outside this domain.
+/// per power of two of |u x w|^2); Gappa certifies 8.50e-15 (38.27 ulps) divided by |u x w|. No
+/// bound outside this domain.
 #[inline]
 #[must_use]
 #[allow(clippy::excessive_precision, clippy::unreadable_literal, clippy::neg_multiply, clippy::let_and_return)]

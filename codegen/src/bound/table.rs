@@ -183,6 +183,9 @@ pub struct Shown {
     /// The generator's `K` of `|error| ≤ K / |u × ω|`, largest over the outputs
     /// (the perspective frame; `None` elsewhere).
     pub scaled: Option<f64>,
+    /// The Gappa-certified `K` (per output the claim of its piece scripts,
+    /// `emit::gappa::scaled_claimed`), largest over the outputs.
+    pub scaled_certified: Option<f64>,
 }
 
 impl Shown {
@@ -218,6 +221,7 @@ impl Shown {
             boxes: c.boxes,
             scaled: (!c.scaled.is_empty())
                 .then(|| c.scaled.iter().copied().fold(0.0, crate::accuracy::worst)),
+            scaled_certified: scaled_certified(kernel, form, p)?,
         }))
     }
 
@@ -235,6 +239,25 @@ impl Shown {
     pub fn scaled_ulps(&self) -> Option<f64> {
         self.scaled.map(|k| k / self.unit)
     }
+
+    /// The certified `K` in ulps of the output scale.
+    pub fn scaled_certified_ulps(&self) -> Option<f64> {
+        self.scaled_certified.map(|k| k / self.unit)
+    }
+}
+
+/// The largest claimed scaled bound of an entry (`None` without one).
+fn scaled_certified(kernel: Kernel, form: Form, p: Precision) -> Result<Option<f64>, String> {
+    let v = crate::verified()?;
+    let kp = v
+        .kernel(kernel, form)
+        .ok_or_else(|| format!("no kernel program {kernel:?} {form:?}"))?;
+    let c = crate::emit::gappa::scaled_claimed(kp, p)?;
+    Ok((!c.is_empty()).then(|| {
+        c.iter()
+            .map(|x| x.claim().1)
+            .fold(0.0, crate::accuracy::worst)
+    }))
 }
 
 /// A bound as text with three significant digits, rounded up (`1.45e-15`).

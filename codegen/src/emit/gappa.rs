@@ -20,10 +20,12 @@
 //! likewise.
 //!
 //! The claimed bound `B` of each output is the generator's ([`crate::bound`], as
-//! committed in `codegen/bounds/generator.txt`, rounded up to a 12-bit mantissa) where Gappa's own best bound (`in ?`, the
-//! committed `codegen/gappa/bounds.txt`) is not larger; where Gappa's own analysis
-//! is looser than the generator's, Gappa cannot prove the generator's bound and
-//! the script claims Gappa's ([`Claimed`]; both are shown in `docs/gappa.md`).
+//! committed in `codegen/bounds/generator.txt`, rounded up to a 12-bit mantissa)
+//! where Gappa's own best bound (`in ?`, the committed `codegen/gappa/bounds.txt`)
+//! plus a margin ([`GAPPA_SLACK`]) is not larger; where Gappa's own analysis is
+//! looser than the generator's, Gappa cannot prove the generator's bound and the
+//! script claims Gappa's plus the margin ([`Claimed`]; both are shown in
+//! `docs/gappa.md`).
 
 use super::{live_nodes, Access};
 use crate::bound::interval::Interval;
@@ -78,6 +80,10 @@ pub fn committed(kp: &KernelProgram, p: Precision) -> Result<Vec<String>, String
             continue;
         }
         let f: Vec<&str> = line.split_whitespace().collect();
+        if f.len() == 6 && f[3] == "scaled" {
+            value(f[5])?;
+            continue;
+        }
         if f.len() != 5 {
             return Err(format!("gappa/bounds.txt: bad line {line:?}"));
         }
@@ -104,6 +110,15 @@ pub fn committed(kp: &KernelProgram, p: Precision) -> Result<Vec<String>, String
     Ok(committed_entry(kp.kernel, kp.form, p))
 }
 
+/// The margin a claim keeps above Gappa's own committed bound: `2⁻⁵` (3%).
+/// Gappa is not deterministic where it stops at its iteration limit (the
+/// geodesic lower branch's nested splits print `maximum number of iterations
+/// reached`): six runs of encode_geodesic_lower f32's output 9 found 1.0908e-4
+/// three times and 1.1010e-4 three times, 0.9% apart. A claim at Gappa's own
+/// bound, or a generator's bound barely above it, could then fail on the next
+/// run.
+pub const GAPPA_SLACK: f64 = 1.0 / 32.0;
+
 /// The claim of one output: the generator's bound and Gappa's own.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Claimed {
@@ -111,29 +126,39 @@ pub struct Claimed {
     pub generator: (String, f64),
     /// Gappa's own best bound, committed (`codegen/gappa/bounds.txt`).
     pub gappa: (String, f64),
+    /// `gappa` times `1 +` [`GAPPA_SLACK`], rounded up to a 12-bit mantissa:
+    /// what a claim must be at least.
+    pub margin: (String, f64),
 }
 
 impl Claimed {
     /// The claim of an output from the generator's bound (absolute) and Gappa's own
     /// (a Gappa number).
     pub fn new(generator: f64, gappa: &str) -> Result<Claimed, String> {
+        let own = value(gappa)?;
         Ok(Claimed {
             generator: round_up(&dyadic(generator))?,
-            gappa: (gappa.to_string(), value(gappa)?),
+            gappa: (gappa.to_string(), own),
+            margin: round_up(&dyadic(crate::bound::interval::mul_up(
+                own,
+                1.0 + GAPPA_SLACK,
+            )))?,
         })
     }
 
-    /// Whether the script claims the generator's bound (Gappa's own is not larger).
+    /// Whether the script claims the generator's bound (Gappa's own, with its
+    /// margin, is not larger).
     pub fn claims_generator(&self) -> bool {
-        self.generator.1 >= self.gappa.1
+        self.generator.1 >= self.margin.1
     }
 
-    /// The claimed bound: the generator's, or Gappa's where Gappa cannot prove it.
+    /// The claimed bound: the generator's, or Gappa's (with its margin) where
+    /// Gappa cannot prove it.
     pub fn claim(&self) -> &(String, f64) {
         if self.claims_generator() {
             &self.generator
         } else {
-            &self.gappa
+            &self.margin
         }
     }
 }
@@ -159,6 +184,94 @@ pub fn claimed(kp: &KernelProgram, p: Precision) -> Result<Vec<Claimed>, String>
         .zip(found)
         .map(|(&g, f)| Claimed::new(g, &f))
         .collect()
+}
+
+/// Gappa's own committed scaled bounds `K_j` of an entry (`|error| ≤ K_j / |u × ω|`,
+/// the `scaled` lines of `codegen/gappa/bounds.txt`), in output order; none for
+/// an entry without a separation.
+pub fn committed_scaled(kernel: Kernel, form: Form, p: Precision) -> Vec<String> {
+    BOUNDS
+        .lines()
+        .map(|l| l.split_whitespace().collect::<Vec<&str>>())
+        .filter(|f| {
+            f.len() == 6
+                && f[0] == kernel.name()
+                && f[1] == form.name()
+                && f[2] == p.name()
+                && f[3] == "scaled"
+        })
+        .map(|f| f[5].to_string())
+        .collect()
+}
+
+/// The claims of an entry's scaled bounds `K_j` (the perspective frame): the
+/// generator's (the table's `scaled` lines) where Gappa's own is not larger, else
+/// Gappa's; empty without a separation.
+pub fn scaled_claimed(kp: &KernelProgram, p: Precision) -> Result<Vec<Claimed>, String> {
+    let ours = crate::bound::table::committed(kp.kernel, kp.form, p)?
+        .ok_or_else(|| format!("{} has no error-bound domain", kp.fn_name()))?;
+    let found = committed_scaled(kp.kernel, kp.form, p);
+    if ours.scaled.len() != found.len() {
+        return Err(format!(
+            "{}: {} scaled generator bounds, {} of Gappa's: rerun S2L2_WRITE_GAPPA=1 cargo test \
+             --release -p s2l2-codegen --test gappa -- --include-ignored",
+            kp.fn_name(),
+            ours.scaled.len(),
+            found.len()
+        ));
+    }
+    ours.scaled
+        .iter()
+        .zip(found)
+        .map(|(&g, f)| Claimed::new(g, &f))
+        .collect()
+}
+
+/// The per-piece claims that certify the scaled bounds: on the piece
+/// `|u × ω|² ∈ [lo, hi]` each output within `K_j / √hi` rounded down (then
+/// within `K_j / |u × ω|` at every point of the piece), `K_j` the claim of
+/// [`scaled_claimed`] (or, with `Find`, Gappa's own per piece).
+pub fn piece_claims(
+    kp: &KernelProgram,
+    p: Precision,
+    find: bool,
+) -> Result<Vec<(Interval, Claim)>, String> {
+    let d = crate::bound::domain::of(kp).ok_or("no domain")?;
+    let claims = if find {
+        Vec::new()
+    } else {
+        scaled_claimed(kp, p)?
+    };
+    Ok(crate::bound::domain::pieces(&d)
+        .into_iter()
+        .flatten()
+        .map(|piece| {
+            let claim = if find {
+                Claim::Find
+            } else {
+                let root = crate::bound::interval::sqrt_up(piece.hi);
+                Claim::Bounds(
+                    claims
+                        .iter()
+                        .map(|c| dyadic((c.claim().1 / root).next_down().max(0.0)))
+                        .collect(),
+                )
+            };
+            (piece, claim)
+        })
+        .collect())
+}
+
+/// Gappa's own scaled bound of one output from its bounds on the pieces:
+/// `max found_k · √hi_k`, enlarged by `2⁻²⁰` (so that the per-piece claims of
+/// [`piece_claims`], rounded down, stay above what Gappa found) and rounded up
+/// to a 12-bit mantissa.
+pub fn scaled_from_pieces(found: &[(Interval, f64)]) -> Result<(String, f64), String> {
+    use crate::bound::interval::{mul_up, sqrt_up};
+    let k = found.iter().fold(0.0f64, |k, (piece, b)| {
+        k.max(mul_up(mul_up(*b, sqrt_up(piece.hi)), 1.0 + 2f64.powi(-20)))
+    });
+    round_up(&dyadic(k))
 }
 
 /// The Gappa name of an input: `q0`, `cols1_2`, `theta`.
@@ -216,7 +329,12 @@ fn end_text(x: f64) -> String {
 /// with a one-line description: [`crate::bound::domain::of`], its norm
 /// constraint on the program's own exact `Σ xᵢ²` node where it has one (q·q),
 /// else on the expression.
-pub(crate) fn domain(kp: &KernelProgram, access: &[Access], prefix: &str) -> (Vec<String>, String) {
+pub(crate) fn domain(
+    kp: &KernelProgram,
+    access: &[Access],
+    prefix: &str,
+    piece: Option<Interval>,
+) -> (Vec<String>, String) {
     let d = crate::bound::domain::of(kp).expect("supported");
     let mut hyps = Vec::new();
     for (k, (a, x)) in access.iter().zip(&d.inputs).enumerate() {
@@ -265,7 +383,9 @@ pub(crate) fn domain(kp: &KernelProgram, access: &[Access], prefix: &str) -> (Ve
         }
     }
     if let Some((_, range)) = &d.separation {
-        // The program computes |u × ω|² (checked when the domain is used).
+        // The program computes |u × ω|² (checked when the domain is used); a
+        // piece's script states the piece.
+        let range = piece.as_ref().unwrap_or(range);
         for node in crate::bound::domain::separation_nodes(kp, &d) {
             hyps.push(format!(
                 "{prefix}e{node} in [{}, {}]",
@@ -491,9 +611,10 @@ fn kernel_parts(
     p: Precision,
     claim: &Claim,
     prefix: &str,
+    piece: Option<Interval>,
 ) -> (Vec<String>, Vec<String>, Vec<String>, String) {
     let access = super::input_access(kp);
-    let (mut hyps, what) = domain(kp, &access, prefix);
+    let (mut hyps, what) = domain(kp, &access, prefix, piece);
     let mut defs = Vec::new();
     let mut exact = Vec::new();
     let live = live_nodes(kp);
@@ -585,6 +706,27 @@ pub fn script(
     p: Precision,
     claims: &[Claim],
 ) -> Result<String, String> {
+    script_with(header, kps, p, claims, None)
+}
+
+/// The Gappa script of one kernel on one piece of its separation
+/// (`bound::domain::pieces`: `|u × ω|²` in `piece`, no split hint on it).
+pub fn piece_script(
+    kp: &KernelProgram,
+    p: Precision,
+    claim: &Claim,
+    piece: Interval,
+) -> Result<String, String> {
+    script_with(&[], &[kp], p, std::slice::from_ref(claim), Some(piece))
+}
+
+fn script_with(
+    header: &[String],
+    kps: &[&KernelProgram],
+    p: Precision,
+    claims: &[Claim],
+    piece: Option<Interval>,
+) -> Result<String, String> {
     for kp in kps {
         if !supported(kp.kernel, kp.form) {
             return Err(format!(
@@ -618,7 +760,7 @@ pub fn script(
         } else {
             format!("f{j}_")
         };
-        let (defs, h, g, what) = kernel_parts(kp, p, &claims[j], &prefix);
+        let (defs, h, g, what) = kernel_parts(kp, p, &claims[j], &prefix, piece);
         out.push_str(&format!(
             "\n# {} ({}). Domain: {what}.\n",
             kp.fn_name(),
@@ -630,7 +772,11 @@ pub fn script(
         }
         hyps.extend(h);
         goals.extend(g);
-        hints.extend(split_hints(kp, &prefix));
+        hints.extend(
+            split_hints(kp, &prefix)
+                .into_iter()
+                .filter(|_| piece.is_none()),
+        );
         hints.extend(factor_hints(kp, &super::input_access(kp), &prefix));
     }
     out.push_str("\n{\n  ");

@@ -220,8 +220,8 @@ pub fn emit(
             .unwrap_or_default();
         header.push(String::new());
         header.push(
-            "Claimed bounds: the generator's (s2l2_codegen::bound) where Gappa's own best bound is \
-             not larger, else Gappa's"
+            "Claimed bounds: the generator's (s2l2_codegen::bound) where Gappa's own best bound \
+             plus 2^-5 is not larger, else Gappa's plus 2^-5"
                 .into(),
         );
         header.push("(codegen/gappa/bounds.txt; docs/gappa.md shows both):".into());

@@ -123,7 +123,8 @@ pub fn bound_doc(kp: &KernelProgram, p: Precision) -> String {
         domain = format!("{domain}; {}", crate::bound::domain::sin_cos_text(p));
     }
     match Shown::of(kp.kernel, kp.form, p) {
-        Ok(Some(s)) => format!(
+        Ok(Some(s)) => {
+            format!(
             "Rounding error (proved, docs/bounds.md): for `{domain}`, inputs taken as exact {p} \
              numbers and every operation rounded to nearest, each output is within {} ({} ulps of \
              the output scale) of the exact value (the generator's bound); Gappa certifies {} ({} \
@@ -132,17 +133,21 @@ pub fn bound_doc(kp: &KernelProgram, p: Precision) -> String {
             up_fixed(s.generator_ulps()),
             up_sci(s.certified),
             up_fixed(s.certified_ulps()),
-            match (s.scaled, s.scaled_ulps()) {
-                (Some(k), Some(ku)) => format!(
+            match (s.scaled, s.scaled_ulps(), s.scaled_certified, s.scaled_certified_ulps()) {
+                (Some(k), Some(ku), Some(c), Some(cu)) => format!(
                     " Everywhere on the domain each output is also within {} ({} ulps) divided \
-                     by |u x w| (the generator's bound, per power of two of |u x w|^2).",
+                     by |u x w| (the generator's bound, per power of two of |u x w|^2); Gappa \
+                     certifies {} ({} ulps) divided by |u x w|.",
                     up_sci(k),
-                    up_fixed(ku)
+                    up_fixed(ku),
+                    up_sci(c),
+                    up_fixed(cu)
                 ),
                 _ => String::new(),
             },
             p = p.name()
-        ),
+        )
+        }
         Ok(None) => "Rounding error: no proved bound; measured errors: docs/accuracy.md.".into(),
         Err(e) => format!("Rounding error: the committed bound table is stale ({e})."),
     }
