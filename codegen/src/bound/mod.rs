@@ -61,7 +61,7 @@ pub const AXIS_LIMITS: refine::Limits = refine::Limits {
 };
 
 /// The limits [`compute`] uses for a form: per piece of the domain
-/// ([`domain::pieces`]; the perspective frame's 31 pieces take [`LIMITS`] each).
+/// ([`domain::pieces`]; the perspective frame's 32 pieces take [`LIMITS`] each).
 pub fn limits(form: crate::Form) -> refine::Limits {
     if domain::uses_sin_cos(form) {
         ANGLE_LIMITS
