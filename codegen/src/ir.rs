@@ -536,6 +536,20 @@ impl Program {
         c
     }
 
+    /// The nodes whose squares node `id` sums (`c·c`, `a + b`, in order), if it
+    /// is a sum of squares.
+    pub fn squared_terms(&self, id: Id) -> Option<Vec<Id>> {
+        match self.nodes[id] {
+            Node::Add(a, b) => {
+                let mut t = self.squared_terms(a)?;
+                t.extend(self.squared_terms(b)?);
+                Some(t)
+            }
+            Node::Mul(a, b) if a == b => Some(vec![a]),
+            _ => None,
+        }
+    }
+
     /// Node `id` as a polynomial in the inputs (input `k` is the variable named
     /// `inputs[k]`), where everything it depends on is an input, a rational
     /// constant, `+`, `−`, `×` or a negation; `None` otherwise (a reciprocal, a

@@ -271,17 +271,17 @@ fn angle_uses(kp: &KernelProgram, k: usize) -> Option<(usize, bool)> {
 /// The set of inputs `i` such that node `id` is exactly `Σ_i x_i²` (sums of
 /// squares of distinct inputs), if it is.
 pub fn square_sum(kp: &KernelProgram, id: usize) -> Option<BTreeSet<usize>> {
-    match kp.program.nodes[id] {
-        Node::Mul(a, b) if a == b => match kp.program.nodes[a] {
-            Node::Input(i) => Some([i].into()),
-            _ => None,
-        },
-        Node::Add(a, b) => {
-            let (x, y) = (square_sum(kp, a)?, square_sum(kp, b)?);
-            x.is_disjoint(&y).then(|| x.union(&y).copied().collect())
+    let terms = kp.program.squared_terms(id)?;
+    let mut set = BTreeSet::new();
+    for t in terms {
+        let Node::Input(i) = kp.program.nodes[t] else {
+            return None;
+        };
+        if !set.insert(i) {
+            return None;
         }
-        _ => None,
     }
+    Some(set)
 }
 
 /// The live node of the program that is exactly the norm's `Σ xᵢ²`, if any (the

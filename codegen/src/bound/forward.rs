@@ -97,27 +97,9 @@ fn power_of_two(x: f64) -> Option<i32> {
 /// The number of squares in a node that is a sum of squares of inputs (`x·x`,
 /// `a + b`); `None` for any other node.
 fn input_squares(p: &Program, id: Id) -> Option<usize> {
-    match p.nodes[id] {
-        Node::Add(a, b) => Some(input_squares(p, a)? + input_squares(p, b)?),
-        Node::Mul(a, b) if a == b && matches!(p.nodes[a], Node::Input(_)) => Some(1),
-        _ => None,
-    }
-}
-
-/// The nodes whose squares a node sums (`c·c`, `a + b`), if it is a sum of
-/// squares (of any nodes).
-fn squared_terms(p: &Program, id: Id, out: &mut Vec<Id>) -> Option<()> {
-    match p.nodes[id] {
-        Node::Add(a, b) => {
-            squared_terms(p, a, out)?;
-            squared_terms(p, b, out)
-        }
-        Node::Mul(a, b) if a == b => {
-            out.push(a);
-            Some(())
-        }
-        _ => None,
-    }
+    let terms = p.squared_terms(id)?;
+    let inputs = terms.iter().all(|&t| matches!(p.nodes[t], Node::Input(_)));
+    inputs.then_some(terms.len())
 }
 
 impl<'a> Forward<'a> {
@@ -139,10 +121,9 @@ impl<'a> Forward<'a> {
         }
         let mut caps: Vec<Option<f64>> = vec![None; program.nodes.len()];
         for &(id, range) in &known {
-            let mut terms = Vec::new();
-            if squared_terms(program, id, &mut terms).is_none() {
+            let Some(terms) = program.squared_terms(id) else {
                 continue;
-            }
+            };
             for c in terms {
                 if !matches!(program.nodes[c], Node::Input(_)) {
                     let cap = sqrt_up(range.hi.max(0.0));

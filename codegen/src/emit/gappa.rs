@@ -58,16 +58,28 @@ pub enum Claim {
 /// `codegen/gappa/bounds.txt`), in output order, as many as the file has (none for
 /// an entry it lacks); malformed lines are skipped here and refused by [`committed`].
 pub fn committed_entry(kernel: Kernel, form: Form, p: Precision) -> Vec<String> {
+    entry_fields(kernel, form, p)
+        .filter(|f| f.len() == 2)
+        .map(|f| f[1].to_string())
+        .collect()
+}
+
+/// The fields after `KERNEL FORM PRECISION` of an entry's lines in
+/// `codegen/gappa/bounds.txt` (`OUTPUT BOUND`, or `scaled OUTPUT K`).
+fn entry_fields(
+    kernel: Kernel,
+    form: Form,
+    p: Precision,
+) -> impl Iterator<Item = Vec<&'static str>> {
     BOUNDS
         .lines()
         .map(str::trim)
         .filter(|l| !l.is_empty() && !l.starts_with('#'))
         .map(|l| l.split_whitespace().collect::<Vec<&str>>())
-        .filter(|f| {
-            f.len() == 5 && f[0] == kernel.name() && f[1] == form.name() && f[2] == p.name()
+        .filter(move |f| {
+            f.len() >= 3 && f[0] == kernel.name() && f[1] == form.name() && f[2] == p.name()
         })
-        .map(|f| f[4].to_string())
-        .collect()
+        .map(|f| f[3..].to_vec())
 }
 
 /// Gappa's own committed bounds of an entry (`in ?`, `codegen/gappa/bounds.txt`),
@@ -190,17 +202,9 @@ pub fn claimed(kp: &KernelProgram, p: Precision) -> Result<Vec<Claimed>, String>
 /// the `scaled` lines of `codegen/gappa/bounds.txt`), in output order; none for
 /// an entry without a separation.
 pub fn committed_scaled(kernel: Kernel, form: Form, p: Precision) -> Vec<String> {
-    BOUNDS
-        .lines()
-        .map(|l| l.split_whitespace().collect::<Vec<&str>>())
-        .filter(|f| {
-            f.len() == 6
-                && f[0] == kernel.name()
-                && f[1] == form.name()
-                && f[2] == p.name()
-                && f[3] == "scaled"
-        })
-        .map(|f| f[5].to_string())
+    entry_fields(kernel, form, p)
+        .filter(|f| f.len() == 3 && f[0] == "scaled")
+        .map(|f| f[2].to_string())
         .collect()
 }
 
@@ -484,6 +488,7 @@ fn factor_hints(kp: &KernelProgram, access: &[Access], prefix: &str) -> Vec<Stri
         .zip(access)
         .map(|(n, a)| (n.as_str(), format!("{prefix}{}", input_name(a))))
         .collect();
+    let e_s = format!("{prefix}e{s}");
     let mut out = Vec::new();
     let mut seen = BTreeSet::new();
     for (_, n) in live_nodes(kp) {
@@ -503,7 +508,6 @@ fn factor_hints(kp: &KernelProgram, access: &[Access], prefix: &str) -> Vec<Stri
             let q = prog
                 .polynomial(i)
                 .and_then(|p| p.div_sum_of_squares(vx, vy));
-            let e_s = format!("{prefix}e{s}");
             if let Some(q) = q.and_then(|q| in_powers(&q, (vx, vy), &e_s, &gappa_name)) {
                 out.push(format!("{prefix}e{i} -> {e_s} * ({q});"));
             }
