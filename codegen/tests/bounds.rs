@@ -125,48 +125,18 @@ fn measure(kp: &KernelProgram, p: Precision) -> Measured {
         1000,
         0x5eed ^ kp.program.nodes.len() as u64,
     ));
-    // A floor's edge: 200 unit directions at distances 2^(−15·t) from the z
-    // axis, t uniform in [0, 1] (down to the floor's 2⁻¹⁵).
-    if let Some((vars, lo)) = &d.floor {
-        let mut st = 0x9e37_79b9_7f4a_7c15u64;
-        for _ in 0..200 {
-            let (t, a) = (
-                (next(&mut st) + 1.0) / 2.0,
-                next(&mut st) * std::f64::consts::PI,
-            );
-            let rho = lo.sqrt() * 2f64.powf(15.0 * (1.0 - t)) * (1.0 + 1e-9);
-            let z = (1.0 - rho * rho).sqrt() * next(&mut st).signum();
-            let mut x = vec![0.0; kp.program.inputs.len()];
-            x[vars[0]] = rho * a.cos();
-            x[vars[1]] = rho * a.sin();
-            x[2] = z;
-            inputs.push(x);
-        }
-    }
-    // The separation's edge (the perspective frame): 200 up vectors
-    // u = (ω + t·p)/2 with p a unit vector ⊥ ω, so |u × ω| = t/2, t = 2^(−15·τ),
-    // τ uniform in [0, 1] (down to the domain's 2⁻¹⁵).
-    if let Some((_, range)) = &d.separation {
-        let mut st = 0x51ed_2701_c0ff_ee11u64;
-        let unit = |v: Vec<f64>| {
-            let n = v.iter().map(|x| x * x).sum::<f64>().sqrt();
-            (n > 0.1).then(|| v.iter().map(|x| x / n).collect::<Vec<f64>>())
-        };
+    // 200 points at the edge of a floor or a separation ([`domain_point`] with
+    // its edge switch on): distances 2^(−15·τ) of the floor's scale, τ uniform.
+    if d.floor.is_some() || d.separation.is_some() {
+        let (mut st, n) = (0x9e37_79b9_7f4a_7c15u64, d.inputs.len());
         let mut added = 0;
         while added < 200 {
-            let Some(w) = unit((0..3).map(|_| next(&mut st)).collect()) else {
-                continue;
-            };
-            let a: Vec<f64> = (0..3).map(|_| next(&mut st)).collect();
-            let aw: f64 = a.iter().zip(&w).map(|(a, w)| a * w).sum();
-            let Some(p) = unit(a.iter().zip(&w).map(|(a, w)| a - aw * w).collect()) else {
-                continue;
-            };
-            let tau = (next(&mut st) + 1.0) / 2.0;
-            let t = 2.0 * range.lo.sqrt() * 2f64.powf(15.0 * (1.0 - tau)) * (1.0 + 1e-6);
-            let u = w.iter().zip(&p).map(|(w, p)| (w + t * p) / 2.0);
-            inputs.push(w.iter().copied().chain(u).collect());
-            added += 1;
+            let mut t: Vec<f64> = (0..n + POINT_PARAMS).map(|_| next(&mut st)).collect();
+            t[n] = 1.0;
+            if let Some(x) = domain_point(&d, &t) {
+                inputs.push(x);
+                added += 1;
+            }
         }
     }
     let exact = dd::Exact::new(&kp.program);
@@ -183,14 +153,8 @@ fn measure(kp: &KernelProgram, p: Precision) -> Measured {
             continue;
         }
         rows += 1;
-        let got = match p {
-            Precision::F64 => interp::eval_f64(&kp.program, &x),
-            Precision::F32 => interp::eval_f32(&kp.program, &x),
-        };
-        let want = exact.eval(&x);
         let sigma = d.separation.as_ref().map(|_| separation(&x).sqrt());
-        for (j, e) in err.iter_mut().enumerate() {
-            let ej = dd::error(got[j], want[j], 1.0);
+        for (j, (e, ej)) in err.iter_mut().zip(errors(kp, p, &exact, &x)).enumerate() {
             *e = accuracy::worst(*e, ej);
             if let Some(sigma) = sigma {
                 scaled[j] = accuracy::worst(scaled[j], ej * sigma);
@@ -203,6 +167,20 @@ fn measure(kp: &KernelProgram, p: Precision) -> Measured {
         rows,
         skipped,
     }
+}
+
+/// Per output the error of the program evaluated in the precision (`interp`, no
+/// FMA) at `x` against the exact program there (double-double).
+fn errors(kp: &KernelProgram, p: Precision, exact: &dd::Exact, x: &[f64]) -> Vec<f64> {
+    let got = match p {
+        Precision::F64 => interp::eval_f64(&kp.program, x),
+        Precision::F32 => interp::eval_f32(&kp.program, x),
+    };
+    let want = exact.eval(x);
+    got.iter()
+        .zip(&want)
+        .map(|(&g, &w)| dd::error(g, w, 1.0))
+        .collect()
 }
 
 /// A point of the domain from numbers `t` in [−1, 1) (at least
@@ -291,13 +269,8 @@ proptest! {
         };
         prop_assume!(inside(&d, &x));
         let b = bound::table::committed(kp.kernel, kp.form, p).unwrap().unwrap();
-        let got = match p {
-            Precision::F64 => interp::eval_f64(&kp.program, &x),
-            Precision::F32 => interp::eval_f32(&kp.program, &x),
-        };
-        let want = dd::Exact::new(&kp.program).eval(&x);
-        for (j, &bj) in b.abs.iter().enumerate() {
-            let e = dd::error(got[j], want[j], 1.0);
+        let errs = errors(kp, p, &dd::Exact::new(&kp.program), &x);
+        for (j, (&bj, &e)) in b.abs.iter().zip(&errs).enumerate() {
             prop_assert!(
                 e <= bj,
                 "{} {} output {j} at {x:?}: error {e:e} > bound {bj:e}",
