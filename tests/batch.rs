@@ -12,10 +12,12 @@ use s2l2::batch::{Batch, BatchError, Level};
 use s2l2::table::Entry;
 use s2l2::{raw, representation as rep, FrameField};
 
-/// Lengths; with rayon also one above 2 × `PAR_CHUNK`, so that calls are split.
+/// Lengths; with rayon also one above 2 × `PAR_CHUNK`, so that calls are split. 64 is
+/// two array-of-structs blocks, the second with no item after it (where the block
+/// transposes that read or write past an item may not run).
 fn lengths() -> Vec<usize> {
     #[cfg_attr(not(feature = "rayon"), allow(unused_mut))]
-    let mut v = vec![0, 1, 7, 4097];
+    let mut v = vec![0, 1, 7, 64, 4097];
     #[cfg(feature = "rayon")]
     v.push(2 * s2l2::batch::PAR_CHUNK + 3);
     v

@@ -91,6 +91,10 @@ mod sealed {
 /// assert_eq!(cols.as_array(), glam::DMat3::from_cols_array_2d(&cols).as_array());
 /// ```
 pub trait AsArray<T, const N: usize>: sealed::Sealed + Copy + Send + Sync {
+    /// Whether the item's memory is the flat array itself (`N` scalars in its
+    /// order, no padding), so that the batch loops may read it as scalars.
+    #[doc(hidden)]
+    const FLAT: bool = false;
     /// The flat array.
     fn as_array(self) -> [T; N];
 }
@@ -107,6 +111,9 @@ pub trait AsArray<T, const N: usize>: sealed::Sealed + Copy + Send + Sync {
 /// assert_eq!(y[2], [4.0, 5.0]); // [re, im] pairs
 /// ```
 pub trait FromArray<T, const N: usize>: sealed::Sealed + Copy + Send + Sync {
+    /// As [`AsArray::FLAT`]: whether the item's memory is the flat array itself.
+    #[doc(hidden)]
+    const FLAT: bool = false;
     /// From the flat array.
     fn from_array(a: [T; N]) -> Self;
 }
@@ -115,12 +122,14 @@ macro_rules! layouts {
     ($t:ident, $q:ty, $m:ty, $v:ty) => {
         impl<const N: usize> sealed::Sealed for [$t; N] {}
         impl<const N: usize> AsArray<$t, N> for [$t; N] {
+            const FLAT: bool = true;
             #[inline(always)]
             fn as_array(self) -> [$t; N] {
                 self
             }
         }
         impl<const N: usize> FromArray<$t, N> for [$t; N] {
+            const FLAT: bool = true;
             #[inline(always)]
             fn from_array(a: [$t; N]) -> Self {
                 a
@@ -128,6 +137,7 @@ macro_rules! layouts {
         }
         impl sealed::Sealed for [[$t; 3]; 3] {}
         impl AsArray<$t, 9> for [[$t; 3]; 3] {
+            const FLAT: bool = true;
             #[inline(always)]
             fn as_array(self) -> [$t; 9] {
                 let [[a, b, c], [d, e, f], [g, h, i]] = self;
@@ -135,6 +145,7 @@ macro_rules! layouts {
             }
         }
         impl FromArray<$t, 9> for [[$t; 3]; 3] {
+            const FLAT: bool = true;
             #[inline(always)]
             fn from_array(x: [$t; 9]) -> Self {
                 let [a, b, c, d, e, f, g, h, i] = x;
@@ -143,6 +154,7 @@ macro_rules! layouts {
         }
         impl sealed::Sealed for [[$t; 2]; 5] {}
         impl AsArray<$t, 10> for [[$t; 2]; 5] {
+            const FLAT: bool = true;
             #[inline(always)]
             fn as_array(self) -> [$t; 10] {
                 // SAFETY: arrays have no padding; both are 10 contiguous `$t`.
@@ -150,6 +162,7 @@ macro_rules! layouts {
             }
         }
         impl FromArray<$t, 10> for [[$t; 2]; 5] {
+            const FLAT: bool = true;
             #[inline(always)]
             fn from_array(x: [$t; 10]) -> Self {
                 // SAFETY: arrays have no padding; both are 10 contiguous `$t`.
@@ -158,6 +171,7 @@ macro_rules! layouts {
         }
         impl sealed::Sealed for [[[$t; 2]; 5]; 5] {}
         impl AsArray<$t, 50> for [[[$t; 2]; 5]; 5] {
+            const FLAT: bool = true;
             #[inline(always)]
             fn as_array(self) -> [$t; 50] {
                 // SAFETY: arrays have no padding; both are 50 contiguous `$t`.
@@ -165,6 +179,7 @@ macro_rules! layouts {
             }
         }
         impl FromArray<$t, 50> for [[[$t; 2]; 5]; 5] {
+            const FLAT: bool = true;
             #[inline(always)]
             fn from_array(x: [$t; 50]) -> Self {
                 // SAFETY: arrays have no padding; both are 50 contiguous `$t`.
@@ -180,6 +195,8 @@ macro_rules! layouts {
         }
         impl sealed::Sealed for $m {}
         impl AsArray<$t, 9> for $m {
+            // glam `#[repr(C)]`: columns of `x, y, z` (checked by size where read).
+            const FLAT: bool = true;
             #[inline(always)]
             fn as_array(self) -> [$t; 9] {
                 self.to_cols_array()
@@ -187,6 +204,8 @@ macro_rules! layouts {
         }
         impl sealed::Sealed for $v {}
         impl AsArray<$t, 3> for $v {
+            // glam `#[repr(C)]`: columns of `x, y, z` (checked by size where read).
+            const FLAT: bool = true;
             #[inline(always)]
             fn as_array(self) -> [$t; 3] {
                 self.to_array()

@@ -4,8 +4,9 @@
 
 use core::marker::PhantomData;
 
-use super::dispatch::{Job, ParJob};
+use super::dispatch::{Job, Level, ParJob};
 use super::layout::{AsArray, FromArray, Split};
+use super::transpose::{Lanes, BLOCK};
 
 /// A kernel on flattened inputs `a` (frame), `b` (Stokes or S2L2 vector).
 ///
@@ -162,6 +163,8 @@ pub(super) struct Aos1<'a, K, A, O, T, const NA: usize, const NO: usize> {
     pub(super) k: K,
     pub(super) a: &'a [A],
     pub(super) o: &'a mut [O],
+    /// The level the job runs at (the block transposes run at AVX2 and above).
+    pub(super) level: Level,
     pub(super) _t: PhantomData<fn() -> T>,
 }
 
@@ -170,7 +173,7 @@ where
     K: Kern<T, NA, 0, NO>,
     A: AsArray<T, NA>,
     O: FromArray<T, NO>,
-    T: Copy,
+    T: Lanes,
     [T; 0]: AsArray<T, 0>,
 {
     fn len(&self) -> usize {
@@ -184,12 +187,14 @@ where
                 k: self.k,
                 a: a0,
                 o: o0,
+                level: self.level,
                 _t: PhantomData,
             },
             Aos1 {
                 k: self.k,
                 a: a1,
                 o: o1,
+                level: self.level,
                 _t: PhantomData,
             },
         )
@@ -201,54 +206,58 @@ where
     K: Kern<T, NA, 0, NO>,
     A: AsArray<T, NA>,
     O: FromArray<T, NO>,
-    T: Copy,
+    T: Lanes,
     [T; 0]: AsArray<T, 0>,
 {
     #[inline(always)]
     fn run(self) {
-        aos1_loop(&self.k, self.a, self.o);
+        aos1_loop(&self.k, self.a, self.o, self.level);
     }
 }
 
 #[inline(always)]
-fn aos1_loop<K, A, O, T, const NA: usize, const NO: usize>(k: &K, a: &[A], o: &mut [O])
+fn aos1_loop<K, A, O, T, const NA: usize, const NO: usize>(k: &K, a: &[A], o: &mut [O], level: Level)
 where
     K: Kern<T, NA, 0, NO>,
     A: AsArray<T, NA>,
     O: FromArray<T, NO>,
-    T: Copy,
+    T: Lanes,
     [T; 0]: AsArray<T, 0>,
 {
-    aos_blocks::<K, A, [T; 0], O, T, NA, 0, NO>(k, a, None, o);
+    aos_blocks::<K, A, [T; 0], O, T, NA, 0, NO>(k, a, None, o, level);
 }
 
-/// Items per block of the array-of-structs loops.
-const BLOCK: usize = 32;
-
-/// The array-of-structs loop, in blocks of [`BLOCK`] items: [`aos_direct`] for up to
-/// 16 outputs per item (sh2, encode, decode, frames), [`aos_transposed`] for more
-/// (D²); `NO` is a constant, so the choice is made at compile time. After each block,
-/// the rare pass while its inputs are in L1; the tail item by item. Instructions per
-/// item (cachegrind, AVX2 level, N = 4096, f32): encode-quaternion 81.8 with block
-/// transposes → 44.1 direct, sh2-matrix 76.9 → 33.6; D²-quaternion 266 with block
-/// transposes, 382 direct, 253 with [`aos_transposed`]'s direct reads.
+/// The array-of-structs loop, in blocks of [`BLOCK`] items. At AVX2 and above, where
+/// every argument is a flat array of scalars ([`AsArray::FLAT`]), a block is
+/// transposed into component arrays ([`Lanes::gather`]), run through the same
+/// branch-free loop as the struct-of-arrays layout, and transposed back
+/// ([`Lanes::scatter`]). Otherwise (and for the last items) [`aos_direct`] for up to
+/// 16 outputs per item, [`aos_transposed`] for more (D²); `NO` is a constant, so the
+/// choice is made at compile time. After each block, the rare pass while its inputs
+/// are in L1; the tail item by item.
+///
+/// Instructions per item (cachegrind, AVX2 level, N = 4096, f32), before the block
+/// transposes: encode-quaternion 81.8 with generic block transposes → 44.1 direct,
+/// sh2-matrix 76.9 → 33.6; D²-quaternion 266 with generic block transposes, 382
+/// direct, 253 with [`aos_transposed`]'s direct reads.
 #[inline(always)]
 fn aos_blocks<K, A, B, O, T, const NA: usize, const NB: usize, const NO: usize>(
     k: &K,
     a: &[A],
     b: Option<&[B]>,
     o: &mut [O],
+    level: Level,
 ) where
     K: Kern<T, NA, NB, NO>,
     A: AsArray<T, NA>,
     B: AsArray<T, NB>,
     O: FromArray<T, NO>,
-    T: Copy,
+    T: Lanes,
 {
     let n = o.len();
     let a = &a[..n];
     let b = b.map(|b| &b[..n]);
-    let mut start = 0;
+    let mut start = transposed_blocks(k, a, b, o, level);
     while start + BLOCK <= n {
         let ab = &a[start..start + BLOCK];
         let bb = b.map(|b| &b[start..start + BLOCK]);
@@ -269,6 +278,82 @@ fn aos_blocks<K, A, B, O, T, const NA: usize, const NB: usize, const NO: usize>(
         } else {
             k.eval(x, y)
         });
+    }
+}
+
+/// The leading blocks of [`aos_blocks`] that the block transposes can run (see there);
+/// returns the number of items done (0 where they cannot run).
+#[inline(always)]
+fn transposed_blocks<K, A, B, O, T, const NA: usize, const NB: usize, const NO: usize>(
+    k: &K,
+    a: &[A],
+    b: Option<&[B]>,
+    o: &mut [O],
+    level: Level,
+) -> usize
+where
+    K: Kern<T, NA, NB, NO>,
+    A: AsArray<T, NA>,
+    B: AsArray<T, NB>,
+    O: FromArray<T, NO>,
+    T: Lanes,
+{
+    #[cfg(all(feature = "std", target_arch = "x86_64"))]
+    {
+        use super::transpose::Cols;
+        use core::mem::size_of;
+        // Items exactly `N` scalars `T` in the order of `as_array`.
+        let flat = |is_flat: bool, size: usize, n: usize| is_flat && size == n * size_of::<T>();
+        let n = o.len();
+        let mut start = 0;
+        if !(T::fast(level, NO)
+            && flat(A::FLAT, size_of::<A>(), NA)
+            && flat(O::FLAT, size_of::<O>(), NO)
+            && (NB == 0 || flat(B::FLAT, size_of::<B>(), NB)))
+        {
+            return 0;
+        }
+        let reach = T::reach(NA).max(T::reach(NB)).max(T::reach(NO));
+        let mut ca = Cols([[T::ZERO; BLOCK]; NA]);
+        let mut cb = Cols([[T::ZERO; BLOCK]; NB]);
+        let mut co = Cols([[T::ZERO; BLOCK]; NO]);
+        let (ca, cb, co) = (&mut ca.0, &mut cb.0, &mut co.0);
+        while start + BLOCK + reach <= n {
+            let ab = &a[start..start + BLOCK];
+            let bb = b.map(|b| &b[start..start + BLOCK]);
+            // SAFETY: the level has AVX (`T::fast`); every argument is `n` items of
+            // exactly `N` scalars (`flat`), and the block with its `reach` items
+            // after it lies within them.
+            unsafe {
+                T::gather(a[start..].as_ptr().cast::<T>(), ca);
+                if let Some(b) = b {
+                    T::gather(b[start..].as_ptr().cast::<T>(), cb);
+                }
+            }
+            for i in 0..BLOCK {
+                let x = core::array::from_fn(|c| ca[c][i]);
+                let y = if NB == 0 {
+                    core::array::from_fn(|_| x[0])
+                } else {
+                    core::array::from_fn(|c| cb[c][i])
+                };
+                let r = k.eval(x, y);
+                for c in 0..NO {
+                    co[c][i] = r[c];
+                }
+            }
+            // SAFETY: as above; the `reach` items after the block are written again
+            // by the next block or the tail.
+            unsafe { T::scatter(co, o[start..].as_mut_ptr().cast::<T>()) };
+            rare_pass(k, ab, bb, &mut o[start..start + BLOCK]);
+            start += BLOCK;
+        }
+        start
+    }
+    #[cfg(not(all(feature = "std", target_arch = "x86_64")))]
+    {
+        let _ = (k, a, b, o, level);
+        0
     }
 }
 
@@ -383,6 +468,8 @@ pub(super) struct Aos2<'a, K, A, B, O, T, const NA: usize, const NB: usize, cons
     pub(super) a: &'a [A],
     pub(super) b: &'a [B],
     pub(super) o: &'a mut [O],
+    /// As [`Aos1::level`].
+    pub(super) level: Level,
     pub(super) _t: PhantomData<fn() -> T>,
 }
 
@@ -393,7 +480,7 @@ where
     A: AsArray<T, NA>,
     B: AsArray<T, NB>,
     O: FromArray<T, NO>,
-    T: Copy,
+    T: Lanes,
 {
     fn len(&self) -> usize {
         self.o.len()
@@ -408,6 +495,7 @@ where
                 a: a0,
                 b: b0,
                 o: o0,
+                level: self.level,
                 _t: PhantomData,
             },
             Aos2 {
@@ -415,6 +503,7 @@ where
                 a: a1,
                 b: b1,
                 o: o1,
+                level: self.level,
                 _t: PhantomData,
             },
         )
@@ -428,11 +517,11 @@ where
     A: AsArray<T, NA>,
     B: AsArray<T, NB>,
     O: FromArray<T, NO>,
-    T: Copy,
+    T: Lanes,
 {
     #[inline(always)]
     fn run(self) {
-        aos2_loop(&self.k, self.a, self.b, self.o);
+        aos2_loop(&self.k, self.a, self.b, self.o, self.level);
     }
 }
 
@@ -442,12 +531,13 @@ fn aos2_loop<K, A, B, O, T, const NA: usize, const NB: usize, const NO: usize>(
     a: &[A],
     b: &[B],
     o: &mut [O],
+    level: Level,
 ) where
     K: Kern<T, NA, NB, NO>,
     A: AsArray<T, NA>,
     B: AsArray<T, NB>,
     O: FromArray<T, NO>,
-    T: Copy,
+    T: Lanes,
 {
-    aos_blocks::<K, A, B, O, T, NA, NB, NO>(k, a, Some(b), o);
+    aos_blocks::<K, A, B, O, T, NA, NB, NO>(k, a, Some(b), o, level);
 }

@@ -82,6 +82,7 @@ mod kernels;
 mod layout;
 mod loops;
 mod methods;
+mod transpose;
 
 #[doc(hidden)]
 pub use compute::OpMix;
