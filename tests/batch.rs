@@ -388,8 +388,40 @@ fn glam_items_read_as_arrays() {
     for i in 0..n {
         assert_eq!(r1[i], rep::encode_quaternion(q[i], s[i]));
     }
+    // f32 Mat3 and Vec3 (n > 32: the block transposes of the AVX levels read them).
+    let m: Vec<glam::Mat3> = q
+        .iter()
+        .map(|q| glam::Mat3::from_quat(q.normalize()))
+        .collect();
+    let mut y = vec![[[0.0f32; 2]; 5]; n];
+    bt.sh2_matrix(&m, &mut y).unwrap();
+    for i in 0..n {
+        assert_eq!(y[i], raw::f32::sh2_matrix(m[i].to_cols_array_2d()));
+    }
+    let w: Vec<Vec3> = m.iter().map(|m| m.z_axis).collect();
+    let mut f = vec![[[0.0f32; 3]; 3]; n];
+    bt.frame_field(FrameField::Duff, &w, &mut f).unwrap();
+    for i in 0..n {
+        assert_eq!(f[i], FrameField::Duff.columns(w[i].to_array()));
+    }
     // f64: DQuat, DMat3, DVec3.
     let dq: Vec<DQuat> = q.iter().map(|q| q.as_dquat().normalize()).collect();
+    // D², whose f64 array-of-structs blocks are transposed too.
+    let dqa: Vec<[f64; 4]> = dq.iter().map(|q| [q.w, q.x, q.y, q.z]).collect();
+    let (mut d1, mut d2) = (
+        vec![[[[0.0f64; 2]; 5]; 5]; n],
+        vec![[[[0.0f64; 2]; 5]; 5]; n],
+    );
+    Batch::<f64>::new()
+        .wigner_d2_quaternion(&dq, &mut d1)
+        .unwrap();
+    Batch::<f64>::new()
+        .wigner_d2_quaternion(&dqa, &mut d2)
+        .unwrap();
+    assert_eq!(d1, d2);
+    for i in 0..n {
+        assert_eq!(d1[i], raw::f64::wigner_d2_quaternion(dqa[i]));
+    }
     let m: Vec<glam::DMat3> = dq.iter().map(|q| glam::DMat3::from_quat(*q)).collect();
     let mut y = vec![[[0.0f64; 2]; 5]; n];
     Batch::<f64>::new().sh2_matrix(&m, &mut y).unwrap();

@@ -91,10 +91,21 @@ mod sealed {
 /// assert_eq!(cols.as_array(), glam::DMat3::from_cols_array_2d(&cols).as_array());
 /// ```
 pub trait AsArray<T, const N: usize>: sealed::Sealed + Copy + Send + Sync {
-    /// Whether the item's memory is the flat array itself (`N` scalars in its
-    /// order, no padding), so that the batch loops may read it as scalars.
+    /// Whether the item's memory is `N` scalars, no padding, so that the batch loops
+    /// may read it as scalars: component `c` of the flat array at slot `SLOT[c]`.
     #[doc(hidden)]
     const FLAT: bool = false;
+    /// Where each component of the flat array lies in the item's memory (with `FLAT`).
+    #[doc(hidden)]
+    const SLOT: [usize; N] = {
+        let mut slot = [0; N];
+        let mut c = 0;
+        while c < N {
+            slot[c] = c;
+            c += 1;
+        }
+        slot
+    };
     /// The flat array.
     fn as_array(self) -> [T; N];
 }
@@ -188,6 +199,9 @@ macro_rules! layouts {
         }
         impl sealed::Sealed for $q {}
         impl AsArray<$t, 4> for $q {
+            // glam: `x, y, z, w` (checked by size where read), scalar first here.
+            const FLAT: bool = true;
+            const SLOT: [usize; 4] = [3, 0, 1, 2];
             #[inline(always)]
             fn as_array(self) -> [$t; 4] {
                 [self.w, self.x, self.y, self.z]

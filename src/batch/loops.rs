@@ -228,7 +228,7 @@ where
 }
 
 /// The array-of-structs loop, in blocks of [`BLOCK`] items. At AVX2 and above, where
-/// every argument is a flat array of scalars ([`AsArray::FLAT`]), a block is
+/// every argument's memory is its scalars ([`AsArray::FLAT`]), a block is
 /// transposed into component arrays ([`Lanes::gather`]), run through the same
 /// branch-free loop as the struct-of-arrays layout, and transposed back
 /// ([`Lanes::scatter`]). Otherwise (and for the last items) [`aos_direct`] for up to
@@ -302,7 +302,7 @@ where
     {
         use super::transpose::Cols;
         use core::mem::size_of;
-        // Items exactly `N` scalars `T` in the order of `as_array`.
+        // Items of exactly `N` scalars `T` (in the order `AsArray::SLOT` gives).
         let flat = |is_flat: bool, size: usize, n: usize| is_flat && size == n * size_of::<T>();
         let n = o.len();
         let mut start = 0;
@@ -331,11 +331,11 @@ where
                 }
             }
             for i in 0..BLOCK {
-                let x = core::array::from_fn(|c| ca[c][i]);
+                let x = core::array::from_fn(|c| ca[A::SLOT[c]][i]);
                 let y = if NB == 0 {
                     core::array::from_fn(|_| x[0])
                 } else {
-                    core::array::from_fn(|c| cb[c][i])
+                    core::array::from_fn(|c| cb[B::SLOT[c]][i])
                 };
                 let r = k.eval(x, y);
                 for c in 0..NO {
