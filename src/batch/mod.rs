@@ -61,6 +61,12 @@
 //! All slices of one call must have the same length, or the call returns
 //! [`BatchError::Length`] and writes nothing. Length 0 is valid and writes nothing.
 //!
+//! At the AVX levels (x86-64, `std`) the array-of-structs calls move their items in
+//! blocks of 32 through in-register transposes into component arrays and run the
+//! struct-of-arrays loop on them: `f32` kernels, and `f64` D² (for the other `f64`
+//! kernels the compiler's own interleaved loads and stores were as fast). Arrays and
+//! glam values take this path; the bits are the same either way.
+//!
 //! ## Dispatch
 //!
 //! [`Batch::new`] picks the best [`Level`] of this CPU (`is_x86_feature_detected!`,
