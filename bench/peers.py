@@ -521,9 +521,11 @@ def plot_error(ours, path):
             front = pareto(pts.values())
             ax.plot([p[0] for p in front], [p[1] for p in front], color=color, marker=marker,
                     ms=6, lw=1, label="%s (Pareto front)" % prec, drawstyle="steps-post")
+            # Four label heights in turn, so that up to four neighbours on a flat stretch
+            # of the front (forms of equal error) never share a line.
             for i, (x, y, label) in enumerate(front):
                 ax.annotate(label, (x, y), fontsize=7, color=color,
-                            xytext=(5, 6 if i % 2 == 0 else -11), textcoords="offset points")
+                            xytext=(5, (6, -11, 16, -21)[i % 4]), textcoords="offset points")
         ax.set_xscale("log")
         ax.set_yscale("log")
         ax.set_title(kernel)
