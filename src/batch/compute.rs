@@ -27,7 +27,7 @@
 //! the polynomial's own operations). The constants pass through
 //! [`core::hint::black_box`], so the compiler folds none of it.
 
-use super::dispatch::{Job, ParJob};
+use super::dispatch::{Job, Level, ParJob};
 use super::Batch;
 use core::hint::black_box;
 
@@ -140,7 +140,7 @@ fn schedule(m: OpMix) -> [(u8, usize); 5] {
 
 impl<T: Prec, const L: usize> Job for Mix<T, L> {
     #[inline(always)]
-    fn run(self) {
+    fn run(self, _: Level) {
         let v = |x: f64| [[T::from_f64(x); L]; 6];
         let w = |x: f64| [[T::from_f64(x); L]; 4];
         let mut x = Chains {

@@ -133,9 +133,11 @@ fn avx512_supported() -> bool {
 }
 
 /// One batch call, ready to run: the loop is in `run`, always inlined into the
-/// `#[target_feature]` clones below. The environment-map resampler's bands are jobs too.
+/// `#[target_feature]` clones below, which pass the level they run at (for code that
+/// picks intrinsics by level: the array-of-structs block transposes). The
+/// environment-map resampler's bands are jobs too.
 pub(crate) trait Job: Sized {
-    fn run(self);
+    fn run(self, level: Level);
 }
 
 /// A [`Job`] that can be cut in two (for rayon).
@@ -161,18 +163,18 @@ pub(crate) fn dispatch<J: Job>(level: Level, job: J) {
         #[cfg(all(feature = "std", s2l2_avx512, target_arch = "x86_64"))]
         // SAFETY: callers pass `Avx512` only if `is_supported` said so.
         Level::Avx512 => unsafe { run_avx512(job) },
-        _ => job.run(),
+        _ => job.run(level),
     }
 }
 
 #[cfg(all(feature = "std", any(target_arch = "x86", target_arch = "x86_64")))]
 #[target_feature(enable = "avx2,fma")]
 unsafe fn run_avx2<J: Job>(job: J) {
-    job.run();
+    job.run(Level::Avx2Fma);
 }
 
 #[cfg(all(feature = "std", s2l2_avx512, target_arch = "x86_64"))]
 #[target_feature(enable = "avx512f,avx512vl,avx512dq,avx512bw,avx2,fma")]
 unsafe fn run_avx512<J: Job>(job: J) {
-    job.run();
+    job.run(Level::Avx512);
 }

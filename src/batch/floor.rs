@@ -1,7 +1,7 @@
 //! The streaming floor ([`Batch::stream_floor`]): the batch loops with a trivial body, the
 //! memory-bound pass that `s2l2 bench` compares each kernel with.
 
-use super::dispatch::{dispatch, Job};
+use super::dispatch::{dispatch, Job, Level};
 use super::layout::check_each;
 use super::loops::{Kern, Soa};
 use super::{Batch, BatchError};
@@ -15,7 +15,7 @@ struct Floor<'a, 'b, 'c, 'd, T> {
 
 impl<T: Copy + core::ops::Add<Output = T>> Job for Floor<'_, '_, '_, '_, T> {
     #[inline(always)]
-    fn run(self) {
+    fn run(self, _: Level) {
         const BLOCK: usize = 512;
         let n = self.o.first().map_or(0, |o| o.len());
         let (na, no) = (self.a.len() + self.b.len(), self.o.len());

@@ -138,7 +138,7 @@ macro_rules! soa_arity {
 
         impl<T: Copy + Send + Sync, K: Kern<T, $na, $nb, $no>> Job for Soa<'_, T, K, $na, $nb, $no> {
             #[inline(always)]
-            fn run(self) {
+            fn run(self, _: Level) {
                 let [$($a),*] = self.a;
                 let [$($b),*] = self.b;
                 let [$o0, $($o),*] = self.o;
@@ -163,8 +163,6 @@ pub(super) struct Aos1<'a, K, A, O, T, const NA: usize, const NO: usize> {
     pub(super) k: K,
     pub(super) a: &'a [A],
     pub(super) o: &'a mut [O],
-    /// The level the job runs at (the block transposes run at AVX2 and above).
-    pub(super) level: Level,
     pub(super) _t: PhantomData<fn() -> T>,
 }
 
@@ -187,14 +185,12 @@ where
                 k: self.k,
                 a: a0,
                 o: o0,
-                level: self.level,
                 _t: PhantomData,
             },
             Aos1 {
                 k: self.k,
                 a: a1,
                 o: o1,
-                level: self.level,
                 _t: PhantomData,
             },
         )
@@ -210,8 +206,8 @@ where
     [T; 0]: AsArray<T, 0>,
 {
     #[inline(always)]
-    fn run(self) {
-        aos1_loop(&self.k, self.a, self.o, self.level);
+    fn run(self, level: Level) {
+        aos1_loop(&self.k, self.a, self.o, level);
     }
 }
 
@@ -468,8 +464,6 @@ pub(super) struct Aos2<'a, K, A, B, O, T, const NA: usize, const NB: usize, cons
     pub(super) a: &'a [A],
     pub(super) b: &'a [B],
     pub(super) o: &'a mut [O],
-    /// As [`Aos1::level`].
-    pub(super) level: Level,
     pub(super) _t: PhantomData<fn() -> T>,
 }
 
@@ -495,7 +489,6 @@ where
                 a: a0,
                 b: b0,
                 o: o0,
-                level: self.level,
                 _t: PhantomData,
             },
             Aos2 {
@@ -503,7 +496,6 @@ where
                 a: a1,
                 b: b1,
                 o: o1,
-                level: self.level,
                 _t: PhantomData,
             },
         )
@@ -520,8 +512,8 @@ where
     T: Lanes,
 {
     #[inline(always)]
-    fn run(self) {
-        aos2_loop(&self.k, self.a, self.b, self.o, self.level);
+    fn run(self, level: Level) {
+        aos2_loop(&self.k, self.a, self.b, self.o, level);
     }
 }
 

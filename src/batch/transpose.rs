@@ -39,11 +39,9 @@ pub(super) trait Lanes: Copy {
     const MIN_OUTPUTS: usize;
 
     /// Whether the transposes run at `level` for `outputs` scalars per item (AVX2 and
-    /// AVX-512, x86-64 with `std`).
+    /// AVX-512; the caller is compiled for x86-64 with `std` only).
     fn fast(level: super::Level, outputs: usize) -> bool {
-        cfg!(all(feature = "std", target_arch = "x86_64"))
-            && level != super::Level::Portable
-            && outputs >= Self::MIN_OUTPUTS
+        level != super::Level::Portable && outputs >= Self::MIN_OUTPUTS
     }
 
     /// How many items after a block's last one a transpose of items of `s` scalars

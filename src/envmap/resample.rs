@@ -844,7 +844,7 @@ impl Job for Band<'_, '_> {
     /// Fills the band in blocks of `BLOCK` columns of its rows, whose source footprint is
     /// compact (inlined into each level's `#[target_feature]` clone of the batch dispatch).
     #[inline(always)]
-    fn run(self) {
+    fn run(self, _: Level) {
         let Band { ctx, j0, w, band } = self;
         let to = &ctx.to_t;
         let s2l2 = ctx.opts.method == Method::S2l2;
@@ -896,7 +896,7 @@ struct TableRows<'a> {
 impl Job for TableRows<'_> {
     #[inline(always)]
     #[allow(clippy::needless_range_loop)] // lane loops over parallel arrays
-    fn run(self) {
+    fn run(self, _: Level) {
         let TableRows {
             texels,
             w,
