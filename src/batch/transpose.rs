@@ -44,9 +44,17 @@ pub(super) trait Lanes: Copy {
         level != super::Level::Portable && outputs >= Self::MIN_OUTPUTS
     }
 
+    /// Scalars per AVX vector: the group width of [`groups`].
+    const WIDTH: usize;
+
     /// How many items after a block's last one a transpose of items of `s` scalars
     /// reads or writes (0 unless `s` is shorter than its group).
-    fn reach(s: usize) -> usize;
+    fn reach(s: usize) -> usize {
+        groups(s, Self::WIDTH)
+            .map(|(width, offset)| (offset + width).saturating_sub(s).div_ceil(s.max(1)))
+            .max()
+            .unwrap_or(0)
+    }
 
     /// Copies [`BLOCK`] items of `S` scalars at `src` into `dst[c][i]`.
     ///
@@ -81,21 +89,11 @@ fn groups(s: usize, w: usize) -> impl Iterator<Item = (usize, usize)> {
     })
 }
 
-/// Items past a block's end that groups of width `w` touch for items of `s` scalars.
-fn reach(s: usize, w: usize) -> usize {
-    groups(s, w)
-        .map(|(width, offset)| (offset + width).saturating_sub(s).div_ceil(s.max(1)))
-        .max()
-        .unwrap_or(0)
-}
-
 impl Lanes for f32 {
     const ZERO: Self = 0.0;
     const MIN_OUTPUTS: usize = 0;
+    const WIDTH: usize = 8;
 
-    fn reach(s: usize) -> usize {
-        reach(s, 8)
-    }
 
     #[cfg(all(feature = "std", target_arch = "x86_64"))]
     #[inline]
@@ -117,10 +115,8 @@ impl Lanes for f32 {
 impl Lanes for f64 {
     const ZERO: Self = 0.0;
     const MIN_OUTPUTS: usize = 17;
+    const WIDTH: usize = 4;
 
-    fn reach(s: usize) -> usize {
-        reach(s, 4)
-    }
 
     #[cfg(all(feature = "std", target_arch = "x86_64"))]
     #[inline]
@@ -143,7 +139,7 @@ impl Lanes for f64 {
 /// gather and scatter.
 #[cfg(all(feature = "std", target_arch = "x86_64"))]
 mod avx {
-    use super::{groups, BLOCK};
+    use super::{groups, Lanes, BLOCK};
     use core::arch::x86_64::*;
 
     /// 8 × 8: `r[i][c]` → `t[c][i]` (unpack, in-lane shuffle, lane permute: 24 shuffles).
@@ -228,7 +224,7 @@ mod avx {
     #[target_feature(enable = "avx")]
     pub(super) unsafe fn gather_f32<const S: usize>(src: *const f32, dst: &mut [[f32; BLOCK]; S]) {
         for j in (0..BLOCK).step_by(8) {
-            for (w, off) in groups(S, 8) {
+            for (w, off) in groups(S, f32::WIDTH) {
                 // SAFETY: row i's group starts at item j + i, component `off`, and
                 // ends at most `reach(S)` items past the block (the caller's bound).
                 let row = |i: usize| unsafe { src.add((j + i) * S + off) };
@@ -259,7 +255,7 @@ mod avx {
     #[target_feature(enable = "avx")]
     pub(super) unsafe fn scatter_f32<const S: usize>(src: &[[f32; BLOCK]; S], dst: *mut f32) {
         for j in (0..BLOCK).step_by(8) {
-            for (w, off) in groups(S, 8) {
+            for (w, off) in groups(S, f32::WIDTH) {
                 // SAFETY: as in `gather_f32`, for writes.
                 let row = |i: usize| unsafe { dst.add((j + i) * S + off) };
                 // Components past S (an item shorter than its group) are zeros; their
@@ -299,7 +295,7 @@ mod avx {
     #[target_feature(enable = "avx")]
     pub(super) unsafe fn gather_f64<const S: usize>(src: *const f64, dst: &mut [[f64; BLOCK]; S]) {
         for j in (0..BLOCK).step_by(4) {
-            for (w, off) in groups(S, 4) {
+            for (w, off) in groups(S, f64::WIDTH) {
                 // SAFETY: as in `gather_f32`.
                 let row = |i: usize| unsafe { src.add((j + i) * S + off) };
                 let t: [__m256d; 4] = if w == 4 {
@@ -329,7 +325,7 @@ mod avx {
     #[target_feature(enable = "avx")]
     pub(super) unsafe fn scatter_f64<const S: usize>(src: &[[f64; BLOCK]; S], dst: *mut f64) {
         for j in (0..BLOCK).step_by(4) {
-            for (w, off) in groups(S, 4) {
+            for (w, off) in groups(S, f64::WIDTH) {
                 // SAFETY: as in `gather_f32`, for writes.
                 let row = |i: usize| unsafe { dst.add((j + i) * S + off) };
                 let col = |c: usize| {
@@ -375,7 +371,13 @@ mod tests {
         assert_eq!(groups(3, 8).collect::<Vec<_>>(), [(4, 0)]);
         assert_eq!(groups(3, 4).collect::<Vec<_>>(), [(4, 0)]);
         assert_eq!(groups(9, 4).collect::<Vec<_>>(), [(4, 0), (4, 4), (2, 7)]);
-        let reaches = [reach(2, 8), reach(3, 8), reach(4, 8), reach(3, 4), reach(12, 4)];
+        let reaches = [
+            f32::reach(2),
+            f32::reach(3),
+            f32::reach(4),
+            f64::reach(3),
+            f64::reach(12),
+        ];
         assert_eq!(reaches, [1, 1, 0, 1, 0]);
     }
 
