@@ -72,6 +72,25 @@ pub(super) trait Lanes: Copy {
     unsafe fn scatter<const S: usize>(src: &[[Self; BLOCK]; S], dst: *mut Self);
 }
 
+/// Copies `S` `f32` at each of the [`BLOCK`] items `item(0..BLOCK)` (anywhere in memory:
+/// the taps of the environment-map resampler) into `dst[c][i]`, with the AVX transposes
+/// of [`Lanes::gather`].
+///
+/// # Safety
+/// The CPU has AVX; `item(i)` is valid for reads of `S` scalars for `i < BLOCK`.
+/// `S` is 4 or at least 8, so that no group reads past an item.
+#[cfg(all(feature = "std", target_arch = "x86_64"))]
+#[inline]
+#[target_feature(enable = "avx")]
+pub(crate) unsafe fn gather_items<const S: usize>(
+    item: impl Fn(usize) -> *const f32,
+    dst: &mut [[f32; BLOCK]; S],
+) {
+    assert!(S == 4 || S >= 8, "no group past an item");
+    // SAFETY: the caller's contract; with `reach(S) = 0` every group ends within `S`.
+    unsafe { avx::gather_rows_f32(item, dst) }
+}
+
 /// The groups of an item of `s` scalars for vector width `w`, as `(width, offset)`:
 /// full groups from the left, then one group ending at `s` (or starting at 0 if the
 /// item is shorter than it), of half width if the rest fits in half a vector.
@@ -223,11 +242,26 @@ mod avx {
     #[inline]
     #[target_feature(enable = "avx")]
     pub(super) unsafe fn gather_f32<const S: usize>(src: *const f32, dst: &mut [[f32; BLOCK]; S]) {
+        // SAFETY: item i starts at `src + i·S`; its groups end at most `reach(S)` items
+        // past the block (the caller's bound).
+        unsafe { gather_rows_f32(|i| src.add(i * S), dst) }
+    }
+
+    /// # Safety
+    /// The CPU has AVX; for `i < BLOCK`, `item(i)` is valid for reads of the scalars
+    /// that item's groups cover (`S` where `reach(S) = 0`).
+    #[inline]
+    #[target_feature(enable = "avx")]
+    pub(super) unsafe fn gather_rows_f32<const S: usize>(
+        item: impl Fn(usize) -> *const f32,
+        dst: &mut [[f32; BLOCK]; S],
+    ) {
         for j in (0..BLOCK).step_by(8) {
+            let items: [*const f32; 8] = core::array::from_fn(|i| item(j + i));
             for (w, off) in groups(S, f32::WIDTH) {
-                // SAFETY: row i's group starts at item j + i, component `off`, and
-                // ends at most `reach(S)` items past the block (the caller's bound).
-                let row = |i: usize| unsafe { src.add((j + i) * S + off) };
+                // SAFETY: row i's group is components `off..off + w` of item j + i
+                // (the caller's bound).
+                let row = |i: usize| unsafe { items[i].add(off) };
                 let t: [__m256; 8] = if w == 8 {
                     // SAFETY: as `row`.
                     tr8(core::array::from_fn(|i| unsafe { _mm256_loadu_ps(row(i)) }))
@@ -418,5 +452,34 @@ mod tests {
         }
         round_trip!(f32, 1 2 3 4 5 7 8 9 10 12 16 17 50);
         round_trip!(f64, 1 2 3 4 5 7 8 9 10 12 16 17 50);
+    }
+
+    /// `gather_items` reads items from anywhere (here each its own allocation, taken in
+    /// reverse order) into the component arrays, and reads within each item (every
+    /// allowed `S` has reach 0).
+    #[test]
+    #[cfg(all(feature = "std", target_arch = "x86_64"))]
+    fn gather_items_reads_scattered_items() {
+        if !std::is_x86_feature_detected!("avx") {
+            return;
+        }
+        macro_rules! check {
+            ($($s:literal)*) => {$({
+                const S: usize = $s;
+                assert_eq!(f32::reach(S), 0);
+                let items: Vec<Box<[f32; S]>> = (0..BLOCK)
+                    .map(|i| Box::new(core::array::from_fn(|c| (i * 100 + c) as f32)))
+                    .collect();
+                let mut cols = [[0.0f32; BLOCK]; S];
+                // SAFETY: AVX is detected; each item holds S floats.
+                unsafe { gather_items(|i| items[BLOCK - 1 - i].as_ptr(), &mut cols) };
+                for i in 0..BLOCK {
+                    for c in 0..S {
+                        assert_eq!(cols[c][i], items[BLOCK - 1 - i][c], "S = {S}: item {i}, {c}");
+                    }
+                }
+            })*};
+        }
+        check!(4 8 9 10 12 13 16 17 50);
     }
 }

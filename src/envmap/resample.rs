@@ -40,7 +40,8 @@
 //! array per component; source pixel coordinates; tap indices and weights; the taps'
 //! normalized weights and S2L2 gains over the source's `c_m` gathered per tap, a separable
 //! source's row vectors once per row and its column phases once per column), then the
-//! taps added per texel in registers; the rare texels whose taps are not four plain source
+//! taps added per texel in registers (with AVX vectors at the AVX levels, `resample/avx.rs`,
+//! the same operations in the same order); the rare texels whose taps are not four plain source
 //! texels (seams, face edges, folds, disc rims, poles) are done per texel by the same
 //! functions, so the same bits. The source's table is filled by the same lane loops as the
 //! target's `c_m`. Instructions per output texel are guarded by `bench/icount.py`; the
@@ -89,6 +90,8 @@ use super::mapping::{MapSpec, Mapping, MappingError};
 use super::EnvMap;
 use crate::batch::{dispatch, Job, Level};
 
+#[cfg(target_arch = "x86_64")]
+mod avx;
 mod texels;
 use texels::{neg, rotate, Coeffs, Dirs, Pixels, RowStart, Separable, Texels, LANES};
 
@@ -611,7 +614,7 @@ impl Ctx<'_> {
         }
     }
 
-    /// Output texels `i0 + l`, `l < n`, of row `start` (`row`: the row's values) with the
+    /// Output texels `cols` (at most [`LANES`]) of row `start` (`row`: the row's values) with the
     /// bilinear filter, as a struct-of-arrays pipeline whose stages are lane loops: (1)
     /// directions and target `c_m`, (2) source pixel coordinates, (3) bilinear taps, with
     /// the lanes whose taps are not four plain texels (seams, face edges, disc rims, poles,
@@ -621,13 +624,13 @@ impl Ctx<'_> {
     fn block_row(
         &self,
         start: &RowStart,
-        i0: usize,
-        n: usize,
+        cols: core::ops::Range<usize>,
         row: &mut [f32],
         s: &mut Lanes,
         taps: &mut [Tap; MAX_TAPS],
+        level: Level,
     ) {
-        let n = n.min(LANES);
+        let (i0, n) = (cols.start, cols.len().min(LANES));
         let s2l2 = self.opts.method == Method::S2l2;
         self.to_t.directions(start, i0, n, &mut s.d);
         if s2l2 {
@@ -664,7 +667,7 @@ impl Ctx<'_> {
                 _ => s.fast = [false; LANES],
             }
         }
-        self.lane_gains(s, n);
+        self.lane_gains(s, n, level);
         let texel_len = self.nc * 4;
         for l in 0..n {
             if !s.d.ok[l] {
@@ -686,9 +689,9 @@ impl Ctx<'_> {
                 continue;
             }
             match self.nc {
-                1 => self.add_lane::<4>(s, l, d, out),
-                3 => self.add_lane::<12>(s, l, d, out),
-                _ => self.add_lane::<0>(s, l, d, out),
+                1 => self.add_lane::<4>(s, l, d, out, level),
+                3 => self.add_lane::<12>(s, l, d, out, level),
+                _ => self.add_lane::<0>(s, l, d, out, level),
             }
         }
     }
@@ -699,7 +702,7 @@ impl Ctx<'_> {
     /// operations, so its bits. Lanes that are not fast read texel (0, 0) and are not used.
     #[inline(always)]
     #[allow(clippy::needless_range_loop)] // lane loops over parallel arrays
-    fn lane_gains(&self, s: &mut Lanes, n: usize) {
+    fn lane_gains(&self, s: &mut Lanes, n: usize, level: Level) {
         let n = n.min(LANES);
         let ws = self.src.image.width();
         for k in 0..4 {
@@ -729,33 +732,18 @@ impl Ctx<'_> {
         for k in 0..4 {
             match &self.coeffs {
                 SourceCoeffs::Table(t) => {
-                    for l in 0..n {
-                        let at = s.at[k][l] * 10;
-                        let c: &Coeffs = t[at..at + 10].try_into().expect("10 coefficients");
-                        for m in 0..10 {
-                            s.ck[m][l] = c[m];
-                        }
-                    }
+                    let t = t.as_chunks::<10>().0;
+                    gather(level, n, |l| &t[s.at[k][l]], &mut s.ck);
                 }
                 SourceCoeffs::Separable { sep, rows } => {
                     // Taps 0, 1 share row j0 and taps 2, 3 row j0 + 1; taps 0, 2 share
                     // column a and taps 1, 3 column b (`lane_taps`).
                     if k % 2 == 0 {
-                        for l in 0..n {
-                            let b = &rows[s.tj[k][l] as usize];
-                            for m in 0..10 {
-                                s.base[m][l] = b[m];
-                            }
-                        }
+                        gather(level, n, |l| &rows[s.tj[k][l] as usize], &mut s.base);
                     }
-                    let phase = &mut s.phase[k % 2];
                     if k < 2 {
-                        for l in 0..n {
-                            let p = sep.phase(s.ti[k][l] as usize);
-                            for q in 0..4 {
-                                phase[q][l] = p[q];
-                            }
-                        }
+                        let phase = &mut s.phase[k];
+                        gather(level, n, |l| sep.phase(s.ti[k][l] as usize), phase);
                     }
                     // The tap's c_m rotated and its gain in one loop (no round trip
                     // through `ck`).
@@ -781,12 +769,29 @@ impl Ctx<'_> {
     /// (zero) is added once: the same bits, as `+0 + t` is never `−0`, so every partial
     /// sum is the one [`Ctx::accumulate`] stores.
     #[inline(always)]
-    fn add_lane<const L: usize>(&self, s: &Lanes, l: usize, d: [f32; 3], out: &mut [f32]) {
+    fn add_lane<const L: usize>(
+        &self,
+        s: &Lanes,
+        l: usize,
+        d: [f32; 3],
+        out: &mut [f32],
+        level: Level,
+    ) {
         if L == 0 {
             return self.add_lane_any(s, l, d, out);
         }
-        let data = self.src.image.data();
-        let texel = |k: usize| &data[s.at[k][l] * L..][..L];
+        let data = self.src.image.data().as_chunks::<L>().0;
+        let texel = |k: usize| &data[s.at[k][l]];
+        #[cfg(target_arch = "x86_64")]
+        if self.opts.method == Method::S2l2 && level != Level::Portable {
+            let lane = |a: &[[f32; LANES]; 4]| core::array::from_fn(|k| a[k][l]);
+            let taps = [texel(0), texel(1), texel(2), texel(3)];
+            // SAFETY: the AVX levels run only where the CPU has AVX (`dispatch`).
+            unsafe { avx::add_s2l2::<L>(out, taps, lane(&s.gw), lane(&s.gr), lane(&s.gi)) };
+            return;
+        }
+        #[cfg(not(target_arch = "x86_64"))]
+        let _ = level;
         let mut acc = [0.0f32; L];
         match self.opts.method {
             Method::S2l2 => {
@@ -844,7 +849,7 @@ impl Job for Band<'_, '_> {
     /// Fills the band in blocks of `BLOCK` columns of its rows, whose source footprint is
     /// compact (inlined into each level's `#[target_feature]` clone of the batch dispatch).
     #[inline(always)]
-    fn run(self, _: Level) {
+    fn run(self, level: Level) {
         let Band { ctx, j0, w, band } = self;
         let to = &ctx.to_t;
         let s2l2 = ctx.opts.method == Method::S2l2;
@@ -857,7 +862,8 @@ impl Job for Band<'_, '_> {
             let mut lanes = Lanes::new();
             for i0 in (0..w).step_by(BLOCK) {
                 for (start, row) in starts.iter().zip(band.chunks_exact_mut(w * texel_len)) {
-                    ctx.block_row(start, i0, (w - i0).min(BLOCK), row, &mut lanes, &mut taps);
+                    let cols = i0..w.min(i0 + BLOCK);
+                    ctx.block_row(start, cols, row, &mut lanes, &mut taps, level);
                 }
             }
             return;
@@ -916,6 +922,34 @@ impl Job for TableRows<'_> {
                     }
                 }
             }
+        }
+    }
+}
+
+/// `dst[m][l] = item(l)[m]` for lanes `0..n`: a gather of stage 4 ([`Ctx::lane_gains`]),
+/// with the batch kernels' AVX transposes at the AVX levels (only bits move: the same
+/// results at every level). Lanes past `n` may be overwritten and are not read.
+#[inline(always)]
+fn gather<'a, const S: usize>(
+    level: Level,
+    n: usize,
+    item: impl Fn(usize) -> &'a [f32; S],
+    dst: &mut [[f32; LANES]; S],
+) {
+    let n = n.min(LANES);
+    #[cfg(target_arch = "x86_64")]
+    if level != Level::Portable && n > 0 {
+        // Lanes past `n` read lane n − 1's item (their own indices may be stale).
+        // SAFETY: the AVX levels run only where the CPU has AVX (`dispatch`); every item
+        // holds its `S` floats.
+        unsafe { crate::batch::gather_items(|l| item(l.min(n - 1)).as_ptr(), dst) };
+        return;
+    }
+    #[cfg(not(target_arch = "x86_64"))]
+    let _ = level;
+    for l in 0..n {
+        for (d, v) in dst.iter_mut().zip(item(l)) {
+            d[l] = *v;
         }
     }
 }

@@ -3,13 +3,14 @@
 //! regression guard of `.ci/run`), not for timing.
 //!
 //! The runs: every batch case of [`cases::all`] (both precisions, both layouts) at the
-//! dispatch level chosen, the environment-map resampler (S2L2 and naive, bilinear, a
-//! 128 × 64 equirect sky into a cube strip with about N texels) and `s2l2 eval` (N rows of
-//! `encode --form quaternion`, f64). Each run is announced by one line on stdout,
-//! `LABEL<TAB>N`, in the order of the runs; `bench/icount.py` runs callgrind with a dump
-//! after [`icount_start`] and after [`icount_run`] (see [`measured`]), so that the
-//! (2k)-th dump holds the k-th line's run alone. Inputs are those of the timed bench (same seeds), so the
-//! counts are deterministic for a given binary and level.
+//! dispatch level chosen, the environment-map resampler (S2L2 and naive, bilinear, an
+//! equirect sky into a cube strip and a cube strip into an equirect map, about N texels)
+//! and `s2l2 eval` (N rows of `encode --form quaternion`, f64). Each run is announced by
+//! one line on stdout, `LABEL<TAB>N`, in the order of the runs; `bench/icount.py` runs
+//! callgrind with a dump after [`icount_start`] and after [`icount_run`] (see
+//! [`measured`]), so that the (2k)-th dump holds the k-th line's run alone. Inputs are
+//! those of the timed bench (same seeds), so the counts are deterministic for a given
+//! binary and level.
 
 use std::io::Write;
 
@@ -70,34 +71,52 @@ fn kernel<T: Prec>(out: &mut dyn Write, case: &Case, n: usize, level: Level) -> 
     Ok(())
 }
 
-/// The resampler, both methods, into a cube strip of about `n` texels (one thread).
+/// The resampler, both methods, both directions, one thread: a 128 × 64 equirect sky into
+/// a cube strip of about `n` texels (a separable source), and a 192 × 32 cube strip of
+/// the sky into an equirect map of about `n` texels (a source with a `c_m` table).
 fn resampler(out: &mut dyn Write, n: usize) -> Result<(), String> {
     let sun = [0.6, 0.35, 0.72];
-    let src = Field::Rayleigh { sun }
-        .render(
-            MapSpec::standard(Mapping::Equirect),
-            128,
-            64,
-            &["R", "G", "B"],
-        )
-        .map_err(|e| e.to_string())?;
+    let render = |mapping, w, h| {
+        Field::Rayleigh { sun }
+            .render(MapSpec::standard(mapping), w, h, &["R", "G", "B"])
+            .map_err(|e| e.to_string())
+    };
     let face = super::resample::face_for(n);
-    for (method, name) in [(Method::S2l2, "s2l2"), (Method::Naive, "naive")] {
-        let opts = resample::Options {
-            method,
-            filter: Filter::Bilinear,
-            threads: 1,
-            box_n: None,
-        };
-        let to = MapSpec::standard(Mapping::CubeMap);
-        let mut result = Ok(());
-        announce(out, &format!("resample {name} bilinear"), 6 * face * face)?;
-        measured(&mut || {
-            result = resample::resample(&src, to, 6 * face, face, opts, None)
-                .map(|m| drop(std::hint::black_box(m)))
-                .map_err(|e| e.to_string());
-        });
-        result?;
+    let rows = ((n as f64 / 2.0).sqrt().round() as usize).max(1);
+    let cases = [
+        (
+            "",
+            render(Mapping::Equirect, 128, 64)?,
+            Mapping::CubeMap,
+            6 * face,
+            face,
+        ),
+        (
+            " cube-to-equirect",
+            render(Mapping::CubeMap, 192, 32)?,
+            Mapping::Equirect,
+            2 * rows,
+            rows,
+        ),
+    ];
+    for (dir, src, to, w, h) in &cases {
+        for (method, name) in [(Method::S2l2, "s2l2"), (Method::Naive, "naive")] {
+            let opts = resample::Options {
+                method,
+                filter: Filter::Bilinear,
+                threads: 1,
+                box_n: None,
+            };
+            let to = MapSpec::standard(*to);
+            let mut result = Ok(());
+            announce(out, &format!("resample {name} bilinear{dir}"), w * h)?;
+            measured(&mut || {
+                result = resample::resample(src, to, *w, *h, opts, None)
+                    .map(|m| drop(std::hint::black_box(m)))
+                    .map_err(|e| e.to_string());
+            });
+            result?;
+        }
     }
     Ok(())
 }

@@ -567,13 +567,13 @@ impl Separable {
     /// `c_m(i, j)` from `base = c_m(0, j)`.
     #[inline(always)]
     pub(super) fn at(&self, i: usize, base: &Coeffs) -> Coeffs {
-        rotate(base, self.phase(i))
+        rotate(base, *self.phase(i))
     }
 
     /// Column `i`'s phases `(cos α, −sin α, cos 2α, −sin 2α)`, `α = 2πi/w`.
     #[inline(always)]
-    pub(super) fn phase(&self, i: usize) -> [f32; 4] {
-        self.phases[i]
+    pub(super) fn phase(&self, i: usize) -> &[f32; 4] {
+        &self.phases[i]
     }
 }
 
