@@ -711,6 +711,9 @@ impl Ctx<'_> {
             }
         }
         prefetch_taps(self.src.image.data(), 4 * self.nc, s, n);
+        if let SourceCoeffs::Table(t) = &self.coeffs {
+            prefetch_taps(t, 10, s, n);
+        }
         for l in 0..n {
             let w = [s.wt[0][l], s.wt[1][l], s.wt[2][l], s.wt[3][l]];
             let total: f32 = w.iter().sum();
@@ -939,10 +942,16 @@ fn gather<'a, const S: usize>(
     let n = n.min(LANES);
     #[cfg(target_arch = "x86_64")]
     if level != Level::Portable && n > 0 {
-        // Lanes past `n` read lane n − 1's item (their own indices may be stale).
         // SAFETY: the AVX levels run only where the CPU has AVX (`dispatch`); every item
         // holds its `S` floats.
-        unsafe { crate::batch::gather_items(|l| item(l.min(n - 1)).as_ptr(), dst) };
+        unsafe {
+            if n == LANES {
+                crate::batch::gather_items(|l| item(l).as_ptr(), dst);
+            } else {
+                // Lanes past `n` read lane n − 1's item (their own indices may be stale).
+                crate::batch::gather_items(|l| item(l.min(n - 1)).as_ptr(), dst);
+            }
+        }
         return;
     }
     #[cfg(not(target_arch = "x86_64"))]
@@ -966,10 +975,11 @@ fn set_gain(s: &mut Lanes, k: usize, l: usize, ck: &Coeffs) {
     s.gi[k][l] = gi * wt;
 }
 
-/// Asks the cache for the source texels that lanes `0..n` of `s` will read (stage 4's
-/// last step), so that their misses overlap the gains' arithmetic: a hint, no effect on
-/// results. Each lane's taps are texels `at[0], at[0] + 1` and `at[2], at[2] + 1` of
-/// `len` floats, the first and the last float of each pair fetched.
+/// Asks the cache for the records of `len` floats in `data` that lanes `0..n` of `s` will
+/// read (the source texels of stage 4's last step, or a source's `c_m` table entries of
+/// the gains), so that their misses overlap the arithmetic before: a hint, no effect on
+/// results. Each lane's taps are records `at[0], at[0] + 1` and `at[2], at[2] + 1`, the
+/// first and the last float of each pair fetched.
 #[inline(always)]
 fn prefetch_taps(data: &[f32], len: usize, s: &Lanes, n: usize) {
     #[cfg(target_arch = "x86_64")]
