@@ -90,7 +90,13 @@ impl Level {
     /// array-of-structs rows of the dispatch table of `docs/performance.md` (encode, sh2 and
     /// wigner_d2 from quaternions, f32 and f64, N = 4096 and 10⁶; `python3 bench/peers.py`
     /// measures it; a few f32 rows at N = 4096 were faster), while most struct-of-arrays
-    /// rows are faster at AVX-512.
+    /// rows are faster at AVX-512. Over every kernel (`s2l2 bench --quick --sizes N --level
+    /// L`, L = `avx2+fma`, `avx512` alternating, AMD EPYC with AVX-512): `f64` ran slower at
+    /// AVX-512 in 29 of 37 rows at N = 4096 (median ratio of times 1.82; five runs) and 36
+    /// of 37 at N = 10⁶ (3.45; three runs); `f32`, whose array-of-structs loops run the
+    /// struct-of-arrays code between block transposes, ran faster in 36 of 37 at N = 4096
+    /// (0.81) but in only 13 of 37 at N = 10⁶ (1.08, where run-to-run spread was up to 2×),
+    /// so `f32` too stays at AVX2+FMA.
     ///
     /// ```
     /// use s2l2::batch::Level;

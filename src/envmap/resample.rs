@@ -854,6 +854,10 @@ impl Job for Band<'_, '_> {
     #[inline(always)]
     fn run(self, level: Level) {
         let Band { ctx, j0, w, band } = self;
+        // The band's first touch a write (of the zeros it holds): the filters add into
+        // it, and a read of a fresh page maps the shared zero page, whose copy on the
+        // first write then flushes the page's TLB entry on every thread of the process.
+        band.fill(0.0);
         let to = &ctx.to_t;
         let s2l2 = ctx.opts.method == Method::S2l2;
         let texel_len = ctx.nc * 4;
