@@ -854,10 +854,14 @@ impl Job for Band<'_, '_> {
     #[inline(always)]
     fn run(self, level: Level) {
         let Band { ctx, j0, w, band } = self;
-        // The band's first touch a write (of the zeros it holds): the filters add into
-        // it, and a read of a fresh page maps the shared zero page, whose copy on the
-        // first write then flushes the page's TLB entry on every thread of the process.
-        band.fill(0.0);
+        // Each page's first touch a write (of a zero it holds; one float every 4 KiB, and
+        // the last): the filters add into the band, and a read of a fresh page maps the
+        // shared zero page, whose copy on the first write then flushes that page's TLB
+        // entry on every thread of the process.
+        let last = band.len().saturating_sub(1);
+        for i in (0..band.len()).step_by(1024).chain([last]) {
+            band[i] = 0.0;
+        }
         let to = &ctx.to_t;
         let s2l2 = ctx.opts.method == Method::S2l2;
         let texel_len = ctx.nc * 4;
