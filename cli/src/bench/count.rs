@@ -150,7 +150,8 @@ mod tests {
     use super::*;
 
     /// At the portable level, one line per case, precision and layout, then the resampler's
-    /// two and eval's one, for each size, in order; every label once per size.
+    /// four (two methods, two directions) and eval's one, for each size, in order; every
+    /// label once per size.
     #[test]
     fn every_run_is_announced_once_per_size() {
         let o = super::super::tests::opts(&["--count", "--sizes", "3,5", "--level", "portable"])
@@ -164,14 +165,17 @@ mod tests {
             .lines()
             .map(|l| l.split_once('\t').expect("LABEL<TAB>N"))
             .collect();
-        let per_size = 4 * cases::all().len() + 3;
+        let per_size = 4 * cases::all().len() + 5;
         assert_eq!(lines.len(), 2 * per_size, "{text}");
         let (first, second) = lines.split_at(per_size);
         // N items, rows or, for the resampler, the 6n² texels of the face n nearest N
-        // texels (n = 1 for N = 3 and 5).
-        for (half, n) in [(first, "3"), (second, "5")] {
+        // texels (n = 1 for N = 3 and 5), or the 2h × h of the equirect map nearest N
+        // (h = 1 for N = 3, 2 for N = 5).
+        for (half, n, equirect) in [(first, "3", "2"), (second, "5", "8")] {
             for (label, got) in half {
-                let want = if label.starts_with("resample") {
+                let want = if label.ends_with("cube-to-equirect") {
+                    equirect
+                } else if label.starts_with("resample") {
                     "6"
                 } else {
                     n
@@ -184,6 +188,7 @@ mod tests {
         assert!(labels.contains("encode:quaternion f64 portable soa"));
         assert!(
             labels.contains("resample s2l2 bilinear")
+                && labels.contains("resample naive bilinear cube-to-equirect")
                 && labels.contains("eval encode:quaternion f64")
         );
         assert!(super::super::tests::opts(&["--count", "--json"]).is_err());
