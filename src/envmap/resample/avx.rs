@@ -5,7 +5,8 @@
 //! 128-bit lane, so `(s0, s2, s1, s3)` is one in-lane permute and the tap's
 //! `a = (w, gr, gr, w)`, `b = (0, −gi, gi, 0)` two blends of broadcasts. From the portable
 //! loop LLVM makes about 37 instructions per tap of three channels, most of them
-//! shuffles; this is 19 (x86-64 only, where the AVX levels run).
+//! shuffles; this is 18 vector operations (3 broadcasts, 2 blends, a sign flip, 2 loads,
+//! 2 permutes, 4 multiplications, 4 additions; x86-64 only, where the AVX levels run).
 
 use core::arch::x86_64::*;
 
