@@ -278,10 +278,8 @@ pub fn envmap_directions<'py>(
     threads: usize,
 ) -> PyResult<Bound<'py, PyArray3<f64>>> {
     let spec = sized("mapping", mapping, width, height)?;
-    let mut out = Array3::from_elem((height, width, 3), f64::NAN);
-    let data = out.as_slice_mut().expect("a new array is contiguous");
-    py.detach(|| {
-        by_rows(data, 3 * width, threads, |j, row| {
+    let data = py.detach(|| {
+        by_rows(height, 3 * width, threads, |j, row| {
             for (i, px) in row.chunks_exact_mut(3).enumerate() {
                 if let Some(d) = spec.mapping.texel_direction(width, height, i, j) {
                     px.copy_from_slice(&d);
@@ -289,6 +287,7 @@ pub fn envmap_directions<'py>(
             }
         })
     })?;
+    let out = Array3::from_shape_vec((height, width, 3), data).map_err(value_error)?;
     Ok(out.into_pyarray(py))
 }
 
@@ -306,10 +305,8 @@ pub fn envmap_frames<'py>(
     threads: usize,
 ) -> PyResult<Bound<'py, PyArray4<f64>>> {
     let spec = sized("mapping", mapping, width, height)?;
-    let mut out = Array4::from_elem((height, width, 3, 3), f64::NAN);
-    let data = out.as_slice_mut().expect("a new array is contiguous");
-    py.detach(|| {
-        by_rows(data, 9 * width, threads, |j, row| {
+    let data = py.detach(|| {
+        by_rows(height, 9 * width, threads, |j, row| {
             for (i, px) in row.chunks_exact_mut(9).enumerate() {
                 if let Some(d) = spec.mapping.texel_direction(width, height, i, j) {
                     for (c, col) in spec.frame(d).iter().enumerate() {
@@ -319,19 +316,22 @@ pub fn envmap_frames<'py>(
             }
         })
     })?;
+    let out = Array4::from_shape_vec((height, width, 3, 3), data).map_err(value_error)?;
     Ok(out.into_pyarray(py))
 }
 
-/// `fill(j, row)` for each row `j` of `data` (rows of `row_len` values), on `threads`
-/// (`threads::with_threads`: 1 this thread, 0 one per core).
+/// `rows` rows of `row_len` values, NaN until `fill(j, row)` writes row `j`, on `threads`
+/// (`threads::with_threads`: 1 this thread, 0 one per core). Called without the GIL: the
+/// NaN fill of a fresh buffer (its page faults) is most of a large call's time.
 fn by_rows(
-    data: &mut [f64],
+    rows: usize,
     row_len: usize,
     threads: usize,
     fill: impl Fn(usize, &mut [f64]) + Sync,
-) -> PyResult<()> {
+) -> PyResult<Vec<f64>> {
+    let mut data = vec![f64::NAN; rows * row_len];
     if row_len == 0 {
-        return Ok(());
+        return Ok(data);
     }
     with_threads(thread_count(threads), |parallel| {
         if parallel {
@@ -344,7 +344,8 @@ fn by_rows(
                 .enumerate()
                 .for_each(|(j, row)| fill(j, row));
         }
-    })
+    })?;
+    Ok(data)
 }
 
 /// The largest map size in pixels (`exr::MAX_PIXELS`, also the CLI's `--size` limit).
