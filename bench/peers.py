@@ -904,9 +904,8 @@ def write_doc(cpu, ours, peers, scaling, levels, resampling, quick, wall, loads,
         L.append("![scaling](performance/scaling.png)\n")
     L.append("## By dispatch level\n")
     L.append("`s2l2 bench --json --level LEVEL --only K` for K in %s: the same kernels at each level "
-             "this CPU has (`Batch::new` picks at run time: the widest level for the struct-of-arrays "
-             "kernels, AVX2+FMA for the array-of-structs ones, `Level::detect_aos`, because AVX-512 "
-             "ran most of them slower; `portable` is what a CPU without AVX2+FMA gets). ns/item (ratio to "
+             "this CPU has (`Batch::new` picks the widest at run time, for both layouts; `portable` is "
+             "what a CPU without AVX2+FMA gets). ns/item (ratio to "
              "the floor measured beside it).\n"
              % ", ".join("`%s`" % k for k in LEVEL_KERNELS))
     present = [lv for lv in LEVELS if any(key[5] == lv for key in levels)]

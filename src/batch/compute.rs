@@ -191,21 +191,21 @@ macro_rules! compute_floor {
             /// the same operations with no memory traffic, as independent chains at this
             /// handle's dispatch level (vectors of its width) and threads, so that only
             /// the core's throughput for that mix bounds it (see `src/batch/compute.rs`).
-            /// `aos` picks the array-of-structs level ([`Batch::aos_level`]). Runs the mix
+            /// Runs the mix
             /// for `n` rounded up to a whole block (12 vectors of the level's width);
             /// returns that item count.
             ///
             /// ```
             /// use s2l2::batch::{Batch, OpMix};
             /// let mix = OpMix { add: 30, mul: 40, ..OpMix::default() };
-            /// let items = Batch::<f32>::new().compute_floor(mix, 1000, false);
+            /// let items = Batch::<f32>::new().compute_floor(mix, 1000);
             /// assert!(items >= 1000 && items < 1000 + 12 * 16);
             /// ```
             ///
             /// For the `s2l2` CLI (`s2l2 bench`): hidden from the docs and not part of
             /// the library's supported API.
             #[doc(hidden)]
-            pub fn compute_floor(&self, mix: OpMix, n: usize, aos: bool) -> usize {
+            pub fn compute_floor(&self, mix: OpMix, n: usize) -> usize {
                 const SIZE: usize = core::mem::size_of::<$t>();
                 macro_rules! go {
                     ($bytes:literal) => {{
@@ -216,15 +216,11 @@ macro_rules! compute_floor {
                             blocks,
                             _t: core::marker::PhantomData,
                         };
-                        if aos {
-                            self.exec_aos(job)
-                        } else {
-                            self.exec(job)
-                        }
+                        self.exec(job);
                         blocks * BLOCK_VECTORS * L
                     }};
                 }
-                match if aos { self.aos_level() } else { self.level() } {
+                match self.level() {
                     super::Level::Portable => go!(16),
                     super::Level::Avx2Fma => go!(32),
                     super::Level::Avx512 => go!(64),
@@ -243,7 +239,7 @@ mod tests {
     #[test]
     fn every_class_and_the_empty_mix_run() {
         let b = Batch::<f64>::new();
-        assert_eq!(b.compute_floor(OpMix::default(), 0, false), 0);
+        assert_eq!(b.compute_floor(OpMix::default(), 0), 0);
         let one = |i: usize| {
             let mut c = [0; 6];
             c[i] = 3;
@@ -257,8 +253,8 @@ mod tests {
             }
         };
         for i in 0..6 {
-            assert!(b.compute_floor(one(i), 100, true) >= 100);
-            assert!(Batch::<f32>::new().compute_floor(one(i), 100, false) >= 100);
+            assert!(b.compute_floor(one(i), 100) >= 100);
+            assert!(Batch::<f32>::new().compute_floor(one(i), 100) >= 100);
         }
     }
 

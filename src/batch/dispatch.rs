@@ -83,37 +83,6 @@ impl Level {
     }
 }
 
-impl Level {
-    /// The level of the array-of-structs methods of [`Batch::new`](super::Batch::new):
-    /// AVX2+FMA where the CPU has it, also on CPUs with AVX-512, else portable. Why: in the
-    /// array-of-structs layout the kernels ran slower at AVX-512 than at AVX2+FMA in most
-    /// array-of-structs rows of the dispatch table of `docs/performance.md` (encode, sh2 and
-    /// wigner_d2 from quaternions, f32 and f64, N = 4096 and 10⁶; `python3 bench/peers.py`
-    /// measures it; a few f32 rows at N = 4096 were faster), while most struct-of-arrays
-    /// rows are faster at AVX-512. Over every kernel (`s2l2 bench --quick --sizes N --level
-    /// L`, L = `avx2+fma`, `avx512` alternating, AMD EPYC with AVX-512): `f64` ran slower at
-    /// AVX-512 in 29 of 37 rows at N = 4096 (median ratio of times 1.82; five runs) and 36
-    /// of 37 at N = 10⁶ (3.45; three runs); `f32`, whose array-of-structs loops run the
-    /// struct-of-arrays code between block transposes, ran faster in 36 of 37 at N = 4096
-    /// (0.81) but in only 13 of 37 at N = 10⁶ (1.08, where run-to-run spread was up to 2×),
-    /// so `f32` too stays at AVX2+FMA.
-    ///
-    /// ```
-    /// use s2l2::batch::Level;
-    /// let aos = Level::detect_aos();
-    /// assert!(aos.is_supported() && aos != Level::Avx512);
-    /// assert_eq!(aos == Level::Avx2Fma, Level::Avx2Fma.is_supported());
-    /// ```
-    #[must_use]
-    pub fn detect_aos() -> Level {
-        if Level::Avx2Fma.is_supported() {
-            Level::Avx2Fma
-        } else {
-            Level::Portable
-        }
-    }
-}
-
 #[cfg(all(feature = "std", any(target_arch = "x86", target_arch = "x86_64")))]
 fn avx2_supported() -> bool {
     std::is_x86_feature_detected!("avx2") && std::is_x86_feature_detected!("fma")

@@ -22,8 +22,6 @@ use super::layout::BatchError;
 #[derive(Debug)]
 pub struct Batch<T> {
     level: Level,
-    /// The level of the array-of-structs methods ([`Batch::aos_level`]).
-    aos_level: Level,
     parallel: bool,
     _t: PhantomData<fn() -> T>,
 }
@@ -43,19 +41,17 @@ impl<T> Default for Batch<T> {
 }
 
 impl<T> Batch<T> {
-    /// The fastest levels of this CPU, one thread: [`Level::detect`] for the
-    /// struct-of-arrays methods, [`Level::detect_aos`] for the array-of-structs ones.
+    /// The fastest level of this CPU ([`Level::detect`]) for every method (both
+    /// layouts), one thread.
     ///
     /// ```
     /// use s2l2::batch::{Batch, Level};
-    /// let b = Batch::<f32>::new();
-    /// assert_eq!((b.level(), b.aos_level()), (Level::detect(), Level::detect_aos()));
+    /// assert_eq!(Batch::<f32>::new().level(), Level::detect());
     /// ```
     #[must_use]
     pub fn new() -> Self {
         Batch {
             level: Level::detect(),
-            aos_level: Level::detect_aos(),
             parallel: false,
             _t: PhantomData,
         }
@@ -69,7 +65,7 @@ impl<T> Batch<T> {
     /// // Every level gives the same bits; forcing one is for testing and timing.
     /// for level in Level::ALL {
     ///     match Batch::<f64>::with_level(level) {
-    ///         Ok(b) => assert_eq!((b.level(), b.aos_level()), (level, level)),
+    ///         Ok(b) => assert_eq!(b.level(), level),
     ///         Err(e) => assert_eq!(e, BatchError::Unsupported(level)),
     ///     }
     /// }
@@ -78,7 +74,6 @@ impl<T> Batch<T> {
         if level.is_supported() {
             Ok(Batch {
                 level,
-                aos_level: level,
                 parallel: false,
                 _t: PhantomData,
             })
@@ -98,22 +93,6 @@ impl<T> Batch<T> {
     #[must_use]
     pub fn level(&self) -> Level {
         self.level
-    }
-
-    /// The level of the array-of-structs methods (`*_aos`, [`Batch::aos`]): the `level`
-    /// of [`Batch::with_level`], or [`Level::detect_aos`] for [`Batch::new`].
-    ///
-    /// ```
-    /// use s2l2::batch::{Batch, Level};
-    /// let b = Batch::<f32>::new();
-    /// assert!(b.aos_level().is_supported());
-    /// let p = Batch::<f32>::with_level(Level::Portable)?;
-    /// assert_eq!(p.aos_level(), Level::Portable);
-    /// # Ok::<(), s2l2::batch::BatchError>(())
-    /// ```
-    #[must_use]
-    pub fn aos_level(&self) -> Level {
-        self.aos_level
     }
 
     /// Splits calls longer than [`PAR_CHUNK`] items across rayon's thread pool
@@ -136,24 +115,15 @@ impl<T> Batch<T> {
         self
     }
 
-    /// Runs a struct-of-arrays job at [`Batch::level`].
+    /// Runs a job (either layout) at [`Batch::level`].
     pub(super) fn exec<J: ParJob>(&self, job: J) {
-        self.exec_at(self.level, job);
-    }
-
-    /// Runs an array-of-structs job at [`Batch::aos_level`].
-    pub(super) fn exec_aos<J: ParJob>(&self, job: J) {
-        self.exec_at(self.aos_level, job);
-    }
-
-    fn exec_at<J: ParJob>(&self, level: Level, job: J) {
         #[cfg(feature = "rayon")]
         if self.parallel {
-            par(level, job);
+            par(self.level, job);
             return;
         }
         let _ = self.parallel;
-        dispatch(level, job);
+        dispatch(self.level, job);
     }
 }
 

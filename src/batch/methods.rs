@@ -31,7 +31,7 @@ macro_rules! one_input {
         #[doc = ex_aos!($t, $aos, $a, [])]
         pub fn $aos<A: AsArray<$t, $na>>(&self, $a: &[A], $o: &mut [$ot]) -> Result<(), BatchError> {
             check($a.len(), stringify!($o), &[$o.len()])?;
-            self.exec_aos(Aos1 { k: $k, a: $a, o: $o, _t: PhantomData });
+            self.exec(Aos1 { k: $k, a: $a, o: $o, _t: PhantomData });
             Ok(())
         }
     };
@@ -71,7 +71,7 @@ macro_rules! two_inputs {
         ) -> Result<(), BatchError> {
             check($a.len(), stringify!($b), &[$b.len()])?;
             check($a.len(), stringify!($o), &[$o.len()])?;
-            self.exec_aos(Aos2 { k: $k, a: $a, b: $b, o: $o, _t: PhantomData });
+            self.exec(Aos2 { k: $k, a: $a, b: $b, o: $o, _t: PhantomData });
             Ok(())
         }
     };
@@ -301,7 +301,7 @@ macro_rules! batch_methods {
                 f: &mut [[[$t; 3]; 3]],
             ) -> Result<(), BatchError> {
                 check(w.len(), "f", &[f.len()])?;
-                by_field!(field, $t, |g| self.exec_aos(Aos1 { k: $k::Field(g), a: w, o: f, _t: PhantomData }));
+                by_field!(field, $t, |g| self.exec(Aos1 { k: $k::Field(g), a: w, o: f, _t: PhantomData }));
                 Ok(())
             }
 
@@ -351,7 +351,7 @@ macro_rules! batch_methods {
                 x: &mut [[$t; 3]],
             ) -> Result<(), BatchError> {
                 check(w.len(), "x", &[x.len()])?;
-                by_field!(field, $t, |g| self.exec_aos(Aos1 { k: $k::FieldX(g), a: w, o: x, _t: PhantomData }));
+                by_field!(field, $t, |g| self.exec(Aos1 { k: $k::FieldX(g), a: w, o: x, _t: PhantomData }));
                 Ok(())
             }
 
@@ -415,7 +415,7 @@ macro_rules! batch_methods {
             ) -> Result<(), BatchError> {
                 check(w.len(), "s", &[s.len()])?;
                 check(w.len(), "r", &[r.len()])?;
-                by_direction!(field, $t, $k, EncodeGeodesic, EncodeDuff, EncodeFrame, |k| self.exec_aos(Aos2 { k, a: w, b: s, o: r, _t: PhantomData }));
+                by_direction!(field, $t, $k, EncodeGeodesic, EncodeDuff, EncodeFrame, |k| self.exec(Aos2 { k, a: w, b: s, o: r, _t: PhantomData }));
                 Ok(())
             }
 
@@ -480,7 +480,7 @@ macro_rules! batch_methods {
             ) -> Result<(), BatchError> {
                 check(w.len(), "r", &[r.len()])?;
                 check(w.len(), "s", &[s.len()])?;
-                by_direction!(field, $t, $k, DecodeGeodesic, DecodeDuff, DecodeFrame, |k| self.exec_aos(Aos2 { k, a: w, b: r, o: s, _t: PhantomData }));
+                by_direction!(field, $t, $k, DecodeGeodesic, DecodeDuff, DecodeFrame, |k| self.exec(Aos2 { k, a: w, b: r, o: s, _t: PhantomData }));
                 Ok(())
             }
         }

@@ -32,16 +32,21 @@ pub(super) trait Lanes: Copy {
     const ZERO: Self;
 
     /// The fewest outputs per item for which the array-of-structs loops use the
-    /// transposes. For `f32` (8 items a vector) every kernel ran faster with them
-    /// (0.27–0.83 of the time of LLVM's own interleaved loads and stores, AVX2,
+    /// transposes at AVX2+FMA. For `f32` (8 items a vector) every kernel ran faster with
+    /// them (0.27–0.83 of the time of LLVM's own interleaved loads and stores, AVX2,
     /// N = 4096, `s2l2 bench`); for `f64` (4 items a vector) only D² (50 outputs:
     /// 0.41–0.60) did, while the others ran at 0.86–1.27.
     const MIN_OUTPUTS: usize;
 
-    /// Whether the transposes run at `level` for `outputs` scalars per item (AVX2 and
-    /// AVX-512; the caller is compiled for x86-64 with `std` only).
+    /// Whether the transposes run at `level` for `outputs` scalars per item: at AVX2+FMA
+    /// from [`Lanes::MIN_OUTPUTS`] on, at AVX-512 always. At AVX-512 LLVM vectorizes the
+    /// item-by-item loop with `vgather`/`vscatter` instructions (one per output
+    /// component), which made `f64` there 1.8× slower than at AVX2+FMA (median over
+    /// the 37 kernels at N = 4096, `s2l2 bench`, AMD EPYC); with the transposes it is
+    /// 0.77× (faster in 36 of 37). The caller is compiled for x86-64 with `std` only.
     fn fast(level: super::Level, outputs: usize) -> bool {
-        level != super::Level::Portable && outputs >= Self::MIN_OUTPUTS
+        use super::Level;
+        level == Level::Avx512 || (level != Level::Portable && outputs >= Self::MIN_OUTPUTS)
     }
 
     /// Scalars per AVX vector: the group width of [`groups`].

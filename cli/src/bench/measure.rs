@@ -79,7 +79,7 @@ pub(super) trait Prec: s2l2::Real + Send + Sync + 'static {
     /// [`Case::aos32`] or [`Case::aos64`].
     fn aos(c: &Case, bt: &Batch<Self>, a: &[Self], b: &[Self], o: &mut [Self]);
     /// [`Batch::compute_floor`].
-    fn compute_floor(bt: &Batch<Self>, mix: OpMix, n: usize, aos: bool) -> usize;
+    fn compute_floor(bt: &Batch<Self>, mix: OpMix, n: usize) -> usize;
 }
 
 impl Prec for f32 {
@@ -90,8 +90,8 @@ impl Prec for f32 {
     fn aos(c: &Case, bt: &Batch<f32>, a: &[f32], b: &[f32], o: &mut [f32]) {
         c.aos32(bt, a, b, o);
     }
-    fn compute_floor(bt: &Batch<f32>, mix: OpMix, n: usize, aos: bool) -> usize {
-        bt.compute_floor(mix, n, aos)
+    fn compute_floor(bt: &Batch<f32>, mix: OpMix, n: usize) -> usize {
+        bt.compute_floor(mix, n)
     }
 }
 
@@ -103,8 +103,8 @@ impl Prec for f64 {
     fn aos(c: &Case, bt: &Batch<f64>, a: &[f64], b: &[f64], o: &mut [f64]) {
         c.aos64(bt, a, b, o);
     }
-    fn compute_floor(bt: &Batch<f64>, mix: OpMix, n: usize, aos: bool) -> usize {
-        bt.compute_floor(mix, n, aos)
+    fn compute_floor(bt: &Batch<f64>, mix: OpMix, n: usize) -> usize {
+        bt.compute_floor(mix, n)
     }
 }
 
@@ -257,7 +257,7 @@ fn copy_floor<T: Prec>(a: &[&[T]], o: &mut [&mut [T]]) {
 }
 
 /// Times one case at `n` items in precision `T`, both layouts, and appends the lines
-/// (at `--level`, else with [`Batch::new`]'s levels).
+/// (at `--level`, else at [`Batch::new`]'s level).
 pub(super) fn measure<T: Prec>(
     case: &Case,
     n: usize,
@@ -275,13 +275,13 @@ pub(super) fn measure<T: Prec>(
     for layout in ["soa", "aos"] {
         let aos = layout == "aos";
         // The compute floor's item count (n rounded up to its blocks), from a first call.
-        let compute = mix.map(|m| T::compute_floor(&bt, m, n, aos));
+        let compute = mix.map(|m| T::compute_floor(&bt, m, n));
         let ka: Vec<&[T]> = d.a_soa.iter().map(Vec::as_slice).collect();
         let kb: Vec<&[T]> = d.b_soa.iter().map(Vec::as_slice).collect();
         let kab: Vec<&[T]> = ka.iter().chain(&kb).copied().collect();
         let floor = |fom: &mut Vec<&mut [T]>, which: u8| {
             if which == 3 {
-                T::compute_floor(&bt, mix.expect("timed with a mix"), n, aos);
+                T::compute_floor(&bt, mix.expect("timed with a mix"), n);
             } else if which == 1 {
                 bt.stream_floor(&ka, &kb, fom).expect("lengths");
             } else {
@@ -340,16 +340,12 @@ pub struct Peak {
     pub per_ns: f64,
 }
 
-/// The peak of each class of [`OpMix`] (negations are free) at the levels of the run's
+/// The peak of each class of [`OpMix`] (negations are free) at the level of the run's
 /// handle: the compute floor of 60 operations of the class per item (6 for `sin_cos`)
 /// over 65536 items, median of the samples.
 pub(super) fn peaks<T: Prec>(opts: &Options) -> Vec<Peak> {
     let bt = batch::<T>(opts.level).parallel(opts.threads > 1);
     let samples = if opts.quick { 3 } else { 11 };
-    let mut levels = vec![(bt.level(), false)];
-    if bt.aos_level() != bt.level() {
-        levels.push((bt.aos_level(), true));
-    }
     let z = OpMix::default();
     let classes = [
         ("add", OpMix { add: 60, ..z }, 60),
@@ -358,24 +354,23 @@ pub(super) fn peaks<T: Prec>(opts: &Options) -> Vec<Peak> {
         ("sqrt", OpMix { sqrt: 60, ..z }, 60),
         ("sin_cos", OpMix { sincos: 6, ..z }, 6),
     ];
+    let level = bt.level();
     let mut out = Vec::new();
-    for (level, aos) in levels {
-        for (op, mix, ops) in classes {
-            let mut t: Vec<f64> = (0..samples + 1)
-                .map(|_| {
-                    let start = Instant::now();
-                    let items = T::compute_floor(&bt, mix, 65536, aos);
-                    (items * ops) as f64 / start.elapsed().as_nanos().max(1) as f64
-                })
-                .skip(1)
-                .collect();
-            out.push(Peak {
-                precision: T::NAME,
-                level: level.name(),
-                op,
-                per_ns: median(&mut t),
-            });
-        }
+    for (op, mix, ops) in classes {
+        let mut t: Vec<f64> = (0..samples + 1)
+            .map(|_| {
+                let start = Instant::now();
+                let items = T::compute_floor(&bt, mix, 65536);
+                (items * ops) as f64 / start.elapsed().as_nanos().max(1) as f64
+            })
+            .skip(1)
+            .collect();
+        out.push(Peak {
+            precision: T::NAME,
+            level: level.name(),
+            op,
+            per_ns: median(&mut t),
+        });
     }
     out
 }
@@ -390,7 +385,7 @@ pub(super) fn level(opts: &Options) -> Result<Level, String> {
 }
 
 /// The handle of a run: `--level`'s (every method at that supported level), else
-/// [`Batch::new`]'s (the fastest level of each layout, as a user's default handle).
+/// [`Batch::new`]'s (the fastest level, as a user's default handle).
 fn batch<T: Prec>(level: Option<Level>) -> Batch<T> {
     match level {
         Some(l) => Batch::<T>::with_level(l).expect("a supported level"),
@@ -398,18 +393,9 @@ fn batch<T: Prec>(level: Option<Level>) -> Batch<T> {
     }
 }
 
-/// The CPU model and the dispatch levels of a run (`--level`'s, else both of
-/// [`Batch::new`]'s).
+/// The CPU model and the dispatch level of a run (`--level`'s, else [`Batch::new`]'s).
 pub(super) fn cpu_name(opts: &Options) -> String {
-    let levels = match opts.level {
-        Some(l) => l.name().to_string(),
-        None if Level::detect_aos() == Level::detect() => Level::detect().name().to_string(),
-        None => format!(
-            "{}, array of structs {}",
-            Level::detect().name(),
-            Level::detect_aos().name()
-        ),
-    };
+    let level = opts.level.unwrap_or_else(Level::detect).name();
     let model = std::fs::read_to_string("/proc/cpuinfo")
         .ok()
         .and_then(|t| {
@@ -419,5 +405,5 @@ pub(super) fn cpu_name(opts: &Options) -> String {
                 .map(|(_, v)| v.trim().to_string())
         })
         .unwrap_or_else(|| std::env::consts::ARCH.to_string());
-    format!("{model} (dispatch: {levels})")
+    format!("{model} (dispatch: {level})")
 }
