@@ -7,9 +7,9 @@ use common::{cross, dot, err, worst};
 
 use approx::abs_diff_eq;
 use s2l2::envmap::mapping::{cube_face, travel, Camera, Dir, MapSpec, Mapping};
-use s2l2::envmap::resample::{resample, Filter, Method, Options};
+use s2l2::envmap::resample::{resample, resample_into, Filter, Method, Options, ResampleError};
 use s2l2::envmap::sky::Field;
-use s2l2::envmap::EnvMap;
+use s2l2::envmap::{EnvMap, StokesImage};
 use s2l2::representation as rep;
 use s2l2::FrameField;
 
@@ -754,6 +754,46 @@ fn box_filter_downsamples_and_threads_agree() {
     )
     .unwrap();
     assert_eq!(rows.into_inner(), 32);
+}
+
+#[test]
+fn resample_into_overwrites_every_texel_of_a_used_map() {
+    let src = sky()
+        .render("equirect:duff".parse().unwrap(), 64, 32, &["R", "G"])
+        .unwrap();
+    // Targets with texels outside the mapped region (the mirror ball's corners, the cross's
+    // empty cells), which must come out zero, as from `resample`.
+    for (spec, w, h) in [("mirrorball", 24, 24), ("cross", 32, 24), ("cube", 48, 8)] {
+        let to: MapSpec = spec.parse().unwrap();
+        let image = StokesImage::zeros(w, h, &["R", "G"]).unwrap();
+        let mut dst = EnvMap::new(image, to).unwrap();
+        for method in [Method::S2l2, Method::Naive] {
+            for filter in [Filter::Nearest, Filter::Bilinear, Filter::Box] {
+                dst.image.data_mut().fill(f32::NAN);
+                resample_into(&src, &mut dst, opts(method, filter), None).unwrap();
+                let fresh = resample(&src, to, w, h, opts(method, filter), None).unwrap();
+                // Bit for bit (a NaN left over is a difference); how many floats differ.
+                let (a, b) = (dst.image.data(), fresh.image.data());
+                let diff = a
+                    .iter()
+                    .zip(b)
+                    .filter(|(x, y)| x.to_bits() != y.to_bits())
+                    .count();
+                assert_eq!(diff, 0, "{spec} {method:?} {filter:?}: of {}", a.len());
+            }
+        }
+    }
+    // Other channels, or a size the target mapping does not have, are errors.
+    let mut one = EnvMap::new(StokesImage::zeros(48, 8, &["R"]).unwrap(), src.spec).unwrap();
+    one.spec = "cube".parse().unwrap();
+    let e = resample_into(&src, &mut one, Options::default(), None).unwrap_err();
+    assert!(
+        matches!(&e, ResampleError::Channels { source, target } if source.len() == 2 && target == &["R"])
+    );
+    let mut bad = EnvMap::new(StokesImage::zeros(10, 2, &["R", "G"]).unwrap(), src.spec).unwrap();
+    bad.spec = "cube".parse().unwrap();
+    let e = resample_into(&src, &mut bad, Options::default(), None).unwrap_err();
+    assert!(matches!(e, ResampleError::Mapping(_)), "{e}");
 }
 
 #[test]

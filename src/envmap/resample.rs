@@ -205,6 +205,13 @@ pub enum ResampleError {
     Mapping(MappingError),
     /// The output image could not be allocated.
     Image(ImageError),
+    /// [`resample_into`]'s target has other channels than the source (names, in order).
+    Channels {
+        /// The source's channels.
+        source: Vec<String>,
+        /// The target's channels.
+        target: Vec<String>,
+    },
 }
 
 impl core::fmt::Display for ResampleError {
@@ -212,6 +219,10 @@ impl core::fmt::Display for ResampleError {
         match self {
             ResampleError::Mapping(e) => e.fmt(f),
             ResampleError::Image(e) => e.fmt(f),
+            ResampleError::Channels { source, target } => write!(
+                f,
+                "the target's channels {target:?} are not the source's {source:?}"
+            ),
         }
     }
 }
@@ -854,14 +865,11 @@ impl Job for Band<'_, '_> {
     #[inline(always)]
     fn run(self, level: Level) {
         let Band { ctx, j0, w, band } = self;
-        // Each page's first touch a write (of a zero it holds; one float every 4 KiB, and
-        // the last): the filters add into the band, and a read of a fresh page maps the
-        // shared zero page, whose copy on the first write then flushes that page's TLB
-        // entry on every thread of the process.
-        let last = band.len().saturating_sub(1);
-        for i in (0..band.len()).step_by(1024).chain([last]) {
-            band[i] = 0.0;
-        }
+        // Zeroed first, as the filters add into it (a reused output, `resample_into`, holds
+        // old texels; texels without a direction stay zero). This also makes each fresh
+        // page's first touch a write: a read would map the shared zero page, whose copy on
+        // the first write then flushes that page's TLB entry on every thread of the process.
+        band.fill(0.0);
         let to = &ctx.to_t;
         let s2l2 = ctx.opts.method == Method::S2l2;
         let texel_len = ctx.nc * 4;
@@ -1104,6 +1112,45 @@ pub fn resample(
     )
 }
 
+/// [`resample`] into an existing map, in place of its texels: `dst.spec` is the target, its
+/// image's size the output size, and its channels must be `src`'s (names, in order), else
+/// [`ResampleError::Channels`]. Every texel of `dst` is written, with [`resample`]'s bits.
+/// Nothing is allocated for the output, so a caller that resamples repeatedly (frames of
+/// an animation, batches of training data) into one map takes its pages' first-touch
+/// faults once, not on every call (`s2l2 bench --resample` times both; `docs/envmaps.md`).
+///
+/// ```
+/// use s2l2::envmap::{resample::*, sky::Field, EnvMap, MapSpec, StokesImage};
+/// let sky = |s3| Field::Uniform { s3 }.render("equirect".parse().unwrap(), 32, 16, &["Y"]);
+/// let to: MapSpec = "cube".parse().unwrap();
+/// let mut dst = EnvMap::new(StokesImage::zeros(48, 8, &["Y"]).unwrap(), to).unwrap();
+/// for s3 in [0.25, -0.5] {
+///     let src = sky(s3).unwrap();
+///     resample_into(&src, &mut dst, Options::default(), None).unwrap();
+///     assert_eq!(dst, resample(&src, to, 48, 8, Options::default(), None).unwrap());
+/// }
+/// let rgb = Field::Uniform { s3: 0.0 }.render("equirect".parse().unwrap(), 32, 16, &["R", "G", "B"]);
+/// let err = resample_into(&rgb.unwrap(), &mut dst, Options::default(), None).unwrap_err();
+/// assert!(matches!(err, ResampleError::Channels { .. }));
+/// ```
+pub fn resample_into(
+    src: &EnvMap,
+    dst: &mut EnvMap,
+    opts: Options,
+    progress: Option<&(dyn Fn(usize) + Sync)>,
+) -> Result<(), ResampleError> {
+    fill(
+        src,
+        dst,
+        opts,
+        progress,
+        Build {
+            level: Level::detect(),
+            pipeline: true,
+        },
+    )
+}
+
 /// Which build of the block loop [`resample_with`] runs.
 #[derive(Clone, Copy, Debug)]
 struct Build {
@@ -1127,7 +1174,32 @@ fn resample_with(
         .check_size(w, h)
         .map_err(ResampleError::Mapping)?;
     let names: Vec<&str> = src.image.channels().iter().map(String::as_str).collect();
-    let mut out = StokesImage::zeros(w, h, &names).map_err(ResampleError::Image)?;
+    let image = StokesImage::zeros(w, h, &names).map_err(ResampleError::Image)?;
+    let mut out = EnvMap { image, spec: to };
+    fill(src, &mut out, opts, progress, build)?;
+    Ok(out)
+}
+
+/// Every texel of `dst` resampled from `src` (its spec, size and channels checked), with
+/// the given build of the block loop.
+fn fill(
+    src: &EnvMap,
+    dst: &mut EnvMap,
+    opts: Options,
+    progress: Option<&(dyn Fn(usize) + Sync)>,
+    build: Build,
+) -> Result<(), ResampleError> {
+    let (to, w, h) = (dst.spec, dst.image.width(), dst.image.height());
+    to.mapping
+        .check_size(w, h)
+        .map_err(ResampleError::Mapping)?;
+    if dst.image.channels() != src.image.channels() {
+        return Err(ResampleError::Channels {
+            source: src.image.channels().to_vec(),
+            target: dst.image.channels().to_vec(),
+        });
+    }
+    let nc = src.image.channels().len();
     let (ws, hs) = (src.image.width(), src.image.height());
     let threads = opts.threads.max(1);
     let src_t = Texels::new(src.spec.mapping, src.spec.field, ws, hs);
@@ -1161,13 +1233,13 @@ fn resample_with(
         box_n: box_n.clamp(1, MAX_BOX),
         src_t,
         to_t: Texels::new(to.mapping, to.field, w, h),
-        nc: names.len(),
+        nc,
         coeffs,
         pipeline: build.pipeline,
     };
-    let texel_len = names.len() * 4;
+    let texel_len = nc * 4;
     for_rows(
-        out.data_mut(),
+        dst.image.data_mut(),
         w * texel_len,
         threads,
         progress,
@@ -1181,10 +1253,7 @@ fn resample_with(
             dispatch(build.level, job);
         },
     );
-    Ok(EnvMap {
-        image: out,
-        spec: to,
-    })
+    Ok(())
 }
 
 #[cfg(test)]

@@ -57,9 +57,11 @@ pub struct BenchArgs {
     /// holds {"op", "method", "filter", "from", "to", "texels", "threads",
     /// "samples", "ns_per_texel", "floor_ns_per_texel", "floor_gb_per_s",
     /// "ratio_to_floor", "stream_ns_per_texel", "stream_gb_per_s",
-    /// "ratio_to_stream"}: the floor is a fresh output of the same size (48 B per
-    /// texel) written once on the same threads, the stream floor the same writes
-    /// into a buffer written before (no page faults), both timed alternately.
+    /// "ratio_to_stream", "into_ns_per_texel", "into_ratio_to_stream"}: "into"
+    /// is resample_into a map reused across the samples; the floor is a fresh
+    /// output of the same size (48 B per texel) written once on the same
+    /// threads, the stream floor the same writes into a buffer written before
+    /// (no page faults), both timed alternately.
     #[arg(long, verbatim_doc_comment)]
     pub resample: bool,
     /// Instead of the kernels, time `s2l2 eval` on generated rows (rows/s)

@@ -54,7 +54,8 @@ pub fn json(r: &Report) -> String {
                  \"from\": \"equirect {}x{} RGB\", \"to\": \"cubemap {}x{}\", \"texels\": {}, \
                  \"threads\": {}, \"samples\": {}, \"ns_per_texel\": {}, \
                  \"floor_ns_per_texel\": {}, \"floor_gb_per_s\": {}, \"ratio_to_floor\": {}, \
-                 \"stream_ns_per_texel\": {}, \"stream_gb_per_s\": {}, \"ratio_to_stream\": {}}}",
+                 \"stream_ns_per_texel\": {}, \"stream_gb_per_s\": {}, \"ratio_to_stream\": {}, \
+                 \"into_ns_per_texel\": {}, \"into_ratio_to_stream\": {}}}",
                 x.method,
                 resample::SOURCE.0,
                 resample::SOURCE.1,
@@ -69,7 +70,9 @@ pub fn json(r: &Report) -> String {
                 num(x.ns_per_texel / x.floor_ns_per_texel),
                 num(x.stream_ns_per_texel),
                 num(resample::TEXEL_BYTES as f64 / x.stream_ns_per_texel),
-                num(x.ns_per_texel / x.stream_ns_per_texel)
+                num(x.ns_per_texel / x.stream_ns_per_texel),
+                num(x.into_ns_per_texel),
+                num(x.into_ns_per_texel / x.stream_ns_per_texel)
             ));
         }
         s.push_str("\n]");
@@ -167,7 +170,8 @@ pub fn table(r: &Report) -> String {
     for x in &r.scaling {
         s.push_str(&format!(
             "resample {:<6} bilinear, equirect {}x{} RGB -> cubemap {}x{} ({} texels), {} thread(s): {:.2} ns/texel, \
-             output floor {:.2} ns/texel ({:.2} GB/s), {:.1}x; stream floor {:.2} ns/texel ({:.2} GB/s), {:.1}x\n",
+             output floor {:.2} ns/texel ({:.2} GB/s), {:.1}x; stream floor {:.2} ns/texel ({:.2} GB/s), {:.1}x; \
+             into a reused map {:.2} ns/texel, {:.1}x the stream floor\n",
             x.method,
             resample::SOURCE.0,
             resample::SOURCE.1,
@@ -181,7 +185,9 @@ pub fn table(r: &Report) -> String {
             x.ns_per_texel / x.floor_ns_per_texel,
             x.stream_ns_per_texel,
             resample::TEXEL_BYTES as f64 / x.stream_ns_per_texel,
-            x.ns_per_texel / x.stream_ns_per_texel
+            x.ns_per_texel / x.stream_ns_per_texel,
+            x.into_ns_per_texel,
+            x.into_ns_per_texel / x.stream_ns_per_texel
         ));
     }
     for x in &r.eval {

@@ -7,7 +7,9 @@
 //! bilinearly into a `6n × n` cube-map strip (its cube-map field) with
 //! `6n² ≈ N` output texels, by the S2L2 and the naive method, with the
 //! `--threads` given. The figure is the median over samples of the wall time per
-//! output texel, allocation of the output included (it is part of the call).
+//! output texel, allocation of the output included (it is part of the call). Beside it,
+//! the same resampling by [`s2l2::envmap::resample::resample_into`] into one map kept
+//! across the samples (a caller that reuses its output: no allocation, no page faults).
 //!
 //! Beside it, the **output floor**: a fresh output of the same size (12 `f32`, 48 B per
 //! texel, allocated as the resampler allocates it) written once, in row bands on the same
@@ -22,7 +24,7 @@ use std::time::Instant;
 use s2l2::envmap::mapping::{MapSpec, Mapping};
 use s2l2::envmap::resample::{self, Filter, Method};
 use s2l2::envmap::sky::Field;
-use s2l2::envmap::EnvMap;
+use s2l2::envmap::{EnvMap, StokesImage};
 
 /// The source map's size.
 pub const SOURCE: (usize, usize) = (1024, 512);
@@ -42,6 +44,8 @@ pub struct Line {
     pub samples: usize,
     /// Median ns per output texel.
     pub ns_per_texel: f64,
+    /// Median ns per output texel of `resample_into` a reused map.
+    pub into_ns_per_texel: f64,
     /// Median ns per output texel of the output floor (module docs), over the samples of
     /// both methods at this size.
     pub floor_ns_per_texel: f64,
@@ -138,22 +142,35 @@ pub fn run(sizes: &[usize], threads: usize, quick: bool) -> Result<Vec<Line>, St
                 std::hint::black_box(&m);
                 Ok(dt)
             };
+            let image = StokesImage::zeros(6 * face, face, &["R", "G", "B"]);
+            let mut dst =
+                EnvMap::new(image.map_err(|e| e.to_string())?, to).map_err(|e| e.to_string())?;
+            let mut into = || -> Result<f64, String> {
+                let t = Instant::now();
+                resample::resample_into(&src, &mut dst, opts, None).map_err(|e| e.to_string())?;
+                let dt = t.elapsed().as_secs_f64();
+                std::hint::black_box(&dst);
+                Ok(dt)
+            };
             once()?; // warm-up
+            into()?;
             floor_once(texels, threads);
-            let mut ts = Vec::with_capacity(samples);
+            let (mut ts, mut ti) = (Vec::with_capacity(samples), Vec::with_capacity(samples));
             for _ in 0..samples {
                 ts.push(once()?);
+                ti.push(into()?);
                 floor.push(floor_once(texels, threads));
                 stream.push(stream_once(&mut warm, threads, ts.len() as f32));
             }
-            let med = crate::stats::median(&mut ts);
+            let ns = |t: &mut Vec<f64>| crate::stats::median(t) * 1e9 / texels as f64;
             out.push(Line {
                 method: name,
                 face,
                 texels,
                 threads,
                 samples,
-                ns_per_texel: med * 1e9 / texels as f64,
+                ns_per_texel: ns(&mut ts),
+                into_ns_per_texel: ns(&mut ti),
                 floor_ns_per_texel: 0.0,
                 stream_ns_per_texel: 0.0,
             });
@@ -187,6 +204,7 @@ mod tests {
         assert!(lines
             .iter()
             .all(|l| l.texels == 600 && l.ns_per_texel > 0.0 && l.samples == 3));
+        assert!(lines.iter().all(|l| l.into_ns_per_texel > 0.0));
         // One floor per size, shared by both methods, and positive.
         assert!(lines[0].floor_ns_per_texel > 0.0 && lines[0].stream_ns_per_texel > 0.0);
         assert_eq!(
