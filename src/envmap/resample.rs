@@ -280,6 +280,8 @@ struct Ctx<'a> {
     /// Whether the bilinear filter runs through [`Ctx::block_row`] (else [`Ctx::texel`]
     /// per texel: the tests compare the two).
     pipeline: bool,
+    /// Whether the output is known to be all zeros (a fresh one, from [`resample`]).
+    zeroed: bool,
 }
 
 impl Ctx<'_> {
@@ -865,11 +867,19 @@ impl Job for Band<'_, '_> {
     #[inline(always)]
     fn run(self, level: Level) {
         let Band { ctx, j0, w, band } = self;
-        // Zeroed first, as the filters add into it (a reused output, `resample_into`, holds
-        // old texels; texels without a direction stay zero). This also makes each fresh
-        // page's first touch a write: a read would map the shared zero page, whose copy on
-        // the first write then flushes that page's TLB entry on every thread of the process.
-        band.fill(0.0);
+        // The filters add into the band, and texels without a direction stay zero: a reused
+        // output ([`resample_into`]) is zeroed first. In a fresh one (zeros already) each
+        // page's first touch is made a write, of a zero it holds, one float every 4 KiB and
+        // the last: a read would map the shared zero page, whose copy on the first write
+        // then flushes that page's TLB entry on every thread of the process.
+        if ctx.zeroed {
+            let last = band.len().saturating_sub(1);
+            for i in (0..band.len()).step_by(1024).chain([last]) {
+                band[i] = 0.0;
+            }
+        } else {
+            band.fill(0.0);
+        }
         let to = &ctx.to_t;
         let s2l2 = ctx.opts.method == Method::S2l2;
         let texel_len = ctx.nc * 4;
@@ -1142,6 +1152,7 @@ pub fn resample_into(
     fill(
         src,
         dst,
+        false,
         opts,
         progress,
         Build {
@@ -1176,15 +1187,16 @@ fn resample_with(
     let names: Vec<&str> = src.image.channels().iter().map(String::as_str).collect();
     let image = StokesImage::zeros(w, h, &names).map_err(ResampleError::Image)?;
     let mut out = EnvMap { image, spec: to };
-    fill(src, &mut out, opts, progress, build)?;
+    fill(src, &mut out, true, opts, progress, build)?;
     Ok(out)
 }
 
 /// Every texel of `dst` resampled from `src` (its spec, size and channels checked), with
-/// the given build of the block loop.
+/// the given build of the block loop; `zeroed`: `dst` holds zeros only.
 fn fill(
     src: &EnvMap,
     dst: &mut EnvMap,
+    zeroed: bool,
     opts: Options,
     progress: Option<&(dyn Fn(usize) + Sync)>,
     build: Build,
@@ -1236,6 +1248,7 @@ fn fill(
         nc,
         coeffs,
         pipeline: build.pipeline,
+        zeroed,
     };
     let texel_len = nc * 4;
     for_rows(
