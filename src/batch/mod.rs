@@ -63,14 +63,24 @@
 //!
 //! At the AVX levels (x86-64, `std`) the array-of-structs calls move their items in
 //! blocks of 32 through in-register transposes into component arrays and run the
-//! struct-of-arrays loop on them: `f32` kernels, and `f64` D² (for the other `f64`
-//! kernels the compiler's own interleaved loads and stores were as fast). Arrays and
-//! glam values take this path; the bits are the same either way.
+//! struct-of-arrays loop on them: every kernel at AVX-512; at AVX2+FMA the `f32`
+//! kernels and `f64` D² (for the other `f64` kernels the compiler's own interleaved
+//! loads and stores were as fast there; at AVX-512 it makes them of `vscatter`
+//! instructions, which were slower). Arrays and glam values take this path; the bits
+//! are the same either way.
+//!
+//! Struct-of-arrays slices that start a multiple of 4 KiB apart (the components of one
+//! buffer at a stride of `N` items, with `N · size_of::<T>()` a multiple of 4096: `N =
+//! 4096` in `f32`, for one) make the CPU's loads and stores of one item alias in L1 (4K
+//! aliasing); with many outputs such calls run several times slower (D² from quaternions,
+//! 50 outputs, 4.6–4.8× at AVX-512 on an AMD EPYC: `cargo run --release -p s2l2 --example
+//! soa_aliasing`). Give each component its own allocation, or pad the stride by a cache
+//! line.
 //!
 //! ## Dispatch
 //!
 //! [`Batch::new`] picks the best [`Level`] of this CPU (`is_x86_feature_detected!`,
-//! std only; without `std` and off x86 it is [`Level::Portable`]).
+//! std only; without `std` and off x86 it is [`Level::Portable`]), for both layouts.
 //! [`Batch::with_level`] forces one (and refuses a level the CPU lacks). The
 //! AVX-512 clones are compiled when the compiler is Rust ≥ 1.89 (where the AVX-512
 //! target features were stabilized; `build.rs` checks; with the MSRV 1.88 the
