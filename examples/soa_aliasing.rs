@@ -44,7 +44,10 @@ fn main() {
         core::array::from_fn(|k| items.iter().map(|v| v[k]).collect())
     };
     let bt = Batch::<f32>::new();
-    println!("wigner_d2_quaternion_soa, f32, N = {N}, level {:?}", bt.level());
+    println!(
+        "wigner_d2_quaternion_soa, f32, N = {N}, level {:?}",
+        bt.level()
+    );
     for _ in 0..3 {
         let (aliased, a) = time(&bt, &q, N);
         let (padded, b) = time(&bt, &q, N + 16);
