@@ -7,6 +7,8 @@ use core::marker::PhantomData;
 use super::dispatch::{Job, Level, ParJob};
 use super::layout::{AsArray, FromArray, Split};
 use super::transpose::{Lanes, BLOCK};
+#[cfg(all(feature = "std", s2l2_avx512, target_arch = "x86_64"))]
+use super::transpose::MAX_512;
 
 /// A kernel on flattened inputs `a` (frame), `b` (Stokes or S2L2 vector).
 ///
@@ -317,13 +319,13 @@ where
         while start + BLOCK + reach <= n {
             let ab = &a[start..start + BLOCK];
             let bb = b.map(|b| &b[start..start + BLOCK]);
-            // SAFETY: the level has AVX (`T::fast`); every argument is `n` items of
-            // exactly `N` scalars (`flat`), and the block with its `reach` items
-            // after it lies within them.
+            // SAFETY: the level has AVX (`T::fast`), and AVX-512F where it is
+            // `Avx512`; every argument is `n` items of exactly `N` scalars (`flat`), and
+            // the block with its `reach` items after it lies within them.
             unsafe {
-                T::gather(a[start..].as_ptr().cast::<T>(), ca);
+                gather::<T, NA>(level, a[start..].as_ptr().cast::<T>(), ca);
                 if let Some(b) = b {
-                    T::gather(b[start..].as_ptr().cast::<T>(), cb);
+                    gather::<T, NB>(level, b[start..].as_ptr().cast::<T>(), cb);
                 }
             }
             for i in 0..BLOCK {
@@ -340,7 +342,7 @@ where
             }
             // SAFETY: as above; the `reach` items after the block are written again
             // by the next block or the tail.
-            unsafe { T::scatter(co, o[start..].as_mut_ptr().cast::<T>()) };
+            unsafe { scatter::<T, NO>(level, co, o[start..].as_mut_ptr().cast::<T>()) };
             rare_pass(k, ab, bb, &mut o[start..start + BLOCK]);
             start += BLOCK;
         }
@@ -351,6 +353,42 @@ where
         let _ = (k, a, b, o, level);
         0
     }
+}
+
+/// [`Lanes::gather`], or at AVX-512 for items of at most [`MAX_512`] scalars
+/// [`Lanes::gather512`].
+///
+/// # Safety
+/// As [`Lanes::gather`]; the CPU has AVX-512F where `level` is `Avx512`.
+#[cfg(all(feature = "std", target_arch = "x86_64"))]
+#[inline(always)]
+unsafe fn gather<T: Lanes, const S: usize>(level: Level, src: *const T, dst: &mut [[T; BLOCK]; S]) {
+    #[cfg(s2l2_avx512)]
+    if level == Level::Avx512 && S <= MAX_512 {
+        // SAFETY: the caller's contract (`BLOCK · S` scalars are within it).
+        return unsafe { T::gather512(src, dst) };
+    }
+    let _ = level;
+    // SAFETY: the caller's contract.
+    unsafe { T::gather(src, dst) }
+}
+
+/// [`Lanes::scatter`], or at AVX-512 for items of at most [`MAX_512`] scalars
+/// [`Lanes::scatter512`].
+///
+/// # Safety
+/// As [`Lanes::scatter`]; the CPU has AVX-512F where `level` is `Avx512`.
+#[cfg(all(feature = "std", target_arch = "x86_64"))]
+#[inline(always)]
+unsafe fn scatter<T: Lanes, const S: usize>(level: Level, src: &[[T; BLOCK]; S], dst: *mut T) {
+    #[cfg(s2l2_avx512)]
+    if level == Level::Avx512 && S <= MAX_512 {
+        // SAFETY: the caller's contract (`BLOCK · S` scalars are within it).
+        return unsafe { T::scatter512(src, dst) };
+    }
+    let _ = level;
+    // SAFETY: the caller's contract.
+    unsafe { T::scatter(src, dst) }
 }
 
 /// One block, item by item: LLVM vectorizes it with interleaved loads and stores

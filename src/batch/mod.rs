@@ -66,8 +66,10 @@
 //! struct-of-arrays loop on them: every kernel at AVX-512; at AVX2+FMA the `f32`
 //! kernels and `f64` D² (for the other `f64` kernels the compiler's own interleaved
 //! loads and stores were as fast there; at AVX-512 it makes them of `vscatter`
-//! instructions, which were slower). Arrays and glam values take this path; the bits
-//! are the same either way.
+//! instructions, which were slower). At AVX-512, items of up to 4 scalars (directions,
+//! quaternions, Stokes vectors, (θ, φ)) move by two-source permutes of 512-bit vectors
+//! instead of the AVX transposes. Arrays and glam values take this path; the bits are the
+//! same either way.
 //!
 //! Struct-of-arrays slices that start a multiple of 4 KiB apart (the components of one
 //! buffer at a stride of `N` items, with `N · size_of::<T>()` a multiple of 4096: `N =

@@ -75,7 +75,28 @@ pub(super) trait Lanes: Copy {
     /// and the `reach(S)` items after the block are written again afterwards.
     #[cfg(all(feature = "std", target_arch = "x86_64"))]
     unsafe fn scatter<const S: usize>(src: &[[Self; BLOCK]; S], dst: *mut Self);
+
+    /// [`Lanes::gather`] with AVX-512 permutes, for items of at most [`MAX_512`] scalars:
+    /// `S` vector loads per vector of items, then per component two-source permutes and
+    /// a blend (3 operations where AVX's transposes take about 12 for `f32`, `S` = 3).
+    ///
+    /// # Safety
+    /// The CPU has AVX-512F; `S ≤ MAX_512`; `src` is valid for reads of `BLOCK * S`.
+    #[cfg(all(feature = "std", s2l2_avx512, target_arch = "x86_64"))]
+    unsafe fn gather512<const S: usize>(src: *const Self, dst: &mut [[Self; BLOCK]; S]);
+
+    /// [`Lanes::scatter`] with AVX-512 permutes (as [`Lanes::gather512`]).
+    ///
+    /// # Safety
+    /// The CPU has AVX-512F; `S ≤ MAX_512`; `dst` is valid for writes of `BLOCK * S`.
+    #[cfg(all(feature = "std", s2l2_avx512, target_arch = "x86_64"))]
+    unsafe fn scatter512<const S: usize>(src: &[[Self; BLOCK]; S], dst: *mut Self);
 }
+
+/// The most scalars per item of [`Lanes::gather512`] (two pairs of source vectors). Longer
+/// items take the AVX transposes at AVX-512 too.
+#[cfg(all(feature = "std", s2l2_avx512, target_arch = "x86_64"))]
+pub(super) const MAX_512: usize = 4;
 
 /// Copies `S` `f32` at each of the [`BLOCK`] items `item(0..BLOCK)` (anywhere in memory:
 /// the taps of the environment-map resampler) into `dst[c][i]`, with the AVX transposes
@@ -134,6 +155,22 @@ impl Lanes for f32 {
         // SAFETY: the caller's contract (AVX; `dst` writable as documented).
         unsafe { avx::scatter_f32(src, dst) }
     }
+
+    #[cfg(all(feature = "std", s2l2_avx512, target_arch = "x86_64"))]
+    #[inline]
+    #[target_feature(enable = "avx512f")]
+    unsafe fn gather512<const S: usize>(src: *const f32, dst: &mut [[f32; BLOCK]; S]) {
+        // SAFETY: the caller's contract.
+        unsafe { avx512::gather_f32(src, dst) }
+    }
+
+    #[cfg(all(feature = "std", s2l2_avx512, target_arch = "x86_64"))]
+    #[inline]
+    #[target_feature(enable = "avx512f")]
+    unsafe fn scatter512<const S: usize>(src: &[[f32; BLOCK]; S], dst: *mut f32) {
+        // SAFETY: the caller's contract.
+        unsafe { avx512::scatter_f32(src, dst) }
+    }
 }
 
 impl Lanes for f64 {
@@ -157,6 +194,133 @@ impl Lanes for f64 {
         // SAFETY: the caller's contract (AVX; `dst` writable as documented).
         unsafe { avx::scatter_f64(src, dst) }
     }
+
+    #[cfg(all(feature = "std", s2l2_avx512, target_arch = "x86_64"))]
+    #[inline]
+    #[target_feature(enable = "avx512f")]
+    unsafe fn gather512<const S: usize>(src: *const f64, dst: &mut [[f64; BLOCK]; S]) {
+        // SAFETY: the caller's contract.
+        unsafe { avx512::gather_f64(src, dst) }
+    }
+
+    #[cfg(all(feature = "std", s2l2_avx512, target_arch = "x86_64"))]
+    #[inline]
+    #[target_feature(enable = "avx512f")]
+    unsafe fn scatter512<const S: usize>(src: &[[f64; BLOCK]; S], dst: *mut f64) {
+        // SAFETY: the caller's contract.
+        unsafe { avx512::scatter_f64(src, dst) }
+    }
+}
+
+/// The AVX-512 permutes of [`Lanes::gather512`] and [`Lanes::scatter512`]. A vector of
+/// `L` items of `S ≤ 4` scalars is `S` consecutive vectors `v[0..S]`; component `c` of
+/// item `i` is scalar `f = i·S + c`, lane `f % L` of `v[f / L]`. Each output vector takes
+/// its lanes from the pair `(v[0], v[1])` by one two-source permute and, for `S > 2`,
+/// from `(v[2], v[3])` (or `v[2]` twice) by another, merged by a blend.
+///
+/// Its intrinsics are stable since Rust 1.89, above the MSRV: the module exists only where
+/// `build.rs` found such a compiler (`s2l2_avx512`).
+#[cfg(all(feature = "std", s2l2_avx512, target_arch = "x86_64"))]
+#[allow(clippy::incompatible_msrv)]
+mod avx512 {
+    use super::BLOCK;
+    use core::arch::x86_64::*;
+
+    /// Lane `l` of the permute from pair `p` that gives gathered lane `l`, where lane `l`
+    /// wants scalar `f(l)`: its lane and (bit log₂ L) which vector of the pair; and the
+    /// mask of the lanes whose scalar is in the second pair.
+    #[inline(always)]
+    fn plan<const L: usize>(f: impl Fn(usize) -> usize, p: usize) -> ([i64; L], u16) {
+        let mut mask = 0u16;
+        let idx = core::array::from_fn(|l| {
+            let (v, lane) = (f(l) / L, f(l) % L);
+            if v >= 2 {
+                mask |= 1 << l;
+            }
+            if v / 2 == p {
+                (lane + (v % 2) * L) as i64
+            } else {
+                0
+            }
+        });
+        (idx, mask)
+    }
+
+    macro_rules! permutes {
+        ($pick:ident, $gather:ident, $scatter:ident, $t:ty, $l:literal, $v:ty, $load:ident, $store:ident,
+         $perm:ident, $blend:ident, $mask:ty, $idx:expr) => {
+            /// Lanes `f(0..L)` of the `S` vectors `v` (`S ≤ 4`).
+            #[inline]
+            #[target_feature(enable = "avx512f")]
+            fn $pick<const S: usize>(v: &[$v; S], f: impl Fn(usize) -> usize) -> $v {
+                let (i0, mask) = plan::<$l>(&f, 0);
+                let lo = $perm(v[0], $idx(i0), v[1.min(S - 1)]);
+                if S <= 2 {
+                    return lo;
+                }
+                let (i1, _) = plan::<$l>(&f, 1);
+                let hi = $perm(v[2.min(S - 1)], $idx(i1), v[3.min(S - 1)]);
+                $blend(mask as $mask, lo, hi)
+            }
+
+            /// # Safety
+            /// As [`super::Lanes::gather512`].
+            #[inline]
+            #[target_feature(enable = "avx512f")]
+            pub(super) unsafe fn $gather<const S: usize>(src: *const $t, dst: &mut [[$t; BLOCK]; S]) {
+                for j in (0..BLOCK).step_by($l) {
+                    // SAFETY: items j..j + L are `S · L` scalars from `src + j·S`, within
+                    // the block (the caller's bound).
+                    let v: [$v; S] =
+                        core::array::from_fn(|k| unsafe { $load(src.add(j * S + k * $l)) });
+                    for (c, d) in dst.iter_mut().enumerate() {
+                        let r = $pick(&v, |i| i * S + c);
+                        // SAFETY: `d[j..j + L]` is in bounds.
+                        unsafe { $store(d.as_mut_ptr().add(j), r) };
+                    }
+                }
+            }
+
+            /// # Safety
+            /// As [`super::Lanes::scatter512`].
+            #[inline]
+            #[target_feature(enable = "avx512f")]
+            pub(super) unsafe fn $scatter<const S: usize>(src: &[[$t; BLOCK]; S], dst: *mut $t) {
+                for j in (0..BLOCK).step_by($l) {
+                    // SAFETY: `src[c][j..j + L]` is in bounds.
+                    let c: [$v; S] =
+                        core::array::from_fn(|k| unsafe { $load(src[k].as_ptr().add(j)) });
+                    for k in 0..S {
+                        // Scalar `f = k·L + l` of the items is component f % S of item f / S.
+                        let r = $pick(&c, |l| {
+                            let f = k * $l + l;
+                            (f % S) * $l + f / S
+                        });
+                        // SAFETY: as in the gather, for writes.
+                        unsafe { $store(dst.add(j * S + k * $l), r) };
+                    }
+                }
+            }
+        };
+    }
+
+    #[inline(always)]
+    fn idx32(i: [i64; 16]) -> __m512i {
+        let i: [i32; 16] = i.map(|x| x as i32);
+        // SAFETY: 64 bytes, read unaligned.
+        unsafe { _mm512_loadu_si512(i.as_ptr().cast()) }
+    }
+
+    #[inline(always)]
+    fn idx64(i: [i64; 8]) -> __m512i {
+        // SAFETY: 64 bytes, read unaligned.
+        unsafe { _mm512_loadu_si512(i.as_ptr().cast()) }
+    }
+
+    permutes!(pick_f32, gather_f32, scatter_f32, f32, 16, __m512, _mm512_loadu_ps, _mm512_storeu_ps,
+        _mm512_permutex2var_ps, _mm512_mask_blend_ps, __mmask16, idx32);
+    permutes!(pick_f64, gather_f64, scatter_f64, f64, 8, __m512d, _mm512_loadu_pd, _mm512_storeu_pd,
+        _mm512_permutex2var_pd, _mm512_mask_blend_pd, __mmask8, idx64);
 }
 
 /// The AVX shuffles. Every transpose here is its own inverse, so one function serves
@@ -457,6 +621,40 @@ mod tests {
         }
         round_trip!(f32, 1 2 3 4 5 7 8 9 10 12 16 17 50);
         round_trip!(f64, 1 2 3 4 5 7 8 9 10 12 16 17 50);
+    }
+
+    /// The AVX-512 permutes: one block of every item size up to [`MAX_512`] gathered into
+    /// the component arrays and scattered back bit for bit, nothing after the block written.
+    #[test]
+    #[cfg(all(feature = "std", s2l2_avx512, target_arch = "x86_64"))]
+    fn avx512_gather_and_scatter_move_a_block() {
+        if !super::super::Level::Avx512.is_supported() {
+            return;
+        }
+        macro_rules! check {
+            ($t:ident, $($s:literal)*) => {$({
+                const S: usize = $s;
+                let len = (BLOCK + 1) * S;
+                let src: Vec<$t> = (0..len).map(|k| k as $t + 0.25).collect();
+                let mut cols = [[0.0 as $t; BLOCK]; S];
+                let mut dst = vec![-1.0 as $t; len];
+                // SAFETY: AVX-512F is detected; S ≤ MAX_512; both buffers hold the block.
+                unsafe {
+                    <$t as Lanes>::gather512(src.as_ptr(), &mut cols);
+                    <$t as Lanes>::scatter512(&cols, dst.as_mut_ptr());
+                }
+                for i in 0..BLOCK {
+                    for c in 0..S {
+                        assert_eq!(cols[c][i], src[i * S + c], "{} S = {S}: item {i} component {c}", stringify!($t));
+                    }
+                }
+                assert_eq!(dst[..BLOCK * S], src[..BLOCK * S], "{} S = {S}", stringify!($t));
+                assert!(dst[BLOCK * S..].iter().all(|&x| x == -1.0), "{} S = {S}", stringify!($t));
+            })*};
+        }
+        assert_eq!(MAX_512, 4);
+        check!(f32, 1 2 3 4);
+        check!(f64, 1 2 3 4);
     }
 
     /// `gather_items` reads items from anywhere (here each its own allocation, taken in
