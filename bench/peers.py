@@ -929,7 +929,8 @@ def write_doc(cpu, ours, peers, scaling, levels, resampling, quick, wall, loads,
              "texels, bilinear; wall time per output texel (allocation of the output included), median "
              "over samples; M/s = million output texels per second; ×s = that time over the stream "
              "floor of the same size and thread count (the output's 48 B per texel written into a "
-             "buffer written before, timed alternately: this run's streaming write bandwidth).\n")
+             "buffer written before, timed alternately: this run's streaming write bandwidth); into = "
+             "`resample_into` a map reused across the samples (no allocation, no page faults).\n")
     if resampling:
         sizes = sorted({r["texels"] for rows in resampling.values() for r in rows})
         L.append("| method | threads | " + " | ".join("%d texels" % n for n in sizes) + " |")
@@ -940,6 +941,8 @@ def write_doc(cpu, ours, peers, scaling, levels, resampling, quick, wall, loads,
                 text = "%s ns (%.2f M/s" % (fmt(r["ns_per_texel"]), 1e3 / r["ns_per_texel"])
                 if r.get("ratio_to_stream"):  # runs before the stream floor have none
                     text += ", %.1f×s" % r["ratio_to_stream"]
+                if r.get("into_ns_per_texel"):  # runs before resample_into have none
+                    text += "; into %s ns, %.1f×s" % (fmt(r["into_ns_per_texel"]), r["into_ratio_to_stream"])
                 return text + ")"
             L.append("| %s | %d | %s |" % (method, threads, " | ".join(
                 cell(by[n]) if n in by else "–" for n in sizes)))
