@@ -1108,18 +1108,7 @@ pub fn resample(
     opts: Options,
     progress: Option<&(dyn Fn(usize) + Sync)>,
 ) -> Result<EnvMap, ResampleError> {
-    resample_with(
-        src,
-        to,
-        w,
-        h,
-        opts,
-        progress,
-        Build {
-            level: Level::detect(),
-            pipeline: true,
-        },
-    )
+    resample_with(src, to, w, h, opts, progress, Build::detected())
 }
 
 /// [`resample`] into an existing map, in place of its texels: `dst.spec` is the target, its
@@ -1149,17 +1138,7 @@ pub fn resample_into(
     opts: Options,
     progress: Option<&(dyn Fn(usize) + Sync)>,
 ) -> Result<(), ResampleError> {
-    fill(
-        src,
-        dst,
-        false,
-        opts,
-        progress,
-        Build {
-            level: Level::detect(),
-            pipeline: true,
-        },
-    )
+    fill(src, dst, false, opts, progress, Build::detected())
 }
 
 /// Which build of the block loop [`resample_with`] runs.
@@ -1169,6 +1148,16 @@ struct Build {
     level: Level,
     /// The lane pipeline for the bilinear filter ([`Ctx::block_row`]), else per texel.
     pipeline: bool,
+}
+
+impl Build {
+    /// The public functions' build: this CPU's level, the pipeline.
+    fn detected() -> Self {
+        Build {
+            level: Level::detect(),
+            pipeline: true,
+        }
+    }
 }
 
 /// [`resample`], with the given build of the block loop.

@@ -24,7 +24,7 @@ use std::time::Instant;
 use s2l2::envmap::mapping::{MapSpec, Mapping};
 use s2l2::envmap::resample::{self, Filter, Method};
 use s2l2::envmap::sky::Field;
-use s2l2::envmap::{EnvMap, StokesImage};
+use s2l2::envmap::EnvMap;
 
 /// The source map's size.
 pub const SOURCE: (usize, usize) = (1024, 512);
@@ -142,9 +142,9 @@ pub fn run(sizes: &[usize], threads: usize, quick: bool) -> Result<Vec<Line>, St
                 std::hint::black_box(&m);
                 Ok(dt)
             };
-            let image = StokesImage::zeros(6 * face, face, &["R", "G", "B"]);
-            let mut dst =
-                EnvMap::new(image.map_err(|e| e.to_string())?, to).map_err(|e| e.to_string())?;
+            // The warm-up call, whose output is the map `resample_into` writes on every sample.
+            let mut dst = resample::resample(&src, to, 6 * face, face, opts, None)
+                .map_err(|e| e.to_string())?;
             let mut into = || -> Result<f64, String> {
                 let t = Instant::now();
                 resample::resample_into(&src, &mut dst, opts, None).map_err(|e| e.to_string())?;
@@ -152,8 +152,7 @@ pub fn run(sizes: &[usize], threads: usize, quick: bool) -> Result<Vec<Line>, St
                 std::hint::black_box(&dst);
                 Ok(dt)
             };
-            once()?; // warm-up
-            into()?;
+            into()?; // warm-up
             floor_once(texels, threads);
             let (mut ts, mut ti) = (Vec::with_capacity(samples), Vec::with_capacity(samples));
             for _ in 0..samples {
