@@ -40,8 +40,9 @@
 //! array per component; source pixel coordinates; tap indices and weights; the taps'
 //! normalized weights and S2L2 gains over the source's `c_m` gathered per tap, a separable
 //! source's row vectors once per row and its column phases once per column), then the
-//! taps added per texel in registers (with AVX vectors at the AVX levels, `resample/avx.rs`,
-//! the same operations in the same order); the rare texels whose taps are not four plain source
+//! taps added per texel in registers and stored (with AVX vectors at the AVX levels,
+//! `resample/avx.rs`, the same operations in the same order: the output is written, never
+//! read, so [`resample_into`] need not zero it first); the rare texels whose taps are not four plain source
 //! texels (seams, face edges, folds, disc rims, poles) are done per texel by the same
 //! functions, so the same bits. The source's table is filled by the same lane loops as the
 //! target's `c_m`. Instructions per output texel are guarded by `bench/icount.py`; the
@@ -538,7 +539,8 @@ struct Lanes {
     /// Stage 4: per tap, its texel's index in the source, row-major.
     at: [[usize; LANES]; 4],
     /// Stage 4: per tap, its weight over the taps' total, and (S2L2 method) the gain times
-    /// that weight, `(gr, gi)`; whether the total is positive (else the texel stays zero).
+    /// that weight, `(gr, gi)`; whether the lane is fast and the total positive (a fast
+    /// lane that is not live is zero).
     gw: [[f32; LANES]; 4],
     gr: [[f32; LANES]; 4],
     gi: [[f32; LANES]; 4],
@@ -632,7 +634,8 @@ impl Ctx<'_> {
     /// directions and target `c_m`, (2) source pixel coordinates, (3) bilinear taps, with
     /// the lanes whose taps are not four plain texels (seams, face edges, disc rims, poles,
     /// unmapped or non-finite points) flagged, (4) gather and accumulate; flagged lanes are
-    /// done by [`Ctx::texel`]. The same operations as [`Ctx::texel`], so the same bits.
+    /// done by [`Ctx::texel`]. The same operations as [`Ctx::texel`], so the same bits. Writes
+    /// every texel of `cols` (whatever `row` held) and reads none.
     #[inline(always)]
     fn block_row(
         &self,
@@ -681,30 +684,49 @@ impl Ctx<'_> {
             }
         }
         self.lane_gains(s, n, level);
-        let texel_len = self.nc * 4;
-        for l in 0..n {
-            if !s.d.ok[l] {
+        match self.nc {
+            1 => self.write_lanes::<4>(start, i0, n, row, s, taps, level),
+            3 => self.write_lanes::<12>(start, i0, n, row, s, taps, level),
+            _ => self.write_lanes::<0>(start, i0, n, row, s, taps, level),
+        }
+    }
+
+    /// The end of [`Ctx::block_row`]: writes its texels `i0..i0 + n` of `row`, `L = 4 ·
+    /// channels` floats each (or `4 · self.nc` where `L = 0`). A live lane's sum is stored by
+    /// [`Ctx::set_lane`]; the others are zeroed and, where not fast, given the taps of
+    /// [`Ctx::texel`], which adds into zeros.
+    #[inline(always)]
+    #[allow(clippy::too_many_arguments)]
+    fn write_lanes<const L: usize>(
+        &self,
+        start: &RowStart,
+        i0: usize,
+        n: usize,
+        row: &mut [f32],
+        s: &Lanes,
+        taps: &mut [Tap; MAX_TAPS],
+        level: Level,
+    ) {
+        let texel_len = if L > 0 { L } else { 4 * self.nc };
+        let outs = row[i0 * texel_len..(i0 + n) * texel_len].chunks_exact_mut(texel_len);
+        for (l, out) in outs.enumerate() {
+            if s.live[l] {
+                if L > 0 {
+                    self.set_lane::<L>(s, l, out, level);
+                } else {
+                    out.fill(0.0);
+                    self.add_lane_any(s, l, out);
+                }
                 continue;
             }
-            let i = i0 + l;
-            let out = &mut row[i * texel_len..(i + 1) * texel_len];
-            let d = s.d.get(l);
-            if !s.fast[l] {
-                let ct = if s2l2 {
+            out.fill(0.0);
+            if s.d.ok[l] && !s.fast[l] {
+                let ct = if self.opts.method == Method::S2l2 {
                     core::array::from_fn(|m| s.ctt[m][l])
                 } else {
                     [0.0; 10]
                 };
-                self.texel(i, start.j, d, &ct, out, taps);
-                continue;
-            }
-            if !s.live[l] {
-                continue;
-            }
-            match self.nc {
-                1 => self.add_lane::<4>(s, l, d, out, level),
-                3 => self.add_lane::<12>(s, l, d, out, level),
-                _ => self.add_lane::<0>(s, l, d, out, level),
+                self.texel(i0 + l, start.j, s.d.get(l), &ct, out, taps);
             }
         }
     }
@@ -718,9 +740,12 @@ impl Ctx<'_> {
     fn lane_gains(&self, s: &mut Lanes, n: usize, level: Level) {
         let n = n.min(LANES);
         let ws = self.src.image.width();
+        // Clamped to the last texel (a no-op for the taps of `lane_taps`), so that every
+        // entry of `s.at` indexes the source: [`Ctx::set_lane`] reads it unchecked.
+        let last = ws * self.src.image.height() - 1;
         for k in 0..4 {
             for l in 0..n {
-                s.at[k][l] = s.tj[k][l] as usize * ws + s.ti[k][l] as usize;
+                s.at[k][l] = (s.tj[k][l] as usize * ws + s.ti[k][l] as usize).min(last);
             }
         }
         prefetch_taps(self.src.image.data(), 4 * self.nc, s, n);
@@ -730,7 +755,7 @@ impl Ctx<'_> {
         for l in 0..n {
             let w = [s.wt[0][l], s.wt[1][l], s.wt[2][l], s.wt[3][l]];
             let total: f32 = w.iter().sum();
-            s.live[l] = !(total.is_nan() || total <= 0.0);
+            s.live[l] = s.fast[l] && !(total.is_nan() || total <= 0.0);
             let inv = 1.0 / total;
             for k in 0..4 {
                 s.gw[k][l] = w[k] * inv;
@@ -779,31 +804,26 @@ impl Ctx<'_> {
         }
     }
 
-    /// Stage 4's last step for fast lane `l` ([`Ctx::lane_gains`] done): adds its four taps
-    /// into `out` as [`Ctx::accumulate`] does; `L = 4 · channels` floats per texel, or
-    /// `4 · self.nc` where `L = 0`. With `L` fixed the taps are summed in registers and `out`
-    /// (zero) is added once: the same bits, as `+0 + t` is never `−0`, so every partial
-    /// sum is the one [`Ctx::accumulate`] stores.
+    /// Stage 4's last step for fast lane `l` ([`Ctx::lane_gains`] done): writes its four taps
+    /// into `out` (`L = 4 · channels` floats, 4 or 12), the sum [`Ctx::accumulate`] adds into
+    /// zeros. The taps are summed from +0 in registers and stored, never read: the same
+    /// bits, as `+0 + t` is never `−0`, so every partial sum is the one [`Ctx::accumulate`]
+    /// stores, and so is `+0` plus the total.
     #[inline(always)]
-    fn add_lane<const L: usize>(
-        &self,
-        s: &Lanes,
-        l: usize,
-        d: [f32; 3],
-        out: &mut [f32],
-        level: Level,
-    ) {
-        if L == 0 {
-            return self.add_lane_any(s, l, d, out);
-        }
+    fn set_lane<const L: usize>(&self, s: &Lanes, l: usize, out: &mut [f32], level: Level) {
         let data = self.src.image.data().as_chunks::<L>().0;
-        let texel = |k: usize| &data[s.at[k][l]];
+        debug_assert!(
+            L == 4 * self.nc && data.len() == self.src.image.width() * self.src.image.height()
+        );
+        // SAFETY: `data` holds the source's texels, each entry of `s.at` at most the last
+        // (`lane_gains` clamps it).
+        let texel = |k: usize| unsafe { data.get_unchecked(s.at[k][l]) };
         #[cfg(target_arch = "x86_64")]
         if self.opts.method == Method::S2l2 && level != Level::Portable {
             let lane = |a: &[[f32; LANES]; 4]| core::array::from_fn(|k| a[k][l]);
             let taps = [texel(0), texel(1), texel(2), texel(3)];
             // SAFETY: the AVX levels run only where the CPU has AVX (`dispatch`).
-            unsafe { avx::add_s2l2::<L>(out, taps, lane(&s.gw), lane(&s.gr), lane(&s.gi)) };
+            unsafe { avx::sum_s2l2::<L>(out, taps, lane(&s.gw), lane(&s.gr), lane(&s.gi)) };
             return;
         }
         #[cfg(not(target_arch = "x86_64"))]
@@ -822,17 +842,15 @@ impl Ctx<'_> {
             }
         }
         let out = &mut out[..L];
-        for (o, a) in out.iter_mut().zip(acc) {
-            *o += a;
-        }
+        out.copy_from_slice(&acc);
         if self.opts.method == Method::Naive {
-            self.naive_turn(d, out);
+            self.naive_turn(s.d.get(l), out);
         }
     }
 
-    /// [`Ctx::add_lane`] for any number of channels, adding into `out` tap by tap.
+    /// [`Ctx::set_lane`] for any number of channels, adding into `out` (zeroed) tap by tap.
     #[inline(always)]
-    fn add_lane_any(&self, s: &Lanes, l: usize, d: [f32; 3], out: &mut [f32]) {
+    fn add_lane_any(&self, s: &Lanes, l: usize, out: &mut [f32]) {
         let len = 4 * self.nc;
         let out = &mut out[..len];
         let data = self.src.image.data();
@@ -847,7 +865,7 @@ impl Ctx<'_> {
                 for k in 0..4 {
                     add_plain(out, texel(k), s.gw[k][l]);
                 }
-                self.naive_turn(d, out);
+                self.naive_turn(s.d.get(l), out);
             }
         }
     }
@@ -867,19 +885,6 @@ impl Job for Band<'_, '_> {
     #[inline(always)]
     fn run(self, level: Level) {
         let Band { ctx, j0, w, band } = self;
-        // The filters add into the band, and texels without a direction stay zero: a reused
-        // output ([`resample_into`]) is zeroed first. In a fresh one (zeros already) each
-        // page's first touch is made a write, of a zero it holds, one float every 4 KiB and
-        // the last: a read would map the shared zero page, whose copy on the first write
-        // then flushes that page's TLB entry on every thread of the process.
-        if ctx.zeroed {
-            let last = band.len().saturating_sub(1);
-            for i in (0..band.len()).step_by(1024).chain([last]) {
-                band[i] = 0.0;
-            }
-        } else {
-            band.fill(0.0);
-        }
         let to = &ctx.to_t;
         let s2l2 = ctx.opts.method == Method::S2l2;
         let texel_len = ctx.nc * 4;
@@ -888,6 +893,7 @@ impl Job for Band<'_, '_> {
             .map(|r| to.row(j0 + r, s2l2))
             .collect();
         if ctx.pipeline && ctx.opts.filter == Filter::Bilinear {
+            // [`Ctx::block_row`] writes every texel and reads none.
             let mut lanes = Lanes::new();
             for i0 in (0..w).step_by(BLOCK) {
                 for (start, row) in starts.iter().zip(band.chunks_exact_mut(w * texel_len)) {
@@ -896,6 +902,19 @@ impl Job for Band<'_, '_> {
                 }
             }
             return;
+        }
+        // The other filters add into the band, and texels without a direction stay zero: a
+        // reused output ([`resample_into`]) is zeroed first. In a fresh one (zeros already)
+        // each page's first touch is made a write, of a zero it holds, one float every 4 KiB
+        // and the last: a read would map the shared zero page, whose copy on the first write
+        // then flushes that page's TLB entry on every thread of the process.
+        if ctx.zeroed {
+            let last = band.len().saturating_sub(1);
+            for i in (0..band.len()).step_by(1024).chain([last]) {
+                band[i] = 0.0;
+            }
+        } else {
+            band.fill(0.0);
         }
         for i0 in (0..w).step_by(BLOCK) {
             for (start, row) in starts.iter().zip(band.chunks_exact_mut(w * texel_len)) {

@@ -1,5 +1,5 @@
 //! The S2L2 tap sum of a fast lane (its four taps through [`super::add_s2l2`], summed from
-//! +0 in registers and added to the output once, as [`super::Ctx::add_lane`] does) with
+//! +0 in registers and stored once, as [`super::Ctx::set_lane`] does) with
 //! AVX vectors, for one or three channels: the same multiplications and additions of the
 //! same operands in the same order, so the same bits. A channel's four floats sit in one
 //! 128-bit lane, so `(s0, s2, s1, s3)` is one in-lane permute and the tap's
@@ -10,14 +10,15 @@
 
 use core::arch::x86_64::*;
 
-/// `out[..L] += Σ_k (a_k ⊙ s_k + b_k ⊙ sw_k)` over the four taps `px` (their `L` floats),
-/// the sum taken from +0 tap by tap; `L` is 4 or 12 (one or three channels).
+/// `out[..L] = Σ_k (a_k ⊙ s_k + b_k ⊙ sw_k)` over the four taps `px` (their `L` floats),
+/// the sum taken from +0 tap by tap; `L` is 4 or 12 (one or three channels). `out` is
+/// written, never read.
 ///
 /// # Safety
 /// The CPU has AVX.
 #[target_feature(enable = "avx")]
 #[inline]
-pub(super) unsafe fn add_s2l2<const L: usize>(
+pub(super) unsafe fn sum_s2l2<const L: usize>(
     out: &mut [f32],
     px: [&[f32; L]; 4],
     wt: [f32; 4],
@@ -56,9 +57,8 @@ pub(super) unsafe fn add_s2l2<const L: usize>(
     // SAFETY: `out` holds `L` floats.
     unsafe {
         if L == 12 {
-            _mm256_storeu_ps(o, _mm256_add_ps(_mm256_loadu_ps(o), head));
+            _mm256_storeu_ps(o, head);
         }
-        let o = o.add(L - 4);
-        _mm_storeu_ps(o, _mm_add_ps(_mm_loadu_ps(o), tail));
+        _mm_storeu_ps(o.add(L - 4), tail);
     }
 }
