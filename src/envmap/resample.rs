@@ -739,13 +739,18 @@ impl Ctx<'_> {
     #[allow(clippy::needless_range_loop)] // lane loops over parallel arrays
     fn lane_gains(&self, s: &mut Lanes, n: usize, level: Level) {
         let n = n.min(LANES);
-        let ws = self.src.image.width();
-        // Clamped to the last texel (a no-op for the taps of `lane_taps`), so that every
-        // entry of `s.at` indexes the source: [`Ctx::set_lane`] reads it unchecked.
-        let last = ws * self.src.image.height() - 1;
+        let (ws, hs) = (self.src.image.width(), self.src.image.height());
+        // Each tap's column and row clamped to the source (a no-op for the taps of
+        // `lane_taps`), so that they index its columns and rows and `at` its texels: the
+        // gathers below and [`Ctx::set_lane`] read them unchecked.
+        let last = |n: usize| u32::try_from(n - 1).unwrap_or(u32::MAX);
+        let (wl, hl) = (last(ws), last(hs));
         for k in 0..4 {
             for l in 0..n {
-                s.at[k][l] = (s.tj[k][l] as usize * ws + s.ti[k][l] as usize).min(last);
+                let (i, j) = (s.ti[k][l].min(wl), s.tj[k][l].min(hl));
+                s.ti[k][l] = i;
+                s.tj[k][l] = j;
+                s.at[k][l] = j as usize * ws + i as usize;
             }
         }
         prefetch_taps(self.src.image.data(), 4 * self.nc, s, n);
@@ -773,18 +778,28 @@ impl Ctx<'_> {
         for k in 0..4 {
             match &self.coeffs {
                 SourceCoeffs::Table(t) => {
-                    let t = t.as_chunks::<10>().0;
-                    gather(level, n, |l| &t[s.at[k][l]], &mut s.ck);
+                    let t = &t.as_chunks::<10>().0[..ws * hs];
+                    // SAFETY: `at < ws · hs` (the clamp above).
+                    gather(
+                        level,
+                        n,
+                        |l| unsafe { t.get_unchecked(s.at[k][l]) },
+                        &mut s.ck,
+                    );
                 }
                 SourceCoeffs::Separable { sep, rows } => {
+                    let (rows, phases) = (&rows[..hs], &sep.phases()[..ws]);
                     // Taps 0, 1 share row j0 and taps 2, 3 row j0 + 1; taps 0, 2 share
                     // column a and taps 1, 3 column b (`lane_taps`).
                     if k % 2 == 0 {
-                        gather(level, n, |l| &rows[s.tj[k][l] as usize], &mut s.base);
+                        // SAFETY: `tj < hs` (the clamp above).
+                        let row = |l: usize| unsafe { rows.get_unchecked(s.tj[k][l] as usize) };
+                        gather(level, n, row, &mut s.base);
                     }
                     if k < 2 {
-                        let phase = &mut s.phase[k];
-                        gather(level, n, |l| sep.phase(s.ti[k][l] as usize), phase);
+                        // SAFETY: `ti < ws` (the clamp above).
+                        let col = |l: usize| unsafe { phases.get_unchecked(s.ti[k][l] as usize) };
+                        gather(level, n, col, &mut s.phase[k]);
                     }
                     // The tap's c_m rotated and its gain in one loop (no round trip
                     // through `ck`).
@@ -816,7 +831,7 @@ impl Ctx<'_> {
             L == 4 * self.nc && data.len() == self.src.image.width() * self.src.image.height()
         );
         // SAFETY: `data` holds the source's texels, each entry of `s.at` at most the last
-        // (`lane_gains` clamps it).
+        // (`lane_gains` clamps its column and row).
         let texel = |k: usize| unsafe { data.get_unchecked(s.at[k][l]) };
         #[cfg(target_arch = "x86_64")]
         if self.opts.method == Method::S2l2 && level != Level::Portable {

@@ -575,6 +575,12 @@ impl Separable {
     pub(super) fn phase(&self, i: usize) -> &[f32; 4] {
         &self.phases[i]
     }
+
+    /// Every column's [`Separable::phase`], `w` of them.
+    #[inline(always)]
+    pub(super) fn phases(&self) -> &[[f32; 4]] {
+        &self.phases
+    }
 }
 
 /// `c_m(i, j)` from `base = c_m(0, j)` and column `i`'s [`Separable::phase`] (the one
