@@ -30,6 +30,12 @@ LIMIT = 1.10
 
 def counts(binary: str, level: str) -> dict:
     """{label: instructions per item} at one dispatch level."""
+    return per_item(dumps(binary, level, [], total))
+
+
+def dumps(binary: str, level: str, extra: list, read) -> dict:
+    """{label: {N: read(dump)}}: each run of `s2l2 bench --count --sizes SIZES --level
+    level` under callgrind (with the `extra` options), one dump per run."""
     with tempfile.TemporaryDirectory() as tmp:
         out = Path(tmp) / "cg.out"
         start, work = "*bench::count::icount_start*", "*bench::count::icount_run*"
@@ -41,6 +47,7 @@ def counts(binary: str, level: str) -> dict:
                 f"--dump-after={start}",
                 f"--dump-after={work}",
                 "--compress-strings=no",
+                *extra,
                 binary,
                 "bench",
                 "--count",
@@ -56,16 +63,21 @@ def counts(binary: str, level: str) -> dict:
             sys.exit(f"icount: s2l2 bench --count failed ({run.returncode}):\n{run.stderr[-2000:]}")
         runs = [line.split("\t") for line in run.stdout.splitlines()]
         # Dumps 1, 2, …: up to the first run's start, the first run, up to the second's, …
-        dumps = {}
+        files = {}
         for f in Path(tmp).iterdir():
             part = f.name.rsplit(".", 1)[-1]
             if f.name.startswith("cg.out.") and part.isdigit():
-                dumps[int(part)] = total(f)
-        if sorted(dumps) != list(range(1, 2 * len(runs) + 1)):
-            sys.exit(f"icount: {len(runs)} runs but callgrind dumps {sorted(dumps)}")
+                files[int(part)] = f
+        if sorted(files) != list(range(1, 2 * len(runs) + 1)):
+            sys.exit(f"icount: {len(runs)} runs but callgrind dumps {sorted(files)}")
         per = {}
         for k, (label, n) in enumerate(runs):
-            per.setdefault(label, {})[int(n)] = dumps[2 * k + 2]
+            per.setdefault(label, {})[int(n)] = read(files[2 * k + 2])
+    return per
+
+
+def per_item(per: dict) -> dict:
+    """{label: (x(N2) − x(N1)) / (N2 − N1)} of {label: {N: x}} (x a number)."""
     result = {}
     for label, by_n in per.items():
         (n1, i1), (n2, i2) = sorted(by_n.items())
