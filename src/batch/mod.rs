@@ -108,9 +108,9 @@ pub use dispatch::Level;
 /// For the environment-map resampler (std only), which runs its bands through this dispatch.
 #[cfg(feature = "std")]
 pub(crate) use dispatch::{dispatch, Job};
-/// For the resampler's tap gathers (x86-64 with std only).
+/// For the resampler's tap gathers and its `c_m` table (x86-64 with std only).
 #[cfg(all(feature = "std", target_arch = "x86_64"))]
-pub(crate) use transpose::gather_items;
+pub(crate) use transpose::{gather_items, scatter_items};
 pub use handle::Batch;
 #[cfg(feature = "rayon")]
 pub use handle::PAR_CHUNK;

@@ -117,6 +117,21 @@ pub(crate) unsafe fn gather_items<const S: usize>(
     unsafe { avx::gather_rows_f32(item, dst) }
 }
 
+/// Copies `src[c][i]` into [`BLOCK`] items of `S` `f32` at `dst`, contiguous (rows of the
+/// environment-map resampler's `c_m` table), with the AVX transposes of [`Lanes::scatter`].
+///
+/// # Safety
+/// The CPU has AVX; `dst` is valid for writes of `BLOCK * S` scalars.
+/// `S` is 4 or at least 8, so that no group writes past the block.
+#[cfg(all(feature = "std", target_arch = "x86_64"))]
+#[inline]
+#[target_feature(enable = "avx")]
+pub(crate) unsafe fn scatter_items<const S: usize>(src: &[[f32; BLOCK]; S], dst: *mut f32) {
+    assert!(S == 4 || S >= 8, "no group past the block");
+    // SAFETY: the caller's contract; with `reach(S) = 0` every group ends within its item.
+    unsafe { avx::scatter_f32(src, dst) }
+}
+
 /// The groups of an item of `s` scalars for vector width `w`, as `(width, offset)`:
 /// full groups from the left, then one group ending at `s` (or starting at 0 if the
 /// item is shorter than it), of half width if the rest fits in half a vector.

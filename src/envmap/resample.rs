@@ -965,7 +965,7 @@ struct TableRows<'a> {
 impl Job for TableRows<'_> {
     #[inline(always)]
     #[allow(clippy::needless_range_loop)] // lane loops over parallel arrays
-    fn run(self, _: Level) {
+    fn run(self, level: Level) {
         let TableRows {
             texels,
             w,
@@ -979,12 +979,39 @@ impl Job for TableRows<'_> {
                 let n = (w - i0).min(LANES);
                 texels.directions(&start, i0, n, &mut d);
                 texels.field().coeffs_lanes(&d, n, &mut c);
-                for (l, out) in row[i0 * 10..(i0 + n) * 10].chunks_exact_mut(10).enumerate() {
-                    for m in 0..10 {
-                        out[m] = if d.ok[l] { c[m][l] } else { 0.0 };
+                // Texels without a direction are zero (none, in most maps).
+                if d.ok[..n].contains(&false) {
+                    for l in (0..n).filter(|&l| !d.ok[l]) {
+                        for cm in c.iter_mut() {
+                            cm[l] = 0.0;
+                        }
                     }
                 }
+                scatter(level, n, &c, &mut row[i0 * 10..(i0 + n) * 10]);
             }
+        }
+    }
+}
+
+/// `dst[10 l + m] = src[m][l]` for lanes `0..n` (`dst`: their `10 n` floats, rows of a
+/// `c_m` table), with the batch kernels' AVX transposes for a full block at the AVX levels
+/// (only bits move: the same table at every level).
+#[inline(always)]
+fn scatter(level: Level, n: usize, src: &[[f32; LANES]; 10], dst: &mut [f32]) {
+    let n = n.min(LANES);
+    let dst = &mut dst[..n * 10];
+    #[cfg(target_arch = "x86_64")]
+    if level != Level::Portable && n == LANES {
+        // SAFETY: the AVX levels run only where the CPU has AVX (`dispatch`); `dst` holds
+        // the block's `LANES · 10` floats.
+        unsafe { crate::batch::scatter_items(src, dst.as_mut_ptr()) };
+        return;
+    }
+    #[cfg(not(target_arch = "x86_64"))]
+    let _ = level;
+    for (l, out) in dst.chunks_exact_mut(10).enumerate() {
+        for (m, o) in out.iter_mut().enumerate() {
+            *o = src[m][l];
         }
     }
 }
