@@ -852,7 +852,9 @@ def mix_section(ours):
     res = sorted(k for k in per if k.startswith("resample"))
     if res:
         L.append("The resampler (`bench/icount.py`'s runs: one thread, a 128 × 64 equirect sky into a "
-                 "cube strip, a 192 × 32 cube strip into an equirect map), per output texel:\n")
+                 "cube strip, a 192 × 32 cube strip into an equirect map), per output texel; its "
+                 "source table (the `c_m` of a cube strip's texels, into a 16 × 8 equirect map), "
+                 "per source texel:\n")
         head = "| run | instr/texel | " + " | ".join(MIX_CLASSES) + " |"
         L.append(head)
         L.append("|---" * (head.count("|") - 1) + "|")

@@ -77,11 +77,12 @@ pub struct BenchArgs {
     ///
     /// Instead of timing, run each batch case (both precisions and layouts, at
     /// --level), the resampler (S2L2 and naive, bilinear, 128x64 equirect to a
-    /// cube strip) and `s2l2 eval` (encode --form quaternion, f64) once at each
-    /// of --sizes items (default 1024,3072), each run announced by a line
-    /// (its label, a tab, N): for counting instructions under callgrind with a
-    /// dump before and after each run (bench/icount.py, the regression guard
-    /// of .ci/run). Deterministic inputs (the timed bench's seeds).
+    /// cube strip and back; a cube strip's c_m table) and `s2l2 eval` (encode
+    /// --form quaternion, f64) once at each of --sizes items (default
+    /// 1024,3072), each run announced by a line (its label, a tab, N): for
+    /// counting instructions under callgrind with a dump before and after each
+    /// run (bench/icount.py, the regression guard of .ci/run). Deterministic
+    /// inputs (the timed bench's seeds).
     #[arg(long, verbatim_doc_comment, conflicts_with_all = ["resample", "eval", "json", "quick", "threads"])]
     pub count: bool,
 }

@@ -4,8 +4,8 @@
 //!
 //! The runs: every batch case of [`cases::all`] (both precisions, both layouts) at the
 //! dispatch level chosen, the environment-map resampler (S2L2 and naive, bilinear, an
-//! equirect sky into a cube strip and a cube strip into an equirect map, about N texels)
-//! and `s2l2 eval` (N rows of `encode --form quaternion`, f64). Each run is announced by
+//! equirect sky into a cube strip and a cube strip into an equirect map, about N texels;
+//! and the `c_m` table of a cube strip of about N texels) and `s2l2 eval` (N rows of `encode --form quaternion`, f64). Each run is announced by
 //! one line on stdout, `LABEL<TAB>N`, in the order of the runs; `bench/icount.py` runs
 //! callgrind with a dump after [`icount_start`] and after [`icount_run`] (see
 //! [`measured`]), so that the (2k)-th dump holds the k-th line's run alone. Inputs are
@@ -73,7 +73,9 @@ fn kernel<T: Prec>(out: &mut dyn Write, case: &Case, n: usize, level: Level) -> 
 
 /// The resampler, both methods, both directions, one thread: a 128 × 64 equirect sky into
 /// a cube strip of about `n` texels (a separable source), and a 192 × 32 cube strip of
-/// the sky into an equirect map of about `n` texels (a source with a `c_m` table).
+/// the sky into an equirect map of about `n` texels (a source with a `c_m` table); then
+/// the table itself, per source texel: a cube strip of about `n` texels into a 16 × 8
+/// equirect map (S2L2).
 fn resampler(out: &mut dyn Write, n: usize) -> Result<(), String> {
     let sun = [0.6, 0.35, 0.72];
     let render = |mapping, w, h| {
@@ -118,7 +120,22 @@ fn resampler(out: &mut dyn Write, n: usize) -> Result<(), String> {
             result?;
         }
     }
-    Ok(())
+    let src = render(Mapping::CubeMap, 6 * face, face)?;
+    let opts = resample::Options {
+        method: Method::S2l2,
+        filter: Filter::Bilinear,
+        threads: 1,
+        box_n: None,
+    };
+    let to = MapSpec::standard(Mapping::Equirect);
+    let mut result = Ok(());
+    announce(out, "resample s2l2 source table", 6 * face * face)?;
+    measured(&mut || {
+        result = resample::resample(&src, to, 16, 8, opts, None)
+            .map(|m| drop(std::hint::black_box(m)))
+            .map_err(|e| e.to_string());
+    });
+    result
 }
 
 /// Runs every case once at each size, announcing each run on `out`.
@@ -150,7 +167,7 @@ mod tests {
     use super::*;
 
     /// At the portable level, one line per case, precision and layout, then the resampler's
-    /// four (two methods, two directions) and eval's one, for each size, in order; every
+    /// four (two methods, two directions) and its source table, and eval's one, for each size, in order; every
     /// label once per size.
     #[test]
     fn every_run_is_announced_once_per_size() {
@@ -165,12 +182,12 @@ mod tests {
             .lines()
             .map(|l| l.split_once('\t').expect("LABEL<TAB>N"))
             .collect();
-        let per_size = 4 * cases::all().len() + 5;
+        let per_size = 4 * cases::all().len() + 6;
         assert_eq!(lines.len(), 2 * per_size, "{text}");
         let (first, second) = lines.split_at(per_size);
         // N items, rows or, for the resampler, the 6n² texels of the face n nearest N
-        // texels (n = 1 for N = 3 and 5), or the 2h × h of the equirect map nearest N
-        // (h = 1 for N = 3, 2 for N = 5).
+        // texels (n = 1 for N = 3 and 5: output, or the source of the table), or the
+        // 2h × h of the equirect map nearest N (h = 1 for N = 3, 2 for N = 5).
         for (half, n, equirect) in [(first, "3", "2"), (second, "5", "8")] {
             for (label, got) in half {
                 let want = if label.ends_with("cube-to-equirect") {
@@ -189,6 +206,7 @@ mod tests {
         assert!(
             labels.contains("resample s2l2 bilinear")
                 && labels.contains("resample naive bilinear cube-to-equirect")
+                && labels.contains("resample s2l2 source table")
                 && labels.contains("eval encode:quaternion f64")
         );
         assert!(super::super::tests::opts(&["--count", "--json"]).is_err());
