@@ -668,7 +668,12 @@ impl Ctx<'_> {
                 Mapping::CubeMap => {
                     let nf = hi as f32;
                     self.lane_taps(s, n, |px, i0, j0| {
-                        let face = ((px / nf) as i32).clamp(0, 5);
+                        // `((px / nf) as i32).clamp(0, 5)` (NaN: 0), without the
+                        // saturating conversion, so that the lane loop vectorizes.
+                        let q = px / nf;
+                        let q = if q >= 0.0 { q.min(5.0) } else { 0.0 };
+                        // SAFETY: 0 ≤ q ≤ 5.
+                        let face = unsafe { q.to_int_unchecked::<i32>() };
                         let ok =
                             i0 >= face * hi && i0 + 1 < (face + 1) * hi && j0 >= 0 && j0 + 1 < hi;
                         (ok, i0, i0 + 1)
