@@ -18,6 +18,7 @@ use s2l2::batch::{Batch, Level};
 use s2l2::envmap::mapping::{MapSpec, Mapping};
 use s2l2::envmap::resample::{self, Filter, Method};
 use s2l2::envmap::sky::Field;
+use s2l2::envmap::EnvMap;
 
 use super::cases::{self, Case};
 use super::measure::{inputs, Prec};
@@ -103,35 +104,45 @@ fn resampler(out: &mut dyn Write, n: usize) -> Result<(), String> {
     ];
     for (dir, src, to, w, h) in &cases {
         for (method, name) in [(Method::S2l2, "s2l2"), (Method::Naive, "naive")] {
-            let opts = resample::Options {
-                method,
-                filter: Filter::Bilinear,
-                threads: 1,
-                box_n: None,
-            };
-            let to = MapSpec::standard(*to);
-            let mut result = Ok(());
-            announce(out, &format!("resample {name} bilinear{dir}"), w * h)?;
-            measured(&mut || {
-                result = resample::resample(src, to, *w, *h, opts, None)
-                    .map(|m| drop(std::hint::black_box(m)))
-                    .map_err(|e| e.to_string());
-            });
-            result?;
+            let label = format!("resample {name} bilinear{dir}");
+            resample_run(out, &label, w * h, src, *to, (*w, *h), method)?;
         }
     }
     let src = render(Mapping::CubeMap, 6 * face, face)?;
+    let label = "resample s2l2 source table";
+    resample_run(
+        out,
+        label,
+        6 * face * face,
+        &src,
+        Mapping::Equirect,
+        (16, 8),
+        Method::S2l2,
+    )
+}
+
+/// One counted run of the resampler (bilinear, one thread): `src` into a `w × h` map in
+/// `to`, announced as `label` with `n` items.
+fn resample_run(
+    out: &mut dyn Write,
+    label: &str,
+    n: usize,
+    src: &EnvMap,
+    to: Mapping,
+    (w, h): (usize, usize),
+    method: Method,
+) -> Result<(), String> {
     let opts = resample::Options {
-        method: Method::S2l2,
+        method,
         filter: Filter::Bilinear,
         threads: 1,
         box_n: None,
     };
-    let to = MapSpec::standard(Mapping::Equirect);
+    let to = MapSpec::standard(to);
     let mut result = Ok(());
-    announce(out, "resample s2l2 source table", 6 * face * face)?;
+    announce(out, label, n)?;
     measured(&mut || {
-        result = resample::resample(&src, to, 16, 8, opts, None)
+        result = resample::resample(src, to, w, h, opts, None)
             .map(|m| drop(std::hint::black_box(m)))
             .map_err(|e| e.to_string());
     });
