@@ -93,6 +93,15 @@ def total(path: Path) -> int:
     sys.exit(f"icount: no totals in {path}")
 
 
+def fail(header: str, lines: list, fix: str) -> None:
+    """Prints `header`, each of `lines` and `fix`, and exits 1."""
+    print(header)
+    for line in lines:
+        print("  " + line)
+    print(fix)
+    sys.exit(1)
+
+
 def levels(binary: str) -> list:
     """portable, and avx2+fma where this CPU (as valgrind shows it) has it."""
     found = ["portable"]
@@ -137,11 +146,8 @@ def main() -> None:
         if ratio > LIMIT:
             failures.append(f"{label}: {c:.1f} instructions per item, baseline {b:.1f} (x{ratio:.3f})")
     if failures:
-        print("icount: FAILED (more than +10% over bench/icount.json, or a changed set of cases):")
-        for f in failures:
-            print("  " + f)
-        print("After a deliberate change: python3 bench/icount.py --write")
-        sys.exit(1)
+        fail("icount: FAILED (more than +10% over bench/icount.json, or a changed set of cases):",
+             failures, "After a deliberate change: python3 bench/icount.py --write")
     print(f"icount: {len(now)} counts within +{round((LIMIT - 1) * 100)}% of bench/icount.json")
 
 

@@ -62,13 +62,13 @@ MOVE = re.compile(r"^v?mov")
 def classify(mnemonic: str, operands: str) -> list:
     """The classes of one instruction (a memory source adds `load`)."""
     mem = "[" in operands
-    first_mem = operands.split(",")[0].find("[") >= 0 if mem else False
+    first_mem = "[" in operands.split(",")[0]
     if mnemonic.startswith("prefetch"):
         return ["load"]
     regs = [r.strip() for r in operands.split(",")]
     if re.match(r"^v?p?xor", mnemonic) and not mem and len(set(regs)) == 1:
         return ["move"]  # the zeroing idiom, done at rename
-    if mnemonic in ("lea", "nop") or mnemonic.startswith(("nop", "lea")):
+    if mnemonic.startswith(("nop", "lea")):
         return ["scalar"]
     if MOVE.match(mnemonic) and not SHUFFLE.match(mnemonic) and not LOGIC.match(mnemonic):
         return ["store"] if first_mem else ["load"] if mem else ["move"]
@@ -198,11 +198,8 @@ def main() -> None:
             if x != y and not (x > 0 and 1 / LIMIT <= y / x <= LIMIT):
                 bad.append(f"{label}: {k} {y:.2f}, mix.json {x:.2f}")
     if bad:
-        print("mix: docs/performance/mix.json is stale (a count moved more than 10%):")
-        for line in bad:
-            print("  " + line)
-        print("Regenerate: python3 bench/mix.py --write && python3 bench/peers.py --render")
-        sys.exit(1)
+        icount.fail("mix: docs/performance/mix.json is stale (a count moved more than 10%):", bad,
+                    "Regenerate: python3 bench/mix.py --write && python3 bench/peers.py --render")
     print(f"mix: {len(now)} instruction mixes within 10% of docs/performance/mix.json")
 
 
