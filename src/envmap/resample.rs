@@ -748,8 +748,8 @@ impl Ctx<'_> {
         // Each tap's column and row clamped to the source (a no-op for the taps of
         // `lane_taps`), so that they index its columns and rows and `at` its texels: the
         // gathers below and [`Ctx::set_lane`] read them unchecked.
-        let last = |n: usize| u32::try_from(n - 1).unwrap_or(u32::MAX);
-        let (wl, hl) = (last(ws), last(hs));
+        let last_index = |len: usize| u32::try_from(len - 1).unwrap_or(u32::MAX);
+        let (wl, hl) = (last_index(ws), last_index(hs));
         for k in 0..4 {
             for l in 0..n {
                 let (i, j) = (s.ti[k][l].min(wl), s.tj[k][l].min(hl));
