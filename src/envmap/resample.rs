@@ -537,7 +537,7 @@ struct Lanes {
     wt: [[f32; LANES]; 4],
     fast: [bool; LANES],
     /// Stage 4: per tap, its texel's index in the source, row-major.
-    at: [[usize; LANES]; 4],
+    at: [[u32; LANES]; 4],
     /// Stage 4: per tap, its weight over the taps' total, and (S2L2 method) the gain times
     /// that weight, `(gr, gi)`; whether the lane is fast and the total positive (a fast
     /// lane that is not live is zero).
@@ -648,6 +648,9 @@ impl Ctx<'_> {
     ) {
         let (i0, n) = (cols.start, cols.len().min(LANES));
         let s2l2 = self.opts.method == Method::S2l2;
+        // The block's output lines, asked of the cache: their misses overlap the stages,
+        // not the stores at the end (a hint, no effect on results).
+        prefetch(&row[i0 * 4 * self.nc..(i0 + n) * 4 * self.nc], 16);
         self.to_t.directions(start, i0, n, &mut s.d);
         if s2l2 {
             self.to_t.coeffs_lanes(start, i0, n, &s.d, &mut s.ctt);
@@ -655,7 +658,8 @@ impl Ctx<'_> {
         self.src_t.lookup().pixels(&s.d, n, &mut s.p);
         let (ws, hs) = (self.src.image.width(), self.src.image.height());
         let (wi, hi) = (ws as i32, hs as i32);
-        if ws >= 1 << 30 || hs >= 1 << 30 {
+        // Coordinates small enough for `floor32`, texel indices for `u32` (`Lanes::at`).
+        if ws >= 1 << 30 || hs >= 1 << 30 || ws * hs > 1 << 32 {
             s.fast = [false; LANES];
         } else {
             match self.src.spec.mapping {
@@ -750,12 +754,15 @@ impl Ctx<'_> {
         // gathers below and [`Ctx::set_lane`] read them unchecked.
         let last_index = |len: usize| u32::try_from(len - 1).unwrap_or(u32::MAX);
         let (wl, hl) = (last_index(ws), last_index(hs));
+        // In `u32`, so that the loop vectorizes: exact where the source has at most 2³²
+        // texels (else no lane is fast, `block_row`), and below the texel count always.
+        let wu = ws as u32;
         for k in 0..4 {
             for l in 0..n {
                 let (i, j) = (s.ti[k][l].min(wl), s.tj[k][l].min(hl));
                 s.ti[k][l] = i;
                 s.tj[k][l] = j;
-                s.at[k][l] = j as usize * ws + i as usize;
+                s.at[k][l] = j.wrapping_mul(wu).wrapping_add(i);
             }
         }
         prefetch_taps(self.src.image.data(), 4 * self.nc, s, n);
@@ -788,7 +795,7 @@ impl Ctx<'_> {
                     gather(
                         level,
                         n,
-                        |l| unsafe { t.get_unchecked(s.at[k][l]) },
+                        |l| unsafe { t.get_unchecked(s.at[k][l] as usize) },
                         &mut s.ck,
                     );
                 }
@@ -837,11 +844,18 @@ impl Ctx<'_> {
         );
         // SAFETY: `data` holds the source's texels, each entry of `s.at` at most the last
         // (`lane_gains` clamps its column and row).
-        let texel = |k: usize| unsafe { data.get_unchecked(s.at[k][l]) };
+        let texel = |k: usize| unsafe { data.get_unchecked(s.at[k][l] as usize) };
         #[cfg(target_arch = "x86_64")]
         if self.opts.method == Method::S2l2 && level != Level::Portable {
             let lane = |a: &[[f32; LANES]; 4]| core::array::from_fn(|k| a[k][l]);
             let taps = [texel(0), texel(1), texel(2), texel(3)];
+            #[cfg(s2l2_avx512)]
+            if L == 12 && level == Level::Avx512 {
+                let px = taps.map(|t| t[..12].try_into().expect("12 floats"));
+                // SAFETY: the AVX-512 level runs only where the CPU has AVX-512 (`dispatch`).
+                unsafe { avx::sum_s2l2_rgb512(out, px, lane(&s.gw), lane(&s.gr), lane(&s.gi)) };
+                return;
+            }
             // SAFETY: the AVX levels run only where the CPU has AVX (`dispatch`).
             unsafe { avx::sum_s2l2::<L>(out, taps, lane(&s.gw), lane(&s.gr), lane(&s.gi)) };
             return;
@@ -874,7 +888,7 @@ impl Ctx<'_> {
         let len = 4 * self.nc;
         let out = &mut out[..len];
         let data = self.src.image.data();
-        let texel = |k: usize| &data[s.at[k][l] * len..][..len];
+        let texel = |k: usize| &data[s.at[k][l] as usize * len..][..len];
         match self.opts.method {
             Method::S2l2 => {
                 for k in 0..4 {
@@ -1074,24 +1088,34 @@ fn set_gain(s: &mut Lanes, k: usize, l: usize, ck: &Coeffs) {
 /// first and the last float of each pair fetched.
 #[inline(always)]
 fn prefetch_taps(data: &[f32], len: usize, s: &Lanes, n: usize) {
-    #[cfg(target_arch = "x86_64")]
     for l in 0..n.min(LANES) {
         for k in [0, 2] {
-            let first = s.at[k][l] * len;
-            for i in [first, first + 2 * len - 1] {
-                if let Some(v) = data.get(i) {
-                    // SAFETY: a prefetch reads nothing and cannot fault.
-                    unsafe {
-                        core::arch::x86_64::_mm_prefetch::<{ core::arch::x86_64::_MM_HINT_T0 }>(
-                            (v as *const f32).cast(),
-                        )
-                    };
-                }
-            }
+            let first = data.as_ptr().wrapping_add(s.at[k][l] as usize * len);
+            prefetch_at(first);
+            prefetch_at(first.wrapping_add(2 * len - 1));
         }
     }
+}
+
+/// Asks the cache for every `step`-th float of `data` (a hint).
+#[inline(always)]
+fn prefetch(data: &[f32], step: usize) {
+    for i in (0..data.len()).step_by(step) {
+        prefetch_at(data[i..].as_ptr());
+    }
+}
+
+/// Asks the cache for the line holding `p` (a hint: no effect on results; any address,
+/// as a prefetch reads nothing and cannot fault).
+#[inline(always)]
+fn prefetch_at(p: *const f32) {
+    // SAFETY: a prefetch reads nothing and cannot fault, whatever the address.
+    #[cfg(target_arch = "x86_64")]
+    unsafe {
+        core::arch::x86_64::_mm_prefetch::<{ core::arch::x86_64::_MM_HINT_T0 }>(p.cast())
+    };
     #[cfg(not(target_arch = "x86_64"))]
-    let _ = (data, len, s, n);
+    let _ = p;
 }
 
 /// The sum of 10 numbers as a fixed tree (which vectorizes).
@@ -1329,6 +1353,16 @@ mod tests {
     use super::*;
     use crate::envmap::sky::Field as Sky;
 
+    /// `sky` rendered, with a circular part `s3` that differs from texel to texel and
+    /// channel to channel (the sky has none), so that every component is checked.
+    fn render(sky: &Sky, spec: MapSpec, w: usize, h: usize, ch: &[&str]) -> EnvMap {
+        let mut m = sky.render(spec, w, h, ch).unwrap();
+        for (i, s) in m.image.data_mut().chunks_exact_mut(4).enumerate() {
+            s[3] = ((i * 7919) % 1000) as f32 / 2000.0 - 0.25;
+        }
+        m
+    }
+
     /// The levels this CPU supports besides the portable one.
     fn other_levels() -> impl Iterator<Item = Level> {
         Level::ALL
@@ -1345,8 +1379,8 @@ mod tests {
         };
         let eq = MapSpec::standard(Mapping::Equirect);
         let cube = MapSpec::standard(Mapping::CubeMap);
-        let a = sky.render(eq, 64, 32, &["R", "G", "B"]).unwrap();
-        let b = sky.render(cube, 96, 16, &["Y"]).unwrap();
+        let a = render(&sky, eq, 64, 32, &["R", "G", "B"]);
+        let b = render(&sky, cube, 96, 16, &["Y"]);
         for (src, to, w, h) in [(&a, cube, 96, 16), (&b, eq, 64, 32)] {
             for method in [Method::S2l2, Method::Naive] {
                 for filter in [Filter::Nearest, Filter::Bilinear, Filter::Box] {
@@ -1412,7 +1446,7 @@ mod tests {
             let sa: MapSpec = a.parse().unwrap();
             let (ws, hs) = size(a);
             for ch in [&["Y"][..], &["R", "G", "B"], &["A", "B"]] {
-                let src = sky.render(sa, ws, hs, ch).unwrap();
+                let src = render(&sky, sa, ws, hs, ch);
                 for b in specs {
                     let sb: MapSpec = b.parse().unwrap();
                     let (w, h) = size(b);
