@@ -717,11 +717,26 @@ impl Ctx<'_> {
         level: Level,
     ) {
         let texel_len = if L > 0 { L } else { 4 * self.nc };
+        // The source's texels, whole (none where `L = 0`): `set_lane` reads them unchecked.
+        let data: &[[f32; L]] = if L > 0 {
+            self.src.image.data().as_chunks::<L>().0
+        } else {
+            &[]
+        };
+        assert!(L == 0 || data.len() == self.src.image.width() * self.src.image.height());
+        if L > 0 && s.live[..n].iter().all(|&live| live) {
+            // Every lane live (most blocks): one tight loop over whole texels.
+            let (outs, _) = row[i0 * L..(i0 + n) * L].as_chunks_mut::<L>();
+            for (l, out) in outs.iter_mut().enumerate() {
+                self.set_lane::<L>(data, s, l, out, level);
+            }
+            return;
+        }
         let outs = row[i0 * texel_len..(i0 + n) * texel_len].chunks_exact_mut(texel_len);
         for (l, out) in outs.enumerate() {
             if s.live[l] {
                 if L > 0 {
-                    self.set_lane::<L>(s, l, out, level);
+                    self.set_lane::<L>(data, s, l, out, level);
                 } else {
                     out.fill(0.0);
                     self.add_lane_any(s, l, out);
@@ -835,15 +850,19 @@ impl Ctx<'_> {
     /// into `out` (`L = 4 · channels` floats, 4 or 12), the sum [`Ctx::accumulate`] adds into
     /// zeros. The taps are summed from +0 in registers and stored, never read: the same
     /// bits, as `+0 + t` is never `−0`, so every partial sum is the one [`Ctx::accumulate`]
-    /// stores, and so is `+0` plus the total.
+    /// stores, and so is `+0` plus the total. `data`: the source's texels (all of them).
     #[inline(always)]
-    fn set_lane<const L: usize>(&self, s: &Lanes, l: usize, out: &mut [f32], level: Level) {
-        let data = self.src.image.data().as_chunks::<L>().0;
-        debug_assert!(
-            L == 4 * self.nc && data.len() == self.src.image.width() * self.src.image.height()
-        );
-        // SAFETY: `data` holds the source's texels, each entry of `s.at` at most the last
-        // (`lane_gains` clamps its column and row).
+    fn set_lane<const L: usize>(
+        &self,
+        data: &[[f32; L]],
+        s: &Lanes,
+        l: usize,
+        out: &mut [f32],
+        level: Level,
+    ) {
+        debug_assert!(L == 4 * self.nc);
+        // SAFETY: `data` holds the source's texels (checked by the caller, `write_lanes`),
+        // each entry of `s.at` at most the last (`lane_gains` clamps its column and row).
         let texel = |k: usize| unsafe { data.get_unchecked(s.at[k][l] as usize) };
         #[cfg(target_arch = "x86_64")]
         if self.opts.method == Method::S2l2 && level != Level::Portable {
