@@ -51,6 +51,9 @@
 //! `#[target_feature]` clones (same results at every level: Rust does not contract
 //! `a * b + c`). Figures: `docs/envmaps.md` (`s2l2 envmap report`).
 //!
+//! All of this but the taps' sums depends on the two maps' mappings, fields and sizes only: a
+//! [`Plan`] computes it once and applies it to any number of maps (the same bits).
+//!
 //! # Filters
 //!
 //! - [`Filter::Nearest`]: the texel containing the sample point.
@@ -93,7 +96,9 @@ use crate::batch::{dispatch, Job, Level};
 
 #[cfg(target_arch = "x86_64")]
 mod avx;
+mod plan;
 mod texels;
+pub use plan::Plan;
 use texels::{neg, rotate, Coeffs, Dirs, Pixels, RowStart, Separable, Texels, LANES};
 
 /// How to interpolate (see the module docs).
@@ -213,6 +218,15 @@ pub enum ResampleError {
         /// The target's channels.
         target: Vec<String>,
     },
+    /// [`Plan::new`] with the box filter: a plan holds at most four taps per texel.
+    PlanFilter,
+    /// [`Plan::apply`] to maps that are not the plan's (spec, size, channels).
+    NotPlanned {
+        /// What the plan was made for.
+        planned: String,
+        /// What was given.
+        found: String,
+    },
 }
 
 impl core::fmt::Display for ResampleError {
@@ -224,6 +238,12 @@ impl core::fmt::Display for ResampleError {
                 f,
                 "the target's channels {target:?} are not the source's {source:?}"
             ),
+            ResampleError::PlanFilter => {
+                f.write_str("a plan holds at most four taps per texel: bilinear or nearest")
+            }
+            ResampleError::NotPlanned { planned, found } => {
+                write!(f, "the plan is for {planned}, not {found}")
+            }
         }
     }
 }
@@ -379,6 +399,27 @@ impl Ctx<'_> {
         out: &mut [f32],
         taps: &mut [Tap; MAX_TAPS],
     ) {
+        let Some((n, inv)) = self.collect(i, j, d, taps) else {
+            return;
+        };
+        match self.nc {
+            1 => self.accumulate::<1>(d, ct, &taps[..n], inv, out),
+            3 => self.accumulate::<3>(d, ct, &taps[..n], inv, out),
+            _ => self.accumulate::<0>(d, ct, &taps[..n], inv, out),
+        }
+    }
+
+    /// The filter's taps of output texel `(i, j)` at viewing direction `d` into `taps`: their
+    /// number and the inverse of their total weight, or `None` where the texel is zero (no
+    /// tap, or a total that is not positive).
+    #[inline(always)]
+    fn collect(
+        &self,
+        i: usize,
+        j: usize,
+        d: [f32; 3],
+        taps: &mut [Tap; MAX_TAPS],
+    ) -> Option<(usize, f32)> {
         let mut n = 0;
         if self.opts.filter == Filter::Box {
             let k = self.box_n;
@@ -400,14 +441,9 @@ impl Ctx<'_> {
         }
         let total: f32 = taps[..n].iter().map(|t| t.2).sum();
         if n == 0 || total.is_nan() || total <= 0.0 {
-            return;
+            return None;
         }
-        let inv = 1.0 / total;
-        match self.nc {
-            1 => self.accumulate::<1>(d, ct, &taps[..n], inv, out),
-            3 => self.accumulate::<3>(d, ct, &taps[..n], inv, out),
-            _ => self.accumulate::<0>(d, ct, &taps[..n], inv, out),
-        }
+        Some((n, 1.0 / total))
     }
 
     /// Adds the weighted taps into `out` (module docs); `NC` channels, or
@@ -433,10 +469,8 @@ impl Ctx<'_> {
             Method::S2l2 => {
                 let ctp = turned(ct);
                 for &(ti, tj, wt) in taps {
-                    let ck = self.coeffs.at(ti as usize, tj as usize, ws);
-                    let (gr, gi) = gain(ct, &ctp, &ck);
-                    let wt = wt * inv;
-                    add_s2l2(out, texel(ti, tj), wt, gr * wt, gi * wt);
+                    let (w, gr, gi) = self.tap_gain(ct, &ctp, ti, tj, wt * inv);
+                    add_s2l2(out, texel(ti, tj), w, gr, gi);
                 }
             }
             Method::Naive => {
@@ -448,18 +482,41 @@ impl Ctx<'_> {
         }
     }
 
+    /// A tap's multipliers in the S2L2 method, `(w, gr, gi)` with `(gr, gi) = g · w`: `g`
+    /// the [`gain`] of the target's `ct` (and [`turned`] `ctp`) over the `c_m` of source
+    /// texel `(ti, tj)`, `w` its normalized weight.
+    #[inline(always)]
+    fn tap_gain(&self, ct: &Coeffs, ctp: &Coeffs, ti: u32, tj: u32, w: f32) -> (f32, f32, f32) {
+        let ws = self.src.image.width();
+        let ck = self.coeffs.at(ti as usize, tj as usize, ws);
+        let (gr, gi) = gain(ct, ctp, &ck);
+        (w, gr * w, gi * w)
+    }
+
+    /// The naive method's rotation at `d`, `(cos 2ψ, sin 2ψ)` from the source field's frame
+    /// to the target's.
+    #[inline(always)]
+    fn naive_angle(&self, d: [f32; 3]) -> (f32, f32) {
+        let w = neg(d);
+        let (a, b) = (self.src_t.field().frame(w), self.to_t.field().frame(w));
+        crate::stokes::double_angle(a, b)
+    }
+
     /// The naive method's last step: `out`'s Stokes vectors (in the source field at `d`)
     /// rotated to the target field there.
     #[inline(always)]
     fn naive_turn(&self, d: [f32; 3], out: &mut [f32]) {
-        let w = neg(d);
-        let (a, b) = (self.src_t.field().frame(w), self.to_t.field().frame(w));
-        let (c2, s2) = crate::stokes::double_angle(a, b);
-        for o in out.as_chunks_mut::<4>().0 {
-            let (s1, s2v) = (o[1], o[2]);
-            o[1] = c2 * s1 + s2 * s2v;
-            o[2] = c2 * s2v - s2 * s1;
-        }
+        turn(out, self.naive_angle(d));
+    }
+}
+
+/// `out`'s Stokes vectors rotated by the double angle `(cos 2ψ, sin 2ψ)`.
+#[inline(always)]
+fn turn(out: &mut [f32], (c2, s2): (f32, f32)) {
+    for o in out.as_chunks_mut::<4>().0 {
+        let (s1, s2v) = (o[1], o[2]);
+        o[1] = c2 * s1 + s2 * s2v;
+        o[2] = c2 * s2v - s2 * s1;
     }
 }
 
@@ -506,6 +563,29 @@ fn add_s2l2(out: &mut [f32], px: &[f32], wt: f32, gr: f32, gi: f32) {
             o[k] += a[k] * s[k] + b[k] * sw[k];
         }
     }
+}
+
+/// At the AVX levels, `out[..L]` = the four S2L2 taps `px` with multipliers `(wt, gr, gi)`
+/// summed from +0 (`resample/avx.rs`: [`add_s2l2`] into zeros, the same bits), and `true`;
+/// at the portable level (and off x86-64) nothing, and `false`. `L` is 4 or 12.
+#[inline(always)]
+fn avx_sum<const L: usize>(
+    level: Level,
+    out: &mut [f32],
+    px: [&[f32; L]; 4],
+    wt: [f32; 4],
+    gr: [f32; 4],
+    gi: [f32; 4],
+) -> bool {
+    #[cfg(target_arch = "x86_64")]
+    if level != Level::Portable {
+        // SAFETY: the AVX levels run only where the CPU has AVX (`dispatch`).
+        unsafe { avx::sum_s2l2::<L>(out, px, wt, gr, gi) };
+        return true;
+    }
+    #[cfg(not(target_arch = "x86_64"))]
+    let _ = (level, out, px, wt, gr, gi);
+    false
 }
 
 /// Adds one tap of weight `wt` in the naive method: `out += wt · px`.
@@ -864,23 +944,13 @@ impl Ctx<'_> {
         // SAFETY: `data` holds the source's texels (checked by the caller, `write_lanes`),
         // each entry of `s.at` at most the last (`lane_gains` clamps its column and row).
         let texel = |k: usize| unsafe { data.get_unchecked(s.at[k][l] as usize) };
-        #[cfg(target_arch = "x86_64")]
-        if self.opts.method == Method::S2l2 && level != Level::Portable {
+        if self.opts.method == Method::S2l2 {
             let lane = |a: &[[f32; LANES]; 4]| core::array::from_fn(|k| a[k][l]);
             let taps = [texel(0), texel(1), texel(2), texel(3)];
-            #[cfg(s2l2_avx512)]
-            if L == 12 && level == Level::Avx512 {
-                let px = taps.map(|t| t[..12].try_into().expect("12 floats"));
-                // SAFETY: the AVX-512 level runs only where the CPU has AVX-512 (`dispatch`).
-                unsafe { avx::sum_s2l2_rgb512(out, px, lane(&s.gw), lane(&s.gr), lane(&s.gi)) };
+            if avx_sum::<L>(level, out, taps, lane(&s.gw), lane(&s.gr), lane(&s.gi)) {
                 return;
             }
-            // SAFETY: the AVX levels run only where the CPU has AVX (`dispatch`).
-            unsafe { avx::sum_s2l2::<L>(out, taps, lane(&s.gw), lane(&s.gr), lane(&s.gi)) };
-            return;
         }
-        #[cfg(not(target_arch = "x86_64"))]
-        let _ = level;
         let mut acc = [0.0f32; L];
         match self.opts.method {
             Method::S2l2 => {
@@ -1153,16 +1223,16 @@ fn floor(x: f32) -> i64 {
 
 /// Runs `f(first_row, tile)` over tiles of `TILE_ROWS` rows of `data` (rows of `row_len`
 /// values) on `threads` threads; `progress(rows_done)` after each tile.
-fn for_rows<F>(
-    data: &mut [f32],
+fn for_rows<T: Send, F>(
+    data: &mut [T],
     row_len: usize,
     threads: usize,
     progress: Option<&(dyn Fn(usize) + Sync)>,
     f: F,
 ) where
-    F: Fn(usize, &mut [f32]) + Sync,
+    F: Fn(usize, &mut [T]) + Sync,
 {
-    let tiles: Vec<(usize, &mut [f32])> = data
+    let tiles: Vec<(usize, &mut [T])> = data
         .chunks_mut(row_len * TILE_ROWS)
         .enumerate()
         .map(|(t, c)| (t * TILE_ROWS, c))
@@ -1309,6 +1379,38 @@ fn fill(
             target: dst.image.channels().to_vec(),
         });
     }
+    let ctx = context(src, to, w, h, opts, build, zeroed);
+    let texel_len = ctx.nc * 4;
+    for_rows(
+        dst.image.data_mut(),
+        w * texel_len,
+        opts.threads,
+        progress,
+        |j0, band| {
+            let job = Band {
+                ctx: &ctx,
+                j0,
+                w,
+                band,
+            };
+            dispatch(build.level, job);
+        },
+    );
+    Ok(())
+}
+
+/// The resampling context of `src` to a `w × h` map in `to` (the target's size checked by
+/// the caller): texels, fields and the source's `c_m`, the table filled on `opts.threads`
+/// threads at `build.level`.
+fn context(
+    src: &EnvMap,
+    to: MapSpec,
+    w: usize,
+    h: usize,
+    opts: Options,
+    build: Build,
+    zeroed: bool,
+) -> Ctx<'_> {
     let nc = src.image.channels().len();
     let (ws, hs) = (src.image.width(), src.image.height());
     let threads = opts.threads.max(1);
@@ -1337,7 +1439,7 @@ fn fill(
         let ratio = ((ws * hs) as f64 / (w * h) as f64).sqrt().ceil();
         ratio as usize
     });
-    let ctx = Ctx {
+    Ctx {
         src,
         opts,
         box_n: box_n.clamp(1, MAX_BOX),
@@ -1347,24 +1449,7 @@ fn fill(
         coeffs,
         pipeline: build.pipeline,
         zeroed,
-    };
-    let texel_len = nc * 4;
-    for_rows(
-        dst.image.data_mut(),
-        w * texel_len,
-        threads,
-        progress,
-        |j0, band| {
-            let job = Band {
-                ctx: &ctx,
-                j0,
-                w,
-                band,
-            };
-            dispatch(build.level, job);
-        },
-    );
-    Ok(())
+    }
 }
 
 #[cfg(test)]
@@ -1428,6 +1513,80 @@ mod tests {
                 }
             }
         }
+    }
+
+    /// A [`Plan`] gives the direct path's bits for every pair of mappings, both methods,
+    /// the nearest and bilinear filters, one to three channels, one and three threads; and
+    /// refuses the box filter and maps that are not its own.
+    #[test]
+    fn plans_give_the_direct_bits() {
+        let sky = Sky::Rayleigh {
+            sun: [0.3, -0.5, 0.81],
+        };
+        let specs: [(&str, usize, usize); 5] = [
+            ("equirect", 70, 35),
+            ("equirect:duff", 40, 20),
+            ("cube", 96, 16),
+            ("octahedral", 33, 33),
+            ("hemispheres", 48, 24),
+        ];
+        for (a, ws, hs) in specs {
+            let sa: MapSpec = a.parse().unwrap();
+            for ch in [&["Y"][..], &["R", "G", "B"], &["A", "B"]] {
+                let src = render(&sky, sa, ws, hs, ch);
+                let other = render(&Sky::Uniform { s3: 0.25 }, sa, ws, hs, ch);
+                for (b, w, h) in specs {
+                    let sb: MapSpec = b.parse().unwrap();
+                    for method in [Method::S2l2, Method::Naive] {
+                        for filter in [Filter::Nearest, Filter::Bilinear] {
+                            for threads in [1, 3] {
+                                let opts = Options {
+                                    method,
+                                    filter,
+                                    threads,
+                                    box_n: None,
+                                };
+                                let plan = Plan::new(&src, sb, w, h, opts).unwrap();
+                                let mut dst = resample(&other, sb, w, h, opts, None).unwrap();
+                                for m in [&src, &other] {
+                                    plan.apply(m, &mut dst).unwrap();
+                                    let want = resample(m, sb, w, h, opts, None).unwrap();
+                                    let what = format!("{a} → {b} {method:?} {filter:?} {ch:?}");
+                                    assert_eq!(bits(&dst), bits(&want), "{what}");
+                                }
+                            }
+                        }
+                    }
+                }
+            }
+        }
+        let eq = MapSpec::standard(Mapping::Equirect);
+        let src = render(&sky, eq, 32, 16, &["Y"]);
+        let opts = Options {
+            threads: 1,
+            ..Default::default()
+        };
+        let boxed = Options {
+            filter: Filter::Box,
+            ..opts
+        };
+        assert_eq!(
+            Plan::new(&src, eq, 16, 8, boxed),
+            Err(ResampleError::PlanFilter)
+        );
+        let plan = Plan::new(&src, eq, 16, 8, opts).unwrap();
+        let mut dst = resample(&src, eq, 16, 8, opts, None).unwrap();
+        let wider = render(&sky, eq, 34, 16, &["Y"]);
+        let rgb = render(&sky, eq, 32, 16, &["R", "G", "B"]);
+        let cube = render(&sky, MapSpec::standard(Mapping::CubeMap), 96, 16, &["Y"]);
+        for m in [&wider, &rgb, &cube] {
+            let e = plan.apply(m, &mut dst).unwrap_err();
+            assert!(matches!(e, ResampleError::NotPlanned { .. }), "{e}");
+        }
+        let mut small = resample(&src, eq, 8, 4, opts, None).unwrap();
+        let e = plan.apply(&src, &mut small).unwrap_err();
+        assert!(matches!(e, ResampleError::NotPlanned { .. }), "{e}");
+        assert_eq!(plan.bytes(), 16 * 8 * 76);
     }
 
     fn bits(m: &EnvMap) -> Vec<u32> {

@@ -76,7 +76,8 @@ fn kernel<T: Prec>(out: &mut dyn Write, case: &Case, n: usize, level: Level) -> 
 /// a cube strip of about `n` texels (a separable source), and a 192 × 32 cube strip of
 /// the sky into an equirect map of about `n` texels (a source with a `c_m` table); then
 /// the table itself, per source texel: a cube strip of about `n` texels into a 16 × 8
-/// equirect map (S2L2).
+/// equirect map (S2L2); and a [`resample::Plan`]'s sums of the first case (S2L2, the plan
+/// built outside the count).
 fn resampler(out: &mut dyn Write, n: usize) -> Result<(), String> {
     let sun = [0.6, 0.35, 0.72];
     let render = |mapping, w, h| {
@@ -108,6 +109,14 @@ fn resampler(out: &mut dyn Write, n: usize) -> Result<(), String> {
             resample_run(out, &label, w * h, src, *to, (*w, *h), method)?;
         }
     }
+    let (_, src, to, w, h) = &cases[0];
+    let (to, opts) = (MapSpec::standard(*to), options(Method::S2l2));
+    let plan = resample::Plan::new(src, to, *w, *h, opts).map_err(|e| e.to_string())?;
+    let mut dst = resample::resample(src, to, *w, *h, opts, None).map_err(|e| e.to_string())?;
+    let mut result = Ok(());
+    announce(out, "resample s2l2 plan apply", w * h)?;
+    measured(&mut || result = plan.apply(src, &mut dst).map_err(|e| e.to_string()));
+    result?;
     let src = render(Mapping::CubeMap, 6 * face, face)?;
     let label = "resample s2l2 source table";
     resample_run(
@@ -132,12 +141,7 @@ fn resample_run(
     (w, h): (usize, usize),
     method: Method,
 ) -> Result<(), String> {
-    let opts = resample::Options {
-        method,
-        filter: Filter::Bilinear,
-        threads: 1,
-        box_n: None,
-    };
+    let opts = options(method);
     let to = MapSpec::standard(to);
     let mut result = Ok(());
     announce(out, label, n)?;
@@ -147,6 +151,16 @@ fn resample_run(
             .map_err(|e| e.to_string());
     });
     result
+}
+
+/// The counted runs' options: bilinear, one thread.
+fn options(method: Method) -> resample::Options {
+    resample::Options {
+        method,
+        filter: Filter::Bilinear,
+        threads: 1,
+        box_n: None,
+    }
 }
 
 /// Runs every case once at each size, announcing each run on `out`.
@@ -178,8 +192,8 @@ mod tests {
     use super::*;
 
     /// At the portable level, one line per case, precision and layout, then the resampler's
-    /// four (two methods, two directions) and its source table, and eval's one, for each size, in order; every
-    /// label once per size.
+    /// four (two methods, two directions), its source table and a plan's sums, and eval's
+    /// one, for each size, in order; every label once per size.
     #[test]
     fn every_run_is_announced_once_per_size() {
         let o = super::super::tests::opts(&["--count", "--sizes", "3,5", "--level", "portable"])
@@ -193,7 +207,7 @@ mod tests {
             .lines()
             .map(|l| l.split_once('\t').expect("LABEL<TAB>N"))
             .collect();
-        let per_size = 4 * cases::all().len() + 6;
+        let per_size = 4 * cases::all().len() + 7;
         assert_eq!(lines.len(), 2 * per_size, "{text}");
         let (first, second) = lines.split_at(per_size);
         // N items, rows or, for the resampler, the 6n² texels of the face n nearest N
@@ -218,6 +232,7 @@ mod tests {
             labels.contains("resample s2l2 bilinear")
                 && labels.contains("resample naive bilinear cube-to-equirect")
                 && labels.contains("resample s2l2 source table")
+                && labels.contains("resample s2l2 plan apply")
                 && labels.contains("eval encode:quaternion f64")
         );
         assert!(super::super::tests::opts(&["--count", "--json"]).is_err());

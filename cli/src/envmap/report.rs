@@ -364,11 +364,11 @@ pub fn run(o: &Options) -> Result<String, Error> {
     );
     let _ = writeln!(
         md,
-        "| source → target (RGB, bilinear) | threads | output texels | S2L2 median | naive median | S2L2 M texels/s | naive M texels/s | S2L2 / naive time | stream floor | S2L2 / floor | naive / floor | S2L2 into a reused map | into / floor | S2L2 M texels/CPU-s | naive M texels/CPU-s |"
+        "| source → target (RGB, bilinear) | threads | output texels | S2L2 median | naive median | S2L2 M texels/s | naive M texels/s | S2L2 / naive time | stream floor | S2L2 / floor | naive / floor | S2L2 into a reused map | into / floor | S2L2 plan built | S2L2 plan applied | applied / floor | S2L2 M texels/CPU-s | naive M texels/CPU-s |"
     );
     let _ = writeln!(
         md,
-        "|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|"
+        "|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|"
     );
     let mut speedups = Vec::new();
     for (src, to, w, h) in [(&src_eq, cube, 6 * n, n), (&src_cube, eq, bw, bh)] {
@@ -376,6 +376,7 @@ pub fn run(o: &Options) -> Result<String, Error> {
         for threads in [1, 2] {
             let (mut ts, mut tn, mut tf) = (Vec::new(), Vec::new(), Vec::new());
             let (mut cs, mut cn, mut ti) = (Vec::new(), Vec::new(), Vec::new());
+            let (mut tb, mut ta) = (Vec::new(), Vec::new());
             let texel_len = 4 * src.image.channels().len();
             let mut warm = vec![0.0f32; w * h * texel_len];
             crate::bench::resample::fill(&mut warm, threads, 0.5);
@@ -387,6 +388,15 @@ pub fn run(o: &Options) -> Result<String, Error> {
                 resample::resample_into(src, &mut dst, opts(Method::S2l2, threads), None)
                     .map_err(|e| Error::Input(e.to_string()))?;
                 ti.push(t.elapsed().as_secs_f64());
+                let t = Instant::now();
+                let plan = resample::Plan::new(src, to, w, h, opts(Method::S2l2, threads))
+                    .map_err(|e| Error::Input(e.to_string()))?;
+                tb.push(t.elapsed().as_secs_f64());
+                let t = Instant::now();
+                plan.apply(src, &mut dst)
+                    .map_err(|e| Error::Input(e.to_string()))?;
+                ta.push(t.elapsed().as_secs_f64());
+                drop(plan);
                 for (m, v, c) in [
                     (Method::S2l2, &mut ts, &mut cs),
                     (Method::Naive, &mut tn, &mut cn),
@@ -406,6 +416,7 @@ pub fn run(o: &Options) -> Result<String, Error> {
             }
             let (ms, mn, mf) = (median(&mut ts), median(&mut tn), median(&mut tf));
             let mi = median(&mut ti);
+            let (mb, ma) = (median(&mut tb), median(&mut ta));
             if threads == 1 {
                 one = ms;
             } else {
@@ -424,7 +435,7 @@ pub fn run(o: &Options) -> Result<String, Error> {
             let gbs = (texel_len * 4) as f64 / floor_ns;
             let _ = writeln!(
                 md,
-                "| `{}` {}×{} → `{}` {}×{} | {threads} | {} | {:.1} ms | {:.1} ms | {:.2} | {:.2} | {:.2} | {:.2} ns ({:.1} GB/s) | {:.1}× | {:.1}× | {:.1} ms | {:.1}× | {pcs} | {pcn} |",
+                "| `{}` {}×{} → `{}` {}×{} | {threads} | {} | {:.1} ms | {:.1} ms | {:.2} | {:.2} | {:.2} | {:.2} ns ({:.1} GB/s) | {:.1}× | {:.1}× | {:.1} ms | {:.1}× | {:.1} ms | {:.1} ms | {:.1}× | {pcs} | {pcn} |",
                 src.spec,
                 src.image.width(),
                 src.image.height(),
@@ -442,7 +453,10 @@ pub fn run(o: &Options) -> Result<String, Error> {
                 ms / mf,
                 mn / mf,
                 mi * 1e3,
-                mi / mf
+                mi / mf,
+                mb * 1e3,
+                ma * 1e3,
+                ma / mf
             );
         }
     }
@@ -649,8 +663,12 @@ and 2 threads), including everything the call does (the S2L2 method's source
 coefficients: a table for the cube-map source, per-row vectors and per-column phases for the
 separable equirectangular θφ source; the output allocation and its first-touch page faults).
 **S2L2 into a reused map** is `resample_into` (the same bits) into one map written on every
-run: no allocation and no page faults, what a caller that resamples repeatedly pays.
-Medians of {runs} runs each, the three calls alternating, in one process. The **stream floor**
+run: no allocation and no page faults, what a caller that resamples repeatedly pays. **S2L2
+plan built** is `resample::Plan::new` (the geometry of this resampling: every output
+texel's taps and multipliers, 76 B per output texel) and **applied** its `apply` into that
+map (the same bits): what a caller pays per map who resamples many maps of one mapping,
+field and size (the frames of an animated sky), the geometry computed once. Medians of
+{runs} runs each, the five calls alternating, in one process. The **stream floor**
 is the output's bytes (48 B per texel) written into a buffer of the same size that was
 written before (no page faults), on the same threads, timed after each resampling run: this
 run's streaming write bandwidth, the limit the resampler is compared with (issue 18 asks for

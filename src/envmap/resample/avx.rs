@@ -6,9 +6,11 @@
 //! `a = (w, gr, gr, w)`, `b = (0, −gi, gi, 0)` two blends of broadcasts. From the portable
 //! loop LLVM makes about 37 instructions per tap of three channels, most of them
 //! shuffles; this is 18 vector operations (3 broadcasts, 2 blends, a sign flip, 2 loads,
-//! 2 permutes, 4 multiplications, 4 additions; x86-64 only, where the AVX levels run). At
-//! AVX-512 three channels are one masked 16-float vector ([`sum_s2l2_rgb512`]): 1 load,
-//! 1 permute, 2 multiplications and 2 additions per tap besides the multipliers.
+//! 2 permutes, 4 multiplications, 4 additions; x86-64 only, where the AVX levels run). Both
+//! AVX levels run it: three channels in one masked 16-float AVX-512 vector (1 load,
+//! 1 permute, 2 multiplications, 2 additions per tap) ran slower on this project's AMD
+//! host (a `Plan`'s sums of the equirect → cube case, best of 6: 27.8 against 20.3 ns per
+//! texel).
 
 use core::arch::x86_64::*;
 
@@ -63,42 +65,4 @@ pub(super) unsafe fn sum_s2l2<const L: usize>(
         }
         _mm_storeu_ps(o.add(L - 4), tail);
     }
-}
-
-/// [`sum_s2l2`] for three channels with AVX-512 vectors: a texel's 12 floats in one masked
-/// vector, the same operations lane for lane.
-///
-/// # Safety
-/// The CPU has AVX-512 F and DQ.
-///
-/// Its intrinsics are stable since Rust 1.89, above the MSRV: it exists only where
-/// `build.rs` found such a compiler (`s2l2_avx512`).
-#[cfg(s2l2_avx512)]
-#[allow(clippy::incompatible_msrv)]
-#[target_feature(enable = "avx512f,avx512dq")]
-#[inline]
-pub(super) unsafe fn sum_s2l2_rgb512(
-    out: &mut [f32],
-    px: [&[f32; 12]; 4],
-    wt: [f32; 4],
-    gr: [f32; 4],
-    gi: [f32; 4],
-) {
-    let out = &mut out[..12];
-    let s = -0.0;
-    let signs = _mm512_setr_ps(
-        0.0, s, 0.0, 0.0, 0.0, s, 0.0, 0.0, 0.0, s, 0.0, 0.0, 0.0, s, 0.0, 0.0,
-    );
-    let mut acc = _mm512_setzero_ps();
-    for k in 0..4 {
-        let a = _mm512_mask_blend_ps(0x6666, _mm512_set1_ps(wt[k]), _mm512_set1_ps(gr[k]));
-        let b = _mm512_xor_ps(_mm512_maskz_mov_ps(0x6666, _mm512_set1_ps(gi[k])), signs);
-        // SAFETY: `px[k]` holds 12 floats; the masked-off lanes are not read.
-        let v = unsafe { _mm512_maskz_loadu_ps(0x0fff, px[k].as_ptr()) };
-        let sw = _mm512_permute_ps::<0b11_01_10_00>(v);
-        let t = _mm512_add_ps(_mm512_mul_ps(a, v), _mm512_mul_ps(b, sw));
-        acc = _mm512_add_ps(acc, t);
-    }
-    // SAFETY: `out` holds 12 floats; the masked-off lanes are not written.
-    unsafe { _mm512_mask_storeu_ps(out.as_mut_ptr(), 0x0fff, acc) };
 }

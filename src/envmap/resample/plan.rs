@@ -1,0 +1,272 @@
+//! A resampling plan: the geometry of one resampling (which source texels each output texel
+//! reads and with what multipliers) computed once, so that maps of the same mapping, field,
+//! size and channels are resampled by the taps' sums alone.
+//!
+//! Of what [`resample`](super::resample) does per output texel, only the last step reads the
+//! source's values: directions, pixel lookups, taps, their weights and, in the S2L2 method,
+//! the gains `g_k` (module docs of [`super`]) depend on the two maps' mappings, fields and
+//! sizes only. A [`Plan`] holds them per output texel (at most four taps: the bilinear and
+//! nearest filters), 76 bytes per output texel, and [`Plan::apply`] sums the taps, the
+//! same operations in the same order as the direct path, so the same bits. This is the split
+//! OpenCV makes between `initUndistortRectifyMap` and `remap`; it pays where one geometry
+//! is resampled many times (the frames of an animated sky, batches of training data).
+
+use super::*;
+
+/// One output texel's taps (the first `n`): source texel indices (row-major), normalized
+/// weights, the S2L2 method's weighted gains, and the naive method's rotation.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+struct Entry {
+    n: u32,
+    at: [u32; 4],
+    w: [f32; 4],
+    gr: [f32; 4],
+    gi: [f32; 4],
+    turn: [f32; 2],
+}
+
+/// The geometry of resampling maps like one source to a `w × h` map in `to` (module docs).
+///
+/// ```
+/// use s2l2::envmap::{resample::*, sky::Field, EnvMap, MapSpec, StokesImage};
+/// let eq: MapSpec = "equirect".parse().unwrap();
+/// let sky = |sun| Field::Rayleigh { sun }.render(eq, 64, 32, &["R", "G", "B"]).unwrap();
+/// let to: MapSpec = "cube".parse().unwrap();
+/// let opts = Options { threads: 1, ..Default::default() };
+/// let plan = Plan::new(&sky([0.0, 0.6, 0.8]), to, 96, 16, opts).unwrap();
+/// let mut dst = EnvMap::new(StokesImage::zeros(96, 16, &["R", "G", "B"]).unwrap(), to).unwrap();
+/// // Each frame of a moving sun: the direct path's bits.
+/// for sun in [[0.0, 0.6, 0.8], [0.6, 0.0, 0.8], [0.36, 0.48, 0.8]] {
+///     let src = sky(sun);
+///     plan.apply(&src, &mut dst).unwrap();
+///     assert_eq!(dst, resample(&src, to, 96, 16, opts, None).unwrap());
+/// }
+/// // A source of another size is not the plan's.
+/// let other = Field::Uniform { s3: 0.0 }.render(eq, 32, 16, &["R", "G", "B"]).unwrap();
+/// assert!(matches!(plan.apply(&other, &mut dst), Err(ResampleError::NotPlanned { .. })));
+/// ```
+#[derive(Clone, Debug, PartialEq)]
+pub struct Plan {
+    from: MapSpec,
+    ws: usize,
+    hs: usize,
+    channels: Vec<String>,
+    to: MapSpec,
+    w: usize,
+    h: usize,
+    method: Method,
+    threads: usize,
+    entries: Vec<Entry>,
+}
+
+impl Plan {
+    /// The plan of resampling maps of `src`'s spec, size and channels (its values are not
+    /// read) to `w × h` in `to` with `opts` (its threads build the plan and apply it).
+    /// [`ResampleError::PlanFilter`] for the box filter (more than four taps per texel);
+    /// [`ResampleError::Image`] where the source has more than 2³² texels.
+    pub fn new(
+        src: &EnvMap,
+        to: MapSpec,
+        w: usize,
+        h: usize,
+        opts: Options,
+    ) -> Result<Plan, ResampleError> {
+        to.mapping
+            .check_size(w, h)
+            .map_err(ResampleError::Mapping)?;
+        if opts.filter == Filter::Box {
+            return Err(ResampleError::PlanFilter);
+        }
+        let (ws, hs) = (src.image.width(), src.image.height());
+        let too_large = ResampleError::Image(ImageError::TooLarge);
+        if ws.checked_mul(hs).is_none_or(|n| n > 1 << 32) {
+            return Err(too_large);
+        }
+        let len = w.checked_mul(h).ok_or(too_large.clone())?;
+        let mut entries = Vec::new();
+        entries.try_reserve_exact(len).map_err(|_| too_large)?;
+        entries.resize(len, Entry::default());
+        let ctx = context(src, to, w, h, opts, Build::detected(), false);
+        for_rows(&mut entries, w, opts.threads, None, |j0, rows| {
+            let mut taps = [(0u32, 0u32, 0.0f32); MAX_TAPS];
+            let s2l2 = opts.method == Method::S2l2;
+            for (r, row) in rows.chunks_exact_mut(w).enumerate() {
+                let start = ctx.to_t.row(j0 + r, s2l2);
+                for (i, e) in row.iter_mut().enumerate() {
+                    *e = ctx.entry(&start, i, &mut taps);
+                }
+            }
+        });
+        Ok(Plan {
+            from: src.spec,
+            ws,
+            hs,
+            channels: src.image.channels().to_vec(),
+            to,
+            w,
+            h,
+            method: opts.method,
+            threads: opts.threads.max(1),
+            entries,
+        })
+    }
+
+    /// `src` resampled into `dst` by the plan, with [`resample`]'s bits for the plan's
+    /// options: every texel of `dst` is written. `src` must have the spec, size and
+    /// channels the plan was made for, and `dst` the plan's target spec and size and
+    /// `src`'s channels, else [`ResampleError::NotPlanned`] (or
+    /// [`ResampleError::Channels`]).
+    pub fn apply(&self, src: &EnvMap, dst: &mut EnvMap) -> Result<(), ResampleError> {
+        let have = |m: &EnvMap| format!("{} {}×{}", m.spec, m.image.width(), m.image.height());
+        let source = format!("{} {}×{}", self.from, self.ws, self.hs);
+        let shape = (src.spec, src.image.width(), src.image.height());
+        if shape != (self.from, self.ws, self.hs) || src.image.channels() != self.channels {
+            return Err(ResampleError::NotPlanned {
+                planned: format!("source {source} {:?}", self.channels),
+                found: format!("source {} {:?}", have(src), src.image.channels()),
+            });
+        }
+        if (dst.spec, dst.image.width(), dst.image.height()) != (self.to, self.w, self.h) {
+            return Err(ResampleError::NotPlanned {
+                planned: format!("target {} {}×{}", self.to, self.w, self.h),
+                found: format!("target {}", have(dst)),
+            });
+        }
+        if dst.image.channels() != src.image.channels() {
+            return Err(ResampleError::Channels {
+                source: src.image.channels().to_vec(),
+                target: dst.image.channels().to_vec(),
+            });
+        }
+        let texel_len = 4 * self.channels.len();
+        let level = Level::detect();
+        let data = src.image.data();
+        for_rows(
+            dst.image.data_mut(),
+            self.w * texel_len,
+            self.threads,
+            None,
+            |j0, band| {
+                let job = Sums {
+                    plan: self,
+                    data,
+                    j0,
+                    band,
+                };
+                dispatch(level, job);
+            },
+        );
+        Ok(())
+    }
+
+    /// The bytes the plan holds (76 per output texel).
+    pub fn bytes(&self) -> usize {
+        self.entries.len() * core::mem::size_of::<Entry>()
+    }
+}
+
+impl Ctx<'_> {
+    /// Output texel `i` of row `start`: its taps as [`Ctx::texel`] computes them (zero taps
+    /// where it leaves the texel zero), the multipliers [`Ctx::accumulate`] uses.
+    fn entry(&self, start: &RowStart, i: usize, taps: &mut [Tap; MAX_TAPS]) -> Entry {
+        let Some(d) = self.to_t.direction(start, i) else {
+            return Entry::default();
+        };
+        let Some((n, inv)) = self.collect(i, start.j, d, taps) else {
+            return Entry::default();
+        };
+        let ws = self.src.image.width() as u32;
+        let mut e = Entry {
+            n: n as u32,
+            ..Entry::default()
+        };
+        let s2l2 = self.opts.method == Method::S2l2;
+        let ct = if s2l2 {
+            self.to_t.coeffs(start, i, d)
+        } else {
+            [0.0; 10]
+        };
+        let ctp = turned(&ct);
+        for (k, &(ti, tj, wt)) in taps[..n].iter().enumerate() {
+            // Exact: the plan's source has at most 2³² texels (`Plan::new`).
+            e.at[k] = tj * ws + ti;
+            if s2l2 {
+                (e.w[k], e.gr[k], e.gi[k]) = self.tap_gain(&ct, &ctp, ti, tj, wt * inv);
+            } else {
+                e.w[k] = wt * inv;
+            }
+        }
+        if !s2l2 {
+            let (c2, s2) = self.naive_angle(d);
+            e.turn = [c2, s2];
+        }
+        e
+    }
+}
+
+/// How many texels ahead [`Sums`] prefetches the taps.
+const AHEAD: usize = 16;
+
+/// Output rows `j0…` (`band`) of [`Plan::apply`], from the source's values `data`.
+struct Sums<'a> {
+    plan: &'a Plan,
+    data: &'a [f32],
+    j0: usize,
+    band: &'a mut [f32],
+}
+
+impl Job for Sums<'_> {
+    #[inline(always)]
+    fn run(self, level: Level) {
+        match self.plan.channels.len() {
+            1 => self.sums::<4>(level),
+            3 => self.sums::<12>(level),
+            _ => self.sums::<0>(level),
+        }
+    }
+}
+
+impl Sums<'_> {
+    /// The band's texels, `L = 4 · channels` floats each (or any number where `L = 0`):
+    /// four S2L2 taps through the AVX sums of [`Ctx::set_lane`], others as
+    /// [`Ctx::accumulate`] adds them into zeros.
+    #[inline(always)]
+    fn sums<const L: usize>(self, level: Level) {
+        let Sums {
+            plan,
+            data,
+            j0,
+            band,
+        } = self;
+        let len = 4 * plan.channels.len();
+        let entries = &plan.entries[j0 * plan.w..][..band.len() / len];
+        let texels: &[[f32; L]] = if L > 0 { data.as_chunks::<L>().0 } else { &[] };
+        for (t, (e, out)) in entries.iter().zip(band.chunks_exact_mut(len)).enumerate() {
+            // The taps of the texel `AHEAD` on, asked of the cache (a hint).
+            if let Some(f) = entries.get(t + AHEAD) {
+                for k in [0, 2] {
+                    let first = data.as_ptr().wrapping_add(f.at[k] as usize * len);
+                    prefetch_at(first);
+                    prefetch_at(first.wrapping_add(2 * len - 1));
+                }
+            }
+            if L > 0 && plan.method == Method::S2l2 && e.n == 4 {
+                let taps = e.at.map(|a| &texels[a as usize]);
+                if avx_sum::<L>(level, out, taps, e.w, e.gr, e.gi) {
+                    continue;
+                }
+            }
+            out.fill(0.0);
+            for k in 0..e.n as usize {
+                let px = &data[e.at[k] as usize * len..][..len];
+                match plan.method {
+                    Method::S2l2 => add_s2l2(out, px, e.w[k], e.gr[k], e.gi[k]),
+                    Method::Naive => add_plain(out, px, e.w[k]),
+                }
+            }
+            if plan.method == Method::Naive && e.n > 0 {
+                turn(out, (e.turn[0], e.turn[1]));
+            }
+        }
+    }
+}
