@@ -60,6 +60,24 @@ def envmap_resample(
     filter: str = "bilinear",
     threads: int = 1,
 ) -> NDArray[np.float32]: ...
+class EnvmapPlan:
+    def __init__(
+        self,
+        width: int,
+        height: int,
+        channels: List[str],
+        from_mapping: str,
+        to_mapping: str,
+        to_width: int,
+        to_height: int,
+        method: str = "s2l2",
+        filter: str = "bilinear",
+        threads: int = 1,
+    ) -> None: ...
+    @property
+    def nbytes(self) -> int: ...
+    def apply(self, data: NDArray[np.float32]) -> NDArray[np.float32]: ...
+
 def envmap_synth(
     mapping: str,
     width: int,

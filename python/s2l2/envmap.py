@@ -47,6 +47,7 @@ __all__ = [
     "read_exr",
     "write_exr",
     "resample",
+    "Plan",
     "synth",
     "directions",
     "frames",
@@ -222,6 +223,61 @@ def resample(
         _text("resample", "filter", filter),
         _threads("resample", threads),
     )
+
+
+class Plan:
+    """The geometry of :func:`resample` from ``from_mapping`` at ``source_size = (width,
+    height)`` with ``channels`` colour channels to ``to_mapping`` at ``size``, computed
+    once: every output texel's taps and multipliers (76 bytes per output texel,
+    :attr:`nbytes`). :meth:`apply` then resamples any map of that shape by the taps' sums
+    alone, bit for bit :func:`resample`'s result with the same ``method``, ``filter`` and
+    ``threads``: for many maps of one geometry (the frames of an animated sky, training
+    batches). ``filter`` is ``bilinear`` or ``nearest`` (a plan holds at most four taps per
+    texel). ``s2l2::envmap::resample::Plan``.
+    """
+
+    def __init__(
+        self,
+        from_mapping: str,
+        to_mapping: str,
+        source_size,
+        size,
+        channels: int = 1,
+        *,
+        method: str = "s2l2",
+        filter: str = "bilinear",
+        threads: int = 1,
+    ):
+        w, h = _size("Plan", source_size)
+        tw, th = _size("Plan", size)
+        if not isinstance(channels, (int, np.integer)) or isinstance(channels, bool) or channels < 1:
+            raise ValueError(f"s2l2.envmap.Plan: channels must be an integer >= 1, got {channels!r}")
+        self._shape = (h, w, int(channels), 4)
+        self._plan = _s2l2.EnvmapPlan(
+            w,
+            h,
+            [f"C{k}" for k in range(int(channels))],
+            _text("Plan", "from_mapping", from_mapping),
+            _text("Plan", "to_mapping", to_mapping),
+            tw,
+            th,
+            _text("Plan", "method", method),
+            _text("Plan", "filter", filter),
+            _threads("Plan", threads),
+        )
+
+    @property
+    def nbytes(self) -> int:
+        """The bytes the plan holds."""
+        return self._plan.nbytes
+
+    def apply(self, data) -> np.ndarray:
+        """``data`` (H, W, C, 4) of the plan's source shape, resampled: (height, width, C, 4)
+        float32."""
+        a = _image("Plan.apply", data)
+        if a.shape != self._shape:
+            raise ValueError(f"s2l2.envmap.Plan.apply: `data` has shape {a.shape}; the plan is for {self._shape}")
+        return self._plan.apply(a.reshape(-1))
 
 
 def _vector(fn: str, name: str, v) -> list:

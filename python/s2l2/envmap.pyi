@@ -35,6 +35,23 @@ def resample(
     filter: str = "bilinear",
     threads: int = 1,
 ) -> NDArray[np.float32]: ...
+class Plan:
+    def __init__(
+        self,
+        from_mapping: str,
+        to_mapping: str,
+        source_size: Tuple[int, int],
+        size: Tuple[int, int],
+        channels: int = 1,
+        *,
+        method: str = "s2l2",
+        filter: str = "bilinear",
+        threads: int = 1,
+    ) -> None: ...
+    @property
+    def nbytes(self) -> int: ...
+    def apply(self, data: ArrayLike) -> NDArray[np.float32]: ...
+
 def synth(
     mapping: str,
     size: Tuple[int, int],

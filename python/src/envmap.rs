@@ -174,7 +174,18 @@ pub fn envmap_resample<'py>(
 ) -> PyResult<Bound<'py, PyArray4<f32>>> {
     let from = sized("from_mapping", from_mapping, width, height)?;
     let to = sized("to_mapping", to_mapping, to_width, to_height)?;
-    // The names and messages of `s2l2 envmap convert --method` and `--filter`.
+    let opts = options(method, filter, threads)?;
+    let src =
+        EnvMap::new(image_of(py, data, width, height, channels)?, from).map_err(value_error)?;
+    let out = py
+        .detach(|| resample::resample(&src, to, to_width, to_height, opts, None))
+        .map_err(value_error)?;
+    image_array(py, out.image)
+}
+
+/// The options of `method`, `filter` and `threads` (the names and messages of
+/// `s2l2 envmap convert --method` and `--filter`).
+fn options(method: &str, filter: &str, threads: usize) -> PyResult<resample::Options> {
     let method = match method {
         "s2l2" => Method::S2l2,
         "naive" => Method::Naive,
@@ -194,19 +205,88 @@ pub fn envmap_resample<'py>(
             )));
         }
     };
-    let opts = resample::Options {
+    Ok(resample::Options {
         method,
         filter,
         threads: thread_count(threads),
         // As `s2l2 envmap convert`: the box filter's automatic n.
         box_n: None,
-    };
-    let src =
-        EnvMap::new(image_of(py, data, width, height, channels)?, from).map_err(value_error)?;
-    let out = py
-        .detach(|| resample::resample(&src, to, to_width, to_height, opts, None))
-        .map_err(value_error)?;
-    image_array(py, out.image)
+    })
+}
+
+/// `resample::Plan` of `width × height` maps in `from_mapping` with `channels` to
+/// `to_width × to_height` in `to_mapping` (built on a zero map of that shape: a plan reads
+/// no values); `apply` resamples one map's flat float32 `data` by it.
+#[pyclass(module = "s2l2._s2l2", frozen)]
+pub struct EnvmapPlan {
+    plan: resample::Plan,
+    from: MapSpec,
+    to: MapSpec,
+    size: (usize, usize),
+    to_size: (usize, usize),
+    channels: Vec<String>,
+}
+
+#[pymethods]
+impl EnvmapPlan {
+    #[new]
+    #[pyo3(signature = (width, height, channels, from_mapping, to_mapping, to_width, to_height, method = "s2l2", filter = "bilinear", threads = 1))]
+    #[allow(clippy::too_many_arguments)]
+    fn new(
+        py: Python<'_>,
+        width: usize,
+        height: usize,
+        channels: Vec<String>,
+        from_mapping: &str,
+        to_mapping: &str,
+        to_width: usize,
+        to_height: usize,
+        method: &str,
+        filter: &str,
+        threads: usize,
+    ) -> PyResult<Self> {
+        let from = sized("from_mapping", from_mapping, width, height)?;
+        let to = sized("to_mapping", to_mapping, to_width, to_height)?;
+        let opts = options(method, filter, threads)?;
+        let names: Vec<&str> = channels.iter().map(String::as_str).collect();
+        let image = StokesImage::zeros(width, height, &names).map_err(value_error)?;
+        let src = EnvMap::new(image, from).map_err(value_error)?;
+        let plan = py
+            .detach(|| resample::Plan::new(&src, to, to_width, to_height, opts))
+            .map_err(value_error)?;
+        Ok(Self {
+            plan,
+            from,
+            to,
+            size: (width, height),
+            to_size: (to_width, to_height),
+            channels,
+        })
+    }
+
+    /// The flat float32 `data` of a map of the plan's source shape, resampled:
+    /// `(to_height, to_width, channels, 4)` float32.
+    fn apply<'py>(
+        &self,
+        py: Python<'py>,
+        data: &Bound<'py, PyAny>,
+    ) -> PyResult<Bound<'py, PyArray4<f32>>> {
+        let ((w, h), (tw, th)) = (self.size, self.to_size);
+        let image = image_of(py, data, w, h, self.channels.clone())?;
+        let src = EnvMap::new(image, self.from).map_err(value_error)?;
+        let names: Vec<&str> = self.channels.iter().map(String::as_str).collect();
+        let zeros = StokesImage::zeros(tw, th, &names).map_err(value_error)?;
+        let mut dst = EnvMap::new(zeros, self.to).map_err(value_error)?;
+        py.detach(|| self.plan.apply(&src, &mut dst))
+            .map_err(value_error)?;
+        image_array(py, dst.image)
+    }
+
+    /// The bytes the plan holds.
+    #[getter]
+    fn nbytes(&self) -> usize {
+        self.plan.bytes()
+    }
 }
 
 /// A vector made unit as `s2l2 envmap synth --sun/--axis` does (divided by its length;

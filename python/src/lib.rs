@@ -88,6 +88,7 @@ fn _s2l2(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(envmap::envmap_read_exr, m)?)?;
     m.add_function(wrap_pyfunction!(envmap::envmap_write_exr, m)?)?;
     m.add_function(wrap_pyfunction!(envmap::envmap_resample, m)?)?;
+    m.add_class::<envmap::EnvmapPlan>()?;
     m.add_function(wrap_pyfunction!(envmap::envmap_synth, m)?)?;
     m.add_function(wrap_pyfunction!(envmap::envmap_directions, m)?)?;
     m.add_function(wrap_pyfunction!(envmap::envmap_frames, m)?)?;

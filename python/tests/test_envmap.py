@@ -169,6 +169,36 @@ def test_resample_does_not_depend_on_threads():
         np.testing.assert_array_equal(bits(envmap.resample(a, "equirect", "octahedral", (64, 64), threads=t)), bits(one))
 
 
+@pytest.mark.parametrize("method", ["s2l2", "naive"])
+@pytest.mark.parametrize("filt", ["bilinear", "nearest"])
+@pytest.mark.parametrize("src_spec,src_size,dst_spec,dst_size", [
+    ("equirect", (64, 32), "cube", (96, 16)),
+    ("cube", (96, 16), "equirect", (64, 32)),
+    ("octahedral", (32, 32), "equirect:duff", (48, 24)),
+])
+def test_a_plan_gives_resample_bits(method, filt, src_spec, src_size, dst_spec, dst_size):
+    """Plan.apply equals resample bit for bit, for every map of the planned shape."""
+    plan = envmap.Plan(src_spec, dst_spec, src_size, dst_size, 3, method=method, filter=filt, threads=2)
+    assert plan.nbytes == 76 * dst_size[0] * dst_size[1]
+    for sun in [(0.0, 0.6, 0.8), (0.6, 0.0, 0.8)]:
+        a = envmap.synth(src_spec, src_size, sun=sun, channels=("R", "G", "B"))
+        a[..., 3] = np.linspace(-0.3, 0.3, a[..., 3].size, dtype=np.float32).reshape(a[..., 3].shape)
+        want = envmap.resample(a, src_spec, dst_spec, dst_size, method=method, filter=filt)
+        np.testing.assert_array_equal(bits(plan.apply(a)), bits(want))
+
+
+def test_a_plan_refuses_other_shapes_and_the_box_filter():
+    plan = envmap.Plan("equirect", "cube", (32, 16), (24, 4))
+    with pytest.raises(ValueError, match="the plan is for"):
+        plan.apply(np.zeros((16, 33, 1, 4), np.float32))
+    with pytest.raises(ValueError, match="the plan is for"):
+        plan.apply(np.zeros((16, 32, 2, 4), np.float32))
+    with pytest.raises(ValueError, match="at most four taps"):
+        envmap.Plan("equirect", "cube", (32, 16), (24, 4), filter="box")
+    with pytest.raises(ValueError, match="channels"):
+        envmap.Plan("equirect", "cube", (32, 16), (24, 4), 0)
+
+
 # ---------------------------------------------------------------- directions and frames
 
 SPECS = [
@@ -367,5 +397,5 @@ def test_the_gil_is_released_during_a_resample():
 
 def test_the_stub_matches_the_module():
     """envmap.pyi declares every public function with the module's parameters and defaults."""
-    assert_stub_matches(envmap, {"ExrMap"})
+    assert_stub_matches(envmap, {"ExrMap", "Plan"})
     assert "envmap" in s2l2.__all__ and s2l2.envmap is envmap
