@@ -727,10 +727,21 @@ impl Ctx<'_> {
         level: Level,
     ) {
         let (i0, n) = (cols.start, cols.len().min(LANES));
-        let s2l2 = self.opts.method == Method::S2l2;
         // The block's output lines, asked of the cache: their misses overlap the stages,
         // not the stores at the end (a hint, no effect on results).
         prefetch(&row[i0 * 4 * self.nc..(i0 + n) * 4 * self.nc], 16);
+        self.block_lanes(start, i0, n, s, level);
+        match self.nc {
+            1 => self.write_lanes::<4>(start, i0, n, row, s, taps, level),
+            3 => self.write_lanes::<12>(start, i0, n, row, s, taps, level),
+            _ => self.write_lanes::<0>(start, i0, n, row, s, taps, level),
+        }
+    }
+
+    /// Stages 1–4 of [`Ctx::block_row`] for its texels `i0..i0 + n` of row `start`, into `s`.
+    #[inline(always)]
+    fn block_lanes(&self, start: &RowStart, i0: usize, n: usize, s: &mut Lanes, level: Level) {
+        let s2l2 = self.opts.method == Method::S2l2;
         self.to_t.directions(start, i0, n, &mut s.d);
         if s2l2 {
             self.to_t.coeffs_lanes(start, i0, n, &s.d, &mut s.ctt);
@@ -739,7 +750,7 @@ impl Ctx<'_> {
         let (ws, hs) = (self.src.image.width(), self.src.image.height());
         let (wi, hi) = (ws as i32, hs as i32);
         // Coordinates small enough for `floor32`, texel indices for `u32` (`Lanes::at`).
-        if ws >= 1 << 30 || hs >= 1 << 30 || ws * hs > 1 << 32 {
+        if ws >= 1 << 30 || hs >= 1 << 30 || ws as u64 * hs as u64 > 1 << 32 {
             s.fast = [false; LANES];
         } else {
             match self.src.spec.mapping {
@@ -773,11 +784,6 @@ impl Ctx<'_> {
             }
         }
         self.lane_gains(s, n, level);
-        match self.nc {
-            1 => self.write_lanes::<4>(start, i0, n, row, s, taps, level),
-            3 => self.write_lanes::<12>(start, i0, n, row, s, taps, level),
-            _ => self.write_lanes::<0>(start, i0, n, row, s, taps, level),
-        }
     }
 
     /// The end of [`Ctx::block_row`]: writes its texels `i0..i0 + n` of `row`, `L = 4 ·

@@ -7,7 +7,9 @@
 //! the gains `g_k` (module docs of [`super`]) depend on the two maps' mappings, fields and
 //! sizes only. A [`Plan`] holds them per output texel (at most four taps: the bilinear and
 //! nearest filters), 76 bytes per output texel, and [`Plan::apply`] sums the taps, the
-//! same operations in the same order as the direct path, so the same bits. This is the split
+//! same operations in the same order as the direct path, so the same bits. [`Plan::new`]
+//! records the direct path's own lane pipeline (bilinear; per texel for nearest), so
+//! building a plan costs about one `resample` of its maps. This is the split
 //! OpenCV makes between `initUndistortRectifyMap` and `remap`; it pays where one geometry
 //! is resampled many times (the frames of an animated sky, batches of training data).
 
@@ -79,23 +81,23 @@ impl Plan {
         }
         let (ws, hs) = (src.image.width(), src.image.height());
         let too_large = ResampleError::Image(ImageError::TooLarge);
-        if ws.checked_mul(hs).is_none_or(|n| n > 1 << 32) {
+        if ws as u64 * hs as u64 > 1 << 32 {
             return Err(too_large);
         }
         let len = w.checked_mul(h).ok_or(too_large.clone())?;
         let mut entries = Vec::new();
         entries.try_reserve_exact(len).map_err(|_| too_large)?;
         entries.resize(len, Entry::default());
-        let ctx = context(src, to, w, h, opts, Build::detected(), false);
+        let build = Build::detected();
+        let ctx = context(src, to, w, h, opts, build, false);
         for_rows(&mut entries, w, opts.threads, None, |j0, rows| {
-            let mut taps = [(0u32, 0u32, 0.0f32); MAX_TAPS];
-            let s2l2 = opts.method == Method::S2l2;
-            for (r, row) in rows.chunks_exact_mut(w).enumerate() {
-                let start = ctx.to_t.row(j0 + r, s2l2);
-                for (i, e) in row.iter_mut().enumerate() {
-                    *e = ctx.entry(&start, i, &mut taps);
-                }
-            }
+            let job = Record {
+                ctx: &ctx,
+                j0,
+                w,
+                rows,
+            };
+            dispatch(build.level, job);
         });
         Ok(Plan {
             from: src.spec,
@@ -165,14 +167,116 @@ impl Plan {
     }
 }
 
+/// Rows `j0…` (`rows`, `w` entries each) of a plan, recorded as [`Band::run`] fills a map's
+/// rows: the bilinear filter through the lane pipeline ([`Ctx::block_lanes`], then
+/// [`Ctx::record_lanes`]), other filters per texel ([`Ctx::entry`]).
+struct Record<'a, 'b> {
+    ctx: &'a Ctx<'b>,
+    j0: usize,
+    w: usize,
+    rows: &'a mut [Entry],
+}
+
+impl Job for Record<'_, '_> {
+    #[inline(always)]
+    fn run(self, level: Level) {
+        let Record { ctx, j0, w, rows } = self;
+        let s2l2 = ctx.opts.method == Method::S2l2;
+        let mut taps = [(0u32, 0u32, 0.0f32); MAX_TAPS];
+        let starts: Vec<_> = (0..rows.len() / w)
+            .map(|r| ctx.to_t.row(j0 + r, s2l2))
+            .collect();
+        if ctx.pipeline && ctx.opts.filter == Filter::Bilinear {
+            let mut lanes = Lanes::new();
+            for i0 in (0..w).step_by(BLOCK) {
+                for (start, row) in starts.iter().zip(rows.chunks_exact_mut(w)) {
+                    let n = (w - i0).min(BLOCK);
+                    ctx.block_lanes(start, i0, n, &mut lanes, level);
+                    ctx.record_lanes(start, i0, &mut row[i0..i0 + n], &lanes, &mut taps);
+                }
+            }
+            return;
+        }
+        for (start, row) in starts.iter().zip(rows.chunks_exact_mut(w)) {
+            for (i, e) in row.iter_mut().enumerate() {
+                *e = ctx.entry(start, i, &mut taps);
+            }
+        }
+    }
+}
+
 impl Ctx<'_> {
+    /// The entries of texels `i0..i0 + out.len()` of row `start` from the lanes of
+    /// [`Ctx::block_lanes`] (`s`): a live lane's four taps as [`Ctx::set_lane`] sums them,
+    /// the others as [`Ctx::write_lanes`] leaves or computes them.
+    #[inline(always)]
+    fn record_lanes(
+        &self,
+        start: &RowStart,
+        i0: usize,
+        out: &mut [Entry],
+        s: &Lanes,
+        taps: &mut [Tap; MAX_TAPS],
+    ) {
+        let s2l2 = self.opts.method == Method::S2l2;
+        for (l, e) in out.iter_mut().enumerate().take(LANES) {
+            let lane = |a: &[[f32; LANES]; 4]| core::array::from_fn(|k| a[k][l]);
+            *e = if s.live[l] {
+                let (gr, gi, turn) = if s2l2 {
+                    (lane(&s.gr), lane(&s.gi), [0.0; 2])
+                } else {
+                    let (c2, s2) = self.naive_angle(s.d.get(l));
+                    ([0.0; 4], [0.0; 4], [c2, s2])
+                };
+                let at = core::array::from_fn(|k| s.at[k][l]);
+                let w = lane(&s.gw);
+                Entry {
+                    n: 4,
+                    at,
+                    w,
+                    gr,
+                    gi,
+                    turn,
+                }
+            } else if s.d.ok[l] && !s.fast[l] {
+                let ct = if s2l2 {
+                    core::array::from_fn(|m| s.ctt[m][l])
+                } else {
+                    [0.0; 10]
+                };
+                self.entry_at(i0 + l, start.j, s.d.get(l), &ct, taps)
+            } else {
+                Entry::default()
+            };
+        }
+    }
+
     /// Output texel `i` of row `start`: its taps as [`Ctx::texel`] computes them (zero taps
     /// where it leaves the texel zero), the multipliers [`Ctx::accumulate`] uses.
     fn entry(&self, start: &RowStart, i: usize, taps: &mut [Tap; MAX_TAPS]) -> Entry {
         let Some(d) = self.to_t.direction(start, i) else {
             return Entry::default();
         };
-        let Some((n, inv)) = self.collect(i, start.j, d, taps) else {
+        let ct = if self.opts.method == Method::S2l2 {
+            self.to_t.coeffs(start, i, d)
+        } else {
+            [0.0; 10]
+        };
+        self.entry_at(i, start.j, d, &ct, taps)
+    }
+
+    /// [`Ctx::entry`] of texel `(i, j)` at viewing direction `d`, where the target's `c_m`
+    /// are `ct` (S2L2 method).
+    #[inline(always)]
+    fn entry_at(
+        &self,
+        i: usize,
+        j: usize,
+        d: [f32; 3],
+        ct: &Coeffs,
+        taps: &mut [Tap; MAX_TAPS],
+    ) -> Entry {
+        let Some((n, inv)) = self.collect(i, j, d, taps) else {
             return Entry::default();
         };
         let ws = self.src.image.width() as u32;
@@ -181,17 +285,12 @@ impl Ctx<'_> {
             ..Entry::default()
         };
         let s2l2 = self.opts.method == Method::S2l2;
-        let ct = if s2l2 {
-            self.to_t.coeffs(start, i, d)
-        } else {
-            [0.0; 10]
-        };
-        let ctp = turned(&ct);
+        let ctp = turned(ct);
         for (k, &(ti, tj, wt)) in taps[..n].iter().enumerate() {
             // Exact: the plan's source has at most 2³² texels (`Plan::new`).
             e.at[k] = tj * ws + ti;
             if s2l2 {
-                (e.w[k], e.gr[k], e.gi[k]) = self.tap_gain(&ct, &ctp, ti, tj, wt * inv);
+                (e.w[k], e.gr[k], e.gi[k]) = self.tap_gain(ct, &ctp, ti, tj, wt * inv);
             } else {
                 e.w[k] = wt * inv;
             }
