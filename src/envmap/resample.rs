@@ -409,6 +409,19 @@ impl Ctx<'_> {
         }
     }
 
+    /// Output texel `i` of row `start`: its viewing direction and (S2L2 method, else
+    /// zeros) the target's `c_m` there, per texel; `None` where it has no direction.
+    #[inline(always)]
+    fn target(&self, start: &RowStart, i: usize) -> Option<([f32; 3], Coeffs)> {
+        let d = self.to_t.direction(start, i)?;
+        let ct = if self.opts.method == Method::S2l2 {
+            self.to_t.coeffs(start, i, d)
+        } else {
+            [0.0; 10]
+        };
+        Some((d, ct))
+    }
+
     /// The filter's taps of output texel `(i, j)` at viewing direction `d` into `taps`: their
     /// number and the inverse of their total weight, or `None` where the texel is zero (no
     /// tap, or a total that is not positive).
@@ -1048,13 +1061,8 @@ impl Job for Band<'_, '_> {
         for i0 in (0..w).step_by(BLOCK) {
             for (start, row) in starts.iter().zip(band.chunks_exact_mut(w * texel_len)) {
                 for i in i0..(i0 + BLOCK).min(w) {
-                    let Some(d) = to.direction(start, i) else {
+                    let Some((d, ct)) = ctx.target(start, i) else {
                         continue;
-                    };
-                    let ct = if s2l2 {
-                        to.coeffs(start, i, d)
-                    } else {
-                        [0.0; 10]
                     };
                     let out = &mut row[i * texel_len..(i + 1) * texel_len];
                     ctx.texel(i, start.j, d, &ct, out, &mut taps);
@@ -1184,11 +1192,18 @@ fn set_gain(s: &mut Lanes, k: usize, l: usize, ck: &Coeffs) {
 #[inline(always)]
 fn prefetch_taps(data: &[f32], len: usize, s: &Lanes, n: usize) {
     for l in 0..n.min(LANES) {
-        for k in [0, 2] {
-            let first = data.as_ptr().wrapping_add(s.at[k][l] as usize * len);
-            prefetch_at(first);
-            prefetch_at(first.wrapping_add(2 * len - 1));
-        }
+        prefetch_pairs(data, len, [s.at[0][l], s.at[2][l]]);
+    }
+}
+
+/// Asks the cache for the record pairs `at[q], at[q] + 1` (records of `len` floats in
+/// `data`): the first and the last float of each pair (a hint).
+#[inline(always)]
+fn prefetch_pairs(data: &[f32], len: usize, at: [u32; 2]) {
+    for a in at {
+        let first = data.as_ptr().wrapping_add(a as usize * len);
+        prefetch_at(first);
+        prefetch_at(first.wrapping_add(2 * len - 1));
     }
 }
 

@@ -119,10 +119,11 @@ impl Plan {
     /// `src`'s channels, else [`ResampleError::NotPlanned`] (or
     /// [`ResampleError::Channels`]).
     pub fn apply(&self, src: &EnvMap, dst: &mut EnvMap) -> Result<(), ResampleError> {
+        // The messages' descriptions, made only for an error.
         let have = |m: &EnvMap| format!("{} {}×{}", m.spec, m.image.width(), m.image.height());
-        let source = format!("{} {}×{}", self.from, self.ws, self.hs);
         let shape = (src.spec, src.image.width(), src.image.height());
         if shape != (self.from, self.ws, self.hs) || src.image.channels() != self.channels {
+            let source = format!("{} {}×{}", self.from, self.ws, self.hs);
             return Err(ResampleError::NotPlanned {
                 planned: format!("source {source} {:?}", self.channels),
                 found: format!("source {} {:?}", have(src), src.image.channels()),
@@ -254,13 +255,8 @@ impl Ctx<'_> {
     /// Output texel `i` of row `start`: its taps as [`Ctx::texel`] computes them (zero taps
     /// where it leaves the texel zero), the multipliers [`Ctx::accumulate`] uses.
     fn entry(&self, start: &RowStart, i: usize, taps: &mut [Tap; MAX_TAPS]) -> Entry {
-        let Some(d) = self.to_t.direction(start, i) else {
+        let Some((d, ct)) = self.target(start, i) else {
             return Entry::default();
-        };
-        let ct = if self.opts.method == Method::S2l2 {
-            self.to_t.coeffs(start, i, d)
-        } else {
-            [0.0; 10]
         };
         self.entry_at(i, start.j, d, &ct, taps)
     }
@@ -343,11 +339,7 @@ impl Sums<'_> {
         for (t, (e, out)) in entries.iter().zip(band.chunks_exact_mut(len)).enumerate() {
             // The taps of the texel `AHEAD` on, asked of the cache (a hint).
             if let Some(f) = entries.get(t + AHEAD) {
-                for k in [0, 2] {
-                    let first = data.as_ptr().wrapping_add(f.at[k] as usize * len);
-                    prefetch_at(first);
-                    prefetch_at(first.wrapping_add(2 * len - 1));
-                }
+                prefetch_pairs(data, len, [f.at[0], f.at[2]]);
             }
             if L > 0 && plan.method == Method::S2l2 && e.n == 4 {
                 let taps = e.at.map(|a| &texels[a as usize]);
