@@ -107,6 +107,15 @@ impl Order {
     }
 }
 
+/// One step of [`Program::schedule`].
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Step {
+    /// Compute a node.
+    Node(Id),
+    /// Output `k` (`outputs[k]`) is computed.
+    Output(usize),
+}
+
 /// A straight-line program with named inputs and real outputs.
 #[derive(Clone, Debug, Default)]
 pub struct Program {
@@ -507,15 +516,87 @@ impl Program {
                 continue;
             }
             live[id] = true;
-            match self.nodes[id] {
-                Node::Add(a, b) | Node::Sub(a, b) | Node::Mul(a, b) => stack.extend([a, b]),
-                Node::Neg(a) | Node::Recip(a) | Node::Sqrt(a) | Node::Sin(a) | Node::Cos(a) => {
-                    stack.push(a)
-                }
-                _ => {}
-            }
+            stack.extend(self.operands(id));
         }
         live
+    }
+
+    /// The operands of node `id`.
+    fn operands(&self, id: Id) -> impl Iterator<Item = Id> {
+        let (a, b) = match self.nodes[id] {
+            Node::Add(a, b) | Node::Sub(a, b) | Node::Mul(a, b) => (Some(a), Some(b)),
+            Node::Neg(a) | Node::Recip(a) | Node::Sqrt(a) | Node::Sin(a) | Node::Cos(a) => {
+                (Some(a), None)
+            }
+            _ => (None, None),
+        };
+        a.into_iter().chain(b)
+    }
+
+    /// The live nodes in an order for printers that hand each output over as soon
+    /// as it is computed ([`Step::Output`]): of node order (each output right after
+    /// its node) and output order (output by output, each output's operands not
+    /// yet computed first, depth first), the one with fewer values live at once
+    /// ([`Program::pressure`]). An output's value is then live only until its step,
+    /// not to the end of the program.
+    pub fn schedule(&self) -> Vec<Step> {
+        let live = self.live();
+        let mut in_order = Vec::new();
+        for i in (0..self.nodes.len()).filter(|&i| live[i]) {
+            in_order.push(Step::Node(i));
+            for (k, _) in self.outputs.iter().enumerate().filter(|(_, &o)| o == i) {
+                in_order.push(Step::Output(k));
+            }
+        }
+        let mut done = vec![false; self.nodes.len()];
+        let mut by_output = Vec::new();
+        for (k, &o) in self.outputs.iter().enumerate() {
+            let mut stack = vec![(o, false)];
+            while let Some((id, operands_done)) = stack.pop() {
+                if done[id] {
+                    continue;
+                }
+                if operands_done {
+                    done[id] = true;
+                    by_output.push(Step::Node(id));
+                    continue;
+                }
+                stack.push((id, true));
+                let ops: Vec<Id> = self.operands(id).collect();
+                stack.extend(ops.into_iter().rev().map(|x| (x, false)));
+            }
+            by_output.push(Step::Output(k));
+        }
+        if self.pressure(&by_output) < self.pressure(&in_order) {
+            by_output
+        } else {
+            in_order
+        }
+    }
+
+    /// The most values (nodes other than constants) live at once in `steps`: from
+    /// its node's step to its last use as an operand or an output.
+    pub fn pressure(&self, steps: &[Step]) -> usize {
+        let mut last = vec![0; self.nodes.len()];
+        for (t, step) in steps.iter().enumerate() {
+            match *step {
+                Step::Node(id) => self.operands(id).for_each(|x| last[x] = t),
+                Step::Output(k) => last[self.outputs[k]] = t,
+            }
+        }
+        let (mut now, mut most) = (0usize, 0);
+        let mut dies = vec![0usize; steps.len() + 1];
+        for (t, step) in steps.iter().enumerate() {
+            if let Step::Node(id) = *step {
+                if !matches!(self.nodes[id], Node::Const(_)) {
+                    now += 1;
+                    dies[last[id].max(t)] += 1;
+                }
+            }
+            most = most.max(now);
+            now -= dies[t];
+        }
+        most
     }
 
     /// Counts of live operations: (adds/subs, muls, negs, divisions, sincos calls).
@@ -736,4 +817,82 @@ pub struct OpCounts {
     pub sqrt: usize,
     /// `sin_cos` calls.
     pub sincos: usize,
+}
+
+#[cfg(test)]
+mod tests {
+    use super::{Node, Step};
+
+    /// Every kernel's schedule computes each live node once, after its operands,
+    /// hands each output over once, after its node, and is no worse than node
+    /// order by [`super::Program::pressure`].
+    #[test]
+    fn schedules_are_complete_ordered_and_no_worse_than_node_order() {
+        let v = crate::verified().expect("verified kernels");
+        let mut reordered = 0;
+        for kp in &v.kernels {
+            let p = &kp.program;
+            let live = p.live();
+            let steps = p.schedule();
+            let mut at = vec![None; p.nodes.len()];
+            let mut handed = vec![0; p.outputs.len()];
+            for (t, step) in steps.iter().enumerate() {
+                match *step {
+                    Step::Node(id) => {
+                        assert!(live[id] && at[id].is_none(), "{}: node {id}", kp.fn_name());
+                        for x in p.operands(id) {
+                            assert!(at[x].is_some(), "{}: {x} before {id}", kp.fn_name());
+                        }
+                        at[id] = Some(t);
+                    }
+                    Step::Output(k) => {
+                        assert!(at[p.outputs[k]].is_some(), "{}: output {k}", kp.fn_name());
+                        handed[k] += 1;
+                    }
+                }
+            }
+            assert!(handed.iter().all(|&n| n == 1), "{}", kp.fn_name());
+            assert_eq!(
+                at.iter().filter(|t| t.is_some()).count(),
+                live.iter().filter(|&&l| l).count(),
+                "{}",
+                kp.fn_name()
+            );
+            let in_order: Vec<Step> = (0..p.nodes.len())
+                .filter(|&i| live[i])
+                .flat_map(|i| {
+                    core::iter::once(Step::Node(i)).chain(
+                        p.outputs
+                            .iter()
+                            .enumerate()
+                            .filter(move |(_, &o)| o == i)
+                            .map(|(k, _)| Step::Output(k)),
+                    )
+                })
+                .collect();
+            assert!(
+                p.pressure(&steps) <= p.pressure(&in_order),
+                "{}",
+                kp.fn_name()
+            );
+            reordered += usize::from(steps != in_order);
+        }
+        // Some kernels are reordered (D² from quaternions among them).
+        assert!(reordered > 0);
+    }
+
+    /// Pressure counts values live at once, an output until its step.
+    #[test]
+    fn pressure_counts_overlapping_live_ranges() {
+        let mut p = super::Program::new(&["x", "y"]);
+        let (x, y) = (p.input(0), p.input(1));
+        let a = p.node(Node::Mul(x, y));
+        let b = p.node(Node::Add(x, y));
+        p.outputs = vec![a, b];
+        let (n, o) = (Step::Node, Step::Output);
+        // x, y, a and b are live together when a is handed over last.
+        assert_eq!(p.pressure(&[n(x), n(y), n(a), n(b), o(0), o(1)]), 4);
+        // Handing a over first frees it before b.
+        assert_eq!(p.pressure(&[n(x), n(y), n(a), o(0), n(b), o(1)]), 3);
+    }
 }

@@ -25,6 +25,11 @@
 //! `perspective` frames) for `no_std` builds. `inline = always` marks
 //! the functions `#[inline(always)]` instead of `#[inline]` (the runtime's batch
 //! loops use it so that every `#[target_feature]` clone compiles the kernel in).
+//! `output = sink` makes each function take a last parameter
+//! `out: &mut impl FnMut(usize, T)` and call `out(k, value)` for each value of its
+//! flattened output array as soon as the value is computed, instead of returning
+//! the array (the batch loops store D²'s 50 outputs that way, so that they are not
+//! all held in registers to the end of the item).
 //! `examples = path` adds to each function's docs a doctest that calls it as
 //! `path::NAME` and asserts an identity of its kernel (Σ|₂Y₂ₘ|² = 5/(4π),
 //! unitarity of D², norm preservation of encode, decode ∘ encode = id, an
@@ -204,6 +209,37 @@ mod tests {
     }
 
     #[test]
+    fn output_sink_hands_each_output_over_once() {
+        let ret = expand(quote!(precision = f32, wigner_d2(quaternion))).to_string();
+        let sink = expand(quote!(
+            precision = f32,
+            wigner_d2(quaternion),
+            output = sink
+        ))
+        .to_string();
+        assert!(ret.contains("-> [[[f32 ; 2] ; 5] ; 5]"));
+        assert!(sink.contains("out : & mut impl FnMut (usize , f32)"));
+        // Every output index once, and every statement of the returning form.
+        for k in 0..50 {
+            assert_eq!(
+                sink.matches(&format!("out ({k} ,")).count(),
+                1,
+                "output {k}"
+            );
+        }
+        let statements = |s: &str| {
+            let mut v: Vec<String> = s
+                .split(';')
+                .map(|t| t.trim().to_string())
+                .filter(|t| t.starts_with("let t"))
+                .collect();
+            v.sort();
+            v
+        };
+        assert_eq!(statements(&sink), statements(&ret));
+    }
+
+    #[test]
     fn examples_add_one_doctest_per_function_and_nothing_else() {
         let plain = expand(quote!(precision = f64, encode(euler), decode(euler))).to_string();
         let with = expand(quote!(
@@ -321,6 +357,18 @@ mod tests {
             (
                 quote!(precision = f32, sh2(euler), examples = a, examples = b),
                 "`examples` given twice",
+            ),
+            (
+                quote!(precision = f32, sh2(euler), output = array),
+                "unknown output `array`",
+            ),
+            (
+                quote!(precision = f32, sh2(euler), output = sink, output = sink),
+                "`output` given twice",
+            ),
+            (
+                quote!(precision = f32, sh2(euler), output = sink, examples = a),
+                "take no `examples`",
             ),
             (
                 quote!(precision = f32, decode(matrix), examples = a::b),

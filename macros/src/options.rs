@@ -7,10 +7,13 @@
 //! (optional: `#[inline(always)]` instead of `#[inline]`, for batch loops),
 //! `examples = path::to::module` (optional: each function's docs get a
 //! doctest calling it as `path::to::module::NAME`; a `decode` form needs the
-//! same `encode` form, which its example round-trips through).
+//! same `encode` form, which its example round-trips through), `output = sink`
+//! (optional: each function takes a last parameter `out: &mut impl FnMut(usize, T)`
+//! and hands each output to it as soon as it is computed, instead of returning
+//! them; not with `examples`).
 
 use proc_macro2::{Span, TokenStream};
-use s2l2_codegen::emit::rust_tokens::{Inline, Style};
+use s2l2_codegen::emit::rust_tokens::{Inline, Output, Style};
 use s2l2_codegen::{Form, Kernel, Precision, Request};
 use syn::parse::{Parse, ParseStream};
 use syn::punctuated::Punctuated;
@@ -20,6 +23,7 @@ enum Item {
     Precision(Ident),
     Math(Path),
     Inline(Ident),
+    Output(Ident),
     Examples(Path),
     Kernel(Ident, Vec<Ident>, Span),
     /// A bare `KERNEL` (every form) or `all` (every kernel).
@@ -35,11 +39,12 @@ impl Parse for Item {
                 "precision" => Ok(Item::Precision(input.parse()?)),
                 "math" => Ok(Item::Math(input.parse()?)),
                 "inline" => Ok(Item::Inline(input.parse()?)),
+                "output" => Ok(Item::Output(input.parse()?)),
                 "examples" => Ok(Item::Examples(input.parse()?)),
                 other => Err(syn::Error::new(
                     key.span(),
                     format!(
-                        "unknown option `{other}`; expected `precision = f32|f64`, `math = path`, `inline = always` or `examples = path`"
+                        "unknown option `{other}`; expected `precision = f32|f64`, `math = path`, `inline = always`, `output = sink` or `examples = path`"
                     ),
                 )),
             };
@@ -85,6 +90,7 @@ pub fn parse(tokens: TokenStream) -> syn::Result<Parsed> {
     let mut precision = None;
     let mut math = None;
     let mut inline = None;
+    let mut output = None;
     let mut examples: Option<Path> = None;
     let mut kernels: Vec<(Kernel, Vec<Form>)> = Vec::new();
     for item in items {
@@ -121,6 +127,20 @@ pub fn parse(tokens: TokenStream) -> syn::Result<Parsed> {
                         return Err(syn::Error::new(
                             id.span(),
                             format!("unknown inline `{other}`; expected `always` or `hint`"),
+                        ))
+                    }
+                });
+            }
+            Item::Output(id) => {
+                if output.is_some() {
+                    return Err(syn::Error::new(id.span(), "`output` given twice"));
+                }
+                output = Some(match id.to_string().as_str() {
+                    "sink" => (Output::Sink, id.span()),
+                    other => {
+                        return Err(syn::Error::new(
+                            id.span(),
+                            format!("unknown output `{other}`; expected `sink` (returning the outputs is the default)"),
                         ))
                     }
                 });
@@ -247,6 +267,12 @@ pub fn parse(tokens: TokenStream) -> syn::Result<Parsed> {
             }
         }
     }
+    if let (Some((Output::Sink, span)), Some(_)) = (output, &examples) {
+        return Err(syn::Error::new(
+            span,
+            "`output = sink` functions return nothing, so they take no `examples`",
+        ));
+    }
     Ok(Parsed {
         request: Request {
             precision,
@@ -255,6 +281,7 @@ pub fn parse(tokens: TokenStream) -> syn::Result<Parsed> {
         },
         style: Style {
             inline: inline.unwrap_or_default(),
+            output: output.map(|(o, _)| o).unwrap_or_default(),
             // A path's tokens print with spaces around `::`; the doc text has none.
             examples: examples.map(|p| {
                 quote::ToTokens::to_token_stream(&p)

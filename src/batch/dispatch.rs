@@ -142,14 +142,36 @@ pub(crate) fn dispatch<J: Job>(level: Level, job: J) {
     }
 }
 
-#[cfg(all(feature = "std", any(target_arch = "x86", target_arch = "x86_64")))]
-#[target_feature(enable = "avx2,fma")]
-unsafe fn run_avx2<J: Job>(job: J) {
-    job.run(Level::Avx2Fma);
+/// The item (a function) given, compiled with [`Level::Avx2Fma`]'s instructions, where
+/// that level can exist (the one place that names them).
+macro_rules! avx2_clone {
+    ($($item:tt)*) => {
+        #[cfg(all(feature = "std", any(target_arch = "x86", target_arch = "x86_64")))]
+        #[target_feature(enable = "avx2,fma")]
+        $($item)*
+    };
+}
+pub(super) use avx2_clone;
+
+/// The item (a function) given, compiled with [`Level::Avx512`]'s instructions, where
+/// that level can exist (the one place that names them).
+macro_rules! avx512_clone {
+    ($($item:tt)*) => {
+        #[cfg(all(feature = "std", s2l2_avx512, target_arch = "x86_64"))]
+        #[target_feature(enable = "avx512f,avx512vl,avx512dq,avx512bw,avx2,fma")]
+        $($item)*
+    };
+}
+pub(super) use avx512_clone;
+
+avx2_clone! {
+    unsafe fn run_avx2<J: Job>(job: J) {
+        job.run(Level::Avx2Fma);
+    }
 }
 
-#[cfg(all(feature = "std", s2l2_avx512, target_arch = "x86_64"))]
-#[target_feature(enable = "avx512f,avx512vl,avx512dq,avx512bw,avx2,fma")]
-unsafe fn run_avx512<J: Job>(job: J) {
-    job.run(Level::Avx512);
+avx512_clone! {
+    unsafe fn run_avx512<J: Job>(job: J) {
+        job.run(Level::Avx512);
+    }
 }

@@ -4,6 +4,7 @@
 use super::fields;
 use super::loops::Kern;
 
+
 /// The batch [`Kern`] of every entry of the kernel table (`s2l2_macros::for_each_kernel!`):
 /// a unit struct named after the entry (`Sh2ThetaPhi`, `FramePerspective`, …) that
 /// calls the emitted kernel on flattened inputs.
@@ -29,7 +30,11 @@ macro_rules! table_kernel {
         impl super::Kern<$t, $na, $nb, $no> for $c {
             #[inline(always)]
             fn eval(&self, a: [$t; $na], b: [$t; $nb]) -> [$t; $no] {
-                call!(emitted, $t, $name, $no, a, b, $frame, $second)
+                collect!($t, $no, |out| self.eval_into(a, b, out))
+            }
+            #[inline(always)]
+            fn eval_into(&self, a: [$t; $na], b: [$t; $nb], out: &mut impl FnMut(usize, $t)) {
+                call!(emitted, $t, $name, a, b, $frame, $second, out)
             }
         }
     };
@@ -40,7 +45,11 @@ macro_rules! table_kernel {
             const RARE: bool = true;
             #[inline(always)]
             fn eval(&self, a: [$t; $na], b: [$t; $nb]) -> [$t; $no] {
-                call!(emitted, $t, $name, $no, a, b, $frame, $second)
+                collect!($t, $no, |out| self.eval_into(a, b, out))
+            }
+            #[inline(always)]
+            fn eval_into(&self, a: [$t; $na], b: [$t; $nb], out: &mut impl FnMut(usize, $t)) {
+                call!(emitted, $t, $name, a, b, $frame, $second, out)
             }
             #[inline(always)]
             fn rare(&self, a: [$t; $na]) -> bool {
@@ -52,31 +61,44 @@ macro_rules! table_kernel {
             }
             fn eval_rare(&self, a: [$t; $na], b: [$t; $nb]) -> [$t; $no] {
                 use crate::raw::$t as scalar;
-                call!(scalar, $t, $name, $no, a, b, $frame, $second)
+                let out: [$t; $no] = crate::batch::AsArray::as_array(call!(scalar, $t, $name, a, b, $frame, $second));
+                out
             }
         }
     };
 }
 
 /// `$m::$name` on the flat inputs `$a` (the frame parameters) and `$b` (the second
-/// parameter, if any), its output flattened ([`super::AsArray`]). The parameters are
-/// contiguous runs of `$a`: several scalars (angles) or one array ([`super::FromArray`]).
+/// parameter, if any), with the extra last arguments `$out` (the sink of an
+/// `output = sink` kernel). The parameters are contiguous runs of `$a`: several
+/// scalars (angles) or one array ([`super::FromArray`]).
 macro_rules! call {
-    ($m:ident, $t:ident, $name:ident, $no:literal, $a:ident, $b:ident,
-     [$(($p:ident: [scalar]))+], [$(($q:ident: $qs:tt))?]) => {{
+    ($m:ident, $t:ident, $name:ident, $a:ident, $b:ident,
+     [$(($p:ident: [scalar]))+], [$(($q:ident: $qs:tt))?] $(, $out:ident)?) => {{
         let _ = &$b; // unused by one-input kernels
         let [$($p),+] = $a;
         $(let $q = $b;)?
-        let out: [$t; $no] = crate::batch::AsArray::as_array($m::$name($($p),+ $(, $q)?));
-        out
+        $m::$name($($p),+ $(, $q)? $(, $out)?)
     }};
-    ($m:ident, $t:ident, $name:ident, $no:literal, $a:ident, $b:ident,
-     [($p:ident: $ps:tt)], [$(($q:ident: $qs:tt))?]) => {{
+    ($m:ident, $t:ident, $name:ident, $a:ident, $b:ident,
+     [($p:ident: $ps:tt)], [$(($q:ident: $qs:tt))?] $(, $out:ident)?) => {{
         let _ = &$b; // unused by one-input kernels
         let $p: crate::table::shape!($t; $ps) = crate::batch::FromArray::from_array($a);
         $(let $q = $b;)?
-        let out: [$t; $no] = crate::batch::AsArray::as_array($m::$name($p $(, $q)?));
-        out
+        $m::$name($p $(, $q)? $(, $out)?)
+    }};
+}
+
+/// The flat output array `[$t; $no]` of `$call`, a call that hands its outputs to
+/// the sink `$out` (an `output = sink` kernel, or [`Kern::eval_into`]).
+macro_rules! collect {
+    ($t:ident, $no:literal, |$out:ident| $call:expr) => {{
+        let mut y: [$t; $no] = [0.0; $no];
+        {
+            let $out = &mut |k: usize, v: $t| y[k] = v;
+            $call;
+        }
+        y
     }};
 }
 
@@ -87,7 +109,7 @@ macro_rules! precision_kernels {
     ($t:ident, $v:ty) => {
         #[allow(clippy::excessive_precision, clippy::unreadable_literal)]
         mod emitted {
-            crate::raw::all_kernels!($t, math = crate::math::poly, inline = always);
+            crate::raw::all_kernels!($t, math = crate::math::poly, inline = always, output = sink);
         }
         use super::fields::{sel, Frames};
         use crate::frame_field::FrameField;
@@ -140,7 +162,11 @@ macro_rules! precision_kernels {
             const RARE: bool = F::RARE;
             #[inline(always)]
             fn eval(&self, w: [$t; 3], s: [$t; 4]) -> [$t; 12] {
-                e::encode_matrix(self.0.cols(w), s)
+                collect!($t, 12, |out| self.eval_into(w, s, out))
+            }
+            #[inline(always)]
+            fn eval_into(&self, w: [$t; 3], s: [$t; 4], out: &mut impl FnMut(usize, $t)) {
+                e::encode_matrix(self.0.cols(w), s, out)
             }
             #[inline(always)]
             fn rare(&self, w: [$t; 3]) -> bool {
@@ -158,7 +184,11 @@ macro_rules! precision_kernels {
             const RARE: bool = F::RARE;
             #[inline(always)]
             fn eval(&self, w: [$t; 3], r: [$t; 12]) -> [$t; 4] {
-                e::decode_matrix(self.0.cols(w), r)
+                collect!($t, 4, |out| self.eval_into(w, r, out))
+            }
+            #[inline(always)]
+            fn eval_into(&self, w: [$t; 3], r: [$t; 12], out: &mut impl FnMut(usize, $t)) {
+                e::decode_matrix(self.0.cols(w), r, out)
             }
             #[inline(always)]
             fn rare(&self, w: [$t; 3]) -> bool {
@@ -189,8 +219,8 @@ macro_rules! precision_kernels {
                     #[inline(always)]
                     fn eval(&self, w: [$t; 3], x: [$t; $nb]) -> [$t; $no] {
                         let lower = w[2].is_sign_negative();
-                        let u = e::$upper(w, x);
-                        let l = e::$lower(w, x);
+                        let u = collect!($t, $no, |out| e::$upper(w, x, out));
+                        let l = collect!($t, $no, |out| e::$lower(w, x, out));
                         core::array::from_fn(|i| sel(lower, l[i], u[i]))
                     }
                     #[inline(always)]

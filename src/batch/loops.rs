@@ -22,6 +22,15 @@ pub(super) trait Kern<T, const NA: usize, const NB: usize, const NO: usize>:
     /// Whether `rare` can ever be true.
     const RARE: bool = false;
     fn eval(&self, a: [T; NA], b: [T; NB]) -> [T; NO];
+    /// [`Kern::eval`], each output handed to `out(k, value)` (`k` its index in the
+    /// output array) as soon as it is computed, so that a loop can store it there
+    /// (the emitted kernels' `output = sink` form); the same bits.
+    #[inline(always)]
+    fn eval_into(&self, a: [T; NA], b: [T; NB], out: &mut impl FnMut(usize, T)) {
+        for (k, v) in self.eval(a, b).into_iter().enumerate() {
+            out(k, v);
+        }
+    }
     #[inline(always)]
     fn rare(&self, _a: [T; NA]) -> bool {
         false
@@ -34,6 +43,19 @@ pub(super) trait Kern<T, const NA: usize, const NB: usize, const NO: usize>:
 
 /// Items per block of the rare-item pass of the struct-of-arrays loops.
 const RARE_BLOCK: usize = 256;
+
+/// The loops of a kernel with more outputs than this (D²: 50) store each output as
+/// soon as it is computed ([`Kern::eval_into`]), into the output slices (the
+/// struct-of-arrays loop) or the block's component arrays (the array-of-structs
+/// block loops); with all of them held to the end of the item, the D² loops spilled
+/// most of the vector registers (`wigner_d2:quaternion` f32 struct of arrays: 65
+/// spill stores and 65 reloads per 16-item loop at AVX-512, 9 and 9 now). Kernels
+/// with fewer outputs return them and then store them: there, stores in between
+/// lengthened the live ranges of the inputs (decode: +6–10% instructions), and the
+/// struct-of-arrays sink path, which knows the slices apart (see `sink` in
+/// `soa_arity!`), let LLVM turn an output that copies an input (a frame's ω̂,
+/// encode's `r0 = s0`) into a `memcpy` pass of its own, which reads the input again.
+const SINK_OUTPUTS: usize = 16;
 
 /// Struct-of-arrays call: `NA` + `NB` input slices, `NO` output slices, all of one length.
 pub(super) struct Soa<'a, T, K, const NA: usize, const NB: usize, const NO: usize> {
@@ -51,6 +73,7 @@ macro_rules! soa_arity {
         #[inline(always)]
         #[allow(clippy::too_many_arguments)]
         fn $f<T: Copy, K: Kern<T, $na, $nb, $no>>(
+            level: Level,
             k: &K,
             $($a: &[T],)*
             $($b: &[T],)*
@@ -62,7 +85,7 @@ macro_rules! soa_arity {
             $(let $b = &$b[..n];)*
             $(let $o = &mut $o[..n];)*
             if !K::RARE {
-                $f::body(k, $($a,)* $($b,)* $o0, $($o,)*);
+                $f::pass(level, k, $($a,)* $($b,)* $o0, $($o,)*);
                 return;
             }
             let mut start = 0;
@@ -72,7 +95,7 @@ macro_rules! soa_arity {
                 $(let $b = &$b[start..end];)*
                 $(let $o = &mut $o[start..end];)*
                 let $o0 = &mut $o0[start..end];
-                $f::body(k, $($a,)* $($b,)* $o0, $($o,)*);
+                $f::pass(level, k, $($a,)* $($b,)* $o0, $($o,)*);
                 let mut any = false;
                 for i in 0..end - start {
                     any |= k.rare([$($a[i]),*]);
@@ -96,10 +119,51 @@ macro_rules! soa_arity {
         }
 
         mod $f {
-            /// The branch-free pass over equal-length slices.
+            use super::super::dispatch::{avx2_clone, avx512_clone, Level};
+
+            /// The branch-free pass over equal-length slices at `level`: [`body`], or
+            /// for a kernel of more than [`super::SINK_OUTPUTS`] outputs [`sink`],
+            /// through a function of its own per level.
             #[inline(always)]
             #[allow(clippy::too_many_arguments)]
-            pub(super) fn body<T: Copy, K: super::Kern<T, $na, $nb, $no>>(
+            pub(super) fn pass<T: Copy, K: super::Kern<T, $na, $nb, $no>>(
+                level: Level,
+                k: &K,
+                $($a: &[T],)*
+                $($b: &[T],)*
+                $o0: &mut [T],
+                $($o: &mut [T],)*
+            ) {
+                if $no <= super::SINK_OUTPUTS {
+                    return body(k, $($a,)* $($b,)* $o0, $($o,)*);
+                }
+                match level {
+                    #[cfg(all(feature = "std", any(target_arch = "x86", target_arch = "x86_64")))]
+                    // SAFETY: the dispatch runs a job at `Avx2Fma` only where it is supported.
+                    Level::Avx2Fma => unsafe { sink_avx2(k, $($a,)* $($b,)* $o0, $($o,)*) },
+                    #[cfg(all(feature = "std", s2l2_avx512, target_arch = "x86_64"))]
+                    // SAFETY: the dispatch runs a job at `Avx512` only where it is supported.
+                    Level::Avx512 => unsafe { sink_avx512(k, $($a,)* $($b,)* $o0, $($o,)*) },
+                    _ => sink_portable(k, $($a,)* $($b,)* $o0, $($o,)*),
+                }
+            }
+
+            #[inline(never)]
+            #[allow(clippy::too_many_arguments)]
+            fn sink_portable<T: Copy, K: super::Kern<T, $na, $nb, $no>>(
+                k: &K,
+                $($a: &[T],)*
+                $($b: &[T],)*
+                $o0: &mut [T],
+                $($o: &mut [T],)*
+            ) {
+                sink(k, $($a,)* $($b,)* $o0, $($o,)*)
+            }
+
+            /// Each item's outputs returned, then stored.
+            #[inline(always)]
+            #[allow(clippy::too_many_arguments)]
+            fn body<T: Copy, K: super::Kern<T, $na, $nb, $no>>(
                 k: &K,
                 $($a: &[T],)*
                 $($b: &[T],)*
@@ -121,6 +185,72 @@ macro_rules! soa_arity {
                     let _ = c;
                 }
             }
+
+            avx2_clone! {
+                #[inline(never)]
+                #[allow(clippy::too_many_arguments)]
+                unsafe fn sink_avx2<T: Copy, K: super::Kern<T, $na, $nb, $no>>(
+                    k: &K,
+                    $($a: &[T],)*
+                    $($b: &[T],)*
+                    $o0: &mut [T],
+                    $($o: &mut [T],)*
+                ) {
+                    sink(k, $($a,)* $($b,)* $o0, $($o,)*)
+                }
+            }
+
+            avx512_clone! {
+                #[inline(never)]
+                #[allow(clippy::too_many_arguments)]
+                unsafe fn sink_avx512<T: Copy, K: super::Kern<T, $na, $nb, $no>>(
+                    k: &K,
+                    $($a: &[T],)*
+                    $($b: &[T],)*
+                    $o0: &mut [T],
+                    $($o: &mut [T],)*
+                ) {
+                    sink(k, $($a,)* $($b,)* $o0, $($o,)*)
+                }
+            }
+
+            /// Each output stored as soon as the kernel computes it
+            /// ([`super::Kern::eval_into`]). The stores go through the kernel's sink
+            /// closure, so the compiler knows the slices apart only from the
+            /// `noalias` parameters of a function that is not inlined (the per-level
+            /// functions above; `#[inline]` was not enough for the portable one):
+            /// inlined, the loop would need a run-time overlap check for every pair of
+            /// slices, and is not vectorized.
+            #[inline(always)]
+            #[allow(clippy::too_many_arguments)]
+            fn sink<T: Copy, K: super::Kern<T, $na, $nb, $no>>(
+                k: &K,
+                $($a: &[T],)*
+                $($b: &[T],)*
+                $o0: &mut [T],
+                $($o: &mut [T],)*
+            ) {
+                let n = $o0.len();
+                $(let $a = &$a[..n];)*
+                $(let $b = &$b[..n];)*
+                $(let $o = &mut $o[..n];)*
+                for i in 0..n {
+                    k.eval_into([$($a[i]),*], [$($b[i]),*], &mut |c, v| {
+                        // `c` is a constant at each call: one of these stores is left.
+                        if c == 0 {
+                            $o0[i] = v;
+                        }
+                        let mut j = 1;
+                        $(
+                            if c == j {
+                                $o[i] = v;
+                            }
+                            j += 1;
+                        )*
+                        let _ = j;
+                    });
+                }
+            }
         }
 
         impl<T: Copy + Send + Sync, K: Kern<T, $na, $nb, $no>> ParJob for Soa<'_, T, K, $na, $nb, $no> {
@@ -140,11 +270,11 @@ macro_rules! soa_arity {
 
         impl<T: Copy + Send + Sync, K: Kern<T, $na, $nb, $no>> Job for Soa<'_, T, K, $na, $nb, $no> {
             #[inline(always)]
-            fn run(self, _: Level) {
+            fn run(self, level: Level) {
                 let [$($a),*] = self.a;
                 let [$($b),*] = self.b;
                 let [$o0, $($o),*] = self.o;
-                $f(&self.k, $($a,)* $($b,)* $o0, $($o,)*)
+                $f(level, &self.k, $($a,)* $($b,)* $o0, $($o,)*)
             }
         }
     };
@@ -335,9 +465,13 @@ where
                 } else {
                     core::array::from_fn(|c| cb[B::SLOT[c]][i])
                 };
-                let r = k.eval(x, y);
-                for c in 0..NO {
-                    co[c][i] = r[c];
+                if NO > SINK_OUTPUTS {
+                    k.eval_into(x, y, &mut |c, v| co[c][i] = v);
+                } else {
+                    let r = k.eval(x, y);
+                    for c in 0..NO {
+                        co[c][i] = r[c];
+                    }
                 }
             }
             // SAFETY: as above; the `reach` items after the block are written again
@@ -441,10 +575,7 @@ fn aos_transposed<K, A, B, O, T, const NA: usize, const NB: usize, const NO: usi
     let mut lo: [[T; BLOCK]; NO] = [[a[0].as_array()[0]; BLOCK]; NO];
     for i in 0..BLOCK {
         let x = a[i].as_array();
-        let y = k.eval(x, second(b, i, x));
-        for c in 0..NO {
-            lo[c][i] = y[c];
-        }
+        k.eval_into(x, second(b, i, x), &mut |c, v| lo[c][i] = v);
     }
     for (i, d) in o.iter_mut().enumerate() {
         *d = O::from_array(core::array::from_fn(|c| lo[c][i]));

@@ -4,7 +4,7 @@
 
 use crate::derive::Form;
 use crate::exact::decimal;
-use crate::ir::{Const, Node};
+use crate::ir::{Const, Node, Step};
 use crate::kernels::{Kernel, KernelProgram};
 use crate::table::Shape;
 use crate::Precision;
@@ -164,11 +164,27 @@ pub enum Inline {
     Always,
 }
 
+/// How an emitted function hands over its outputs.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub enum Output {
+    /// Returns them as the table's output array (the default).
+    #[default]
+    Return,
+    /// Takes a last parameter `out: &mut impl FnMut(usize, T)` and calls
+    /// `out(k, value)` for each output, `k` its index in the flattened output
+    /// array (row-major), as soon as the value is computed
+    /// ([`crate::ir::Program::schedule`]): a loop that stores each value there keeps
+    /// it in a register only until then, instead of to the end of the program.
+    Sink,
+}
+
 /// How an emitted function is dressed, beyond its body.
 #[derive(Clone, Debug, Default, PartialEq, Eq)]
 pub struct Style {
     /// The inlining attribute.
     pub inline: Inline,
+    /// How the outputs are handed over.
+    pub output: Output,
     /// A module path through which the function's doc example calls it
     /// (see [`crate::examples`]); `None`: no example.
     pub examples: Option<String>,
@@ -236,11 +252,24 @@ pub fn function_styled(
     }
     let params = quote!(#(#params),*);
     let destructure = quote!(#(#destructure)*);
+    let steps: Vec<Step> = match style.output {
+        Output::Return => (0..prog.nodes.len())
+            .filter(|&i| live[i])
+            .map(Step::Node)
+            .collect(),
+        Output::Sink => prog.schedule(),
+    };
     let mut body = Vec::new();
-    for (i, (n, l)) in prog.nodes.iter().zip(&live).enumerate() {
-        if !*l {
-            continue;
-        }
+    for step in steps {
+        let i = match step {
+            Step::Node(i) => i,
+            Step::Output(k) => {
+                let (v, k) = (id(prog.outputs[k]), Literal::usize_unsuffixed(k));
+                body.push(quote!(out(#k, #v);));
+                continue;
+            }
+        };
+        let n = &prog.nodes[i];
         let v = id(i);
         let e = match n {
             Node::Input(k) => {
@@ -300,16 +329,6 @@ pub fn function_styled(
         };
         body.push(quote!(let #v = #e;));
     }
-    let outs: Vec<TokenStream> = prog
-        .outputs
-        .iter()
-        .map(|&o| {
-            let v = id(o);
-            quote!(#v)
-        })
-        .collect();
-    let output = crate::emit::entry(kp).output();
-    let (ret, value) = (rust_type(output, &t), nested(&output.dims(), &outs));
     let mut doc = doc(kp, p);
     if let Some(path) = &style.examples {
         doc.push_str(&crate::examples::example(kp, p, path));
@@ -318,18 +337,48 @@ pub fn function_styled(
         Inline::Hint => quote!(#[inline]),
         Inline::Always => quote!(#[inline(always)]),
     };
-    quote! {
-        #[doc = #doc]
-        #inline
-        #[must_use]
-        #[allow(clippy::excessive_precision, clippy::unreadable_literal, clippy::neg_multiply, clippy::let_and_return)]
-        pub fn #name(#params) -> #ret {
-            #destructure
-            #(#body)*
-            #value
+    match style.output {
+        Output::Return => {
+            let outs: Vec<TokenStream> = prog
+                .outputs
+                .iter()
+                .map(|&o| {
+                    let v = id(o);
+                    quote!(#v)
+                })
+                .collect();
+            let output = crate::emit::entry(kp).output();
+            let (ret, value) = (rust_type(output, &t), nested(&output.dims(), &outs));
+            quote! {
+                #[doc = #doc]
+                #inline
+                #[must_use]
+                #[allow(clippy::excessive_precision, clippy::unreadable_literal, clippy::neg_multiply, clippy::let_and_return)]
+                pub fn #name(#params) -> #ret {
+                    #destructure
+                    #(#body)*
+                    #value
+                }
+            }
+        }
+        Output::Sink => {
+            doc.push_str(SINK_DOC);
+            quote! {
+                #[doc = #doc]
+                #inline
+                #[allow(clippy::excessive_precision, clippy::unreadable_literal, clippy::neg_multiply)]
+                pub fn #name(#params, out: &mut impl FnMut(usize, #t)) {
+                    #destructure
+                    #(#body)*
+                }
+            }
         }
     }
 }
+
+/// The paragraph that [`Output::Sink`] adds to a function's documentation.
+const SINK_DOC: &str = "\n\n Output: each value `v` of the flattened (row-major) output array, at \
+     its index `k`, as `out(k, v)`, as soon as it is computed.";
 
 /// The Rust type of a layout over the scalar type `t`: `t`, `[t; n]`, `[[t; 3]; 3]`, …
 fn rust_type(shape: Shape, t: &proc_macro2::Ident) -> TokenStream {
