@@ -253,6 +253,7 @@ class Plan:
         if not isinstance(channels, (int, np.integer)) or isinstance(channels, bool) or channels < 1:
             raise ValueError(f"s2l2.envmap.Plan: channels must be an integer >= 1, got {channels!r}")
         self._shape = (h, w, int(channels), 4)
+        self._out_shape = (th, tw, int(channels), 4)
         self._plan = _s2l2.EnvmapPlan(
             w,
             h,
@@ -271,13 +272,29 @@ class Plan:
         """The bytes the plan holds."""
         return self._plan.nbytes
 
-    def apply(self, data) -> np.ndarray:
+    def apply(self, data, *, out=None) -> np.ndarray:
         """``data`` (H, W, C, 4) of the plan's source shape, resampled: (height, width, C, 4)
-        float32."""
+        float32. ``out=`` is written instead of a new array (and returned): a C-contiguous,
+        writeable float32 array of that shape that does not overlap ``data``. A C-contiguous
+        float32 ``data`` is read in place; the work runs without the GIL."""
         a = _image("Plan.apply", data)
         if a.shape != self._shape:
             raise ValueError(f"s2l2.envmap.Plan.apply: `data` has shape {a.shape}; the plan is for {self._shape}")
-        return self._plan.apply(a.reshape(-1))
+        if out is None:
+            out = np.empty(self._out_shape, dtype=np.float32)
+        elif not isinstance(out, np.ndarray):
+            raise TypeError(f"s2l2.envmap.Plan.apply: `out` must be a NumPy array, got {type(out).__name__}")
+        elif out.shape != self._out_shape or out.dtype != np.float32:
+            raise ValueError(
+                f"s2l2.envmap.Plan.apply: `out` must have shape {self._out_shape} and dtype float32, "
+                f"got {out.shape} and {out.dtype}"
+            )
+        elif not (out.flags.c_contiguous and out.flags.writeable):
+            raise ValueError("s2l2.envmap.Plan.apply: `out` must be C-contiguous and writeable")
+        elif np.shares_memory(out, a):
+            raise ValueError("s2l2.envmap.Plan.apply: `out` overlaps `data`")
+        self._plan.apply(a.reshape(-1), out.reshape(-1))
+        return out
 
 
 def _vector(fn: str, name: str, v) -> list:

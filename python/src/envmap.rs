@@ -25,7 +25,7 @@ use s2l2::envmap::resample::{self, Filter, Method};
 use s2l2::envmap::sky::Field;
 use s2l2::envmap::{EnvMap, MapSpec, StokesImage};
 
-use crate::buffers::{input, slice};
+use crate::buffers::{input, output, slice, slice_mut};
 use crate::threads::with_threads;
 
 fn value_error(e: impl std::fmt::Display) -> PyErr {
@@ -216,15 +216,11 @@ fn options(method: &str, filter: &str, threads: usize) -> PyResult<resample::Opt
 
 /// `resample::Plan` of `width × height` maps in `from_mapping` with `channels` to
 /// `to_width × to_height` in `to_mapping` (built on a zero map of that shape: a plan reads
-/// no values); `apply` resamples one map's flat float32 `data` by it.
+/// no values); `apply` resamples one map's flat float32 `data` into a flat float32 `out`
+/// by it, both in place (`Plan::apply_data`).
 #[pyclass(module = "s2l2._s2l2", frozen)]
 pub struct EnvmapPlan {
     plan: resample::Plan,
-    from: MapSpec,
-    to: MapSpec,
-    size: (usize, usize),
-    to_size: (usize, usize),
-    channels: Vec<String>,
 }
 
 #[pymethods]
@@ -254,32 +250,22 @@ impl EnvmapPlan {
         let plan = py
             .detach(|| resample::Plan::new(&src, to, to_width, to_height, opts))
             .map_err(value_error)?;
-        Ok(Self {
-            plan,
-            from,
-            to,
-            size: (width, height),
-            to_size: (to_width, to_height),
-            channels,
-        })
+        Ok(Self { plan })
     }
 
-    /// The flat float32 `data` of a map of the plan's source shape, resampled:
-    /// `(to_height, to_width, channels, 4)` float32.
-    fn apply<'py>(
+    /// The flat float32 `data` of a map of the plan's source shape, resampled into the
+    /// flat float32 `out` of its target shape (without the GIL, neither copied).
+    fn apply(
         &self,
-        py: Python<'py>,
-        data: &Bound<'py, PyAny>,
-    ) -> PyResult<Bound<'py, PyArray4<f32>>> {
-        let ((w, h), (tw, th)) = (self.size, self.to_size);
-        let image = image_of(py, data, w, h, self.channels.clone())?;
-        let src = EnvMap::new(image, self.from).map_err(value_error)?;
-        let names: Vec<&str> = self.channels.iter().map(String::as_str).collect();
-        let zeros = StokesImage::zeros(tw, th, &names).map_err(value_error)?;
-        let mut dst = EnvMap::new(zeros, self.to).map_err(value_error)?;
-        py.detach(|| self.plan.apply(&src, &mut dst))
-            .map_err(value_error)?;
-        image_array(py, dst.image)
+        py: Python<'_>,
+        data: &Bound<'_, PyAny>,
+        out: &Bound<'_, PyAny>,
+    ) -> PyResult<()> {
+        let src = input::<f32>("data", data)?;
+        let mut dst = output::<f32>("out", out)?;
+        let (src, dst) = (slice("data", &src)?, slice_mut("out", &mut dst)?);
+        py.detach(|| self.plan.apply_data(src, dst))
+            .map_err(value_error)
     }
 
     /// The bytes the plan holds.

@@ -185,6 +185,10 @@ def test_a_plan_gives_resample_bits(method, filt, src_spec, src_size, dst_spec, 
         a[..., 3] = np.linspace(-0.3, 0.3, a[..., 3].size, dtype=np.float32).reshape(a[..., 3].shape)
         want = envmap.resample(a, src_spec, dst_spec, dst_size, method=method, filter=filt)
         np.testing.assert_array_equal(bits(plan.apply(a)), bits(want))
+        # Into a reused array, every texel written (NaN before).
+        out = np.full(want.shape, np.nan, np.float32)
+        assert plan.apply(a, out=out) is out
+        np.testing.assert_array_equal(bits(out), bits(want))
 
 
 def test_a_plan_refuses_other_shapes_and_the_box_filter():
@@ -197,6 +201,23 @@ def test_a_plan_refuses_other_shapes_and_the_box_filter():
         envmap.Plan("equirect", "cube", (32, 16), (24, 4), filter="box")
     with pytest.raises(ValueError, match="channels"):
         envmap.Plan("equirect", "cube", (32, 16), (24, 4), 0)
+    a = np.zeros((16, 32, 1, 4), np.float32)
+    for bad, err, msg in [
+        (np.zeros((4, 24, 1, 4), np.float64), ValueError, "dtype float32"),
+        (np.zeros((4, 24, 2, 4), np.float32), ValueError, "must have shape"),
+        (np.zeros((24, 4, 1, 4), np.float32).transpose(1, 0, 2, 3), ValueError, "C-contiguous"),
+        (np.zeros((4, 24, 1, 4), np.float32).tolist(), TypeError, "NumPy array"),
+    ]:
+        with pytest.raises(err, match=msg):
+            plan.apply(a, out=bad)
+    ro = np.zeros((4, 24, 1, 4), np.float32)
+    ro.flags.writeable = False
+    with pytest.raises(ValueError, match="writeable"):
+        plan.apply(a, out=ro)
+    # A source and target of one shape in one buffer: refused, not read while written.
+    same = envmap.Plan("equirect", "equirect", (32, 16), (32, 16))
+    with pytest.raises(ValueError, match="overlaps"):
+        same.apply(a, out=a)
 
 
 # ---------------------------------------------------------------- directions and frames

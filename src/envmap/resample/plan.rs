@@ -141,24 +141,45 @@ impl Plan {
                 target: dst.image.channels().to_vec(),
             });
         }
+        self.apply_data(src.image.data(), dst.image.data_mut())
+    }
+
+    /// [`Plan::apply`] on the maps' interleaved data alone ([`StokesImage::data`]'s
+    /// layout, the plan's channels): `src` of the plan's source size, `dst` of its target
+    /// size, else [`ResampleError::NotPlanned`]. For data that lives elsewhere (a NumPy
+    /// array, a GPU staging buffer), read and written in place.
+    ///
+    /// ```
+    /// use s2l2::envmap::{resample::*, sky::Field, MapSpec};
+    /// let eq: MapSpec = "equirect".parse().unwrap();
+    /// let src = Field::Uniform { s3: 0.5 }.render(eq, 32, 16, &["Y"]).unwrap();
+    /// let to: MapSpec = "cube".parse().unwrap();
+    /// let opts = Options { threads: 1, ..Default::default() };
+    /// let plan = Plan::new(&src, to, 48, 8, opts).unwrap();
+    /// let mut out = vec![0.0f32; 48 * 8 * 4];
+    /// plan.apply_data(src.image.data(), &mut out).unwrap();
+    /// assert_eq!(out, resample(&src, to, 48, 8, opts, None).unwrap().image.data());
+    /// assert!(plan.apply_data(src.image.data(), &mut out[4..]).is_err());
+    /// ```
+    pub fn apply_data(&self, src: &[f32], dst: &mut [f32]) -> Result<(), ResampleError> {
         let texel_len = 4 * self.channels.len();
+        let (want_src, want_dst) = (self.ws * self.hs * texel_len, self.w * self.h * texel_len);
+        if (src.len(), dst.len()) != (want_src, want_dst) {
+            return Err(ResampleError::NotPlanned {
+                planned: format!("source data of {want_src} floats and target data of {want_dst}"),
+                found: format!("{} and {}", src.len(), dst.len()),
+            });
+        }
         let level = Level::detect();
-        let data = src.image.data();
-        for_rows(
-            dst.image.data_mut(),
-            self.w * texel_len,
-            self.threads,
-            None,
-            |j0, band| {
-                let job = Sums {
-                    plan: self,
-                    data,
-                    j0,
-                    band,
-                };
-                dispatch(level, job);
-            },
-        );
+        for_rows(dst, self.w * texel_len, self.threads, None, |j0, band| {
+            let job = Sums {
+                plan: self,
+                data: src,
+                j0,
+                band,
+            };
+            dispatch(level, job);
+        });
         Ok(())
     }
 
