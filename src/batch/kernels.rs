@@ -4,10 +4,11 @@
 use super::fields;
 use super::loops::Kern;
 
-
 /// The batch [`Kern`] of every entry of the kernel table (`s2l2_macros::for_each_kernel!`):
 /// a unit struct named after the entry (`Sh2ThetaPhi`, `FramePerspective`, …) that
-/// calls the emitted kernel on flattened inputs.
+/// calls the emitted kernel on flattened inputs. The batch module's kernels are emitted
+/// in the `output = sink` form: [`Kern::eval_into`] hands each output on as the kernel
+/// computes it, and [`Kern::eval`] collects them into the output array.
 macro_rules! table_kernels {
     ([$t:ident] $({
         kernel = $k:ident, form = $f:ident, name = $name:ident, soa = $soa:ident, camel = $c:ident,
