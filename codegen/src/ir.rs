@@ -540,16 +540,32 @@ impl Program {
     /// ([`Program::pressure`]). An output's value is then live only until its step,
     /// not to the end of the program.
     pub fn schedule(&self) -> Vec<Step> {
+        let (in_order, by_output) = (self.in_order(), self.by_output());
+        if self.pressure(&by_output) < self.pressure(&in_order) {
+            by_output
+        } else {
+            in_order
+        }
+    }
+
+    /// The live nodes in node order, each output's step right after its node.
+    fn in_order(&self) -> Vec<Step> {
         let live = self.live();
-        let mut in_order = Vec::new();
+        let mut steps = Vec::new();
         for i in (0..self.nodes.len()).filter(|&i| live[i]) {
-            in_order.push(Step::Node(i));
+            steps.push(Step::Node(i));
             for (k, _) in self.outputs.iter().enumerate().filter(|(_, &o)| o == i) {
-                in_order.push(Step::Output(k));
+                steps.push(Step::Output(k));
             }
         }
+        steps
+    }
+
+    /// Output by output: each output's operands not yet computed first (depth first,
+    /// left operand first), then its node and its step.
+    fn by_output(&self) -> Vec<Step> {
         let mut done = vec![false; self.nodes.len()];
-        let mut by_output = Vec::new();
+        let mut steps = Vec::new();
         for (k, &o) in self.outputs.iter().enumerate() {
             let mut stack = vec![(o, false)];
             while let Some((id, operands_done)) = stack.pop() {
@@ -558,20 +574,16 @@ impl Program {
                 }
                 if operands_done {
                     done[id] = true;
-                    by_output.push(Step::Node(id));
+                    steps.push(Step::Node(id));
                     continue;
                 }
                 stack.push((id, true));
                 let ops: Vec<Id> = self.operands(id).collect();
                 stack.extend(ops.into_iter().rev().map(|x| (x, false)));
             }
-            by_output.push(Step::Output(k));
+            steps.push(Step::Output(k));
         }
-        if self.pressure(&by_output) < self.pressure(&in_order) {
-            by_output
-        } else {
-            in_order
-        }
+        steps
     }
 
     /// The most values (nodes other than constants) live at once in `steps`: from
@@ -858,18 +870,7 @@ mod tests {
                 "{}",
                 kp.fn_name()
             );
-            let in_order: Vec<Step> = (0..p.nodes.len())
-                .filter(|&i| live[i])
-                .flat_map(|i| {
-                    core::iter::once(Step::Node(i)).chain(
-                        p.outputs
-                            .iter()
-                            .enumerate()
-                            .filter(move |(_, &o)| o == i)
-                            .map(|(k, _)| Step::Output(k)),
-                    )
-                })
-                .collect();
+            let in_order = p.in_order();
             assert!(
                 p.pressure(&steps) <= p.pressure(&in_order),
                 "{}",

@@ -52,7 +52,7 @@ const RARE_BLOCK: usize = 256;
 /// spill stores and 65 reloads per 16-item loop at AVX-512, 9 and 9 now). Kernels
 /// with fewer outputs return them and then store them: there, stores in between
 /// lengthened the live ranges of the inputs (decode: +6–10% instructions), and the
-/// struct-of-arrays sink path, which knows the slices apart (see `sink` in
+/// struct-of-arrays sink path, which knows the slices apart (see `items` in
 /// `soa_arity!`), let LLVM turn an output that copies an input (a frame's ω̂,
 /// encode's `r0 = s0`) into a `memcpy` pass of its own, which reads the input again.
 const SINK_OUTPUTS: usize = 16;
@@ -121,8 +121,8 @@ macro_rules! soa_arity {
         mod $f {
             use super::super::dispatch::{avx2_clone, avx512_clone, Level};
 
-            /// The branch-free pass over equal-length slices at `level`: [`body`], or
-            /// for a kernel of more than [`super::SINK_OUTPUTS`] outputs [`sink`],
+            /// The branch-free pass over equal-length slices at `level`: [`items`],
+            /// inlined, or for a kernel of more than [`super::SINK_OUTPUTS`] outputs
             /// through a function of its own per level.
             #[inline(always)]
             #[allow(clippy::too_many_arguments)]
@@ -135,7 +135,7 @@ macro_rules! soa_arity {
                 $($o: &mut [T],)*
             ) {
                 if $no <= super::SINK_OUTPUTS {
-                    return body(k, $($a,)* $($b,)* $o0, $($o,)*);
+                    return items(k, $($a,)* $($b,)* $o0, $($o,)*);
                 }
                 match level {
                     #[cfg(all(feature = "std", any(target_arch = "x86", target_arch = "x86_64")))]
@@ -157,33 +157,7 @@ macro_rules! soa_arity {
                 $o0: &mut [T],
                 $($o: &mut [T],)*
             ) {
-                sink(k, $($a,)* $($b,)* $o0, $($o,)*)
-            }
-
-            /// Each item's outputs returned, then stored.
-            #[inline(always)]
-            #[allow(clippy::too_many_arguments)]
-            fn body<T: Copy, K: super::Kern<T, $na, $nb, $no>>(
-                k: &K,
-                $($a: &[T],)*
-                $($b: &[T],)*
-                $o0: &mut [T],
-                $($o: &mut [T],)*
-            ) {
-                let n = $o0.len();
-                $(let $a = &$a[..n];)*
-                $(let $b = &$b[..n];)*
-                $(let $o = &mut $o[..n];)*
-                for i in 0..n {
-                    let y = k.eval([$($a[i]),*], [$($b[i]),*]);
-                    $o0[i] = y[0];
-                    let mut c = 1;
-                    $(
-                        $o[i] = y[c];
-                        c += 1;
-                    )*
-                    let _ = c;
-                }
+                items(k, $($a,)* $($b,)* $o0, $($o,)*)
             }
 
             avx2_clone! {
@@ -196,7 +170,7 @@ macro_rules! soa_arity {
                     $o0: &mut [T],
                     $($o: &mut [T],)*
                 ) {
-                    sink(k, $($a,)* $($b,)* $o0, $($o,)*)
+                    items(k, $($a,)* $($b,)* $o0, $($o,)*)
                 }
             }
 
@@ -210,20 +184,22 @@ macro_rules! soa_arity {
                     $o0: &mut [T],
                     $($o: &mut [T],)*
                 ) {
-                    sink(k, $($a,)* $($b,)* $o0, $($o,)*)
+                    items(k, $($a,)* $($b,)* $o0, $($o,)*)
                 }
             }
 
-            /// Each output stored as soon as the kernel computes it
-            /// ([`super::Kern::eval_into`]). The stores go through the kernel's sink
-            /// closure, so the compiler knows the slices apart only from the
-            /// `noalias` parameters of a function that is not inlined (the per-level
-            /// functions above; `#[inline]` was not enough for the portable one):
-            /// inlined, the loop would need a run-time overlap check for every pair of
-            /// slices, and is not vectorized.
+            /// The loop over equal-length slices: each item's outputs returned by
+            /// the kernel, then stored, or for a kernel of more than
+            /// [`super::SINK_OUTPUTS`] outputs each stored as soon as the kernel
+            /// computes it ([`super::Kern::eval_into`]). Those stores go through the
+            /// kernel's sink closure, so the compiler knows the slices apart only from
+            /// the `noalias` parameters of a function that is not inlined (the
+            /// per-level functions above; `#[inline]` was not enough for the portable
+            /// one): inlined, the loop would need a run-time overlap check for every
+            /// pair of slices, and is not vectorized.
             #[inline(always)]
             #[allow(clippy::too_many_arguments)]
-            fn sink<T: Copy, K: super::Kern<T, $na, $nb, $no>>(
+            fn items<T: Copy, K: super::Kern<T, $na, $nb, $no>>(
                 k: &K,
                 $($a: &[T],)*
                 $($b: &[T],)*
@@ -235,6 +211,17 @@ macro_rules! soa_arity {
                 $(let $b = &$b[..n];)*
                 $(let $o = &mut $o[..n];)*
                 for i in 0..n {
+                    if $no <= super::SINK_OUTPUTS {
+                        let y = k.eval([$($a[i]),*], [$($b[i]),*]);
+                        $o0[i] = y[0];
+                        let mut c = 1;
+                        $(
+                            $o[i] = y[c];
+                            c += 1;
+                        )*
+                        let _ = c;
+                        continue;
+                    }
                     k.eval_into([$($a[i]),*], [$($b[i]),*], &mut |c, v| {
                         // `c` is a constant at each call: one of these stores is left.
                         if c == 0 {
@@ -360,7 +347,7 @@ where
 /// transposed into component arrays ([`Lanes::gather`]), run through the same
 /// branch-free loop as the struct-of-arrays layout, and transposed back
 /// ([`Lanes::scatter`]). Otherwise (and for the last items) [`aos_direct`] for up to
-/// 16 outputs per item, [`aos_transposed`] for more (D²); `NO` is a constant, so the
+/// [`SINK_OUTPUTS`] outputs per item, [`aos_transposed`] for more (D²); `NO` is a constant, so the
 /// choice is made at compile time. After each block, the rare pass while its inputs
 /// are in L1; the tail item by item.
 ///
@@ -390,7 +377,7 @@ fn aos_blocks<K, A, B, O, T, const NA: usize, const NB: usize, const NO: usize>(
         let ab = &a[start..start + BLOCK];
         let bb = b.map(|b| &b[start..start + BLOCK]);
         let ob = &mut o[start..start + BLOCK];
-        if NO <= 16 {
+        if NO <= SINK_OUTPUTS {
             aos_direct(k, ab, bb, ob);
         } else {
             aos_transposed(k, ab, bb, ob);
