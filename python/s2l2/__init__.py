@@ -51,6 +51,7 @@ from typing import NamedTuple, Optional, Tuple
 import numpy as np
 
 from . import _s2l2
+from ._out import output as _output
 from . import envmap
 from . import mitsuba
 
@@ -244,23 +245,6 @@ def _run(fn: str, e: Entry, x, second, threads: int, out) -> np.ndarray:
     return _call(
         fn, e.output_len, lead, dtype, lambda o: _s2l2.run_entry(e.name, fa, fb, o, threads), out
     )
-
-
-def _output(fn: str, out, shape, dtype) -> np.ndarray:
-    """`out` checked for the call (or a new array when it is None)."""
-    dtype = np.dtype(dtype)
-    if out is None:
-        return np.empty(shape, dtype=dtype)
-    if not isinstance(out, np.ndarray):
-        raise TypeError(f"s2l2.{fn}: `out` must be a NumPy array, got {type(out).__name__}")
-    if out.shape != tuple(shape) or out.dtype != dtype:
-        raise ValueError(
-            f"s2l2.{fn}: `out` must have shape {tuple(shape)} and dtype {dtype}, "
-            f"got {out.shape} and {out.dtype}"
-        )
-    if not (out.flags.c_contiguous and out.flags.writeable):
-        raise ValueError(f"s2l2.{fn}: `out` must be C-contiguous and writeable")
-    return out
 
 
 def _call(fn: str, output_len: int, lead, dtype, run, out=None) -> np.ndarray:

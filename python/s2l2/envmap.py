@@ -39,6 +39,7 @@ from typing import NamedTuple, Optional, Sequence, Tuple
 import numpy as np
 
 from . import _s2l2
+from ._out import output as _output
 
 __all__ = [
     "ExrMap",
@@ -280,18 +281,8 @@ class Plan:
         a = _image("Plan.apply", data)
         if a.shape != self._shape:
             raise ValueError(f"s2l2.envmap.Plan.apply: `data` has shape {a.shape}; the plan is for {self._shape}")
-        if out is None:
-            out = np.empty(self._out_shape, dtype=np.float32)
-        elif not isinstance(out, np.ndarray):
-            raise TypeError(f"s2l2.envmap.Plan.apply: `out` must be a NumPy array, got {type(out).__name__}")
-        elif out.shape != self._out_shape or out.dtype != np.float32:
-            raise ValueError(
-                f"s2l2.envmap.Plan.apply: `out` must have shape {self._out_shape} and dtype float32, "
-                f"got {out.shape} and {out.dtype}"
-            )
-        elif not (out.flags.c_contiguous and out.flags.writeable):
-            raise ValueError("s2l2.envmap.Plan.apply: `out` must be C-contiguous and writeable")
-        elif np.shares_memory(out, a):
+        out = _output("envmap.Plan.apply", out, self._out_shape, np.float32)
+        if np.shares_memory(out, a):
             raise ValueError("s2l2.envmap.Plan.apply: `out` overlaps `data`")
         self._plan.apply(a.reshape(-1), out.reshape(-1))
         return out
